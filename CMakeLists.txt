@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.18)
+project(etalon VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(Simbody REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(benchmark QUIET)
+
+# The pipeline, in dependency order: each stage sees only the ones before it
+# (runtime/ and generated/ never see symbolic/; runtime/ never sees verify/).
+add_subdirectory(generated)   # header-only, standard headers only
+add_subdirectory(symbolic)    # GiNaC: derive, prove, emit generated/
+add_subdirectory(runtime)     # Eigen flight library on top of generated/
+add_subdirectory(verify)      # Simbody cross-check
+add_subdirectory(app)         # the etalon command
+
+enable_testing()
+add_subdirectory(tests)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

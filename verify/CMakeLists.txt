@@ -1,0 +1,6 @@
+# Cross-check on Simbody: generated law closing the loop on Simbody's rigid-body dynamics.
+add_library(etalon_verify
+)
+target_include_directories(etalon_verify PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(etalon_verify PUBLIC etalon_runtime ${Simbody_LIBRARIES})
+target_include_directories(etalon_verify SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
