@@ -1,0 +1,141 @@
+// Simbody cross-check (issue item 8): frame conventions of the Free mobilizer, and the generated
+// laws closing the loop on Simbody's rigid-body dynamics against the exact transient (3.1)-(3.7).
+#define BOOST_TEST_MODULE verify_simbody
+#include <boost/test/unit_test.hpp>
+
+#include <Eigen/Dense>
+#include <Simbody.h>
+
+#include <cmath>
+
+#include "verify/simbody_frames.hpp"
+
+namespace sf = etalon::simbody_frames;
+
+namespace {
+
+Eigen::Matrix3d test_inertia() {
+  Eigen::Matrix3d J;
+  J << 12.0, -1.5, 0.8,
+       -1.5, 9.0, -0.6,
+        0.8, -0.6, 7.0;
+  return J;
+}
+
+// One free body with inertia J about its mass centre at the body origin, gravity off, and a
+// body-axes torque applied through sf::apply_body_axes_torque.
+struct FreeBody {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Free body;
+  Eigen::Vector3d torque_x = Eigen::Vector3d::Zero();
+
+  struct Torque : SimTK::Force::Custom::Implementation {
+    const FreeBody& owner;
+    explicit Torque(const FreeBody& o) : owner(o) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+      sf::apply_body_axes_torque(owner.body, s, owner.torque_x, bodyForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  };
+
+  explicit FreeBody(const Eigen::Matrix3d& J) {
+    const SimTK::Body::Rigid info(
+        SimTK::MassProperties(5.0, SimTK::Vec3(0), sf::to_simbody_inertia(J)));
+    body = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), info, SimTK::Transform());
+    SimTK::Force::Custom(forces, new Torque(*this));
+    system.realizeTopology();
+  }
+};
+
+Eigen::Vector3d euler_rhs(const Eigen::Matrix3d& J, const Eigen::Vector3d& w, const Eigen::Vector3d& U) {
+  return J.ldlt().solve(U - w.cross(J * w));
+}
+
+const Eigen::Quaterniond kLambda = Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();
+const Eigen::Vector3d kOmega(0.4, -0.25, 0.6);
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(frames)
+
+BOOST_AUTO_TEST_CASE(attitude_rate_and_kinematics_match_the_project_conventions) {
+  FreeBody fb(test_inertia());
+  SimTK::State state = fb.system.getDefaultState();
+  sf::set_attitude_and_rate(fb.body, state, kLambda, kOmega);
+  fb.system.realize(state, SimTK::Stage::Velocity);
+
+  // λ round-trips (sign included) and R(λ) is Simbody's R_GB.
+  const Eigen::Quaterniond lambda = sf::attitude(fb.body, state);
+  BOOST_TEST((lambda.coeffs() - kLambda.coeffs()).norm() < 1e-15);
+  const SimTK::Rotation& R_GB = fb.body.getBodyRotation(state);
+  const Eigen::Matrix3d R = kLambda.toRotationMatrix();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) BOOST_TEST(std::abs(R_GB[i][j] - R(i, j)) < 1e-15);
+
+  // ω_X round-trips; Simbody's u is the ground-axes rate R_GB ω_X.
+  BOOST_TEST((sf::body_rate_in_body_axes(fb.body, state) - kOmega).norm() < 1e-15);
+  const SimTK::Vec6& u = fb.body.getU(state);
+  BOOST_TEST((Eigen::Vector3d(u[0], u[1], u[2]) - R * kOmega).norm() < 1e-15);
+
+  // Simbody's q̇ is (5.1): 2 λ̇ = λ∘ω_X (Hamilton product, scalar first).
+  const SimTK::Vec7& qdot = fb.body.getQDot(state);
+  const Eigen::Quaterniond expected = kLambda * Eigen::Quaterniond(0, kOmega.x(), kOmega.y(), kOmega.z());
+  const Eigen::Vector4d half(0.5 * expected.w(), 0.5 * expected.x(), 0.5 * expected.y(), 0.5 * expected.z());
+  BOOST_TEST((Eigen::Vector4d(qdot[0], qdot[1], qdot[2], qdot[3]) - half).norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(body_axes_torque_gives_eulers_equations_with_full_inertia) {
+  const Eigen::Matrix3d J = test_inertia();
+  FreeBody fb(J);
+  fb.torque_x = Eigen::Vector3d(0.7, -1.1, 0.35);
+  SimTK::State state = fb.system.getDefaultState();
+  sf::set_attitude_and_rate(fb.body, state, kLambda, kOmega);
+  fb.system.realize(state, SimTK::Stage::Acceleration);
+  const Eigen::Vector3d wdot = sf::body_acceleration_in_body_axes(fb.body, state);
+  const Eigen::Vector3d expected = euler_rhs(J, kOmega, fb.torque_x);
+  BOOST_TEST((wdot - expected).norm() < 1e-13 * expected.norm());
+  // Sanity: the same torque misread as ground-axes would give a visibly different answer.
+  const Eigen::Vector3d wrong = euler_rhs(J, kOmega, kLambda.toRotationMatrix() * fb.torque_x);
+  BOOST_TEST((wdot - wrong).norm() > 1e-2);
+}
+
+BOOST_AUTO_TEST_CASE(torque_free_body_conserves_ground_angular_momentum_and_energy) {
+  const Eigen::Matrix3d J = test_inertia();
+  FreeBody fb(J);
+  SimTK::State state = fb.system.getDefaultState();
+  sf::set_attitude_and_rate(fb.body, state, kLambda, kOmega);
+  fb.system.realize(state, SimTK::Stage::Velocity);
+  auto momentum = [&](const SimTK::State& s) {
+    const Eigen::Matrix3d R = sf::attitude(fb.body, s).toRotationMatrix();
+    return Eigen::Vector3d(R * J * sf::body_rate_in_body_axes(fb.body, s));
+  };
+  auto energy = [&](const SimTK::State& s) {
+    const Eigen::Vector3d w = sf::body_rate_in_body_axes(fb.body, s);
+    return 0.5 * w.dot(J * w);
+  };
+  const Eigen::Vector3d H0 = momentum(state);
+  const double T0 = energy(state);
+  // Cross-check against Simbody's own momentum about the system mass centre.
+  const SimTK::SpatialVec Hs = fb.matter.calcSystemCentralMomentum(state);
+  BOOST_TEST((sf::to_eigen(Hs[0]) - H0).norm() < 1e-13);
+
+  SimTK::RungeKuttaMersonIntegrator integ(fb.system);
+  integ.setAccuracy(1e-11);
+  integ.initialize(state);
+  double max_dH = 0, max_dT = 0;
+  for (int k = 1; k <= 100; ++k) {
+    integ.stepTo(0.5 * k);
+    max_dH = std::max(max_dH, (momentum(integ.getState()) - H0).norm());
+    max_dT = std::max(max_dT, std::abs(energy(integ.getState()) - T0));
+  }
+  BOOST_TEST_MESSAGE("torque-free 50 s: max |H - H0| = " << max_dH << ", max |T - T0| = " << max_dT);
+  BOOST_TEST(max_dH < 1e-8 * H0.norm());
+  BOOST_TEST(max_dT < 1e-8 * T0);
+  // The motion is not trivial: the body rate in body axes wanders (non-principal spin).
+  BOOST_TEST((sf::body_rate_in_body_axes(fb.body, integ.getState()) - kOmega).norm() > 1e-2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
