@@ -1,0 +1,15 @@
+# Computer algebra: derivations, proofs, errata and the code generator. An OBJECT library so that
+# every law file's self-registration is linked in.
+add_library(etalon_symbolic OBJECT
+  quaternion.cpp
+  straight_line_program.cpp
+  controlled_body.cpp
+  unit_sphere.cpp
+  reference_form.cpp
+  law.cpp
+  closed_loop_proof.cpp
+  laws/law_5_1_5_6.cpp
+  laws/law_5_7_5_12.cpp
+)
+target_include_directories(etalon_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(etalon_symbolic PUBLIC PkgConfig::GINAC)

@@ -1,0 +1,32 @@
+#pragma once
+// Proof that a law closes the loop into its reference form: the torque goes into Euler's equations,
+// N (or N*) is differentiated twice along the closed-loop field, and the form's residual must vanish
+// (1) algebraically — each component brought to one fraction, its numerator reduced modulo
+//     ‖λ‖ = 1 (remainder in λ0) and then ‖λ°‖ = 1 (remainder in λ°0), is identically zero — and
+// (2) numerically, as an independent witness — the unreduced residual evaluated exactly at random
+//     rational points (λ, λ° on the unit spheres, everything else free) is exactly zero.
+#include "symbolic/law.hpp"
+
+#include <string>
+#include <vector>
+
+namespace etalon::symbolic {
+
+struct ProofReport {
+  std::string law_id, equations, reference_form;
+  bool euler_gives_eps = false;      // L1: ω̇_X = ε_X exactly, for the symbolic J and M
+  bool residual_reduces_to_zero = false;
+  int witness_points = 0;
+  int witness_nonzero = 0;           // points where the residual is not exactly zero
+  std::vector<std::string> nonzero_components;  // e.g. "N*_2" when the reduction leaves a remainder
+  double seconds = 0;
+  bool proved() const { return residual_reduces_to_zero && witness_nonzero == 0; }
+};
+
+ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutations = {},
+                              int witness_points = 16, unsigned seed = 20020101);
+
+// e brought to one fraction with numerator and denominator reduced modulo the unit-norm constraints.
+ex simplify_on_spheres(const ex& e, const ControlledBody& body);
+
+}  // namespace etalon::symbolic

@@ -1,0 +1,50 @@
+// (5.1)-(5.6): the regular scalar-gain onboard algorithm, δ variant — rate error δω_X = ω_X − ω_Z° as
+// a column difference; claimed closed loop: reference form (1.3) for N = λ∘λ̄°/s.
+#include "symbolic/law.hpp"
+
+namespace etalon::symbolic {
+namespace {
+
+class Law_5_1_5_6 final : public Law {
+ public:
+  std::string id() const override { return "law_5_1_5_6"; }
+  std::string equations() const override { return "(5.1)-(5.6)"; }
+  std::string title() const override {
+    return "regular quaternion algorithm, scalar gains, delta variant (error in inertial axes)";
+  }
+  ReferenceForm reference_form() const override {
+    return ReferenceForm(ReferenceForm::Kind::form_1_3);
+  }
+
+  LawOutputs build(const ControlledBody& b, Program& prog) const override {
+    const ex half = ex(1) / 2;
+    // (5.2) ν* = λ̄°∘λ, δω_X = ω_X − ω_Z°
+    const Quat nu = prog.define("nu_star", "(5.2)", conj(b.lambda_p) * b.lambda);
+    const Vec3 d_omega = prog.define("delta_omega", "(5.2)", b.omega_x - b.omega_z);
+    // (5.3)
+    const ex s_dot = prog.define("s_dot", "(5.3)", -half * b.omega0 * b.s);
+    const ex rate_term = prog.define("rate_term", "(5.3)",
+                                     dot(d_omega, d_omega) - b.omega0 * b.omega0);
+    const ex omega0_dot = prog.define(
+        "omega0_dot", "(5.3)",
+        -2 * b.q0 * (1 - b.s * nu.w) - b.p0 * b.omega0 + half * rate_term);
+    // (5.4) δε_X = −2 q0 s ν*_v − (p0 + ω0) δω_X − ω_X × δω_X
+    const ex position_gain = prog.define("position_gain", "(5.4)", -2 * b.q0 * b.s);
+    const ex rate_gain = prog.define("rate_gain", "(5.4)", b.p0 + b.omega0);
+    const Vec3 d_eps = prog.define("delta_eps", "(5.4)",
+                                   position_gain * nu.v - rate_gain * d_omega -
+                                       cross(b.omega_x, d_omega));
+    // (5.5) ε_X = ε_Z° + δε_X
+    const Vec3 eps_x = prog.define("eps_x", "(5.5)", b.eps_z + d_eps);
+    // (5.6) U_X = J ε_X + ω_X × J ω_X − M_X
+    const Vec3 J_omega = prog.define("J_omega", "(5.6)", symmetric_times(b.J, b.omega_x));
+    const Vec3 torque = prog.define("torque", "(5.6)",
+                                    symmetric_times(b.J, eps_x) + cross(b.omega_x, J_omega) - b.M);
+    return {eps_x, torque, s_dot, omega0_dot};
+  }
+};
+
+const bool registered = register_law(new Law_5_1_5_6);
+
+}  // namespace
+}  // namespace etalon::symbolic

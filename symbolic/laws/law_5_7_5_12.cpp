@@ -1,0 +1,57 @@
+// (5.7)-(5.12): the regular scalar-gain onboard algorithm, Δ variant — attitude error ν* and the true
+// relative rate Δω_X in body axes; claimed closed loop: reference form (1.4) for N* = ν*/s.
+#include "symbolic/law.hpp"
+
+namespace etalon::symbolic {
+namespace {
+
+class Law_5_7_5_12 final : public Law {
+ public:
+  std::string id() const override { return "law_5_7_5_12"; }
+  std::string equations() const override { return "(5.7)-(5.12)"; }
+  std::string title() const override {
+    return "regular quaternion algorithm, scalar gains, Delta variant (error in body axes)";
+  }
+  ReferenceForm reference_form() const override {
+    return ReferenceForm(ReferenceForm::Kind::form_1_4);
+  }
+
+  LawOutputs build(const ControlledBody& b, Program& prog) const override {
+    const ex half = ex(1) / 2;
+    // (5.8) ν* = λ̄°∘λ
+    const Quat nu = prog.define("nu_star", "(5.8)", conj(b.lambda_p) * b.lambda);
+    // (5.8) ν̄*∘ω_Z°∘ν*, and later ν̄*∘ε_Z°∘ν*, as v + ν0 t − ν_v × t with t = v × 2ν_v
+    const Vec3 two_nu_v = prog.define("two_nu_v", "(5.8)", ex(2) * nu.v);
+    const Vec3 t_omega = prog.define("t_omega", "(5.8)", cross(b.omega_z, two_nu_v));
+    const Vec3 omega_z_x = prog.define("omega_z_in_body", "(5.8)",
+                                       b.omega_z + nu.w * t_omega - cross(nu.v, t_omega));
+    const Vec3 d_omega = prog.define("Delta_omega", "(5.8)", b.omega_x - omega_z_x);
+    // (5.9)
+    const ex s_dot = prog.define("s_dot", "(5.9)", -half * b.omega0 * b.s);
+    const ex rate_term = prog.define("rate_term", "(5.9)",
+                                     dot(d_omega, d_omega) - b.omega0 * b.omega0);
+    const ex omega0_dot = prog.define(
+        "omega0_dot", "(5.9)",
+        -2 * b.q0 * (1 - b.s * nu.w) - b.p0 * b.omega0 + half * rate_term);
+    // (5.10) Δε_X = −2 q0 s ν*_v − (p0 + ω0) Δω_X + ω_X × Δω_X
+    const ex position_gain = prog.define("position_gain", "(5.10)", -2 * b.q0 * b.s);
+    const ex rate_gain = prog.define("rate_gain", "(5.10)", b.p0 + b.omega0);
+    const Vec3 d_eps = prog.define("Delta_eps", "(5.10)",
+                                   position_gain * nu.v - rate_gain * d_omega +
+                                       cross(b.omega_x, d_omega));
+    // (5.11) ε_X = ν̄*∘ε_Z°∘ν* + Δε_X
+    const Vec3 t_eps = prog.define("t_eps", "(5.11)", cross(b.eps_z, two_nu_v));
+    const Vec3 eps_x = prog.define("eps_x", "(5.11)",
+                                   b.eps_z + nu.w * t_eps - cross(nu.v, t_eps) + d_eps);
+    // (5.12) U_X = J ε_X + ω_X × J ω_X − M_X
+    const Vec3 J_omega = prog.define("J_omega", "(5.12)", symmetric_times(b.J, b.omega_x));
+    const Vec3 torque = prog.define("torque", "(5.12)",
+                                    symmetric_times(b.J, eps_x) + cross(b.omega_x, J_omega) - b.M);
+    return {eps_x, torque, s_dot, omega0_dot};
+  }
+};
+
+const bool registered = register_law(new Law_5_7_5_12);
+
+}  // namespace
+}  // namespace etalon::symbolic
