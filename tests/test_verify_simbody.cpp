@@ -6,8 +6,13 @@
 #include <Eigen/Dense>
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
 
+#include "verify/crosscheck.hpp"
 #include "verify/simbody_frames.hpp"
 
 namespace sf = etalon::simbody_frames;
@@ -136,6 +141,109 @@ BOOST_AUTO_TEST_CASE(torque_free_body_conserves_ground_angular_momentum_and_ener
   BOOST_TEST(max_dT < 1e-8 * T0);
   // The motion is not trivial: the body rate in body axes wanders (non-principal spin).
   BOOST_TEST((sf::body_rate_in_body_axes(fb.body, integ.getState()) - kOmega).norm() > 1e-2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(crosscheck)
+
+BOOST_AUTO_TEST_CASE(regime_gains_are_the_stated_ones) {
+  using etalon::Regime;
+  for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped}) {
+    const etalon::ScalarGains g = etalon::regime_gains(r);
+    BOOST_TEST(g.regime() == r);
+    BOOST_TEST(g.p0() == 1.0);
+  }
+  BOOST_TEST(etalon::regime_gains(Regime::underdamped).q0() == 0.5);
+  BOOST_TEST(etalon::regime_gains(Regime::critical).q0() == 0.25);
+  BOOST_TEST(etalon::regime_gains(Regime::overdamped).q0() == 0.16);
+}
+
+BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  BOOST_TEST(sc.cases.size() == 6u);
+  BOOST_TEST(sc.duration >= 300.0);
+  BOOST_TEST(sc.accuracy <= 1e-10);
+  BOOST_TEST(sc.mu_tolerance == 1e-7);
+  BOOST_TEST(sc.initial_error_deg == 170.0);
+  BOOST_TEST(sc.initial_rate_error.norm() > 0);
+  BOOST_TEST(std::abs(sc.inertia(0, 1)) + std::abs(sc.inertia(0, 2)) + std::abs(sc.inertia(1, 2)) > 0);
+}
+
+BOOST_AUTO_TEST_CASE(mismatched_regime_is_rejected) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  const etalon::CrosscheckCase bad{etalon::Algorithm::delta_5_1_5_6, etalon::Regime::critical,
+                                   etalon::regime_gains(etalon::Regime::overdamped)};
+  BOOST_CHECK_THROW(etalon::run_crosscheck_case(sc, bad), std::invalid_argument);
+}
+
+// CI-sized: both algorithms, two regimes each, the default's 170° start, disturbance and coning
+// program, shorter duration, the same 1e-7 requirement.
+BOOST_AUTO_TEST_CASE(generated_laws_on_simbody_follow_the_exact_transient) {
+  using etalon::Algorithm;
+  using etalon::Regime;
+  etalon::CrosscheckScenario sc = etalon::default_scenario();
+  sc.duration = 120.0;
+  sc.output_interval = 2.0;
+  sc.cases = {{Algorithm::delta_5_1_5_6, Regime::underdamped, etalon::regime_gains(Regime::underdamped)},
+              {Algorithm::delta_5_1_5_6, Regime::overdamped, etalon::regime_gains(Regime::overdamped)},
+              {Algorithm::Delta_5_7_5_12, Regime::critical, etalon::regime_gains(Regime::critical)},
+              {Algorithm::Delta_5_7_5_12, Regime::underdamped, etalon::regime_gains(Regime::underdamped)}};
+  const std::vector<etalon::CrosscheckResult> results = etalon::run_crosscheck(sc);
+  BOOST_TEST_REQUIRE(results.size() == sc.cases.size());
+  const double nu0 = std::cos(0.5 * sc.initial_error_deg * M_PI / 180.0);
+  for (const etalon::CrosscheckResult& r : results) {
+    BOOST_TEST_CONTEXT(r.equations << " " << r.regime) {
+      BOOST_TEST_MESSAGE(r.equations << " " << r.regime << ": max |mu_sim - mu_exact| = "
+                                     << r.max_mu_error << " at t = " << r.max_mu_error_time
+                                     << ", " << r.steps << " steps, " << r.duration_s << " s wall");
+      BOOST_TEST(r.max_mu_error <= 1e-7);
+      BOOST_TEST(r.passed());
+      BOOST_TEST(r.simulated_s == sc.duration);
+      BOOST_TEST_REQUIRE(r.rows.size() == 61u);
+      const etalon::CrosscheckRow& first = r.rows.front();
+      const etalon::CrosscheckRow& last = r.rows.back();
+      BOOST_TEST(first.t == 0.0);
+      BOOST_TEST(last.t == sc.duration);
+      // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1.
+      BOOST_TEST(first.s == 1.0);
+      BOOST_TEST(first.om0 == 0.0);
+      BOOST_TEST(std::abs(first.mu[0] - (nu0 - 1.0)) < 1e-12);
+      BOOST_TEST((first.mu - first.ref).norm() < 1e-12);
+      // The transient decays, and the controller states really moved inside Simbody.
+      BOOST_TEST(last.mu.norm() < 1e-3 * first.mu.norm());
+      double s_min = 1, s_max = 1;
+      for (const auto& row : r.rows) s_min = std::min(s_min, row.s), s_max = std::max(s_max, row.s);
+      BOOST_TEST(s_max - s_min > 1e-2);
+      BOOST_TEST(std::abs(last.s - 1.0) < 1e-3);
+      BOOST_TEST(first.u.norm() > 0.1);  // a real torque was applied
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(csv_has_the_exact_header_and_one_line_per_row) {
+  etalon::CrosscheckResult r;
+  r.law = "delta_5_1_5_6";
+  r.regime = "critical";
+  r.rows.push_back({0.5, Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0.1, 0.2, 0.3), 1.0, 0.0,
+                    Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector3d(1, 2, 3)});
+  r.rows.push_back(r.rows.front());
+  r.rows.back().t = 1.0;
+  BOOST_TEST(etalon::csv_file_name(r) == "delta_5_1_5_6_critical.csv");
+  const std::string path = "test_verify_simbody_out.csv";
+  etalon::write_csv(r, path);
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  BOOST_TEST(header == "t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3");
+  int lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    BOOST_TEST(std::count(line.begin(), line.end(), ',') == 20);
+  }
+  BOOST_TEST(lines == 2);
+  std::remove(path.c_str());
+  BOOST_CHECK_THROW(etalon::write_csv(r, "/nonexistent-dir/x.csv"), std::runtime_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

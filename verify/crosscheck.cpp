@@ -1,0 +1,160 @@
+#include "verify/crosscheck.hpp"
+
+#include "runtime/exact_transient.hpp"
+#include "runtime/quaternion.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace etalon {
+
+namespace {
+
+const char* law_name(Algorithm a) {
+  switch (a) {
+    case Algorithm::delta_5_1_5_6: return "delta_5_1_5_6";
+    case Algorithm::Delta_5_7_5_12: return "Delta_5_7_5_12";
+  }
+  throw std::invalid_argument("unknown algorithm " + std::to_string(static_cast<int>(a)));
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+ScalarGains regime_gains(Regime regime) {
+  switch (regime) {
+    case Regime::underdamped: return ScalarGains(1.0, 0.5);
+    case Regime::critical: return ScalarGains(1.0, 0.25);
+    case Regime::overdamped: return ScalarGains(1.0, 0.16);
+  }
+  throw std::invalid_argument("unknown regime " + std::to_string(static_cast<int>(regime)));
+}
+
+CrosscheckScenario default_scenario() {
+  CrosscheckScenario sc;
+  sc.inertia << 12.0, -1.5, 0.8,
+                -1.5, 9.0, -0.6,
+                 0.8, -0.6, 7.0;  // kg m², principal moments ≈ 12.8, 8.8, 6.4
+  sc.mass = 50.0;
+  sc.program_lambda0 = Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized();
+  sc.theta1 = {0.05, 0.2, 0.3};   // spin about Z3: 0.05 t + 0.2 sin(0.3 t)
+  sc.theta2 = {0.02, 0.25, 0.15};  // nutation about Z1: 0.02 t + 0.25 sin(0.15 t)
+  SampleDisturbance& d = sc.disturbance;
+  d.bias = Eigen::Vector3d(0.2, -0.15, 0.1);
+  d.amplitude = Eigen::Vector3d(0.05, 0.08, -0.06);
+  d.frequency = 0.4;
+  d.gradient = 0.03;
+  d.direction_xi = Eigen::Vector3d(0.3, -0.4, 0.8).normalized();
+  d.inertia = sc.inertia;
+  d.rate_gain << -0.05, 0.02, 0.0,
+                  0.0, -0.04, 0.01,
+                  0.01, 0.0, -0.03;
+  sc.error_axis = Eigen::Vector3d(1.0, 2.0, -1.0).normalized();
+  sc.initial_error_deg = 170.0;
+  sc.initial_rate_error = Eigen::Vector3d(0.05, -0.04, 0.03);
+  sc.duration = 300.0;
+  sc.output_interval = 1.0;
+  sc.accuracy = 1e-11;
+  for (Algorithm a : {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12})
+    for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped})
+      sc.cases.push_back({a, r, regime_gains(r)});
+  return sc;
+}
+
+CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const CrosscheckCase& c) {
+  if (c.gains.regime() != c.regime)
+    throw std::invalid_argument(std::string("crosscheck case ") + equations(c.algorithm) +
+                                ": regime " + to_string(c.regime) + " but gains give " +
+                                to_string(c.gains.regime()));
+  if (!sc.error_axis.allFinite() || sc.error_axis.norm() == 0)
+    throw std::invalid_argument("crosscheck: error_axis must be finite and non-zero");
+
+  auto program = std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
+  const ProgramSample program0 = program->at(0.0);
+  const double phi = sc.initial_error_deg * kPi / 180.0;
+  const Eigen::Quaterniond nu_star0 =
+      make_quaternion(std::cos(phi / 2), std::sin(phi / 2) * sc.error_axis.normalized());
+
+  ClosedLoopConfig cfg;
+  cfg.algorithm = c.algorithm;
+  cfg.gains = c.gains;
+  cfg.inertia = sc.inertia;
+  cfg.mass = sc.mass;
+  cfg.program = program;
+  cfg.disturbance = sc.disturbance;
+  cfg.lambda0 = (program0.lambda * nu_star0).normalized();
+  cfg.omega_x0 = program0.omega_z + sc.initial_rate_error;
+  cfg.s0 = 1.0;
+  cfg.omega00 = 0.0;
+  cfg.duration = sc.duration;
+  cfg.output_interval = sc.output_interval;
+  cfg.accuracy = sc.accuracy;
+  cfg.integrator = sc.integrator;
+
+  const TransientStart start =
+      transient_start(c.algorithm, cfg.lambda0, cfg.omega_x0, program0, cfg.s0, cfg.omega00);
+  const ScalarTransient exact(c.gains, start.mu, start.mu_dot);
+
+  CrosscheckResult res;
+  res.law = law_name(c.algorithm);
+  res.equations = equations(c.algorithm);
+  res.regime = to_string(c.regime);
+  res.integrator = to_string(sc.integrator);
+  res.p0 = c.gains.p0();
+  res.q0 = c.gains.q0();
+  res.tolerance = sc.mu_tolerance;
+  const Eigen::Vector4d one(1, 0, 0, 0);
+
+  const ClosedLoopStats stats = run_closed_loop(cfg, [&](const ClosedLoopSample& x, bool at_output) {
+    const Eigen::Vector4d mu = error_quaternion(c.algorithm, x.lambda, x.program.lambda, x.s) - one;
+    const Eigen::Vector4d ref = exact.mu(x.t);
+    const double err = (mu - ref).norm();
+    if (!(err <= res.max_mu_error)) {  // also catches NaN
+      res.max_mu_error = std::isnan(err) ? INFINITY : err;
+      res.max_mu_error_time = x.t;
+    }
+    res.final_mu = mu.norm();
+    if (at_output)
+      res.rows.push_back({x.t, to_vector4(x.lambda), x.omega_x, x.s, x.omega0, mu, ref, x.law.torque});
+  });
+  res.duration_s = stats.wall_s;
+  res.simulated_s = stats.final_time;
+  res.steps = stats.steps;
+  res.realizations = stats.realizations;
+  return res;
+}
+
+std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario) {
+  std::vector<CrosscheckResult> out;
+  out.reserve(scenario.cases.size());
+  for (const CrosscheckCase& c : scenario.cases) out.push_back(run_crosscheck_case(scenario, c));
+  return out;
+}
+
+std::string csv_file_name(const CrosscheckResult& r) { return r.law + "_" + r.regime + ".csv"; }
+
+void write_csv(const CrosscheckResult& r, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
+  for (const CrosscheckRow& x : r.rows) {
+    std::fprintf(f, "%.17g", x.t);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.q[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.w[i]);
+    std::fprintf(f, ",%.17g,%.17g", x.s, x.om0);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.ref[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.u[i]);
+    std::fputc('\n', f);
+  }
+  const bool write_error = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || write_error)
+    throw std::runtime_error("error writing " + path);
+}
+
+}  // namespace etalon

@@ -1,0 +1,94 @@
+#pragma once
+// Cross-check on Simbody (issue item 8): each case closes the loop of one onboard algorithm
+// ((5.1)-(5.6) or (5.7)-(5.12), torque from the generated kernels) on Simbody's rigid-body dynamics
+// (simbody_closed_loop.hpp) and compares the simulated μ = N − 1 (δ) or μ* = N* − 1 (Δ) with the
+// exact transient (3.2)/(3.4)/(3.6) whose constants (3.7) come from the same initial state.
+#include "runtime/algorithm.hpp"
+#include "runtime/coning_program.hpp"
+#include "runtime/scalar_gains.hpp"
+#include "verify/disturbance.hpp"
+#include "verify/simbody_closed_loop.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace etalon {
+
+struct CrosscheckCase {
+  Algorithm algorithm;
+  Regime regime;      // must be gains.regime()
+  ScalarGains gains;
+};
+
+// Stated gains of the three regimes: p0 = 1 and q0 = 0.5 (underdamped, ζ = 0.71, roots −0.5 ± 0.5i),
+// 0.25 (critical, double root −0.5), 0.16 (overdamped, roots −0.2 and −0.8).
+ScalarGains regime_gains(Regime regime);
+
+struct CrosscheckScenario {
+  Eigen::Matrix3d inertia;  // J, body axes, non-diagonal
+  double mass = 1.0;
+  // Program motion: ConingProgram(program_lambda0, theta1, theta2).
+  Eigen::Quaterniond program_lambda0;
+  ConingAngle theta1, theta2;
+  SampleDisturbance disturbance;  // M_X applied by Simbody and compensated by the law
+  // Initial state: λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2)), i.e. ν*(0) a rotation by φ about e
+  // (program/body axes); ω_X(0) = ω_Z°(0) + initial_rate_error; s(0) = 1, ω0(0) = 0.
+  Eigen::Vector3d error_axis;
+  double initial_error_deg = 170.0;
+  Eigen::Vector3d initial_rate_error;
+  double duration = 300.0;         // simulated seconds
+  double output_interval = 1.0;    // rows every output_interval seconds
+  double accuracy = 1e-11;         // Simbody integrator accuracy
+  SimbodyIntegrator integrator = SimbodyIntegrator::runge_kutta_merson;
+  double mu_tolerance = 1e-7;      // requirement on max |μ_sim − μ_exact|
+  std::vector<CrosscheckCase> cases;
+};
+
+// Both algorithms × the three regimes (regime_gains), 170° initial error, non-zero rate error,
+// 300 s, accuracy 1e-11, non-diagonal J, coning program, disturbance with all four parts.
+CrosscheckScenario default_scenario();
+
+struct CrosscheckRow {
+  double t;
+  Eigen::Vector4d q;    // λ, scalar first (Simbody's q, normalized)
+  Eigen::Vector3d w;    // ω_X, body axes
+  double s, om0;        // controller states (Simbody z)
+  Eigen::Vector4d mu;   // simulated μ = N − 1 (δ) or N* − 1 (Δ)
+  Eigen::Vector4d ref;  // exact μ(t), ScalarTransient from transient_start
+  Eigen::Vector3d u;    // U_X, body axes
+};
+
+struct CrosscheckResult {
+  std::string law;        // "delta_5_1_5_6" or "Delta_5_7_5_12"
+  std::string equations;  // "(5.1)-(5.6)" or "(5.7)-(5.12)"
+  std::string regime;     // "underdamped", "critical", "overdamped"
+  std::string integrator; // Simbody integrator name
+  double p0 = 0, q0 = 0;
+  double max_mu_error = 0;       // max over every accepted step of |μ_sim − μ_exact| (4-D norm)
+  double max_mu_error_time = 0;  // where it occurred
+  double final_mu = 0;           // |μ_sim| at the end
+  double duration_s = 0;         // wall-clock seconds of the Simbody run
+  double simulated_s = 0;        // simulated seconds
+  long steps = 0;                // accepted integrator steps
+  long realizations = 0;         // system realizations (right-hand-side evaluations)
+  double tolerance = 0;          // the scenario's mu_tolerance
+  bool passed() const { return max_mu_error <= tolerance; }
+  std::vector<CrosscheckRow> rows;  // at t = 0, output_interval, …, duration
+};
+
+// One result per scenario case, in order. Throws std::invalid_argument for an inconsistent case
+// (regime ≠ gains.regime()) or scenario; does not throw when the tolerance is missed (see passed()).
+std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario);
+CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+
+// CSV of result.rows with the header
+// t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3
+// (17 significant digits). Throws std::runtime_error if the file cannot be written.
+void write_csv(const CrosscheckResult& result, const std::string& path);
+// "<law>_<regime>.csv", e.g. "Delta_5_7_5_12_critical.csv".
+std::string csv_file_name(const CrosscheckResult& result);
+
+}  // namespace etalon

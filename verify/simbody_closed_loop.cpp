@@ -1,0 +1,224 @@
+#include "verify/simbody_closed_loop.hpp"
+
+#include "runtime/inertia_tensor.hpp"
+#include "runtime/quaternion.hpp"
+#include "verify/simbody_frames.hpp"
+
+#include <Simbody.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace etalon {
+
+const char* to_string(SimbodyIntegrator integrator) {
+  switch (integrator) {
+    case SimbodyIntegrator::runge_kutta_merson: return "RungeKuttaMerson";
+    case SimbodyIntegrator::runge_kutta_feldberg: return "RungeKuttaFeldberg";
+    case SimbodyIntegrator::cpodes: return "CPodes";
+  }
+  return "unknown";
+}
+
+namespace {
+
+namespace sf = simbody_frames;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("closed loop: " + what);
+}
+
+void validate(const ClosedLoopConfig& c) {
+  require(c.program != nullptr, "no program motion");
+  require_unit(c.lambda0, "closed loop lambda0");
+  require(c.omega_x0.allFinite(), "omega_x0 not finite");
+  require(std::isfinite(c.s0) && c.s0 > 0, "s0 must be finite and > 0");
+  require(std::isfinite(c.omega00), "omega00 not finite");
+  require(std::isfinite(c.mass) && c.mass > 0, "mass must be finite and > 0");
+  require(std::isfinite(c.duration) && c.duration > 0, "duration must be finite and > 0");
+  require(std::isfinite(c.output_interval) && c.output_interval > 0,
+          "output_interval must be finite and > 0");
+  require(std::isfinite(c.accuracy) && c.accuracy > 0 && c.accuracy < 1,
+          "accuracy must be in (0, 1)");
+}
+
+// The Simbody model. Force elements hold a reference to it; it outlives every integration.
+class Model {
+ public:
+  explicit Model(const ClosedLoopConfig& config);
+
+  ClosedLoopSample sample(const SimTK::State& state) const;  // state realized to Velocity
+  LawOutput law(const SimTK::State& state) const;
+  Eigen::Vector3d disturbance(const SimTK::State& state) const;
+  SimTK::State initial_state();
+
+  const ClosedLoopConfig& config;
+  const InertiaTensor inertia;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Free body;
+  mutable SimTK::ZIndex z_first;  // s at z_first, ω0 at z_first + 1 (force subsystem's z)
+
+ private:
+  double s(const SimTK::State& state) const { return forces.getZ(state)[z_first]; }
+  double omega0(const SimTK::State& state) const { return forces.getZ(state)[z_first + 1]; }
+};
+
+// U_X of the generated law, and (ṡ, ω̇0) of the controller states it owns.
+class ControlForce final : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit ControlForce(const Model& model) : model_(model) {}
+
+  void realizeTopology(SimTK::State& state) const override {
+    SimTK::Vector z0(2);
+    z0[0] = model_.config.s0;
+    z0[1] = model_.config.omega00;
+    model_.z_first = model_.forces.allocateZ(state, z0);
+  }
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    sf::apply_body_axes_torque(model_.body, state, model_.law(state).torque, bodyForces);
+  }
+
+  // zdot belongs to the Acceleration stage (as Measure::Integrate does it); the law depends on
+  // time, q, u and z only, so re-evaluating it here gives the same values calcForce used.
+  void realizeAcceleration(const SimTK::State& state) const override {
+    const LawOutput out = model_.law(state);
+    SimTK::Vector& zdot = model_.forces.updZDot(state);
+    zdot[model_.z_first] = out.s_dot;
+    zdot[model_.z_first + 1] = out.omega0_dot;
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const Model& model_;
+};
+
+// M_X, applied to the body in ground axes.
+class DisturbanceForce final : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit DisturbanceForce(const Model& model) : model_(model) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    sf::apply_body_axes_torque(model_.body, state, model_.disturbance(state), bodyForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const Model& model_;
+};
+
+Model::Model(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {
+  matter.setShowDefaultGeometry(false);
+  const SimTK::Body::Rigid info(
+      SimTK::MassProperties(c.mass, SimTK::Vec3(0), sf::to_simbody_inertia(inertia.matrix())));
+  body = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), info, SimTK::Transform());
+  // No gravity force is added: the system is gravity-free.
+  SimTK::Force::Custom(forces, new ControlForce(*this));
+  if (c.disturbance) SimTK::Force::Custom(forces, new DisturbanceForce(*this));
+  system.realizeTopology();
+}
+
+SimTK::State Model::initial_state() {
+  SimTK::State state = system.getDefaultState();
+  sf::set_attitude_and_rate(body, state, config.lambda0, config.omega_x0);
+  return state;
+}
+
+Eigen::Vector3d Model::disturbance(const SimTK::State& state) const {
+  if (!config.disturbance) return Eigen::Vector3d::Zero();
+  return config.disturbance(state.getTime(), sf::attitude(body, state),
+                                sf::body_rate_in_body_axes(body, state));
+}
+
+LawOutput Model::law(const SimTK::State& state) const {
+  const double t = state.getTime();
+  const Eigen::Quaterniond lambda = sf::attitude(body, state);
+  const Eigen::Vector3d omega_x = sf::body_rate_in_body_axes(body, state);
+  const Eigen::Vector3d M =
+      config.disturbance ? config.disturbance(t, lambda, omega_x) : Eigen::Vector3d::Zero();
+  return evaluate_law(config.algorithm, lambda, omega_x, config.program->at(t), s(state),
+                      omega0(state), config.gains, inertia, M);
+}
+
+ClosedLoopSample Model::sample(const SimTK::State& state) const {
+  ClosedLoopSample out;
+  out.t = state.getTime();
+  out.lambda = sf::attitude(body, state);
+  out.omega_x = sf::body_rate_in_body_axes(body, state);
+  out.s = s(state);
+  out.omega0 = omega0(state);
+  out.program = config.program->at(out.t);
+  out.disturbance = disturbance(state);
+  out.law = evaluate_law(config.algorithm, out.lambda, out.omega_x, out.program, out.s,
+                         out.omega0, config.gains, inertia, out.disturbance);
+  return out;
+}
+
+std::unique_ptr<SimTK::Integrator> make_integrator(const ClosedLoopConfig& c,
+                                                   const SimTK::System& system) {
+  std::unique_ptr<SimTK::Integrator> integ;
+  switch (c.integrator) {
+    case SimbodyIntegrator::runge_kutta_merson:
+      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+      break;
+    case SimbodyIntegrator::runge_kutta_feldberg:
+      integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+      break;
+    case SimbodyIntegrator::cpodes:
+      // Non-stiff problem: Adams with functional iteration.
+      integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::Adams,
+                                                        SimTK::CPodes::Functional);
+      break;
+  }
+  require(integ != nullptr, "unknown integrator");
+  integ->setAccuracy(c.accuracy);
+  integ->setConstraintTolerance(c.accuracy);
+  integ->setFinalTime(c.duration);
+  integ->setAllowInterpolation(false);     // output times are stepped to, not interpolated
+  integ->setReturnEveryInternalStep(true);  // the observer sees every accepted step
+  integ->setInternalStepLimit(0);          // no limit on steps per stepTo()
+  return integ;
+}
+
+}  // namespace
+
+ClosedLoopStats run_closed_loop(const ClosedLoopConfig& config, const ClosedLoopObserver& observer) {
+  validate(config);
+  Model model(config);
+  SimTK::State state = model.initial_state();
+  std::unique_ptr<SimTK::Integrator> integ = make_integrator(config, model.system);
+
+  const auto start = std::chrono::steady_clock::now();
+  integ->initialize(state);
+  auto report = [&](bool at_output) {
+    if (observer) observer(model.sample(integ->getState()), at_output);
+  };
+  report(true);
+  long k = 1;
+  auto output_time = [&](long i) { return std::min(config.duration, i * config.output_interval); };
+  for (;;) {
+    const double next = output_time(k);
+    const SimTK::Integrator::SuccessfulStepStatus status = integ->stepTo(next, config.duration);
+    const double t = integ->getTime();
+    const bool at_output = status != SimTK::Integrator::TimeHasAdvanced && t >= next;
+    report(at_output);
+    if (t >= config.duration) break;
+    if (at_output) ++k;
+  }
+  const auto stop = std::chrono::steady_clock::now();
+
+  ClosedLoopStats stats;
+  stats.steps = integ->getNumStepsTaken();
+  stats.attempts = integ->getNumStepsAttempted();
+  stats.realizations = integ->getNumRealizations();
+  stats.wall_s = std::chrono::duration<double>(stop - start).count();
+  stats.final_time = integ->getTime();
+  return stats;
+}
+
+}  // namespace etalon
