@@ -1,6 +1,15 @@
 # Flight library: Eigen only, law math from generated/. No GiNaC, no simulator.
 add_library(etalon_runtime
   # sources are listed here, one concept per file
+  require.cpp             # input checks with messages naming the bad value
+  quaternion.cpp          # Eigen <-> scalar-first arrays, unit check, exact exponential
+  scalar_gains.cpp        # p0, q0 and the regime (3.1)/(3.3)/(3.5)
+  inertia_tensor.cpp      # validated symmetric positive-definite J
+  algorithm.cpp           # delta (5.1)-(5.6) / Delta (5.7)-(5.12)
+  program_motion.cpp      # program sample, interface, rest program
+  coning_program.cpp      # closed-form time-varying program satisfying (4.1)
+  exact_transient.cpp     # (3.1)-(3.7) and the error quaternions N, N*
+  rigid_body.cpp          # kinematics (5.1) and Euler's equations of the plant
 )
 target_include_directories(etalon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(etalon_runtime PUBLIC etalon_generated Eigen3::Eigen)
+target_link_libraries(etalon_runtime PUBLIC etalon_generated Eigen3::Eigen PRIVATE Boost::headers)

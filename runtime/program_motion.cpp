@@ -1,0 +1,16 @@
+#include "runtime/program_motion.hpp"
+
+#include "runtime/quaternion.hpp"
+#include "runtime/require.hpp"
+
+namespace etalon {
+
+RestProgram::RestProgram(const Eigen::Quaterniond& lambda)
+    : lambda_(require_unit(lambda, "program attitude lambda")) {}
+
+ProgramSample RestProgram::at(double t) const {
+  require_finite(t, "t");
+  return {lambda_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+}
+
+}  // namespace etalon

@@ -1,0 +1,47 @@
+#pragma once
+// What the two simulators (closed_loop.hpp: continuous law; onboard_loop.hpp: sampled
+// OnboardController) share: the setup, the true external torque, the start and the output sample.
+#include "runtime/algorithm.hpp"
+#include "runtime/inertia_tensor.hpp"
+#include "runtime/scalar_gains.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <functional>
+
+namespace etalon {
+
+struct LoopSetup {
+  Algorithm algorithm;
+  ScalarGains gains;
+  InertiaTensor inertia;  // the body's; the law is given the same J
+};
+
+// True external torque M_X(t, λ, ω_X) in body axes. The law is given the same M, so it compensates it.
+using ExternalTorque = std::function<Eigen::Vector3d(double t, const Eigen::Quaterniond& lambda,
+                                                     const Eigen::Vector3d& omega_x)>;
+
+struct BodyState {
+  Eigen::Quaterniond lambda;  // unit
+  Eigen::Vector3d omega_x;
+};
+
+// Error-controlled integration (Boost.Odeint), per state component: abs_tol + rel_tol·|x|.
+struct IntegrationTolerances {
+  double abs_tol = 1e-12;
+  double rel_tol = 1e-12;
+};
+
+struct LoopSample {
+  double t;
+  Eigen::Quaterniond lambda;  // body attitude (normalized integrator state)
+  Eigen::Vector3d omega_x;    // body rate
+  double s;                   // controller state s
+  double omega0;              // controller state ω0
+  Eigen::Vector3d torque;     // U_X applied at t
+  Eigen::Vector4d mu;         // simulated μ: error_quaternion(λ, λ°(t), s) − 1
+  double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
+};
+
+}  // namespace etalon
