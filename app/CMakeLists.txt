@@ -1,1 +1,5 @@
-# The etalon command.
+# The etalon command: sits on top of every stage.
+add_executable(etalon etalon.cpp)
+target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Default root for `etalon generate`: this source tree (override with --root).
+target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,9 @@ add_library(etalon_symbolic OBJECT
   reference_form.cpp
   law.cpp
   closed_loop_proof.cpp
+  derivation.cpp
+  errata.cpp
+  codegen.cpp
   laws/law_5_1_5_6.cpp
   laws/law_5_7_5_12.cpp
 )

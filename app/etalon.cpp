@@ -1,0 +1,165 @@
+// etalon: derive, prove and generate Chelnokov's reference-form attitude laws, and cross-check the
+// generated code on Simbody.
+//   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
+//   etalon errata     [--json FILE]                                   printed formulas vs derivation
+//   etalon generate   [--check] [--root DIR]                          write / check generated/
+//   etalon crosscheck [--json FILE] [--csv DIR] [--duration S]        Simbody vs exact transient
+#include "symbolic/closed_loop_proof.hpp"
+#include "symbolic/codegen.hpp"
+#include "symbolic/errata.hpp"
+#include "verify/crosscheck.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace {
+using namespace etalon;
+using nlohmann::json;
+
+void write_json(const std::string& path, const json& j) {
+  std::ofstream out(path);
+  if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + path + "'");
+}
+
+std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
+  if (law.empty()) return symbolic::law_catalogue();
+  return {&symbolic::find_law(law)};
+}
+
+int run_verify(const std::string& law, int witness_points, const std::string& json_path) {
+  json laws = json::array();
+  bool ok = true;
+  std::printf("%-14s %-14s %-6s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "L1",
+              "algebraic", "witness", "derivation", "seconds");
+  for (const symbolic::Law* l : selected_laws(law)) {
+    const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
+    bool agrees = true;
+    for (const auto& e : symbolic::compare_with_derivation(*l)) agrees = agrees && e.agrees;
+    ok = ok && r.proved() && r.euler_gives_eps && agrees;
+    std::printf("%-14s %-14s %-6s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
+                r.equations.c_str(), r.reference_form.c_str(), r.euler_gives_eps ? "holds" : "FAILS",
+                r.residual_reduces_to_zero ? "zero" : "NONZERO", r.witness_points - r.witness_nonzero,
+                r.witness_points, agrees ? "= printed" : "differs", r.seconds);
+    laws.push_back({{"id", r.law_id},
+                    {"equations", r.equations},
+                    {"reference_form", r.reference_form},
+                    {"proved", r.proved()},
+                    {"witness_points", r.witness_points},
+                    {"witness_nonzero", r.witness_nonzero},
+                    {"euler_gives_eps", r.euler_gives_eps},
+                    {"nonzero_components", r.nonzero_components},
+                    {"derivation_equals_printed", agrees},
+                    {"seconds", r.seconds}});
+  }
+  if (!json_path.empty()) write_json(json_path, {{"laws", laws}});
+  std::printf("%s\n", ok ? "verify: every law proved" : "verify: FAILED");
+  return ok ? 0 : 1;
+}
+
+int run_errata(const std::string& json_path) {
+  json entries = json::array();
+  std::printf("%-14s %-14s %-12s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
+  for (const symbolic::Law* l : symbolic::law_catalogue())
+    for (const auto& e : symbolic::compare_with_derivation(*l)) {
+      std::printf("%-14s %-14s %-12s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
+                  e.quantity.c_str(), e.equation.c_str(),
+                  e.agrees ? "agrees with the derivation" : ("erratum: printed - derived = " + e.difference).c_str());
+      entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},
+                         {"printed_equation", e.equation}, {"agrees", e.agrees},
+                         {"difference", e.difference}});
+    }
+  if (!json_path.empty()) write_json(json_path, {{"errata", entries}});
+  return 0;
+}
+
+int run_generate(bool check, const std::string& root) {
+  if (!std::filesystem::is_directory(root + "/generated"))
+    throw std::invalid_argument("--root '" + root + "' has no generated/ directory");
+  if (check) {
+    const auto stale = symbolic::stale_files(root);
+    for (const auto& f : stale)
+      std::fprintf(stderr, "generate --check: %s is stale (run `etalon generate`)\n", f.c_str());
+    if (stale.empty()) std::printf("generate --check: generated/ is up to date\n");
+    return stale.empty() ? 0 : 1;
+  }
+  for (const auto& f : symbolic::generate_all()) std::printf("%s: %d operations\n", f.path.c_str(), f.operations);
+  symbolic::write_all(root);
+  return 0;
+}
+
+int run_crosscheck(const std::string& json_path, const std::string& csv_dir, double duration) {
+  CrosscheckScenario scenario = default_scenario();
+  if (duration > 0) scenario.duration = duration;
+  if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
+  json cases = json::array();
+  bool ok = true;
+  std::printf("%-16s %-14s %-12s %-14s %-8s %s\n", "law", "equations", "regime", "max_mu_error",
+              "steps", "seconds");
+  for (const auto& c : scenario.cases) {
+    const CrosscheckResult r = run_crosscheck_case(scenario, c);
+    ok = ok && r.passed();
+    std::printf("%-16s %-14s %-12s %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
+                r.regime.c_str(), r.max_mu_error, r.steps, r.duration_s, r.passed() ? "" : "EXCEEDS TOLERANCE");
+    cases.push_back({{"law", r.law}, {"equations", r.equations}, {"regime", r.regime},
+                     {"max_mu_error", r.max_mu_error}, {"duration_s", r.duration_s},
+                     {"simulated_s", r.simulated_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
+                     {"p0", r.p0}, {"q0", r.q0}, {"integrator", r.integrator}});
+    if (!csv_dir.empty()) write_csv(r, csv_dir + "/" + csv_file_name(r));
+  }
+  if (!json_path.empty()) write_json(json_path, {{"cases", cases}});
+  std::printf("crosscheck: %s (tolerance %.1e on max |mu_sim - mu_exact| over %.0f s)\n",
+              ok ? "every case within tolerance" : "FAILED", scenario.mu_tolerance, scenario.duration);
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"etalon: proved, generated and cross-validated reference-form attitude control"};
+  app.require_subcommand(1);
+
+  std::string law, json_path, csv_dir, root = ETALON_SOURCE_DIR;
+  int witness_points = 16;
+  bool check = false;
+  double duration = 0;
+
+  auto* verify = app.add_subcommand("verify", "derive and prove every law's closed loop");
+  verify->add_option("--law", law, "one law, by id (law_5_7_5_12) or equations ((5.7)-(5.12))");
+  verify->add_option("--witness-points", witness_points, "exact rational witness points per law")
+      ->check(CLI::Range(1, 100000));
+  verify->add_option("--json", json_path, "write the report as JSON");
+
+  auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
+  errata->add_option("--json", json_path, "write the report as JSON");
+
+  auto* generate = app.add_subcommand("generate", "write generated/ from the laws");
+  generate->add_flag("--check", check, "only compare; exit 1 naming each stale file");
+  generate->add_option("--root", root, "repository root holding generated/");
+
+  auto* crosscheck = app.add_subcommand("crosscheck", "close the loop on Simbody, compare with exact transients");
+  crosscheck->add_option("--json", json_path, "write the summary as JSON");
+  crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
+  crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
+      ->check(CLI::PositiveNumber);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*verify) return run_verify(law, witness_points, json_path);
+    if (*errata) return run_errata(json_path);
+    if (*generate) return run_generate(check, root);
+    if (*crosscheck) return run_crosscheck(json_path, csv_dir, duration);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "etalon: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

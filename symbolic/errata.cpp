@@ -1,0 +1,37 @@
+#include "symbolic/errata.hpp"
+
+#include "symbolic/closed_loop_proof.hpp"
+#include "symbolic/derivation.hpp"
+
+#include <sstream>
+
+namespace etalon::symbolic {
+
+std::vector<ErrataEntry> compare_with_derivation(const Law& law) {
+  ControlledBody b;
+  Program prog;
+  const LawOutputs out = law.build(b, prog);
+  const DerivedControl d = derive_control(b, law.reference_form(), law.p(b), law.q(b));
+
+  std::vector<ErrataEntry> entries;
+  auto compare = [&](const std::string& quantity, const ex& printed_symbol, const ex& derived) {
+    ErrataEntry e{law.id(), law.equations(), quantity, "", false, ""};
+    for (const Step& s : prog.steps())
+      for (const auto& l : s.lhs)
+        if (printed_symbol.is_equal(l)) e.equation = s.equation;
+    const ex diff = simplify_on_spheres(prog.flatten(printed_symbol) - derived, b);
+    e.agrees = diff.is_zero();
+    if (!e.agrees) {
+      std::ostringstream os;
+      os << diff;
+      e.difference = os.str();
+    }
+    entries.push_back(e);
+  };
+  compare("s_dot", out.s_dot, d.s_dot);
+  compare("omega0_dot", out.omega0_dot, d.omega0_dot);
+  for (int i = 0; i < 3; ++i) compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], d.eps_x[i]);
+  return entries;
+}
+
+}  // namespace etalon::symbolic
