@@ -8,8 +8,12 @@ add_library(etalon_runtime
   algorithm.cpp           # delta (5.1)-(5.6) / Delta (5.7)-(5.12)
   program_motion.cpp      # program sample, interface, rest program
   coning_program.cpp      # closed-form time-varying program satisfying (4.1)
+  law_kernel.cpp          # checked front end of generated/law_*.hpp
   exact_transient.cpp     # (3.1)-(3.7) and the error quaternions N, N*
   rigid_body.cpp          # kinematics (5.1) and Euler's equations of the plant
+  closed_loop.cpp         # continuous closed-loop simulation (Odeint)
+  onboard_controller.cpp  # sec. 5 algorithm at a finite rate
+  onboard_loop.cpp        # sampled closed-loop simulation of the controller
 )
 target_include_directories(etalon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(etalon_runtime PUBLIC etalon_generated Eigen3::Eigen PRIVATE Boost::headers)

@@ -11,3 +11,6 @@ etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LI
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_transient SOURCES test_runtime_transient.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_law_kernel SOURCES test_runtime_law_kernel.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_runtime)

@@ -1,0 +1,54 @@
+#pragma once
+// The demanding scenario shared by the closed-loop and onboard suites: 170° initial error with a
+// rate error, non-diagonal J, a state- and time-dependent disturbance, a coning program.
+#include "runtime/coning_program.hpp"
+#include "runtime/exact_transient.hpp"
+#include "runtime/quaternion.hpp"
+#include "runtime/simulation.hpp"
+
+#include <cmath>
+
+namespace etalon::test {
+
+inline Eigen::Matrix3d scenario_inertia() {
+  Eigen::Matrix3d J;
+  J << 12.0, 0.8, -0.5,
+        0.8, 9.0, 0.3,
+       -0.5, 0.3, 7.0;
+  return J;
+}
+
+inline ConingProgram scenario_program() {
+  return ConingProgram(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized())),
+                       ConingAngle{0.3, 0.2, 1.3}, ConingAngle{0.05, 0.4, 0.9});
+}
+
+// Gravity-gradient-like 3n² r × J r with r = λ̄∘i3∘λ (depends on λ), a damping term (depends on ω)
+// and a slowly varying bias (depends on t).
+inline ExternalTorque scenario_disturbance(const InertiaTensor& inertia) {
+  return [J = inertia.matrix()](double t, const Eigen::Quaterniond& lambda,
+                                const Eigen::Vector3d& omega) -> Eigen::Vector3d {
+    const Eigen::Vector3d r = (lambda.conjugate() * pure(Eigen::Vector3d::UnitZ()) * lambda).vec();
+    const double n2 = 0.01;
+    return 3 * n2 * r.cross(J * r) - 0.02 * omega +
+           0.05 * Eigen::Vector3d(std::sin(0.5 * t), std::cos(0.3 * t), 0.5);
+  };
+}
+
+// The body starts 170° away from λ°(0) about a skew axis, with a rate error of about 0.27 rad/s.
+inline BodyState scenario_start(const ProgramMotion& program) {
+  const ProgramSample p0 = program.at(0.0);
+  const double angle = 170.0 * M_PI / 180.0;
+  const Eigen::Quaterniond error(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, -2, 0.5).normalized()));
+  const Eigen::Quaterniond lambda0 = p0.lambda * error;  // ν* = λ̄°∘λ = error
+  const Eigen::Vector3d program_rate_in_x = (error.conjugate() * pure(p0.omega_z) * error).vec();
+  return {lambda0, program_rate_in_x + Eigen::Vector3d(0.12, -0.2, 0.15)};
+}
+
+// Error angle φ of the body relative to the program, from ν0 = cos(φ/2).
+inline double error_angle(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& lambda_p) {
+  const double nu0 = std::min(1.0, std::abs((lambda_p.conjugate() * lambda).w()));
+  return 2 * std::acos(nu0);
+}
+
+}  // namespace etalon::test
