@@ -14,6 +14,7 @@
 #include <boost/numeric/odeint.hpp>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 

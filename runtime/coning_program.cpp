@@ -40,8 +40,10 @@ ProgramSample ConingProgram::at(double t) const {
   require_finite(t, "t");
   const AngleState th1 = evaluate(theta1_, t);
   const AngleState th2 = evaluate(theta2_, t);
-  const Eigen::Quaterniond A = make_quaternion(std::cos(th1.value / 2), {0, 0, std::sin(th1.value / 2)});
-  const Eigen::Quaterniond B = make_quaternion(std::cos(th2.value / 2), {std::sin(th2.value / 2), 0, 0});
+  const Eigen::Quaterniond A =
+      make_quaternion(std::cos(th1.value / 2), {0, 0, std::sin(th1.value / 2)});  // exp(i3 θ1/2)
+  const Eigen::Quaterniond B =
+      make_quaternion(std::cos(th2.value / 2), {std::sin(th2.value / 2), 0, 0});  // exp(i1 θ2/2)
   // 2 λ̇° = λ°(0)∘(A∘θ̇1 i3∘B + A∘B∘θ̇2 i1) = λ°∘(θ̇1 B̄∘i3∘B + θ̇2 i1), and B̄∘i3∘B is i3 turned
   // by −θ2 about i1: (0, sin θ2, cos θ2). Hence ω_Z° below, and ε_Z° is its time derivative.
   const double s2 = std::sin(th2.value);

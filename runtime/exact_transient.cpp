@@ -21,8 +21,8 @@ const Eigen::Vector4d& require_finite4(const Eigen::Vector4d& v, const char* nam
 //   μ(t) = e^{-kt} [μ(0) C(t) + (μ̇(0) + k μ(0)) S(t)],   C' = d S,  S' = C,  C(0) = 1,  S(0) = 0:
 // (3.2) d = −l² < 0: C = cos lt,  S = sin(lt)/l      (c1 = μ(0), c2 = (μ̇(0) + kμ(0))/l);
 // (3.4) d = 0:       C = 1,       S = t             (c1 = μ̇(0) + kμ(0), c2 = μ(0));
-// (3.6) d = l*² > 0: C = cosh l*t, S = sinh(l*t)/l*  (the printed c1 e^{l*t} + c2 e^{−l*t} regrouped:
-//       its c1, c2 both grow like 1/l* and cancel near the critical case; this form does not).
+// (3.6) d = l*² > 0: C = cosh l*t, S = sinh(l*t)/l*  (the printed c1 e^{l*t} + c2 e^{−l*t}
+//       regrouped: its c1, c2 both grow like 1/l* and cancel near the critical case; this does not).
 // Returned already multiplied by e^{-kt}, so the overdamped exponentials never overflow.
 struct Basis {
   double eC, eS;  // e^{-kt} C(t), e^{-kt} S(t)
@@ -39,7 +39,8 @@ Basis basis(const ScalarGains& g, double t) {
     case Regime::critical:
       return {decay, decay * t};
     case Regime::overdamped: {
-      // e^{-kt} cosh(l*t) = ½ e^{(l*−k)t} (1 + e^{−2l*t}), e^{-kt} sinh(l*t) = −½ e^{(l*−k)t} expm1(−2l*t).
+      // e^{-kt} cosh(l*t) = ½ e^{(l*−k)t} (1 + e^{−2l*t}),
+      // e^{-kt} sinh(l*t) = −½ e^{(l*−k)t} expm1(−2l*t).
       const double ls = std::sqrt(k * k - g.q0());
       const double slow = 0.5 * std::exp((ls - k) * t);
       return {slow * (1.0 + std::exp(-2.0 * ls * t)), -slow * std::expm1(-2.0 * ls * t) / ls};
@@ -59,7 +60,9 @@ double discriminant(const ScalarGains& g) {
 
 ScalarTransient::ScalarTransient(const ScalarGains& gains, const Eigen::Vector4d& mu0,
                                  const Eigen::Vector4d& mu_dot0)
-    : gains_(gains), mu0_(require_finite4(mu0, "mu0")), mu_dot0_(require_finite4(mu_dot0, "mu_dot0")) {}
+    : gains_(gains),
+      mu0_(require_finite4(mu0, "mu0")),
+      mu_dot0_(require_finite4(mu_dot0, "mu_dot0")) {}
 
 Eigen::Vector4d ScalarTransient::mu(double t) const {
   require_finite(t, "t");

@@ -57,11 +57,14 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   const Eigen::Vector2d k4 = aux_rate(1.0, y[0] + dt * k3[0], y[1] + dt * k3[1]);
   const Eigen::Vector2d y_next = y + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 
+  // Checked before any state changes, so a rejected step leaves the controller as it was.
+  require_positive(y_next[0], "s after the step");
+  require_finite(y_next[1], "omega0 after the step");
   // A product of unit quaternions is unit up to rounding; renormalizing keeps that rounding from
   // accumulating over millions of steps.
   lambda_ = (lambda_ * rotation_increment(omega_measured, dt)).normalized();
-  s_ = require_positive(y_next[0], "s after the step");
-  omega0_ = require_finite(y_next[1], "omega0 after the step");
+  s_ = y_next[0];
+  omega0_ = y_next[1];
   return now.torque;
 }
 

@@ -25,7 +25,8 @@ class OnboardController {
   // program_t_plus_dt (slerp for λ°, linear for ω_Z°, ε_Z°). The held rate makes the controller
   // first-order accurate in dt against the continuous law.
   // Throws std::invalid_argument for dt ≤ 0 or non-finite, any input the law rejects, or program
-  // samples more than 90° apart in quaternion space (λ°(t)·λ°(t + dt) ≤ 0: a sign flip, not a motion).
+  // samples in opposite hemispheres (λ°(t)·λ°(t + dt) ≤ 0: a sign flip, not a motion).
+  // A rejected step leaves the state unchanged.
   Eigen::Vector3d update(double dt, const Eigen::Vector3d& omega_measured,
                          const ProgramSample& program_t, const ProgramSample& program_t_plus_dt,
                          const Eigen::Vector3d& M);

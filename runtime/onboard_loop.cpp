@@ -76,7 +76,7 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
     const ProgramSample program_next = program.at(t_next);
     const double s = controller.s();
     const double omega0 = controller.omega0();
-    // The measured rate is the body's; M is known to the controller exactly, as in the continuous loop.
+    // The measured rate is the body's; M is known exactly, as in the continuous loop.
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
     const Eigen::Vector3d torque = controller.update(dt, omega, program_now, program_next, M);
     samples.push_back({t, lambda, omega, s, omega0, torque,

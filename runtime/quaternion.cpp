@@ -40,7 +40,7 @@ const Eigen::Quaterniond& require_unit(const Eigen::Quaterniond& q, const char* 
 Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& omega, double dt) {
   require_finite(omega, "omega");
   require_finite(dt, "dt");
-  // exp(v) = cos|v| + v sin|v| / |v| with v = ω dt / 2; the series of sin(x)/x keeps small |v| exact.
+  // exp(v) = cos|v| + v sin|v| / |v|, v = ω dt / 2; the series of sin(x)/x keeps small |v| exact.
   const Eigen::Vector3d v = 0.5 * dt * omega;
   const double x = v.norm();
   const double sinc = x < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x;

@@ -7,7 +7,7 @@
 
 namespace etalon {
 
-// A quaternion counts as unit when its tensor |q| = (q0² + q1² + q2² + q3²)^{1/2} is within this of 1.
+// A quaternion counts as unit when its tensor |q| = (q0² + q1² + q2² + q3²)^{1/2} is this close to 1.
 inline constexpr double unit_quaternion_tolerance = 1e-9;
 
 // (q0, q1, q2, q3), scalar first.

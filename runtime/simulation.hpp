@@ -18,7 +18,7 @@ struct LoopSetup {
   InertiaTensor inertia;  // the body's; the law is given the same J
 };
 
-// True external torque M_X(t, λ, ω_X) in body axes. The law is given the same M, so it compensates it.
+// True external torque M_X(t, λ, ω_X), body axes. The law is given the same M and compensates it.
 using ExternalTorque = std::function<Eigen::Vector3d(double t, const Eigen::Quaterniond& lambda,
                                                      const Eigen::Vector3d& omega_x)>;
 

@@ -82,7 +82,10 @@ BOOST_AUTO_TEST_CASE(bad_simulation_inputs_are_named) {
   require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, 1.0, 0.1, {0.0, 1e-9}); },
                        {"abs_tol", "0"});
   require_throw_naming(
-      [&] { simulate_closed_loop(setup, program, M, {Eigen::Quaterniond(1, 1, 0, 0), start.omega_x}, 1.0, 0.1); },
+      [&] {
+        simulate_closed_loop(setup, program, M, {Eigen::Quaterniond(1, 1, 0, 0), start.omega_x},
+                             1.0, 0.1);
+      },
       {"initial lambda"});
   const ExternalTorque nan_torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
     return Eigen::Vector3d(0, std::nan(""), 0);

@@ -56,8 +56,9 @@ BOOST_AUTO_TEST_CASE(bad_law_inputs_are_named) {
   const BodyState st = test::scenario_start(kProgram);
   const ProgramSample p = kProgram.at(0.0);
   const Algorithm a = Algorithm::Delta_5_7_5_12;
-  require_throw_naming([&] { evaluate_law(a, Eigen::Quaterniond(0.9, 0, 0, 0), st.omega_x, p, 1, 0, kGains, kJ, kM); },
-                       {"lambda", "0.9"});
+  require_throw_naming(
+      [&] { evaluate_law(a, Eigen::Quaterniond(0.9, 0, 0, 0), st.omega_x, p, 1, 0, kGains, kJ, kM); },
+      {"lambda", "0.9"});
   require_throw_naming([&] { evaluate_law(a, st.lambda, {nan, 0, 0}, p, 1, 0, kGains, kJ, kM); },
                        {"omega_x", "nan"});
   ProgramSample bad = p;
@@ -76,8 +77,9 @@ BOOST_AUTO_TEST_CASE(bad_law_inputs_are_named) {
                        {"s", "0"});
   require_throw_naming([&] { evaluate_law(a, st.lambda, st.omega_x, p, 1, nan, kGains, kJ, kM); },
                        {"omega0", "nan"});
-  require_throw_naming([&] { evaluate_law(a, st.lambda, st.omega_x, p, 1, 0, kGains, kJ, {0, -HUGE_VAL, 0}); },
-                       {"M", "-inf"});
+  require_throw_naming(
+      [&] { evaluate_law(a, st.lambda, st.omega_x, p, 1, 0, kGains, kJ, {0, -HUGE_VAL, 0}); },
+      {"M", "-inf"});
 }
 
 BOOST_AUTO_TEST_CASE(non_finite_kernel_output_is_an_error_not_a_torque) {

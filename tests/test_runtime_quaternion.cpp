@@ -46,7 +46,9 @@ BOOST_AUTO_TEST_CASE(rotation_increment_solves_the_kinematics_for_a_held_rate) {
   Eigen::Vector4d q = to_vector4(q0);
   const int n = 2000;
   const double h = dt / n;
-  auto f = [&](const Eigen::Vector4d& x) -> Eigen::Vector4d { return 0.5 * to_vector4(from_vector4(x) * pure(omega)); };
+  auto f = [&](const Eigen::Vector4d& x) -> Eigen::Vector4d {
+    return 0.5 * to_vector4(from_vector4(x) * pure(omega));
+  };
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector4d k1 = f(q), k2 = f(q + 0.5 * h * k1), k3 = f(q + 0.5 * h * k2),
                           k4 = f(q + h * k3);

@@ -163,7 +163,8 @@ BOOST_AUTO_TEST_CASE(error_quaternions_are_related_by_the_body_frame_change) {
   BOOST_TEST(std::abs(N.norm() - 1 / s) < 1e-15);
   BOOST_TEST(std::abs(Ns.norm() - 1 / s) < 1e-15);
   // The error is zero where the body is on the program.
-  BOOST_TEST((error_quaternion(Algorithm::Delta_5_7_5_12, lp, lp, 1.0) - Eigen::Vector4d(1, 0, 0, 0)).norm() < 1e-15);
+  const Eigen::Vector4d on_program = error_quaternion(Algorithm::Delta_5_7_5_12, lp, lp, 1.0);
+  BOOST_TEST((on_program - Eigen::Vector4d(1, 0, 0, 0)).norm() < 1e-15);
 }
 
 BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {
