@@ -2,17 +2,10 @@
 
 #include "runtime/exact_transient.hpp"
 #include "runtime/law_kernel.hpp"
+#include "runtime/odeint.hpp"
 #include "runtime/quaternion.hpp"
 #include "runtime/require.hpp"
 #include "runtime/rigid_body.hpp"
-
-// Odeint's steppers copy their default-constructed std::array scratch members; GCC flags the copy
-// of those never-read values as uninitialized. Silenced for that header only.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <array>

@@ -1,15 +1,9 @@
 #define BOOST_TEST_MODULE runtime_transient
 #include "runtime/coning_program.hpp"
 #include "runtime/exact_transient.hpp"
+#include "runtime/odeint.hpp"
 #include "runtime/quaternion.hpp"
 #include "tests/test_runtime_support.hpp"
-
-// Odeint's steppers copy never-read std::array scratch members, which GCC flags as uninitialized.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#include <boost/numeric/odeint.hpp>
-#pragma GCC diagnostic pop
 
 #include <array>
 #include <cmath>
