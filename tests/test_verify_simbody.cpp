@@ -151,7 +151,7 @@ BOOST_AUTO_TEST_CASE(regime_gains_are_the_stated_ones) {
   using etalon::Regime;
   for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped}) {
     const etalon::ScalarGains g = etalon::regime_gains(r);
-    BOOST_TEST(g.regime() == r);
+    BOOST_TEST((g.regime() == r));
     BOOST_TEST(g.p0() == 1.0);
   }
   BOOST_TEST(etalon::regime_gains(Regime::underdamped).q0() == 0.5);
@@ -177,47 +177,90 @@ BOOST_AUTO_TEST_CASE(mismatched_regime_is_rejected) {
   BOOST_CHECK_THROW(etalon::run_crosscheck_case(sc, bad), std::invalid_argument);
 }
 
-// CI-sized: both algorithms, two regimes each, the default's 170° start, disturbance and coning
-// program, shorter duration, the same 1e-7 requirement.
+namespace {
+
+void check_result(const etalon::CrosscheckScenario& sc, const etalon::CrosscheckResult& r) {
+  BOOST_TEST_MESSAGE(r.equations << " " << r.regime << " (" << r.integrator
+                                 << "): max |mu_sim - mu_exact| = " << r.max_mu_error
+                                 << " at t = " << r.max_mu_error_time << ", " << r.steps
+                                 << " steps, " << r.duration_s << " s wall");
+  BOOST_TEST(r.max_mu_error <= 1e-7);
+  BOOST_TEST(r.passed());
+  BOOST_TEST(r.simulated_s == sc.duration);
+  const auto expected_rows = static_cast<std::size_t>(std::llround(sc.duration / sc.output_interval)) + 1;
+  BOOST_TEST_REQUIRE(r.rows.size() == expected_rows);
+  const etalon::CrosscheckRow& first = r.rows.front();
+  const etalon::CrosscheckRow& last = r.rows.back();
+  BOOST_TEST(first.t == 0.0);
+  BOOST_TEST(last.t == sc.duration);
+  // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1.
+  const double nu0 = std::cos(0.5 * sc.initial_error_deg * M_PI / 180.0);
+  BOOST_TEST(first.s == 1.0);
+  BOOST_TEST(first.om0 == 0.0);
+  BOOST_TEST(std::abs(first.mu[0] - (nu0 - 1.0)) < 1e-12);
+  BOOST_TEST((first.mu - first.ref).norm() < 1e-12);
+  // The transient decays, and the controller states really moved inside Simbody.
+  BOOST_TEST(last.mu.norm() < 1e-6 * first.mu.norm());
+  double s_min = 1, s_max = 1;
+  for (const auto& row : r.rows) s_min = std::min(s_min, row.s), s_max = std::max(s_max, row.s);
+  BOOST_TEST(s_max - s_min > 1e-2);
+  BOOST_TEST(std::abs(last.s - 1.0) < 1e-6);
+  BOOST_TEST(first.u.norm() > 0.1);  // a real torque was applied
+}
+
+}  // namespace
+
+// The default scenario itself (both algorithms × three regimes, 300 s, accuracy 1e-11): a few
+// seconds on one core in Release.
 BOOST_AUTO_TEST_CASE(generated_laws_on_simbody_follow_the_exact_transient) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  const std::vector<etalon::CrosscheckResult> results = etalon::run_crosscheck(sc);
+  BOOST_TEST_REQUIRE(results.size() == 6u);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    BOOST_TEST(results[i].equations == etalon::equations(sc.cases[i].algorithm));
+    BOOST_TEST(results[i].regime == etalon::to_string(sc.cases[i].regime));
+    BOOST_TEST_CONTEXT(results[i].equations << " " << results[i].regime) { check_result(sc, results[i]); }
+  }
+}
+
+// Simbody's other error-controlled integrators reach the same bound (shorter runs).
+BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
+  using etalon::Algorithm;
+  using etalon::Regime;
+  for (etalon::SimbodyIntegrator integ :
+       {etalon::SimbodyIntegrator::runge_kutta_feldberg, etalon::SimbodyIntegrator::cpodes}) {
+    etalon::CrosscheckScenario sc = etalon::default_scenario();
+    sc.integrator = integ;
+    sc.duration = 100.0;
+    sc.cases = {{Algorithm::delta_5_1_5_6, Regime::critical, etalon::regime_gains(Regime::critical)},
+                {Algorithm::Delta_5_7_5_12, Regime::overdamped, etalon::regime_gains(Regime::overdamped)}};
+    for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
+      BOOST_TEST_CONTEXT(r.integrator << " " << r.equations << " " << r.regime) {
+        BOOST_TEST(r.integrator == etalon::to_string(integ));
+        BOOST_TEST(r.max_mu_error <= 1e-7);
+        BOOST_TEST(r.simulated_s == sc.duration);
+        BOOST_TEST(r.rows.back().t == sc.duration);
+      }
+    }
+  }
+}
+
+// Negative control: a torque Simbody applies but the law is not told breaks the exact transient
+// by far more than the bound, so the bound is not met by accident.
+BOOST_AUTO_TEST_CASE(an_uncompensated_torque_is_detected) {
   using etalon::Algorithm;
   using etalon::Regime;
   etalon::CrosscheckScenario sc = etalon::default_scenario();
-  sc.duration = 120.0;
-  sc.output_interval = 2.0;
+  sc.duration = 60.0;
+  sc.unmodelled_disturbance = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
+    return Eigen::Vector3d(1e-3, -1e-3, 5e-4);
+  };
   sc.cases = {{Algorithm::delta_5_1_5_6, Regime::underdamped, etalon::regime_gains(Regime::underdamped)},
-              {Algorithm::delta_5_1_5_6, Regime::overdamped, etalon::regime_gains(Regime::overdamped)},
-              {Algorithm::Delta_5_7_5_12, Regime::critical, etalon::regime_gains(Regime::critical)},
               {Algorithm::Delta_5_7_5_12, Regime::underdamped, etalon::regime_gains(Regime::underdamped)}};
-  const std::vector<etalon::CrosscheckResult> results = etalon::run_crosscheck(sc);
-  BOOST_TEST_REQUIRE(results.size() == sc.cases.size());
-  const double nu0 = std::cos(0.5 * sc.initial_error_deg * M_PI / 180.0);
-  for (const etalon::CrosscheckResult& r : results) {
-    BOOST_TEST_CONTEXT(r.equations << " " << r.regime) {
-      BOOST_TEST_MESSAGE(r.equations << " " << r.regime << ": max |mu_sim - mu_exact| = "
-                                     << r.max_mu_error << " at t = " << r.max_mu_error_time
-                                     << ", " << r.steps << " steps, " << r.duration_s << " s wall");
-      BOOST_TEST(r.max_mu_error <= 1e-7);
-      BOOST_TEST(r.passed());
-      BOOST_TEST(r.simulated_s == sc.duration);
-      BOOST_TEST_REQUIRE(r.rows.size() == 61u);
-      const etalon::CrosscheckRow& first = r.rows.front();
-      const etalon::CrosscheckRow& last = r.rows.back();
-      BOOST_TEST(first.t == 0.0);
-      BOOST_TEST(last.t == sc.duration);
-      // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1.
-      BOOST_TEST(first.s == 1.0);
-      BOOST_TEST(first.om0 == 0.0);
-      BOOST_TEST(std::abs(first.mu[0] - (nu0 - 1.0)) < 1e-12);
-      BOOST_TEST((first.mu - first.ref).norm() < 1e-12);
-      // The transient decays, and the controller states really moved inside Simbody.
-      BOOST_TEST(last.mu.norm() < 1e-3 * first.mu.norm());
-      double s_min = 1, s_max = 1;
-      for (const auto& row : r.rows) s_min = std::min(s_min, row.s), s_max = std::max(s_max, row.s);
-      BOOST_TEST(s_max - s_min > 1e-2);
-      BOOST_TEST(std::abs(last.s - 1.0) < 1e-3);
-      BOOST_TEST(first.u.norm() > 0.1);  // a real torque was applied
-    }
+  for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
+    BOOST_TEST_MESSAGE(r.equations << " with 1e-3 N m uncompensated: max error " << r.max_mu_error);
+    BOOST_TEST(r.max_mu_error > 1e-5);
+    BOOST_TEST(!r.passed());
   }
 }
 

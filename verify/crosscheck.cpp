@@ -86,6 +86,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   cfg.mass = sc.mass;
   cfg.program = program;
   cfg.disturbance = sc.disturbance;
+  cfg.unmodelled_disturbance = sc.unmodelled_disturbance;
   cfg.lambda0 = (program0.lambda * nu_star0).normalized();
   cfg.omega_x0 = program0.omega_z + sc.initial_rate_error;
   cfg.s0 = 1.0;

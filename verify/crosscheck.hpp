@@ -34,6 +34,8 @@ struct CrosscheckScenario {
   Eigen::Quaterniond program_lambda0;
   ConingAngle theta1, theta2;
   SampleDisturbance disturbance;  // M_X applied by Simbody and compensated by the law
+  // Applied by Simbody only; the law is not told (negative control). Empty by default.
+  ExternalTorque unmodelled_disturbance;
   // Initial state: λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2)), i.e. ν*(0) a rotation by φ about e
   // (program/body axes); ω_X(0) = ω_Z°(0) + initial_rate_error; s(0) = 1, ω0(0) = 0.
   Eigen::Vector3d error_axis;

@@ -98,18 +98,22 @@ class ControlForce final : public SimTK::Force::Custom::Implementation {
   const Model& model_;
 };
 
-// M_X, applied to the body in ground axes.
+// An external torque given in body axes, applied to the body in ground axes.
 class DisturbanceForce final : public SimTK::Force::Custom::Implementation {
  public:
-  explicit DisturbanceForce(const Model& model) : model_(model) {}
+  DisturbanceForce(const Model& model, const ExternalTorque& torque)
+      : model_(model), torque_(torque) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    sf::apply_body_axes_torque(model_.body, state, model_.disturbance(state), bodyForces);
+    const Eigen::Vector3d M = torque_(state.getTime(), sf::attitude(model_.body, state),
+                                      sf::body_rate_in_body_axes(model_.body, state));
+    sf::apply_body_axes_torque(model_.body, state, M, bodyForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
   const Model& model_;
+  const ExternalTorque& torque_;
 };
 
 Model::Model(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {
@@ -119,7 +123,9 @@ Model::Model(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {
   body = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), info, SimTK::Transform());
   // No gravity force is added: the system is gravity-free.
   SimTK::Force::Custom(forces, new ControlForce(*this));
-  if (c.disturbance) SimTK::Force::Custom(forces, new DisturbanceForce(*this));
+  if (c.disturbance) SimTK::Force::Custom(forces, new DisturbanceForce(*this, c.disturbance));
+  if (c.unmodelled_disturbance)
+    SimTK::Force::Custom(forces, new DisturbanceForce(*this, c.unmodelled_disturbance));
   system.realizeTopology();
 }
 
@@ -170,15 +176,13 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const ClosedLoopConfig& c,
       integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
       break;
     case SimbodyIntegrator::cpodes:
-      // Non-stiff problem: Adams with functional iteration.
-      integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::Adams,
-                                                        SimTK::CPodes::Functional);
+      integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF,
+                                                        SimTK::CPodes::Newton);
       break;
   }
   require(integ != nullptr, "unknown integrator");
   integ->setAccuracy(c.accuracy);
   integ->setConstraintTolerance(c.accuracy);
-  integ->setFinalTime(c.duration);
   integ->setAllowInterpolation(false);     // output times are stepped to, not interpolated
   integ->setReturnEveryInternalStep(true);  // the observer sees every accepted step
   integ->setInternalStepLimit(0);          // no limit on steps per stepTo()
@@ -203,11 +207,11 @@ ClosedLoopStats run_closed_loop(const ClosedLoopConfig& config, const ClosedLoop
   auto output_time = [&](long i) { return std::min(config.duration, i * config.output_interval); };
   for (;;) {
     const double next = output_time(k);
-    const SimTK::Integrator::SuccessfulStepStatus status = integ->stepTo(next, config.duration);
-    const double t = integ->getTime();
-    const bool at_output = status != SimTK::Integrator::TimeHasAdvanced && t >= next;
+    const SimTK::Integrator::SuccessfulStepStatus status = integ->stepTo(next);
+    const bool end = status == SimTK::Integrator::EndOfSimulation;
+    const bool at_output = end || status == SimTK::Integrator::ReachedReportTime;
     report(at_output);
-    if (t >= config.duration) break;
+    if (end || (at_output && next >= config.duration)) break;
     if (at_output) ++k;
   }
   const auto stop = std::chrono::steady_clock::now();

@@ -35,6 +35,9 @@ struct ClosedLoopConfig {
   double mass = 1.0;                                       // irrelevant to the rotation; > 0
   std::shared_ptr<const ProgramMotion> program;            // required
   ExternalTorque disturbance;                              // empty: M_X = 0
+  // Applied by Simbody but NOT told to the law (a negative control: the exact transient must then
+  // be missed). Empty by default.
+  ExternalTorque unmodelled_disturbance;
   Eigen::Quaterniond lambda0 = Eigen::Quaterniond::Identity();  // λ(0), unit
   Eigen::Vector3d omega_x0 = Eigen::Vector3d::Zero();          // ω_X(0), body axes
   double s0 = 1.0;       // controller states at t = 0 (sec. 5: s(0) = 1, ω0(0) = 0)
@@ -51,7 +54,7 @@ struct ClosedLoopSample {
   Eigen::Vector3d omega_x;    // ω_X = R_GBᵀ w_GB, body axes
   double s = 0, omega0 = 0;   // Simbody z states
   ProgramSample program;      // (λ°, ω_Z°, ε_Z°)(t)
-  Eigen::Vector3d disturbance;  // M_X, body axes
+  Eigen::Vector3d disturbance;  // M_X, body axes (the modelled part, which the law is told)
   LawOutput law;              // the generated law at this state: ε_X, U_X, ṡ, ω̇0
 };
 
