@@ -264,6 +264,40 @@ BOOST_AUTO_TEST_CASE(an_uncompensated_torque_is_detected) {
   }
 }
 
+// (L1) inside Simbody: with the law's torque, the disturbance and the full J, Simbody's own body
+// acceleration equals the law's ε_X, and the z derivatives it integrates are the law's (ṡ, ω̇0).
+BOOST_AUTO_TEST_CASE(simbody_realizes_the_laws_acceleration_and_controller_rates) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  for (etalon::Algorithm a : {etalon::Algorithm::delta_5_1_5_6, etalon::Algorithm::Delta_5_7_5_12}) {
+    etalon::ClosedLoopConfig cfg;
+    cfg.algorithm = a;
+    cfg.gains = etalon::regime_gains(etalon::Regime::underdamped);
+    cfg.inertia = sc.inertia;
+    cfg.program = std::make_shared<etalon::ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
+    cfg.disturbance = sc.disturbance;
+    cfg.lambda0 = Eigen::Quaterniond(0.1, 0.7, -0.5, 0.4).normalized();
+    cfg.omega_x0 = Eigen::Vector3d(0.2, -0.1, 0.15);
+    cfg.duration = 20.0;
+    cfg.output_interval = 0.5;
+    long samples = 0;
+    double max_eps_err = 0, max_M = 0;
+    etalon::run_closed_loop(cfg, [&](const etalon::ClosedLoopSample& x, bool) {
+      ++samples;
+      BOOST_TEST_REQUIRE(x.omega_x_dot.allFinite());
+      max_eps_err = std::max(max_eps_err, (x.omega_x_dot - x.law.eps_x).norm() /
+                                              std::max(1.0, x.law.eps_x.norm()));
+      BOOST_TEST(x.z_dot[0] == x.law.s_dot);
+      BOOST_TEST(x.z_dot[1] == x.law.omega0_dot);
+      max_M = std::max(max_M, x.disturbance.norm());
+    });
+    BOOST_TEST_MESSAGE(etalon::equations(a) << ": " << samples << " samples, max |dw/dt - eps_X| = "
+                                            << max_eps_err << ", max |M| = " << max_M);
+    BOOST_TEST(samples > 40);
+    BOOST_TEST(max_eps_err < 1e-12);
+    BOOST_TEST(max_M > 0.1);  // the disturbance is not negligible next to the control
+  }
+}
+
 BOOST_AUTO_TEST_CASE(csv_has_the_exact_header_and_one_line_per_row) {
   etalon::CrosscheckResult r;
   r.law = "delta_5_1_5_6";

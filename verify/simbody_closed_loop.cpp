@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace etalon {
@@ -162,6 +163,14 @@ ClosedLoopSample Model::sample(const SimTK::State& state) const {
   out.disturbance = disturbance(state);
   out.law = evaluate_law(config.algorithm, out.lambda, out.omega_x, out.program, out.s,
                          out.omega0, config.gains, inertia, out.disturbance);
+  if (state.getSystemStage() >= SimTK::Stage::Acceleration) {
+    out.omega_x_dot = sf::body_acceleration_in_body_axes(body, state);
+    const SimTK::Vector& zdot = forces.getZDot(state);
+    out.z_dot = Eigen::Vector2d(zdot[z_first], zdot[z_first + 1]);
+  } else {
+    out.omega_x_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
+    out.z_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
   return out;
 }
 
@@ -200,7 +209,15 @@ ClosedLoopStats run_closed_loop(const ClosedLoopConfig& config, const ClosedLoop
   const auto start = std::chrono::steady_clock::now();
   integ->initialize(state);
   auto report = [&](bool at_output) {
-    if (observer) observer(model.sample(integ->getState()), at_output);
+    if (!observer) return;
+    const SimTK::State& current = integ->getState();
+    if (current.getSystemStage() >= SimTK::Stage::Acceleration) {
+      observer(model.sample(current), at_output);
+    } else {  // e.g. at report times: realize a copy so the sample carries ω̇_X and ż too
+      SimTK::State copy = current;
+      model.system.realize(copy, SimTK::Stage::Acceleration);
+      observer(model.sample(copy), at_output);
+    }
   };
   report(true);
   long k = 1;

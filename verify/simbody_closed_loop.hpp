@@ -56,6 +56,9 @@ struct ClosedLoopSample {
   ProgramSample program;      // (λ°, ω_Z°, ε_Z°)(t)
   Eigen::Vector3d disturbance;  // M_X, body axes (the modelled part, which the law is told)
   LawOutput law;              // the generated law at this state: ε_X, U_X, ṡ, ω̇0
+  // Simbody's own angular acceleration R_GBᵀ ẇ_GB, body axes; (L1) says it equals law.eps_x.
+  Eigen::Vector3d omega_x_dot;
+  Eigen::Vector2d z_dot;      // Simbody's z derivatives (ṡ, ω̇0) as the integrator sees them
 };
 
 struct ClosedLoopStats {
