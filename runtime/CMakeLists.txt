@@ -14,6 +14,9 @@ add_library(etalon_runtime
   closed_loop.cpp         # continuous closed-loop simulation (Odeint)
   onboard_controller.cpp  # sec. 5 algorithm at a finite rate
   onboard_loop.cpp        # sampled closed-loop simulation of the controller
+  gain_design.cpp         # p0, q0 from zeta/omega_n, settling time and overshoot (exact transient)
+  transient_peaks.cpp     # peak rate error, |eps_X|, |U_X| along the exact transient
+  limit_design.cpp        # fastest settling within peak limits
 )
 target_include_directories(etalon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(etalon_runtime PUBLIC etalon_generated Eigen3::Eigen PRIVATE Boost::headers)
