@@ -14,6 +14,10 @@ add_library(etalon_runtime
   closed_loop.cpp         # continuous closed-loop simulation (Odeint)
   onboard_controller.cpp  # sec. 5 algorithm at a finite rate
   onboard_loop.cpp        # sampled closed-loop simulation of the controller
+  quaternion_roots.cpp    # roots of (3.9) by (3.10)-(3.13) in the canonical axes
+  quaternion_transient.cpp  # (3.8) and the repeated-root form, quaternion gains
+  stability.cpp           # the three stability tests of sec. 3.2, the 8x8 form of (1.11)
+  modal_design.cpp        # gains from chosen quaternion roots / matrix-form eigenvalues
   gain_design.cpp         # p0, q0 from zeta/omega_n, settling time and overshoot (exact transient)
   transient_peaks.cpp     # peak rate error, |eps_X|, |U_X| along the exact transient
   limit_design.cpp        # fastest settling within peak limits

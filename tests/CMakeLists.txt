@@ -17,3 +17,5 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_ru
 # Gains from specifications (issue 3 item 4): damping/settling/overshoot, exact peaks, limit design.
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
+# Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
+etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
