@@ -19,7 +19,5 @@ etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS e
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
 # Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
 etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
-# Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
-etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_runtime)
