@@ -11,6 +11,7 @@ add_library(etalon_symbolic OBJECT
   derivation.cpp
   errata.cpp
   codegen.cpp
+  characteristic_polynomial.cpp  # det(s²E + s m(p) + m(q)) = quartic², sec. 3.2
   laws/law_5_1_5_6.cpp
   laws/law_5_7_5_12.cpp
 )
