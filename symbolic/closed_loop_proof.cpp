@@ -2,6 +2,7 @@
 
 #include "symbolic/unit_sphere.hpp"
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 
@@ -16,6 +17,21 @@ ex simplify_on_spheres(const ex& e, const ControlledBody& body) {
 }
 
 namespace {
+
+// A numerator of e, by clearing the denominators of its expanded terms (their lcm is a product of
+// powers of s and, for a torque that breaks Euler's cancellation, det J): zero exactly when e is,
+// without the large rational gcd that normal() would compute for a residual that does not vanish.
+ex numerator_of(const ex& e) {
+  const ex x = GiNaC::expand(e);
+  ex L = 1;
+  auto add_term = [&](const ex& t) { L = GiNaC::lcm(L, t.denom()); };
+  if (GiNaC::is_a<GiNaC::add>(x))
+    for (const auto& t : x) add_term(t);
+  else
+    add_term(x);
+  const ex n = GiNaC::expand(x * L);
+  return n.denom().is_equal(1) ? n : GiNaC::normal(e).numer();
+}
 
 // Random exact values for every input: λ, λ° rational points of S³, a positive definite J.
 GiNaC::exmap witness_point(const ControlledBody& b, RationalSampler& r) {
@@ -54,7 +70,7 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   rep.reference_form = form.number();
 
   ControlledBody b;
-  Program prog(mutations);
+  Program prog(mutations, b);
   const LawOutputs out = law.build(b, prog);
   if (const auto unused = prog.unused_mutations(); !unused.empty())
     throw std::invalid_argument("mutation names no step of " + law.id() + ": " + unused.front());
@@ -67,11 +83,17 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   rep.euler_gives_eps = true;
   for (int i = 0; i < 3; ++i)
     rep.euler_gives_eps = rep.euler_gives_eps && (omega_dot_eps[i] - out.eps_x[i]).is_zero();
-  Vec3 omega_dot;
-  for (int i = 0; i < 3; ++i) omega_dot[i] = prog.flatten(omega_dot_eps[i]);
+  // ω̇_X = P_i / Q over the common denominator Q (1 when Euler's equations cancel, det J otherwise).
+  std::array<ex, 3> P;
+  ex Q = 1;
+  for (int i = 0; i < 3; ++i) Q = GiNaC::lcm(Q, GiNaC::normal(omega_dot_eps[i]).denom());
+  for (int i = 0; i < 3; ++i) P[i] = prog.flatten(GiNaC::normal(omega_dot_eps[i] * Q));
 
+  // N is differentiated with ω̇_X as symbols W: the residual is affine in them.
+  const GiNaC::symbol W1("W1"), W2("W2"), W3("W3");
+  const Vec3 W{{W1, W2, W3}};
   const VectorField field =
-      closed_loop_field(b, omega_dot, prog.flatten(out.s_dot), prog.flatten(out.omega0_dot));
+      closed_loop_field(b, W, prog.flatten(out.s_dot), prog.flatten(out.omega0_dot));
   const Quat N = form.variable(b);
   const Quat N_dot = time_derivative(N, field);
   const Quat N_ddot = time_derivative(N_dot, field);
@@ -79,10 +101,26 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
 
   const std::string var = form.kind() == ReferenceForm::Kind::form_1_3 ? "N_" : "N*_";
   const auto constraints = b.unit_constraints();
+  // When Euler's equations do not cancel (Q ≠ 1) the symbolic J makes the numerator huge. A remainder
+  // that is non-zero for one rational J is non-zero for symbolic J, so try a fixed J first; only a
+  // zero there falls through to the full symbolic reduction.
+  GiNaC::exmap fixed_J;
+  if (!Q.is_equal(1)) {
+    const int values[6] = {13, 11, 7, 2, -1, 3};
+    for (int i = 0; i < 6; ++i) fixed_J[b.J[i]] = values[i];
+  }
+  auto remainder = [&](const ex& Ri, const GiNaC::exmap& J) {
+    // Q·R with Q·ω̇ = P substituted: polynomial up to powers of s.
+    ex QR = GiNaC::expand(Ri.subs(GiNaC::lst{W1 == 0, W2 == 0, W3 == 0}) * Q.subs(J));
+    for (int j = 0; j < 3; ++j) QR += GiNaC::expand(Ri.coeff(W[j], 1) * P[j].subs(J));
+    return reduce_modulo(numerator_of(QR.subs(J)), constraints);
+  };
   rep.residual_reduces_to_zero = true;
   for (int i = 0; i < 4; ++i) {
-    const ex numerator = GiNaC::normal(R[i]).numer();
-    if (!reduce_modulo(numerator, constraints).is_zero()) {
+    const ex Ri = GiNaC::expand(R[i]);
+    const bool zero = (fixed_J.empty() || remainder(Ri, fixed_J).is_zero()) &&
+                      remainder(Ri, GiNaC::exmap{}).is_zero();
+    if (!zero) {
       rep.residual_reduces_to_zero = false;
       rep.nonzero_components.push_back(var + std::to_string(i));
     }
@@ -91,7 +129,9 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   RationalSampler sampler(seed);
   rep.witness_points = witness_points;
   for (int k = 0; k < witness_points; ++k) {
-    const GiNaC::exmap point = witness_point(b, sampler);
+    GiNaC::exmap point = witness_point(b, sampler);
+    const ex q = Q.subs(point);
+    for (int j = 0; j < 3; ++j) point[W[j]] = P[j].subs(point) / q;
     bool zero = true;
     for (int i = 0; i < 4; ++i) {
       const ex v = R[i].subs(point);

@@ -11,7 +11,7 @@ std::vector<ex> Program::define_components(const std::string& name, const std::s
   used_.resize(mutations_.size(), false);
   for (std::size_t m = 0; m < mutations_.size(); ++m) {
     if (mutations_[m].step != name) continue;
-    rhs = mutations_[m].apply(rhs, *this);
+    rhs = mutations_[m].apply(rhs, *this, *body_);
     used_[m] = true;
   }
   Step step{name, equation, {}, rhs};

@@ -2,7 +2,7 @@
 // A law in its structured form: a straight-line program of named steps, each defining fresh symbols
 // from the model's inputs and earlier steps. The same program is flattened for the proofs and emitted,
 // step by step, as generated C++ — so the code that flies is the form that was proved.
-#include "symbolic/quaternion.hpp"
+#include "symbolic/controlled_body.hpp"
 
 #include <functional>
 #include <map>
@@ -22,13 +22,17 @@ struct Step {
 struct Mutation {
   std::string step;
   std::string description;
-  std::function<std::vector<ex>(const std::vector<ex>& rhs, const class Program&)> apply;
+  std::function<std::vector<ex>(const std::vector<ex>& rhs, const class Program& program,
+                                const ControlledBody& body)>
+      apply;
 };
 
 class Program {
  public:
   Program() = default;
-  explicit Program(std::vector<Mutation> mutations) : mutations_(std::move(mutations)) {}
+  // A program whose steps are altered by `mutations`, which may refer to the symbols of `body`.
+  Program(std::vector<Mutation> mutations, const ControlledBody& body)
+      : mutations_(std::move(mutations)), body_(&body) {}
 
   ex define(const std::string& name, const std::string& equation, const ex& value);
   Vec3 define(const std::string& name, const std::string& equation, const Vec3& value);
@@ -50,6 +54,7 @@ class Program {
   std::vector<Step> steps_;
   std::vector<Mutation> mutations_;
   std::vector<bool> used_;
+  const ControlledBody* body_ = nullptr;
   GiNaC::exmap flat_;   // lhs symbol -> value in inputs
 };
 

@@ -25,7 +25,9 @@ GiNaC::numeric RationalSampler::uniform(int lo, int hi) {
   std::uniform_int_distribution<int> den(1, 9);
   const int q = den(rng_);
   std::uniform_int_distribution<int> num(lo * q, hi * q);
-  return GiNaC::numeric(num(rng_), q);
+  // Never zero: a witness point must be generic (a term times ω0 must not vanish by accident).
+  for (;;)
+    if (const int p = num(rng_); p != 0) return GiNaC::numeric(p, q);
 }
 
 std::array<GiNaC::numeric, 4> RationalSampler::unit_quaternion() {

@@ -17,11 +17,11 @@ GiNaC::ex reduce_modulo(const GiNaC::ex& p, const GiNaC::symbol& x0, const GiNaC
 GiNaC::ex reduce_modulo(const GiNaC::ex& p,
                         const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& constraints);
 
-// Random rationals with small numerators and denominators.
+// Random non-zero rationals with small numerators and denominators.
 class RationalSampler {
  public:
   explicit RationalSampler(unsigned seed) : rng_(seed) {}
-  GiNaC::numeric uniform(int lo, int hi);   // p/q with lo ≤ p/q ≤ hi
+  GiNaC::numeric uniform(int lo, int hi);   // p/q ≠ 0 with lo ≤ p/q ≤ hi
   // A rational point of the unit 3-sphere by inverse stereographic projection of a rational 3-point.
   std::array<GiNaC::numeric, 4> unit_quaternion();
 

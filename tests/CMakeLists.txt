@@ -6,6 +6,14 @@ function(etalon_test name)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
+
+# symbolic/ and generated/
+etalon_test(test_symbolic_quaternion SOURCES test_symbolic_quaternion.cpp LIBS etalon_symbolic)
+etalon_test(test_symbolic_prover SOURCES test_symbolic_prover.cpp LIBS etalon_symbolic)
+etalon_test(test_symbolic_codegen SOURCES test_symbolic_codegen.cpp LIBS etalon_symbolic)
+etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
+# The committed generated/ is what the generator produces now.
+add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_runtime)
