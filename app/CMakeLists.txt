@@ -3,3 +3,6 @@ add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
 target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# etalon design (issue 3): scalar gains from specifications.
+target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
+target_link_libraries(etalon PRIVATE etalon_runtime)

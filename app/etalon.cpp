@@ -4,6 +4,8 @@
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--json FILE] [--csv DIR] [--duration S]        Simbody vs exact transient
+//   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
+#include "app/design_command.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
@@ -146,6 +148,8 @@ int main(int argc, char** argv) {
   crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
   crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
       ->check(CLI::PositiveNumber);
+
+  etalon::app::add_design_command(app);  // etalon design: gains from specifications
 
   try {
     app.parse(argc, argv);

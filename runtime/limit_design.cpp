@@ -44,6 +44,20 @@ std::string limit_text(const PredictedFigures& f, const Limits& l) {
   return out;
 }
 
+// Σ max(0, peak_i/bound_i − 1): how far a design is outside the limits altogether.
+double excess(const PredictedFigures& f, const Limits& l) {
+  return std::max(0.0, f.peak_rate / l.max_rate - 1) + std::max(0.0, f.peak_accel / l.max_accel - 1) +
+         std::max(0.0, f.peak_torque / l.max_torque - 1);
+}
+
+// Nearer the limits: the smaller worst ratio; among (nearly) equal worst ratios, as when a bound
+// below a gain-independent start value dominates, the smaller total excess.
+bool closer(const PredictedFigures& a, const PredictedFigures& b, const Limits& l) {
+  const double ra = limit_ratio(a, l), rb = limit_ratio(b, l);
+  if (std::abs(ra - rb) > 1e-9 * std::max(ra, rb)) return ra < rb;
+  return excess(a, l) < excess(b, l);
+}
+
 struct Probe {
   GainDesign design;
   double ratio;
@@ -59,42 +73,33 @@ class FixedZetaSearch {
       : zeta_(zeta), scenario_(scenario), limits_(limits), band_(band), search_(search) {}
 
   GainDesign run() {
+    // 1. A feasible point.
     const int unit = probe(std::clamp(1.0, search_.omega_min, search_.omega_max));
-    const int start = probe(first_guess(probes_[unit]));
-    int lo = -1, hi = -1;
-    for (int i : {unit, start}) {
-      if (probes_[i].feasible()) {
-        if (lo < 0 || omega(i) > omega(lo)) lo = i;
-      } else if (hi < 0 || omega(i) < omega(hi)) {
-        hi = i;
-      }
-    }
-    if (lo >= 0 && hi >= 0 && omega(hi) < omega(lo)) hi = -1;  // feasible above: scan up from lo
+    const int guess = probe(first_guess(probes_[unit]));
+    int lo = -1;
+    for (int i : {unit, guess})
+      if (probes_[i].feasible() && (lo < 0 || omega(i) > omega(lo))) lo = i;
+    if (lo < 0) lo = scan_down(omega(unit) < omega(guess) ? unit : guess);
+    // 2. Doubling, then the fine scan from half the first violation.
     for (;;) {
-      if (lo >= 0) {  // scan up until infeasible or the range ends
-        while (hi < 0) {
-          if (omega(lo) >= search_.omega_max) return probes_[lo].design;  // limits never bind
-          const int p = probe(std::min(2 * omega(lo), search_.omega_max));
-          (probes_[p].feasible() ? lo : hi) = p;
-        }
-      } else {
-        lo = scan_down(hi);  // throws when nothing in range is feasible
-      }
-      // A feasible window just above the first violation restarts the scan from there.
-      bool restarted = false;
-      for (double f : {2.0, 4.0, 8.0}) {
-        const double w = omega(hi) * f;
-        if (w > search_.omega_max) break;
-        const int p = probe(w);
-        if (probes_[p].feasible()) {
-          lo = p;
-          hi = -1;
-          restarted = true;
-          break;
-        }
-      }
-      if (!restarted) break;
+      if (omega(lo) >= search_.omega_max) return probes_[lo].design;  // limits never bind
+      const int p = probe(std::min(2 * omega(lo), search_.omega_max));
+      if (!probes_[p].feasible()) break;
+      lo = p;
     }
+    int hi = -1;
+    for (double w = omega(lo) * search_.scan_ratio;; w *= search_.scan_ratio) {
+      const int p = probe(std::min(w, search_.omega_max));
+      if (probes_[p].feasible()) {
+        lo = p;
+        hi = -1;
+        if (omega(p) >= search_.omega_max) return probes_[p].design;
+      } else {
+        if (hi < 0) hi = p;
+        if (omega(p) >= search_.omega_max || omega(p) >= search_.scan_span * omega(lo)) break;
+      }
+    }
+    // 3. The boundary between the largest feasible grid point and the next.
     return refine(lo, hi);
   }
 
@@ -123,22 +128,27 @@ class FixedZetaSearch {
     return std::clamp(unit.omega() * scale, search_.omega_min, search_.omega_max);
   }
 
-  // Halve ω_n from the infeasible hi until feasible; returns the feasible probe, updates hi.
-  int scan_down(int& hi) {
-    int flat = 0;  // consecutive halvings that improved the ratio by < 0.1 %
+  // Halve ω_n from the infeasible probe hi until feasible; returns the feasible probe.
+  int scan_down(int hi) {
+    // Consecutive halvings that improved neither the worst ratio nor the total excess by 0.1 %.
+    int flat = 0;
     for (;;) {
       if (omega(hi) <= search_.omega_min || flat >= 2) unattainable();
       const int p = probe(std::max(0.5 * omega(hi), search_.omega_min));
       if (probes_[p].feasible()) return p;
-      flat = probes_[p].ratio > (1 - 1e-3) * probes_[hi].ratio ? flat + 1 : 0;
+      const PredictedFigures &now = probes_[p].design.predicted, &before = probes_[hi].design.predicted;
+      const bool improved = probes_[p].ratio < (1 - 1e-3) * probes_[hi].ratio ||
+                            excess(now, limits_) < (1 - 1e-3) * excess(before, limits_);
+      flat = improved ? 0 : flat + 1;
       hi = p;
     }
   }
 
   [[noreturn]] void unattainable() const {
     const auto closest = std::min_element(
-        probes_.begin(), probes_.end(),
-        [](const Probe& a, const Probe& b) { return a.ratio < b.ratio; });
+        probes_.begin(), probes_.end(), [this](const Probe& a, const Probe& b) {
+          return closer(a.design.predicted, b.design.predicted, limits_);
+        });
     const GainDesign& c = closest->design;
     throw UnattainableSpecification(
         "limits unattainable at zeta = " + fixed(zeta_) + " for omega_n in [" +
@@ -189,6 +199,12 @@ void require_search(const LimitSearch& s) {
     throw std::invalid_argument("omega_n range is empty: omega_max " + format_number(s.omega_max) +
                                 " < omega_min " + format_number(s.omega_min));
   require_positive(s.log_tolerance, "log_tolerance");
+  if (!(s.scan_ratio > 1 && std::isfinite(s.scan_ratio)))
+    throw std::invalid_argument("scan_ratio must be finite and > 1, got " +
+                                format_number(s.scan_ratio));
+  if (!(s.scan_span >= 1 && std::isfinite(s.scan_span)))
+    throw std::invalid_argument("scan_span must be finite and >= 1, got " +
+                                format_number(s.scan_span));
 }
 
 }  // namespace
@@ -249,8 +265,8 @@ GainDesign fastest_within_limits(const DesignScenario& scenario, const Limits& l
       if (!best || d.predicted.settling_s < best->predicted.settling_s) best = d;
       return d.predicted.settling_s;
     } catch (const UnattainableSpecification& e) {
-      if (!least_bad || limit_ratio(e.closest().predicted, limits) <
-                            limit_ratio(least_bad->closest().predicted, limits))
+      if (!least_bad ||
+          closer(e.closest().predicted, least_bad->closest().predicted, limits))
         least_bad = e;
       return kInf;
     }

@@ -5,14 +5,21 @@
 //
 // The family searched: ζ fixed (default 1, critical) or ζ on a range [ζ_min, ζ_max]. For a fixed ζ
 // the canonical settling time is (ω_n T_s)(ζ)/ω_n, so the fastest design is the largest feasible
-// ω_n. It is found by a scan from a first guess (the peaks' scaling at ω_n = 1: rate ∝ ω_n,
-// ε and U ∝ ω_n²) in factors of 2 until a feasible/infeasible pair brackets the boundary, a probe at
-// 2, 4 and 8 times the infeasible end (a feasible window there restarts the scan upwards), and TOMS 748
-// (boost::math::tools::toms748_solve) on g(ln ω_n) = max_i peak_i/limit_i − 1 until the bracket is
-// log_tolerance wide; the result is its feasible end (every peak ≤ its bound). On a ζ range, the
-// fastest designs at `points` equally spaced ζ are compared and the best one's neighbourhood refined
-// by Brent's method (boost::math::tools::brent_find_minima, at most 12 iterations) on the settling
-// time.
+// ω_n. Feasibility need not be monotone in ω_n (a time-varying program can make a faster loop
+// meet the limits where a slower one does not: its transient peaks then fall on quieter parts of
+// the program), so the search is:
+//   1. a feasible point: ω_n = 1, then a first guess from the peaks' scaling there (rate ∝ ω_n,
+//      ε and U ∝ ω_n²), then halving until feasible (stopping when the worst ratio peak/bound no
+//      longer improves: the limits are then unattainable);
+//   2. doubling until infeasible, then a fine geometric scan (ratio scan_ratio) from half that
+//      point upward until scan_span times the largest feasible grid point found is infeasible;
+//   3. TOMS 748 (boost::math::tools::toms748_solve) on g(ln ω_n) = max_i peak_i/bound_i − 1
+//      between the largest feasible grid point and the next one, until the bracket is
+//      log_tolerance wide; the result is its feasible end (every peak ≤ its bound).
+// Feasible windows narrower than one scan_ratio step, or beyond scan_span, can be missed. On a ζ
+// range, the fastest designs at `zeta_points` equally spaced ζ are compared and the best one's
+// neighbourhood refined by Brent's method (boost::math::tools::brent_find_minima, at most 12
+// iterations) on the settling time.
 #include "runtime/gain_design.hpp"
 #include "runtime/transient_peaks.hpp"
 
@@ -78,6 +85,8 @@ struct LimitSearch {
   double omega_min = 1e-3;  // rad/s: the search range of ω_n
   double omega_max = 1e3;
   double log_tolerance = 1e-7;  // final bracket width in ln ω_n (relative width in ω_n)
+  double scan_ratio = 1.0905077326652577;  // 2^(1/8)
+  double scan_span = 8;
   PeakOptions peaks;
 };
 

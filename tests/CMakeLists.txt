@@ -25,9 +25,50 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_ru
 # Gains from specifications (issue 3 item 4): damping/settling/overshoot, exact peaks, limit design.
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_gain_design_limits SOURCES test_runtime_gain_design_limits.cpp LIBS etalon_runtime)
 # Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
 etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_modal_design SOURCES test_runtime_modal_design.cpp LIBS etalon_runtime)
 etalon_test(test_symbolic_characteristic_polynomial SOURCES test_symbolic_characteristic_polynomial.cpp LIBS etalon_symbolic)
+# `etalon design` end to end: exit status, report and JSON file (test_runtime_gain_design_cli.cmake).
+function(etalon_design_cli name expect_rc)
+  cmake_parse_arguments(D "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" args "design;${D_ARGS}")
+  set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
+  if(D_OUTPUT)
+    list(APPEND defs "-DEXPECT_OUTPUT=${D_OUTPUT}")
+  endif()
+  if(D_JSON_CHECKS)
+    list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/design_cli_${name}.json"
+         "-DJSON_CHECKS=${D_JSON_CHECKS}")
+  endif()
+  add_test(NAME design_cli_${name}
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_cli.cmake)
+endfunction()
+set(design_predicted "predicted/settling_s=number|predicted/overshoot=number|predicted/peak_rate=number|predicted/peak_accel=number|predicted/peak_torque=number")
+etalon_design_cli(zeta_wn 0 ARGS --zeta 0.75 --wn 0.5 OUTPUT "p0 = 0.75, q0 = 0.25"
+                  JSON_CHECKS "p/0=0.75|p/1=0.0|p/3=0.0|q/0=0.25|q/2=0.0|${design_predicted}")
+etalon_design_cli(settling_overshoot 0 ARGS --settling 20 --band 5 --overshoot 5
+                  OUTPUT "settling \\(5 % band\\) 20 s, overshoot 5 %" JSON_CHECKS "${design_predicted}")
+etalon_design_cli(limits 0 ARGS --max-rate 0.3 --max-accel 0.05 --max-torque 0.5
+                  OUTPUT "binding peak_accel" JSON_CHECKS "binding=peak_accel|${design_predicted}")
+etalon_design_cli(limits_scenario_file 0
+                  ARGS --scenario ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_scenario.json
+                       --max-rate 0.8 --max-accel 0.6 --max-torque 8 --zeta-range 0.7,1.2 --zeta-points 3
+                  OUTPUT "program coning" JSON_CHECKS "scenario/algorithm=delta|${design_predicted}")
+etalon_design_cli(marginal_zeta 3 ARGS --zeta 0 --wn 1 OUTPUT "marginal")
+etalon_design_cli(unstable_overshoot 3 ARGS --settling 5 --overshoot 100 OUTPUT "marginal .* or unstable")
+etalon_design_cli(settling_faster_than_limits 4 ARGS --settling 5 --overshoot 5 --max-torque 0.5
+                  OUTPUT "unattainable.*closest attainable design at the same zeta settles in"
+                  JSON_CHECKS "closest/p/0=number")
+etalon_design_cli(limits_below_start 4 ARGS --max-rate 0.01 OUTPUT "unattainable.*closest attainable")
+etalon_design_cli(non_finite 2 ARGS --zeta 0.7 --wn nan OUTPUT "omega_n must be finite, got nan")
+etalon_design_cli(nothing_to_design 2 OUTPUT "nothing to design from")
+etalon_design_cli(bad_band 2 ARGS --settling 5 --overshoot 5 --band 100 OUTPUT "--band .* got 100")
+etalon_design_cli(bad_limit 2 ARGS --max-torque -1 OUTPUT "max torque must be > 0")
+etalon_design_cli(bad_scenario_value 2
+                  ARGS --zeta 1 --wn 1 --scenario ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_scenario_bad.json
+                  OUTPUT "key \"angle_deg\" must be a number, got \"big\"")
+etalon_design_cli(not_a_number nonzero ARGS --zeta 0.7 --wn abc OUTPUT "--wn")

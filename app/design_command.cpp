@@ -1,0 +1,334 @@
+#include "app/design_command.hpp"
+
+#include "app/design_scenario.hpp"
+#include "runtime/limit_design.hpp"
+#include "runtime/require.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace etalon::app {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct DesignOptions {
+  double zeta = 1, wn = 0, settling = 0, band_percent = 2, overshoot_percent = 0;
+  std::vector<double> zeta_range, wn_range;
+  int zeta_points = 9;
+  double max_rate = kInf, max_accel = kInf, max_torque = kInf;
+  std::string scenario_file, algorithm, program, json_path;
+  double angle_deg = 0;
+  std::vector<double> axis, rate_error, coning, inertia, disturbance;
+
+  CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_zeta_range, *o_zeta_points,
+      *o_max_rate, *o_max_accel, *o_max_torque, *o_algorithm, *o_angle, *o_axis, *o_rate_error,
+      *o_program, *o_coning, *o_inertia, *o_disturbance, *o_wn_range;
+
+  bool has(const CLI::Option* o) const { return o->count() > 0; }
+  bool has_limits() const { return has(o_max_rate) || has(o_max_accel) || has(o_max_torque); }
+};
+
+[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument(what); }
+
+Eigen::Vector3d vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+template <std::size_t N>
+std::array<double, N> array_of(const std::vector<double>& v) {
+  std::array<double, N> a{};
+  for (std::size_t i = 0; i < N; ++i) a[i] = v[i];
+  return a;
+}
+
+ScenarioSpec scenario_from(const DesignOptions& o) {
+  ScenarioSpec spec;
+  if (!o.scenario_file.empty()) read_scenario_file(o.scenario_file, spec);
+  if (o.has(o.o_algorithm)) spec.algorithm = parse_algorithm(o.algorithm);
+  if (o.has(o.o_angle)) spec.angle_deg = o.angle_deg;
+  if (o.has(o.o_axis)) spec.axis = vector3(o.axis);
+  if (o.has(o.o_rate_error)) spec.rate_error = vector3(o.rate_error);
+  if (o.has(o.o_coning)) {
+    spec.coning_parameters = array_of<6>(o.coning);
+    spec.coning = true;
+  }
+  if (o.has(o.o_program)) {
+    spec.coning = parse_program(o.program);
+    if (!spec.coning && o.has(o.o_coning))
+      bad("--coning sets a coning program's parameters, but --program is \"rest\"");
+  }
+  if (o.has(o.o_inertia)) spec.inertia = array_of<6>(o.inertia);
+  if (o.has(o.o_disturbance)) spec.disturbance = vector3(o.disturbance);
+  for (double x : spec.coning_parameters) require_finite(x, "coning parameter");
+  for (double x : spec.inertia) require_finite(x, "inertia entry");
+  return spec;
+}
+
+// Options that make no sense together are named rather than silently ignored.
+void reject(const DesignOptions& o, std::initializer_list<const CLI::Option*> options,
+            const std::string& because) {
+  for (const CLI::Option* opt : options)
+    if (o.has(opt)) bad(opt->get_name() + " cannot be combined with " + because);
+}
+
+std::string fmt(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+json figures_json(const GainDesign& d) {
+  const PredictedFigures& f = d.predicted;
+  return {{"p", {d.gains.p0(), 0.0, 0.0, 0.0}},
+          {"q", {d.gains.q0(), 0.0, 0.0, 0.0}},
+          {"predicted",
+           {{"settling_s", f.settling_s},
+            {"overshoot", f.overshoot},
+            {"peak_rate", f.peak_rate},
+            {"peak_accel", f.peak_accel},
+            {"peak_torque", f.peak_torque}}},
+          {"zeta", d.damping.zeta},
+          {"omega_n", d.damping.omega_n},
+          {"regime", to_string(d.gains.regime())},
+          {"band", d.band},
+          {"peak_times_s",
+           {{"rate", d.peaks.rate.t}, {"accel", d.peaks.accel.t}, {"torque", d.peaks.torque.t}}},
+          {"horizon_s", d.peaks.horizon}};
+}
+
+json limits_json(const Limits& l) {
+  json j = json::object();
+  if (std::isfinite(l.max_rate)) j["max_rate"] = l.max_rate;
+  if (std::isfinite(l.max_accel)) j["max_accel"] = l.max_accel;
+  if (std::isfinite(l.max_torque)) j["max_torque"] = l.max_torque;
+  return j;
+}
+
+json scenario_json(const ScenarioSpec& s) {
+  const Eigen::Quaterniond& q = s.program_attitude;
+  return {{"algorithm", algorithm_name(s.algorithm)},
+          {"equations", equations(s.algorithm)},
+          {"angle_deg", s.angle_deg},
+          {"axis", {s.axis[0], s.axis[1], s.axis[2]}},
+          {"rate_error", {s.rate_error[0], s.rate_error[1], s.rate_error[2]}},
+          {"inertia", s.inertia},
+          {"disturbance", {s.disturbance[0], s.disturbance[1], s.disturbance[2]}},
+          {"program", s.coning ? "coning" : "rest"},
+          {"coning", s.coning_parameters},
+          {"program_attitude", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+void write_json(const std::string& path, const json& j) {
+  std::ofstream out(path);
+  if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + path + "'");
+}
+
+void print_design(const std::string& mode, const ScenarioSpec& spec, const GainDesign& d,
+                  const Limits& limits) {
+  const PredictedFigures& f = d.predicted;
+  std::printf("design:    %s\n", mode.c_str());
+  std::printf("scenario:  %s\n", describe(spec).c_str());
+  std::printf("gains:     p0 = %.10g, q0 = %.10g  (p = [p0, 0, 0, 0], q = [q0, 0, 0, 0])\n",
+              d.gains.p0(), d.gains.q0());
+  std::printf("           zeta %s, omega_n %s rad/s, %s\n", fmt(d.damping.zeta).c_str(),
+              fmt(d.damping.omega_n).c_str(), to_string(d.gains.regime()));
+  std::printf("predicted: settling (%s %% band) %s s, overshoot %s %%\n",
+              fmt(100 * d.band).c_str(), fmt(f.settling_s).c_str(),
+              fmt(100 * f.overshoot).c_str());
+  auto peak = [&](const char* name, const Peak& p, const char* unit, double bound) {
+    std::printf("           peak %-12s %-12s %-8s at t = %s s%s\n", name, fmt(p.value).c_str(), unit,
+                fmt(p.t).c_str(),
+                std::isfinite(bound) ? ("   (limit " + fmt(bound) + ")").c_str() : "");
+  };
+  peak("rate error", d.peaks.rate, "rad/s", limits.max_rate);
+  peak("|eps_X|", d.peaks.accel, "rad/s^2", limits.max_accel);
+  peak("|U_X|", d.peaks.torque, "N m", limits.max_torque);
+  std::printf("           (exact transient over [0, %s] s, %zu samples + Brent refinement)\n",
+              fmt(d.peaks.horizon).c_str(), d.peaks.samples);
+  if (!limits_json(limits).empty())
+    std::printf("limits:    met; binding %s (peak/limit %s)\n", binding_limit(f, limits),
+                fmt(limit_ratio(f, limits)).c_str());
+}
+
+int run_design(const DesignOptions& o) {
+  const ScenarioSpec spec = scenario_from(o);
+  const DesignScenario scenario = build_scenario(spec);
+  const PeakOptions peaks = peak_options(spec);
+
+  require_finite(o.band_percent, "--band");
+  if (!(o.band_percent > 0 && o.band_percent < 100))
+    bad("--band must be a percentage in (0, 100) (2 or 5 are the usual criteria), got " +
+        format_number(o.band_percent));
+  const double band = o.band_percent / 100;
+  const Limits limits{o.max_rate, o.max_accel, o.max_torque};
+  require_limits(limits, false);
+
+  LimitSearch search;
+  search.peaks = peaks;
+  if (o.has(o.o_wn_range)) {
+    search.omega_min = o.wn_range[0];
+    search.omega_max = o.wn_range[1];
+  }
+  if (o.has(o.o_overshoot)) {
+    require_finite(o.overshoot_percent, "--overshoot");
+    if (o.overshoot_percent < 0)
+      bad("--overshoot must be >= 0 %, got " + format_number(o.overshoot_percent));
+    if (o.overshoot_percent >= 100)
+      throw UnstableRequest("--overshoot " + format_number(o.overshoot_percent) +
+                            " % (>= 100 %) is only reached by a marginal (zeta = 0) or unstable "
+                            "(zeta < 0) loop");
+  }
+
+  std::string mode;
+  GainDesign design = [&]() -> GainDesign {
+    if (o.has(o.o_wn)) {
+      if (!o.has(o.o_zeta)) bad("--wn needs --zeta (the damping ratio)");
+      reject(o, {o.o_settling, o.o_overshoot, o.o_zeta_range, o.o_zeta_points}, "--zeta/--wn");
+      mode = "from damping ratio and natural frequency";
+      return predict(gains_from_damping(o.zeta, o.wn), scenario, band, peaks);
+    }
+    if (o.has(o.o_settling)) {
+      reject(o, {o.o_zeta_range, o.o_zeta_points}, "--settling");
+      if (o.has(o.o_zeta) == o.has(o.o_overshoot))
+        bad("--settling needs exactly one of --overshoot PCT or --zeta Z");
+      if (o.has(o.o_zeta)) {
+        mode = "from settling time and damping ratio";
+        return predict(gains_for_settling(o.settling, band, o.zeta), scenario, band, peaks);
+      }
+      mode = "from settling time and overshoot";
+      return predict(gains_for_settling_and_overshoot(o.settling, band, o.overshoot_percent / 100),
+                     scenario, band, peaks);
+    }
+    if (o.has_limits()) {
+      if (o.has(o.o_zeta) + o.has(o.o_overshoot) + o.has(o.o_zeta_range) > 1)
+        bad("with limits, give at most one of --zeta, --overshoot, --zeta-range");
+      if (o.has(o.o_zeta_points) && !o.has(o.o_zeta_range))
+        bad("--zeta-points needs --zeta-range");
+      double lo = 1, hi = 1;
+      if (o.has(o.o_zeta)) lo = hi = o.zeta;
+      if (o.has(o.o_overshoot)) lo = hi = damping_for_overshoot(o.overshoot_percent / 100);
+      if (o.has(o.o_zeta_range)) lo = o.zeta_range[0], hi = o.zeta_range[1];
+      search.zeta_min = lo;
+      search.zeta_max = hi;
+      search.zeta_points = o.zeta_points;
+      mode = lo == hi ? "fastest settling within the limits, zeta fixed at " + fmt(lo)
+                      : "fastest settling within the limits, zeta in [" + fmt(lo) + ", " +
+                            fmt(hi) + "] (" + std::to_string(o.zeta_points) + " points + Brent)";
+      return fastest_within_limits(scenario, limits, band, search);
+    }
+    bad("nothing to design from: give --zeta Z --wn W, or --settling T with --overshoot PCT or "
+        "--zeta Z, or limits (--max-rate, --max-accel, --max-torque)");
+  }();
+  if (o.has_limits() && (o.has(o.o_wn) || o.has(o.o_settling))) {
+    require_within_limits(design, scenario, limits, search);
+    mode += ", checked against the limits";
+  }
+
+  print_design(mode, spec, design, limits);
+  if (!o.json_path.empty()) {
+    json j = figures_json(design);
+    j["mode"] = mode;
+    j["scenario"] = scenario_json(spec);
+    j["limits"] = limits_json(limits);
+    if (!limits_json(limits).empty()) j["binding"] = binding_limit(design.predicted, limits);
+    write_json(o.json_path, j);
+  }
+  return 0;
+}
+
+int run_and_report(const DesignOptions& o) {
+  try {
+    return run_design(o);
+  } catch (const UnattainableSpecification& e) {
+    std::fprintf(stderr, "etalon design: unattainable specification: %s\n", e.what());
+    const GainDesign& c = e.closest();
+    std::fprintf(stderr,
+                 "etalon design: closest attainable: p0 = %.10g, q0 = %.10g; %s\n",
+                 c.gains.p0(), c.gains.q0(), describe(c).c_str());
+    if (!o.json_path.empty()) {
+      try {
+        write_json(o.json_path, {{"error", std::string("unattainable specification: ") + e.what()},
+                                 {"closest", figures_json(c)}});
+      } catch (const std::exception& w) {
+        std::fprintf(stderr, "etalon design: %s\n", w.what());
+      }
+    }
+    return kDesignUnattainable;
+  } catch (const UnstableRequest& e) {
+    std::fprintf(stderr, "etalon design: %s\n", e.what());
+    return kDesignUnstable;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "etalon design: %s\n", e.what());
+    return kDesignBadInput;
+  }
+}
+
+}  // namespace
+
+CLI::App* add_design_command(CLI::App& app) {
+  auto o = std::make_shared<DesignOptions>();
+  CLI::App* d = app.add_subcommand(
+      "design", "scalar gains p0, q0 from damping, settling/overshoot or peak limits");
+  d->footer(
+      "Settling time and overshoot are those of the canonical response (attitude error, no rate "
+      "error):\nT_s = last time |mu(t)| = band*|mu(0)|, overshoot = max -<mu(t), mu(0)>/|mu(0)|^2, "
+      "both exact.\nPeaks are along the exact transient of the scenario. Exit status: 0 designed, "
+      "2 bad input,\n3 marginal/unstable request, 4 unattainable (closest figures printed).\n"
+      "Negative vector values: --rate-error=-0.01,0.02,0");
+  o->o_zeta = d->add_option("--zeta", o->zeta, "damping ratio (> 0)");
+  o->o_wn = d->add_option("--wn", o->wn, "natural frequency omega_n, rad/s (> 0), with --zeta");
+  o->o_settling = d->add_option("--settling", o->settling, "settling time T_s, s");
+  d->add_option("--band", o->band_percent, "settling band, % of |mu(0)| (2 or 5; default 2)");
+  o->o_overshoot = d->add_option("--overshoot", o->overshoot_percent, "maximum overshoot, % (< 100)");
+  o->o_max_rate = d->add_option("--max-rate", o->max_rate, "bound on the peak |rate error|, rad/s");
+  o->o_max_accel = d->add_option("--max-accel", o->max_accel, "bound on the peak |eps_X|, rad/s^2");
+  o->o_max_torque = d->add_option("--max-torque", o->max_torque, "bound on the peak |U_X|, N m");
+  o->o_zeta_range = d->add_option("--zeta-range", o->zeta_range, "LO,HI: search zeta in [LO, HI]")
+                        ->delimiter(',')
+                        ->expected(2);
+  o->o_zeta_points = d->add_option("--zeta-points", o->zeta_points, "zeta grid points (default 9)")
+                         ->check(CLI::Range(2, 1000));
+  o->o_wn_range = d->add_option("--wn-range", o->wn_range,
+                                "MIN,MAX: omega_n search range, rad/s (default 0.001,1000)")
+                      ->delimiter(',')
+                      ->expected(2);
+  d->add_option("--scenario", o->scenario_file, "JSON scenario file (app/design_scenario.hpp)");
+  o->o_algorithm = d->add_option("--algorithm", o->algorithm, "delta (5.1)-(5.6) | Delta (5.7)-(5.12) (default Delta)");
+  o->o_angle = d->add_option("--angle", o->angle_deg, "initial error angle, deg (default 120)");
+  o->o_axis = d->add_option("--axis", o->axis, "X,Y,Z initial error axis (default 1,-2,0.5)")
+                  ->delimiter(',')
+                  ->expected(3);
+  o->o_rate_error = d->add_option("--rate-error", o->rate_error,
+                                  "X,Y,Z initial rate error, rad/s, body axes (default 0.01,-0.02,0.015)")
+                        ->delimiter(',')
+                        ->expected(3);
+  o->o_program = d->add_option("--program", o->program, "rest | coning (default rest)");
+  o->o_coning = d->add_option("--coning", o->coning,
+                              "A1,B1,W1,A2,B2,W2: theta_j = A t + B sin(W t) (default 0.3,0.2,1.3,0.05,0.4,0.9)")
+                    ->delimiter(',')
+                    ->expected(6);
+  o->o_inertia = d->add_option("--inertia", o->inertia,
+                               "J11,J22,J33,J12,J13,J23, kg m^2 (default 12,9,7,0.8,-0.5,0.3)")
+                     ->delimiter(',')
+                     ->expected(6);
+  o->o_disturbance = d->add_option("--disturbance", o->disturbance,
+                                   "M1,M2,M3 constant external torque, N m (compensated)")
+                         ->delimiter(',')
+                         ->expected(3);
+  d->add_option("--json", o->json_path, "write the design as JSON");
+  d->callback([o] {
+    if (const int status = run_and_report(*o)) throw CLI::RuntimeError(status);
+  });
+  return d;
+}
+
+}  // namespace etalon::app

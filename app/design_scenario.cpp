@@ -1,0 +1,206 @@
+#include "app/design_scenario.hpp"
+
+#include "runtime/coning_program.hpp"
+#include "runtime/quaternion.hpp"
+#include "runtime/require.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace etalon::app {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+class FileError {
+ public:
+  explicit FileError(const std::string& path) : path_(path) {}
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument("scenario file '" + path_ + "': " + what);
+  }
+  [[noreturn]] void bad_value(const std::string& key, const json& value,
+                              const std::string& expected) const {
+    fail("key \"" + key + "\" must be " + expected + ", got " + value.dump());
+  }
+
+  double number(const std::string& key, const json& value) const {
+    if (!value.is_number()) bad_value(key, value, "a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) bad_value(key, value, "a finite number");
+    return x;
+  }
+
+  template <std::size_t N>
+  std::array<double, N> numbers(const std::string& key, const json& value) const {
+    const std::string expected = "an array of " + std::to_string(N) + " finite numbers";
+    if (!value.is_array() || value.size() != N) bad_value(key, value, expected);
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) {
+      if (!value[i].is_number() || !std::isfinite(value[i].get<double>()))
+        bad_value(key, value, expected);
+      out[i] = value[i].get<double>();
+    }
+    return out;
+  }
+
+  Eigen::Vector3d vector(const std::string& key, const json& value) const {
+    const auto a = numbers<3>(key, value);
+    return {a[0], a[1], a[2]};
+  }
+
+  std::string text(const std::string& key, const json& value) const {
+    if (!value.is_string()) bad_value(key, value, "a string");
+    return value.get<std::string>();
+  }
+
+ private:
+  std::string path_;
+};
+
+std::string fmt(double x) { return format_number(x); }
+
+}  // namespace
+
+Algorithm parse_algorithm(const std::string& name) {
+  if (name == "delta") return Algorithm::delta_5_1_5_6;
+  if (name == "Delta") return Algorithm::Delta_5_7_5_12;
+  throw std::invalid_argument("algorithm must be \"delta\" ((5.1)-(5.6)) or \"Delta\" "
+                              "((5.7)-(5.12)), got \"" + name + "\"");
+}
+
+const char* algorithm_name(Algorithm algorithm) {
+  return algorithm == Algorithm::delta_5_1_5_6 ? "delta" : "Delta";
+}
+
+bool parse_program(const std::string& name) {
+  if (name == "rest") return false;
+  if (name == "coning") return true;
+  throw std::invalid_argument("program must be \"rest\" or \"coning\", got \"" + name + "\"");
+}
+
+void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
+  const FileError err(path);
+  std::ifstream in(path);
+  if (!in) err.fail("cannot be read");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    err.fail(std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) err.fail("must hold a JSON object, got " + j.dump());
+  for (const auto& [key, value] : j.items()) {
+    if (key == "algorithm") {
+      try {
+        spec.algorithm = parse_algorithm(err.text(key, value));
+      } catch (const std::invalid_argument&) {
+        err.bad_value(key, value, "\"delta\" or \"Delta\"");
+      }
+    } else if (key == "angle_deg") {
+      spec.angle_deg = err.number(key, value);
+    } else if (key == "axis") {
+      spec.axis = err.vector(key, value);
+    } else if (key == "rate_error") {
+      spec.rate_error = err.vector(key, value);
+    } else if (key == "inertia") {
+      spec.inertia = err.numbers<6>(key, value);
+    } else if (key == "disturbance") {
+      spec.disturbance = err.vector(key, value);
+    } else if (key == "program") {
+      const std::string name = err.text(key, value);
+      if (name != "rest" && name != "coning") err.bad_value(key, value, "\"rest\" or \"coning\"");
+      spec.coning = name == "coning";
+    } else if (key == "coning") {
+      spec.coning_parameters = err.numbers<6>(key, value);
+    } else if (key == "program_attitude") {
+      const auto q = err.numbers<4>(key, value);
+      spec.program_attitude = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      if (std::abs(spec.program_attitude.norm() - 1) > unit_quaternion_tolerance)
+        err.bad_value(key, value, "a unit quaternion (scalar first)");
+    } else {
+      err.fail("unknown key \"" + key +
+               "\" (known: algorithm, angle_deg, axis, rate_error, inertia, disturbance, "
+               "program, coning, program_attitude)");
+    }
+  }
+}
+
+DesignScenario build_scenario(const ScenarioSpec& spec) {
+  require_finite(spec.angle_deg, "initial error angle");
+  require_finite(spec.axis, "error axis");
+  require_finite(spec.rate_error, "rate error");
+  require_finite(spec.disturbance, "disturbance");
+  if (spec.angle_deg != 0 && spec.axis.norm() == 0)
+    throw std::invalid_argument("error axis must be non-zero for an error angle of " +
+                                fmt(spec.angle_deg) + " deg");
+  require_unit(spec.program_attitude, "program attitude");
+  const auto& J = spec.inertia;
+  Eigen::Matrix3d m;
+  m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+  const InertiaTensor inertia(m);
+
+  std::shared_ptr<const ProgramMotion> program;
+  if (spec.coning) {
+    const auto& c = spec.coning_parameters;
+    program = std::make_shared<ConingProgram>(spec.program_attitude, ConingAngle{c[0], c[1], c[2]},
+                                              ConingAngle{c[3], c[4], c[5]});
+  } else {
+    program = std::make_shared<RestProgram>(spec.program_attitude);
+  }
+  const ProgramSample p0 = program->at(0);
+  const Eigen::Vector3d axis =
+      spec.axis.norm() > 0 ? Eigen::Vector3d(spec.axis.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Quaterniond nu(Eigen::AngleAxisd(spec.angle_deg * kPi / 180, axis));
+  const Eigen::Quaterniond lambda0 = (p0.lambda * nu).normalized();
+  const Eigen::Vector3d program_rate =
+      spec.algorithm == Algorithm::delta_5_1_5_6
+          ? p0.omega_z
+          : Eigen::Vector3d((nu.conjugate() * pure(p0.omega_z) * nu).vec());
+  ExternalTorque disturbance;
+  if (!spec.disturbance.isZero())
+    disturbance = [M = spec.disturbance](double, const Eigen::Quaterniond&,
+                                         const Eigen::Vector3d&) { return M; };
+  return {spec.algorithm, inertia, program, {lambda0, program_rate + spec.rate_error},
+          disturbance};
+}
+
+PeakOptions peak_options(const ScenarioSpec& spec) {
+  PeakOptions o;
+  if (!spec.coning) return o;
+  const auto& c = spec.coning_parameters;
+  double fastest = 0;
+  for (int k = 0; k < 2; ++k) {
+    const double a = c[3 * k], b = c[3 * k + 1], w = c[3 * k + 2];
+    fastest = std::max({fastest, std::abs(w), std::abs(a) + std::abs(b * w)});
+  }
+  if (fastest > 0) o.max_step = 1.0 / fastest;
+  return o;
+}
+
+std::string describe(const ScenarioSpec& s) {
+  const auto& J = s.inertia;
+  const auto& c = s.coning_parameters;
+  std::string out = std::string("algorithm ") + algorithm_name(s.algorithm) + " " +
+                    equations(s.algorithm) + ", error " + fmt(s.angle_deg) + " deg about (" +
+                    fmt(s.axis[0]) + ", " + fmt(s.axis[1]) + ", " + fmt(s.axis[2]) +
+                    "), rate error (" + fmt(s.rate_error[0]) + ", " + fmt(s.rate_error[1]) + ", " +
+                    fmt(s.rate_error[2]) + ") rad/s, program ";
+  out += s.coning ? "coning (" + fmt(c[0]) + ", " + fmt(c[1]) + ", " + fmt(c[2]) + "; " +
+                        fmt(c[3]) + ", " + fmt(c[4]) + ", " + fmt(c[5]) + ")"
+                  : std::string("rest");
+  out += ", J (" + fmt(J[0]) + ", " + fmt(J[1]) + ", " + fmt(J[2]) + "; " + fmt(J[3]) + ", " +
+         fmt(J[4]) + ", " + fmt(J[5]) + ") kg m^2";
+  if (!s.disturbance.isZero())
+    out += ", disturbance (" + fmt(s.disturbance[0]) + ", " + fmt(s.disturbance[1]) + ", " +
+           fmt(s.disturbance[2]) + ") N m";
+  return out;
+}
+
+}  // namespace etalon::app

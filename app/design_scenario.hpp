@@ -1,0 +1,59 @@
+#pragma once
+// The scenario `etalon design` evaluates peaks on: its built-in default, its JSON file form and
+// its conversion to the runtime's DesignScenario.
+//
+// JSON scenario file (every key optional, defaults below; any other key is an error):
+//   {"algorithm": "delta" | "Delta",
+//    "angle_deg": 120,                        initial error angle φ, degrees
+//    "axis": [1, -2, 0.5],                    error axis (program axes), normalized, non-zero
+//    "rate_error": [0.01, -0.02, 0.015],      initial rate error, rad/s, body axes, in the
+//                                             algorithm's sense (δω_X(0) or Δω_X(0))
+//    "inertia": [12, 9, 7, 0.8, -0.5, 0.3],   J11 J22 J33 J12 J13 J23, kg m²
+//    "disturbance": [0, 0, 0],                constant external torque M_X, N m (compensated)
+//    "program": "rest" | "coning",
+//    "coning": [0.3, 0.2, 1.3, 0.05, 0.4, 0.9],   θ1 rate, amplitude, frequency; θ2 the same
+//    "program_attitude": [1, 0, 0, 0]}        λ°(0), unit, scalar first
+// The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
+// ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
+#include "runtime/transient_peaks.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <string>
+
+namespace etalon::app {
+
+struct ScenarioSpec {
+  Algorithm algorithm = Algorithm::Delta_5_7_5_12;
+  double angle_deg = 120;
+  Eigen::Vector3d axis{1, -2, 0.5};
+  Eigen::Vector3d rate_error{0.01, -0.02, 0.015};
+  std::array<double, 6> inertia{12, 9, 7, 0.8, -0.5, 0.3};
+  Eigen::Vector3d disturbance = Eigen::Vector3d::Zero();
+  bool coning = false;
+  std::array<double, 6> coning_parameters{0.3, 0.2, 1.3, 0.05, 0.4, 0.9};
+  Eigen::Quaterniond program_attitude = Eigen::Quaterniond::Identity();
+};
+
+// "delta" → (5.1)-(5.6), "Delta" → (5.7)-(5.12); std::invalid_argument naming the value otherwise.
+Algorithm parse_algorithm(const std::string& name);
+const char* algorithm_name(Algorithm algorithm);  // "delta" / "Delta"
+// "rest" → false, "coning" → true.
+bool parse_program(const std::string& name);
+
+// Reads the file over `spec` (keys absent from the file keep spec's values). Throws
+// std::invalid_argument naming the file and the bad key or value: unreadable file, invalid JSON,
+// not an object, unknown key, wrong type or length, non-finite number.
+void read_scenario_file(const std::string& path, ScenarioSpec& spec);
+
+// The runtime scenario; std::invalid_argument for a zero axis with φ ≠ 0, a non-unit program
+// attitude, non-finite values or an inertia tensor that is not symmetric positive definite.
+DesignScenario build_scenario(const ScenarioSpec& spec);
+// Peak sampling for the program: max_step = 1 / (the coning angles' largest rate or frequency).
+PeakOptions peak_options(const ScenarioSpec& spec);
+// One line for the report.
+std::string describe(const ScenarioSpec& spec);
+
+}  // namespace etalon::app
