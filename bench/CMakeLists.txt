@@ -1,1 +1,3 @@
-# Google Benchmark figures.
+# Google Benchmark figures: speed targets are reported here, never asserted in tests.
+add_executable(bench_kernels bench_kernels.cpp)
+target_link_libraries(bench_kernels PRIVATE etalon_generated benchmark::benchmark)

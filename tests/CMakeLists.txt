@@ -14,6 +14,31 @@ etalon_test(test_symbolic_codegen SOURCES test_symbolic_codegen.cpp LIBS etalon_
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
+
+# The etalon command end to end: exit status, output and JSON (test_runtime_gain_design_cli.cmake).
+function(etalon_cli name expect_rc)
+  cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" args "${C_ARGS}")
+  set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
+  if(C_OUTPUT)
+    list(APPEND defs "-DEXPECT_OUTPUT=${C_OUTPUT}")
+  endif()
+  if(C_JSON_CHECKS)
+    list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}.json" "-DJSON_CHECKS=${C_JSON_CHECKS}")
+  endif()
+  add_test(NAME cli_${name}
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_cli.cmake)
+endfunction()
+etalon_cli(verify 0 ARGS verify --witness-points 4 OUTPUT "every law proved"
+  JSON_CHECKS "laws/0/id=law_5_1_5_6|laws/0/equations=(5.1)-(5.6)|laws/0/reference_form=(1.3)|laws/0/proved=ON|laws/0/witness_points=4|laws/1/id=law_5_7_5_12|laws/1/reference_form=(1.4)|laws/1/proved=ON|laws/1/seconds=number")
+etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)'")
+etalon_cli(verify_bad_witness_points nonzero ARGS verify --witness-points 0 OUTPUT "witness-points")
+etalon_cli(errata 0 ARGS errata OUTPUT "agrees with the derivation")
+etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
+etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
+  OUTPUT "every case within tolerance"
+  JSON_CHECKS "cases/0/law=delta_5_1_5_6|cases/0/regime=underdamped|cases/0/max_mu_error=number|cases/0/steps=number|cases/0/duration_s=number|cases/5/law=Delta_5_7_5_12|cases/5/equations=(5.7)-(5.12)|cases/5/regime=overdamped")
+etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_runtime)
