@@ -6,3 +6,5 @@ target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DI
 # etalon design (issue 3): scalar gains from specifications.
 target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
 target_link_libraries(etalon PRIVATE etalon_runtime)
+# etalon roots (issue 3): quaternion gains — roots of (3.9), stability tests, eigenvalues.
+target_sources(etalon PRIVATE roots_command.cpp)

@@ -4,8 +4,10 @@
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--json FILE] [--csv DIR] [--duration S]        Simbody vs exact transient
+//   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/design_command.hpp"
+#include "app/roots_command.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
@@ -150,6 +152,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
 
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
+  etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
 
   try {
     app.parse(argc, argv);

@@ -51,12 +51,6 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_ru
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_gain_design_limits SOURCES test_runtime_gain_design_limits.cpp LIBS etalon_runtime)
-# Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
-etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_modal_design SOURCES test_runtime_modal_design.cpp LIBS etalon_runtime)
-etalon_test(test_symbolic_characteristic_polynomial SOURCES test_symbolic_characteristic_polynomial.cpp LIBS etalon_symbolic)
 # `etalon design` end to end: exit status, report and JSON file (test_runtime_gain_design_cli.cmake).
 function(etalon_design_cli name expect_rc)
   cmake_parse_arguments(D "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
@@ -97,3 +91,20 @@ etalon_design_cli(bad_scenario_value 2
                   ARGS --zeta 1 --wn 1 --scenario ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_scenario_bad.json
                   OUTPUT "key \"angle_deg\" must be a number, got \"big\"")
 etalon_design_cli(not_a_number nonzero ARGS --zeta 0.7 --wn abc OUTPUT "--wn")
+# Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
+etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_modal_design SOURCES test_runtime_modal_design.cpp LIBS etalon_runtime)
+etalon_test(test_symbolic_characteristic_polynomial SOURCES test_symbolic_characteristic_polynomial.cpp LIBS etalon_symbolic)
+# `etalon roots` end to end: a stable, an unstable and a repeated-root pair exit 0; malformed input exits 2.
+etalon_cli(roots_stable 0 ARGS roots --p 2,0.5,-0.3,0.1 --q 1.5,0.2,0.4,-0.6 OUTPUT "verdict: stable"
+  JSON_CHECKS "stable=ON|tests/roots=ON|tests/routh_hurwitz=ON|tests/sufficient_3_15=ON|roots/1/3=number|eigenvalues/7/0=number|eigenvalues/7/1=number")
+etalon_cli(roots_unstable 0 ARGS roots --p -0.5,1,0,0 --q 1,0,0.3,0 OUTPUT "verdict: not stable"
+  JSON_CHECKS "stable=OFF|tests/roots=OFF|tests/routh_hurwitz=OFF|tests/sufficient_3_15=OFF|roots/0/0=number")
+etalon_cli(roots_repeated 0 ARGS roots --p 1,2,0,0 --q -0.5,1,1,0 OUTPUT "repeated"
+  JSON_CHECKS "root_structure=repeated|roots/0/0=-0.5|roots/1/3=0.5|stable=ON")
+etalon_cli(roots_malformed 2 ARGS roots --p 1,x,3,4 --q 1,0,0,0 OUTPUT "--p component 1 'x' is not a number")
+etalon_cli(roots_not_finite 2 ARGS roots --p 1,0,0,0 --q 1,0,inf,0 OUTPUT "--q component 2 must be finite, got 'inf'")
+etalon_cli(roots_three_numbers 2 ARGS roots --p 1,0,0 --q 1,0,0,0 OUTPUT "--p needs 4 comma-separated numbers")
+etalon_cli(roots_missing_q nonzero ARGS roots --p 1,0,0,0 OUTPUT "--q is required")
