@@ -308,7 +308,8 @@ CLI::App* add_design_command(CLI::App& app) {
                   ->delimiter(',')
                   ->expected(3);
   o->o_rate_error = d->add_option("--rate-error", o->rate_error,
-                                  "X,Y,Z initial rate error, rad/s, body axes (default 0.01,-0.02,0.015)")
+                                  "X,Y,Z initial rate error, rad/s, body axes, the algorithm's own (delta: "
+                                  "omega_X - omega_Z; Delta: relative rate) (default 0.01,-0.02,0.015)")
                         ->delimiter(',')
                         ->expected(3);
   o->o_program = d->add_option("--program", o->program, "rest | coning (default rest)");

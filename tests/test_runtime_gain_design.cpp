@@ -148,8 +148,9 @@ BOOST_AUTO_TEST_CASE(designed_settling_and_overshoot_hold_in_simulation) {
     }
     BOOST_TEST_MESSAGE(equations(a) << ": designed T_s " << ts << " s, overshoot " << os
                                     << "; simulated: last sample outside the band " << last_outside
-                                    << " s, |mu(T_s)|/|mu0| " << at_ts << ", max after T_s "
-                                    << max_after << ", overshoot " << sim_overshoot);
+                                    << " s, |mu(T_s)|/|mu0| - band " << at_ts - band
+                                    << ", max after T_s " << max_after << ", overshoot - designed "
+                                    << sim_overshoot - os);
     BOOST_TEST(last_outside > ts - h - 1e-9);
     BOOST_TEST(max_after <= band * (1 + 1e-8));
     BOOST_TEST(at_ts == band, boost::test_tools::tolerance(1e-7));

@@ -65,7 +65,9 @@ BOOST_AUTO_TEST_CASE(fastest_design_sits_on_the_binding_limit_and_simulation_agr
                                                   << s.torque << " (predicted "
                                                   << d.predicted.peak_rate << ", "
                                                   << d.predicted.peak_accel << ", "
-                                                  << d.predicted.peak_torque << ")");
+                                                  << d.predicted.peak_torque
+                                                  << "); simulated peak/limit - 1 = "
+                                                  << limit_ratio(simulated, kLimits) - 1);
     BOOST_TEST(limit_ratio(simulated, kLimits) <= 1 + 2e-7);
     BOOST_TEST(limit_ratio(simulated, kLimits) >= 1 - 2e-6);
   }
