@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -41,14 +42,17 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
   std::printf("%-14s %-14s %-6s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "L1",
               "algebraic", "witness", "derivation", "seconds");
   for (const symbolic::Law* l : selected_laws(law)) {
+    const auto start = std::chrono::steady_clock::now();
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
     bool agrees = true;
     for (const auto& e : symbolic::compare_with_derivation(*l)) agrees = agrees && e.agrees;
+    const double seconds =   // proof and derivation together
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && r.euler_gives_eps && agrees;
     std::printf("%-14s %-14s %-6s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
                 r.equations.c_str(), r.reference_form.c_str(), r.euler_gives_eps ? "holds" : "FAILS",
                 r.residual_reduces_to_zero ? "zero" : "NONZERO", r.witness_points - r.witness_nonzero,
-                r.witness_points, agrees ? "= printed" : "differs", r.seconds);
+                r.witness_points, agrees ? "= printed" : "differs", seconds);
     laws.push_back({{"id", r.law_id},
                     {"equations", r.equations},
                     {"reference_form", r.reference_form},
@@ -58,7 +62,7 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
                     {"euler_gives_eps", r.euler_gives_eps},
                     {"nonzero_components", r.nonzero_components},
                     {"derivation_equals_printed", agrees},
-                    {"seconds", r.seconds}});
+                    {"seconds", seconds}});
   }
   if (!json_path.empty()) write_json(json_path, {{"laws", laws}});
   std::printf("%s\n", ok ? "verify: every law proved" : "verify: FAILED");
@@ -67,10 +71,10 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
 
 int run_errata(const std::string& json_path) {
   json entries = json::array();
-  std::printf("%-14s %-14s %-12s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
+  std::printf("%-14s %-14s %-15s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
   for (const symbolic::Law* l : symbolic::law_catalogue())
     for (const auto& e : symbolic::compare_with_derivation(*l)) {
-      std::printf("%-14s %-14s %-12s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
+      std::printf("%-14s %-14s %-15s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
                   e.quantity.c_str(), e.equation.c_str(),
                   e.agrees ? "agrees with the derivation" : ("erratum: printed - derived = " + e.difference).c_str());
       entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},

@@ -30,6 +30,9 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law) {
   };
   compare("s_dot", out.s_dot, d.s_dot);
   compare("omega0_dot", out.omega0_dot, d.omega0_dot);
+  const Vec3 program = law.reference_form().program_acceleration(b);
+  for (int i = 0; i < 3; ++i)
+    compare("stabilizing[" + std::to_string(i) + "]", out.stabilizing[i], d.eps_x[i] - program[i]);
   for (int i = 0; i < 3; ++i) compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], d.eps_x[i]);
   return entries;
 }

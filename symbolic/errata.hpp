@@ -1,6 +1,7 @@
 #pragma once
 // The errata report: each printed formula of a law, flattened, against the law derived from its
-// reference form (derivation.hpp); a difference that does not vanish on the unit spheres is an erratum.
+// reference form (derivation.hpp) — ṡ, ω̇0, the stabilizing acceleration (derived ε_X less the
+// program's share (2.7)/(2.8)) and ε_X; a difference that does not vanish on the unit spheres is an erratum.
 #include "symbolic/law.hpp"
 
 #include <string>
@@ -10,7 +11,7 @@ namespace etalon::symbolic {
 
 struct ErrataEntry {
   std::string law_id, equations;
-  std::string quantity;     // "s_dot", "omega0_dot", "eps_x[1]", ...
+  std::string quantity;     // "s_dot", "omega0_dot", "stabilizing[0]", "eps_x[1]", ...
   std::string equation;     // the printed equation the quantity comes from, e.g. "(5.11)"
   bool agrees = false;
   std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees)

@@ -12,6 +12,7 @@ namespace etalon::symbolic {
 
 // The step symbols of a law's outputs.
 struct LawOutputs {
+  Vec3 stabilizing; // δε_X or Δε_X, the stabilizing acceleration
   Vec3 eps_x;       // ε_X, the required absolute angular acceleration
   Vec3 torque;      // U_X
   ex s_dot;         // ṡ

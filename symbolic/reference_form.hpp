@@ -20,6 +20,8 @@ class ReferenceForm {
   Quat unit_error(const ControlledBody& b) const;
   // The variable of the form: N = ν/s or N* = ν*/s.
   Quat variable(const ControlledBody& b) const { return ex(1) / b.s * unit_error(b); }
+  // The program's share of ε_X: ε_Z° (2.7) for (1.3), ν̄*∘ε_Z°∘ν* (2.8) for (1.4), as Hamilton products.
+  Vec3 program_acceleration(const ControlledBody& b) const;
   // Left-hand side of the form for N, Ṅ, N̈ and quaternion gains p, q (scalar gains: p = p0, q = q0).
   Quat residual(const Quat& N, const Quat& N_dot, const Quat& N_ddot, const Quat& p,
                 const Quat& q) const;

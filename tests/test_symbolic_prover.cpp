@@ -125,7 +125,7 @@ BOOST_AUTO_TEST_CASE(misspelt_mutation_is_an_error_not_a_rejection) {
 BOOST_AUTO_TEST_CASE(derivation_reproduces_the_printed_laws) {
   for (const Law* l : law_catalogue()) {
     const auto entries = compare_with_derivation(*l);
-    BOOST_TEST(entries.size() == 5u);   // ṡ, ω̇0, three components of ε_X
+    BOOST_TEST(entries.size() == 8u);   // ṡ, ω̇0, the stabilizing acceleration and ε_X
     for (const auto& e : entries) {
       BOOST_TEST_CONTEXT(l->id() << " " << e.quantity) {
         BOOST_TEST(e.agrees);

@@ -47,7 +47,7 @@ class Law_5_7_5_12 final : public Law {
     const Vec3 J_omega = prog.define("J_omega", "(5.12)", symmetric_times(b.J, b.omega_x));
     const Vec3 torque = prog.define("torque", "(5.12)",
                                     symmetric_times(b.J, eps_x) + cross(b.omega_x, J_omega) - b.M);
-    return {eps_x, torque, s_dot, omega0_dot};
+    return {d_eps, eps_x, torque, s_dot, omega0_dot};
   }
 };
 
