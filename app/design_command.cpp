@@ -31,7 +31,7 @@ struct DesignOptions {
   double angle_deg = 0;
   std::vector<double> axis, rate_error, coning, inertia, disturbance;
 
-  CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_zeta_range, *o_zeta_points,
+  CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_band, *o_zeta_range, *o_zeta_points,
       *o_max_rate, *o_max_accel, *o_max_torque, *o_algorithm, *o_angle, *o_axis, *o_rate_error,
       *o_program, *o_coning, *o_inertia, *o_disturbance, *o_wn_range;
 
@@ -159,12 +159,33 @@ void print_design(const std::string& mode, const ScenarioSpec& spec, const GainD
                 fmt(limit_ratio(f, limits)).c_str());
 }
 
+// Every number given on the command line must be finite (the message names the option).
+void require_finite_options(const DesignOptions& o) {
+  const std::pair<const CLI::Option*, const double*> scalars[] = {
+      {o.o_zeta, &o.zeta},           {o.o_wn, &o.wn},
+      {o.o_settling, &o.settling},   {o.o_overshoot, &o.overshoot_percent},
+      {o.o_band, &o.band_percent},   {o.o_max_rate, &o.max_rate},
+      {o.o_max_accel, &o.max_accel}, {o.o_max_torque, &o.max_torque},
+      {o.o_angle, &o.angle_deg}};
+  for (const auto& [opt, value] : scalars)
+    if (o.has(opt)) require_finite(*value, opt->get_name().c_str());
+  const std::pair<const CLI::Option*, const std::vector<double>*> vectors[] = {
+      {o.o_zeta_range, &o.zeta_range}, {o.o_wn_range, &o.wn_range},
+      {o.o_axis, &o.axis},             {o.o_rate_error, &o.rate_error},
+      {o.o_coning, &o.coning},         {o.o_inertia, &o.inertia},
+      {o.o_disturbance, &o.disturbance}};
+  for (const auto& [opt, values] : vectors)
+    for (double x : *values)
+      if (!std::isfinite(x))
+        bad(opt->get_name() + " must be finite, got " + format_number(x));
+}
+
 int run_design(const DesignOptions& o) {
+  require_finite_options(o);
   const ScenarioSpec spec = scenario_from(o);
   const DesignScenario scenario = build_scenario(spec);
   const PeakOptions peaks = peak_options(spec);
 
-  require_finite(o.band_percent, "--band");
   if (!(o.band_percent > 0 && o.band_percent < 100))
     bad("--band must be a percentage in (0, 100) (2 or 5 are the usual criteria), got " +
         format_number(o.band_percent));
@@ -179,7 +200,6 @@ int run_design(const DesignOptions& o) {
     search.omega_max = o.wn_range[1];
   }
   if (o.has(o.o_overshoot)) {
-    require_finite(o.overshoot_percent, "--overshoot");
     if (o.overshoot_percent < 0)
       bad("--overshoot must be >= 0 %, got " + format_number(o.overshoot_percent));
     if (o.overshoot_percent >= 100)
@@ -287,7 +307,7 @@ CLI::App* add_design_command(CLI::App& app) {
   o->o_zeta = d->add_option("--zeta", o->zeta, "damping ratio (> 0)");
   o->o_wn = d->add_option("--wn", o->wn, "natural frequency omega_n, rad/s (> 0), with --zeta");
   o->o_settling = d->add_option("--settling", o->settling, "settling time T_s, s");
-  d->add_option("--band", o->band_percent, "settling band, % of |mu(0)| (2 or 5; default 2)");
+  o->o_band = d->add_option("--band", o->band_percent, "settling band, % of |mu(0)| (2 or 5; default 2)");
   o->o_overshoot = d->add_option("--overshoot", o->overshoot_percent, "maximum overshoot, % (< 100)");
   o->o_max_rate = d->add_option("--max-rate", o->max_rate, "bound on the peak |rate error|, rad/s");
   o->o_max_accel = d->add_option("--max-accel", o->max_accel, "bound on the peak |eps_X|, rad/s^2");

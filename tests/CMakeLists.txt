@@ -83,7 +83,8 @@ etalon_design_cli(settling_faster_than_limits 4 ARGS --settling 5 --overshoot 5 
                   OUTPUT "unattainable.*closest attainable design at the same zeta settles in"
                   JSON_CHECKS "closest/p/0=number")
 etalon_design_cli(limits_below_start 4 ARGS --max-rate 0.01 OUTPUT "unattainable.*closest attainable")
-etalon_design_cli(non_finite 2 ARGS --zeta 0.7 --wn nan OUTPUT "omega_n must be finite, got nan")
+etalon_design_cli(non_finite 2 ARGS --zeta 0.7 --wn nan OUTPUT "--wn must be finite, got nan")
+etalon_design_cli(non_finite_limit 2 ARGS --max-torque inf OUTPUT "--max-torque must be finite, got inf")
 etalon_design_cli(nothing_to_design 2 OUTPUT "nothing to design from")
 etalon_design_cli(bad_band 2 ARGS --settling 5 --overshoot 5 --band 100 OUTPUT "--band .* got 100")
 etalon_design_cli(bad_limit 2 ARGS --max-torque -1 OUTPUT "max torque must be > 0")
