@@ -19,7 +19,10 @@ struct QuaternionGainPair {
 // Throws std::invalid_argument (naming z1, z2) unless both are finite and not similar: similar roots
 // (equal scalar parts and equal |z_v|, z1 = z2 included) give real p, q, whose roots fill a whole
 // sphere, so no quadratic has exactly those two roots. Otherwise the roots of the result are
-// exactly {z1, z2}: with p or q not real each similarity class holds at most one root.
+// exactly {z1, z2}: if p or q is not real each similarity class holds at most one root (a whole
+// class of roots forces p = −2 z0 and then q real), and at most two classes hold roots; if p, q come
+// out real, z1, z2 are two distinct real numbers, the only roots of a real quadratic with p0² > 4q0.
+// Equalities are tested to a relative 1e-12 (decimal specifications are rarely exact).
 QuaternionGainPair gains_from_roots(const Eigen::Vector4d& z1, const Eigen::Vector4d& z2);
 
 // Gains of (1.1) ÿ + P0 ẏ + K(p_v) ẏ + Q0 y + K(q_v) y = 0 and of (1.2) (with −K(p_v), −K(q_v)).
