@@ -158,7 +158,7 @@ std::vector<Assignment> eliminate_common_subexpressions(std::vector<Assignment> 
       }
     }
     if (best_size == 0) return code;
-    const std::string name = "cse" + std::to_string(k);
+    const std::string name = "_cse" + std::to_string(k);   // renamed in reading order below
     GiNaC::symbol t(name);
     names[name] = name;
     std::vector<Assignment> next;
@@ -215,13 +215,17 @@ GeneratedFile generate_law(const Law& law) {
                    << '\n';
       }
   code = eliminate_common_subexpressions(std::move(code), names, canon);
+  // Temporaries are numbered in the order they are read, not found.
+  int next_temp = 0;
+  for (const auto& a : code)
+    if (a.lhs.get_name().rfind("_cse", 0) == 0) names[a.lhs.get_name()] = "cse" + std::to_string(next_temp++);
 
   Printer printer(names);
   std::ostringstream body;
   std::string last_comment;
   for (const auto& a : code) {
     if (a.comment != last_comment) body << "  // " << a.comment << '\n', last_comment = a.comment;
-    body << "  const double " << a.lhs.get_name() << " = " << printer.print(a.rhs) << ";\n";
+    body << "  const double " << names.at(a.lhs.get_name()) << " = " << printer.print(a.rhs) << ";\n";
   }
   body << "  // outputs\n";
   auto put = [&](const std::string& dst, const ex& sym) {

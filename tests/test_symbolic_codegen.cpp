@@ -57,3 +57,34 @@ BOOST_AUTO_TEST_CASE(stale_files_are_named) {
   BOOST_TEST((std::find(stale.begin(), stale.end(), written.back()) != stale.end()));
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+// A probe law (not registered) whose steps repeat one subexpression six times.
+class RepeatedSum final : public Law {
+ public:
+  std::string id() const override { return "probe_repeated_sum"; }
+  std::string equations() const override { return "(probe)"; }
+  std::string title() const override { return "common-subexpression probe"; }
+  ReferenceForm reference_form() const override { return ReferenceForm(ReferenceForm::Kind::form_1_4); }
+  LawOutputs build(const ControlledBody& b, Program& prog) const override {
+    const GiNaC::ex sum = b.omega_x[0] + b.omega_x[1];
+    Vec3 e, u;
+    for (int i = 0; i < 3; ++i) e[i] = sum * b.p0 + b.M[i], u[i] = sum * b.q0 - b.M[i];
+    const Vec3 eps = prog.define("eps_x", "(probe)", e);
+    const Vec3 torque = prog.define("torque", "(probe)", u);
+    return {eps, eps, torque, prog.define("s_dot", "(probe)", GiNaC::ex(0)),
+            prog.define("omega0_dot", "(probe)", GiNaC::ex(0))};
+  }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(repeated_subexpressions_are_hoisted) {
+  const GeneratedFile f = generate_law(RepeatedSum{});
+  // The sum and both products by it are hoisted: 1 + 2, then one sum per component: 6.
+  // (Without temporaries: 6 * 3 = 18.)
+  BOOST_TEST(f.text.find("const double cse0 = omega_x[0] + omega_x[1];") != std::string::npos);
+  BOOST_TEST(f.text.find("const double cse1 = cse0*p0;") != std::string::npos);
+  BOOST_TEST(f.text.find("const double cse2 = cse0*q0;") != std::string::npos);
+  BOOST_TEST(f.text.find("cse3") == std::string::npos);
+  BOOST_TEST(f.operations == 9);
+}
