@@ -7,6 +7,7 @@ add_library(etalon_symbolic OBJECT
   unit_sphere.cpp
   reference_form.cpp
   law.cpp
+  law_steps.cpp
   closed_loop_proof.cpp
   derivation.cpp
   errata.cpp

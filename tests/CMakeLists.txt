@@ -15,7 +15,7 @@ etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalo
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
 
-# The etalon command end to end: exit status, output and JSON (test_runtime_gain_design_cli.cmake).
+# The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
   cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${C_ARGS}")
@@ -27,7 +27,7 @@ function(etalon_cli name expect_rc)
     list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}.json" "-DJSON_CHECKS=${C_JSON_CHECKS}")
   endif()
   add_test(NAME cli_${name}
-           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_cli.cmake)
+           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/etalon_cli_check.cmake)
 endfunction()
 etalon_cli(verify 0 ARGS verify --witness-points 4 OUTPUT "every law proved"
   JSON_CHECKS "laws/0/id=law_5_1_5_6|laws/0/equations=(5.1)-(5.6)|laws/0/reference_form=(1.3)|laws/0/proved=ON|laws/0/witness_points=4|laws/1/id=law_5_7_5_12|laws/1/reference_form=(1.4)|laws/1/proved=ON|laws/1/seconds=number")
@@ -51,20 +51,11 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_ru
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
 etalon_test(test_runtime_gain_design_limits SOURCES test_runtime_gain_design_limits.cpp LIBS etalon_runtime)
-# `etalon design` end to end: exit status, report and JSON file (test_runtime_gain_design_cli.cmake).
+# `etalon design` end to end: exit status, report and JSON file.
 function(etalon_design_cli name expect_rc)
   cmake_parse_arguments(D "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
-  string(REPLACE ";" "|" args "design;${D_ARGS}")
-  set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
-  if(D_OUTPUT)
-    list(APPEND defs "-DEXPECT_OUTPUT=${D_OUTPUT}")
-  endif()
-  if(D_JSON_CHECKS)
-    list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/design_cli_${name}.json"
-         "-DJSON_CHECKS=${D_JSON_CHECKS}")
-  endif()
-  add_test(NAME design_cli_${name}
-           COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_cli.cmake)
+  etalon_cli(design_${name} ${expect_rc} ARGS design ${D_ARGS} OUTPUT "${D_OUTPUT}"
+             JSON_CHECKS "${D_JSON_CHECKS}")
 endfunction()
 set(design_predicted "predicted/settling_s=number|predicted/overshoot=number|predicted/peak_rate=number|predicted/peak_accel=number|predicted/peak_torque=number")
 etalon_design_cli(zeta_wn 0 ARGS --zeta 0.75 --wn 0.5 OUTPUT "p0 = 0.75, q0 = 0.25"

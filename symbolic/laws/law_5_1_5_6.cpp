@@ -1,6 +1,7 @@
 // (5.1)-(5.6): the regular scalar-gain onboard algorithm, δ variant — rate error δω_X = ω_X − ω_Z° as
 // a column difference; claimed closed loop: reference form (1.3) for N = λ∘λ̄°/s.
 #include "symbolic/law.hpp"
+#include "symbolic/law_steps.hpp"
 
 namespace etalon::symbolic {
 namespace {
@@ -36,10 +37,8 @@ class Law_5_1_5_6 final : public Law {
                                        cross(b.omega_x, d_omega));
     // (5.5) ε_X = ε_Z° + δε_X
     const Vec3 eps_x = prog.define("eps_x", "(5.5)", b.eps_z + d_eps);
-    // (5.6) U_X = J ε_X + ω_X × J ω_X − M_X
-    const Vec3 J_omega = prog.define("J_omega", "(5.6)", symmetric_times(b.J, b.omega_x));
-    const Vec3 torque = prog.define("torque", "(5.6)",
-                                    symmetric_times(b.J, eps_x) + cross(b.omega_x, J_omega) - b.M);
+    // (5.6) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
+    const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.6)");
     return {d_eps, eps_x, torque, s_dot, omega0_dot};
   }
 };

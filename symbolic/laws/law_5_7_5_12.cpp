@@ -1,6 +1,7 @@
 // (5.7)-(5.12): the regular scalar-gain onboard algorithm, Δ variant — attitude error ν* and the true
 // relative rate Δω_X in body axes; claimed closed loop: reference form (1.4) for N* = ν*/s.
 #include "symbolic/law.hpp"
+#include "symbolic/law_steps.hpp"
 
 namespace etalon::symbolic {
 namespace {
@@ -43,10 +44,8 @@ class Law_5_7_5_12 final : public Law {
     const Vec3 t_eps = prog.define("t_eps", "(5.11)", cross(b.eps_z, two_nu_v));
     const Vec3 eps_x = prog.define("eps_x", "(5.11)",
                                    b.eps_z + nu.w * t_eps - cross(nu.v, t_eps) + d_eps);
-    // (5.12) U_X = J ε_X + ω_X × J ω_X − M_X
-    const Vec3 J_omega = prog.define("J_omega", "(5.12)", symmetric_times(b.J, b.omega_x));
-    const Vec3 torque = prog.define("torque", "(5.12)",
-                                    symmetric_times(b.J, eps_x) + cross(b.omega_x, J_omega) - b.M);
+    // (5.12) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
+    const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.12)");
     return {d_eps, eps_x, torque, s_dot, omega0_dot};
   }
 };

@@ -1,7 +1,7 @@
-# Runs the built `etalon design` once and checks its exit status, its output and its JSON file.
-#   cmake -DETALON=path -DARGS="design|--zeta|0.7|..." -DEXPECT_RC=0|2|3|4|nonzero
+# Runs the built `etalon` once and checks its exit status, its output and its JSON file.
+#   cmake -DETALON=path -DARGS="verb|--option|value|..." -DEXPECT_RC=0|2|3|4|nonzero
 #         [-DEXPECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
-#         -P test_runtime_gain_design_cli.cmake
+#         -P etalon_cli_check.cmake
 # Lists are "|"-separated (add_test would split ";"). JSON_CHECKS: path=value pairs, the path's
 # members separated by "/", array indices as numbers; the value "number" accepts any number.
 string(REPLACE "|" ";" ARGS "${ARGS}")
