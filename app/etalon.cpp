@@ -95,8 +95,9 @@ int run_generate(bool check, const std::string& root) {
     if (stale.empty()) std::printf("generate --check: generated/ is up to date\n");
     return stale.empty() ? 0 : 1;
   }
-  for (const auto& f : symbolic::generate_all()) std::printf("%s: %d operations\n", f.path.c_str(), f.operations);
-  symbolic::write_all(root);
+  for (const auto& f : symbolic::write_all(root)) std::printf("wrote %s\n", f.c_str());
+  for (const auto& f : symbolic::generate_all())
+    if (f.operations > 0) std::printf("%s: %d operations\n", f.path.c_str(), f.operations);
   return 0;
 }
 

@@ -1,8 +1,7 @@
 // Evaluation time of the generated law kernels, with their operation counts as counters.
 // Issue 2's target for (5.7)-(5.12): at most 220 operations (a careful hand-written kernel ~200).
-//   build/bench/bench_kernels
-#include "generated/law_5_1_5_6.hpp"
-#include "generated/law_5_7_5_12.hpp"
+//   build/bench/bench_kernels   (each kernel of generated/catalogue.hpp, called through its pointer)
+#include "generated/catalogue.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -10,8 +9,7 @@
 
 namespace {
 
-template <auto Kernel>
-void run(benchmark::State& state, int operations) {
+void run(benchmark::State& state, const etalon::generated::LawEntry& law) {
   const double a = std::sqrt(0.5);
   double lambda[4] = {a, a, 0, 0}, lambda_p[4] = {0.5, 0.5, 0.5, 0.5};
   double omega[3] = {0.1, -0.2, 0.05}, omega_z[3] = {0.01, 0.02, -0.03}, eps_z[3] = {1e-3, 0, -2e-3};
@@ -20,23 +18,20 @@ void run(benchmark::State& state, int operations) {
   double s = 1.0, omega0 = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(lambda);
-    Kernel(lambda, omega, lambda_p, omega_z, eps_z, s, omega0, 1.0, 0.25, J, M, eps, torque, aux);
+    law.kernel(lambda, omega, lambda_p, omega_z, eps_z, s, omega0, 1.0, 0.25, J, M, eps, torque, aux);
     benchmark::DoNotOptimize(torque);
     benchmark::DoNotOptimize(aux);
     benchmark::ClobberMemory();
   }
-  state.counters["operations"] = operations;
+  state.counters["operations"] = law.operations;
 }
-
-void law_5_1_5_6(benchmark::State& s) {
-  run<etalon::generated::law_5_1_5_6>(s, etalon::generated::law_5_1_5_6_operations);
-}
-void law_5_7_5_12(benchmark::State& s) {
-  run<etalon::generated::law_5_7_5_12>(s, etalon::generated::law_5_7_5_12_operations);
-}
-BENCHMARK(law_5_1_5_6);
-BENCHMARK(law_5_7_5_12);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const auto& law : etalon::generated::catalogue)
+    benchmark::RegisterBenchmark(law.id, run, law);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

@@ -1,7 +1,6 @@
 #include "runtime/law_kernel.hpp"
 
-#include "generated/law_5_1_5_6.hpp"
-#include "generated/law_5_7_5_12.hpp"
+#include "generated/catalogue.hpp"
 #include "runtime/quaternion.hpp"
 #include "runtime/require.hpp"
 
@@ -26,6 +25,13 @@ void require_finite_output(double x, const char* name, Algorithm algorithm) {
                              name + " " + format_number(x));
 }
 
+// The generated kernel of the algorithm, found in the generated catalogue by its equations.
+generated::LawKernel kernel_of(Algorithm algorithm) {
+  for (const auto& entry : generated::catalogue)
+    if (std::string(entry.equations) == equations(algorithm)) return entry.kernel;
+  throw std::invalid_argument(std::string("no generated kernel for ") + equations(algorithm));
+}
+
 }  // namespace
 
 LawOutput evaluate_law(Algorithm algorithm, const Eigen::Quaterniond& lambda,
@@ -46,21 +52,8 @@ LawOutput evaluate_law(Algorithm algorithm, const Eigen::Quaterniond& lambda,
   to_array(program.lambda, lp);
   const std::array<double, 6> J = inertia.packed();
   double eps_x[3], torque[3], aux_rate[2];
-  switch (algorithm) {
-    case Algorithm::delta_5_1_5_6:
-      generated::law_5_1_5_6(l, omega_x.data(), lp, program.omega_z.data(), program.eps_z.data(), s,
-                             omega0, gains.p0(), gains.q0(), J.data(), M.data(), eps_x, torque,
-                             aux_rate);
-      break;
-    case Algorithm::Delta_5_7_5_12:
-      generated::law_5_7_5_12(l, omega_x.data(), lp, program.omega_z.data(), program.eps_z.data(),
-                              s, omega0, gains.p0(), gains.q0(), J.data(), M.data(), eps_x, torque,
-                              aux_rate);
-      break;
-    default:
-      throw std::invalid_argument("unknown algorithm " +
-                                  std::to_string(static_cast<int>(algorithm)));
-  }
+  kernel_of(algorithm)(l, omega_x.data(), lp, program.omega_z.data(), program.eps_z.data(), s,
+                      omega0, gains.p0(), gains.q0(), J.data(), M.data(), eps_x, torque, aux_rate);
   const LawOutput out{Eigen::Vector3d(eps_x[0], eps_x[1], eps_x[2]),
                       Eigen::Vector3d(torque[0], torque[1], torque[2]), aux_rate[0], aux_rate[1]};
   require_finite_output(out.eps_x, "eps_x", algorithm);

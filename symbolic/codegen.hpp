@@ -17,6 +17,9 @@ struct GeneratedFile {
 };
 
 GeneratedFile generate_law(const Law& law);
+// generated/catalogue.hpp: every kernel with its id, equations, reference form and operation count.
+GeneratedFile generate_catalogue(const std::vector<GeneratedFile>& kernels);
+// One file per law of the catalogue, then the catalogue header.
 std::vector<GeneratedFile> generate_all();
 
 // Files under `root` that differ from what the generator produces now (missing ones included).

@@ -1,26 +1,24 @@
 // The committed generated kernels against an independent evaluation: the control derived from the
 // reference form by GiNaC (derivation.hpp, not the printed steps the generator emits), evaluated in
-// floating point, at 1000 random states per law; torque from Euler's equations written with Eigen.
+// floating point, at 1000 random states per law; torque from (2.9) written with Eigen. The measure is
+// max over components of |generated − reference| / max |reference| for each output vector.
 #define BOOST_TEST_MODULE generated_kernels
 #include <boost/test/unit_test.hpp>
 
-#include "generated/law_5_1_5_6.hpp"
-#include "generated/law_5_7_5_12.hpp"
+#include "generated/catalogue.hpp"
 #include "symbolic/derivation.hpp"
 
 #include <Eigen/Dense>
 
+#include <iterator>
 #include <random>
 
 using namespace etalon::symbolic;
 
 namespace {
 
-using Kernel = void (*)(const double*, const double*, const double*, const double*, const double*,
-                        double, double, double, double, const double*, const double*, double*,
-                        double*, double*);
-
-double max_relative_difference(const std::string& law_id, Kernel kernel, int states) {
+double max_relative_difference(const std::string& law_id, etalon::generated::LawKernel kernel,
+                               int states) {
   const Law& law = find_law(law_id);
   ControlledBody b;
   const DerivedControl d = derive_control(b, law.reference_form(), law.p(b), law.q(b));
@@ -68,14 +66,15 @@ double max_relative_difference(const std::string& law_id, Kernel kernel, int sta
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(kernel_5_1_5_6_matches_the_derivation) {
-  const double worst = max_relative_difference("law_5_1_5_6", etalon::generated::law_5_1_5_6, 1000);
-  BOOST_TEST_MESSAGE("(5.1)-(5.6): max relative difference " << worst);
-  BOOST_TEST(worst <= 1e-12);
-}
-
-BOOST_AUTO_TEST_CASE(kernel_5_7_5_12_matches_the_derivation) {
-  const double worst = max_relative_difference("law_5_7_5_12", etalon::generated::law_5_7_5_12, 1000);
-  BOOST_TEST_MESSAGE("(5.7)-(5.12): max relative difference " << worst);
-  BOOST_TEST(worst <= 1e-12);
+// Every kernel of the generated catalogue — a new law is covered without a new test here.
+BOOST_AUTO_TEST_CASE(every_kernel_matches_the_derivation) {
+  BOOST_TEST(std::size(etalon::generated::catalogue) == law_catalogue().size());
+  for (const auto& entry : etalon::generated::catalogue) {
+    BOOST_TEST_CONTEXT(entry.equations) {
+      BOOST_TEST(find_law(entry.id).reference_form().number() == entry.reference_form);
+      const double worst = max_relative_difference(entry.id, entry.kernel, 1000);
+      BOOST_TEST_MESSAGE(entry.equations << ": max relative difference " << worst << " over 1000 states");
+      BOOST_TEST(worst <= 1e-12);
+    }
+  }
 }

@@ -44,7 +44,7 @@ BOOST_AUTO_TEST_CASE(stale_files_are_named) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "generated");
   const auto written = write_all(dir.string());
-  BOOST_TEST(written.size() == law_catalogue().size());
+  BOOST_TEST(written.size() == law_catalogue().size() + 1);   // and the catalogue
   BOOST_TEST(stale_files(dir.string()).empty());
   {
     std::ofstream f(dir / written.front(), std::ios::app);
