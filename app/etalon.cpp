@@ -8,6 +8,7 @@
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/design_command.hpp"
 #include "app/roots_command.hpp"
+#include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
@@ -81,8 +82,26 @@ int run_errata(const std::string& json_path) {
                          {"printed_equation", e.equation}, {"agrees", e.agrees},
                          {"difference", e.difference}});
     }
-  if (!json_path.empty()) write_json(json_path, {{"errata", entries}});
-  return 0;
+  // Sec. 3 identities the transient formulas rest on, checked by expansion.
+  json identities = json::array();
+  const symbolic::CharacteristicSymbols sym;
+  const GiNaC::matrix m_printed = symbolic::printed_matrix_1_13(sym.p);
+  const GiNaC::matrix m_product = symbolic::left_product_matrix(sym.p);
+  bool m_agrees = true;
+  for (unsigned i = 0; i < 4; ++i)
+    for (unsigned j = 0; j < 4; ++j) m_agrees = m_agrees && (m_printed(i, j) - m_product(i, j)).is_zero();
+  const auto square = symbolic::prove_characteristic_square(sym, symbolic::printed_quartic(sym.p, sym.q, sym.s));
+  const std::pair<std::string, bool> rows[] = {
+      {"(1.13) m(x) as printed = the matrix of x∘y", m_agrees},
+      {"sec. 3.2 det(s^2 E + s m(p) + m(q)) = [printed quartic]^2, p∘p read as p∘p̄ (bar lost)",
+       square.proved}};
+  for (const auto& [what, holds] : rows) {
+    std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
+    identities.push_back({{"identity", what}, {"holds", holds}});
+  }
+  if (!json_path.empty()) write_json(json_path, {{"errata", entries}, {"identities", identities}});
+  // An erratum is a finding; a failing identity is a failure.
+  return square.proved && m_agrees ? 0 : 1;
 }
 
 int run_generate(bool check, const std::string& root) {
