@@ -127,15 +127,16 @@ int run_crosscheck(const std::string& json_path, const std::string& csv_dir, dou
   json cases = json::array();
   bool ok = true;
   std::printf("%-16s %-14s %-12s %-14s %-8s %s\n", "law", "equations", "regime", "max_mu_error",
-              "steps", "seconds");
+              "steps", "wall_s");
   for (const auto& c : scenario.cases) {
     const CrosscheckResult r = run_crosscheck_case(scenario, c);
     ok = ok && r.passed();
     std::printf("%-16s %-14s %-12s %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
-                r.regime.c_str(), r.max_mu_error, r.steps, r.duration_s, r.passed() ? "" : "EXCEEDS TOLERANCE");
+                r.regime.c_str(), r.max_mu_error, r.steps, r.wall_s, r.passed() ? "" : "EXCEEDS TOLERANCE");
     cases.push_back({{"law", r.law}, {"equations", r.equations}, {"regime", r.regime},
-                     {"max_mu_error", r.max_mu_error}, {"duration_s", r.duration_s},
-                     {"simulated_s", r.simulated_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
+                     {"max_mu_error", r.max_mu_error},
+                     {"duration_s", r.simulated_s},   // simulated seconds
+                     {"wall_s", r.wall_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
                      {"p0", r.p0}, {"q0", r.q0}, {"integrator", r.integrator}});
     if (!csv_dir.empty()) write_csv(r, csv_dir + "/" + csv_file_name(r));
   }

@@ -37,7 +37,7 @@ etalon_cli(errata 0 ARGS errata OUTPUT "agrees with the derivation")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
-  JSON_CHECKS "cases/0/law=delta_5_1_5_6|cases/0/regime=underdamped|cases/0/max_mu_error=number|cases/0/steps=number|cases/0/duration_s=number|cases/5/law=Delta_5_7_5_12|cases/5/equations=(5.7)-(5.12)|cases/5/regime=overdamped")
+  JSON_CHECKS "cases/0/law=delta_5_1_5_6|cases/0/regime=underdamped|cases/0/max_mu_error=number|cases/0/steps=number|cases/0/duration_s=300.0|cases/0/wall_s=number|cases/5/law=Delta_5_7_5_12|cases/5/equations=(5.7)-(5.12)|cases/5/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_runtime)

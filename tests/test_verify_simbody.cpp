@@ -183,7 +183,7 @@ void check_result(const etalon::CrosscheckScenario& sc, const etalon::Crosscheck
   BOOST_TEST_MESSAGE(r.equations << " " << r.regime << " (" << r.integrator
                                  << "): max |mu_sim - mu_exact| = " << r.max_mu_error
                                  << " at t = " << r.max_mu_error_time << ", " << r.steps
-                                 << " steps, " << r.duration_s << " s wall");
+                                 << " steps, " << r.wall_s << " s wall");
   BOOST_TEST(r.max_mu_error <= 1e-7);
   BOOST_TEST(r.passed());
   BOOST_TEST(r.simulated_s == sc.duration);

@@ -122,7 +122,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
     if (at_output)
       res.rows.push_back({x.t, to_vector4(x.lambda), x.omega_x, x.s, x.omega0, mu, ref, x.law.torque});
   });
-  res.duration_s = stats.wall_s;
+  res.wall_s = stats.wall_s;
   res.simulated_s = stats.final_time;
   res.steps = stats.steps;
   res.realizations = stats.realizations;

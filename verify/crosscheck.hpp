@@ -72,7 +72,7 @@ struct CrosscheckResult {
   double max_mu_error = 0;       // max over every accepted step of |μ_sim − μ_exact| (4-D norm)
   double max_mu_error_time = 0;  // where it occurred
   double final_mu = 0;           // |μ_sim| at the end
-  double duration_s = 0;         // wall-clock seconds of the Simbody run
+  double wall_s = 0;             // wall-clock seconds of the Simbody run
   double simulated_s = 0;        // simulated seconds
   long steps = 0;                // accepted integrator steps
   long realizations = 0;         // system realizations (right-hand-side evaluations)
