@@ -7,9 +7,10 @@
 
 namespace etalon::symbolic {
 
-std::vector<ErrataEntry> compare_with_derivation(const Law& law) {
+std::vector<ErrataEntry> compare_with_derivation(const Law& law,
+                                                 const std::vector<Mutation>& mutations) {
   ControlledBody b;
-  Program prog;
+  Program prog(mutations, b);
   const LawOutputs out = law.build(b, prog);
   const DerivedControl d = derive_control(b, law.reference_form(), law.p(b), law.q(b));
 

@@ -17,6 +17,8 @@ struct ErrataEntry {
   std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees)
 };
 
-std::vector<ErrataEntry> compare_with_derivation(const Law& law);
+// `mutations` alter the printed law first (to show the comparison can fail).
+std::vector<ErrataEntry> compare_with_derivation(const Law& law,
+                                                 const std::vector<Mutation>& mutations = {});
 
 }  // namespace etalon::symbolic

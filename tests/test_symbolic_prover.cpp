@@ -134,3 +134,20 @@ BOOST_AUTO_TEST_CASE(derivation_reproduces_the_printed_laws) {
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(derivation_comparison_flags_a_wrong_printed_law) {
+  for (const std::string law : {"law_5_1_5_6", "law_5_7_5_12"}) {
+    BOOST_TEST_CONTEXT(law) {
+      int differing = 0;
+      for (const auto& e : compare_with_derivation(find_law(law), {q_for_2q()})) {
+        const bool position_part = e.quantity.rfind("stabilizing", 0) == 0 || e.quantity.rfind("eps_x", 0) == 0;
+        BOOST_TEST(e.agrees == !position_part);   // ṡ and ω̇0 do not use the position gain
+        if (!e.agrees) {
+          ++differing;
+          BOOST_TEST(!e.difference.empty());
+        }
+      }
+      BOOST_TEST(differing == 6);
+    }
+  }
+}
