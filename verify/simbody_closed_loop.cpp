@@ -2,6 +2,7 @@
 
 #include "runtime/inertia_tensor.hpp"
 #include "runtime/quaternion.hpp"
+#include "runtime/require.hpp"
 #include "verify/simbody_frames.hpp"
 
 #include <Simbody.h>
@@ -30,18 +31,18 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("closed loop: " + what);
 }
 
+// Every check names the bad value (runtime/require.hpp).
 void validate(const ClosedLoopConfig& c) {
   require(c.program != nullptr, "no program motion");
   require_unit(c.lambda0, "closed loop lambda0");
-  require(c.omega_x0.allFinite(), "omega_x0 not finite");
-  require(std::isfinite(c.s0) && c.s0 > 0, "s0 must be finite and > 0");
-  require(std::isfinite(c.omega00), "omega00 not finite");
-  require(std::isfinite(c.mass) && c.mass > 0, "mass must be finite and > 0");
-  require(std::isfinite(c.duration) && c.duration > 0, "duration must be finite and > 0");
-  require(std::isfinite(c.output_interval) && c.output_interval > 0,
-          "output_interval must be finite and > 0");
-  require(std::isfinite(c.accuracy) && c.accuracy > 0 && c.accuracy < 1,
-          "accuracy must be in (0, 1)");
+  require_finite(c.omega_x0, "closed loop omega_x0");
+  require_positive(c.s0, "closed loop s0");
+  require_finite(c.omega00, "closed loop omega00");
+  require_positive(c.mass, "closed loop mass");
+  require_positive(c.duration, "closed loop duration");
+  require_positive(c.output_interval, "closed loop output_interval");
+  require(require_positive(c.accuracy, "closed loop accuracy") < 1,
+          "accuracy must be < 1, got " + format_number(c.accuracy));
 }
 
 // The Simbody model. Force elements hold a reference to it; it outlives every integration.
