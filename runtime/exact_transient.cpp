@@ -11,12 +11,6 @@ namespace etalon {
 
 namespace {
 
-const Eigen::Vector4d& require_finite4(const Eigen::Vector4d& v, const char* name) {
-  if (!v.allFinite())
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
-  return v;
-}
-
 // All three solutions share one shape. With k = p/2 and d = k² − q,
 //   μ(t) = e^{-kt} [μ(0) C(t) + (μ̇(0) + k μ(0)) S(t)],   C' = d S,  S' = C,  C(0) = 1,  S(0) = 0:
 // (3.2) d = −l² < 0: C = cos lt,  S = sin(lt)/l      (c1 = μ(0), c2 = (μ̇(0) + kμ(0))/l);
@@ -61,8 +55,8 @@ double discriminant(const ScalarGains& g) {
 ScalarTransient::ScalarTransient(const ScalarGains& gains, const Eigen::Vector4d& mu0,
                                  const Eigen::Vector4d& mu_dot0)
     : gains_(gains),
-      mu0_(require_finite4(mu0, "mu0")),
-      mu_dot0_(require_finite4(mu_dot0, "mu_dot0")) {}
+      mu0_(require_finite(mu0, "mu0")),
+      mu_dot0_(require_finite(mu_dot0, "mu_dot0")) {}
 
 Eigen::Vector4d ScalarTransient::mu(double t) const {
   require_finite(t, "t");

@@ -18,10 +18,6 @@ namespace {
 // tested to this relative tolerance: specifications typed as decimals are rarely exact.
 constexpr double kTolerance = 1e-12;
 
-Eigen::Vector4d qmul(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
-  return to_vector4(from_vector4(a) * from_vector4(b));
-}
-
 std::string format_complex(std::complex<double> z) {
   return format_number(z.real()) + (z.imag() < 0 ? " - " : " + ") + format_number(std::abs(z.imag())) + "i";
 }
@@ -57,8 +53,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }  // namespace
 
 QuaternionGainPair gains_from_roots(const Eigen::Vector4d& z1, const Eigen::Vector4d& z2) {
-  require_finite_quaternion(z1, "z1");
-  require_finite_quaternion(z2, "z2");
+  require_finite(z1, "z1");
+  require_finite(z2, "z2");
   const double scale = z1.norm() + z2.norm();
   const bool similar = std::abs(z1[0] - z2[0]) <= kTolerance * scale &&
                        std::abs(z1.tail<3>().norm() - z2.tail<3>().norm()) <= kTolerance * scale;
@@ -70,8 +66,8 @@ QuaternionGainPair gains_from_roots(const Eigen::Vector4d& z1, const Eigen::Vect
   const Eigen::Vector4d d = z1 - z2;
   const Eigen::Vector4d d_inv = Eigen::Vector4d(d[0], -d[1], -d[2], -d[3]) / d.squaredNorm();
   QuaternionGainPair g;
-  g.p = qmul(qmul(z2, z2) - qmul(z1, z1), d_inv);
-  g.q = -qmul(z1, z1) - qmul(g.p, z1);
+  g.p = quaternion_product(quaternion_product(z2, z2) - quaternion_product(z1, z1), d_inv);
+  g.q = -quaternion_product(z1, z1) - quaternion_product(g.p, z1);
   return g;
 }
 

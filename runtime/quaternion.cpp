@@ -12,6 +12,14 @@ Eigen::Vector4d to_vector4(const Eigen::Quaterniond& q) { return {q.w(), q.x(), 
 
 Eigen::Quaterniond from_vector4(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
 
+Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return to_vector4(from_vector4(a) * from_vector4(b));
+}
+
+Eigen::Vector4d quaternion_inverse(const Eigen::Vector4d& a) {
+  return Eigen::Vector4d(a[0], -a[1], -a[2], -a[3]) / a.squaredNorm();
+}
+
 void to_array(const Eigen::Quaterniond& q, double out[4]) {
   out[0] = q.w();
   out[1] = q.x();

@@ -16,6 +16,11 @@ Eigen::Quaterniond from_vector4(const Eigen::Vector4d& v);
 void to_array(const Eigen::Quaterniond& q, double out[4]);
 Eigen::Quaterniond from_array(const double in[4]);
 
+// Hamilton product a∘b and inverse a⁻¹ = ā/‖a‖ of general (not necessarily unit) quaternions,
+// scalar first, as the transients of sec. 3 use them.
+Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
+Eigen::Vector4d quaternion_inverse(const Eigen::Vector4d& a);
+
 // The quaternion a0 + v (a 3-vector is the quaternion with zero scalar part, MATH.md sec. 1).
 Eigen::Quaterniond make_quaternion(double a0, const Eigen::Vector3d& v);
 inline Eigen::Quaterniond pure(const Eigen::Vector3d& v) { return make_quaternion(0.0, v); }

@@ -39,10 +39,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-Eigen::Vector4d qmul(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
-  return to_vector4(from_vector4(a) * from_vector4(b));
-}
-
 // A unit vector normal to e (|e| = 1): e × (the axis e is least aligned with).
 Eigen::Vector3d any_normal(const Eigen::Vector3d& e) {
   Eigen::Index k;
@@ -152,12 +148,6 @@ FrameRoots frame_roots(double p0, double q0, const CanonicalFrame& fr) {
 
 }  // namespace
 
-const Eigen::Vector4d& require_finite_quaternion(const Eigen::Vector4d& v, const char* name) {
-  if (!v.allFinite())
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
-  return v;
-}
-
 CanonicalFrame canonical_frame(const Eigen::Vector3d& p_v, const Eigen::Vector3d& q_v) {
   require_finite(p_v, "p_v");
   require_finite(q_v, "q_v");
@@ -201,13 +191,13 @@ const char* to_string(RootStructure s) {
 double characteristic_residual(const Eigen::Vector4d& z, const Eigen::Vector4d& p,
                                const Eigen::Vector4d& q) {
   const double scale = z.squaredNorm() + p.norm() * z.norm() + q.norm();
-  const double res = (qmul(z, z) + qmul(p, z) + q).norm();
+  const double res = (quaternion_product(z, z) + quaternion_product(p, z) + q).norm();
   return scale > 0.0 ? res / scale : res;
 }
 
 QuaternionRoots quaternion_roots(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  require_finite_quaternion(p, "p");
-  require_finite_quaternion(q, "q");
+  require_finite(p, "p");
+  require_finite(q, "q");
   QuaternionRoots out;
   out.frame = canonical_frame(p.tail<3>(), q.tail<3>());
   const FrameRoots fr = frame_roots(p[0], q[0], out.frame);

@@ -12,9 +12,6 @@
 
 namespace etalon {
 
-// Throws std::invalid_argument naming `name` and printing v unless every component is finite.
-const Eigen::Vector4d& require_finite_quaternion(const Eigen::Vector4d& v, const char* name);
-
 // Axes in which (3.10)-(3.13) read: rows of `rotation` are the new unit axes in the old ones, so a
 // vector's new components are rotation · v (a proper rotation: an automorphism of the quaternion
 // product, hence (3.9) keeps its form). p_v' = a i1, q_v' = c i1 + b i2 with a ≥ 0, b ≥ 0.

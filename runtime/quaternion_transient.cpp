@@ -25,14 +25,6 @@ namespace etalon {
 
 namespace {
 
-Eigen::Vector4d qmul(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
-  return to_vector4(from_vector4(a) * from_vector4(b));
-}
-
-Eigen::Vector4d qinv(const Eigen::Vector4d& a) {
-  return Eigen::Vector4d(a[0], -a[1], -a[2], -a[3]) / a.squaredNorm();
-}
-
 // (e^x − 1)/x with Re(e^x − 1) = expm1(Re x) cos(Im x) − 2 sin²(Im x / 2): no cancellation for small x.
 std::complex<double> phi1(std::complex<double> x) {
   if (x == 0.0) return 1.0;
@@ -79,10 +71,10 @@ Eigen::Vector4d quaternion_exp(const Eigen::Vector4d& z, double t) {
 
 QuaternionTransient::QuaternionTransient(const Eigen::Vector4d& p, const Eigen::Vector4d& q,
                                          const Eigen::Vector4d& mu0, const Eigen::Vector4d& mu_dot0)
-    : p_(require_finite_quaternion(p, "p")),
-      q_(require_finite_quaternion(q, "q")),
-      mu0_(require_finite_quaternion(mu0, "mu0")),
-      mu_dot0_(require_finite_quaternion(mu_dot0, "mu_dot0")),
+    : p_(require_finite(p, "p")),
+      q_(require_finite(q, "q")),
+      mu0_(require_finite(mu0, "mu0")),
+      mu_dot0_(require_finite(mu_dot0, "mu_dot0")),
       roots_(quaternion_roots(p, q)) {
   const Eigen::Vector4d& z1 = roots_.z1;
   const Eigen::Vector4d& z2 = roots_.z2;
@@ -91,18 +83,18 @@ QuaternionTransient::QuaternionTransient(const Eigen::Vector4d& p, const Eigen::
               gap > merge_tolerance * std::max(z1.norm(), z2.norm());
   if (two_root_) {
     // (3.8): μ(0) = c1 + c2, μ̇(0) = z1∘c1 + z2∘c2.
-    const Eigen::Vector4d inv = qinv(z2 - z1);
-    c1_ = qmul(inv, qmul(z2, mu0_) - mu_dot0_);
-    c2_ = -qmul(inv, qmul(z1, mu0_) - mu_dot0_);
+    const Eigen::Vector4d inv = quaternion_inverse(z2 - z1);
+    c1_ = quaternion_product(inv, quaternion_product(z2, mu0_) - mu_dot0_);
+    c2_ = -quaternion_product(inv, quaternion_product(z1, mu0_) - mu_dot0_);
   }
 }
 
 Eigen::Vector4d QuaternionTransient::mu(double t) const {
   require_finite(t, "t");
   const Eigen::Vector4d& z = roots_.z1;
-  if (two_root_) return qmul(quaternion_exp(z, t), c1_) + qmul(quaternion_exp(roots_.z2, t), c2_);
-  const Eigen::Vector4d nu0 = mu_dot0_ - qmul(z, mu0_);
-  return qmul(quaternion_exp(z, t), mu0_) + qmul(convolution(z, -(p_ + z), t), nu0);
+  if (two_root_) return quaternion_product(quaternion_exp(z, t), c1_) + quaternion_product(quaternion_exp(roots_.z2, t), c2_);
+  const Eigen::Vector4d nu0 = mu_dot0_ - quaternion_product(z, mu0_);
+  return quaternion_product(quaternion_exp(z, t), mu0_) + quaternion_product(convolution(z, -(p_ + z), t), nu0);
 }
 
 Eigen::Vector4d QuaternionTransient::mu_dot(double t) const {
@@ -110,13 +102,13 @@ Eigen::Vector4d QuaternionTransient::mu_dot(double t) const {
   const Eigen::Vector4d& z1 = roots_.z1;
   const Eigen::Vector4d& z2 = roots_.z2;
   if (two_root_)
-    return qmul(z1, qmul(quaternion_exp(z1, t), c1_)) + qmul(z2, qmul(quaternion_exp(z2, t), c2_));
-  const Eigen::Vector4d nu0 = mu_dot0_ - qmul(z1, mu0_);
-  return qmul(z1, mu(t)) + qmul(quaternion_exp(-(p_ + z1), t), nu0);
+    return quaternion_product(z1, quaternion_product(quaternion_exp(z1, t), c1_)) + quaternion_product(z2, quaternion_product(quaternion_exp(z2, t), c2_));
+  const Eigen::Vector4d nu0 = mu_dot0_ - quaternion_product(z1, mu0_);
+  return quaternion_product(z1, mu(t)) + quaternion_product(quaternion_exp(-(p_ + z1), t), nu0);
 }
 
 Eigen::Vector4d QuaternionTransient::mu_ddot(double t) const {
-  return -qmul(p_, mu_dot(t)) - qmul(q_, mu(t));
+  return -quaternion_product(p_, mu_dot(t)) - quaternion_product(q_, mu(t));
 }
 
 }  // namespace etalon

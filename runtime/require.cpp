@@ -42,4 +42,10 @@ const Eigen::Vector3d& require_finite(const Eigen::Vector3d& v, const char* name
   return v;
 }
 
+const Eigen::Vector4d& require_finite(const Eigen::Vector4d& v, const char* name) {
+  if (!v.allFinite())
+    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
+  return v;
+}
+
 }  // namespace etalon

@@ -18,5 +18,6 @@ double require_finite(double x, const char* name);
 double require_positive(double x, const char* name);
 // Every component of v must be finite; returns v.
 const Eigen::Vector3d& require_finite(const Eigen::Vector3d& v, const char* name);
+const Eigen::Vector4d& require_finite(const Eigen::Vector4d& v, const char* name);
 
 }  // namespace etalon

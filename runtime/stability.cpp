@@ -1,5 +1,7 @@
 #include "runtime/stability.hpp"
 
+#include "runtime/require.hpp"
+
 // Why the quartic: s²E + s m(p) + m(q) = m(x(s)) with the quaternion x(s) = s² + s p + q, and
 // m(x)ᵀ m(x) = ‖x‖ E, so det = ‖x(s)‖² with
 // ‖x(s)‖ = (s² + p0 s + q0)² + |s p_v + q_v|² = s⁴ + 2p0 s³ + (2q0 + ‖p‖) s² + 2(p·q) s + ‖q‖.
@@ -13,8 +15,8 @@
 namespace etalon {
 
 CharacteristicQuartic characteristic_quartic(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  require_finite_quaternion(p, "p");
-  require_finite_quaternion(q, "q");
+  require_finite(p, "p");
+  require_finite(q, "q");
   return {2.0 * p[0], 2.0 * q[0] + p.squaredNorm(), 2.0 * p.dot(q), q.squaredNorm()};
 }
 
@@ -25,8 +27,8 @@ HurwitzDeterminants hurwitz_determinants(const CharacteristicQuartic& k) {
 }
 
 double sufficient_3_15_lhs(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  require_finite_quaternion(p, "p");
-  require_finite_quaternion(q, "q");
+  require_finite(p, "p");
+  require_finite(q, "q");
   const double p0 = p[0], q0 = q[0];
   const double ac = p.tail<3>().dot(q.tail<3>());  // a c
   const double aa = p.tail<3>().squaredNorm();     // a²
@@ -59,8 +61,8 @@ Eigen::Matrix4d left_product_matrix(const Eigen::Vector4d& x) {
 }
 
 Eigen::Matrix<double, 8, 8> first_order_matrix(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  require_finite_quaternion(p, "p");
-  require_finite_quaternion(q, "q");
+  require_finite(p, "p");
+  require_finite(q, "q");
   Eigen::Matrix<double, 8, 8> A = Eigen::Matrix<double, 8, 8>::Zero();
   A.topRightCorner<4, 4>().setIdentity();
   A.bottomLeftCorner<4, 4>() = -left_product_matrix(q);
