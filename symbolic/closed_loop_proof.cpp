@@ -118,6 +118,8 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   rep.residual_reduces_to_zero = true;
   for (int i = 0; i < 4; ++i) {
     const ex Ri = GiNaC::expand(R[i]);
+    for (const auto& w : W.c)
+      if (Ri.degree(w) > 1) throw std::logic_error("residual is not affine in the body acceleration");
     const bool zero = (fixed_J.empty() || remainder(Ri, fixed_J).is_zero()) &&
                       remainder(Ri, GiNaC::exmap{}).is_zero();
     if (!zero) {
