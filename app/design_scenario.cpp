@@ -162,7 +162,7 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
   const Eigen::Vector3d program_rate =
       spec.algorithm == Algorithm::delta_5_1_5_6
           ? p0.omega_z
-          : Eigen::Vector3d((nu.conjugate() * pure(p0.omega_z) * nu).vec());
+          : rotate_by_conjugate(nu, p0.omega_z);
   ExternalTorque disturbance;
   if (!spec.disturbance.isZero())
     disturbance = [M = spec.disturbance](double, const Eigen::Quaterniond&,

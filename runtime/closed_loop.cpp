@@ -64,12 +64,7 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              const BodyState& initial, double t_end,
                                              double output_interval,
                                              const IntegrationTolerances& tolerances) {
-  require_unit(initial.lambda, "initial lambda");
-  require_finite(initial.omega_x, "initial omega_x");
-  require_positive(t_end, "t_end");
-  require_positive(output_interval, "output_interval");
-  require_positive(tolerances.abs_tol, "abs_tol");
-  require_positive(tolerances.rel_tol, "rel_tol");
+  require_valid_run(initial, t_end, output_interval, "output_interval", tolerances);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
   std::vector<double> times(count + 1);

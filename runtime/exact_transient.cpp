@@ -105,7 +105,7 @@ TransientStart transient_start(Algorithm algorithm, const Eigen::Quaterniond& la
   } else {
     // 2 Ṅ* = N*∘ΔΩ_X: the program rate re-expressed in body axes by the unit ν* = λ̄°∘λ.
     const Eigen::Quaterniond nu = lp.conjugate() * lambda0;
-    const Eigen::Vector3d omega_z_in_x = (nu.conjugate() * pure(program0.omega_z) * nu).vec();
+    const Eigen::Vector3d omega_z_in_x = rotate_by_conjugate(nu, program0.omega_z);
     const Eigen::Quaterniond dOmega = make_quaternion(omega00, omega_x0 - omega_z_in_x);
     N_dot = Nq * dOmega;
   }

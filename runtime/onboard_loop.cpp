@@ -44,12 +44,7 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
                                          const ExternalTorque& disturbance,
                                          const BodyState& initial, double t_end, double dt,
                                          const IntegrationTolerances& tolerances) {
-  require_unit(initial.lambda, "initial lambda");
-  require_finite(initial.omega_x, "initial omega_x");
-  require_positive(t_end, "t_end");
-  require_positive(dt, "dt");
-  require_positive(tolerances.abs_tol, "abs_tol");
-  require_positive(tolerances.rel_tol, "rel_tol");
+  require_valid_run(initial, t_end, dt, "dt", tolerances);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / dt * (1 + 1e-9)));
   OnboardController controller(setup.algorithm, setup.gains, setup.inertia, initial.lambda);

@@ -24,6 +24,10 @@ Eigen::Vector4d quaternion_inverse(const Eigen::Vector4d& a);
 // The quaternion a0 + v (a 3-vector is the quaternion with zero scalar part, MATH.md sec. 1).
 Eigen::Quaterniond make_quaternion(double a0, const Eigen::Vector3d& v);
 inline Eigen::Quaterniond pure(const Eigen::Vector3d& v) { return make_quaternion(0.0, v); }
+// q̄∘v∘q: v re-expressed in the frame q turns into (e.g. ω_Z° in body axes with q = ν*, (5.8)).
+inline Eigen::Vector3d rotate_by_conjugate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+  return (q.conjugate() * pure(v) * q).vec();
+}
 
 // Throws std::invalid_argument naming `name` unless q is finite and | |q| − 1 | ≤ tolerance.
 const Eigen::Quaterniond& require_unit(const Eigen::Quaterniond& q, const char* name);

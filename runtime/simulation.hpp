@@ -3,6 +3,8 @@
 // OnboardController) share: the setup, the true external torque, the start and the output sample.
 #include "runtime/algorithm.hpp"
 #include "runtime/inertia_tensor.hpp"
+#include "runtime/quaternion.hpp"
+#include "runtime/require.hpp"
 #include "runtime/scalar_gains.hpp"
 
 #include <Eigen/Core>
@@ -32,6 +34,17 @@ struct IntegrationTolerances {
   double abs_tol = 1e-12;
   double rel_tol = 1e-12;
 };
+
+// The checks both simulators make on their arguments; `step_name` names the output or control step.
+inline void require_valid_run(const BodyState& initial, double t_end, double step,
+                              const char* step_name, const IntegrationTolerances& tolerances) {
+  require_unit(initial.lambda, "initial lambda");
+  require_finite(initial.omega_x, "initial omega_x");
+  require_positive(t_end, "t_end");
+  require_positive(step, step_name);
+  require_positive(tolerances.abs_tol, "abs_tol");
+  require_positive(tolerances.rel_tol, "rel_tol");
+}
 
 struct LoopSample {
   double t;

@@ -26,10 +26,6 @@ const DesignScenario& validated(const DesignScenario& scenario) {
   return scenario;
 }
 
-Eigen::Vector3d rotate_into_body(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
-  return (q.conjugate() * pure(v) * q).vec();  // q̄∘v∘q
-}
-
 // Time scales of μ̈ + p0 μ̇ + q0 μ = 0: slowest decay rate σ and fastest rate.
 struct Rates {
   double slow, fast;
@@ -82,7 +78,7 @@ TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSam
     st.lambda = (nu * lp).normalized();
     const Eigen::Vector4d Omega = 2.0 / norm2 * to_vector4(N_dot * N.conjugate());
     st.omega0 = Omega[0];
-    st.rate_error = rotate_into_body(st.lambda, Omega.tail<3>());  // δω_X = λ̄∘δω_ξ∘λ
+    st.rate_error = rotate_by_conjugate(st.lambda, Omega.tail<3>());  // δω_X = λ̄∘δω_ξ∘λ
     st.omega_x = st.rate_error + program.omega_z;
   } else if (algorithm == Algorithm::Delta_5_7_5_12) {
     // 2Ṅ* = N*∘ΔΩ_X  ⇒  ΔΩ_X = 2 N̄*∘Ṅ* / ‖N*‖;  ν* = λ̄°∘λ  ⇒  λ = λ°∘ν*.
@@ -90,7 +86,7 @@ TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSam
     const Eigen::Vector4d Omega = 2.0 / norm2 * to_vector4(N.conjugate() * N_dot);
     st.omega0 = Omega[0];
     st.rate_error = Omega.tail<3>();
-    st.omega_x = st.rate_error + rotate_into_body(nu, program.omega_z);  // + ν̄*∘ω_Z°∘ν*
+    st.omega_x = st.rate_error + rotate_by_conjugate(nu, program.omega_z);  // + ν̄*∘ω_Z°∘ν*
   } else {
     throw std::invalid_argument("unknown algorithm " +
                                 std::to_string(static_cast<int>(algorithm)));
