@@ -1,20 +1,23 @@
 # Computer algebra: derivations, proofs, errata and the code generator. An OBJECT library so that
-# every law file's self-registration is linked in.
+# every law file's self-registration is linked in. A law is a file in laws/, found here without an
+# edit (CONFIGURE_DEPENDS re-globs when a file is added).
+file(GLOB law_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/laws/law_*.cpp)
 add_library(etalon_symbolic OBJECT
   quaternion.cpp
   straight_line_program.cpp
+  law_shape.cpp          # error variable, gain structure, controller states
+  kernel_interface.cpp   # the generated kernels' arguments, described once
   controlled_body.cpp
   unit_sphere.cpp
-  reference_form.cpp
-  law.cpp
+  reference_form.cpp     # (1.1)-(1.4)
+  law.cpp                # the catalogue: ids from equation numbers, numeric order
   law_steps.cpp
   closed_loop_proof.cpp
   derivation.cpp
   errata.cpp
   codegen.cpp
   characteristic_polynomial.cpp  # det(s²E + s m(p) + m(q)) = quartic², sec. 3.2
-  laws/law_5_1_5_6.cpp
-  laws/law_5_7_5_12.cpp
+  ${law_files}
 )
 target_include_directories(etalon_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(etalon_symbolic PUBLIC PkgConfig::GINAC)

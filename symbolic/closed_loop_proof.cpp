@@ -33,7 +33,8 @@ ex numerator_of(const ex& e) {
   return n.denom().is_equal(1) ? n : GiNaC::normal(e).numer();
 }
 
-// Random exact values for every input: λ, λ° rational points of S³, a positive definite J.
+// Random exact values for every input: λ, λ° rational points of S³, a positive definite J, positive
+// diagonal gains; no value an integer (RationalSampler).
 GiNaC::exmap witness_point(const ControlledBody& b, RationalSampler& r) {
   GiNaC::exmap m;
   auto put_quat = [&](const Quat& q) {
@@ -49,10 +50,12 @@ GiNaC::exmap witness_point(const ControlledBody& b, RationalSampler& r) {
   put_vec(b.omega_z, -2, 2);
   put_vec(b.eps_z, -2, 2);
   put_vec(b.M, -2, 2);
-  m[b.s] = r.uniform(1, 3);
-  m[b.omega0] = r.uniform(-2, 2);
-  m[b.p0] = r.uniform(1, 4);
-  m[b.q0] = r.uniform(1, 4);
+  for (const auto& st : b.state_symbols()) m[st] = ex(st).is_equal(b.s) ? r.uniform(1, 3) : r.uniform(-2, 2);
+  // Positive diagonal parts, free vector parts; the identity holds for any gains.
+  const auto gains = b.gain_symbols();
+  for (const auto& g : gains) m[g] = r.uniform(-2, 2);
+  for (const ex& g : {b.p0, b.q0, b.P0[0], b.P0[1], b.P0[2], b.Q0[0], b.Q0[1], b.Q0[2]})
+    if (GiNaC::is_a<symbol>(g)) m[g] = r.uniform(1, 4);
   for (int i = 0; i < 3; ++i) m[b.J[i]] = r.uniform(10, 20);   // diagonally dominant: det J > 0
   for (int i = 3; i < 6; ++i) m[b.J[i]] = r.uniform(-2, 2);
   return m;
@@ -69,7 +72,7 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   const ReferenceForm form = law.reference_form();
   rep.reference_form = form.number();
 
-  ControlledBody b;
+  ControlledBody b(law.shape());
   Program prog(mutations, b);
   const LawOutputs out = law.build(b, prog);
   if (const auto unused = prog.unused_mutations(); !unused.empty())
@@ -92,14 +95,17 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   // N is differentiated with ω̇_X as symbols W: the residual is affine in them.
   const GiNaC::symbol W1("W1"), W2("W2"), W3("W3");
   const Vec3 W{{W1, W2, W3}};
-  const VectorField field =
-      closed_loop_field(b, W, prog.flatten(out.s_dot), prog.flatten(out.omega0_dot));
-  const Quat N = form.variable(b);
-  const Quat N_dot = time_derivative(N, field);
-  const Quat N_ddot = time_derivative(N_dot, field);
-  const Quat R = form.residual(N, N_dot, N_ddot, law.p(b), law.q(b));
+  std::vector<ex> state_rates;
+  for (const ex& r : out.state_rates) state_rates.push_back(prog.flatten(r));
+  const VectorField field = closed_loop_field(b, W, state_rates);
+  const std::vector<ex> x = form.homogeneous_variable(b);
+  std::vector<ex> x_dot, x_ddot;
+  for (const ex& xi : x) x_dot.push_back(time_derivative(xi, field));
+  for (const ex& xi : x_dot) x_ddot.push_back(time_derivative(xi, field));
+  const std::vector<ex> R = form.residual(x, x_dot, x_ddot, b);
+  const int dim = static_cast<int>(R.size());
 
-  const std::string var = form.kind() == ReferenceForm::Kind::form_1_3 ? "N_" : "N*_";
+  const std::string var = to_string(law.shape().variable) + "_";
   const auto constraints = b.unit_constraints();
   // When Euler's equations do not cancel (Q ≠ 1) the symbolic J makes the numerator huge. A remainder
   // that is non-zero for one rational J is non-zero for symbolic J, so try a fixed J first; only a
@@ -116,7 +122,7 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
     return reduce_modulo(numerator_of(QR.subs(J)), constraints);
   };
   rep.residual_reduces_to_zero = true;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < dim; ++i) {
     const ex Ri = GiNaC::expand(R[i]);
     for (const auto& w : W.c)
       if (Ri.degree(w) > 1) throw std::logic_error("residual is not affine in the body acceleration");
@@ -135,7 +141,7 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
     const ex q = Q.subs(point);
     for (int j = 0; j < 3; ++j) point[W[j]] = P[j].subs(point) / q;
     bool zero = true;
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < dim; ++i) {
       const ex v = R[i].subs(point);
       if (!GiNaC::is_a<GiNaC::numeric>(v))
         throw std::logic_error("witness left a symbol in the residual of " + law.id());

@@ -1,6 +1,6 @@
 #pragma once
 // Proof that a law closes the loop into its reference form: the torque goes into Euler's equations,
-// N (or N*) is differentiated twice along the closed-loop field, and the form's residual must vanish
+// the form's variable (ν_v, Θ, N or N*) is differentiated twice along the closed-loop field, and the form's residual must vanish
 // (1) algebraically — each component brought to one fraction, its numerator reduced modulo
 //     ‖λ‖ = 1 (remainder in λ0) and then ‖λ°‖ = 1 (remainder in λ°0), is identically zero — and
 // (2) numerically, as an independent witness — the unreduced residual evaluated exactly at random
@@ -18,9 +18,10 @@ struct ProofReport {
   bool residual_reduces_to_zero = false;
   int witness_points = 0;
   int witness_nonzero = 0;           // points where the residual is not exactly zero
-  std::vector<std::string> nonzero_components;  // e.g. "N*_2" when the reduction leaves a remainder
+  std::vector<std::string> nonzero_components;  // e.g. "N_star_2" when the reduction leaves a remainder
   double seconds = 0;
-  bool proved() const { return residual_reduces_to_zero && witness_nonzero == 0; }
+  // (L1), the algebraic reduction and every witness point.
+  bool proved() const { return euler_gives_eps && residual_reduces_to_zero && witness_nonzero == 0; }
 };
 
 ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutations = {},

@@ -17,14 +17,23 @@ struct GeneratedFile {
 };
 
 GeneratedFile generate_law(const Law& law);
-// generated/catalogue.hpp: every kernel with its id, equations, reference form and operation count.
-GeneratedFile generate_catalogue(const std::vector<GeneratedFile>& kernels);
-// One file per law of the catalogue, then the catalogue header.
+// generated/law_interface.hpp: the argument structs, the shape enums and the catalogue entry type.
+GeneratedFile generate_interface();
+// generated/<name>.hpp: every kernel of `laws` (in that order) with its id, equations, shape and
+// operation counts, as `etalon::generated::<name>[]`.
+GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
+                                 const std::vector<GeneratedFile>& kernels, const std::string& name);
+// One file per law, then their catalogue named `catalogue_name` (no interface file).
+std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
+                                          const std::string& catalogue_name);
+// The interface, one file per law of the catalogue, then generated/catalogue.hpp.
 std::vector<GeneratedFile> generate_all();
 
-// Files under `root` that differ from what the generator produces now (missing ones included).
+// Files under `root` that differ from `files` (missing ones included); default: generate_all().
+std::vector<std::string> stale_files(const std::string& root, const std::vector<GeneratedFile>& files);
 std::vector<std::string> stale_files(const std::string& root);
-// Rewrites every generated file under `root`; returns the paths written.
+// Writes `files` (default: generate_all()) under `root`; returns the paths written.
+std::vector<std::string> write_files(const std::string& root, const std::vector<GeneratedFile>& files);
 std::vector<std::string> write_all(const std::string& root);
 
 }  // namespace etalon::symbolic

@@ -5,30 +5,58 @@
 namespace etalon::symbolic {
 using GiNaC::symbol;
 
-ControlledBody::ControlledBody() {
-  auto in = [this](const std::string& tex, const std::string& c) -> ex {
-    inputs_.push_back({symbol(tex), c});
-    return inputs_.back().symbol;
+ControlledBody::ControlledBody(const LawShape& law_shape) : shape(law_shape) {
+  // Every symbol comes from the kernel's argument description, in signature order.
+  auto add = [this](const KernelStruct& st) {
+    std::vector<symbol> made;
+    for (const auto& f : st.fields)
+      for (std::size_t i = 0; i < f.symbols.size(); ++i) {
+        inputs_.push_back({symbol(f.symbols[i]), c_component(st, f, static_cast<int>(i))});
+        made.push_back(inputs_.back().symbol);
+      }
+    return made;
   };
-  auto quat = [&](const std::string& n, const std::string& c) {
-    return Quat{in(n + "0", c + "[0]"), {{in(n + "1", c + "[1]"), in(n + "2", c + "[2]"),
-                                          in(n + "3", c + "[3]")}}};
+  auto take = [](const std::vector<symbol>& all, std::size_t& at, int n) {
+    std::vector<ex> out(all.begin() + at, all.begin() + at + n);
+    at += n;
+    return out;
   };
-  auto vec = [&](const std::string& n, const std::string& c) {
-    return Vec3{{in(n + "1", c + "[0]"), in(n + "2", c + "[1]"), in(n + "3", c + "[2]")}};
-  };
-  lambda = quat("lambda", "lambda");
-  omega_x = vec("omega", "omega_x");
-  lambda_p = quat("lambdap", "lambda_p");
-  omega_z = vec("omegaz", "omega_z");
-  eps_z = vec("epsz", "eps_z");
-  s = in("s", "s");
-  omega0 = in("omega0", "omega0");
-  p0 = in("p0", "p0");
-  q0 = in("q0", "q0");
-  const char* jn[6] = {"J11", "J22", "J33", "J12", "J13", "J23"};
-  for (int i = 0; i < 6; ++i) J[i] = in(jn[i], "J[" + std::to_string(i) + "]");
-  M = vec("M", "M");
+  auto vec = [](const std::vector<ex>& c) { return Vec3{{c[0], c[1], c[2]}}; };
+  auto quat = [](const std::vector<ex>& c) { return Quat{c[0], {{c[1], c[2], c[3]}}}; };
+
+  const std::vector<symbol> in = add(instant_inputs());
+  std::size_t at = 0;
+  lambda = quat(take(in, at, 4));
+  omega_x = vec(take(in, at, 3));
+  lambda_p = quat(take(in, at, 4));
+  omega_z = vec(take(in, at, 3));
+  eps_z = vec(take(in, at, 3));
+  const auto j = take(in, at, 6);
+  for (int i = 0; i < 6; ++i) J[i] = j[i];
+  M = vec(take(in, at, 3));
+
+  gains_ = add(gain_inputs(shape.gains));
+  at = 0;
+  switch (shape.gains) {
+    case GainStructure::scalar: {
+      p0 = gains_[0], q0 = gains_[1];
+      p = Quat::from_scalar(p0), q = Quat::from_scalar(q0);   // (2.10)
+      P0 = Vec3{{p0, p0, p0}}, Q0 = Vec3{{q0, q0, q0}};
+      break;
+    }
+    case GainStructure::matrix:
+      P0 = vec(take(gains_, at, 3)), p_v = vec(take(gains_, at, 3));
+      Q0 = vec(take(gains_, at, 3)), q_v = vec(take(gains_, at, 3));
+      break;
+    case GainStructure::quaternion:
+      p = quat(take(gains_, at, 4)), q = quat(take(gains_, at, 4));
+      p0 = p.w, q0 = q.w;
+      break;
+  }
+  if (const KernelStruct* st = state_inputs(shape.states())) {
+    states_ = add(*st);
+    s = states_[0], omega0 = states_[1];
+  }
 }
 
 const symbol& ControlledBody::sym(const std::string& c_name) const {
@@ -37,8 +65,11 @@ const symbol& ControlledBody::sym(const std::string& c_name) const {
   throw std::out_of_range("no input " + c_name);
 }
 
+std::vector<symbol> ControlledBody::state_symbols() const { return states_; }
+std::vector<symbol> ControlledBody::gain_symbols() const { return gains_; }
+
 std::vector<std::pair<symbol, ex>> ControlledBody::unit_constraints() const {
-  auto rest = [](const Quat& q) { return 1 - dot(q.v, q.v); };
+  auto rest = [](const Quat& x) { return 1 - dot(x.v, x.v); };
   return {{GiNaC::ex_to<symbol>(lambda.w), rest(lambda)},
           {GiNaC::ex_to<symbol>(lambda_p.w), rest(lambda_p)}};
 }
@@ -63,8 +94,12 @@ Quat time_derivative(const Quat& f, const VectorField& field) {
             time_derivative(f.v[2], field)}}};
 }
 
-VectorField closed_loop_field(const ControlledBody& b, const Vec3& omega_dot, const ex& s_dot,
-                              const ex& omega0_dot) {
+VectorField closed_loop_field(const ControlledBody& b, const Vec3& omega_dot,
+                              const std::vector<ex>& state_rates) {
+  const auto states = b.state_symbols();
+  if (state_rates.size() != states.size())
+    throw std::logic_error("closed_loop_field: " + std::to_string(state_rates.size()) +
+                           " state rates for " + std::to_string(states.size()) + " states");
   const Quat lambda_dot = ex(1) / 2 * (b.lambda * Quat::from_vector(b.omega_x));      // (5.1)
   const Quat lambda_p_dot = ex(1) / 2 * (b.lambda_p * Quat::from_vector(b.omega_z));  // (4.1)
   auto s = [](const ex& e) { return GiNaC::ex_to<symbol>(e); };
@@ -73,8 +108,7 @@ VectorField closed_loop_field(const ControlledBody& b, const Vec3& omega_dot, co
   for (int i = 0; i < 3; ++i) f.emplace_back(s(b.omega_x[i]), omega_dot[i]);
   for (int i = 0; i < 4; ++i) f.emplace_back(s(b.lambda_p[i]), lambda_p_dot[i]);
   for (int i = 0; i < 3; ++i) f.emplace_back(s(b.omega_z[i]), b.eps_z[i]);
-  f.emplace_back(s(b.s), s_dot);
-  f.emplace_back(s(b.omega0), omega0_dot);
+  for (std::size_t i = 0; i < states.size(); ++i) f.emplace_back(states[i], state_rates[i]);
   return f;
 }
 

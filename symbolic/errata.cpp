@@ -9,12 +9,19 @@ namespace etalon::symbolic {
 
 std::vector<ErrataEntry> compare_with_derivation(const Law& law,
                                                  const std::vector<Mutation>& mutations) {
-  ControlledBody b;
+  ControlledBody b(law.shape());
   Program prog(mutations, b);
   const LawOutputs out = law.build(b, prog);
-  const DerivedControl d = derive_control(b, law.reference_form(), law.p(b), law.q(b));
-
   std::vector<ErrataEntry> entries;
+  DerivedControl d;
+  try {
+    d = derive_control(b, law.reference_form());
+  } catch (const DerivationFailure& failure) {
+    entries.push_back({law.id(), law.equations(), "derivation", "", false,
+                       std::string("the derivation fails: ") + failure.what()});
+    return entries;
+  }
+
   auto compare = [&](const std::string& quantity, const ex& printed_symbol, const ex& derived) {
     ErrataEntry e{law.id(), law.equations(), quantity, "", false, ""};
     for (const Step& s : prog.steps())
@@ -29,8 +36,9 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     }
     entries.push_back(e);
   };
-  compare("s_dot", out.s_dot, d.s_dot);
-  compare("omega0_dot", out.omega0_dot, d.omega0_dot);
+  if (const KernelStruct* st = state_inputs(law.shape().states()))
+    for (std::size_t i = 0; i < st->fields.size(); ++i)
+      compare(st->fields[i].name + "_dot", out.state_rates.at(i), d.state_rates.at(i));
   const Vec3 program = law.reference_form().program_acceleration(b);
   for (int i = 0; i < 3; ++i)
     compare("stabilizing[" + std::to_string(i) + "]", out.stabilizing[i], d.eps_x[i] - program[i]);

@@ -1,6 +1,6 @@
 #pragma once
 // The errata report: each printed formula of a law, flattened, against the law derived from its
-// reference form (derivation.hpp) — ṡ, ω̇0, the stabilizing acceleration (derived ε_X less the
+// reference form (derivation.hpp) — ṡ, ω̇0 (regular laws), the stabilizing acceleration (derived ε_X less the
 // program's share (2.7)/(2.8)) and ε_X; a difference that does not vanish on the unit spheres is an erratum.
 #include "symbolic/law.hpp"
 

@@ -1,10 +1,13 @@
 #pragma once
 // A control law as the paper prints it, in structured form. Adding a law is one file in laws/ that
-// implements this interface and registers itself; the prover, the errata report and the code
-// generator take every law from the catalogue.
+// implements this interface and ends with ETALON_REGISTER_LAW; its id, shape, reference form, gains
+// and states reach every stage (prover, errata, generator, generated catalogue, runtime, Simbody)
+// from here.
+#include "symbolic/law_shape.hpp"
 #include "symbolic/reference_form.hpp"
 #include "symbolic/straight_line_program.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,30 +15,44 @@ namespace etalon::symbolic {
 
 // The step symbols of a law's outputs.
 struct LawOutputs {
-  Vec3 stabilizing; // δε_X or Δε_X, the stabilizing acceleration
-  Vec3 eps_x;       // ε_X, the required absolute angular acceleration
-  Vec3 torque;      // U_X
-  ex s_dot;         // ṡ
-  ex omega0_dot;    // ω̇0
+  Vec3 stabilizing;               // δε_X or Δε_X, the stabilizing acceleration
+  Vec3 eps_x;                     // ε_X, the required absolute angular acceleration
+  Vec3 torque;                    // U_X
+  std::vector<ex> state_rates;    // ṡ, ω̇0 for the regular laws; empty without states
 };
 
 class Law {
  public:
   virtual ~Law() = default;
-  virtual std::string id() const = 0;          // file and function name, e.g. "law_5_7_5_12"
-  virtual std::string equations() const = 0;   // e.g. "(5.7)-(5.12)"
+  // The printed equation numbers, e.g. "(5.7)-(5.12)" or "(2.1)+(2.5)": the law's one name.
+  virtual std::string equations() const = 0;
   virtual std::string title() const = 0;
-  virtual ReferenceForm reference_form() const = 0;
-  // Gains of the reference form the law claims (scalar gains: p = p0, q = q0).
-  virtual Quat p(const ControlledBody& b) const { return Quat::from_scalar(b.p0); }
-  virtual Quat q(const ControlledBody& b) const { return Quat::from_scalar(b.q0); }
-  // The printed law as steps of `program` over the symbols of `body`.
+  virtual LawShape shape() const = 0;
+  // The printed law as steps of `program` over the symbols of `body` (made for shape()).
   virtual LawOutputs build(const ControlledBody& body, Program& program) const = 0;
+
+  // "law_5_7_5_12": the equation numbers of equations(), the file and function name.
+  std::string id() const;
+  ReferenceForm reference_form() const { return ReferenceForm(shape().variable); }
 };
 
-// Every registered law, ordered by id.
+// The numbers in an equations string, in order: "(5.7)-(5.12)" -> 5 7 5 12.
+std::vector<int> equation_numbers(const std::string& equations);
+// "law_" followed by equation_numbers joined by "_".
+std::string law_id(const std::string& equations);
+
+// Every registered law, ordered by its equation numbers taken as numbers. Throws std::logic_error
+// when two laws share an id, a law's file is not named by its id, or a shape is not one the paper
+// has (matrix gains belong to (1.1), (1.2); quaternion gains to (1.3), (1.4)).
 std::vector<const Law*> law_catalogue();
+// By id or equations; std::invalid_argument naming the key (and the laws there are) otherwise.
 const Law& find_law(const std::string& id_or_equations);
-bool register_law(const Law* law);
+bool register_law(std::unique_ptr<const Law> law, const std::string& source_file);
+// The file a law was registered from (its __FILE__).
+std::string law_source_file(const Law& law);
 
 }  // namespace etalon::symbolic
+
+// At namespace scope in a law's file (inside an anonymous namespace).
+#define ETALON_REGISTER_LAW(LawClass) \
+  const bool law_registered = ::etalon::symbolic::register_law(std::make_unique<LawClass>(), __FILE__)

@@ -1,22 +1,59 @@
 #include "symbolic/reference_form.hpp"
 
+#include <stdexcept>
+
 namespace etalon::symbolic {
 
+namespace {
+Vec3 vec(const std::vector<ex>& c) { return Vec3{{c[0], c[1], c[2]}}; }
+Quat quat(const std::vector<ex>& c) { return Quat{c[0], {{c[1], c[2], c[3]}}}; }
+std::vector<ex> components(const Vec3& v) { return {v[0], v[1], v[2]}; }
+std::vector<ex> components(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
+Vec3 diagonal_times(const Vec3& d, const Vec3& x) { return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}}; }
+}  // namespace
+
 Quat ReferenceForm::unit_error(const ControlledBody& b) const {
-  return kind_ == Kind::form_1_3 ? b.lambda * conj(b.lambda_p) : conj(b.lambda_p) * b.lambda;
+  return inertial_error(variable_) ? b.lambda * conj(b.lambda_p) : conj(b.lambda_p) * b.lambda;
+}
+
+std::vector<ex> ReferenceForm::homogeneous_variable(const ControlledBody& b) const {
+  const Quat nu = unit_error(b);
+  switch (variable_) {
+    case ErrorVariable::nu_v:
+    case ErrorVariable::nu_star_v: return components(nu.v);
+    case ErrorVariable::theta_xi:
+    case ErrorVariable::theta_x: return components(ex(1) / nu.w * nu.v);   // Θ = ν_v/ν0
+    case ErrorVariable::N:
+    case ErrorVariable::N_star: return components(ex(1) / b.s * nu - Quat::from_scalar(1));
+  }
+  throw std::logic_error("unknown error variable");
 }
 
 Vec3 ReferenceForm::program_acceleration(const ControlledBody& b) const {
-  if (kind_ == Kind::form_1_3) return b.eps_z;                                       // (2.7)
+  if (inertial_error(variable_)) return b.eps_z;                     // (2.7)
   const Quat nu = unit_error(b);
-  return (conj(nu) * Quat::from_vector(b.eps_z) * nu).v;                             // (2.8)
+  return (conj(nu) * Quat::from_vector(b.eps_z) * nu).v;             // (2.8)
 }
 
-Quat ReferenceForm::residual(const Quat& N, const Quat& Nd, const Quat& Ndd, const Quat& p,
-                             const Quat& q) const {
-  const Quat mu = N - Quat::from_scalar(1);
-  if (kind_ == Kind::form_1_3) return Ndd + p * Nd + q * mu;   // (1.3)
-  return Ndd + Nd * p + mu * q;                                // (1.4)
+std::vector<ex> ReferenceForm::residual(const std::vector<ex>& x, const std::vector<ex>& xd,
+                                        const std::vector<ex>& xdd, const ControlledBody& b) const {
+  if (static_cast<int>(x.size()) != dimension())
+    throw std::logic_error("reference form " + number() + ": wrong dimension");
+  switch (variable_) {
+    case ErrorVariable::nu_v:
+    case ErrorVariable::theta_xi:   // (1.1)
+      return components(vec(xdd) + diagonal_times(b.P0, vec(xd)) + cross(b.p_v, vec(xd)) +
+                        diagonal_times(b.Q0, vec(x)) + cross(b.q_v, vec(x)));
+    case ErrorVariable::nu_star_v:
+    case ErrorVariable::theta_x:    // (1.2)
+      return components(vec(xdd) + diagonal_times(b.P0, vec(xd)) - cross(b.p_v, vec(xd)) +
+                        diagonal_times(b.Q0, vec(x)) - cross(b.q_v, vec(x)));
+    case ErrorVariable::N:          // (1.3), x = μ = N − 1
+      return components(quat(xdd) + b.p * quat(xd) + b.q * quat(x));
+    case ErrorVariable::N_star:     // (1.4), x = μ* = N* − 1
+      return components(quat(xdd) + quat(xd) * b.p + quat(x) * b.q);
+  }
+  throw std::logic_error("unknown error variable");
 }
 
 }  // namespace etalon::symbolic

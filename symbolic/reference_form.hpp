@@ -1,33 +1,37 @@
 #pragma once
-// The reference (эталонные) forms of sec. 1 in the quaternion error variables:
-//   (1.3)  N̈ + p∘Ṅ + q∘(N − 1) = 0,      N  = Λ∘λ̄° = ν/s,   ν  = λ∘λ̄°
-//   (1.4)  N̈* + Ṅ*∘p* + (N* − 1)∘q* = 0,  N* = λ̄°∘Λ = ν*/s, ν* = λ̄°∘λ
+// The reference (эталонные) forms of sec. 1 in the error variables (MATH.md §3-§4):
+//   (1.1)  ÿ + P0 ẏ + K(p_v) ẏ + Q0 y + K(q_v) y = 0,    y = ν_v or Θ_ξ = ν_v/ν0,  ν  = λ∘λ̄°
+//   (1.2)  z̈ + P0* ż − K(p_v*) ż + Q0* z − K(q_v*) z = 0, z = ν*_v or Θ_X,       ν* = λ̄°∘λ
+//   (1.3)  N̈ + p∘Ṅ + q∘(N − 1) = 0,      N  = Λ∘λ̄° = ν/s
+//   (1.4)  N̈* + Ṅ*∘p* + (N* − 1)∘q* = 0,  N* = λ̄°∘Λ = ν*/s
 // with Λ = λ/s the non-normalized attitude quaternion whose norm the controller state s tracks (2.28).
 #include "symbolic/controlled_body.hpp"
+#include "symbolic/law_shape.hpp"
 
 #include <string>
+#include <vector>
 
 namespace etalon::symbolic {
 
 class ReferenceForm {
  public:
-  enum class Kind { form_1_3, form_1_4 };
-  explicit ReferenceForm(Kind kind) : kind_(kind) {}
+  explicit ReferenceForm(ErrorVariable variable) : variable_(variable) {}
 
-  Kind kind() const { return kind_; }
-  std::string number() const { return kind_ == Kind::form_1_3 ? "(1.3)" : "(1.4)"; }
-  // The unit error quaternion ν or ν* of the body's and the program's attitude.
+  ErrorVariable error_variable() const { return variable_; }
+  std::string number() const { return reference_form_number(variable_); }
+  int dimension() const { return error_dimension(variable_); }
+  // The unit error quaternion ν (δ variants) or ν* (Δ variants).
   Quat unit_error(const ControlledBody& b) const;
-  // The variable of the form: N = ν/s or N* = ν*/s.
-  Quat variable(const ControlledBody& b) const { return ex(1) / b.s * unit_error(b); }
-  // The program's share of ε_X: ε_Z° (2.7) for (1.3), ν̄*∘ε_Z°∘ν* (2.8) for (1.4), as Hamilton products.
+  // The form's homogeneous variable x: y or z for (1.1), (1.2); μ = N − 1 or N* − 1 for (1.3), (1.4).
+  std::vector<ex> homogeneous_variable(const ControlledBody& b) const;
+  // The program's share of ε_X: ε_Z° (2.7) for the δ variants, ν̄*∘ε_Z°∘ν* (2.8) for the Δ variants.
   Vec3 program_acceleration(const ControlledBody& b) const;
-  // Left-hand side of the form for N, Ṅ, N̈ and quaternion gains p, q (scalar gains: p = p0, q = q0).
-  Quat residual(const Quat& N, const Quat& N_dot, const Quat& N_ddot, const Quat& p,
-                const Quat& q) const;
+  // Left-hand side of the form for x, ẋ, ẍ with the body's gains.
+  std::vector<ex> residual(const std::vector<ex>& x, const std::vector<ex>& x_dot,
+                           const std::vector<ex>& x_ddot, const ControlledBody& b) const;
 
  private:
-  Kind kind_;
+  ErrorVariable variable_;
 };
 
 }  // namespace etalon::symbolic

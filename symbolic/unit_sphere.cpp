@@ -22,12 +22,13 @@ ex reduce_modulo(const ex& p, const std::vector<std::pair<GiNaC::symbol, ex>>& c
 }
 
 GiNaC::numeric RationalSampler::uniform(int lo, int hi) {
-  std::uniform_int_distribution<int> den(1, 9);
+  std::uniform_int_distribution<int> den(2, 9);
   const int q = den(rng_);
   std::uniform_int_distribution<int> num(lo * q, hi * q);
-  // Never zero: a witness point must be generic (a term times ω0 must not vanish by accident).
+  // Never an integer (so never 0 or ±1): a witness point must be generic — a term times ω0 must not
+  // vanish, and a stray factor of s must not hide behind s = 1.
   for (;;)
-    if (const int p = num(rng_); p != 0) return GiNaC::numeric(p, q);
+    if (const int p = num(rng_); p % q != 0) return GiNaC::numeric(p, q);
 }
 
 std::array<GiNaC::numeric, 4> RationalSampler::unit_quaternion() {

@@ -21,7 +21,7 @@ GiNaC::ex reduce_modulo(const GiNaC::ex& p,
 class RationalSampler {
  public:
   explicit RationalSampler(unsigned seed) : rng_(seed) {}
-  GiNaC::numeric uniform(int lo, int hi);   // p/q ≠ 0 with lo ≤ p/q ≤ hi
+  GiNaC::numeric uniform(int lo, int hi);   // p/q, not an integer, lo ≤ p/q ≤ hi
   // A rational point of the unit 3-sphere by inverse stereographic projection of a rational 3-point.
   std::array<GiNaC::numeric, 4> unit_quaternion();
 

@@ -8,14 +8,11 @@ namespace {
 
 class Law_5_1_5_6 final : public Law {
  public:
-  std::string id() const override { return "law_5_1_5_6"; }
   std::string equations() const override { return "(5.1)-(5.6)"; }
   std::string title() const override {
     return "regular quaternion algorithm, scalar gains, delta variant (error in inertial axes)";
   }
-  ReferenceForm reference_form() const override {
-    return ReferenceForm(ReferenceForm::Kind::form_1_3);
-  }
+  LawShape shape() const override { return {ErrorVariable::N, GainStructure::scalar}; }
 
   LawOutputs build(const ControlledBody& b, Program& prog) const override {
     const ex half = ex(1) / 2;
@@ -39,11 +36,11 @@ class Law_5_1_5_6 final : public Law {
     const Vec3 eps_x = prog.define("eps_x", "(5.5)", b.eps_z + d_eps);
     // (5.6) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.6)");
-    return {d_eps, eps_x, torque, s_dot, omega0_dot};
+    return {d_eps, eps_x, torque, {s_dot, omega0_dot}};
   }
 };
 
-const bool registered = register_law(new Law_5_1_5_6);
+ETALON_REGISTER_LAW(Law_5_1_5_6);
 
 }  // namespace
 }  // namespace etalon::symbolic

@@ -8,14 +8,11 @@ namespace {
 
 class Law_5_7_5_12 final : public Law {
  public:
-  std::string id() const override { return "law_5_7_5_12"; }
   std::string equations() const override { return "(5.7)-(5.12)"; }
   std::string title() const override {
     return "regular quaternion algorithm, scalar gains, Delta variant (error in body axes)";
   }
-  ReferenceForm reference_form() const override {
-    return ReferenceForm(ReferenceForm::Kind::form_1_4);
-  }
+  LawShape shape() const override { return {ErrorVariable::N_star, GainStructure::scalar}; }
 
   LawOutputs build(const ControlledBody& b, Program& prog) const override {
     const ex half = ex(1) / 2;
@@ -46,11 +43,11 @@ class Law_5_7_5_12 final : public Law {
                                    b.eps_z + nu.w * t_eps - cross(nu.v, t_eps) + d_eps);
     // (5.12) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.12)");
-    return {d_eps, eps_x, torque, s_dot, omega0_dot};
+    return {d_eps, eps_x, torque, {s_dot, omega0_dot}};
   }
 };
 
-const bool registered = register_law(new Law_5_7_5_12);
+ETALON_REGISTER_LAW(Law_5_7_5_12);
 
 }  // namespace
 }  // namespace etalon::symbolic
