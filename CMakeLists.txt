@@ -19,10 +19,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(benchmark QUIET)
 
 # The pipeline, in dependency order: each stage sees only the ones before it
-# (runtime/ and generated/ never see symbolic/; runtime/ never sees verify/).
+# (runtime/ and generated/ never see symbolic/; runtime/ never sees verify/). Enforced by per-target
+# include roots (cmake/etalon_stage.cmake) and the `layering` test (tests/layering_check.sh).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(etalon_stage)
 add_subdirectory(generated)   # header-only, standard headers only
 add_subdirectory(symbolic)    # GiNaC: derive, prove, emit generated/
-add_subdirectory(runtime)     # Eigen flight library on top of generated/
+add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
 add_subdirectory(verify)      # Simbody cross-check
 add_subdirectory(app)         # the etalon command
 

@@ -3,8 +3,11 @@ add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
 target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The top of the pipeline sees every stage: app/ here, the others through what it links.
+etalon_stage_include_root(etalon app)
+target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon design (issue 3): scalar gains from specifications.
 target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
-target_link_libraries(etalon PRIVATE etalon_runtime)
+target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots (issue 3): quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)

@@ -1,8 +1,8 @@
 #include "app/design_command.hpp"
 
 #include "app/design_scenario.hpp"
-#include "runtime/limit_design.hpp"
-#include "runtime/require.hpp"
+#include "runtime/design/limit_design.hpp"
+#include "runtime/flight/require.hpp"
 
 #include <nlohmann/json.hpp>
 

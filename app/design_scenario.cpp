@@ -1,8 +1,8 @@
 #include "app/design_scenario.hpp"
 
-#include "runtime/coning_program.hpp"
-#include "runtime/quaternion.hpp"
-#include "runtime/require.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
 
 #include <nlohmann/json.hpp>
 

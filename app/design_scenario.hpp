@@ -15,7 +15,7 @@
 //    "program_attitude": [1, 0, 0, 0]}        λ°(0), unit, scalar first
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
-#include "runtime/transient_peaks.hpp"
+#include "runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

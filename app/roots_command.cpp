@@ -1,8 +1,8 @@
 #include "app/roots_command.hpp"
 
-#include "runtime/quaternion_roots.hpp"
-#include "runtime/require.hpp"
-#include "runtime/stability.hpp"
+#include "runtime/design/quaternion_roots.hpp"
+#include "runtime/design/stability.hpp"
+#include "runtime/flight/require.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>

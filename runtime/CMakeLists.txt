@@ -1,26 +1,45 @@
-# Flight library: Eigen only, law math from generated/. No GiNaC, no simulator.
-add_library(etalon_runtime
+# runtime/ is three libraries, by what a user links. Each sees generated/ and the runtime dirs it is
+# built on, never a sibling (cmake/etalon_stage.cmake): design and simulation both sit on flight only.
+
+# Flight library: Eigen only, law math from generated/. No GiNaC, no simulator, no Boost.
+add_library(etalon_flight
   # sources are listed here, one concept per file
-  require.cpp             # input checks with messages naming the bad value
-  quaternion.cpp          # Eigen <-> scalar-first arrays, unit check, exact exponential
-  scalar_gains.cpp        # p0, q0 and the regime (3.1)/(3.3)/(3.5)
-  inertia_tensor.cpp      # validated symmetric positive-definite J
-  algorithm.cpp           # delta (5.1)-(5.6) / Delta (5.7)-(5.12)
-  program_motion.cpp      # program sample, interface, rest program
-  coning_program.cpp      # closed-form time-varying program satisfying (4.1)
-  law_kernel.cpp          # checked front end of generated/law_*.hpp
-  exact_transient.cpp     # (3.1)-(3.7) and the error quaternions N, N*
-  rigid_body.cpp          # kinematics (5.1) and Euler's equations of the plant
-  closed_loop.cpp         # continuous closed-loop simulation (Odeint)
-  onboard_controller.cpp  # sec. 5 algorithm at a finite rate
-  onboard_loop.cpp        # sampled closed-loop simulation of the controller
-  quaternion_roots.cpp    # roots of (3.9) by (3.10)-(3.13) in the canonical axes
-  quaternion_transient.cpp  # (3.8) and the repeated-root form, quaternion gains
-  stability.cpp           # the three stability tests of sec. 3.2, the 8x8 form of (1.11)
-  modal_design.cpp        # gains from chosen quaternion roots / matrix-form eigenvalues
-  gain_design.cpp         # p0, q0 from zeta/omega_n, settling time and overshoot (exact transient)
-  transient_peaks.cpp     # peak rate error, |eps_X|, |U_X| along the exact transient
-  limit_design.cpp        # fastest settling within peak limits
+  flight/require.cpp             # input checks with messages naming the bad value
+  flight/quaternion.cpp          # Eigen <-> scalar-first arrays, unit check, exact exponential
+  flight/scalar_gains.cpp        # p0, q0 and the regime (3.1)/(3.3)/(3.5)
+  flight/inertia_tensor.cpp      # validated symmetric positive-definite J
+  flight/algorithm.cpp           # delta (5.1)-(5.6) / Delta (5.7)-(5.12)
+  flight/program_motion.cpp      # program sample, interface, rest program
+  flight/coning_program.cpp      # closed-form time-varying program satisfying (4.1)
+  flight/law_kernel.cpp          # checked front end of generated/law_*.hpp
+  flight/error_quaternion.cpp    # the error quaternions N, N* the algorithms drive to 1
+  flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
+  # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates)
 )
-target_include_directories(etalon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(etalon_runtime PUBLIC etalon_generated Eigen3::Eigen PRIVATE Boost::headers)
+etalon_stage_include_root(etalon_flight runtime/flight)
+target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
+
+# Simulation: the plant and the closed loops around it (Boost.Odeint). Built on flight only.
+add_library(etalon_simulation
+  simulation/rigid_body.cpp      # kinematics (5.1) and Euler's equations of the plant
+  simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
+  simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
+  # header only: simulation.hpp (what both loops share), odeint.hpp (Boost.Odeint, warnings off)
+)
+etalon_stage_include_root(etalon_simulation runtime/simulation)
+target_link_libraries(etalon_simulation PUBLIC etalon_flight PRIVATE Boost::headers)
+
+# Design (sec. 3): exact transients, quaternion gains, gain design from specifications. Built on
+# flight only, never on the simulators (Boost.Math for roots and minima).
+add_library(etalon_design
+  design/exact_transient.cpp       # (3.1)-(3.7): scalar transient and its start constants
+  design/quaternion_roots.cpp      # roots of (3.9) by (3.10)-(3.13) in the canonical axes
+  design/quaternion_transient.cpp  # (3.8) and the repeated-root form, quaternion gains
+  design/stability.cpp             # the three stability tests of sec. 3.2, the 8x8 form of (1.11)
+  design/modal_design.cpp          # gains from chosen quaternion roots / matrix-form eigenvalues
+  design/gain_design.cpp           # p0, q0 from zeta/omega_n, settling time and overshoot (exact transient)
+  design/transient_peaks.cpp       # peak rate error, |eps_X|, |U_X| along the exact transient
+  design/limit_design.cpp          # fastest settling within peak limits
+)
+etalon_stage_include_root(etalon_design runtime/design)
+target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)

@@ -16,5 +16,5 @@ add_library(etalon_symbolic OBJECT
   laws/law_5_1_5_6.cpp
   laws/law_5_7_5_12.cpp
 )
-target_include_directories(etalon_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
+etalon_stage_include_root(etalon_symbolic symbolic)  # not generated/ (it writes it, never includes it)
 target_link_libraries(etalon_symbolic PUBLIC PkgConfig::GINAC)

@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE runtime_closed_loop
-#include "runtime/closed_loop.hpp"
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/simulation/closed_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

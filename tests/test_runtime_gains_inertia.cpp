@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_gains_inertia
-#include "runtime/inertia_tensor.hpp"
-#include "runtime/scalar_gains.hpp"
+#include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/scalar_gains.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <Eigen/Geometry>

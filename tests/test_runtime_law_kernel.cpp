@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_law_kernel
-#include "runtime/law_kernel.hpp"
-#include "runtime/quaternion.hpp"
-#include "runtime/rigid_body.hpp"
+#include "runtime/flight/law_kernel.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_onboard
-#include "runtime/closed_loop.hpp"
-#include "runtime/onboard_controller.hpp"
-#include "runtime/onboard_loop.hpp"
+#include "runtime/flight/onboard_controller.hpp"
+#include "runtime/simulation/closed_loop.hpp"
+#include "runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -1,10 +1,11 @@
 #pragma once
 // The demanding scenario shared by the closed-loop and onboard suites: 170° initial error with a
 // rate error, non-diagonal J, a state- and time-dependent disturbance, a coning program.
-#include "runtime/coning_program.hpp"
-#include "runtime/exact_transient.hpp"
-#include "runtime/quaternion.hpp"
-#include "runtime/simulation.hpp"
+#include "runtime/flight/body_state.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/external_torque.hpp"
+#include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/quaternion.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Shared helpers of the runtime test suites.
-#include "runtime/algorithm.hpp"
-#include "runtime/scalar_gains.hpp"
+#include "runtime/flight/algorithm.hpp"
+#include "runtime/flight/scalar_gains.hpp"
 
 #include <boost/test/unit_test.hpp>
 

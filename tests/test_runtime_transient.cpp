@@ -1,8 +1,9 @@
 #define BOOST_TEST_MODULE runtime_transient
-#include "runtime/coning_program.hpp"
-#include "runtime/exact_transient.hpp"
-#include "runtime/odeint.hpp"
-#include "runtime/quaternion.hpp"
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/error_quaternion.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <array>

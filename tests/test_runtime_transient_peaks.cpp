@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_transient_peaks
-#include "runtime/law_kernel.hpp"
-#include "runtime/transient_peaks.hpp"
+#include "runtime/design/transient_peaks.hpp"
+#include "runtime/flight/law_kernel.hpp"
 #include "tests/test_runtime_support.hpp"
 #include "tests/test_runtime_transient_peaks_support.hpp"
 

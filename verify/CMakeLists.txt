@@ -4,6 +4,7 @@ add_library(etalon_verify
   simbody_closed_loop.cpp
   crosscheck.cpp
 )
-target_include_directories(etalon_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(etalon_verify PUBLIC etalon_runtime ${Simbody_LIBRARIES})
+etalon_stage_include_root(etalon_verify verify)
+# The law and the exact transient it is checked against; not runtime/simulation (Simbody is the plant).
+target_link_libraries(etalon_verify PUBLIC etalon_flight etalon_design ${Simbody_LIBRARIES})
 target_include_directories(etalon_verify SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -1,7 +1,8 @@
 #include "verify/crosscheck.hpp"
 
-#include "runtime/exact_transient.hpp"
-#include "runtime/quaternion.hpp"
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/flight/error_quaternion.hpp"
+#include "runtime/flight/quaternion.hpp"
 
 #include <cmath>
 #include <cstdio>

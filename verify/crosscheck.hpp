@@ -3,9 +3,9 @@
 // ((5.1)-(5.6) or (5.7)-(5.12), torque from the generated kernels) on Simbody's rigid-body dynamics
 // (simbody_closed_loop.hpp) and compares the simulated μ = N − 1 (δ) or μ* = N* − 1 (Δ) with the
 // exact transient (3.2)/(3.4)/(3.6) whose constants (3.7) come from the same initial state.
-#include "runtime/algorithm.hpp"
-#include "runtime/coning_program.hpp"
-#include "runtime/scalar_gains.hpp"
+#include "runtime/flight/algorithm.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/scalar_gains.hpp"
 #include "verify/disturbance.hpp"
 #include "verify/simbody_closed_loop.hpp"
 

@@ -1,8 +1,8 @@
 #include "verify/simbody_closed_loop.hpp"
 
-#include "runtime/inertia_tensor.hpp"
-#include "runtime/quaternion.hpp"
-#include "runtime/require.hpp"
+#include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
 #include "verify/simbody_frames.hpp"
 
 #include <Simbody.h>

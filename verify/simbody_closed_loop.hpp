@@ -10,11 +10,11 @@
 //     advances body and controller together under one error control;
 //   - the disturbance M_X(t, λ, ω_X), which the control is told so it compensates it.
 // Simbody types stay inside the .cpp; see simbody_frames.hpp for the frame conventions.
-#include "runtime/algorithm.hpp"
-#include "runtime/law_kernel.hpp"
-#include "runtime/program_motion.hpp"
-#include "runtime/scalar_gains.hpp"
-#include "runtime/simulation.hpp"
+#include "runtime/flight/algorithm.hpp"
+#include "runtime/flight/external_torque.hpp"
+#include "runtime/flight/law_kernel.hpp"
+#include "runtime/flight/program_motion.hpp"
+#include "runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,0 +1,101 @@
+#include "runtime/design/exact_transient.hpp"
+
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
+
+#include <cmath>
+
+namespace etalon {
+
+namespace {
+
+// All three solutions share one shape. With k = p/2 and d = k² − q,
+//   μ(t) = e^{-kt} [μ(0) C(t) + (μ̇(0) + k μ(0)) S(t)],   C' = d S,  S' = C,  C(0) = 1,  S(0) = 0:
+// (3.2) d = −l² < 0: C = cos lt,  S = sin(lt)/l      (c1 = μ(0), c2 = (μ̇(0) + kμ(0))/l);
+// (3.4) d = 0:       C = 1,       S = t             (c1 = μ̇(0) + kμ(0), c2 = μ(0));
+// (3.6) d = l*² > 0: C = cosh l*t, S = sinh(l*t)/l*  (the printed c1 e^{l*t} + c2 e^{−l*t}
+//       regrouped: its c1, c2 both grow like 1/l* and cancel near the critical case; this does not).
+// Returned already multiplied by e^{-kt}, so the overdamped exponentials never overflow.
+struct Basis {
+  double eC, eS;  // e^{-kt} C(t), e^{-kt} S(t)
+};
+
+Basis basis(const ScalarGains& g, double t) {
+  const double k = 0.5 * g.p0();
+  const double decay = std::exp(-k * t);
+  switch (g.regime()) {
+    case Regime::underdamped: {
+      const double l = std::sqrt(g.q0() - k * k);
+      return {decay * std::cos(l * t), decay * std::sin(l * t) / l};
+    }
+    case Regime::critical:
+      return {decay, decay * t};
+    case Regime::overdamped: {
+      // e^{-kt} cosh(l*t) = ½ e^{(l*−k)t} (1 + e^{−2l*t}),
+      // e^{-kt} sinh(l*t) = −½ e^{(l*−k)t} expm1(−2l*t).
+      const double ls = std::sqrt(k * k - g.q0());
+      const double slow = 0.5 * std::exp((ls - k) * t);
+      return {slow * (1.0 + std::exp(-2.0 * ls * t)), -slow * std::expm1(-2.0 * ls * t) / ls};
+    }
+  }
+  return {0.0, 0.0};
+}
+
+// k² − q, zero in the critical band so that C' = d S matches C = 1 there.
+double discriminant(const ScalarGains& g) {
+  if (g.regime() == Regime::critical) return 0.0;
+  const double k = 0.5 * g.p0();
+  return k * k - g.q0();
+}
+
+}  // namespace
+
+ScalarTransient::ScalarTransient(const ScalarGains& gains, const Eigen::Vector4d& mu0,
+                                 const Eigen::Vector4d& mu_dot0)
+    : gains_(gains),
+      mu0_(require_finite(mu0, "mu0")),
+      mu_dot0_(require_finite(mu_dot0, "mu_dot0")) {}
+
+Eigen::Vector4d ScalarTransient::mu(double t) const {
+  require_finite(t, "t");
+  const double k = 0.5 * gains_.p0();
+  const Basis b = basis(gains_, t);
+  return b.eC * mu0_ + b.eS * (mu_dot0_ + k * mu0_);
+}
+
+Eigen::Vector4d ScalarTransient::mu_dot(double t) const {
+  require_finite(t, "t");
+  // d/dt e^{-kt}[μ0 C + c S] = −k μ + e^{-kt}[μ0 d S + c C],  c = μ̇0 + k μ0.
+  const double k = 0.5 * gains_.p0();
+  const Basis b = basis(gains_, t);
+  const Eigen::Vector4d c = mu_dot0_ + k * mu0_;
+  const Eigen::Vector4d m = b.eC * mu0_ + b.eS * c;
+  return -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
+}
+
+TransientStart transient_start(Algorithm algorithm, const Eigen::Quaterniond& lambda0,
+                               const Eigen::Vector3d& omega_x0, const ProgramSample& program0,
+                               double s0, double omega00) {
+  require_finite(omega_x0, "omega_x0");
+  require_finite(program0.omega_z, "program omega_z");
+  require_finite(omega00, "omega00");
+  const Eigen::Vector4d N = error_quaternion(algorithm, lambda0, program0.lambda, s0);
+  const Eigen::Quaterniond Nq = from_vector4(N);
+  const Eigen::Quaterniond& lp = program0.lambda;
+  Eigen::Quaterniond N_dot;
+  if (algorithm == Algorithm::delta_5_1_5_6) {
+    // 2 Ṅ = 2 Λ̇∘λ̄° + 2 Λ∘dλ̄°/dt = Λ∘(Ω_X − ω_Z°)∘λ̄°, with 2 Λ̇ = Λ∘Ω_X and 2 λ̇° = λ°∘ω_Z° (4.1).
+    const Eigen::Quaterniond Lambda = from_vector4(to_vector4(lambda0) / s0);
+    const Eigen::Quaterniond dOmega = make_quaternion(omega00, omega_x0 - program0.omega_z);
+    N_dot = Lambda * dOmega * lp.conjugate();
+  } else {
+    // 2 Ṅ* = N*∘ΔΩ_X: the program rate re-expressed in body axes by the unit ν* = λ̄°∘λ.
+    const Eigen::Quaterniond nu = lp.conjugate() * lambda0;
+    const Eigen::Vector3d omega_z_in_x = rotate_by_conjugate(nu, program0.omega_z);
+    const Eigen::Quaterniond dOmega = make_quaternion(omega00, omega_x0 - omega_z_in_x);
+    N_dot = Nq * dOmega;
+  }
+  return {N - Eigen::Vector4d(1, 0, 0, 0), 0.5 * to_vector4(N_dot)};
+}
+
+}  // namespace etalon

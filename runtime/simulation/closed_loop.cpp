@@ -1,0 +1,97 @@
+#include "runtime/simulation/closed_loop.hpp"
+
+#include "runtime/flight/error_quaternion.hpp"
+#include "runtime/flight/law_kernel.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
+#include "runtime/simulation/odeint.hpp"
+#include "runtime/simulation/rigid_body.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace etalon {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::array<double, 9>;  // λ0..λ3, ω_X, s, ω0
+
+Eigen::Quaterniond raw_attitude(const State& x) { return {x[0], x[1], x[2], x[3]}; }
+Eigen::Vector3d rate(const State& x) { return {x[4], x[5], x[6]}; }
+
+// The law is evaluated at the normalized attitude: the exact flow keeps |λ| = 1, the integrator's
+// drift is rounding-level (reported per sample as norm_drift), not a physical state.
+struct ClosedLoop {
+  const LoopSetup& setup;
+  const ProgramMotion& program;
+  const ExternalTorque& disturbance;
+
+  struct Evaluation {
+    Eigen::Quaterniond lambda;
+    ProgramSample program;
+    Eigen::Vector3d M;
+    LawOutput law;
+  };
+
+  Evaluation evaluate(const State& x, double t) const {
+    const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
+    const Eigen::Vector3d omega = rate(x);
+    const ProgramSample p = program.at(t);
+    const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
+    return {lambda, p, M,
+            evaluate_law(setup.algorithm, lambda, omega, p, x[7], x[8], setup.gains, setup.inertia,
+                         M)};
+  }
+
+  void operator()(const State& x, State& dxdt, double t) const {
+    const Evaluation e = evaluate(x, t);
+    const Eigen::Vector4d lambda_dot = attitude_rate(raw_attitude(x), rate(x));
+    const Eigen::Vector3d omega_dot =
+        angular_acceleration(setup.inertia, rate(x), e.law.torque, e.M);
+    for (int i = 0; i < 4; ++i) dxdt[i] = lambda_dot[i];
+    for (int i = 0; i < 3; ++i) dxdt[4 + i] = omega_dot[i];
+    dxdt[7] = e.law.s_dot;
+    dxdt[8] = e.law.omega0_dot;
+  }
+};
+
+}  // namespace
+
+std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
+                                             const ExternalTorque& disturbance,
+                                             const BodyState& initial, double t_end,
+                                             double output_interval,
+                                             const IntegrationTolerances& tolerances) {
+  require_valid_run(initial, t_end, output_interval, "output_interval", tolerances);
+
+  const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
+  std::vector<double> times(count + 1);
+  for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * output_interval;
+
+  const Eigen::Vector4d l0 = to_vector4(initial.lambda);
+  State x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2],
+          1.0, 0.0};
+  const ClosedLoop loop{setup, program, disturbance};
+  std::vector<LoopSample> samples;
+  samples.reserve(times.size());
+  auto observe = [&](const State& s, double t) {
+    const ClosedLoop::Evaluation e = loop.evaluate(s, t);
+    samples.push_back({t, e.lambda, rate(s), s[7], s[8], e.law.torque,
+                       error_quaternion(setup.algorithm, e.lambda, e.program.lambda, s[7]) -
+                           Eigen::Vector4d(1, 0, 0, 0),
+                       std::abs(raw_attitude(s).norm() - 1.0)});
+  };
+  odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
+      odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+          tolerances.abs_tol, tolerances.rel_tol)};
+  // The default checker aborts after 500 steps between outputs; tight tolerances over a long
+  // output interval legitimately need more.
+  odeint::integrate_times(boost::ref(stepper), loop, x, times.begin(), times.end(),
+                          std::min(output_interval, 1e-3), observe,
+                          odeint::max_step_checker(1000000));
+  return samples;
+}
+
+}  // namespace etalon

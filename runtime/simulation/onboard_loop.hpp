@@ -1,0 +1,22 @@
+#pragma once
+// Sampled closed loop: an OnboardController at step dt measuring the true ω_X(t_k) exactly and
+// holding its torque over [t_k, t_k + dt), the body integrated between steps with Boost.Odeint.
+// Compared with simulate_closed_loop it isolates the cost of running the law at a finite rate.
+#include "runtime/flight/program_motion.hpp"
+#include "runtime/simulation/simulation.hpp"
+
+#include <vector>
+
+namespace etalon {
+
+// One sample per control step t_k = k·dt, k = 0 … ⌊t_end/dt⌋ (relative 1e-9 slack). λ, ω_X are the
+// body's, s, ω0 the controller's at t_k, torque the one held from t_k, μ = error_quaternion(λ_body,
+// λ°(t_k), s) − 1. The controller starts with the body's true λ(0).
+// Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end, dt or
+// tolerances.
+std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMotion& program,
+                                         const ExternalTorque& disturbance,
+                                         const BodyState& initial, double t_end, double dt,
+                                         const IntegrationTolerances& tolerances = {});
+
+}  // namespace etalon
