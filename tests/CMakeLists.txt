@@ -101,3 +101,16 @@ etalon_cli(roots_malformed 2 ARGS roots --p 1,x,3,4 --q 1,0,0,0 OUTPUT "--p comp
 etalon_cli(roots_not_finite 2 ARGS roots --p 1,0,0,0 --q 1,0,inf,0 OUTPUT "--q component 2 must be finite, got 'inf'")
 etalon_cli(roots_three_numbers 2 ARGS roots --p 1,0,0 --q 1,0,0,0 OUTPUT "--p needs 4 comma-separated numbers")
 etalon_cli(roots_missing_q nonzero ARGS roots --p 1,0,0,0 OUTPUT "--q is required")
+# Layering on the sources (the build's include roots cannot hide /usr/include or "../" includes):
+# GiNaC/Simbody/symbolic/verify/app never in runtime/ or generated/, flight without simulation or
+# design, design without simulation, generated/ standard headers only, no "..".
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR}
+                                    tests/layering_fixture)
+# ... and it can fail: a fixture tree breaking each rule must be reported, line by line.
+set(layering_fixture ${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture)
+add_test(NAME layering_detects_violation
+         COMMAND ${CMAKE_COMMAND} -DSCANNER=${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh
+                 -DROOT=${layering_fixture}
+                 "-DEXPECT=runtime/flight/bad.hpp:3|runtime/flight/bad.hpp:4|runtime/flight/bad.hpp:5|runtime/flight/bad.hpp:6|runtime/flight/bad.hpp:7|runtime/design/bad.cpp:3|generated/bad.hpp:5|generated/bad.hpp:6|symbolic/bad.cpp:4"
+                 "-DCLEAN=runtime/flight/good.hpp|runtime/design/bad.cpp:2|generated/bad.hpp:3|generated/bad.hpp:4|symbolic/bad.cpp:2|symbolic/bad.cpp:3"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_expect.cmake)
