@@ -19,5 +19,5 @@ add_library(etalon_symbolic OBJECT
   characteristic_polynomial.cpp  # det(s²E + s m(p) + m(q)) = quartic², sec. 3.2
   ${law_files}
 )
-target_include_directories(etalon_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
+etalon_stage_include_root(etalon_symbolic symbolic)  # not generated/ (it writes it, never includes it)
 target_link_libraries(etalon_symbolic PUBLIC PkgConfig::GINAC)

@@ -4,6 +4,7 @@ function(etalon_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  etalon_stage_include_root(${name} tests)  # tests/ and what it links
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
@@ -40,17 +41,17 @@ etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crossc
   JSON_CHECKS "cases/0/law=delta_5_1_5_6|cases/0/regime=underdamped|cases/0/max_mu_error=number|cases/0/steps=number|cases/0/duration_s=300.0|cases/0/wall_s=number|cases/5/law=Delta_5_7_5_12|cases/5/equations=(5.7)-(5.12)|cases/5/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
-etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_transient SOURCES test_runtime_transient.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_law_kernel SOURCES test_runtime_law_kernel.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
+etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_flight)
+etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_flight)
+etalon_test(test_runtime_transient SOURCES test_runtime_transient.cpp LIBS etalon_design etalon_simulation)
+etalon_test(test_runtime_law_kernel SOURCES test_runtime_law_kernel.cpp LIBS etalon_simulation)
+etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS etalon_simulation etalon_design)
+etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_simulation)
 # Gains from specifications (issue 3 item 4): damping/settling/overshoot, exact peaks, limit design.
-etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_gain_design_limits SOURCES test_runtime_gain_design_limits.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_design etalon_simulation)
+etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_design etalon_simulation)
+etalon_test(test_runtime_gain_design_limits SOURCES test_runtime_gain_design_limits.cpp LIBS etalon_design etalon_simulation)
 # `etalon design` end to end: exit status, report and JSON file.
 function(etalon_design_cli name expect_rc)
   cmake_parse_arguments(D "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
@@ -84,10 +85,10 @@ etalon_design_cli(bad_scenario_value 2
                   OUTPUT "key \"angle_deg\" must be a number, got \"big\"")
 etalon_design_cli(not_a_number nonzero ARGS --zeta 0.7 --wn abc OUTPUT "--wn")
 # Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
-etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_runtime)
-etalon_test(test_runtime_modal_design SOURCES test_runtime_modal_design.cpp LIBS etalon_runtime)
+etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_design)
+etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_design)
+etalon_test(test_runtime_stability SOURCES test_runtime_stability.cpp LIBS etalon_design)
+etalon_test(test_runtime_modal_design SOURCES test_runtime_modal_design.cpp LIBS etalon_design)
 etalon_test(test_symbolic_characteristic_polynomial SOURCES test_symbolic_characteristic_polynomial.cpp LIBS etalon_symbolic)
 # `etalon roots` end to end: a stable, an unstable and a repeated-root pair exit 0; malformed input exits 2.
 etalon_cli(roots_stable 0 ARGS roots --p 2,0.5,-0.3,0.1 --q 1.5,0.2,0.4,-0.6 OUTPUT "verdict: stable"
@@ -100,3 +101,16 @@ etalon_cli(roots_malformed 2 ARGS roots --p 1,x,3,4 --q 1,0,0,0 OUTPUT "--p comp
 etalon_cli(roots_not_finite 2 ARGS roots --p 1,0,0,0 --q 1,0,inf,0 OUTPUT "--q component 2 must be finite, got 'inf'")
 etalon_cli(roots_three_numbers 2 ARGS roots --p 1,0,0 --q 1,0,0,0 OUTPUT "--p needs 4 comma-separated numbers")
 etalon_cli(roots_missing_q nonzero ARGS roots --p 1,0,0,0 OUTPUT "--q is required")
+# Layering on the sources (the build's include roots cannot hide /usr/include or "../" includes):
+# GiNaC/Simbody/symbolic/verify/app never in runtime/ or generated/, flight without simulation or
+# design, design without simulation, generated/ standard headers only, no "..".
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR}
+                                    tests/layering_fixture)
+# ... and it can fail: a fixture tree breaking each rule must be reported, line by line.
+set(layering_fixture ${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture)
+add_test(NAME layering_detects_violation
+         COMMAND ${CMAKE_COMMAND} -DSCANNER=${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh
+                 -DROOT=${layering_fixture}
+                 "-DEXPECT=runtime/flight/bad.hpp:3|runtime/flight/bad.hpp:4|runtime/flight/bad.hpp:5|runtime/flight/bad.hpp:6|runtime/flight/bad.hpp:7|runtime/design/bad.cpp:3|generated/bad.hpp:5|generated/bad.hpp:6|symbolic/bad.cpp:4"
+                 "-DCLEAN=runtime/flight/good.hpp|runtime/design/bad.cpp:2|generated/bad.hpp:3|generated/bad.hpp:4|symbolic/bad.cpp:2|symbolic/bad.cpp:3"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_expect.cmake)
