@@ -2,7 +2,7 @@
 // from symbolic/laws/law_5_7_5_12.cpp, input hash crc32:c2e0b7be.
 // Law (5.7)-(5.12): regular quaternion algorithm, scalar gains, Delta variant (error in body axes).
 // Error variable N_star, scalar gains, states s_omega0; closed loop proved to be reference form (1.4) by `etalon verify`.
-// Operations: law 179, error variable 144 (each +, -, *, /, unary minus and function call counts one).
+// Operations: law 179, error variable 142 (each +, -, *, /, unary minus and function call counts one).
 #pragma once
 
 #include "generated/law_interface.hpp"
@@ -10,7 +10,7 @@
 namespace etalon::generated {
 
 constexpr int law_5_7_5_12_operations = 179;
-constexpr int law_5_7_5_12_error_operations = 144;
+constexpr int law_5_7_5_12_error_operations = 142;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
 inline void law_5_7_5_12(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
@@ -87,15 +87,15 @@ inline void law_5_7_5_12_error(const LawInputs& in, const ScalarGainInputs& gain
   const double x_0 = t0*t1 - 1.0;
   const double t2 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
   const double x_1 = t1*t2;
-  const double t3 = in.lambda[0]*in.lambda_p[2] + in.lambda[1]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[0] - in.lambda[3]*in.lambda_p[1];
-  const double x_2 = -t1*t3;
-  const double t4 = in.lambda[0]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[1] - in.lambda[1]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[0];
-  const double x_3 = -t1*t4;
+  const double t3 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
+  const double x_2 = t1*t3;
+  const double t4 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
+  const double x_3 = t1*t4;
   // (1.4) dx/dt
-  const double x_dot_0 = 0.5*in.omega_x[1]*t1*t3 + 0.5*in.omega_x[2]*t1*t4 + 0.5*in.omega_z[0]*t1*t2 + 0.5*states.omega0*t0*t1 - 0.5*in.omega_x[0]*t1*t2 - 0.5*in.omega_z[1]*t1*t3 - 0.5*in.omega_z[2]*t1*t4;
-  const double x_dot_1 = 0.5*in.omega_x[0]*t0*t1 + 0.5*in.omega_x[1]*t1*t4 + 0.5*in.omega_z[1]*t1*t4 + 0.5*states.omega0*t1*t2 - 0.5*in.omega_x[2]*t1*t3 - 0.5*in.omega_z[0]*t0*t1 - 0.5*in.omega_z[2]*t1*t3;
-  const double x_dot_2 = 0.5*in.omega_x[1]*t0*t1 - 0.5*in.omega_x[0]*t1*t4 - 0.5*in.omega_x[2]*t1*t2 - 0.5*in.omega_z[0]*t1*t4 - 0.5*in.omega_z[1]*t0*t1 - 0.5*in.omega_z[2]*t1*t2 - 0.5*states.omega0*t1*t3;
-  const double x_dot_3 = 0.5*in.omega_x[0]*t1*t3 + 0.5*in.omega_x[1]*t1*t2 + 0.5*in.omega_x[2]*t0*t1 + 0.5*in.omega_z[0]*t1*t3 + 0.5*in.omega_z[1]*t1*t2 - 0.5*in.omega_z[2]*t0*t1 - 0.5*states.omega0*t1*t4;
+  const double x_dot_0 = 0.5*in.omega_z[0]*t1*t2 + 0.5*in.omega_z[1]*t1*t3 + 0.5*in.omega_z[2]*t1*t4 + 0.5*states.omega0*t0*t1 - 0.5*in.omega_x[0]*t1*t2 - 0.5*in.omega_x[1]*t1*t3 - 0.5*in.omega_x[2]*t1*t4;
+  const double x_dot_1 = 0.5*in.omega_x[0]*t0*t1 + 0.5*in.omega_x[2]*t1*t3 + 0.5*in.omega_z[2]*t1*t3 + 0.5*states.omega0*t1*t2 - 0.5*in.omega_x[1]*t1*t4 - 0.5*in.omega_z[0]*t0*t1 - 0.5*in.omega_z[1]*t1*t4;
+  const double x_dot_2 = 0.5*in.omega_x[0]*t1*t4 + 0.5*in.omega_x[1]*t0*t1 + 0.5*in.omega_z[0]*t1*t4 + 0.5*states.omega0*t1*t3 - 0.5*in.omega_x[2]*t1*t2 - 0.5*in.omega_z[1]*t0*t1 - 0.5*in.omega_z[2]*t1*t2;
+  const double x_dot_3 = 0.5*in.omega_x[1]*t1*t2 + 0.5*in.omega_x[2]*t0*t1 + 0.5*in.omega_z[1]*t1*t2 + 0.5*states.omega0*t1*t4 - 0.5*in.omega_x[0]*t1*t3 - 0.5*in.omega_z[0]*t1*t3 - 0.5*in.omega_z[2]*t0*t1;
   // outputs
   out->x[0] = x_0;
   out->x[1] = x_1;

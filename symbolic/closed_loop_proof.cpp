@@ -1,5 +1,6 @@
 #include "symbolic/closed_loop_proof.hpp"
 
+#include "symbolic/error_coordinates.hpp"
 #include "symbolic/unit_sphere.hpp"
 
 #include <array>
@@ -11,27 +12,15 @@ using GiNaC::ex_to;
 using GiNaC::symbol;
 
 ex simplify_on_spheres(const ex& e, const ControlledBody& body) {
+  return simplify_on_spheres(e, body.unit_constraints());
+}
+
+ex simplify_on_spheres(const ex& e, const std::vector<std::pair<GiNaC::symbol, ex>>& c) {
   const ex nd = GiNaC::normal(e).numer_denom();
-  const auto c = body.unit_constraints();
   return GiNaC::normal(reduce_modulo(nd.op(0), c) / reduce_modulo(nd.op(1), c));
 }
 
 namespace {
-
-// A numerator of e, by clearing the denominators of its expanded terms (their lcm is a product of
-// powers of s and, for a torque that breaks Euler's cancellation, det J): zero exactly when e is,
-// without the large rational gcd that normal() would compute for a residual that does not vanish.
-ex numerator_of(const ex& e) {
-  const ex x = GiNaC::expand(e);
-  ex L = 1;
-  auto add_term = [&](const ex& t) { L = GiNaC::lcm(L, t.denom()); };
-  if (GiNaC::is_a<GiNaC::add>(x))
-    for (const auto& t : x) add_term(t);
-  else
-    add_term(x);
-  const ex n = GiNaC::expand(x * L);
-  return n.denom().is_equal(1) ? n : GiNaC::normal(e).numer();
-}
 
 // Random exact values for every input: λ, λ° rational points of S³, a positive definite J, positive
 // diagonal gains; no value an integer (RationalSampler).
@@ -86,13 +75,56 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   rep.euler_gives_eps = true;
   for (int i = 0; i < 3; ++i)
     rep.euler_gives_eps = rep.euler_gives_eps && (omega_dot_eps[i] - out.eps_x[i]).is_zero();
+  if (!rep.euler_gives_eps) rep.nonzero_components.push_back("(L1) omega_dot - eps_x");
+
+  // The algebraic path, in error coordinates (error_coordinates.hpp): the lemmas, the law's ν* and
+  // rate-error steps and its ε_X = program share + stabilizing part, then the form's residual.
+  rep.lemmas = prove_error_lemmas(b);
+  bool algebraic = rep.euler_gives_eps;
+  for (const auto& l : rep.lemmas)
+    if (!l.holds) algebraic = false, rep.nonzero_components.push_back(l.name + " " + l.variant);
+  const auto spheres = b.unit_constraints();
+  const ErrorCoordinates ec(b);
+  {
+    const Quat nu = conj(b.lambda_p) * b.lambda;
+    const Vec3 rate = inertial_error(form.error_variable())
+                          ? b.omega_x - b.omega_z
+                          : b.omega_x - rotate_by_conjugate(nu, b.omega_z);
+    for (int i = 0; i < 4; ++i)
+      if (!vanishes_on(prog.flatten(out.nu_star[i]) - nu[i], spheres))
+        algebraic = false, rep.nonzero_components.push_back("nu_star step " + std::to_string(i));
+    for (int i = 0; i < 3; ++i)
+      if (!vanishes_on(prog.flatten(out.rate_error[i]) - rate[i], spheres))
+        algebraic = false, rep.nonzero_components.push_back("rate_error step " + std::to_string(i));
+    GiNaC::lst stab{out.stabilizing[0], out.stabilizing[1], out.stabilizing[2]};
+    const Vec3 share = form.program_acceleration(b);
+    for (int i = 0; i < 3; ++i)
+      if (!vanishes_on(prog.flatten_except(out.eps_x[i], stab) - out.stabilizing[i] - share[i], spheres))
+        algebraic = false, rep.nonzero_components.push_back("eps_x - program share - stabilizing " +
+                                                            std::to_string(i));
+  }
+  const LawInErrorCoordinates law_e = in_error_coordinates(out, prog, ec);
+  const VectorField field_e = ec.field(ec.control(law_e.stabilizing), law_e.state_rates);
+  const std::vector<ex> xe = form.homogeneous_variable(ec.n(), b.s);
+  std::vector<ex> xe_dot, xe_ddot;
+  for (const ex& xi : xe) xe_dot.push_back(time_derivative(xi, field_e));
+  for (const ex& xi : xe_dot) xe_ddot.push_back(time_derivative(xi, field_e));
+  const std::vector<ex> Re = form.residual(xe, xe_dot, xe_ddot, b);
+  const std::string var = to_string(law.shape().variable) + "_";
+  bool residual_zero = true;
+  for (std::size_t i = 0; i < Re.size(); ++i)
+    if (!vanishes_on(Re[i], ec.constraints()))
+      residual_zero = false, rep.nonzero_components.push_back(var + std::to_string(i));
+  rep.residual_reduces_to_zero = algebraic && residual_zero;
+
+  // The witness path, in body coordinates and independent of the lemmas: the form's variable
+  // differentiated twice along the true closed loop, ω̇_X from Euler's equations with the law's
+  // torque (as symbols W, then their values), evaluated exactly at random rational points.
   // ω̇_X = P_i / Q over the common denominator Q (1 when Euler's equations cancel, det J otherwise).
   std::array<ex, 3> P;
   ex Q = 1;
   for (int i = 0; i < 3; ++i) Q = GiNaC::lcm(Q, GiNaC::normal(omega_dot_eps[i]).denom());
   for (int i = 0; i < 3; ++i) P[i] = prog.flatten(GiNaC::normal(omega_dot_eps[i] * Q));
-
-  // N is differentiated with ω̇_X as symbols W: the residual is affine in them.
   const GiNaC::symbol W1("W1"), W2("W2"), W3("W3");
   const Vec3 W{{W1, W2, W3}};
   std::vector<ex> state_rates;
@@ -104,35 +136,6 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   for (const ex& xi : x_dot) x_ddot.push_back(time_derivative(xi, field));
   const std::vector<ex> R = form.residual(x, x_dot, x_ddot, b);
   const int dim = static_cast<int>(R.size());
-
-  const std::string var = to_string(law.shape().variable) + "_";
-  const auto constraints = b.unit_constraints();
-  // When Euler's equations do not cancel (Q ≠ 1) the symbolic J makes the numerator huge. A remainder
-  // that is non-zero for one rational J is non-zero for symbolic J, so try a fixed J first; only a
-  // zero there falls through to the full symbolic reduction.
-  GiNaC::exmap fixed_J;
-  if (!Q.is_equal(1)) {
-    const int values[6] = {13, 11, 7, 2, -1, 3};
-    for (int i = 0; i < 6; ++i) fixed_J[b.J[i]] = values[i];
-  }
-  auto remainder = [&](const ex& Ri, const GiNaC::exmap& J) {
-    // Q·R with Q·ω̇ = P substituted: polynomial up to powers of s.
-    ex QR = GiNaC::expand(Ri.subs(GiNaC::lst{W1 == 0, W2 == 0, W3 == 0}) * Q.subs(J));
-    for (int j = 0; j < 3; ++j) QR += GiNaC::expand(Ri.coeff(W[j], 1) * P[j].subs(J));
-    return reduce_modulo(numerator_of(QR.subs(J)), constraints);
-  };
-  rep.residual_reduces_to_zero = true;
-  for (int i = 0; i < dim; ++i) {
-    const ex Ri = GiNaC::expand(R[i]);
-    for (const auto& w : W.c)
-      if (Ri.degree(w) > 1) throw std::logic_error("residual is not affine in the body acceleration");
-    const bool zero = (fixed_J.empty() || remainder(Ri, fixed_J).is_zero()) &&
-                      remainder(Ri, GiNaC::exmap{}).is_zero();
-    if (!zero) {
-      rep.residual_reduces_to_zero = false;
-      rep.nonzero_components.push_back(var + std::to_string(i));
-    }
-  }
 
   RationalSampler sampler(seed);
   rep.witness_points = witness_points;

@@ -5,6 +5,7 @@
 //     ‖λ‖ = 1 (remainder in λ0) and then ‖λ°‖ = 1 (remainder in λ°0), is identically zero — and
 // (2) numerically, as an independent witness — the unreduced residual evaluated exactly at random
 //     rational points (λ, λ° on the unit spheres, everything else free) is exactly zero.
+#include "symbolic/error_coordinates.hpp"
 #include "symbolic/law.hpp"
 
 #include <string>
@@ -15,6 +16,9 @@ namespace etalon::symbolic {
 struct ProofReport {
   std::string law_id, equations, reference_form;
   bool euler_gives_eps = false;      // L1: ω̇_X = ε_X exactly, for the symbolic J and M
+  std::vector<LemmaReport> lemmas;   // (L2), (L3) of the law's variant
+  // The algebraic path: (L1), the lemmas, the law's ν* and rate-error steps, ε_X = program share +
+  // stabilizing part, and the form's residual in error coordinates, each zero on the spheres.
   bool residual_reduces_to_zero = false;
   int witness_points = 0;
   int witness_nonzero = 0;           // points where the residual is not exactly zero
@@ -29,5 +33,6 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
 
 // e brought to one fraction with numerator and denominator reduced modulo the unit-norm constraints.
 ex simplify_on_spheres(const ex& e, const ControlledBody& body);
+ex simplify_on_spheres(const ex& e, const std::vector<std::pair<GiNaC::symbol, ex>>& constraints);
 
 }  // namespace etalon::symbolic

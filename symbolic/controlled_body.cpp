@@ -53,6 +53,8 @@ ControlledBody::ControlledBody(const LawShape& law_shape) : shape(law_shape) {
       p0 = p.w, q0 = q.w;
       break;
   }
+  n = Quat{symbol("n0"), {{symbol("n1"), symbol("n2"), symbol("n3")}}};
+  d = Vec3{{symbol("d1"), symbol("d2"), symbol("d3")}};
   if (const KernelStruct* st = state_inputs(shape.states())) {
     states_ = add(*st);
     s = states_[0], omega0 = states_[1];

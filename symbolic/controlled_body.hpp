@@ -37,6 +37,10 @@ class ControlledBody {
   ex p0 = 0, q0 = 0;
   Quat p, q;
   Vec3 P0, p_v, Q0, q_v;
+  // The error coordinates' symbols (error_coordinates.hpp): n, the unit error quaternion, and d,
+  // the rate error. Not inputs: made once per body so every stage speaks of the same n and d.
+  Quat n;
+  Vec3 d;
 
   // Inputs of the generated function, in signature order (kernel_interface.hpp).
   const std::vector<Input>& inputs() const { return inputs_; }

@@ -2,6 +2,7 @@
 
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/derivation.hpp"
+#include "symbolic/error_coordinates.hpp"
 
 #include <sstream>
 
@@ -22,12 +23,16 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     return entries;
   }
 
-  auto compare = [&](const std::string& quantity, const ex& printed_symbol, const ex& derived) {
+  // Both sides in error coordinates: the printed law through its ν* and rate-error steps.
+  const ErrorCoordinates ec(b);
+  const LawInErrorCoordinates printed = in_error_coordinates(out, prog, ec);
+  auto compare = [&](const std::string& quantity, const ex& step_symbol, const ex& printed_value,
+                     const ex& derived) {
     ErrataEntry e{law.id(), law.equations(), quantity, "", false, ""};
     for (const Step& s : prog.steps())
       for (const auto& l : s.lhs)
-        if (printed_symbol.is_equal(l)) e.equation = s.equation;
-    const ex diff = simplify_on_spheres(prog.flatten(printed_symbol) - derived, b);
+        if (step_symbol.is_equal(l)) e.equation = s.equation;
+    const ex diff = simplify_on_spheres(printed_value - derived, ec.constraints());
     e.agrees = diff.is_zero();
     if (!e.agrees) {
       std::ostringstream os;
@@ -38,11 +43,13 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   };
   if (const KernelStruct* st = state_inputs(law.shape().states()))
     for (std::size_t i = 0; i < st->fields.size(); ++i)
-      compare(st->fields[i].name + "_dot", out.state_rates.at(i), d.state_rates.at(i));
-  const Vec3 program = law.reference_form().program_acceleration(b);
+      compare(st->fields[i].name + "_dot", out.state_rates.at(i), printed.state_rates.at(i),
+              d.state_rates.at(i));
   for (int i = 0; i < 3; ++i)
-    compare("stabilizing[" + std::to_string(i) + "]", out.stabilizing[i], d.eps_x[i] - program[i]);
-  for (int i = 0; i < 3; ++i) compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], d.eps_x[i]);
+    compare("stabilizing[" + std::to_string(i) + "]", out.stabilizing[i], printed.stabilizing[i],
+            d.stabilizing[i]);
+  for (int i = 0; i < 3; ++i)
+    compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], printed.eps_x[i], d.eps_x[i]);
   return entries;
 }
 

@@ -15,6 +15,8 @@ namespace etalon::symbolic {
 
 // The step symbols of a law's outputs.
 struct LawOutputs {
+  Quat nu_star;                   // the law's ν* = λ̄°∘λ step
+  Vec3 rate_error;                // its rate error in body axes: δω_X (δ) or Δω_X (Δ)
   Vec3 stabilizing;               // δε_X or Δε_X, the stabilizing acceleration
   Vec3 eps_x;                     // ε_X, the required absolute angular acceleration
   Vec3 torque;                    // U_X

@@ -17,21 +17,27 @@ Quat ReferenceForm::unit_error(const ControlledBody& b) const {
 }
 
 std::vector<ex> ReferenceForm::homogeneous_variable(const ControlledBody& b) const {
-  const Quat nu = unit_error(b);
+  return homogeneous_variable(unit_error(b), b.s);
+}
+
+std::vector<ex> ReferenceForm::homogeneous_variable(const Quat& nu, const ex& s) const {
   switch (variable_) {
     case ErrorVariable::nu_v:
     case ErrorVariable::nu_star_v: return components(nu.v);
     case ErrorVariable::theta_xi:
     case ErrorVariable::theta_x: return components(ex(1) / nu.w * nu.v);   // Θ = ν_v/ν0
     case ErrorVariable::N:
-    case ErrorVariable::N_star: return components(ex(1) / b.s * nu - Quat::from_scalar(1));
+    case ErrorVariable::N_star: return components(ex(1) / s * nu - Quat::from_scalar(1));
   }
   throw std::logic_error("unknown error variable");
 }
 
 Vec3 ReferenceForm::program_acceleration(const ControlledBody& b) const {
+  return program_acceleration(b, conj(b.lambda_p) * b.lambda);
+}
+
+Vec3 ReferenceForm::program_acceleration(const ControlledBody& b, const Quat& nu) const {
   if (inertial_error(variable_)) return b.eps_z;                     // (2.7)
-  const Quat nu = unit_error(b);
   return (conj(nu) * Quat::from_vector(b.eps_z) * nu).v;             // (2.8)
 }
 

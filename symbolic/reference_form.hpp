@@ -24,8 +24,12 @@ class ReferenceForm {
   Quat unit_error(const ControlledBody& b) const;
   // The form's homogeneous variable x: y or z for (1.1), (1.2); μ = N − 1 or N* − 1 for (1.3), (1.4).
   std::vector<ex> homogeneous_variable(const ControlledBody& b) const;
+  // The same from a given unit error quaternion (ν or ν*) and state s (error coordinates).
+  std::vector<ex> homogeneous_variable(const Quat& unit_error, const ex& s) const;
   // The program's share of ε_X: ε_Z° (2.7) for the δ variants, ν̄*∘ε_Z°∘ν* (2.8) for the Δ variants.
   Vec3 program_acceleration(const ControlledBody& b) const;
+  // The same with the unit error ν* given (for the Δ variants; ignored for δ).
+  Vec3 program_acceleration(const ControlledBody& b, const Quat& nu_star) const;
   // Left-hand side of the form for x, ẋ, ẍ with the body's gains.
   std::vector<ex> residual(const std::vector<ex>& x, const std::vector<ex>& x_dot,
                            const std::vector<ex>& x_ddot, const ControlledBody& b) const;

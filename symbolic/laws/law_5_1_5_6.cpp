@@ -36,7 +36,7 @@ class Law_5_1_5_6 final : public Law {
     const Vec3 eps_x = prog.define("eps_x", "(5.5)", b.eps_z + d_eps);
     // (5.6) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.6)");
-    return {d_eps, eps_x, torque, {s_dot, omega0_dot}};
+    return {nu, d_omega, d_eps, eps_x, torque, {s_dot, omega0_dot}};
   }
 };
 

@@ -43,7 +43,7 @@ class Law_5_7_5_12 final : public Law {
                                    b.eps_z + nu.w * t_eps - cross(nu.v, t_eps) + d_eps);
     // (5.12) U_X = J ε_X + ω_X × J ω_X − M_X, the torque (2.9)
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.12)");
-    return {d_eps, eps_x, torque, {s_dot, omega0_dot}};
+    return {nu, d_omega, d_eps, eps_x, torque, {s_dot, omega0_dot}};
   }
 };
 

@@ -1,0 +1,107 @@
+#include "runtime/flight/law.hpp"
+
+#include "generated/catalogue.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace etalon {
+
+namespace {
+
+generated::LawInputs inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                            const ProgramSample& program, const Eigen::Vector3d& M) {
+  generated::LawInputs in{};
+  to_array(lambda, in.lambda);
+  to_array(program.lambda, in.lambda_p);
+  for (int i = 0; i < 3; ++i) {
+    in.omega_x[i] = omega_x[i];
+    in.omega_z[i] = program.omega_z[i];
+    in.eps_z[i] = program.eps_z[i];
+    in.M[i] = M[i];
+  }
+  return in;
+}
+
+template <class V>
+void require_finite_output(const V& v, const char* name, const Law& law) {
+  if (!v.allFinite())
+    throw std::runtime_error(std::string("law ") + law.equations() + " returned non-finite " + name +
+                             " " + format_vector(v));
+}
+
+}  // namespace
+
+Law Law::find(const std::string& key) {
+  std::string known;
+  for (const auto& entry : generated::catalogue) {
+    if (key == entry.id || key == entry.equations) return Law(entry);
+    known += (known.empty() ? "" : ", ") + std::string(entry.id);
+  }
+  throw std::invalid_argument("unknown law '" + key + "' (the catalogue has " + known + ")");
+}
+
+std::vector<Law> Law::catalogue() {
+  std::vector<Law> out;
+  for (const auto& entry : generated::catalogue) out.emplace_back(entry);
+  return out;
+}
+
+LawStates Law::initial_states() const {
+  return state_count() == 2 ? LawStates(1.0, 0.0) : LawStates::Zero();
+}
+
+void Law::require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                         const ProgramSample& program, const LawStates& states,
+                         const LawGains& gains) const {
+  require_unit(lambda, "lambda");
+  require_finite(omega_x, "omega_x");
+  require_unit(program.lambda, "program lambda");
+  require_finite(program.omega_z, "program omega_z");
+  require_finite(program.eps_z, "program eps_z");
+  if (state_count() == 2) {
+    require_positive(states[0], "s");
+    require_finite(states[1], "omega0");
+  }
+  if (gains.structure() != gain_structure())
+    throw std::invalid_argument(std::string("law ") + id() + " takes " + to_string(gain_structure()) +
+                                " gains, got " + gains.describe());
+}
+
+LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                        const ProgramSample& program, const LawStates& states,
+                        const LawGains& gains, const InertiaTensor& inertia,
+                        const Eigen::Vector3d& M) const {
+  require_inputs(lambda, omega_x, program, states, gains);
+  require_finite(M, "M");
+  generated::LawInputs in = inputs(lambda, omega_x, program, M);
+  const auto J = inertia.packed();
+  for (int i = 0; i < 6; ++i) in.J[i] = J[i];
+  generated::LawOutputs out{};
+  entry_->kernel(in, gains.packed(), states.data(), &out);
+  LawOutput r{Eigen::Vector3d(out.eps_x[0], out.eps_x[1], out.eps_x[2]),
+              Eigen::Vector3d(out.torque[0], out.torque[1], out.torque[2]), Eigen::Vector2d::Zero()};
+  for (int i = 0; i < state_count(); ++i) r.state_rate[i] = out.state_rate[i];
+  require_finite_output(r.eps_x, "eps_x", *this);
+  require_finite_output(r.torque, "torque", *this);
+  require_finite_output(r.state_rate, "state rates", *this);
+  return r;
+}
+
+ErrorState Law::error(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                      const ProgramSample& program, const LawStates& states,
+                      const LawGains& gains) const {
+  require_inputs(lambda, omega_x, program, states, gains);
+  const generated::LawInputs in = inputs(lambda, omega_x, program, Eigen::Vector3d::Zero());
+  generated::ErrorOutputs out{};
+  entry_->error_kernel(in, gains.packed(), states.data(), &out);
+  ErrorState e{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+  for (int i = 0; i < error_dimension(); ++i) e.x[i] = out.x[i], e.x_dot[i] = out.x_dot[i];
+  require_finite_output(e.x, "error variable", *this);
+  require_finite_output(e.x_dot, "error variable rate", *this);
+  return e;
+}
+
+}  // namespace etalon

@@ -1,0 +1,136 @@
+#include "symbolic/error_coordinates.hpp"
+
+#include "symbolic/unit_sphere.hpp"
+
+namespace etalon::symbolic {
+using GiNaC::symbol;
+
+namespace {
+symbol as_symbol(const ex& e) { return GiNaC::ex_to<symbol>(e); }
+Quat subs(const Quat& q, const GiNaC::exmap& m) {
+  return {q.w.subs(m), {{q.v[0].subs(m), q.v[1].subs(m), q.v[2].subs(m)}}};
+}
+Vec3 subs(const Vec3& v, const GiNaC::exmap& m) {
+  return {{v[0].subs(m), v[1].subs(m), v[2].subs(m)}};
+}
+}  // namespace
+
+ErrorCoordinates::ErrorCoordinates(const ControlledBody& b)
+    : b_(&b),
+      inertial_(inertial_error(b.shape.variable)),
+      n_(b.n),
+      d_(b.d) {
+  if (inertial_) {
+    // δ: λ° = n̄∘λ, δω_X = λ̄∘d∘λ, ω_X = δω_X + ω_Z°.
+    const Quat lambda_p = conj(n_) * b.lambda;
+    for (int i = 0; i < 4; ++i) to_error_[b.lambda_p[i]] = lambda_p[i];
+    const Vec3 w = rotate_by_conjugate(b.lambda, d_) + b.omega_z;
+    for (int i = 0; i < 3; ++i) to_error_[b.omega_x[i]] = w[i];
+    const Quat nu = b.lambda * conj(b.lambda_p);
+    const Vec3 d = (b.lambda * Quat::from_vector(b.omega_x - b.omega_z) * conj(b.lambda)).v;
+    for (int i = 0; i < 4; ++i) to_body_[n_[i]] = nu[i];
+    for (int i = 0; i < 3; ++i) to_body_[d_[i]] = d[i];
+  } else {
+    // Δ: λ = λ°∘n, ω_X = d + n̄∘ω_Z°∘n.
+    const Quat lambda = b.lambda_p * n_;
+    for (int i = 0; i < 4; ++i) to_error_[b.lambda[i]] = lambda[i];
+    const Vec3 w = d_ + rotate_by_conjugate(n_, b.omega_z);
+    for (int i = 0; i < 3; ++i) to_error_[b.omega_x[i]] = w[i];
+    const Quat nu = conj(b.lambda_p) * b.lambda;
+    const Vec3 d = b.omega_x - rotate_by_conjugate(nu, b.omega_z);
+    for (int i = 0; i < 4; ++i) to_body_[n_[i]] = nu[i];
+    for (int i = 0; i < 3; ++i) to_body_[d_[i]] = d[i];
+  }
+}
+
+Quat ErrorCoordinates::nu_star() const {
+  return inertial_ ? conj(b_->lambda) * n_ * b_->lambda : n_;
+}
+
+Vec3 ErrorCoordinates::rate_error_x() const {
+  return inertial_ ? rotate_by_conjugate(b_->lambda, d_) : d_;
+}
+
+Vec3 ErrorCoordinates::omega_x() const { return subs(b_->omega_x, to_error_); }
+
+std::vector<std::pair<symbol, ex>> ErrorCoordinates::constraints() const {
+  auto rest = [](const Quat& x) { return 1 - dot(x.v, x.v); };
+  const Quat& other = inertial_ ? b_->lambda : b_->lambda_p;
+  return {{as_symbol(n_.w), rest(n_)}, {as_symbol(other.w), rest(other)}};
+}
+
+VectorField ErrorCoordinates::field(const Vec3& u, const std::vector<ex>& state_rates) const {
+  const Quat dq = Quat::from_vector(d_);
+  const Quat n_dot = ex(1) / 2 * (inertial_ ? dq * n_ : n_ * dq);   // (L2)
+  VectorField f;
+  for (int i = 0; i < 4; ++i) f.emplace_back(as_symbol(n_[i]), n_dot[i]);
+  for (int i = 0; i < 3; ++i) f.emplace_back(as_symbol(d_[i]), u[i]);   // (L3)
+  const auto states = b_->state_symbols();
+  for (std::size_t i = 0; i < states.size(); ++i) f.emplace_back(states[i], state_rates.at(i));
+  return f;
+}
+
+Vec3 ErrorCoordinates::stabilizing(const Vec3& u) const {
+  const Vec3 w = omega_x();
+  if (inertial_) return rotate_by_conjugate(b_->lambda, u) - cross(w, rate_error_x());   // (2.5)
+  return u + cross(w, d_);                                                              // (2.6)
+}
+
+Vec3 ErrorCoordinates::control(const Vec3& stab) const {
+  const Vec3 w = omega_x();
+  if (inertial_) {
+    const Vec3 body = stab + cross(w, rate_error_x());
+    return (b_->lambda * Quat::from_vector(body) * conj(b_->lambda)).v;
+  }
+  return stab - cross(w, d_);
+}
+
+bool vanishes_on(const ex& e, const std::vector<std::pair<symbol, ex>>& constraints) {
+  const ex nd = GiNaC::normal(e).numer_denom();
+  return reduce_modulo(nd.op(0), constraints).is_zero();
+}
+
+std::vector<LemmaReport> prove_error_lemmas(const ControlledBody& b) {
+  // In body coordinates: n, d as their definitions; λ, λ° on their spheres.
+  const ErrorCoordinates ec(b);
+  const bool inertial = ec.inertial();
+  const std::string variant = inertial ? "delta" : "Delta";
+  const auto spheres = b.unit_constraints();
+  const Quat nu = subs(ec.n(), ec.to_body());
+  const Vec3 d = subs(ec.d(), ec.to_body());
+  const Vec3 u{{symbol("u1"), symbol("u2"), symbol("u3")}};
+  // ε_X of (2.5)+(2.7) or (2.6)+(2.8) with the free control u.
+  const Vec3 rate_x = inertial ? b.omega_x - b.omega_z : d;
+  const Vec3 eps = inertial ? b.eps_z + rotate_by_conjugate(b.lambda, u) - cross(b.omega_x, rate_x)
+                            : (conj(nu) * Quat::from_vector(b.eps_z) * nu).v + u + cross(b.omega_x, d);
+  const VectorField field = closed_loop_field(b, eps, std::vector<ex>(b.state_symbols().size(), ex(0)));
+  const Quat dq = Quat::from_vector(d);
+  const Quat l2 = time_derivative(nu, field) - ex(1) / 2 * (inertial ? dq * nu : nu * dq);
+  bool l2_holds = true, l3_holds = true;
+  for (int i = 0; i < 4; ++i) l2_holds = l2_holds && vanishes_on(l2[i], spheres);
+  for (int i = 0; i < 3; ++i) l3_holds = l3_holds && vanishes_on(time_derivative(d[i], field) - u[i], spheres);
+  return {{"(L2)", variant, l2_holds}, {"(L3)", variant, l3_holds}};
+}
+
+}  // namespace etalon::symbolic
+
+#include "symbolic/law.hpp"
+
+namespace etalon::symbolic {
+
+LawInErrorCoordinates in_error_coordinates(const LawOutputs& out, const Program& prog,
+                                           const ErrorCoordinates& ec) {
+  GiNaC::lst keep;
+  GiNaC::exmap sub = ec.to_error();
+  const Quat nu = ec.nu_star();
+  const Vec3 rate = ec.rate_error_x();
+  for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]), sub[out.nu_star[i]] = nu[i];
+  for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]), sub[out.rate_error[i]] = rate[i];
+  auto convert = [&](const ex& e) { return prog.flatten_except(e, keep).subs(sub); };
+  LawInErrorCoordinates r;
+  for (int i = 0; i < 3; ++i) r.stabilizing[i] = convert(out.stabilizing[i]), r.eps_x[i] = convert(out.eps_x[i]);
+  for (const ex& s : out.state_rates) r.state_rates.push_back(convert(s));
+  return r;
+}
+
+}  // namespace etalon::symbolic
