@@ -8,11 +8,10 @@ add_library(etalon_flight
   flight/quaternion.cpp          # Eigen <-> scalar-first arrays, unit check, exact exponential
   flight/scalar_gains.cpp        # p0, q0 and the regime (3.1)/(3.3)/(3.5)
   flight/inertia_tensor.cpp      # validated symmetric positive-definite J
-  flight/algorithm.cpp           # delta (5.1)-(5.6) / Delta (5.7)-(5.12)
   flight/program_motion.cpp      # program sample, interface, rest program
   flight/coning_program.cpp      # closed-form time-varying program satisfying (4.1)
-  flight/law_kernel.cpp          # checked front end of generated/law_*.hpp
-  flight/error_quaternion.cpp    # the error quaternions N, N* the algorithms drive to 1
+  flight/law_gains.cpp           # gains of any structure, packed for the generated kernels
+  flight/law.cpp                 # a law of the generated catalogue: lookup, checked evaluation, error variable
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
   # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates)
 )

@@ -73,29 +73,57 @@ Eigen::Vector4d ScalarTransient::mu_dot(double t) const {
   return -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
 }
 
-TransientStart transient_start(Algorithm algorithm, const Eigen::Quaterniond& lambda0,
-                               const Eigen::Vector3d& omega_x0, const ProgramSample& program0,
-                               double s0, double omega00) {
-  require_finite(omega_x0, "omega_x0");
-  require_finite(program0.omega_z, "program omega_z");
-  require_finite(omega00, "omega00");
-  const Eigen::Vector4d N = error_quaternion(algorithm, lambda0, program0.lambda, s0);
-  const Eigen::Quaterniond Nq = from_vector4(N);
-  const Eigen::Quaterniond& lp = program0.lambda;
-  Eigen::Quaterniond N_dot;
-  if (algorithm == Algorithm::delta_5_1_5_6) {
-    // 2 Ṅ = 2 Λ̇∘λ̄° + 2 Λ∘dλ̄°/dt = Λ∘(Ω_X − ω_Z°)∘λ̄°, with 2 Λ̇ = Λ∘Ω_X and 2 λ̇° = λ°∘ω_Z° (4.1).
-    const Eigen::Quaterniond Lambda = from_vector4(to_vector4(lambda0) / s0);
-    const Eigen::Quaterniond dOmega = make_quaternion(omega00, omega_x0 - program0.omega_z);
-    N_dot = Lambda * dOmega * lp.conjugate();
-  } else {
-    // 2 Ṅ* = N*∘ΔΩ_X: the program rate re-expressed in body axes by the unit ν* = λ̄°∘λ.
-    const Eigen::Quaterniond nu = lp.conjugate() * lambda0;
-    const Eigen::Vector3d omega_z_in_x = rotate_by_conjugate(nu, program0.omega_z);
-    const Eigen::Quaterniond dOmega = make_quaternion(omega00, omega_x0 - omega_z_in_x);
-    N_dot = Nq * dOmega;
+TransientStart transient_start(const Law& law, const LawGains& gains,
+                               const Eigen::Quaterniond& lambda0, const Eigen::Vector3d& omega_x0,
+                               const ProgramSample& program0, const LawStates& states0) {
+  const ErrorState e = law.error(lambda0, omega_x0, program0, states0, gains);
+  return {e.x, e.x_dot};
+}
+
+TransientStart transient_start(const Law& law, const LawGains& gains,
+                               const Eigen::Quaterniond& lambda0, const Eigen::Vector3d& omega_x0,
+                               const ProgramSample& program0) {
+  return transient_start(law, gains, lambda0, omega_x0, program0, law.initial_states());
+}
+
+namespace {
+Eigen::Vector4d conj4(const Eigen::Vector4d& v) { return {v[0], -v[1], -v[2], -v[3]}; }
+}  // namespace
+
+LawTransient::LawTransient(const Law& law, const LawGains& gains, const TransientStart& start) {
+  if (gains.structure() != law.gain_structure())
+    throw std::invalid_argument(std::string("law ") + law.id() + " takes " +
+                                to_string(law.gain_structure()) + " gains, got " + gains.describe());
+  switch (gains.structure()) {
+    case GainStructure::scalar:
+      scalar_.emplace(gains.scalar(), start.mu, start.mu_dot);
+      return;
+    case GainStructure::quaternion: {
+      const auto g = generated::QuaternionGainInputs::from(gains.packed());
+      const Eigen::Vector4d p(g.p[0], g.p[1], g.p[2], g.p[3]), q(g.q[0], g.q[1], g.q[2], g.q[3]);
+      conjugate_ = law.error_variable() == ErrorVariable::N_star;   // (1.4)
+      if (conjugate_)
+        quaternion_.emplace(conj4(p), conj4(q), conj4(start.mu), conj4(start.mu_dot));
+      else
+        quaternion_.emplace(p, q, start.mu, start.mu_dot);
+      return;
+    }
+    case GainStructure::matrix: break;
   }
-  return {N - Eigen::Vector4d(1, 0, 0, 0), 0.5 * to_vector4(N_dot)};
+  throw std::invalid_argument(std::string("no exact transient for the matrix gains of law ") +
+                              law.id());
+}
+
+Eigen::Vector4d LawTransient::mu(double t) const {
+  if (scalar_) return scalar_->mu(t);
+  const Eigen::Vector4d m = quaternion_->mu(t);
+  return conjugate_ ? conj4(m) : m;
+}
+
+Eigen::Vector4d LawTransient::mu_dot(double t) const {
+  if (scalar_) return scalar_->mu_dot(t);
+  const Eigen::Vector4d m = quaternion_->mu_dot(t);
+  return conjugate_ ? conj4(m) : m;
 }
 
 }  // namespace etalon

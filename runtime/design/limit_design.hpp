@@ -1,5 +1,5 @@
 #pragma once
-// Gains from limits: for a scenario (start, program, inertia, algorithm) the fastest settling whose
+// Gains from limits: for a scenario (start, program, inertia, law) the fastest settling whose
 // exact transient keeps the peak rate error, the peak |ε_X| and the peak |U_X| within given bounds
 // (transient_peaks.hpp computes the peaks from the exact solution, no simulation).
 //

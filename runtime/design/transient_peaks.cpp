@@ -1,7 +1,6 @@
 #include "runtime/design/transient_peaks.hpp"
 
 #include "runtime/design/gain_design.hpp"
-#include "runtime/flight/law_kernel.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 
@@ -52,8 +51,12 @@ constexpr std::array<Member, 4> kMembers{&Figures::rate, &Figures::accel, &Figur
 
 }  // namespace
 
-TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSample& program,
+TransientState reconstruct_state(const Law& law, double t, const ProgramSample& program,
                                  const Eigen::Vector4d& mu, const Eigen::Vector4d& mu_dot) {
+  const ErrorVariable variable = law.error_variable();
+  if (variable != ErrorVariable::N && variable != ErrorVariable::N_star)
+    throw std::invalid_argument(std::string("the exact-transient state needs a regular law (error "
+                                            "variable N or N*), got ") + law.id());
   require_finite(t, "t");
   require_unit(program.lambda, "program lambda");
   require_finite(program.omega_z, "program omega_z");
@@ -73,23 +76,20 @@ TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSam
   const Eigen::Quaterniond& lp = program.lambda;
 
   TransientState st{t, program, {}, {}, {}, s, 0.0};
-  if (algorithm == Algorithm::delta_5_1_5_6) {
+  if (variable == ErrorVariable::N) {
     // 2Ṅ = δΩ_ξ∘N  ⇒  δΩ_ξ = 2 Ṅ∘N̄ / ‖N‖;  ν = λ∘λ̄°  ⇒  λ = ν∘λ°.
     st.lambda = (nu * lp).normalized();
     const Eigen::Vector4d Omega = 2.0 / norm2 * to_vector4(N_dot * N.conjugate());
     st.omega0 = Omega[0];
     st.rate_error = rotate_by_conjugate(st.lambda, Omega.tail<3>());  // δω_X = λ̄∘δω_ξ∘λ
     st.omega_x = st.rate_error + program.omega_z;
-  } else if (algorithm == Algorithm::Delta_5_7_5_12) {
+  } else {
     // 2Ṅ* = N*∘ΔΩ_X  ⇒  ΔΩ_X = 2 N̄*∘Ṅ* / ‖N*‖;  ν* = λ̄°∘λ  ⇒  λ = λ°∘ν*.
     st.lambda = (lp * nu).normalized();
     const Eigen::Vector4d Omega = 2.0 / norm2 * to_vector4(N.conjugate() * N_dot);
     st.omega0 = Omega[0];
     st.rate_error = Omega.tail<3>();
     st.omega_x = st.rate_error + rotate_by_conjugate(nu, program.omega_z);  // + ν̄*∘ω_Z°∘ν*
-  } else {
-    throw std::invalid_argument("unknown algorithm " +
-                                std::to_string(static_cast<int>(algorithm)));
   }
   return st;
 }
@@ -97,7 +97,7 @@ TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSam
 namespace {
 
 ScalarTransient transient_of(const ScalarGains& gains, const DesignScenario& scenario) {
-  const TransientStart start = transient_start(scenario.algorithm, scenario.initial.lambda,
+  const TransientStart start = transient_start(scenario.law, gains, scenario.initial.lambda,
                                                scenario.initial.omega_x, scenario.program->at(0));
   return ScalarTransient(gains, start.mu, start.mu_dot);
 }
@@ -110,7 +110,7 @@ ExactTrajectory::ExactTrajectory(const ScalarGains& gains, const DesignScenario&
       transient_(transient_of(gains, scenario_)) {}
 
 TransientState ExactTrajectory::state(double t) const {
-  return reconstruct_state(scenario_.algorithm, t, scenario_.program->at(t), transient_.mu(t),
+  return reconstruct_state(scenario_.law, t, scenario_.program->at(t), transient_.mu(t),
                            transient_.mu_dot(t));
 }
 
@@ -120,8 +120,8 @@ Figures ExactTrajectory::figures(double t) const {
                                 ? require_finite(scenario_.disturbance(t, st.lambda, st.omega_x),
                                                  "external torque M")
                                 : Eigen::Vector3d::Zero();
-  const LawOutput law = evaluate_law(scenario_.algorithm, st.lambda, st.omega_x, st.program, st.s,
-                                     st.omega0, gains_, scenario_.inertia, M);
+  const LawOutput law = scenario_.law.evaluate(st.lambda, st.omega_x, st.program,
+                                               LawStates(st.s, st.omega0), gains_, scenario_.inertia, M);
   return {st.rate_error.norm(), law.eps_x.norm(), law.torque.norm(), st.omega_x.norm()};
 }
 

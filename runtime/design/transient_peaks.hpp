@@ -5,7 +5,7 @@
 //   N = 1 + μ, s = 1/|N|, ν = s N (unit), Ṅ = μ̇;
 //   δ (5.1)-(5.6):  λ = ν∘λ°,  δΩ_ξ = 2 Ṅ∘N⁻¹ = ω0 + δω_ξ,  δω_X = λ̄∘δω_ξ∘λ,  ω_X = δω_X + ω_Z°;
 //   Δ (5.7)-(5.12): λ = λ°∘ν*, ΔΩ_X = 2 N*⁻¹∘Ṅ* = ω0 + Δω_X,  ω_X = Δω_X + ν̄*∘ω_Z°∘ν*;
-// and ε_X, U_X are the generated law (evaluate_law) at that state — the law's math is not retyped.
+// and ε_X, U_X are the generated law (Law::evaluate) at that state — the law's math is not retyped.
 //
 // Sampling and refinement (transient_peaks): the horizon is T_h = decay_exponent / σ, σ the slowest
 // decay rate of the transient (ζω_n if ζ < 1, ω_n if ζ = 1, ω_n(ζ − √(ζ²−1)) if ζ > 1), after which
@@ -21,7 +21,7 @@
 // (~1e-13 relative). Features narrower than the step (not produced by these smooth laws) would be
 // missed.
 #include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/algorithm.hpp"
+#include "runtime/flight/law.hpp"
 #include "runtime/flight/body_state.hpp"
 #include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/inertia_tensor.hpp"
@@ -41,7 +41,7 @@ namespace etalon {
 // (λ(0), ω_X(0); the controller starts at s = 1, ω0 = 0) and the external torque M_X the law
 // compensates (empty: none).
 struct DesignScenario {
-  Algorithm algorithm;
+  Law law;   // a regular law (error variable N or N*) with scalar gains
   InertiaTensor inertia;
   std::shared_ptr<const ProgramMotion> program;
   BodyState initial;
@@ -61,7 +61,8 @@ struct TransientState {
 
 // The state from μ(t), μ̇(t) and the program sample at t (formulas above). Throws
 // std::invalid_argument for non-finite input or a non-unit λ°, std::runtime_error if |N| vanishes.
-TransientState reconstruct_state(Algorithm algorithm, double t, const ProgramSample& program,
+// std::invalid_argument for a law whose error variable is not N or N*.
+TransientState reconstruct_state(const Law& law, double t, const ProgramSample& program,
                                  const Eigen::Vector4d& mu, const Eigen::Vector4d& mu_dot);
 
 // Reconstructs the exact transient of given gains from the scenario's start (constants (3.7) by

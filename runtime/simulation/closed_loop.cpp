@@ -1,7 +1,5 @@
 #include "runtime/simulation/closed_loop.hpp"
 
-#include "runtime/flight/error_quaternion.hpp"
-#include "runtime/flight/law_kernel.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 #include "runtime/simulation/odeint.hpp"
@@ -16,7 +14,7 @@ namespace etalon {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = std::array<double, 9>;  // λ0..λ3, ω_X, s, ω0
+using State = std::array<double, 9>;  // λ0..λ3, ω_X, the law's states (s, ω0 or unused)
 
 Eigen::Quaterniond raw_attitude(const State& x) { return {x[0], x[1], x[2], x[3]}; }
 Eigen::Vector3d rate(const State& x) { return {x[4], x[5], x[6]}; }
@@ -41,8 +39,8 @@ struct ClosedLoop {
     const ProgramSample p = program.at(t);
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
     return {lambda, p, M,
-            evaluate_law(setup.algorithm, lambda, omega, p, x[7], x[8], setup.gains, setup.inertia,
-                         M)};
+            setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia,
+                               M)};
   }
 
   void operator()(const State& x, State& dxdt, double t) const {
@@ -52,8 +50,8 @@ struct ClosedLoop {
         angular_acceleration(setup.inertia, rate(x), e.law.torque, e.M);
     for (int i = 0; i < 4; ++i) dxdt[i] = lambda_dot[i];
     for (int i = 0; i < 3; ++i) dxdt[4 + i] = omega_dot[i];
-    dxdt[7] = e.law.s_dot;
-    dxdt[8] = e.law.omega0_dot;
+    dxdt[7] = e.law.state_rate[0];   // zero for a law without states
+    dxdt[8] = e.law.state_rate[1];
   }
 };
 
@@ -71,16 +69,16 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * output_interval;
 
   const Eigen::Vector4d l0 = to_vector4(initial.lambda);
+  const LawStates z0 = setup.law.initial_states();
   State x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2],
-          1.0, 0.0};
+          z0[0], z0[1]};
   const ClosedLoop loop{setup, program, disturbance};
   std::vector<LoopSample> samples;
   samples.reserve(times.size());
   auto observe = [&](const State& s, double t) {
     const ClosedLoop::Evaluation e = loop.evaluate(s, t);
     samples.push_back({t, e.lambda, rate(s), s[7], s[8], e.law.torque,
-                       error_quaternion(setup.algorithm, e.lambda, e.program.lambda, s[7]) -
-                           Eigen::Vector4d(1, 0, 0, 0),
+                       setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]), setup.gains).x,
                        std::abs(raw_attitude(s).norm() - 1.0)});
   };
   odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{

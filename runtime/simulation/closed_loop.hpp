@@ -1,6 +1,6 @@
 #pragma once
 // Continuous closed loop for tests and examples: λ, ω_X of the body (rigid_body.hpp) and the
-// controller states s, ω0 integrated together with Boost.Odeint, the torque from evaluate_law at
+// controller states s, ω0 integrated together with Boost.Odeint, the torque from Law::evaluate at
 // every right-hand-side evaluation. With exact compensation of M_X the simulated μ must follow the
 // exact transient (exact_transient.hpp) up to the integration error.
 #include "runtime/flight/program_motion.hpp"
@@ -11,7 +11,7 @@
 namespace etalon {
 
 // Samples at t = k·output_interval for k = 0 … ⌊t_end/output_interval⌋ (a relative 1e-9 slack lets
-// 10/0.1 give 101 samples). s(0) = 1, ω0(0) = 0. Controlled runge_kutta_fehlberg78.
+// 10/0.1 give 101 samples). states law.initial_states() (s(0) = 1, ω0(0) = 0). Controlled runge_kutta_fehlberg78.
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end,
 // output_interval or tolerances.
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,

@@ -1,6 +1,5 @@
 #include "runtime/simulation/onboard_loop.hpp"
 
-#include "runtime/flight/error_quaternion.hpp"
 #include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
@@ -47,7 +46,7 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
   require_valid_run(initial, t_end, dt, "dt", tolerances);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / dt * (1 + 1e-9)));
-  OnboardController controller(setup.algorithm, setup.gains, setup.inertia, initial.lambda);
+  OnboardController controller(setup.law, setup.gains, setup.inertia, initial.lambda);
   const Eigen::Vector4d l0 = to_vector4(initial.lambda);
   State x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2]};
   odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
@@ -62,14 +61,12 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
     const ProgramSample program_next = program.at(t_next);
-    const double s = controller.s();
-    const double omega0 = controller.omega0();
+    const LawStates states = controller.states();
     // The measured rate is the body's; M is known exactly, as in the continuous loop.
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
     const Eigen::Vector3d torque = controller.update(dt, omega, program_now, program_next, M);
-    samples.push_back({t, lambda, omega, s, omega0, torque,
-                       error_quaternion(setup.algorithm, lambda, program_now.lambda, s) -
-                           Eigen::Vector4d(1, 0, 0, 0),
+    samples.push_back({t, lambda, omega, states[0], states[1], torque,
+                       setup.law.error(lambda, omega, program_now, states, setup.gains).x,
                        std::abs(raw_attitude(x).norm() - 1.0)});
     if (k == count) break;
     odeint::integrate_adaptive(stepper, Body{setup.inertia, disturbance, torque}, x, t, t_next, dt);

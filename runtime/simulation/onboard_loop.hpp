@@ -10,8 +10,8 @@
 namespace etalon {
 
 // One sample per control step t_k = k·dt, k = 0 … ⌊t_end/dt⌋ (relative 1e-9 slack). λ, ω_X are the
-// body's, s, ω0 the controller's at t_k, torque the one held from t_k, μ = error_quaternion(λ_body,
-// λ°(t_k), s) − 1. The controller starts with the body's true λ(0).
+// body's, s, ω0 the controller's at t_k, torque the one held from t_k, μ the law's error variable
+// (Law::error) at the body's λ and the controller's states. The controller starts with the body's true λ(0).
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end, dt or
 // tolerances.
 std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMotion& program,

@@ -2,10 +2,11 @@
 // What the two simulators (closed_loop.hpp: continuous law; onboard_loop.hpp: sampled
 // OnboardController) share: the setup, the argument checks and the output sample. The true external
 // torque (ExternalTorque) and the start (BodyState) are flight types, included from runtime/flight/.
-#include "runtime/flight/algorithm.hpp"
 #include "runtime/flight/body_state.hpp"
 #include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/law.hpp"
+#include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 #include "runtime/flight/scalar_gains.hpp"
@@ -16,8 +17,8 @@
 namespace etalon {
 
 struct LoopSetup {
-  Algorithm algorithm;
-  ScalarGains gains;
+  Law law;
+  LawGains gains;
   InertiaTensor inertia;  // the body's; the law is given the same J
 };
 
@@ -42,10 +43,10 @@ struct LoopSample {
   double t;
   Eigen::Quaterniond lambda;  // body attitude (normalized integrator state)
   Eigen::Vector3d omega_x;    // body rate
-  double s;                   // controller state s
-  double omega0;              // controller state ω0
+  double s;                   // controller state s (regular laws; 0 otherwise)
+  double omega0;              // controller state ω0 (regular laws; 0 otherwise)
   Eigen::Vector3d torque;     // U_X applied at t
-  Eigen::Vector4d mu;         // simulated μ: error_quaternion(λ, λ°(t), s) − 1
+  Eigen::Vector4d mu;         // simulated variable of the law's form: Law::error(...).x (μ = N − 1 …)
   double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
 };
 
