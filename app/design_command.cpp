@@ -27,12 +27,12 @@ struct DesignOptions {
   std::vector<double> zeta_range, wn_range;
   int zeta_points = 9;
   double max_rate = kInf, max_accel = kInf, max_torque = kInf;
-  std::string scenario_file, algorithm, program, json_path;
+  std::string scenario_file, law, program, json_path;
   double angle_deg = 0;
   std::vector<double> axis, rate_error, coning, inertia, disturbance;
 
   CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_band, *o_zeta_range, *o_zeta_points,
-      *o_max_rate, *o_max_accel, *o_max_torque, *o_algorithm, *o_angle, *o_axis, *o_rate_error,
+      *o_max_rate, *o_max_accel, *o_max_torque, *o_law, *o_angle, *o_axis, *o_rate_error,
       *o_program, *o_coning, *o_inertia, *o_disturbance, *o_wn_range;
 
   bool has(const CLI::Option* o) const { return o->count() > 0; }
@@ -53,7 +53,7 @@ std::array<double, N> array_of(const std::vector<double>& v) {
 ScenarioSpec scenario_from(const DesignOptions& o) {
   ScenarioSpec spec;
   if (!o.scenario_file.empty()) read_scenario_file(o.scenario_file, spec);
-  if (o.has(o.o_algorithm)) spec.algorithm = parse_algorithm(o.algorithm);
+  if (o.has(o.o_law)) spec.law = Law::find(o.law);
   if (o.has(o.o_angle)) spec.angle_deg = o.angle_deg;
   if (o.has(o.o_axis)) spec.axis = vector3(o.axis);
   if (o.has(o.o_rate_error)) spec.rate_error = vector3(o.rate_error);
@@ -115,8 +115,8 @@ json limits_json(const Limits& l) {
 
 json scenario_json(const ScenarioSpec& s) {
   const Eigen::Quaterniond& q = s.program_attitude;
-  return {{"algorithm", algorithm_name(s.algorithm)},
-          {"equations", equations(s.algorithm)},
+  return {{"law", s.law.id()},
+          {"equations", s.law.equations()},
           {"angle_deg", s.angle_deg},
           {"axis", {s.axis[0], s.axis[1], s.axis[2]}},
           {"rate_error", {s.rate_error[0], s.rate_error[1], s.rate_error[2]}},
@@ -286,9 +286,12 @@ int run_and_report(const DesignOptions& o) {
   } catch (const UnstableRequest& e) {
     std::fprintf(stderr, "etalon design: %s\n", e.what());
     return kDesignUnstable;
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "etalon design: %s\n", e.what());
     return kDesignBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "etalon design: internal error: %s\n", e.what());
+    return kInternalError;
   }
 }
 
@@ -322,13 +325,13 @@ CLI::App* add_design_command(CLI::App& app) {
                       ->delimiter(',')
                       ->expected(2);
   d->add_option("--scenario", o->scenario_file, "JSON scenario file (app/design_scenario.hpp)");
-  o->o_algorithm = d->add_option("--algorithm", o->algorithm, "delta (5.1)-(5.6) | Delta (5.7)-(5.12) (default Delta)");
+  o->o_law = d->add_option("--law", o->law, "a regular scalar-gain law by id or equation numbers (default (5.7)-(5.12))");
   o->o_angle = d->add_option("--angle", o->angle_deg, "initial error angle, deg (default 120)");
   o->o_axis = d->add_option("--axis", o->axis, "X,Y,Z initial error axis (default 1,-2,0.5)")
                   ->delimiter(',')
                   ->expected(3);
   o->o_rate_error = d->add_option("--rate-error", o->rate_error,
-                                  "X,Y,Z initial rate error, rad/s, body axes, the algorithm's own (delta: "
+                                  "X,Y,Z initial rate error, rad/s, body axes, the law's own (delta: "
                                   "omega_X - omega_Z; Delta: relative rate) (default 0.01,-0.02,0.015)")
                         ->delimiter(',')
                         ->expected(3);

@@ -20,13 +20,12 @@
 //
 // Exit status: 0 designed; 2 bad input (the message names the value); 3 a request only a
 // marginal or unstable loop could meet; 4 unattainable specification (with the closest figures).
+#include "app/exit_status.hpp"
 #include <CLI/CLI.hpp>
 
 namespace etalon::app {
 
-inline constexpr int kDesignBadInput = 2;
-inline constexpr int kDesignUnstable = 3;
-inline constexpr int kDesignUnattainable = 4;
+inline constexpr int kDesignBadInput = kBadInput;
 
 // Adds the `design` subcommand to app. Its callback (run by app.parse) prints the report, or the
 // error on stderr and then throws CLI::RuntimeError(status), which CLI::App::exit turns into the

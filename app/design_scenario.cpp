@@ -68,17 +68,6 @@ std::string fmt(double x) { return format_number(x); }
 
 }  // namespace
 
-Algorithm parse_algorithm(const std::string& name) {
-  if (name == "delta") return Algorithm::delta_5_1_5_6;
-  if (name == "Delta") return Algorithm::Delta_5_7_5_12;
-  throw std::invalid_argument("algorithm must be \"delta\" ((5.1)-(5.6)) or \"Delta\" "
-                              "((5.7)-(5.12)), got \"" + name + "\"");
-}
-
-const char* algorithm_name(Algorithm algorithm) {
-  return algorithm == Algorithm::delta_5_1_5_6 ? "delta" : "Delta";
-}
-
 bool parse_program(const std::string& name) {
   if (name == "rest") return false;
   if (name == "coning") return true;
@@ -97,11 +86,11 @@ void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
   }
   if (!j.is_object()) err.fail("must hold a JSON object, got " + j.dump());
   for (const auto& [key, value] : j.items()) {
-    if (key == "algorithm") {
+    if (key == "law") {
       try {
-        spec.algorithm = parse_algorithm(err.text(key, value));
+        spec.law = Law::find(err.text(key, value));
       } catch (const std::invalid_argument&) {
-        err.bad_value(key, value, "\"delta\" or \"Delta\"");
+        err.bad_value(key, value, "a law of the catalogue, by id or equation numbers");
       }
     } else if (key == "angle_deg") {
       spec.angle_deg = err.number(key, value);
@@ -126,7 +115,7 @@ void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
         err.bad_value(key, value, "a unit quaternion (scalar first)");
     } else {
       err.fail("unknown key \"" + key +
-               "\" (known: algorithm, angle_deg, axis, rate_error, inertia, disturbance, "
+               "\" (known: law, angle_deg, axis, rate_error, inertia, disturbance, "
                "program, coning, program_attitude)");
     }
   }
@@ -160,14 +149,14 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
   const Eigen::Quaterniond nu(Eigen::AngleAxisd(spec.angle_deg * kPi / 180, axis));
   const Eigen::Quaterniond lambda0 = (p0.lambda * nu).normalized();
   const Eigen::Vector3d program_rate =
-      spec.algorithm == Algorithm::delta_5_1_5_6
+      spec.law.inertial_error()
           ? p0.omega_z
           : rotate_by_conjugate(nu, p0.omega_z);
   ExternalTorque disturbance;
   if (!spec.disturbance.isZero())
     disturbance = [M = spec.disturbance](double, const Eigen::Quaterniond&,
                                          const Eigen::Vector3d&) { return M; };
-  return {spec.algorithm, inertia, program, {lambda0, program_rate + spec.rate_error},
+  return {spec.law, inertia, program, {lambda0, program_rate + spec.rate_error},
           disturbance};
 }
 
@@ -187,8 +176,7 @@ PeakOptions peak_options(const ScenarioSpec& spec) {
 std::string describe(const ScenarioSpec& s) {
   const auto& J = s.inertia;
   const auto& c = s.coning_parameters;
-  std::string out = std::string("algorithm ") + algorithm_name(s.algorithm) + " " +
-                    equations(s.algorithm) + ", error " + fmt(s.angle_deg) + " deg about (" +
+  std::string out = std::string("law ") + s.law.id() + " " + s.law.equations() + ", error " + fmt(s.angle_deg) + " deg about (" +
                     fmt(s.axis[0]) + ", " + fmt(s.axis[1]) + ", " + fmt(s.axis[2]) +
                     "), rate error (" + fmt(s.rate_error[0]) + ", " + fmt(s.rate_error[1]) + ", " +
                     fmt(s.rate_error[2]) + ") rad/s, program ";

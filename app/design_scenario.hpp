@@ -3,11 +3,12 @@
 // its conversion to the runtime's DesignScenario.
 //
 // JSON scenario file (every key optional, defaults below; any other key is an error):
-//   {"algorithm": "delta" | "Delta",
+//   {"law": "law_5_7_5_12" | "(5.1)-(5.6)" | …,  a regular scalar-gain law of the catalogue, by id or
+//                                             equation numbers
 //    "angle_deg": 120,                        initial error angle φ, degrees
 //    "axis": [1, -2, 0.5],                    error axis (program axes), normalized, non-zero
 //    "rate_error": [0.01, -0.02, 0.015],      initial rate error, rad/s, body axes, in the
-//                                             algorithm's sense (δω_X(0) or Δω_X(0))
+//                                             law's sense (δω_X(0) or Δω_X(0))
 //    "inertia": [12, 9, 7, 0.8, -0.5, 0.3],   J11 J22 J33 J12 J13 J23, kg m²
 //    "disturbance": [0, 0, 0],                constant external torque M_X, N m (compensated)
 //    "program": "rest" | "coning",
@@ -26,7 +27,8 @@
 namespace etalon::app {
 
 struct ScenarioSpec {
-  Algorithm algorithm = Algorithm::Delta_5_7_5_12;
+  // The built-in default scenario's law; any law of the catalogue by id or equation numbers.
+  Law law = Law::find("(5.7)-(5.12)");
   double angle_deg = 120;
   Eigen::Vector3d axis{1, -2, 0.5};
   Eigen::Vector3d rate_error{0.01, -0.02, 0.015};
@@ -37,9 +39,6 @@ struct ScenarioSpec {
   Eigen::Quaterniond program_attitude = Eigen::Quaterniond::Identity();
 };
 
-// "delta" → (5.1)-(5.6), "Delta" → (5.7)-(5.12); std::invalid_argument naming the value otherwise.
-Algorithm parse_algorithm(const std::string& name);
-const char* algorithm_name(Algorithm algorithm);  // "delta" / "Delta"
 // "rest" → false, "coning" → true.
 bool parse_program(const std::string& name);
 

@@ -7,6 +7,7 @@
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/design_command.hpp"
+#include "app/exit_status.hpp"
 #include "app/roots_command.hpp"
 #include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -25,6 +26,7 @@
 
 namespace {
 using namespace etalon;
+using app::kInternalError;
 using nlohmann::json;
 
 void write_json(const std::string& path, const json& j) {
@@ -49,14 +51,21 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     for (const auto& e : symbolic::compare_with_derivation(*l)) agrees = agrees && e.agrees;
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    ok = ok && r.proved() && r.euler_gives_eps && agrees;
+    ok = ok && r.proved() && agrees;   // proved() includes (L1)
     std::printf("%-14s %-14s %-6s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
                 r.equations.c_str(), r.reference_form.c_str(), r.euler_gives_eps ? "holds" : "FAILS",
                 r.residual_reduces_to_zero ? "zero" : "NONZERO", r.witness_points - r.witness_nonzero,
                 r.witness_points, agrees ? "= printed" : "differs", seconds);
+    json lemmas = json::array();
+    for (const auto& m : r.lemmas) lemmas.push_back({{"lemma", m.name}, {"variant", m.variant}, {"holds", m.holds}});
+    const symbolic::LawShape shape = l->shape();
     laws.push_back({{"id", r.law_id},
                     {"equations", r.equations},
                     {"reference_form", r.reference_form},
+                    {"error_variable", symbolic::to_string(shape.variable)},
+                    {"gain_structure", symbolic::to_string(shape.gains)},
+                    {"states", symbolic::to_string(shape.states())},
+                    {"lemmas", lemmas},
                     {"proved", r.proved()},
                     {"witness_points", r.witness_points},
                     {"witness_nonzero", r.witness_nonzero},
@@ -133,11 +142,14 @@ int run_crosscheck(const std::string& json_path, const std::string& csv_dir, dou
     ok = ok && r.passed();
     std::printf("%-16s %-14s %-12s %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
                 r.regime.c_str(), r.max_mu_error, r.steps, r.wall_s, r.passed() ? "" : "EXCEEDS TOLERANCE");
-    cases.push_back({{"law", r.law}, {"equations", r.equations}, {"regime", r.regime},
-                     {"max_mu_error", r.max_mu_error},
-                     {"duration_s", r.simulated_s},   // simulated seconds
-                     {"wall_s", r.wall_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
-                     {"p0", r.p0}, {"q0", r.q0}, {"integrator", r.integrator}});
+    json row = {{"law", r.law}, {"equations", r.equations}, {"reference_form", r.reference_form},
+                {"regime", r.regime}, {"max_mu_error", r.max_mu_error},
+                {"duration_s", r.simulated_s},   // simulated seconds
+                {"wall_s", r.wall_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
+                {"gain_structure", r.gain_structure}, {"gains", r.gain_values},
+                {"integrator", r.integrator}};
+    if (r.gain_structure == "scalar") row["p0"] = r.gain_values.at(0), row["q0"] = r.gain_values.at(1);
+    cases.push_back(row);
     if (!csv_dir.empty()) write_csv(r, csv_dir + "/" + csv_file_name(r));
   }
   if (!json_path.empty()) write_json(json_path, {{"cases", cases}});
@@ -189,9 +201,12 @@ int main(int argc, char** argv) {
     if (*errata) return run_errata(json_path);
     if (*generate) return run_generate(check, root);
     if (*crosscheck) return run_crosscheck(json_path, csv_dir, duration);
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {          // anything else is etalon's own failure
+    std::fprintf(stderr, "etalon: internal error: %s\n", e.what());
+    return kInternalError;
   }
   return 0;
 }

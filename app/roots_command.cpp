@@ -146,8 +146,8 @@ CLI::App* add_roots_command(CLI::App& app) {
       std::fprintf(stderr, "etalon roots: %s\n", e.what());
       status = kRootsBadInput;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "etalon roots: %s\n", e.what());
-      status = 1;
+      std::fprintf(stderr, "etalon roots: internal error: %s\n", e.what());
+      status = kInternalError;
     }
     if (status != 0) throw CLI::RuntimeError(status);
   });

@@ -8,6 +8,7 @@
 // "stable" is the printed Routh–Hurwitz verdict (coefficients only, no root finding).
 // Exit status: 0 for every well-formed pair, stable or not; 2 malformed input (the message names the
 // option and the value).
+#include "app/exit_status.hpp"
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
@@ -15,7 +16,7 @@
 
 namespace etalon::app {
 
-inline constexpr int kRootsBadInput = 2;
+inline constexpr int kRootsBadInput = kBadInput;
 
 // "a,b,c,d": exactly four comma-separated finite numbers, else std::invalid_argument naming
 // `option` and the offending text.

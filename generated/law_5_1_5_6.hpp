@@ -2,7 +2,7 @@
 // from symbolic/laws/law_5_1_5_6.cpp, input hash crc32:ac84503d.
 // Law (5.1)-(5.6): regular quaternion algorithm, scalar gains, delta variant (error in inertial axes).
 // Error variable N, scalar gains, states s_omega0; closed loop proved to be reference form (1.3) by `etalon verify`.
-// Operations: law 122, error variable 205 (each +, -, *, /, unary minus and function call counts one).
+// Operations: law 122, error variable 181 (each +, -, *, /, unary minus and function call counts one).
 #pragma once
 
 #include "generated/law_interface.hpp"
@@ -10,7 +10,7 @@
 namespace etalon::generated {
 
 constexpr int law_5_1_5_6_operations = 122;
-constexpr int law_5_1_5_6_error_operations = 205;
+constexpr int law_5_1_5_6_error_operations = 181;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
 inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
@@ -65,61 +65,39 @@ inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, cons
 inline void law_5_1_5_6_error(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
     ErrorOutputs* out) {
   (void)gains;  // unused unless a law's state rates use them
+  // unit error
+  const double nu_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
+  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
+  const double nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
+  const double nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
+  // (5.1), (4.1)
+  const double lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
+  const double lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
+  const double lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
+  const double lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
+  const double lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
+  const double lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
+  const double lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
+  const double lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
+  // unit error rate
+  const double nu_dot_0 = in.lambda[0]*lambdap0_dot + in.lambda[1]*lambdap1_dot + in.lambda[2]*lambdap2_dot + in.lambda[3]*lambdap3_dot + in.lambda_p[0]*lambda0_dot + in.lambda_p[1]*lambda1_dot + in.lambda_p[2]*lambda2_dot + in.lambda_p[3]*lambda3_dot;
+  const double nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[3]*lambdap2_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[2]*lambda3_dot - in.lambda[0]*lambdap1_dot - in.lambda[2]*lambdap3_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[3]*lambda2_dot;
+  const double nu_dot_2 = in.lambda[1]*lambdap3_dot + in.lambda[2]*lambdap0_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[3]*lambda1_dot - in.lambda[0]*lambdap2_dot - in.lambda[3]*lambdap1_dot - in.lambda_p[1]*lambda3_dot - in.lambda_p[2]*lambda0_dot;
+  const double nu_dot_3 = in.lambda[2]*lambdap1_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[1]*lambda2_dot - in.lambda[0]*lambdap3_dot - in.lambda[1]*lambdap2_dot - in.lambda_p[2]*lambda1_dot - in.lambda_p[3]*lambda0_dot;
+  // state rates
+  const double s_dot = -0.5*states.omega0*states.s;
   // (1.3) x
-  const double t0 = in.lambda[0]*in.lambda_p[0];
-  const double t1 = in.lambda[1]*in.lambda_p[1];
-  const double t2 = in.lambda[2]*in.lambda_p[2];
-  const double t3 = in.lambda[3]*in.lambda_p[3];
-  const double t4 = t0 + t1 + t2 + t3;
-  const double t5 = 1.0/states.s;
-  const double x_0 = t4*t5 - 1.0;
-  const double t6 = -in.lambda[1]*in.lambda_p[0];
-  const double t7 = -in.lambda[3]*in.lambda_p[2];
-  const double t8 = in.lambda[0]*in.lambda_p[1];
-  const double t9 = in.lambda[2]*in.lambda_p[3];
-  const double t10 = t6 + t7 + t8 + t9;
-  const double x_1 = -t10*t5;
-  const double t11 = -in.lambda[1]*in.lambda_p[3];
-  const double t12 = -in.lambda[2]*in.lambda_p[0];
-  const double t13 = in.lambda[0]*in.lambda_p[2];
-  const double t14 = in.lambda[3]*in.lambda_p[1];
-  const double t15 = t11 + t12 + t13 + t14;
-  const double x_2 = -t15*t5;
-  const double t16 = -in.lambda[2]*in.lambda_p[1];
-  const double t17 = -in.lambda[3]*in.lambda_p[0];
-  const double t18 = in.lambda[0]*in.lambda_p[3];
-  const double t19 = in.lambda[1]*in.lambda_p[2];
-  const double t20 = t16 + t17 + t18 + t19;
-  const double x_3 = -t20*t5;
+  const double t0 = 1.0/states.s;
+  const double x_0 = nu_0*t0 - 1.0;
+  const double x_1 = nu_1*t0;
+  const double x_2 = nu_2*t0;
+  const double x_3 = nu_3*t0;
   // (1.3) dx/dt
-  const double t21 = -in.lambda[2]*in.lambda_p[3];
-  const double t22 = in.lambda[3]*in.lambda_p[2];
-  const double t23 = t21 + t22 + t6 + t8;
-  const double t24 = -in.lambda[1]*in.lambda_p[2];
-  const double t25 = in.lambda[2]*in.lambda_p[1];
-  const double t26 = t17 + t18 + t24 + t25;
-  const double t27 = -in.lambda[0]*in.lambda_p[2];
-  const double t28 = in.lambda[2]*in.lambda_p[0];
-  const double t29 = t11 + t14 + t27 + t28;
-  const double x_dot_0 = 0.5*in.omega_x[0]*t23*t5 + 0.5*in.omega_x[2]*t26*t5 + 0.5*in.omega_z[1]*t29*t5 + 0.5*states.omega0*t4*t5 - 0.5*in.omega_x[1]*t29*t5 - 0.5*in.omega_z[0]*t23*t5 - 0.5*in.omega_z[2]*t26*t5;
-  const double t30 = in.lambda[3]*in.lambda_p[0];
-  const double t31 = t16 + t18 + t24 + t30;
-  const double t32 = -in.lambda[0]*in.lambda_p[0];
-  const double t33 = -in.lambda[1]*in.lambda_p[1];
-  const double t34 = t2 + t3 + t32 + t33;
-  const double t35 = in.lambda[1]*in.lambda_p[3];
-  const double t36 = t13 + t14 + t28 + t35;
-  const double x_dot_1 = 0.5*in.omega_x[2]*t36*t5 + 0.5*in.omega_z[0]*t34*t5 + 0.5*in.omega_z[1]*t31*t5 - 0.5*in.omega_x[0]*t34*t5 - 0.5*in.omega_x[1]*t31*t5 - 0.5*in.omega_z[2]*t36*t5 - 0.5*states.omega0*t10*t5;
-  const double t37 = -in.lambda[3]*in.lambda_p[3];
-  const double t38 = t0 + t2 + t33 + t37;
-  const double t39 = in.lambda[1]*in.lambda_p[0];
-  const double t40 = t21 + t39 + t7 + t8;
-  const double t41 = t18 + t19 + t25 + t30;
-  const double x_dot_2 = 0.5*in.omega_x[0]*t41*t5 + 0.5*in.omega_x[1]*t38*t5 + 0.5*in.omega_z[2]*t40*t5 - 0.5*in.omega_x[2]*t40*t5 - 0.5*in.omega_z[0]*t41*t5 - 0.5*in.omega_z[1]*t38*t5 - 0.5*states.omega0*t15*t5;
-  const double t42 = t1 + t2 + t32 + t37;
-  const double t43 = t12 + t14 + t27 + t35;
-  const double t44 = t22 + t39 + t8 + t9;
-  const double x_dot_3 = 0.5*in.omega_x[0]*t43*t5 + 0.5*in.omega_x[1]*t44*t5 + 0.5*in.omega_z[2]*t42*t5 - 0.5*in.omega_x[2]*t42*t5 - 0.5*in.omega_z[0]*t43*t5 - 0.5*in.omega_z[1]*t44*t5 - 0.5*states.omega0*t20*t5;
+  const double t1 = 1.0/(states.s*states.s);
+  const double x_dot_0 = nu_dot_0*t0 - nu_0*s_dot*t1;
+  const double x_dot_1 = nu_dot_1*t0 - nu_1*s_dot*t1;
+  const double x_dot_2 = nu_dot_2*t0 - nu_2*s_dot*t1;
+  const double x_dot_3 = nu_dot_3*t0 - nu_3*s_dot*t1;
   // outputs
   out->x[0] = x_0;
   out->x[1] = x_1;

@@ -284,32 +284,57 @@ GeneratedFile generate_law(const Law& law) {
 
   // The error kernel: the form's homogeneous variable x and ẋ along the closed loop (ω̇_X does not
   // enter ẋ), with the law's own state rates — the initial constants of the exact transient.
+  // Written as flat steps (sums of products of symbols, as the law's own steps are): ν (or ν*),
+  // the rates λ̇ (5.1) and λ̇° (4.1), ν̇ by the chain rule, then x(ν, s) and ẋ.
   const ReferenceForm form = law.reference_form();
-  const std::vector<ex> x = form.homogeneous_variable(b);
-  std::vector<ex> rates;
-  for (const ex& r : out.state_rates) rates.push_back(prog.flatten(r));
-  const VectorField field_ = closed_loop_field(b, Vec3{}, rates);
   const KernelStruct& eo = error_outputs();
   std::vector<Assignment> error_code;
   std::vector<std::pair<std::string, ex>> error_outs;
   std::map<std::string, std::string> error_names;
   for (const auto& in : b.inputs()) error_names[in.symbol.get_name()] = in.c_name;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const GiNaC::symbol xs("x_" + std::to_string(i)), xd("x_dot_" + std::to_string(i));
-    error_names[xs.get_name()] = xs.get_name(), error_names[xd.get_name()] = xd.get_name();
-    error_code.push_back({xs, x[i], form.number() + " x"});
-    error_outs.emplace_back(c_component(eo, field(eo, "x"), static_cast<int>(i)), xs);
+  auto step = [&](const std::string& name, const ex& value, const std::string& comment) {
+    const GiNaC::symbol sym(name);
+    error_names[name] = name;
+    error_code.push_back({sym, value, comment});
+    return ex(sym);
+  };
+  std::vector<ex> rates;
+  for (const ex& r : out.state_rates) rates.push_back(prog.flatten(r));
+  const VectorField field_ = closed_loop_field(b, Vec3{}, rates);
+  const Quat nu_expr = form.unit_error(b);
+  Quat nu;
+  for (int k = 0; k < 4; ++k) nu[k] = step("nu_" + std::to_string(k), nu_expr[k], "unit error");
+  std::vector<std::pair<ex, ex>> y_dot;   // (y, its rate step) for λ, λ°
+  for (const auto& [y, ydot] : field_)
+    if (nu_expr[0].has(y) || nu_expr[1].has(y) || nu_expr[2].has(y) || nu_expr[3].has(y))
+      y_dot.emplace_back(y, step(y.get_name() + "_dot", ydot, "(5.1), (4.1)"));
+  Quat nu_dot;
+  for (int k = 0; k < 4; ++k) {
+    ex acc = 0;
+    for (const auto& [y, r] : y_dot) acc += nu_expr[k].diff(GiNaC::ex_to<GiNaC::symbol>(y)) * r;
+    nu_dot[k] = step("nu_dot_" + std::to_string(k), acc, "unit error rate");
+  }
+  const std::vector<ex> x = form.homogeneous_variable(nu, b.s);
+  std::vector<GiNaC::symbol> states;   // the states x depends on (s for (1.3), (1.4)) and their rates
+  std::vector<ex> state_dot;
+  const auto all_states = b.state_symbols();
+  for (std::size_t i = 0; i < all_states.size(); ++i) {
+    bool used = false;
+    for (const ex& xi : x) used = used || xi.has(all_states[i]);
+    if (!used) continue;
+    states.push_back(all_states[i]);
+    state_dot.push_back(step(all_states[i].get_name() + "_dot", rates[i], "state rates"));
   }
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const GiNaC::symbol xd("x_dot_" + std::to_string(i));
-    // Collected in the rates (ω_X, ω_Z°, the states): bilinear attitude coefficients times rates.
-    GiNaC::lst rate_symbols;
-    for (const ex& r : {b.omega_x[0], b.omega_x[1], b.omega_x[2], b.omega_z[0], b.omega_z[1], b.omega_z[2]})
-      rate_symbols.append(r);
-    for (const auto& st : b.state_symbols()) rate_symbols.append(st);
-    const ex xdot = GiNaC::collect(GiNaC::expand(time_derivative(x[i], field_)), rate_symbols);
-    error_code.push_back({xd, xdot, form.number() + " dx/dt"});
-    error_outs.emplace_back(c_component(eo, field(eo, "x_dot"), static_cast<int>(i)), xd);
+    error_outs.emplace_back(c_component(eo, field(eo, "x"), static_cast<int>(i)),
+                            step("x_" + std::to_string(i), x[i], form.number() + " x"));
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ex xdot = 0;
+    for (int k = 0; k < 4; ++k) xdot += x[i].diff(GiNaC::ex_to<GiNaC::symbol>(nu[k])) * nu_dot[k];
+    for (std::size_t j = 0; j < states.size(); ++j) xdot += x[i].diff(states[j]) * state_dot[j];
+    error_outs.emplace_back(c_component(eo, field(eo, "x_dot"), static_cast<int>(i)),
+                            step("x_dot_" + std::to_string(i), xdot, form.number() + " dx/dt"));
   }
   Printer error_canon(error_names);
   error_code = eliminate_common_subexpressions(std::move(error_code), error_names, error_canon);

@@ -1,7 +1,6 @@
 #include "verify/crosscheck.hpp"
 
 #include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/error_quaternion.hpp"
 #include "runtime/flight/quaternion.hpp"
 
 #include <cmath>
@@ -13,14 +12,6 @@
 namespace etalon {
 
 namespace {
-
-const char* law_name(Algorithm a) {
-  switch (a) {
-    case Algorithm::delta_5_1_5_6: return "delta_5_1_5_6";
-    case Algorithm::Delta_5_7_5_12: return "Delta_5_7_5_12";
-  }
-  throw std::invalid_argument("unknown algorithm " + std::to_string(static_cast<int>(a)));
-}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -60,17 +51,22 @@ CrosscheckScenario default_scenario() {
   sc.duration = 300.0;
   sc.output_interval = 1.0;
   sc.accuracy = 1e-11;
-  for (Algorithm a : {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12})
+  for (const Law& law : Law::catalogue()) {
+    if (law.gain_structure() != GainStructure::scalar)
+      throw std::logic_error(std::string("crosscheck: no default gains of ") +
+                             to_string(law.gain_structure()) + " structure for law " + law.id());
     for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped})
-      sc.cases.push_back({a, r, regime_gains(r)});
+      sc.cases.push_back({law, to_string(r), regime_gains(r)});
+  }
   return sc;
 }
 
 CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const CrosscheckCase& c) {
-  if (c.gains.regime() != c.regime)
-    throw std::invalid_argument(std::string("crosscheck case ") + equations(c.algorithm) +
-                                ": regime " + to_string(c.regime) + " but gains give " +
-                                to_string(c.gains.regime()));
+  if (c.gains.structure() == GainStructure::scalar &&
+      to_string(c.gains.scalar().regime()) != c.regime)
+    throw std::invalid_argument(std::string("crosscheck case ") + c.law.id() + ": regime " +
+                                c.regime + " but gains give " +
+                                to_string(c.gains.scalar().regime()));
   if (!sc.error_axis.allFinite() || sc.error_axis.norm() == 0)
     throw std::invalid_argument("crosscheck: error_axis must be finite and non-zero");
 
@@ -81,7 +77,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
       make_quaternion(std::cos(phi / 2), std::sin(phi / 2) * sc.error_axis.normalized());
 
   ClosedLoopConfig cfg;
-  cfg.algorithm = c.algorithm;
+  cfg.law = c.law;
   cfg.gains = c.gains;
   cfg.inertia = sc.inertia;
   cfg.mass = sc.mass;
@@ -97,22 +93,24 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   cfg.accuracy = sc.accuracy;
   cfg.integrator = sc.integrator;
 
+  const LawStates states0 = c.law.state_count() == 2 ? LawStates(cfg.s0, cfg.omega00) : LawStates::Zero();
   const TransientStart start =
-      transient_start(c.algorithm, cfg.lambda0, cfg.omega_x0, program0, cfg.s0, cfg.omega00);
-  const ScalarTransient exact(c.gains, start.mu, start.mu_dot);
+      transient_start(c.law, c.gains, cfg.lambda0, cfg.omega_x0, program0, states0);
+  const LawTransient exact(c.law, c.gains, start);
 
   CrosscheckResult res;
-  res.law = law_name(c.algorithm);
-  res.equations = equations(c.algorithm);
-  res.regime = to_string(c.regime);
+  res.law = c.law.id();
+  res.equations = c.law.equations();
+  res.reference_form = c.law.reference_form();
+  res.regime = c.regime;
   res.integrator = to_string(sc.integrator);
-  res.p0 = c.gains.p0();
-  res.q0 = c.gains.q0();
+  res.gain_structure = to_string(c.gains.structure());
+  res.gain_values.assign(c.gains.packed(), c.gains.packed() + c.gains.size());
   res.tolerance = sc.mu_tolerance;
-  const Eigen::Vector4d one(1, 0, 0, 0);
 
   const ClosedLoopStats stats = run_closed_loop(cfg, [&](const ClosedLoopSample& x, bool at_output) {
-    const Eigen::Vector4d mu = error_quaternion(c.algorithm, x.lambda, x.program.lambda, x.s) - one;
+    const Eigen::Vector4d mu =
+        c.law.error(x.lambda, x.omega_x, x.program, LawStates(x.s, x.omega0), c.gains).x;
     const Eigen::Vector4d ref = exact.mu(x.t);
     const double err = (mu - ref).norm();
     if (!(err <= res.max_mu_error)) {  // also catches NaN

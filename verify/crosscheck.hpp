@@ -1,9 +1,11 @@
 #pragma once
-// Cross-check on Simbody (issue item 8): each case closes the loop of one onboard algorithm
-// ((5.1)-(5.6) or (5.7)-(5.12), torque from the generated kernels) on Simbody's rigid-body dynamics
-// (simbody_closed_loop.hpp) and compares the simulated μ = N − 1 (δ) or μ* = N* − 1 (Δ) with the
-// exact transient (3.2)/(3.4)/(3.6) whose constants (3.7) come from the same initial state.
-#include "runtime/flight/algorithm.hpp"
+// Cross-check on Simbody: each case closes the loop of one law of the generated catalogue (torque
+// from its generated kernel) on Simbody's rigid-body dynamics (simbody_closed_loop.hpp) and compares
+// the simulated variable of its reference form (μ = N − 1, μ* = N* − 1, y or z; Law::error) with the
+// exact transient (LawTransient: (3.2)/(3.4)/(3.6) or (3.8)) whose constants (3.7) come from the
+// same initial state.
+#include "runtime/flight/law.hpp"
+#include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/scalar_gains.hpp"
 #include "verify/disturbance.hpp"
@@ -18,9 +20,9 @@
 namespace etalon {
 
 struct CrosscheckCase {
-  Algorithm algorithm;
-  Regime regime;      // must be gains.regime()
-  ScalarGains gains;
+  Law law;
+  std::string regime;  // scalar gains: to_string(gains.regime()), checked; else a label
+  LawGains gains;
 };
 
 // Stated gains of the three regimes: p0 = 1 and q0 = 0.5 (underdamped, ζ = 0.71, roots −0.5 ± 0.5i),
@@ -49,7 +51,9 @@ struct CrosscheckScenario {
   std::vector<CrosscheckCase> cases;
 };
 
-// Both algorithms × the three regimes (regime_gains), 170° initial error, non-zero rate error,
+// Every law of the catalogue × the three regimes (regime_gains) for scalar gains (a law with
+// gains of another structure has no default case yet: std::logic_error naming it), 170° initial
+// error, non-zero rate error,
 // 300 s, accuracy 1e-11, non-diagonal J, coning program, disturbance with all four parts.
 CrosscheckScenario default_scenario();
 
@@ -58,17 +62,19 @@ struct CrosscheckRow {
   Eigen::Vector4d q;    // λ, scalar first (Simbody's q, normalized)
   Eigen::Vector3d w;    // ω_X, body axes
   double s, om0;        // controller states (Simbody z)
-  Eigen::Vector4d mu;   // simulated μ = N − 1 (δ) or N* − 1 (Δ)
-  Eigen::Vector4d ref;  // exact μ(t), ScalarTransient from transient_start
+  Eigen::Vector4d mu;   // simulated variable of the law's form (Law::error(...).x)
+  Eigen::Vector4d ref;  // exact μ(t), LawTransient from transient_start
   Eigen::Vector3d u;    // U_X, body axes
 };
 
 struct CrosscheckResult {
-  std::string law;        // "delta_5_1_5_6" or "Delta_5_7_5_12"
-  std::string equations;  // "(5.1)-(5.6)" or "(5.7)-(5.12)"
+  std::string law;        // the law's id, e.g. "law_5_7_5_12"
+  std::string equations;  // e.g. "(5.7)-(5.12)"
+  std::string reference_form;  // e.g. "(1.4)"
   std::string regime;     // "underdamped", "critical", "overdamped"
   std::string integrator; // Simbody integrator name
-  double p0 = 0, q0 = 0;
+  std::string gain_structure;      // "scalar", "matrix", "quaternion"
+  std::vector<double> gain_values; // packed in the generated struct's order (scalar: p0, q0)
   double max_mu_error = 0;       // max over every accepted step of |μ_sim − μ_exact| (4-D norm)
   double max_mu_error_time = 0;  // where it occurred
   double final_mu = 0;           // |μ_sim| at the end
@@ -82,7 +88,7 @@ struct CrosscheckResult {
 };
 
 // One result per scenario case, in order. Throws std::invalid_argument for an inconsistent case
-// (regime ≠ gains.regime()) or scenario; does not throw when the tolerance is missed (see passed()).
+// (scalar gains whose regime is not the case's) or scenario; does not throw when the tolerance is missed (see passed()).
 std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario);
 CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const CrosscheckCase& c);
 
@@ -90,7 +96,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const C
 // t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3
 // (17 significant digits). Throws std::runtime_error if the file cannot be written.
 void write_csv(const CrosscheckResult& result, const std::string& path);
-// "<law>_<regime>.csv", e.g. "Delta_5_7_5_12_critical.csv".
+// "<law id>_<regime>.csv", e.g. "law_5_7_5_12_critical.csv".
 std::string csv_file_name(const CrosscheckResult& result);
 
 }  // namespace etalon

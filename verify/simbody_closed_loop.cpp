@@ -34,10 +34,16 @@ void require(bool ok, const std::string& what) {
 // Every check names the bad value (runtime/require.hpp).
 void validate(const ClosedLoopConfig& c) {
   require(c.program != nullptr, "no program motion");
+  require(c.law.has_value(), "no law");
   require_unit(c.lambda0, "closed loop lambda0");
   require_finite(c.omega_x0, "closed loop omega_x0");
-  require_positive(c.s0, "closed loop s0");
-  require_finite(c.omega00, "closed loop omega00");
+  if (c.law->state_count() == 2) {
+    require_positive(c.s0, "closed loop s0");
+    require_finite(c.omega00, "closed loop omega00");
+  }
+  if (c.gains.structure() != c.law->gain_structure())
+    throw std::invalid_argument(std::string("closed loop: law ") + c.law->id() + " takes " +
+                                to_string(c.law->gain_structure()) + " gains, got " + c.gains.describe());
   require_positive(c.mass, "closed loop mass");
   require_positive(c.duration, "closed loop duration");
   require_positive(c.output_interval, "closed loop output_interval");
@@ -66,6 +72,7 @@ class Model {
  private:
   double s(const SimTK::State& state) const { return forces.getZ(state)[z_first]; }
   double omega0(const SimTK::State& state) const { return forces.getZ(state)[z_first + 1]; }
+  LawStates states(const SimTK::State& state) const { return LawStates(s(state), omega0(state)); }
 };
 
 // U_X of the generated law, and (ṡ, ω̇0) of the controller states it owns.
@@ -75,8 +82,10 @@ class ControlForce final : public SimTK::Force::Custom::Implementation {
 
   void realizeTopology(SimTK::State& state) const override {
     SimTK::Vector z0(2);
-    z0[0] = model_.config.s0;
-    z0[1] = model_.config.omega00;
+    // A law without states keeps both at zero (their rates are zero).
+    const bool regular = model_.config.law->state_count() == 2;
+    z0[0] = regular ? model_.config.s0 : 0.0;
+    z0[1] = regular ? model_.config.omega00 : 0.0;
     model_.z_first = model_.forces.allocateZ(state, z0);
   }
 
@@ -90,8 +99,8 @@ class ControlForce final : public SimTK::Force::Custom::Implementation {
   void realizeAcceleration(const SimTK::State& state) const override {
     const LawOutput out = model_.law(state);
     SimTK::Vector& zdot = model_.forces.updZDot(state);
-    zdot[model_.z_first] = out.s_dot;
-    zdot[model_.z_first + 1] = out.omega0_dot;
+    zdot[model_.z_first] = out.state_rate[0];   // both zero for a law without states
+    zdot[model_.z_first + 1] = out.state_rate[1];
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -149,8 +158,8 @@ LawOutput Model::law(const SimTK::State& state) const {
   const Eigen::Vector3d omega_x = sf::body_rate_in_body_axes(body, state);
   const Eigen::Vector3d M =
       config.disturbance ? config.disturbance(t, lambda, omega_x) : Eigen::Vector3d::Zero();
-  return evaluate_law(config.algorithm, lambda, omega_x, config.program->at(t), s(state),
-                      omega0(state), config.gains, inertia, M);
+  return config.law->evaluate(lambda, omega_x, config.program->at(t), states(state), config.gains,
+                              inertia, M);
 }
 
 ClosedLoopSample Model::sample(const SimTK::State& state) const {
@@ -162,8 +171,8 @@ ClosedLoopSample Model::sample(const SimTK::State& state) const {
   out.omega0 = omega0(state);
   out.program = config.program->at(out.t);
   out.disturbance = disturbance(state);
-  out.law = evaluate_law(config.algorithm, out.lambda, out.omega_x, out.program, out.s,
-                         out.omega0, config.gains, inertia, out.disturbance);
+  out.law = config.law->evaluate(out.lambda, out.omega_x, out.program, states(state), config.gains,
+                                 inertia, out.disturbance);
   if (state.getSystemStage() >= SimTK::Stage::Acceleration) {
     out.omega_x_dot = sf::body_acceleration_in_body_axes(body, state);
     const SimTK::Vector& zdot = forces.getZDot(state);

@@ -4,15 +4,15 @@
 // One MobilizedBody::Free in a MultibodySystem, gravity off, body inertia the full (non-diagonal)
 // tensor J about the mass centre at the body origin. Two Force::Custom elements act on it:
 //   - the control: at every evaluation it reads λ and ω_X from Simbody's state, asks the program for
-//     (λ°, ω_Z°, ε_Z°)(t), evaluates the generated law through etalon::evaluate_law and applies U_X;
-//     it allocates the controller states (s, ω0) as Simbody z variables in realizeTopology and
+//     (λ°, ω_Z°, ε_Z°)(t), evaluates the generated law through etalon::Law::evaluate and applies U_X;
+//     it allocates the controller states (s, ω0; zero for a law without states) as Simbody z variables in realizeTopology and
 //     supplies their derivatives (ṡ, ω̇0) from the same law evaluation, so Simbody's integrator
 //     advances body and controller together under one error control;
 //   - the disturbance M_X(t, λ, ω_X), which the control is told so it compensates it.
 // Simbody types stay inside the .cpp; see simbody_frames.hpp for the frame conventions.
-#include "runtime/flight/algorithm.hpp"
 #include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/law_kernel.hpp"
+#include "runtime/flight/law.hpp"
+#include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/program_motion.hpp"
 #include "runtime/flight/scalar_gains.hpp"
 
@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace etalon {
@@ -29,8 +30,8 @@ enum class SimbodyIntegrator { runge_kutta_merson, runge_kutta_feldberg, cpodes 
 const char* to_string(SimbodyIntegrator integrator);
 
 struct ClosedLoopConfig {
-  Algorithm algorithm = Algorithm::delta_5_1_5_6;
-  ScalarGains gains{1.0, 0.25};
+  std::optional<Law> law;                                  // required: any law of the catalogue
+  LawGains gains = ScalarGains{1.0, 0.25};                 // of the law's structure
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // J, body axes, about the mass centre
   double mass = 1.0;                                       // irrelevant to the rotation; > 0
   std::shared_ptr<const ProgramMotion> program;            // required
@@ -40,7 +41,7 @@ struct ClosedLoopConfig {
   ExternalTorque unmodelled_disturbance;
   Eigen::Quaterniond lambda0 = Eigen::Quaterniond::Identity();  // λ(0), unit
   Eigen::Vector3d omega_x0 = Eigen::Vector3d::Zero();          // ω_X(0), body axes
-  double s0 = 1.0;       // controller states at t = 0 (sec. 5: s(0) = 1, ω0(0) = 0)
+  double s0 = 1.0;       // controller states at t = 0 (sec. 5: s(0) = 1, ω0(0) = 0); regular laws only
   double omega00 = 0.0;
   double duration = 300.0;
   double output_interval = 1.0;

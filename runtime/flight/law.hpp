@@ -51,6 +51,12 @@ class Law {
   int state_count() const noexcept { return entry_->state_count; }
   int error_dimension() const noexcept { return entry_->error_dimension; }
   int operations() const noexcept { return entry_->operations; }
+  // δ variants (ν_v, Θ_ξ, N: error in inertial axes, rate error δω_X = ω_X − ω_Z°) or Δ variants
+  // (ν*_v, Θ_X, N*: error in body axes, rate error Δω_X = ω_X − ν̄*∘ω_Z°∘ν*).
+  bool inertial_error() const noexcept {
+    return error_variable() == ErrorVariable::nu_v || error_variable() == ErrorVariable::theta_xi ||
+           error_variable() == ErrorVariable::N;
+  }
   const generated::LawEntry& entry() const noexcept { return *entry_; }
   // The states at the start of sec. 5: s(0) = 1, ω0(0) = 0 (zeros without states).
   LawStates initial_states() const;

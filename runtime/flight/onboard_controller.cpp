@@ -16,6 +16,24 @@ ProgramSample interpolate(const ProgramSample& a, const ProgramSample& b, double
           (1 - f) * a.eps_z + f * b.eps_z};
 }
 
+// A state the step produced, at an RK4 stage or as its result: s ≤ 0 or a non-finite state means
+// the step diverged (too long for the dynamics it met), not that an argument was bad, so it is a
+// std::runtime_error naming the state, never the law's std::invalid_argument for its inputs.
+void require_step_state(const Law& law, const LawStates& y, const LawStates& from, double dt,
+                        const char* where) {
+  const std::string step = " (from s = " + format_number(from[0]) + ", omega0 = " +
+                           format_number(from[1]) + ", dt = " + format_number(dt) + ")";
+  if (law.state_count() == 2 && !(y[0] > 0 && std::isfinite(y[0])))
+    throw std::runtime_error(std::string("onboard step diverged: s ") + where + " would be " +
+                             format_number(y[0]) + step);
+  if (law.state_count() == 2 && !std::isfinite(y[1]))
+    throw std::runtime_error(std::string("onboard step diverged: omega0 ") + where + " would be " +
+                             format_number(y[1]) + step);
+  if (!y.allFinite())
+    throw std::runtime_error(std::string("onboard step diverged: states ") + where + " would be " +
+                             format_vector(y) + step);
+}
+
 }  // namespace
 
 OnboardController::OnboardController(const Law& law, const LawGains& gains,
@@ -51,6 +69,7 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   if (law_.state_count() > 0) {
     // State rates at fraction f of the step for the RK4 stage state y.
     auto rate = [&](double f, const LawStates& y) -> LawStates {
+      require_step_state(law_, y, states_, dt, "at an RK4 stage of the step");
       const Eigen::Quaterniond lambda_f = lambda_ * rotation_increment(omega_measured, f * dt);
       return law_.evaluate(lambda_f, omega_measured, interpolate(program_t, program_t_plus_dt, f),
                            y, gains_, inertia_, M)
@@ -66,13 +85,7 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   if (!lambda_next.coeffs().allFinite())
     throw std::runtime_error("onboard step diverged: attitude after the step is " +
                              format_vector(to_vector4(lambda_next)));
-  if (law_.state_count() == 2 && !(next[0] > 0 && std::isfinite(next[0])))
-    throw std::runtime_error("onboard step diverged: s after the step would be " +
-                             format_number(next[0]) + " (from s = " + format_number(states_[0]) +
-                             ", dt = " + format_number(dt) + ")");
-  if (!next.allFinite())
-    throw std::runtime_error("onboard step diverged: states after the step would be " +
-                             format_vector(next));
+  require_step_state(law_, next, states_, dt, "after the step");
   lambda_ = lambda_next;
   states_ = next;
   return now.torque;
