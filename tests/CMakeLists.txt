@@ -12,6 +12,8 @@ endfunction()
 etalon_test(test_symbolic_quaternion SOURCES test_symbolic_quaternion.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_prover SOURCES test_symbolic_prover.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_codegen SOURCES test_symbolic_codegen.cpp LIBS etalon_symbolic)
+etalon_test(test_symbolic_catalogue SOURCES test_symbolic_catalogue.cpp LIBS etalon_symbolic)
+etalon_test(test_symbolic_catalogue_rules SOURCES test_symbolic_catalogue_rules.cpp LIBS etalon_symbolic)
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
@@ -114,3 +116,8 @@ add_test(NAME layering_detects_violation
                  "-DEXPECT=runtime/flight/bad.hpp:3|runtime/flight/bad.hpp:4|runtime/flight/bad.hpp:5|runtime/flight/bad.hpp:6|runtime/flight/bad.hpp:7|runtime/design/bad.cpp:3|generated/bad.hpp:5|generated/bad.hpp:6|symbolic/bad.cpp:4"
                  "-DCLEAN=runtime/flight/good.hpp|runtime/design/bad.cpp:2|generated/bad.hpp:3|generated/bad.hpp:4|symbolic/bad.cpp:2|symbolic/bad.cpp:3"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_expect.cmake)
+# "Adding a law is one new file in symbolic/laws/" (README), done on a scratch copy of the sources:
+# law (7.1)-(7.6) as a copy of law_5_7_5_12.cpp is generated, proved, cross-checked and tested.
+add_test(NAME one_file_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_law.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_file_law 2)
+set_tests_properties(one_file_law PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
+                     ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR}")

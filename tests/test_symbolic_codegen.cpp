@@ -15,8 +15,10 @@ BOOST_AUTO_TEST_CASE(generation_is_deterministic_and_counts_what_it_prints) {
     const GeneratedFile a = generate_law(*l), b = generate_law(*l);
     BOOST_TEST(a.text == b.text);
     BOOST_TEST(a.input_hash == b.input_hash);
-    // Count the operators in the emitted function body independently of the printer.
-    const std::string body = a.text.substr(a.text.find("aux_rate[2]) {"));
+    // Count the operators in the emitted law kernel's body independently of the printer.
+    const auto from = a.text.find("LawOutputs* out) {");
+    BOOST_TEST_REQUIRE(from != std::string::npos);
+    const std::string body = a.text.substr(from, a.text.find("\n}\n", from) - from);
     int ops = 0;
     std::istringstream lines(body);
     for (std::string line; std::getline(lines, line);) {
@@ -34,7 +36,9 @@ BOOST_AUTO_TEST_CASE(generation_is_deterministic_and_counts_what_it_prints) {
     }
     BOOST_TEST(ops == a.operations);
     BOOST_TEST(a.text.find("DO NOT EDIT") != std::string::npos);
-    BOOST_TEST(a.text.find("#include") == std::string::npos);   // no headers needed at all
+    // The only header: the generated argument structs (standard headers only, none at all here).
+    BOOST_TEST(a.text.find("#include") == a.text.rfind("#include"));
+    BOOST_TEST(a.text.find("#include \"generated/law_interface.hpp\"") != std::string::npos);
     BOOST_TEST_MESSAGE(l->id() << ": " << a.operations << " operations");
   }
 }
@@ -44,7 +48,7 @@ BOOST_AUTO_TEST_CASE(stale_files_are_named) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "generated");
   const auto written = write_all(dir.string());
-  BOOST_TEST(written.size() == law_catalogue().size() + 1);   // and the catalogue
+  BOOST_TEST(written.size() == law_catalogue().size() + 2);   // and the interface and catalogue
   BOOST_TEST(stale_files(dir.string()).empty());
   {
     std::ofstream f(dir / written.front(), std::ios::app);
@@ -62,18 +66,17 @@ namespace {
 // A probe law (not registered) whose steps repeat one subexpression six times.
 class RepeatedSum final : public Law {
  public:
-  std::string id() const override { return "probe_repeated_sum"; }
-  std::string equations() const override { return "(probe)"; }
+  std::string equations() const override { return "(0.1)"; }
   std::string title() const override { return "common-subexpression probe"; }
-  ReferenceForm reference_form() const override { return ReferenceForm(ReferenceForm::Kind::form_1_4); }
+  LawShape shape() const override { return {ErrorVariable::N_star, GainStructure::scalar}; }
   LawOutputs build(const ControlledBody& b, Program& prog) const override {
     const GiNaC::ex sum = b.omega_x[0] + b.omega_x[1];
     Vec3 e, u;
     for (int i = 0; i < 3; ++i) e[i] = sum * b.p0 + b.M[i], u[i] = sum * b.q0 - b.M[i];
     const Vec3 eps = prog.define("eps_x", "(probe)", e);
     const Vec3 torque = prog.define("torque", "(probe)", u);
-    return {eps, eps, torque, prog.define("s_dot", "(probe)", GiNaC::ex(0)),
-            prog.define("omega0_dot", "(probe)", GiNaC::ex(0))};
+    return {Quat{}, Vec3{}, eps, eps, torque,
+            {prog.define("s_dot", "(probe)", GiNaC::ex(0)), prog.define("omega0_dot", "(probe)", GiNaC::ex(0))}};
   }
 };
 }  // namespace
@@ -82,9 +85,9 @@ BOOST_AUTO_TEST_CASE(repeated_subexpressions_are_hoisted) {
   const GeneratedFile f = generate_law(RepeatedSum{});
   // The sum and both products by it are hoisted: 1 + 2, then one sum per component: 6.
   // (Without temporaries: 6 * 3 = 18.)
-  BOOST_TEST(f.text.find("const double cse0 = omega_x[0] + omega_x[1];") != std::string::npos);
-  BOOST_TEST(f.text.find("const double cse1 = cse0*p0;") != std::string::npos);
-  BOOST_TEST(f.text.find("const double cse2 = cse0*q0;") != std::string::npos);
+  BOOST_TEST(f.text.find("const double cse0 = in.omega_x[0] + in.omega_x[1];") != std::string::npos);
+  BOOST_TEST(f.text.find("const double cse1 = cse0*gains.p0;") != std::string::npos);
+  BOOST_TEST(f.text.find("const double cse2 = cse0*gains.q0;") != std::string::npos);
   BOOST_TEST(f.text.find("cse3") == std::string::npos);
   BOOST_TEST(f.operations == 9);
 }

@@ -7,6 +7,8 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 
+#include <algorithm>
+
 using namespace etalon::symbolic;
 using GiNaC::ex;
 
@@ -114,6 +116,65 @@ BOOST_AUTO_TEST_CASE(mutants_of_5_7_5_12_are_rejected) {
                          }};
   expect_rejected(law, no_gyro);
   BOOST_TEST(!prove_closed_loop(find_law(law), {no_gyro}, 2).euler_gives_eps);
+  // A wrong inertia product (J13 and J23 swapped, as a wrong shared helper would make it): a failed
+  // proof — (L1) fails and so does every witness — not an internal error; the derivation, which
+  // does not use J, still goes through.
+  const Mutation swapped_J{"torque", "J13 and J23 swapped in the torque",
+                           [](const std::vector<ex>&, const Program& p, const ControlledBody& b) {
+                             std::array<ex, 6> J = b.J;
+                             std::swap(J[4], J[5]);
+                             const Vec3 eps = p.vec("eps_x");
+                             return components(symmetric_times(J, eps) +
+                                               cross(b.omega_x, symmetric_times(J, b.omega_x)) - b.M);
+                           }};
+  const ProofReport r = prove_closed_loop(find_law(law), {swapped_J}, 4);
+  BOOST_TEST(!r.proved());
+  BOOST_TEST(!r.euler_gives_eps);
+  BOOST_TEST(r.witness_nonzero == r.witness_points);
+  BOOST_TEST(compare_with_derivation(find_law(law), {swapped_J}).size() == 8u);
+}
+
+// The algebraic path's other links, each on its own: a wrong ν* step and a wrong rate-error step
+// are rejected even where the rest of the law is right, and so is a stabilizing acceleration that
+// the law does not add into ε_X.
+BOOST_AUTO_TEST_CASE(each_link_of_the_algebraic_path_can_fail) {
+  const Mutation nu_conjugated{"nu_star", "nu* conjugated (lambda-bar o lambda_p)",
+                               [](const std::vector<ex>& r, const Program&, const ControlledBody&) {
+                                 return std::vector<ex>{r[0], -r[1], -r[2], -r[3]};
+                               }};
+  const ProofReport a = prove_closed_loop(find_law("law_5_7_5_12"), {nu_conjugated}, 4);
+  BOOST_TEST(!a.residual_reduces_to_zero);
+  BOOST_TEST(a.witness_nonzero == a.witness_points);
+  BOOST_TEST((std::find(a.nonzero_components.begin(), a.nonzero_components.end(), "nu_star step 1") !=
+              a.nonzero_components.end()));
+  const Mutation eps_doubled{"eps_x", "stabilizing part counted twice in eps_x",
+                             [](const std::vector<ex>& r, const Program& p, const ControlledBody&) {
+                               const Vec3 d = p.vec("delta_eps");
+                               return std::vector<ex>{r[0] + d[0], r[1] + d[1], r[2] + d[2]};
+                             }};
+  const ProofReport b = prove_closed_loop(find_law("law_5_1_5_6"), {eps_doubled}, 4);
+  BOOST_TEST(!b.residual_reduces_to_zero);
+  BOOST_TEST(b.witness_nonzero == b.witness_points);
+  BOOST_TEST((std::find(b.nonzero_components.begin(), b.nonzero_components.end(),
+                        "eps_x - program share - stabilizing 0") != b.nonzero_components.end()));
+  // The lemmas hold for both variants (they are law-independent).
+  for (const Law* l : law_catalogue()) {
+    const ProofReport r = prove_closed_loop(*l, {}, 1);
+    BOOST_TEST(r.lemmas.size() == 2u);
+    for (const auto& m : r.lemmas) BOOST_TEST(m.holds);
+  }
+}
+
+// Witness points are generic: no value is an integer, so a stray factor of s cannot hide behind
+// s = 1 (a law multiplied through by s^k is rejected by the witness as well).
+BOOST_AUTO_TEST_CASE(a_stray_factor_of_s_is_caught_by_every_witness_point) {
+  const Mutation stray_s{"Delta_eps", "stabilizing acceleration multiplied by s",
+                         [](const std::vector<ex>& r, const Program&, const ControlledBody& b) {
+                           return std::vector<ex>{r[0] * b.s, r[1] * b.s, r[2] * b.s};
+                         }};
+  const ProofReport r = prove_closed_loop(find_law("law_5_7_5_12"), {stray_s}, 16);
+  BOOST_TEST(!r.residual_reduces_to_zero);
+  BOOST_TEST(r.witness_nonzero == 16);
 }
 
 BOOST_AUTO_TEST_CASE(misspelt_mutation_is_an_error_not_a_rejection) {
@@ -125,7 +186,9 @@ BOOST_AUTO_TEST_CASE(misspelt_mutation_is_an_error_not_a_rejection) {
 BOOST_AUTO_TEST_CASE(derivation_reproduces_the_printed_laws) {
   for (const Law* l : law_catalogue()) {
     const auto entries = compare_with_derivation(*l);
-    BOOST_TEST(entries.size() == 8u);   // ṡ, ω̇0, the stabilizing acceleration and ε_X
+    // The state rates (ṡ, ω̇0 for the regular laws), the stabilizing acceleration and ε_X.
+    const std::size_t states = l->shape().states() == ControllerStates::s_omega0 ? 2 : 0;
+    BOOST_TEST(entries.size() == states + 6);
     for (const auto& e : entries) {
       BOOST_TEST_CONTEXT(l->id() << " " << e.quantity) {
         BOOST_TEST(e.agrees);
