@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# The README's claim "adding a law is one new file in symbolic/laws/", checked the way a new
+# contributor would make it true (the `one_file_law` test). On a scratch copy of the repository,
+# law (7.1)-(7.6) is added as a copy of symbolic/laws/law_5_7_5_12.cpp with only its equation
+# numbers changed, and nothing else is edited. Then: configure, build `etalon`, `etalon generate`,
+# build everything, and require that the new law gets its header, is proved by `etalon verify`
+# (alone, and among all laws in numeric equation order), is cross-checked on Simbody by
+# `etalon crosscheck`, and that the copy's own test suite passes.
+#
+#   one_file_law.sh SRC_ROOT WORK_DIR [JOBS]
+#
+# SRC_ROOT: the top of a git work tree; its tracked and untracked-but-not-ignored files are copied
+# (so no build/ directory). WORK_DIR/src and WORK_DIR/build are removed at the start (refused
+# unless the marker WORK_DIR/.one_file_law says an earlier run made them) and left at the end.
+# ONE_FILE_LAW_DRY=1 stops after the copy and the edit (no build).
+# The generator is CMake's default, or $CMAKE_GENERATOR (the CTest registration passes the parent's).
+set -euo pipefail
+
+die() { echo "one_file_law: FAIL: $*" >&2; exit 1; }
+phase_name='' phase_start=$SECONDS
+phase() {  # phase NAME: ends the current phase (printing its seconds), starts NAME ('' = none)
+  [[ -z $phase_name ]] || echo "== $phase_name: $((SECONDS - phase_start)) s"
+  phase_name=$1 phase_start=$SECONDS
+  [[ -z $phase_name ]] || echo "== $phase_name"
+}
+trap 'phase ""' EXIT
+# json_check FILE PYTHON_CONDITION MESSAGE: the condition on the parsed JSON `j` must hold.
+json_check() {
+  python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); sys.exit(0 if eval(sys.argv[2]) else 1)' \
+    "$1" "$2" || die "$3 (see $1)"
+}
+
+[[ $# -eq 2 || $# -eq 3 ]] || { echo "usage: one_file_law.sh SRC_ROOT WORK_DIR [JOBS]" >&2; exit 2; }
+jobs=${3:-$(nproc)}
+[[ -d $1 ]] || die "SRC_ROOT '$1' is not a directory"
+src_root=$(cd "$1" && pwd -P)
+top=$(git -C "$src_root" rev-parse --show-toplevel 2>/dev/null) ||
+  die "SRC_ROOT '$1' is not a git work tree"
+[[ $(cd "$top" && pwd -P) == "$src_root" ]] || die "SRC_ROOT '$1' is not the top of its git work tree ($top)"
+mkdir -p "$2"
+work=$(cd "$2" && pwd -P)
+case "$src_root/" in "$work/src/"* | "$work/build/"*)
+  die "SRC_ROOT '$1' lies in WORK_DIR/src or WORK_DIR/build, which this script removes" ;;
+esac
+case "$work/" in "$src_root/"*)  # else the copy would copy itself
+  git -C "$src_root" check-ignore -q "$work" || die "WORK_DIR '$2' lies in SRC_ROOT and is not git-ignored" ;;
+esac
+src=$work/src build=$work/build new_law=symbolic/laws/law_7_1_7_6.cpp
+for d in "$src" "$build"; do  # remove only what an earlier run made
+  [[ ! -e $d || -e $work/.one_file_law ]] || die "$d exists but was not made by this script; remove it yourself"
+done
+touch "$work/.one_file_law"
+
+phase "copy the files git knows from $src_root to $src"
+rm -rf "$src" "$build"
+mkdir -p "$src"
+# Files deleted in the work tree but still in the index are skipped.
+git -C "$src_root" ls-files -z --cached --others --exclude-standard |
+  (cd "$src_root" && while IFS= read -r -d '' f; do
+     if [[ -e $f || -L $f ]]; then printf '%s\0' "$f"; fi
+   done) |
+  tar -C "$src_root" --null --no-recursion -T - -cf - | tar -C "$src" -xf - || die "copying failed"
+[[ -f $src/CMakeLists.txt && -f $src/symbolic/laws/law_5_7_5_12.cpp ]] ||
+  die "the copy lacks CMakeLists.txt or symbolic/laws/law_5_7_5_12.cpp"
+[[ ! -e $src/build ]] || die "the copy holds a build/ directory"
+[[ ! -e $src/$new_law ]] || die "$new_law already exists in SRC_ROOT: nothing to demonstrate"
+echo "copied $(find "$src" -type f | wc -l) files"
+
+phase "add $new_law: a copy of law_5_7_5_12.cpp with equations (7.1)-(7.6)"
+cd "$src"
+cp symbolic/laws/law_5_7_5_12.cpp "$new_law"
+sed -i 's/(5\.7)-(5\.12)/(7.1)-(7.6)/' "$new_law"
+grep -qF '"(7.1)-(7.6)"' "$new_law" ||
+  die "$new_law has no \"(7.1)-(7.6)\": law_5_7_5_12.cpp no longer says \"(5.7)-(5.12)\"; update this script"
+diff symbolic/laws/law_5_7_5_12.cpp "$new_law" || true
+if [[ -n ${ONE_FILE_LAW_DRY:-} ]]; then echo "ONE_FILE_LAW_DRY set: stopping before the build"; exit 0; fi
+
+phase "configure $build (Release) and build etalon"
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release || die "configure failed"
+cmake --build "$build" --target etalon -j "$jobs" || die "building etalon failed"
+etalon=$build/app/etalon
+[[ -x $etalon ]] || die "no $etalon after building the etalon target"
+
+phase "etalon generate --root $src"
+"$etalon" generate --root "$src" || die "etalon generate failed"
+[[ -f $src/generated/law_7_1_7_6.hpp ]] || die "etalon generate wrote no generated/law_7_1_7_6.hpp"
+"$etalon" generate --check --root "$src" || die "generated/ is stale right after etalon generate"
+
+phase "build everything"
+cmake --build "$build" -j "$jobs" || die "building everything failed"
+
+phase "etalon verify --law (7.1)-(7.6)"
+"$etalon" verify --law "(7.1)-(7.6)" --witness-points 4 --json "$work/verify_7_1_7_6.json" ||
+  die "etalon verify --law (7.1)-(7.6) failed"
+json_check "$work/verify_7_1_7_6.json" \
+  '[l["id"] for l in j["laws"]] == ["law_7_1_7_6"] and j["laws"][0]["proved"] is True' \
+  "verify --law (7.1)-(7.6) did not report law_7_1_7_6 proved"
+
+phase "etalon verify (every law)"
+"$etalon" verify --json "$work/verify_all.json" || die "etalon verify (every law) failed"
+json_check "$work/verify_all.json" '"law_7_1_7_6" in [l["id"] for l in j["laws"]]' \
+  "verify (every law) does not list law_7_1_7_6"
+order='["law_5_1_5_6", "law_5_7_5_12", "law_7_1_7_6"]'
+json_check "$work/verify_all.json" "[l['id'] for l in j['laws'] if l['id'] in $order] == $order" \
+  "verify (every law) does not list $order in this order"
+
+phase "etalon crosscheck --duration 20"
+"$etalon" crosscheck --duration 20 --json "$work/crosscheck.json" || die "etalon crosscheck failed"
+json_check "$work/crosscheck.json" 'any(c["law"] == "law_7_1_7_6" for c in j["cases"])' \
+  "crosscheck has no case for law law_7_1_7_6"
+
+phase "ctest in $build (every test but one_file_law)"
+n=$(ctest --test-dir "$build" -N -E '^one_file_law$' | sed -n 's/^Total Tests: *//p')
+[[ ${n:-0} -gt 0 ]] || die "the copy's build has no tests"
+ctest --test-dir "$build" -j "$jobs" -E '^one_file_law$' --output-on-failure ||
+  die "the copy's test suite failed"
+
+phase ''
+echo "one_file_law: PASS: one new file in symbolic/laws/ made law_7_1_7_6 generated, proved," \
+     "cross-checked and tested ($n tests); $SECONDS s in all; trees left in $work"
