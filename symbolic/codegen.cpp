@@ -336,6 +336,17 @@ GeneratedFile generate_law(const Law& law) {
     error_outs.emplace_back(c_component(eo, field(eo, "x_dot"), static_cast<int>(i)),
                             step("x_dot_" + std::to_string(i), xdot, form.number() + " dx/dt"));
   }
+  {  // Drop the steps nothing reads (ν0 for the vector forms, for example).
+    std::vector<ex> needed;
+    for (const auto& o : error_outs) needed.push_back(o.second);
+    std::vector<Assignment> kept;
+    for (auto it = error_code.rbegin(); it != error_code.rend(); ++it) {
+      bool used = false;
+      for (const ex& n : needed) used = used || n.has(it->lhs);
+      if (used) needed.push_back(it->rhs), kept.insert(kept.begin(), *it);
+    }
+    error_code = std::move(kept);
+  }
   Printer error_canon(error_names);
   error_code = eliminate_common_subexpressions(std::move(error_code), error_names, error_canon);
   number_temporaries(error_code, error_names, "t");

@@ -33,14 +33,16 @@ function(etalon_cli name expect_rc)
            COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/etalon_cli_check.cmake)
 endfunction()
 etalon_cli(verify 0 ARGS verify --witness-points 4 OUTPUT "every law proved"
-  JSON_CHECKS "laws/0/id=law_5_1_5_6|laws/0/equations=(5.1)-(5.6)|laws/0/reference_form=(1.3)|laws/0/proved=ON|laws/0/witness_points=4|laws/1/id=law_5_7_5_12|laws/1/reference_form=(1.4)|laws/1/proved=ON|laws/1/seconds=number")
-etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)'")
+  JSON_CHECKS "laws/*/proved=ON|laws/*/euler_gives_eps=ON|laws/*/witness_points=4|laws/*/witness_nonzero=0|laws/*/derivation_equals_printed=ON|laws/*/seconds=number|laws/*/lemmas/0/holds=ON|laws/*/lemmas/1/holds=ON|laws/?/id=law_5_1_5_6|laws/?/reference_form=(1.3)|laws/?/id=law_5_7_5_12|laws/?/reference_form=(1.4)")
+etalon_cli(verify_by_equations 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2
+  JSON_CHECKS "laws/0/id=law_5_7_5_12|laws/0/error_variable=N_star|laws/0/gain_structure=scalar|laws/0/states=s_omega0|laws/0/proved=ON")
+etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
 etalon_cli(verify_bad_witness_points nonzero ARGS verify --witness-points 0 OUTPUT "witness-points")
 etalon_cli(errata 0 ARGS errata OUTPUT "agrees with the derivation")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
-  JSON_CHECKS "cases/0/law=delta_5_1_5_6|cases/0/regime=underdamped|cases/0/max_mu_error=number|cases/0/steps=number|cases/0/duration_s=300.0|cases/0/wall_s=number|cases/5/law=Delta_5_7_5_12|cases/5/equations=(5.7)-(5.12)|cases/5/regime=overdamped")
+  JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
@@ -70,7 +72,7 @@ etalon_design_cli(limits 0 ARGS --max-rate 0.3 --max-accel 0.05 --max-torque 0.5
 etalon_design_cli(limits_scenario_file 0
                   ARGS --scenario ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_scenario.json
                        --max-rate 0.8 --max-accel 0.6 --max-torque 8 --zeta-range 0.7,1.2 --zeta-points 3
-                  OUTPUT "program coning" JSON_CHECKS "scenario/algorithm=delta|${design_predicted}")
+                  OUTPUT "program coning" JSON_CHECKS "scenario/law=law_5_1_5_6|${design_predicted}")
 etalon_design_cli(marginal_zeta 3 ARGS --zeta 0 --wn 1 OUTPUT "marginal")
 etalon_design_cli(unstable_overshoot 3 ARGS --settling 5 --overshoot 100 OUTPUT "marginal .* or unstable")
 etalon_design_cli(settling_faster_than_limits 4 ARGS --settling 5 --overshoot 5 --max-torque 0.5
@@ -121,3 +123,18 @@ add_test(NAME layering_detects_violation
 add_test(NAME one_file_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_law.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_file_law 2)
 set_tests_properties(one_file_law PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
                      ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR}")
+
+# A test-only law of a second shape (ν*_v, no controller states), probe_law/law_99_1.cpp: proved
+# and derived by the same symbolic paths, generated at build time into its own catalogue, then
+# evaluated and simulated by the same runtime and Simbody paths. It lives here, so nothing removes it.
+etalon_test(test_probe_law_symbolic SOURCES test_probe_law_symbolic.cpp probe_law/law_99_1.cpp LIBS etalon_symbolic)
+add_executable(probe_generate probe_law/generate_probe.cpp probe_law/law_99_1.cpp)
+target_link_libraries(probe_generate PRIVATE etalon_symbolic)
+set(probe_root ${CMAKE_CURRENT_BINARY_DIR}/probe_generated)
+add_custom_command(OUTPUT ${probe_root}/generated/law_99_1.hpp ${probe_root}/generated/probe_catalogue.hpp
+                   COMMAND probe_generate ${probe_root} DEPENDS probe_generate
+                   COMMENT "Generating the probe law's kernel (law_99_1)")
+etalon_test(test_probe_law_runtime
+            SOURCES test_probe_law_runtime.cpp ${probe_root}/generated/probe_catalogue.hpp
+            LIBS etalon_flight etalon_simulation etalon_design etalon_verify)
+target_include_directories(test_probe_law_runtime PRIVATE ${probe_root})

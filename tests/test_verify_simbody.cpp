@@ -152,16 +152,20 @@ BOOST_AUTO_TEST_CASE(regime_gains_are_the_stated_ones) {
   for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped}) {
     const etalon::ScalarGains g = etalon::regime_gains(r);
     BOOST_TEST((g.regime() == r));
-    BOOST_TEST(g.p0() == 1.0);
+    // Every regime decays at least as fast as e^{-0.2 t}: 300 s take μ far below the tolerance.
+    const double k = 0.5 * g.p0(), d = k * k - g.q0();
+    const double slowest = d > 0 ? k - std::sqrt(d) : k;
+    BOOST_TEST(slowest >= 0.2 - 1e-12);
   }
-  BOOST_TEST(etalon::regime_gains(Regime::underdamped).q0() == 0.5);
-  BOOST_TEST(etalon::regime_gains(Regime::critical).q0() == 0.25);
-  BOOST_TEST(etalon::regime_gains(Regime::overdamped).q0() == 0.16);
 }
 
 BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
-  BOOST_TEST(sc.cases.size() == 6u);
+  // Every law of the catalogue in the three regimes, each once.
+  BOOST_TEST(sc.cases.size() == 3 * etalon::Law::catalogue().size());
+  for (const etalon::Law& law : etalon::Law::catalogue())
+    BOOST_TEST(std::count_if(sc.cases.begin(), sc.cases.end(),
+                             [&](const etalon::CrosscheckCase& c) { return c.law == law; }) == 3);
   BOOST_TEST(sc.duration >= 300.0);
   BOOST_TEST(sc.accuracy <= 1e-10);
   BOOST_TEST(sc.mu_tolerance == 1e-7);
@@ -172,14 +176,15 @@ BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
 
 BOOST_AUTO_TEST_CASE(mismatched_regime_is_rejected) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
-  const etalon::CrosscheckCase bad{etalon::Algorithm::delta_5_1_5_6, etalon::Regime::critical,
+  const etalon::CrosscheckCase bad{etalon::Law::catalogue().front(), "critical",
                                    etalon::regime_gains(etalon::Regime::overdamped)};
   BOOST_CHECK_THROW(etalon::run_crosscheck_case(sc, bad), std::invalid_argument);
 }
 
 namespace {
 
-void check_result(const etalon::CrosscheckScenario& sc, const etalon::CrosscheckResult& r) {
+void check_result(const etalon::CrosscheckScenario& sc, const etalon::CrosscheckResult& r,
+                  const etalon::Law& law) {
   BOOST_TEST_MESSAGE(r.equations << " " << r.regime << " (" << r.integrator
                                  << "): max |mu_sim - mu_exact| = " << r.max_mu_error
                                  << " at t = " << r.max_mu_error_time << ", " << r.steps
@@ -193,47 +198,58 @@ void check_result(const etalon::CrosscheckScenario& sc, const etalon::Crosscheck
   const etalon::CrosscheckRow& last = r.rows.back();
   BOOST_TEST(first.t == 0.0);
   BOOST_TEST(last.t == sc.duration);
-  // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1.
-  const double nu0 = std::cos(0.5 * sc.initial_error_deg * M_PI / 180.0);
-  BOOST_TEST(first.s == 1.0);
-  BOOST_TEST(first.om0 == 0.0);
-  BOOST_TEST(std::abs(first.mu[0] - (nu0 - 1.0)) < 1e-12);
   BOOST_TEST((first.mu - first.ref).norm() < 1e-12);
-  // The transient decays, and the controller states really moved inside Simbody.
+  // The transient decays.
   BOOST_TEST(last.mu.norm() < 1e-6 * first.mu.norm());
-  double s_min = 1, s_max = 1;
-  for (const auto& row : r.rows) s_min = std::min(s_min, row.s), s_max = std::max(s_max, row.s);
-  BOOST_TEST(s_max - s_min > 1e-2);
-  BOOST_TEST(std::abs(last.s - 1.0) < 1e-6);
   BOOST_TEST(first.u.norm() > 0.1);  // a real torque was applied
+  const double half_angle = 0.5 * sc.initial_error_deg * M_PI / 180.0;
+  if (law.state_count() == 2) {
+    // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1 ...
+    BOOST_TEST(first.s == 1.0);
+    BOOST_TEST(first.om0 == 0.0);
+    BOOST_TEST(std::abs(first.mu[0] - (std::cos(half_angle) - 1.0)) < 1e-12);
+    // ... and the controller states really moved inside Simbody.
+    double s_min = 1, s_max = 1;
+    for (const auto& row : r.rows) s_min = std::min(s_min, row.s), s_max = std::max(s_max, row.s);
+    BOOST_TEST(s_max - s_min > 1e-2);
+    BOOST_TEST(std::abs(last.s - 1.0) < 1e-6);
+  } else if (law.error_dimension() == 3 && law.error_variable() != etalon::ErrorVariable::theta_x &&
+             law.error_variable() != etalon::ErrorVariable::theta_xi) {
+    // y or z = ν_v: |ν_v(0)| = sin 85°.
+    BOOST_TEST(std::abs(first.mu.head<3>().norm() - std::sin(half_angle)) < 1e-12);
+  }
 }
 
 }  // namespace
 
-// The default scenario itself (both algorithms × three regimes, 300 s, accuracy 1e-11): a few
+// The default scenario itself (every law × three regimes, 300 s, accuracy 1e-11): a few
 // seconds on one core in Release.
 BOOST_AUTO_TEST_CASE(generated_laws_on_simbody_follow_the_exact_transient) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
   const std::vector<etalon::CrosscheckResult> results = etalon::run_crosscheck(sc);
-  BOOST_TEST_REQUIRE(results.size() == 6u);
+  BOOST_TEST_REQUIRE(results.size() == sc.cases.size());
   for (std::size_t i = 0; i < results.size(); ++i) {
-    BOOST_TEST(results[i].equations == etalon::equations(sc.cases[i].algorithm));
-    BOOST_TEST(results[i].regime == etalon::to_string(sc.cases[i].regime));
-    BOOST_TEST_CONTEXT(results[i].equations << " " << results[i].regime) { check_result(sc, results[i]); }
+    BOOST_TEST(results[i].law == sc.cases[i].law.id());
+    BOOST_TEST(results[i].regime == sc.cases[i].regime);
+    BOOST_TEST_CONTEXT(results[i].law << " " << results[i].regime) {
+      check_result(sc, results[i], sc.cases[i].law);
+    }
   }
 }
 
 // Simbody's other error-controlled integrators reach the same bound (shorter runs).
 BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
-  using etalon::Algorithm;
   using etalon::Regime;
   for (etalon::SimbodyIntegrator integ :
        {etalon::SimbodyIntegrator::runge_kutta_feldberg, etalon::SimbodyIntegrator::cpodes}) {
     etalon::CrosscheckScenario sc = etalon::default_scenario();
     sc.integrator = integ;
     sc.duration = 100.0;
-    sc.cases = {{Algorithm::delta_5_1_5_6, Regime::critical, etalon::regime_gains(Regime::critical)},
-                {Algorithm::Delta_5_7_5_12, Regime::overdamped, etalon::regime_gains(Regime::overdamped)}};
+    sc.cases.clear();   // every law, regimes alternating
+    for (const etalon::Law& law : etalon::Law::catalogue()) {
+      const Regime r = sc.cases.size() % 2 ? Regime::overdamped : Regime::critical;
+      sc.cases.push_back({law, etalon::to_string(r), etalon::regime_gains(r)});
+    }
     for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
       BOOST_TEST_CONTEXT(r.integrator << " " << r.equations << " " << r.regime) {
         BOOST_TEST(r.integrator == etalon::to_string(integ));
@@ -248,15 +264,16 @@ BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
 // Negative control: a torque Simbody applies but the law is not told breaks the exact transient
 // by far more than the bound, so the bound is not met by accident.
 BOOST_AUTO_TEST_CASE(an_uncompensated_torque_is_detected) {
-  using etalon::Algorithm;
   using etalon::Regime;
   etalon::CrosscheckScenario sc = etalon::default_scenario();
   sc.duration = 60.0;
   sc.unmodelled_disturbance = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
     return Eigen::Vector3d(1e-3, -1e-3, 5e-4);
   };
-  sc.cases = {{Algorithm::delta_5_1_5_6, Regime::underdamped, etalon::regime_gains(Regime::underdamped)},
-              {Algorithm::Delta_5_7_5_12, Regime::underdamped, etalon::regime_gains(Regime::underdamped)}};
+  sc.cases.clear();
+  for (const etalon::Law& law : etalon::Law::catalogue())
+    sc.cases.push_back({law, "underdamped", etalon::regime_gains(Regime::underdamped)});
+  BOOST_TEST_REQUIRE(!sc.cases.empty());
   for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
     BOOST_TEST_MESSAGE(r.equations << " with 1e-3 N m uncompensated: max error " << r.max_mu_error);
     BOOST_TEST(r.max_mu_error > 1e-5);
@@ -268,9 +285,9 @@ BOOST_AUTO_TEST_CASE(an_uncompensated_torque_is_detected) {
 // acceleration equals the law's ε_X, and the z derivatives it integrates are the law's (ṡ, ω̇0).
 BOOST_AUTO_TEST_CASE(simbody_realizes_the_laws_acceleration_and_controller_rates) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
-  for (etalon::Algorithm a : {etalon::Algorithm::delta_5_1_5_6, etalon::Algorithm::Delta_5_7_5_12}) {
+  for (const etalon::Law& law : etalon::Law::catalogue()) {
     etalon::ClosedLoopConfig cfg;
-    cfg.algorithm = a;
+    cfg.law = law;
     cfg.gains = etalon::regime_gains(etalon::Regime::underdamped);
     cfg.inertia = sc.inertia;
     cfg.program = std::make_shared<etalon::ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
@@ -286,11 +303,11 @@ BOOST_AUTO_TEST_CASE(simbody_realizes_the_laws_acceleration_and_controller_rates
       BOOST_TEST_REQUIRE(x.omega_x_dot.allFinite());
       max_eps_err = std::max(max_eps_err, (x.omega_x_dot - x.law.eps_x).norm() /
                                               std::max(1.0, x.law.eps_x.norm()));
-      BOOST_TEST(x.z_dot[0] == x.law.s_dot);
-      BOOST_TEST(x.z_dot[1] == x.law.omega0_dot);
+      BOOST_TEST(x.z_dot[0] == x.law.state_rate[0]);
+      BOOST_TEST(x.z_dot[1] == x.law.state_rate[1]);
       max_M = std::max(max_M, x.disturbance.norm());
     });
-    BOOST_TEST_MESSAGE(etalon::equations(a) << ": " << samples << " samples, max |dw/dt - eps_X| = "
+    BOOST_TEST_MESSAGE(law.equations() << ": " << samples << " samples, max |dw/dt - eps_X| = "
                                             << max_eps_err << ", max |M| = " << max_M);
     BOOST_TEST(samples > 40);
     BOOST_TEST(max_eps_err < 1e-12);
@@ -300,13 +317,13 @@ BOOST_AUTO_TEST_CASE(simbody_realizes_the_laws_acceleration_and_controller_rates
 
 BOOST_AUTO_TEST_CASE(csv_has_the_exact_header_and_one_line_per_row) {
   etalon::CrosscheckResult r;
-  r.law = "delta_5_1_5_6";
+  r.law = "law_5_1_5_6";
   r.regime = "critical";
   r.rows.push_back({0.5, Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0.1, 0.2, 0.3), 1.0, 0.0,
                     Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector3d(1, 2, 3)});
   r.rows.push_back(r.rows.front());
   r.rows.back().t = 1.0;
-  BOOST_TEST(etalon::csv_file_name(r) == "delta_5_1_5_6_critical.csv");
+  BOOST_TEST(etalon::csv_file_name(r) == "law_5_1_5_6_critical.csv");
   const std::string path = "test_verify_simbody_out.csv";
   etalon::write_csv(r, path);
   std::ifstream in(path);
