@@ -13,7 +13,6 @@ namespace {
 
 // One gain set per regime: p² = 1.44 < 4q = 3.2; p² = 4 = 4q; p² = 9 > 4q = 4.
 const ScalarGains kGains[] = {ScalarGains(1.2, 0.8), ScalarGains(2.0, 1.0), ScalarGains(3.0, 1.0)};
-const Algorithm kBoth[] = {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12};
 
 struct Deviation {
   double mu = 0;        // max over samples and components of |μ_sim − μ_exact|
@@ -22,14 +21,17 @@ struct Deviation {
   double mu0_norm = 0;
 };
 
-Deviation run(Algorithm a, const ScalarGains& g, double t_end, double interval,
+// The law with gains equivalent to g (test::gains_for): its variable's exact transient is
+// ScalarTransient(g, ...) whatever the law's gain structure.
+Deviation run(const Law& law, const ScalarGains& g, double t_end, double interval,
               const IntegrationTolerances& tol) {
   const InertiaTensor J(test::scenario_inertia());
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
+  const LawGains gains = test::gains_for(law, g);
   const std::vector<LoopSample> samples = simulate_closed_loop(
-      {a, g, J}, program, test::scenario_disturbance(J), start, t_end, interval, tol);
-  const TransientStart s0 = transient_start(a, start.lambda, start.omega_x, program.at(0.0));
+      {law, gains, J}, program, test::scenario_disturbance(J), start, t_end, interval, tol);
+  const TransientStart s0 = transient_start(law, gains, start.lambda, start.omega_x, program.at(0.0));
   const ScalarTransient exact(g, s0.mu, s0.mu_dot);
   Deviation d;
   d.mu0_norm = s0.mu.norm();
@@ -47,13 +49,15 @@ Deviation run(Algorithm a, const ScalarGains& g, double t_end, double interval,
 
 BOOST_AUTO_TEST_CASE(simulated_mu_follows_the_exact_transient) {
   // 170° initial error, rate error, non-diagonal J, disturbance, coning program; tol 1e-12.
-  for (Algorithm a : kBoth)
-    for (const ScalarGains& g : kGains) {
-      const Deviation d = run(a, g, 20.0, 0.05, {1e-12, 1e-12});
-      BOOST_TEST_MESSAGE(equations(a) << " " << to_string(g.regime()) << ": max |mu_sim - mu_exact| = "
+  for (const Law& law : test::every_law())
+    for (const ScalarGains& g : kGains) BOOST_TEST_CONTEXT(test::label(law) << " " << to_string(g.regime())) {
+      const Deviation d = run(law, g, 20.0, 0.05, {1e-12, 1e-12});
+      BOOST_TEST_MESSAGE(test::label(law) << " " << to_string(g.regime()) << ": max |mu_sim - mu_exact| = "
                                       << d.mu << ", final error angle " << d.final_angle
                                       << " rad, max | |lambda| - 1 | = " << d.max_norm_drift);
-      BOOST_TEST(d.mu0_norm > 1.0);       // the start really is far away (|μ(0)| = 2 sin(φ/4))
+      // The start really is far away: |μ(0)| = |N − 1| = 2 sin(φ/4) for μ = N − 1 or N* − 1; for
+      // a vector variable y, z = ν_v, ν*_v (or a rotation vector) |x(0)| ≥ sin(φ/2) ≈ 0.996.
+      BOOST_TEST(d.mu0_norm > (test::has_regular_error(law) ? 1.0 : 0.99));
       BOOST_TEST(d.mu < 1e-9);
       BOOST_TEST(d.final_angle < 1e-2);   // and the body really converged onto the program
       BOOST_TEST(d.max_norm_drift < 1e-10);
@@ -63,34 +67,39 @@ BOOST_AUTO_TEST_CASE(simulated_mu_follows_the_exact_transient) {
 BOOST_AUTO_TEST_CASE(deviation_shrinks_with_the_tolerance) {
   // The deviation is integration error, not a modelling difference: it follows the tolerance.
   // Outputs 2 s apart, so the step size is the tolerance's choice, not the output grid's.
-  const Deviation loose = run(Algorithm::Delta_5_7_5_12, kGains[0], 10.0, 2.0, {1e-6, 1e-6});
-  const Deviation tight = run(Algorithm::Delta_5_7_5_12, kGains[0], 10.0, 2.0, {1e-10, 1e-10});
-  BOOST_TEST_MESSAGE("outputs every 2 s: tol 1e-6: " << loose.mu << ", tol 1e-10: " << tight.mu);
-  BOOST_TEST(loose.mu > 1e-9);  // the loose run does show integration error
-  BOOST_TEST(tight.mu < 1e-2 * loose.mu);
+  for (const Law& law : test::every_law()) BOOST_TEST_CONTEXT(test::label(law)) {
+    const Deviation loose = run(law, kGains[0], 10.0, 2.0, {1e-6, 1e-6});
+    const Deviation tight = run(law, kGains[0], 10.0, 2.0, {1e-10, 1e-10});
+    BOOST_TEST_MESSAGE(test::label(law) << ", outputs every 2 s: tol 1e-6: " << loose.mu
+                                        << ", tol 1e-10: " << tight.mu);
+    BOOST_TEST(loose.mu > 1e-9);  // the loose run does show integration error
+    BOOST_TEST(tight.mu < 1e-2 * loose.mu);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_simulation_inputs_are_named) {
   const InertiaTensor J(test::scenario_inertia());
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
-  const LoopSetup setup{Algorithm::delta_5_1_5_6, kGains[0], J};
   const ExternalTorque M = test::scenario_disturbance(J);
-  require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, -1.0, 0.1); },
-                       {"t_end", "-1"});
-  require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, 1.0, 0.0); },
-                       {"output_interval", "0"});
-  require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, 1.0, 0.1, {0.0, 1e-9}); },
-                       {"abs_tol", "0"});
-  require_throw_naming(
-      [&] {
-        simulate_closed_loop(setup, program, M, {Eigen::Quaterniond(1, 1, 0, 0), start.omega_x},
-                             1.0, 0.1);
-      },
-      {"initial lambda"});
-  const ExternalTorque nan_torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
-    return Eigen::Vector3d(0, std::nan(""), 0);
-  };
-  require_throw_naming([&] { simulate_closed_loop(setup, program, nan_torque, start, 1.0, 0.1); },
-                       {"external torque M", "nan"});
+  for (const Law& law : test::every_law()) BOOST_TEST_CONTEXT(test::label(law)) {
+    const LoopSetup setup{law, test::gains_for(law, kGains[0]), J};
+    require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, -1.0, 0.1); },
+                         {"t_end", "-1"});
+    require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, 1.0, 0.0); },
+                         {"output_interval", "0"});
+    require_throw_naming([&] { simulate_closed_loop(setup, program, M, start, 1.0, 0.1, {0.0, 1e-9}); },
+                         {"abs_tol", "0"});
+    require_throw_naming(
+        [&] {
+          simulate_closed_loop(setup, program, M, {Eigen::Quaterniond(1, 1, 0, 0), start.omega_x},
+                               1.0, 0.1);
+        },
+        {"initial lambda"});
+    const ExternalTorque nan_torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
+      return Eigen::Vector3d(0, std::nan(""), 0);
+    };
+    require_throw_naming([&] { simulate_closed_loop(setup, program, nan_torque, start, 1.0, 0.1); },
+                         {"external torque M", "nan"});
+}
 }

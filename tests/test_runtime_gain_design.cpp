@@ -120,18 +120,16 @@ BOOST_AUTO_TEST_CASE(designed_settling_and_overshoot_hold_in_simulation) {
   // band at the designed time and overshoot by the designed amount.
   const double ts = 9.0, band = 0.02, os = 0.12, h = 0.005;
   const ScalarGains g = gains_for_settling_and_overshoot(ts, band, os);
-  for (Algorithm a : {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12}) {
-    DesignScenario sc = test::demanding_scenario(a);
+  for (const Law& law : test::design_laws()) {
+    DesignScenario sc = test::demanding_scenario(law);
     const ProgramSample p0 = sc.program->at(0);
     const Eigen::Quaterniond error(
         Eigen::AngleAxisd(150.0 * M_PI / 180, Eigen::Vector3d(0.3, 1, -0.6).normalized()));
     sc.initial.lambda = p0.lambda * error;
-    // Zero rate error: δω_X = ω_X − ω_Z° (δ) or Δω_X = ω_X − ν̄*∘ω_Z°∘ν* (Δ) vanishes.
-    sc.initial.omega_x = a == Algorithm::delta_5_1_5_6
-                             ? p0.omega_z
-                             : (error.conjugate() * pure(p0.omega_z) * error).vec();
+    // Zero rate error: δω_X = ω_X − ω_Z° (N) or Δω_X = ω_X − ν̄*∘ω_Z°∘ν* (N*) vanishes.
+    sc.initial.omega_x = test::rate_for_error(law, sc.initial.lambda, p0, Eigen::Vector3d::Zero());
     const TransientStart start =
-        transient_start(a, sc.initial.lambda, sc.initial.omega_x, p0);
+        transient_start(law, g, sc.initial.lambda, sc.initial.omega_x, p0);
     BOOST_TEST(start.mu_dot.norm() < 1e-15);  // canonical: no rate error
     const Eigen::Vector4d mu0 = start.mu;
     const std::vector<LoopSample> samples =
@@ -146,7 +144,7 @@ BOOST_AUTO_TEST_CASE(designed_settling_and_overshoot_hold_in_simulation) {
       if (std::abs(s.t - ts) < 1e-9) at_ts = rel;
       sim_overshoot = std::max(sim_overshoot, -s.mu.dot(mu0) / mu0.squaredNorm());
     }
-    BOOST_TEST_MESSAGE(equations(a) << ": designed T_s " << ts << " s, overshoot " << os
+    BOOST_TEST_MESSAGE(test::label(law) << ": designed T_s " << ts << " s, overshoot " << os
                                     << "; simulated: last sample outside the band " << last_outside
                                     << " s, |mu(T_s)|/|mu0| - band " << at_ts - band
                                     << ", max after T_s " << max_after << ", overshoot - designed "

@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE runtime_gains_inertia
 #include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/scalar_gains.hpp"
 #include "tests/test_runtime_support.hpp"
 
@@ -25,9 +26,58 @@ BOOST_AUTO_TEST_CASE(regimes_follow_p_squared_against_4q) {
   BOOST_TEST(std::string(to_string(Regime::underdamped)) == "underdamped");
   BOOST_TEST(std::string(to_string(Regime::critical)) == "critical");
   BOOST_TEST(std::string(to_string(Regime::overdamped)) == "overdamped");
-  const ScalarGains g(1.5, 0.25);
-  BOOST_TEST(g.p0() == 1.5);
-  BOOST_TEST(g.q0() == 0.25);
+}
+
+BOOST_AUTO_TEST_CASE(law_gains_pack_in_the_generated_structs_order) {
+  // What the generated kernels read: ScalarGainInputs (p0, q0), MatrixGainInputs (p0[3], p_v[3],
+  // q0[3], q_v[3]), QuaternionGainInputs (p[4], q[4]), unpacked by the generated from().
+  const LawGains s = ScalarGains(1.5, 0.25);  // implicit, as every scalar law takes it
+  BOOST_TEST(s.structure() == GainStructure::scalar);
+  BOOST_TEST(s.size() == generated::ScalarGainInputs::size);
+  const auto sg = generated::ScalarGainInputs::from(s.packed());
+  BOOST_TEST(sg.p0 == 1.5);
+  BOOST_TEST(sg.q0 == 0.25);
+  BOOST_TEST(s.scalar().p0() == 1.5);
+  BOOST_TEST(s.scalar().q0() == 0.25);
+  BOOST_TEST(s.scalar().regime() == Regime::overdamped);  // p0² = 2.25 > 4 q0 = 1
+
+  const LawGains m = LawGains::matrix({1, 2, 3}, {-0.1, 0.2, -0.3}, {4, 5, 6}, {0.4, -0.5, 0.6});
+  BOOST_TEST(m.structure() == GainStructure::matrix);
+  BOOST_TEST(m.size() == generated::MatrixGainInputs::size);
+  const auto mg = generated::MatrixGainInputs::from(m.packed());
+  for (int i = 0; i < 3; ++i) {
+    BOOST_TEST(mg.p0[i] == 1.0 + i);
+    BOOST_TEST(mg.q0[i] == 4.0 + i);
+  }
+  BOOST_TEST(mg.p_v[2] == -0.3);
+  BOOST_TEST(mg.q_v[1] == -0.5);
+
+  const LawGains q = LawGains::quaternion({1.2, 0.1, -0.2, 0.3}, {0.8, -0.4, 0.5, 0.6});
+  BOOST_TEST(q.structure() == GainStructure::quaternion);
+  BOOST_TEST(q.size() == generated::QuaternionGainInputs::size);
+  const auto qg = generated::QuaternionGainInputs::from(q.packed());
+  BOOST_TEST(qg.p[0] == 1.2);
+  BOOST_TEST(qg.p[3] == 0.3);
+  BOOST_TEST(qg.q[0] == 0.8);
+  BOOST_TEST(qg.q[3] == 0.6);
+  BOOST_TEST(q.describe() == "quaternion gains (1.2, 0.1, -0.2, 0.3, 0.8, -0.4, 0.5, 0.6)");
+  BOOST_TEST(s.describe() == "scalar gains (1.5, 0.25)");
+}
+
+BOOST_AUTO_TEST_CASE(bad_law_gains_are_named) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  require_throw_naming([] { LawGains::matrix({1, 0, 1}, {0, 0, 0}, {1, 1, 1}, {0, 0, 0}); },
+                       {"P0 diagonal", "0"});
+  require_throw_naming([] { LawGains::matrix({1, 1, 1}, {0, 0, 0}, {1, -2, 1}, {0, 0, 0}); },
+                       {"Q0 diagonal", "-2"});
+  require_throw_naming([&] { LawGains::matrix({1, 1, 1}, {0, nan, 0}, {1, 1, 1}, {0, 0, 0}); },
+                       {"p_v", "nan"});
+  require_throw_naming([] { LawGains::quaternion({-1, 0, 0, 0}, {1, 0, 0, 0}); }, {"p0", "-1"});
+  require_throw_naming([] { LawGains::quaternion({1, 0, 0, 0}, {0, 1, 0, 0}); }, {"q0", "0"});
+  require_throw_naming([&] { LawGains::quaternion({1, 0, 0, 0}, {1, 0, HUGE_VAL, 0}); },
+                       {"quaternion gain q", "inf"});
+  require_throw_naming([] { LawGains::quaternion({1, 0, 0, 0}, {1, 0, 0, 0}).scalar(); },
+                       {"scalar gains", "quaternion gains (1, 0, 0, 0, 1, 0, 0, 0)"});
 }
 
 BOOST_AUTO_TEST_CASE(bad_gains_are_named) {

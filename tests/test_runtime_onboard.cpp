@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE runtime_onboard
 #include "runtime/flight/onboard_controller.hpp"
+#include "runtime/flight/require.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
@@ -23,12 +24,12 @@ struct Gap {
 };
 
 // The onboard loop at step dt against the continuous law, on the continuous run's 0.1 s grid.
-Gap gap(Algorithm a, double dt) {
+Gap gap(const Law& law, double dt) {
   const InertiaTensor J(test::scenario_inertia());
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
   const ExternalTorque M = test::scenario_disturbance(J);
-  const LoopSetup setup{a, kGains, J};
+  const LoopSetup setup{law, test::gains_for(law, kGains), J};
   const double grid = 0.1;
   const std::vector<LoopSample> cont = simulate_closed_loop(setup, program, M, start, kTEnd, grid);
   const std::vector<LoopSample> onboard =
@@ -53,71 +54,179 @@ Gap gap(Algorithm a, double dt) {
 BOOST_AUTO_TEST_CASE(onboard_controller_converges_with_first_order_error_in_dt) {
   // 50 Hz and 100 Hz. Torque held over each step and λ propagated with the held measured rate:
   // a first-order method, so halving dt should halve the gap to the continuous law (ratio → 2).
-  for (Algorithm a : {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12}) {
-    const Gap coarse = gap(a, 0.02);
-    const Gap fine = gap(a, 0.01);
-    const double ratio_mu = coarse.mu / fine.mu;
-    const double ratio_state = coarse.state / fine.state;
-    BOOST_TEST_MESSAGE(equations(a) << ": dt 0.02: |dmu| " << coarse.mu << ", |dx| " << coarse.state
-                                    << "; dt 0.01: |dmu| " << fine.mu << ", |dx| " << fine.state
-                                    << "; ratios " << ratio_mu << ", " << ratio_state
-                                    << "; final angle " << coarse.final_angle << ", " << fine.final_angle);
-    BOOST_TEST(coarse.final_angle < 1e-2);  // converged from 170° onto the moving program
-    BOOST_TEST(fine.final_angle < 1e-2);
-    // What is left after convergence is O(dt) as well: the held torque's lag and the drift of λ
-    // integrated from the held rate (sec. 5 has no absolute attitude fix).
-    BOOST_TEST(coarse.final_angle / fine.final_angle > 1.8);
-    BOOST_TEST(coarse.final_angle / fine.final_angle < 2.2);
-    BOOST_TEST(coarse.mu < 0.05);
-    BOOST_TEST(ratio_mu > 1.8);
-    BOOST_TEST(ratio_mu < 2.2);
-    BOOST_TEST(ratio_state > 1.8);
-    BOOST_TEST(ratio_state < 2.2);
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const Gap coarse = gap(law, 0.02);
+      const Gap fine = gap(law, 0.01);
+      const double ratio_mu = coarse.mu / fine.mu;
+      const double ratio_state = coarse.state / fine.state;
+      BOOST_TEST_MESSAGE(test::label(law) << ": dt 0.02: |dmu| " << coarse.mu << ", |dx| " << coarse.state
+                                      << "; dt 0.01: |dmu| " << fine.mu << ", |dx| " << fine.state
+                                      << "; ratios " << ratio_mu << ", " << ratio_state
+                                      << "; final angle " << coarse.final_angle << ", " << fine.final_angle);
+      BOOST_TEST(coarse.final_angle < 1e-2);  // converged from 170° onto the moving program
+      BOOST_TEST(fine.final_angle < 1e-2);
+      // What is left after convergence is O(dt) as well: the held torque's lag and the drift of λ
+      // integrated from the held rate (sec. 5 has no absolute attitude fix).
+      BOOST_TEST(coarse.final_angle / fine.final_angle > 1.8);
+      BOOST_TEST(coarse.final_angle / fine.final_angle < 2.2);
+      BOOST_TEST(coarse.mu < 0.05);
+      BOOST_TEST(ratio_mu > 1.8);
+      BOOST_TEST(ratio_mu < 2.2);
+      BOOST_TEST(ratio_state > 1.8);
+      BOOST_TEST(ratio_state < 2.2);
+    }
   }
 }
 
 BOOST_AUTO_TEST_CASE(controller_starts_at_s_1_omega0_0_and_integrates_the_attitude) {
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
-  OnboardController c(Algorithm::Delta_5_7_5_12, kGains, InertiaTensor(test::scenario_inertia()),
-                      start.lambda);
-  BOOST_TEST(c.s() == 1.0);
-  BOOST_TEST(c.omega0() == 0.0);
-  BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
-  // With a held rate, n steps of dt give exactly λ∘exp(n ω dt / 2), whatever the torques.
-  const Eigen::Vector3d omega(0.3, -0.2, 0.1);
-  const double dt = 0.01;
-  for (int k = 0; k < 100; ++k)
-    c.update(dt, omega, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
-  const Eigen::Quaterniond expected = start.lambda * rotation_increment(omega, 100 * dt);
-  BOOST_TEST((c.lambda().coeffs() - expected.coeffs()).norm() < 1e-14);
-  BOOST_TEST(c.s() != 1.0);
-  BOOST_TEST(c.omega0() != 0.0);
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      OnboardController c(law, test::gains_for(law, kGains), InertiaTensor(test::scenario_inertia()),
+                          start.lambda);
+      BOOST_TEST((c.law() == law));
+      if (law.state_count() == 2) {
+        BOOST_TEST(c.s() == 1.0);  // sec. 5
+        BOOST_TEST(c.omega0() == 0.0);
+      } else {
+        BOOST_TEST((c.states() == LawStates::Zero()));
+      }
+      BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
+      // With a held rate, n steps of dt give exactly λ∘exp(n ω dt / 2), whatever the torques.
+      const Eigen::Vector3d omega(0.3, -0.2, 0.1);
+      const double dt = 0.01;
+      for (int k = 0; k < 100; ++k)
+        c.update(dt, omega, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
+      const Eigen::Quaterniond expected = start.lambda * rotation_increment(omega, 100 * dt);
+      BOOST_TEST((c.lambda().coeffs() - expected.coeffs()).norm() < 1e-14);
+      if (law.state_count() == 2) {  // the states moved: (5.3)/(5.9) were integrated
+        BOOST_TEST(c.s() != 1.0);
+        BOOST_TEST(c.omega0() != 0.0);
+      } else {
+        BOOST_TEST((c.states() == LawStates::Zero()));
+      }
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_controller_inputs_are_named) {
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
   const InertiaTensor J(test::scenario_inertia());
-  require_throw_naming(
-      [&] { OnboardController(Algorithm::delta_5_1_5_6, kGains, J, Eigen::Quaterniond(0, 0, 0, 0)); },
-      {"lambda0", "(0, 0, 0, 0)"});
-  OnboardController c(Algorithm::delta_5_1_5_6, kGains, J, start.lambda);
-  const ProgramSample p0 = program.at(0.0), p1 = program.at(0.01);
-  require_throw_naming([&] { c.update(0.0, start.omega_x, p0, p1, Eigen::Vector3d::Zero()); },
-                       {"dt", "0"});
-  require_throw_naming(
-      [&] { c.update(0.01, {std::nan(""), 0, 0}, p0, p1, Eigen::Vector3d::Zero()); },
-      {"omega_x", "nan"});
-  ProgramSample flipped = p1;
-  flipped.lambda.coeffs() = -p1.lambda.coeffs();
-  require_throw_naming([&] { c.update(0.01, start.omega_x, p0, flipped, Eigen::Vector3d::Zero()); },
-                       {"continuous", "dot product"});
-  // A rejected step leaves the state untouched.
-  BOOST_TEST(c.s() == 1.0);
-  BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
-  require_throw_naming(
-      [&] { simulate_onboard({Algorithm::delta_5_1_5_6, kGains, J}, program,
-                             test::scenario_disturbance(J), start, 1.0, -0.01); },
-      {"dt", "-0.01"});
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains gains = test::gains_for(law, kGains);
+      require_throw_naming(
+          [&] { OnboardController(law, gains, J, Eigen::Quaterniond(0, 0, 0, 0)); },
+          {"lambda0", "(0, 0, 0, 0)"});
+      const LawGains other = law.gain_structure() == GainStructure::scalar
+                                 ? LawGains::quaternion({1.2, 0, 0, 0}, {0.8, 0, 0, 0})
+                                 : LawGains(kGains);
+      require_throw_naming([&] { OnboardController(law, other, J, start.lambda); },
+                           {law.id(), "gains"});
+      OnboardController c(law, gains, J, start.lambda);
+      const ProgramSample p0 = program.at(0.0), p1 = program.at(0.01);
+      require_throw_naming([&] { c.update(0.0, start.omega_x, p0, p1, Eigen::Vector3d::Zero()); },
+                           {"dt", "0"});
+      require_throw_naming(
+          [&] { c.update(0.01, {std::nan(""), 0, 0}, p0, p1, Eigen::Vector3d::Zero()); },
+          {"omega_x", "nan"});
+      ProgramSample flipped = p1;
+      flipped.lambda.coeffs() = -p1.lambda.coeffs();
+      require_throw_naming([&] { c.update(0.01, start.omega_x, p0, flipped, Eigen::Vector3d::Zero()); },
+                           {"continuous", "dot product"});
+      // A rejected step leaves the state untouched.
+      BOOST_TEST((c.states() == law.initial_states()));
+      BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
+      require_throw_naming(
+          [&] { simulate_onboard({law, gains, J}, program, test::scenario_disturbance(J), start, 1.0,
+                                 -0.01); },
+          {"dt", "-0.01"});
+    }
+  }
+}
+
+namespace {
+
+// Bit-for-bit equality of the controller's λ and states with a snapshot.
+void require_unchanged(const OnboardController& c, const Eigen::Quaterniond& lambda,
+                       const LawStates& states) {
+  for (int i = 0; i < 4; ++i) BOOST_TEST(c.lambda().coeffs()[i] == lambda.coeffs()[i]);
+  BOOST_TEST(c.s() == states[0]);
+  BOOST_TEST(c.omega0() == states[1]);
+}
+
+// f() must throw std::runtime_error naming every fragment; a std::invalid_argument (a caller
+// mistake) is a failure of its own, reported with its message.
+template <class F>
+void require_divergence(F&& f, std::initializer_list<std::string> fragments) {
+  try {
+    f();
+    BOOST_ERROR("expected std::runtime_error for a diverging step, the step was accepted");
+  } catch (const std::invalid_argument& e) {
+    BOOST_ERROR("a diverging step must be std::runtime_error, got std::invalid_argument: " << e.what());
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    for (const std::string& fragment : fragments)
+      BOOST_TEST(what.find(fragment) != std::string::npos,
+                 "message \"" << what << "\" should contain \"" << fragment << "\"");
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_step_that_diverges_is_a_runtime_error_and_changes_nothing) {
+  // Inputs the checks accept (dt > 0 and finite, a finite measured rate, continuous program
+  // samples), but a step whose result is not a state: with a measured rate of ~270 rad/s, dt = 1 s
+  // or 1e6 s of (5.3)/(5.9) drives s through 0 within the step's RK4 stages; a measured rate of
+  // 1e200 rad/s overflows in the kernel. Needs laws with the controller states s, ω0.
+  const ConingProgram program = test::scenario_program();
+  const BodyState start = test::scenario_start(program);
+  const InertiaTensor J(test::scenario_inertia());
+  const double dt = 0.01;
+  const auto regular = test::laws_with([](const Law& l) { return l.state_count() == 2; },
+                                       "with the controller states s, omega0");
+  for (const Law& law : regular) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      OnboardController c(law, test::gains_for(law, kGains), J, start.lambda);
+      // A few ordinary steps first, so that s, ω0 and λ are not their start values.
+      for (int k = 0; k < 20; ++k)
+        c.update(dt, start.omega_x, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
+      const ProgramSample p_t = program.at(20 * dt);
+      BOOST_TEST(c.s() != 1.0);
+      BOOST_TEST(c.omega0() != 0.0);
+      const Eigen::Quaterniond lambda_before = c.lambda();
+      const LawStates states_before = c.states();
+
+      const Eigen::Vector3d fast = 1000 * start.omega_x;  // |ω| ≈ 270 rad/s: finite, accepted
+      for (double long_dt : {1.0, 1e6}) {
+        // The program held over the step: continuous whatever dt, so only the step can fail.
+        require_divergence([&] { c.update(long_dt, fast, p_t, p_t, Eigen::Vector3d::Zero()); },
+                           {"onboard step diverged: s", "dt = " + format_number(long_dt)});
+        require_unchanged(c, lambda_before, states_before);
+      }
+      // A huge but finite measured rate: the law overflows, the step is refused as a whole.
+      require_divergence([&] { c.update(dt, {1e200, 0, 0}, p_t, program.at(21 * dt), Eigen::Vector3d::Zero()); },
+                         {"non-finite"});
+      require_unchanged(c, lambda_before, states_before);
+
+      // Recoverable: the controller still takes a normal step, from exactly where it was, the
+      // same step a twin that never saw the failed calls takes.
+      OnboardController twin(law, test::gains_for(law, kGains), J, start.lambda);
+      for (int k = 0; k < 20; ++k)
+        twin.update(dt, start.omega_x, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
+      Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+      BOOST_CHECK_NO_THROW(torque = c.update(dt, start.omega_x, p_t, program.at(21 * dt),
+                                              Eigen::Vector3d::Zero()));
+      const Eigen::Vector3d twin_torque =
+          twin.update(dt, start.omega_x, p_t, program.at(21 * dt), Eigen::Vector3d::Zero());
+      BOOST_TEST(torque.norm() > 0.1);
+      BOOST_TEST((c.lambda().coeffs() != lambda_before.coeffs()));
+      BOOST_TEST(c.s() != states_before[0]);
+      for (int i = 0; i < 3; ++i) BOOST_TEST(torque[i] == twin_torque[i]);
+      require_unchanged(c, twin.lambda(), twin.states());
+    }
+  }
 }

@@ -1,10 +1,11 @@
 #define BOOST_TEST_MODULE runtime_transient
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/error_quaternion.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
+
+#include <utility>
 
 #include <array>
 #include <cmath>
@@ -21,6 +22,7 @@ const Eigen::Vector4d kMuDot0(0.15, -0.4, 0.6, 0.05);
 // One gain set per regime: p² = 1 < 4, p² = 4 = 4q, p² = 9 > 4.
 const std::array<ScalarGains, 3> kGains{ScalarGains(1.0, 1.0), ScalarGains(2.0, 1.0),
                                         ScalarGains(3.0, 1.0)};
+const std::array<Regime, 3> kRegimes{Regime::underdamped, Regime::critical, Regime::overdamped};
 
 // Independent reference: μ̈ = −p μ̇ − q μ as an 8-dimensional first-order system, Fehlberg 7(8).
 std::vector<Eigen::Vector4d> numerical_mu(const ScalarGains& g, const Eigen::Vector4d& mu0,
@@ -63,15 +65,12 @@ double max_deviation_from_numerical(const ScalarGains& g, const Eigen::Vector4d&
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(transient_matches_initial_values_in_every_regime) {
-  for (const ScalarGains& g : kGains) {
-    const ScalarTransient tr(g, kMu0, kMuDot0);
-    BOOST_TEST(tr.regime() == g.regime());
+  for (std::size_t i = 0; i < kGains.size(); ++i) {
+    const ScalarTransient tr(kGains[i], kMu0, kMuDot0);
+    BOOST_TEST(tr.regime() == kRegimes[i]);  // p² against 4q, as the gains were chosen
     BOOST_TEST((tr.mu(0.0) - kMu0).norm() < 1e-15);
     BOOST_TEST((tr.mu_dot(0.0) - kMuDot0).norm() < 1e-15);
   }
-  BOOST_TEST(kGains[0].regime() == Regime::underdamped);
-  BOOST_TEST(kGains[1].regime() == Regime::critical);
-  BOOST_TEST(kGains[2].regime() == Regime::overdamped);
 }
 
 BOOST_AUTO_TEST_CASE(transient_satisfies_the_ode_by_finite_differences) {
@@ -131,35 +130,177 @@ const Eigen::Vector3d kOmega0(0.2, -0.35, 0.5);
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(transient_start_is_the_derivative_of_the_error_quaternion) {
-  // The body turns at the held rate ω_X(0) (exact exponential), s(t) = s0 e^{−ω0 t/2} solves
-  // ṡ = −½ ω0 s, the program moves: μ̇(0) of (3.7) must equal dN/dt or dN*/dt at 0 numerically.
+namespace {
+
+// The law's states at t along ṡ = −½ ω0 s with ω0 held (5.3)/(5.9), s(0) = s0, ω0(0) = omega00;
+// zeros for a law without states.
+LawStates states_at(const Law& law, double s0, double omega00, double t) {
+  if (law.state_count() != 2) return LawStates::Zero();
+  return {s0 * std::exp(-0.5 * omega00 * t), omega00};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(transient_start_is_the_derivative_of_the_error_variable) {
+  // The body turns at the held rate ω_X(0) (exact exponential), the states follow (5.3)/(5.9),
+  // the program moves: ẋ(0) of (3.7) (the law's error kernel) must equal dx/dt at 0 numerically,
+  // x(t) the law's variable (μ = N − 1, N* − 1, ...) along that motion.
   const double s0 = 1.3, omega00 = 0.2, h = 1e-5;
-  for (Algorithm a : {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12}) {
-    auto N = [&](double t) {
-      const Eigen::Quaterniond lambda = kLambda0 * rotation_increment(kOmega0, t);
-      return error_quaternion(a, lambda, kProgram.at(t).lambda, s0 * std::exp(-0.5 * omega00 * t));
-    };
-    const TransientStart start = transient_start(a, kLambda0, kOmega0, kProgram.at(0.0), s0, omega00);
-    BOOST_TEST((start.mu - (N(0.0) - Eigen::Vector4d(1, 0, 0, 0))).norm() < 1e-15);
-    const Eigen::Vector4d fd = (N(h) - N(-h)) / (2 * h);
-    BOOST_TEST_MESSAGE(equations(a) << ": |mu_dot(0) - fd| = " << (start.mu_dot - fd).norm());
-    BOOST_TEST((start.mu_dot - fd).norm() < 1e-9);
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains gains = test::gains_for(law, kGains[0]);
+      auto x = [&](double t) {
+        const Eigen::Quaterniond lambda = kLambda0 * rotation_increment(kOmega0, t);
+        return law.error(lambda, kOmega0, kProgram.at(t), states_at(law, s0, omega00, t), gains).x;
+      };
+      const TransientStart start = transient_start(law, gains, kLambda0, kOmega0, kProgram.at(0.0),
+                                                   states_at(law, s0, omega00, 0.0));
+      BOOST_TEST(start.mu.norm() > 0.1);  // a real error, not the trivial zero
+      const Eigen::Vector4d fd = (x(h) - x(-h)) / (2 * h);
+      BOOST_TEST_MESSAGE(test::label(law) << ": |mu_dot(0) - fd| = " << (start.mu_dot - fd).norm());
+      BOOST_TEST((start.mu_dot - fd).norm() < 1e-9);
+      // Components beyond the law's error dimension are zero.
+      for (int i = law.error_dimension(); i < 4; ++i) {
+        BOOST_TEST(start.mu[i] == 0.0);
+        BOOST_TEST(start.mu_dot[i] == 0.0);
+      }
+      // Without the states' default: the law's start (s = 1, ω0 = 0) is the same as passing it.
+      const TransientStart by_default = transient_start(law, gains, kLambda0, kOmega0, kProgram.at(0.0));
+      const TransientStart explicit_start =
+          transient_start(law, gains, kLambda0, kOmega0, kProgram.at(0.0), law.initial_states());
+      BOOST_TEST((by_default.mu == explicit_start.mu));
+      BOOST_TEST((by_default.mu_dot == explicit_start.mu_dot));
+    }
   }
 }
 
-BOOST_AUTO_TEST_CASE(error_quaternions_are_related_by_the_body_frame_change) {
-  // N* = λ̄∘N∘λ (MATH.md sec. 3: ν* = λ̄∘ν∘λ), and both have tensor 1/s.
+BOOST_AUTO_TEST_CASE(error_quaternions_are_the_printed_ones_and_related_by_the_body_frame_change) {
+  // Written out here independently of the generated error kernels:
+  // N = λ∘λ̄° / s (inertial axes, (1.3)), N* = λ̄°∘λ / s (body axes, (1.4)); so N* = λ̄∘N∘λ
+  // (MATH.md sec. 3: ν* = λ̄∘ν∘λ), both have tensor 1/s, and μ = N − 1 or N* − 1.
   const Eigen::Quaterniond lp = kProgram.at(0.7).lambda;
+  const ProgramSample p = kProgram.at(0.7);
   const double s = 0.8;
-  const Eigen::Vector4d N = error_quaternion(Algorithm::delta_5_1_5_6, kLambda0, lp, s);
-  const Eigen::Vector4d Ns = error_quaternion(Algorithm::Delta_5_7_5_12, kLambda0, lp, s);
-  BOOST_TEST((to_vector4(kLambda0.conjugate() * from_vector4(N) * kLambda0) - Ns).norm() < 1e-15);
-  BOOST_TEST(std::abs(N.norm() - 1 / s) < 1e-15);
-  BOOST_TEST(std::abs(Ns.norm() - 1 / s) < 1e-15);
-  // The error is zero where the body is on the program.
-  const Eigen::Vector4d on_program = error_quaternion(Algorithm::Delta_5_7_5_12, lp, lp, 1.0);
-  BOOST_TEST((on_program - Eigen::Vector4d(1, 0, 0, 0)).norm() < 1e-15);
+  const LawStates states(s, 0.0);
+  const auto delta = test::laws_with([](const Law& l) { return l.error_variable() == ErrorVariable::N; },
+                                     "with error variable N");
+  const auto Delta = test::laws_with(
+      [](const Law& l) { return l.error_variable() == ErrorVariable::N_star; }, "with error variable N*");
+  const Eigen::Vector4d one(1, 0, 0, 0);
+  const Eigen::Vector4d N_ref = to_vector4(kLambda0 * lp.conjugate()) / s;
+  const Eigen::Vector4d Ns_ref = to_vector4(lp.conjugate() * kLambda0) / s;
+  BOOST_TEST((to_vector4(kLambda0.conjugate() * from_vector4(N_ref) * kLambda0) - Ns_ref).norm() < 1e-15);
+  for (const Law& a : delta) {
+    const Eigen::Vector4d N = one + a.error(kLambda0, kOmega0, p, states, test::gains_for(a, kGains[0])).x;
+    BOOST_TEST_CONTEXT(test::label(a)) {
+      BOOST_TEST((N - N_ref).norm() < 1e-15);
+      BOOST_TEST(std::abs(N.norm() - 1 / s) < 1e-15);
+      for (const Law& b : Delta) {
+        const Eigen::Vector4d Ns =
+            one + b.error(kLambda0, kOmega0, p, states, test::gains_for(b, kGains[0])).x;
+        BOOST_TEST_CONTEXT(test::label(b)) {
+          BOOST_TEST((Ns - Ns_ref).norm() < 1e-15);
+          BOOST_TEST((to_vector4(kLambda0.conjugate() * from_vector4(N) * kLambda0) - Ns).norm() < 1e-15);
+          BOOST_TEST(std::abs(Ns.norm() - 1 / s) < 1e-15);
+        }
+      }
+    }
+  }
+  // The error is zero where the body is on the program, for every law.
+  for (const Law& law : test::every_law()) {
+    const Eigen::Vector4d on_program =
+        law.error(lp, p.omega_z, p, law.initial_states(), test::gains_for(law, kGains[0])).x;
+    BOOST_TEST(on_program.norm() < 1e-15, test::label(law) << ": |x| on the program " << on_program.norm());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(law_transient_is_the_exact_scalar_transient_of_every_law) {
+  // With gains equivalent to scalar p0, q0 (test::gains_for) every law's variable obeys
+  // x'' + p0 x' + q0 x = 0; LawTransient must give exactly ScalarTransient's solution, except for
+  // matrix gains, which it has no exact transient for (std::invalid_argument naming the law).
+  const TransientStart start{kMu0, kMuDot0};
+  for (const Law& law : test::every_law())
+    for (const ScalarGains& g : kGains) {
+      BOOST_TEST_CONTEXT(test::label(law) << " " << to_string(g.regime())) {
+        const LawGains gains = test::gains_for(law, g);
+        if (law.gain_structure() == GainStructure::matrix) {
+          require_throw_naming([&] { LawTransient(law, gains, start); }, {law.id(), "matrix"});
+          continue;
+        }
+        const LawTransient tr(law, gains, start);
+        const ScalarTransient ref(g, kMu0, kMuDot0);
+        for (double t : {0.0, 0.4, 2.0, 9.0}) {
+          BOOST_TEST((tr.mu(t) - ref.mu(t)).norm() < 1e-14);
+          BOOST_TEST((tr.mu_dot(t) - ref.mu_dot(t)).norm() < 1e-14);
+        }
+      }
+    }
+}
+
+namespace {
+
+// A law entry of the catalogue's shape with quaternion gains and the given error variable. Only
+// LawTransient's view of it is used (structure and variable), never its kernels: no law of the
+// catalogue may have quaternion gains, and LawTransient's (1.3)/(1.4) handling must be checked.
+generated::LawEntry quaternion_gain_entry(ErrorVariable variable) {
+  generated::LawEntry e = Law::catalogue().front().entry();
+  e.error_variable = variable;
+  e.gains = GainStructure::quaternion;
+  e.gain_count = generated::QuaternionGainInputs::size;
+  return e;
+}
+
+// μ̈ + p∘μ̇ + q∘μ = 0 (1.3, left) or μ̈* + μ̇*∘p + μ*∘q = 0 (1.4, right), Fehlberg 7(8) on the
+// quaternion product of Eigen, at the given times.
+std::vector<Eigen::Vector4d> numerical_quaternion_mu(bool right, const Eigen::Vector4d& p,
+                                                     const Eigen::Vector4d& q,
+                                                     const std::vector<double>& times) {
+  using State = std::array<double, 8>;
+  namespace odeint = boost::numeric::odeint;
+  auto prod = [&](const Eigen::Vector4d& gain, const Eigen::Vector4d& x) {
+    return right ? to_vector4(from_vector4(x) * from_vector4(gain))
+                 : to_vector4(from_vector4(gain) * from_vector4(x));
+  };
+  State y{};
+  for (int i = 0; i < 4; ++i) y[i] = kMu0[i], y[4 + i] = kMuDot0[i];
+  auto rhs = [&](const State& x, State& dx, double) {
+    const Eigen::Vector4d mu(x[0], x[1], x[2], x[3]), mu_dot(x[4], x[5], x[6], x[7]);
+    const Eigen::Vector4d acc = -prod(p, mu_dot) - prod(q, mu);
+    for (int i = 0; i < 4; ++i) dx[i] = mu_dot[i], dx[4 + i] = acc[i];
+  };
+  std::vector<Eigen::Vector4d> out;
+  odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
+      odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+          1e-14, 1e-14)};
+  odeint::integrate_times(boost::ref(stepper), rhs, y, times.begin(), times.end(), 1e-3,
+                          [&](const State& x, double) { out.emplace_back(x[0], x[1], x[2], x[3]); });
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(law_transient_with_quaternion_gains_solves_its_own_form) {
+  // Quaternion gains that do not commute with μ: (1.3) multiplies from the left, (1.4) from the
+  // right, and the two solutions differ; LawTransient must solve the form of the law's variable.
+  const Eigen::Vector4d p(1.4, 0.3, -0.2, 0.5), q(1.1, -0.4, 0.6, 0.2);
+  const std::vector<double> times{0.0, 0.5, 1.7, 4.0, 9.0};
+  Eigen::Vector4d left_minus_right = Eigen::Vector4d::Zero();
+  for (const auto& [variable, right] : {std::pair{ErrorVariable::N, false}, std::pair{ErrorVariable::N_star, true}}) {
+    const generated::LawEntry entry = quaternion_gain_entry(variable);
+    const Law law(entry);
+    const LawTransient tr(law, LawGains::quaternion(p, q), {kMu0, kMuDot0});
+    const std::vector<Eigen::Vector4d> ref = numerical_quaternion_mu(right, p, q, times);
+    const std::vector<Eigen::Vector4d> other = numerical_quaternion_mu(!right, p, q, times);
+    double worst = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      worst = std::max(worst, (tr.mu(times[i]) - ref[i]).cwiseAbs().maxCoeff());
+      left_minus_right = left_minus_right.cwiseMax((ref[i] - other[i]).cwiseAbs());
+    }
+    BOOST_TEST_MESSAGE((right ? "(1.4), right products" : "(1.3), left products")
+                       << ": max |mu - mu_odeint| = " << worst);
+    BOOST_TEST(worst < 1e-11);
+  }
+  BOOST_TEST(left_minus_right.maxCoeff() > 1e-2);  // the two forms really differ here
 }
 
 BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {
@@ -168,18 +309,23 @@ BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {
   require_throw_naming([&] { ScalarTransient(kGains[0], kMu0, bad); }, {"mu_dot0", "nan"});
   require_throw_naming([&] { ScalarTransient(kGains[0], kMu0, kMuDot0).mu(HUGE_VAL); }, {"t", "inf"});
   const ProgramSample p0 = kProgram.at(0.0);
-  require_throw_naming(
-      [&] { transient_start(Algorithm::delta_5_1_5_6, Eigen::Quaterniond(1, 0, 0.1, 0), kOmega0, p0); },
-      {"lambda", "(1, 0, 0.1, 0)"});
-  require_throw_naming(
-      [&] { transient_start(Algorithm::Delta_5_7_5_12, kLambda0, {0, 0, std::nan("")}, p0); },
-      {"omega_x0", "nan"});
-  require_throw_naming(
-      [&] { transient_start(Algorithm::Delta_5_7_5_12, kLambda0, kOmega0, p0, -1.0); },
-      {"s", "-1"});
-  ProgramSample bad_program = p0;
-  bad_program.lambda = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.0);
-  require_throw_naming(
-      [&] { transient_start(Algorithm::delta_5_1_5_6, kLambda0, kOmega0, bad_program); },
-      {"program lambda", "0.866"});
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains g = test::gains_for(law, kGains[0]);
+      require_throw_naming(
+          [&] { transient_start(law, g, Eigen::Quaterniond(1, 0, 0.1, 0), kOmega0, p0); },
+          {"lambda", "(1, 0, 0.1, 0)"});
+      // transient_start names its inputs as Law::error does: the body rate is "omega_x".
+      require_throw_naming([&] { transient_start(law, g, kLambda0, {0, 0, std::nan("")}, p0); },
+                           {"omega_x", "nan"});
+      if (law.state_count() == 2)
+        require_throw_naming(
+            [&] { transient_start(law, g, kLambda0, kOmega0, p0, LawStates(-1.0, 0.0)); },
+            {"s", "-1"});
+      ProgramSample bad_program = p0;
+      bad_program.lambda = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.0);
+      require_throw_naming([&] { transient_start(law, g, kLambda0, kOmega0, bad_program); },
+                           {"program lambda", "0.866"});
+    }
+  }
 }

@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_transient_peaks
 #include "runtime/design/transient_peaks.hpp"
-#include "runtime/flight/law_kernel.hpp"
+#include "runtime/flight/law.hpp"
 #include "tests/test_runtime_support.hpp"
 #include "tests/test_runtime_transient_peaks_support.hpp"
 
@@ -15,7 +15,6 @@ namespace {
 
 // One gain set per regime: p² = 1.44 < 4q = 3.2; p² = 4 = 4q; p² = 9 > 4q = 4.
 const ScalarGains kGains[] = {ScalarGains(1.2, 0.8), ScalarGains(2.0, 1.0), ScalarGains(3.0, 1.0)};
-const Algorithm kBoth[] = {Algorithm::delta_5_1_5_6, Algorithm::Delta_5_7_5_12};
 
 double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
@@ -23,9 +22,9 @@ double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs
 
 BOOST_AUTO_TEST_CASE(reconstructed_state_is_the_simulated_state) {
   // λ, ω_X, s, ω0 rebuilt from the exact μ(t), μ̇(t) against the Odeint closed loop.
-  for (Algorithm a : kBoth)
+  for (const Law& law : test::design_laws())
     for (const ScalarGains& g : kGains) {
-      const DesignScenario sc = test::demanding_scenario(a);
+      const DesignScenario sc = test::demanding_scenario(law);
       const ExactTrajectory exact(g, sc);
       const std::vector<LoopSample> sim = test::simulated_peaks(sc, g, 15.0, 0.1).samples;
       double d_lambda = 0, d_omega = 0, d_s = 0, d_omega0 = 0;
@@ -36,7 +35,7 @@ BOOST_AUTO_TEST_CASE(reconstructed_state_is_the_simulated_state) {
         d_s = std::max(d_s, std::abs(st.s - s.s));
         d_omega0 = std::max(d_omega0, std::abs(st.omega0 - s.omega0));
       }
-      BOOST_TEST_MESSAGE(equations(a) << " " << to_string(g.regime()) << ": max |dlambda| "
+      BOOST_TEST_MESSAGE(test::label(law) << " " << to_string(g.regime()) << ": max |dlambda| "
                                       << d_lambda << ", |domega_x| " << d_omega << ", |ds| " << d_s
                                       << ", |domega0| " << d_omega0);
       BOOST_TEST(d_lambda < 1e-9);
@@ -49,8 +48,8 @@ BOOST_AUTO_TEST_CASE(reconstructed_state_is_the_simulated_state) {
 BOOST_AUTO_TEST_CASE(law_acceleration_is_the_derivative_of_the_reconstructed_rate) {
   // (L1): ω̇_X = ε_X. The exact reconstruction's ω_X, differentiated numerically, against the
   // generated law's ε_X at the same state: a check of the reconstruction's internal consistency.
-  for (Algorithm a : kBoth) {
-    const DesignScenario sc = test::demanding_scenario(a);
+  for (const Law& law : test::design_laws()) {
+    const DesignScenario sc = test::demanding_scenario(law);
     const ExactTrajectory exact(kGains[0], sc);
     double worst = 0;
     for (double t = 0.05; t < 12; t += 0.37) {
@@ -59,11 +58,11 @@ BOOST_AUTO_TEST_CASE(law_acceleration_is_the_derivative_of_the_reconstructed_rat
           (exact.state(t + h).omega_x - exact.state(t - h).omega_x) / (2 * h);
       const TransientState st = exact.state(t);
       const Eigen::Vector3d M = sc.disturbance(t, st.lambda, st.omega_x);
-      const LawOutput law = evaluate_law(a, st.lambda, st.omega_x, st.program, st.s, st.omega0,
-                                         kGains[0], sc.inertia, M);
-      worst = std::max(worst, (dw - law.eps_x).norm() / std::max(1.0, law.eps_x.norm()));
+      const LawOutput out = law.evaluate(st.lambda, st.omega_x, st.program,
+                                         LawStates(st.s, st.omega0), kGains[0], sc.inertia, M);
+      worst = std::max(worst, (dw - out.eps_x).norm() / std::max(1.0, out.eps_x.norm()));
     }
-    BOOST_TEST_MESSAGE(equations(a) << ": max |d omega_x/dt - eps_x| " << worst);
+    BOOST_TEST_MESSAGE(test::label(law) << ": max |d omega_x/dt - eps_x| " << worst);
     BOOST_TEST(worst < 1e-6);
   }
 }
@@ -98,10 +97,10 @@ TransientPeaks check_against_simulation(const DesignScenario& sc, const ScalarGa
 
 BOOST_AUTO_TEST_CASE(predicted_peaks_are_the_simulated_peaks) {
   // The demanding scenario: 170° error, rate error, coning program, disturbance.
-  for (Algorithm a : kBoth)
+  for (const Law& law : test::design_laws())
     for (const ScalarGains& g : kGains)
-      check_against_simulation(test::demanding_scenario(a), g, test::scenario_peak_options(),
-                               std::string(equations(a)) + " " + to_string(g.regime()));
+      check_against_simulation(test::demanding_scenario(law), g, test::scenario_peak_options(),
+                               test::label(law) + " " + to_string(g.regime()));
 }
 
 BOOST_AUTO_TEST_CASE(interior_peaks_are_found_by_the_refinement) {
@@ -122,11 +121,11 @@ BOOST_AUTO_TEST_CASE(interior_peaks_are_found_by_the_refinement) {
       {"attitude error at rest", {rest->at(0).lambda * error, Eigen::Vector3d::Zero()}, kGains[0]},
       {"rate error, zeta 0.15", {rest->at(0).lambda, Eigen::Vector3d(0.3, -0.2, 0.1)},
        ScalarGains(0.3, 1.0)}};
-  for (Algorithm a : kBoth)
+  for (const Law& law : test::design_laws())
     for (const Case& c : cases) {
-      const DesignScenario sc{a, J, rest, c.start, nullptr};
+      const DesignScenario sc{law, J, rest, c.start, nullptr};
       const TransientPeaks p = check_against_simulation(
-          sc, c.gains, {}, std::string(equations(a)) + " " + c.label);
+          sc, c.gains, {}, test::label(law) + " " + c.label);
       if (c.start.omega_x.isZero()) {
         BOOST_TEST(p.rate.t > 0.5);
       } else {
@@ -156,45 +155,72 @@ BOOST_AUTO_TEST_CASE(interior_peaks_are_found_by_the_refinement) {
 
 BOOST_AUTO_TEST_CASE(rest_start_at_the_program_has_no_transient) {
   // Zero error and zero rate error: μ ≡ 0, every peak is zero.
-  DesignScenario sc = test::demanding_scenario(Algorithm::Delta_5_7_5_12);
-  sc.program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
-  sc.initial = {Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
-  sc.disturbance = nullptr;
-  const TransientPeaks p = transient_peaks(kGains[1], sc);
-  BOOST_TEST(p.rate.value == 0.0);
-  BOOST_TEST(p.accel.value == 0.0);
-  BOOST_TEST(p.torque.value == 0.0);
+  for (const Law& law : test::design_laws()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      DesignScenario sc = test::demanding_scenario(law);
+      sc.program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+      sc.initial = {Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
+      sc.disturbance = nullptr;
+      const TransientPeaks p = transient_peaks(kGains[1], sc);
+      BOOST_TEST(p.rate.value == 0.0);
+      BOOST_TEST(p.accel.value == 0.0);
+      BOOST_TEST(p.torque.value == 0.0);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_inputs_are_named) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  DesignScenario sc = test::demanding_scenario(Algorithm::delta_5_1_5_6);
-  DesignScenario no_program = sc;
-  no_program.program = nullptr;
-  require_throw_naming([&] { transient_peaks(kGains[0], no_program); }, {"no program"});
-  DesignScenario bad_lambda = sc;
-  bad_lambda.initial.lambda.coeffs() *= 1.1;
-  require_throw_naming([&] { transient_peaks(kGains[0], bad_lambda); }, {"initial lambda"});
-  DesignScenario bad_rate = sc;
-  bad_rate.initial.omega_x[1] = nan;
-  require_throw_naming([&] { transient_peaks(kGains[0], bad_rate); }, {"initial omega_x", "nan"});
-  PeakOptions o;
-  o.points_per_radian = 0;
-  require_throw_naming([&] { transient_peaks(kGains[0], sc, o); }, {"points_per_radian", "0"});
-  o = {};
-  o.max_step = -1;
-  require_throw_naming([&] { transient_peaks(kGains[0], sc, o); }, {"max_step", "-1"});
-  o = {};
-  o.max_samples = 100;
-  require_throw_naming<std::runtime_error>([&] { transient_peaks(kGains[0], sc, o); },
-                                           {"max_samples"});
-  const ProgramSample p = sc.program->at(0);
-  require_throw_naming([&] {
-    reconstruct_state(Algorithm::delta_5_1_5_6, 0, p, Eigen::Vector4d(nan, 0, 0, 0),
-                      Eigen::Vector4d::Zero());
-  }, {"mu", "nan"});
-  require_throw_naming<std::runtime_error>([&] {
-    reconstruct_state(Algorithm::Delta_5_7_5_12, 2.5, p, Eigen::Vector4d(-1, 0, 0, 0),
-                      Eigen::Vector4d::Zero());
-  }, {"N = 0", "2.5"});
+  for (const Law& law : test::design_laws()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      DesignScenario sc = test::demanding_scenario(law);
+      DesignScenario no_program = sc;
+      no_program.program = nullptr;
+      require_throw_naming([&] { transient_peaks(kGains[0], no_program); }, {"no program"});
+      DesignScenario bad_lambda = sc;
+      bad_lambda.initial.lambda.coeffs() *= 1.1;
+      require_throw_naming([&] { transient_peaks(kGains[0], bad_lambda); }, {"initial lambda"});
+      DesignScenario bad_rate = sc;
+      bad_rate.initial.omega_x[1] = nan;
+      require_throw_naming([&] { transient_peaks(kGains[0], bad_rate); }, {"initial omega_x", "nan"});
+      PeakOptions o;
+      o.points_per_radian = 0;
+      require_throw_naming([&] { transient_peaks(kGains[0], sc, o); }, {"points_per_radian", "0"});
+      o = {};
+      o.max_step = -1;
+      require_throw_naming([&] { transient_peaks(kGains[0], sc, o); }, {"max_step", "-1"});
+      o = {};
+      o.max_samples = 100;
+      require_throw_naming<std::runtime_error>([&] { transient_peaks(kGains[0], sc, o); },
+                                               {"max_samples"});
+      const ProgramSample p = sc.program->at(0);
+      require_throw_naming([&] {
+        reconstruct_state(law, 0, p, Eigen::Vector4d(nan, 0, 0, 0), Eigen::Vector4d::Zero());
+      }, {"mu", "nan"});
+      require_throw_naming<std::runtime_error>([&] {
+        reconstruct_state(law, 2.5, p, Eigen::Vector4d(-1, 0, 0, 0), Eigen::Vector4d::Zero());
+      }, {"N = 0", "2.5"});
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reconstruction_refuses_a_law_that_is_not_regular) {
+  // reconstruct_state needs μ = N − 1 or N* − 1. Every other error variable must be refused by
+  // name, whether or not the catalogue has such a law now: each is tried on an entry of the
+  // catalogue's shape with only its variable changed (no kernel is called).
+  const ProgramSample p = test::scenario_program().at(0);
+  for (ErrorVariable v : {ErrorVariable::nu_v, ErrorVariable::theta_xi, ErrorVariable::nu_star_v,
+                          ErrorVariable::theta_x}) {
+    generated::LawEntry entry = Law::catalogue().front().entry();
+    entry.error_variable = v;
+    require_throw_naming([&] {
+      reconstruct_state(Law(entry), 0, p, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero());
+    }, {"regular law", entry.id});
+  }
+  // ... and so must every law of the catalogue that is not regular.
+  for (const Law& law : Law::catalogue())
+    if (!test::has_regular_error(law))
+      require_throw_naming([&] {
+        reconstruct_state(law, 0, p, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero());
+      }, {"regular law", law.id()});
 }

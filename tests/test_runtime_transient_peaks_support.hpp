@@ -6,6 +6,7 @@
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
+#include "tests/test_runtime_support.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -13,12 +14,36 @@
 
 namespace etalon::test {
 
+// The laws a DesignScenario takes: regular (μ = N − 1 or N* − 1) with scalar gains. The calling
+// test fails if the catalogue has none.
+inline std::vector<Law> design_laws() {
+  return laws_with(
+      [](const Law& l) { return has_regular_error(l) && l.gain_structure() == GainStructure::scalar; },
+      "with error variable N or N* and scalar gains (a DesignScenario's law)");
+}
+
 // 170° error about a skew axis, rate error ≈ 0.27 rad/s, coning program, non-diagonal J,
 // time-, attitude- and rate-dependent disturbance (compensated by the law).
-inline DesignScenario demanding_scenario(Algorithm algorithm) {
+inline DesignScenario demanding_scenario(const Law& law) {
   const InertiaTensor J(scenario_inertia());
   auto program = std::make_shared<ConingProgram>(scenario_program());
-  return {algorithm, J, program, scenario_start(*program), scenario_disturbance(J)};
+  return {law, J, program, scenario_start(*program), scenario_disturbance(J)};
+}
+
+// The rate error of the law's variable, written out here: δω_X = ω_X − ω_Z° for N (error in
+// inertial axes, (5.1)-(5.6)); Δω_X = ω_X − ν̄*∘ω_Z°∘ν*, ν* = λ̄°∘λ for N* (body axes, (5.7)-(5.12)).
+inline Eigen::Vector3d rate_error(const Law& law, const Eigen::Quaterniond& lambda,
+                                  const Eigen::Vector3d& omega_x, const ProgramSample& p) {
+  if (law.error_variable() == ErrorVariable::N) return omega_x - p.omega_z;
+  BOOST_TEST(law.error_variable() == ErrorVariable::N_star);
+  const Eigen::Quaterniond nu = p.lambda.conjugate() * lambda;
+  return omega_x - (nu.conjugate() * pure(p.omega_z) * nu).vec();
+}
+
+// The body rate that makes the law's rate error at (λ, program sample p) equal to `error`.
+inline Eigen::Vector3d rate_for_error(const Law& law, const Eigen::Quaterniond& lambda,
+                                      const ProgramSample& p, const Eigen::Vector3d& error) {
+  return error - rate_error(law, lambda, Eigen::Vector3d::Zero(), p);
 }
 
 // The coning program's fastest angle rate, for PeakOptions::max_step.
@@ -57,19 +82,12 @@ inline SimulatedPeaks simulated_peaks(const DesignScenario& sc, const ScalarGain
                                    return Eigen::Vector3d::Zero();
                                  });
   SimulatedPeaks out;
-  out.samples = simulate_closed_loop({sc.algorithm, gains, sc.inertia}, *sc.program, M, sc.initial,
+  out.samples = simulate_closed_loop({sc.law, gains, sc.inertia}, *sc.program, M, sc.initial,
                                      t_end, interval, {1e-12, 1e-12});
   std::vector<double> rate, accel, torque;
   for (const LoopSample& s : out.samples) {
     const ProgramSample p = sc.program->at(s.t);
-    Eigen::Vector3d error;
-    if (sc.algorithm == Algorithm::delta_5_1_5_6) {
-      error = s.omega_x - p.omega_z;
-    } else {
-      const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;
-      error = s.omega_x - (nu.conjugate() * pure(p.omega_z) * nu).vec();
-    }
-    rate.push_back(error.norm());
+    rate.push_back(rate_error(sc.law, s.lambda, s.omega_x, p).norm());
     accel.push_back(
         angular_acceleration(sc.inertia, s.omega_x, s.torque, M(s.t, s.lambda, s.omega_x)).norm());
     torque.push_back(s.torque.norm());
