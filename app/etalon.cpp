@@ -84,12 +84,15 @@ int run_errata(const std::string& json_path) {
   std::printf("%-14s %-14s %-15s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
   for (const symbolic::Law* l : symbolic::law_catalogue())
     for (const auto& e : symbolic::compare_with_derivation(*l)) {
+      const std::string verdict =
+          e.status == "agrees" ? "agrees with the derivation"
+          : e.status == "differs" ? "erratum: printed - derived = " + e.difference
+                                  : "not self-contained: " + e.difference;
       std::printf("%-14s %-14s %-15s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
-                  e.quantity.c_str(), e.equation.c_str(),
-                  e.agrees ? "agrees with the derivation" : ("erratum: printed - derived = " + e.difference).c_str());
+                  e.quantity.c_str(), e.equation.c_str(), verdict.c_str());
       entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},
                          {"printed_equation", e.equation}, {"agrees", e.agrees},
-                         {"difference", e.difference}});
+                         {"status", e.status}, {"difference", e.difference}});
     }
   // Sec. 3 identities the transient formulas rest on, checked by expansion.
   json identities = json::array();

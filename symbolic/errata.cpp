@@ -18,7 +18,7 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   try {
     d = derive_control(b, law.reference_form());
   } catch (const DerivationFailure& failure) {
-    entries.push_back({law.id(), law.equations(), "derivation", "", false,
+    entries.push_back({law.id(), law.equations(), "derivation", "", false, "differs",
                        std::string("the derivation fails: ") + failure.what()});
     return entries;
   }
@@ -28,12 +28,13 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   const LawInErrorCoordinates printed = in_error_coordinates(out, prog, ec);
   auto compare = [&](const std::string& quantity, const ex& step_symbol, const ex& printed_value,
                      const ex& derived) {
-    ErrataEntry e{law.id(), law.equations(), quantity, "", false, ""};
+    ErrataEntry e{law.id(), law.equations(), quantity, "", false, "", ""};
     for (const Step& s : prog.steps())
       for (const auto& l : s.lhs)
         if (step_symbol.is_equal(l)) e.equation = s.equation;
     const ex diff = simplify_on_spheres(printed_value - derived, ec.constraints());
     e.agrees = diff.is_zero();
+    e.status = e.agrees ? "agrees" : "differs";
     if (!e.agrees) {
       std::ostringstream os;
       os << diff;
@@ -50,6 +51,28 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
             d.stabilizing[i]);
   for (int i = 0; i < 3; ++i)
     compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], printed.eps_x[i], d.eps_x[i]);
+  // The law's other prints, each as one entry over its three components.
+  for (const Print& p : law.prints()) {
+    ErrataEntry e{law.id(), law.equations(), "stabilizing", p.equation, false, "", ""};
+    if (!p.missing.empty() || !p.build) {
+      e.status = "not self-contained";
+      for (const auto& m : p.missing) e.difference += (e.difference.empty() ? "lacks " : ", ") + m;
+      entries.push_back(e);
+      continue;
+    }
+    const Vec3 v = p.build(b, prog, out);
+    std::ostringstream os;
+    bool agrees = true;
+    for (int i = 0; i < 3; ++i) {
+      const ex diff = simplify_on_spheres(in_error_coordinates(v[i], out, prog, ec) - d.stabilizing[i],
+                                          ec.constraints());
+      if (!diff.is_zero()) agrees = false, os << "[" << i << "] " << diff << "; ";
+    }
+    e.agrees = agrees;
+    e.status = agrees ? "agrees" : "differs";
+    e.difference = os.str();
+    entries.push_back(e);
+  }
   return entries;
 }
 

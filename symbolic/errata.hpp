@@ -14,9 +14,12 @@ struct ErrataEntry {
   std::string quantity;     // "s_dot", "omega0_dot", "stabilizing[0]", "eps_x[1]", ...
   std::string equation;     // the printed equation the quantity comes from, e.g. "(5.11)"
   bool agrees = false;
-  std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees)
+  std::string status;       // "agrees", "differs" or "not self-contained"
+  std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees);
+                            // for a print that is not self-contained, the symbols it lacks
 };
 
+// The law's quantities, then each of its other prints (Law::prints) as quantity "stabilizing".
 // `mutations` alter the printed law first (to show the comparison can fail).
 std::vector<ErrataEntry> compare_with_derivation(const Law& law,
                                                  const std::vector<Mutation>& mutations = {});

@@ -118,6 +118,17 @@ std::vector<LemmaReport> prove_error_lemmas(const ControlledBody& b) {
 
 namespace etalon::symbolic {
 
+ex in_error_coordinates(const ex& e, const LawOutputs& out, const Program& prog,
+                        const ErrorCoordinates& ec) {
+  GiNaC::lst keep;
+  GiNaC::exmap sub = ec.to_error();
+  const Quat nu = ec.nu_star();
+  const Vec3 rate = ec.rate_error_x();
+  for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]), sub[out.nu_star[i]] = nu[i];
+  for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]), sub[out.rate_error[i]] = rate[i];
+  return prog.flatten_except(e, keep).subs(sub);
+}
+
 LawInErrorCoordinates in_error_coordinates(const LawOutputs& out, const Program& prog,
                                            const ErrorCoordinates& ec) {
   GiNaC::lst keep;

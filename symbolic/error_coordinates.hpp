@@ -74,4 +74,7 @@ struct LawInErrorCoordinates {
 };
 LawInErrorCoordinates in_error_coordinates(const LawOutputs& out, const Program& program,
                                            const ErrorCoordinates& coordinates);
+// Any expression over the law's steps and inputs, converted the same way.
+ex in_error_coordinates(const ex& e, const LawOutputs& out, const Program& program,
+                        const ErrorCoordinates& coordinates);
 }  // namespace etalon::symbolic

@@ -7,6 +7,7 @@
 #include "symbolic/reference_form.hpp"
 #include "symbolic/straight_line_program.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,17 @@ struct LawOutputs {
   std::vector<ex> state_rates;    // ṡ, ω̇0 for the regular laws; empty without states
 };
 
+// Another print of a law's stabilizing acceleration, for the errata: the paper prints some laws
+// more than once (both sides of the "=" in (2.11)-(2.14), the onboard (5.13)-(5.16)). `build` defines
+// its steps after the law's own and may read them through `out`; a print that uses symbols Part 2
+// does not define (C(v), S(Θ) of Part 1) lists them in `missing`, is reported "not self-contained"
+// and has no `build`.
+struct Print {
+  std::string equation;                 // e.g. "(2.11), right of the =" or "(5.13)"
+  std::vector<std::string> missing;     // e.g. {"C(v)"}
+  std::function<Vec3(const ControlledBody&, Program&, const LawOutputs& out)> build;
+};
+
 class Law {
  public:
   virtual ~Law() = default;
@@ -32,6 +44,9 @@ class Law {
   virtual LawShape shape() const = 0;
   // The printed law as steps of `program` over the symbols of `body` (made for shape()).
   virtual LawOutputs build(const ControlledBody& body, Program& program) const = 0;
+
+  // The law's other prints of its stabilizing acceleration (none by default).
+  virtual std::vector<Print> prints() const { return {}; }
 
   // "law_5_7_5_12": the equation numbers of equations(), the file and function name.
   std::string id() const;
