@@ -4,6 +4,7 @@
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
+#include "tests/test_runtime_singular_support.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <cmath>
@@ -227,6 +228,77 @@ BOOST_AUTO_TEST_CASE(a_step_that_diverges_is_a_runtime_error_and_changes_nothing
       BOOST_TEST(c.s() != states_before[0]);
       for (int i = 0; i < 3; ++i) BOOST_TEST(torque[i] == twin_torque[i]);
       require_unchanged(c, twin.lambda(), twin.states());
+    }
+  }
+}
+
+// Singular laws fail safe; regular laws go through φ = 180° and beyond (law.hpp). Every law of the
+// catalogue, by its property; the probe law (ν*_v) runs the singular checks in
+// test_probe_law_runtime.cpp while the catalogue has no singular law.
+BOOST_AUTO_TEST_CASE(singular_laws_refuse_near_180_and_regular_laws_do_not) {
+  const ConingProgram program = test::scenario_program();
+  const InertiaTensor J(test::scenario_inertia());
+  const ProgramSample p0 = program.at(0.0);
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains gains = test::gains_for(law, kGains);
+      BOOST_TEST(law.singular_at_180() == !test::has_regular_error(law));
+      BOOST_TEST(law.singularity_margin() == Law::default_singularity_margin);
+      if (law.singular_at_180()) {
+        test::check_singular_law_refuses_near_180(law, gains);
+        test::check_onboard_refuses_near_180(law, gains);
+        continue;
+      }
+      // Regular: finite torques at 179.99°, exactly 180° and 200° (ν0 < 0), whatever the margin.
+      const Law strict = law.with_singularity_margin(0.999);
+      for (double phi : {179.99, 180.0, 200.0}) {
+        const BodyState st = test::start_at(program, phi);
+        for (const Law& l : {law, strict}) {
+          const LawOutput out = l.evaluate(st.lambda, st.omega_x, p0, law.initial_states(), gains, J,
+                                           Eigen::Vector3d::Zero());
+          BOOST_TEST(out.torque.allFinite());
+          BOOST_TEST(out.torque.norm() > 0.1);
+          BOOST_TEST(l.error(st.lambda, st.omega_x, p0, law.initial_states(), gains).x.allFinite());
+        }
+      }
+      // ... and the onboard controller runs there.
+      OnboardController c(strict, gains, J, test::start_at(program, 180.0).lambda);
+      BOOST_CHECK_NO_THROW(c.update(0.01, Eigen::Vector3d(0.01, 0, 0), p0, program.at(0.01),
+                                    Eigen::Vector3d::Zero()));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_singularity_margin_is_checked) {
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      for (double bad : {-1e-3, 1.0, 2.5, std::nan(""), HUGE_VAL})
+        require_throw_naming([&] { (void)law.with_singularity_margin(bad); },
+                             {"singularity margin", law.id(), format_number(bad)});
+      BOOST_TEST(law.with_singularity_margin(0.0).singularity_margin() == 0.0);
+      BOOST_TEST(law.with_singularity_margin(0.5).singularity_margin() == 0.5);
+      BOOST_TEST(law.singularity_margin() == 1e-3);  // the value it was called on is unchanged
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(laws_converge_from_their_limits_in_the_continuous_loop) {
+  // Singular laws from 150°; regular laws from 179.99° and from 200° (ν0 < 0): N (N*) → +1, so
+  // the final ν0 is +1 (the body went the long way round), not −1.
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains gains = test::gains_for(law, kGains);
+      const std::vector<double> starts =
+          law.singular_at_180() ? std::vector<double>{150.0} : std::vector<double>{179.99, 200.0};
+      for (double phi : starts) {
+        const test::Convergence r = test::converge_from(law, gains, phi, 60.0);
+        BOOST_TEST_MESSAGE(test::label(law) << " from " << phi << " deg: nu0 " << r.initial_nu0
+                                            << " -> " << r.final_nu0 << ", |mu| " << r.initial_mu
+                                            << " -> " << r.final_mu);
+        BOOST_TEST(r.final_mu < 1e-6 * r.initial_mu, "from " << phi << " deg");
+        BOOST_TEST(std::abs(r.final_nu0 - 1.0) < 1e-9, "from " << phi << " deg: final nu0 " << r.final_nu0);
+        if (phi > 180) BOOST_TEST(r.initial_nu0 < -0.1);
+      }
     }
   }
 }

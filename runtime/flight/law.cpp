@@ -49,6 +49,15 @@ std::vector<Law> Law::catalogue() {
   return out;
 }
 
+Law Law::with_singularity_margin(double margin) const {
+  if (!(std::isfinite(margin) && margin >= 0 && margin < 1))
+    throw std::invalid_argument(std::string("singularity margin of law ") + id() +
+                                " must be finite and in [0, 1), got " + format_number(margin));
+  Law out = *this;
+  out.margin_ = margin;
+  return out;
+}
+
 LawStates Law::initial_states() const {
   return state_count() == 2 ? LawStates(1.0, 0.0) : LawStates::Zero();
 }
@@ -68,6 +77,15 @@ void Law::require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d
   if (gains.structure() != gain_structure())
     throw std::invalid_argument(std::string("law ") + id() + " takes " + to_string(gain_structure()) +
                                 " gains, got " + gains.describe());
+  if (singular_at_180()) {
+    // ν0 = (λ̄°∘λ)0 = (λ∘λ̄°)0, the 4-D dot product of the two unit quaternions.
+    const double nu0 = program.lambda.dot(lambda);
+    if (!(std::abs(nu0) >= margin_))
+      throw std::invalid_argument(std::string("law ") + id() +
+                                  " is singular at phi = 180 deg: |nu0| = " +
+                                  format_number(std::abs(nu0)) + " is below its margin " +
+                                  format_number(margin_));
+  }
 }
 
 LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,

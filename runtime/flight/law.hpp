@@ -33,8 +33,24 @@ struct ErrorState {
   Eigen::Vector4d x_dot;
 };
 
+// Singular and regular laws. ν_v, Θ_ξ, ν*_v, Θ_X laws divide by ν0 = (λ̄°∘λ)0 = cos(φ/2) (the
+// Gibbs vector Θ = ν_v/ν0 is undefined at φ = 180°, the ν_v laws take it through their reference
+// form): singular_at_180(). They fail safe: Law::evaluate and Law::error refuse, with
+// std::invalid_argument naming |ν0|, the margin and the law, any state with |ν0| < margin
+// (singularity_margin(), 1e-3 unless set by with_singularity_margin), so no torque is formed from a
+// near-zero divisor. Their closed loop is the linear reference form only while ν0 keeps its sign:
+// start them well inside the hemisphere (the cross-check uses 150°).
+//
+// The N, N* laws (sec. 2.3, 5) never refuse: they divide by nothing that vanishes on the unit
+// sphere. At φ = 180° (ν0 = 0) their μ = N − 1 (or N* − 1) is finite and the reference form drives
+// it to 0 like any other start. With ν0 < 0 (φ > 180°: λ and −λ are the same attitude, but not the
+// same quaternion) the law still drives N (N*) → +1, never → −1: the body turns the long way round,
+// back through φ = 180° down to 0 (by φ, not by the shorter 360° − φ), and ends at ν0 = +1 on the
+// quaternion it started from (tests/test_runtime_onboard.cpp checks the final ν0 from 200°).
 class Law {
  public:
+  static constexpr double default_singularity_margin = 1e-3;
+
   explicit Law(const generated::LawEntry& entry) : entry_(&entry) {}
   // By id ("law_5_7_5_12") or equation numbers ("(5.7)-(5.12)"); std::invalid_argument naming the
   // key and the catalogue's ids otherwise.
@@ -58,13 +74,26 @@ class Law {
            error_variable() == ErrorVariable::N;
   }
   const generated::LawEntry& entry() const noexcept { return *entry_; }
+  // True for the laws whose error variable is ν_v, Θ_ξ, ν*_v or Θ_X (they divide by ν0).
+  bool singular_at_180() const noexcept {
+    return error_variable() == ErrorVariable::nu_v || error_variable() == ErrorVariable::theta_xi ||
+           error_variable() == ErrorVariable::nu_star_v || error_variable() == ErrorVariable::theta_x;
+  }
+  // The smallest |ν0| a singular law accepts (default 1e-3); unused by the regular laws.
+  double singularity_margin() const noexcept { return margin_; }
+  // The same law with another margin: finite and in [0, 1), else std::invalid_argument naming it.
+  // With 0 a singular law evaluates up to ν0 = 0 itself, where its kernel's division gives a
+  // non-finite value that evaluate() reports as std::runtime_error (never returned as a torque).
+  Law with_singularity_margin(double margin) const;
   // The states at the start of sec. 5: s(0) = 1, ω0(0) = 0 (zeros without states).
   LawStates initial_states() const;
 
   // The law at the body state (λ, ω_X), the program sample, the controller states, the gains and
   // the external torque M_X it compensates. Throws std::invalid_argument naming the input unless
-  // λ and λ° are unit, rates, ε_Z° and M finite, s finite and > 0, ω0 finite, and the gains of the
-  // law's structure; std::runtime_error naming the output if the kernel returns a non-finite value.
+  // λ and λ° are unit, rates, ε_Z° and M finite, s finite and > 0, ω0 finite, the gains of the
+  // law's structure and, for a singular law, |ν0| ≥ singularity_margin() ("law law_99_1 is singular
+  // at phi = 180 deg: |nu0| = 1.7e-05 is below its margin 0.001"); std::runtime_error naming the
+  // output if the kernel returns a non-finite value.
   LawOutput evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                      const ProgramSample& program, const LawStates& states, const LawGains& gains,
                      const InertiaTensor& inertia, const Eigen::Vector3d& M) const;
@@ -73,6 +102,7 @@ class Law {
                    const ProgramSample& program, const LawStates& states,
                    const LawGains& gains) const;
 
+  // The same law of the catalogue (whatever its singularity margin).
   friend bool operator==(const Law& a, const Law& b) { return a.entry_ == b.entry_; }
   friend bool operator!=(const Law& a, const Law& b) { return !(a == b); }
 
@@ -81,6 +111,7 @@ class Law {
                       const ProgramSample& program, const LawStates& states,
                       const LawGains& gains) const;
   const generated::LawEntry* entry_;
+  double margin_ = default_singularity_margin;
 };
 
 }  // namespace etalon
