@@ -1,7 +1,10 @@
 #define BOOST_TEST_MODULE runtime_transient
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/reference_form.hpp"
+#include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
 
@@ -216,17 +219,25 @@ BOOST_AUTO_TEST_CASE(error_quaternions_are_the_printed_ones_and_related_by_the_b
 
 BOOST_AUTO_TEST_CASE(law_transient_is_the_exact_scalar_transient_of_every_law) {
   // With gains equivalent to scalar p0, q0 (test::gains_for) every law's variable obeys
-  // x'' + p0 x' + q0 x = 0; LawTransient must give exactly ScalarTransient's solution, except for
-  // matrix gains, which it has no exact transient for (std::invalid_argument naming the law).
-  const TransientStart start{kMu0, kMuDot0};
+  // x'' + p0 x' + q0 x = 0; LawTransient must give ScalarTransient's solution: exactly for scalar
+  // and quaternion gains, to 1e-12 relative (the matrix exponential) for matrix gains, whose form
+  // has three components (the fourth is 0).
   for (const Law& law : test::every_law())
     for (const ScalarGains& g : kGains) {
       BOOST_TEST_CONTEXT(test::label(law) << " " << to_string(g.regime())) {
         const LawGains gains = test::gains_for(law, g);
         if (law.gain_structure() == GainStructure::matrix) {
-          require_throw_naming([&] { LawTransient(law, gains, start); }, {law.id(), "matrix"});
+          const Eigen::Vector4d mu0(kMu0[0], kMu0[1], kMu0[2], 0), mu_dot0(kMuDot0[0], kMuDot0[1], kMuDot0[2], 0);
+          const LawTransient tr(law, gains, {mu0, mu_dot0});
+          const ScalarTransient ref(g, mu0, mu_dot0);
+          for (double t : {0.0, 0.4, 2.0, 9.0}) {
+            BOOST_TEST((tr.mu(t) - ref.mu(t)).norm() < 1e-12 * mu0.norm());
+            BOOST_TEST((tr.mu_dot(t) - ref.mu_dot(t)).norm() < 1e-12 * mu0.norm());
+            BOOST_TEST(tr.mu(t)[3] == 0.0);
+          }
           continue;
         }
+        const TransientStart start{kMu0, kMuDot0};
         const LawTransient tr(law, gains, start);
         const ScalarTransient ref(g, kMu0, kMuDot0);
         for (double t : {0.0, 0.4, 2.0, 9.0}) {
@@ -301,6 +312,188 @@ BOOST_AUTO_TEST_CASE(law_transient_with_quaternion_gains_solves_its_own_form) {
     BOOST_TEST(worst < 1e-11);
   }
   BOOST_TEST(left_minus_right.maxCoeff() > 1e-2);  // the two forms really differ here
+}
+
+namespace {
+
+// A law entry of the catalogue's shape with matrix gains and the vector error variable `variable`
+// (ν_v: form (1.1); ν*_v: form (1.2)). Only its shape is used (LawTransient, the reference form
+// and the stability checks, which refuse before any kernel call), never its kernels: the matrix-gain
+// laws are being added to the catalogue, and these paths must be checked before they land.
+generated::LawEntry matrix_gain_entry(ErrorVariable variable) {
+  generated::LawEntry e = Law::catalogue().front().entry();
+  e.error_variable = variable;
+  e.reference_form = variable == ErrorVariable::nu_v ? "(1.1)" : "(1.2)";
+  e.gains = GainStructure::matrix;
+  e.gain_count = generated::MatrixGainInputs::size;
+  e.state_count = 0;
+  e.error_dimension = 3;
+  return e;
+}
+
+const generated::LawEntry kInertialMatrixEntry = matrix_gain_entry(ErrorVariable::nu_v);
+const generated::LawEntry kBodyMatrixEntry = matrix_gain_entry(ErrorVariable::nu_star_v);
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d k;
+  k << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
+  return k;
+}
+
+// ÿ = −(P0 + σK(p_v)) ẏ − (Q0 + σK(q_v)) y as six first-order equations, Fehlberg 7(8), written
+// out from the gains (not from reference_form_system).
+std::vector<Eigen::Matrix<double, 6, 1>> numerical_matrix_form(
+    double sigma, const Eigen::Vector3d& p0, const Eigen::Vector3d& p_v, const Eigen::Vector3d& q0,
+    const Eigen::Vector3d& q_v, const Eigen::Vector3d& y0, const Eigen::Vector3d& y_dot0,
+    const std::vector<double>& times) {
+  using State = std::array<double, 6>;
+  namespace odeint = boost::numeric::odeint;
+  State x{y0[0], y0[1], y0[2], y_dot0[0], y_dot0[1], y_dot0[2]};
+  auto rhs = [&](const State& s, State& ds, double) {
+    const Eigen::Vector3d y(s[0], s[1], s[2]), yd(s[3], s[4], s[5]);
+    const Eigen::Vector3d acc = -(p0.cwiseProduct(yd) + sigma * p_v.cross(yd)) -
+                                (q0.cwiseProduct(y) + sigma * q_v.cross(y));
+    for (int i = 0; i < 3; ++i) ds[i] = yd[i], ds[3 + i] = acc[i];
+  };
+  std::vector<Eigen::Matrix<double, 6, 1>> out;
+  odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
+      odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+          1e-14, 1e-14)};
+  odeint::integrate_times(boost::ref(stepper), rhs, x, times.begin(), times.end(), 1e-3,
+                          [&](const State& s, double) {
+                            Eigen::Matrix<double, 6, 1> v;
+                            for (int i = 0; i < 6; ++i) v[i] = s[i];
+                            out.push_back(v);
+                          });
+  return out;
+}
+
+// Unequal diagonals, non-zero skew parts, stable (largest real part −0.36 for both forms).
+const Eigen::Vector3d kP0(1.0, 1.2, 0.9), kPv(0.05, -0.03, 0.04), kQ0(0.5, 0.3, 0.4), kQv(0.02, 0.03, -0.02);
+// Larger skew parts, still stable, so that the forms (1.1) (+K) and (1.2) (−K) visibly differ.
+const Eigen::Vector3d kPvBig(0.4, -0.3, 0.25), kQvBig(0.15, 0.2, -0.1);
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(matrix_transient_with_diagonal_gains_is_the_scalar_transient_per_axis) {
+  // P0 = diag(1, 2, 3), Q0 = E, no skew parts: the axes decouple into the three regimes of kGains
+  // (underdamped, critical, overdamped), each the closed form (3.2)/(3.4)/(3.6) of ScalarTransient.
+  const Eigen::Vector3d y0 = kMu0.head<3>(), y_dot0 = kMuDot0.head<3>();
+  for (const generated::LawEntry* entry : {&kInertialMatrixEntry, &kBodyMatrixEntry}) {
+    const Law law(*entry);
+    const LawGains gains = LawGains::matrix({1.0, 2.0, 3.0}, Eigen::Vector3d::Zero(), {1.0, 1.0, 1.0},
+                                            Eigen::Vector3d::Zero());
+    const LawTransient tr(law, gains, {Eigen::Vector4d(y0[0], y0[1], y0[2], 0), Eigen::Vector4d(y_dot0[0], y_dot0[1], y_dot0[2], 0)});
+    double worst = 0;
+    for (double t : {0.0, 0.3, 1.0, 2.5, 7.0, 15.0, 40.0}) {
+      for (int axis = 0; axis < 3; ++axis) {
+        BOOST_TEST((kGains[axis].regime() == kRegimes[axis]));
+        const ScalarTransient ref(kGains[axis], Eigen::Vector4d(y0[axis], 0, 0, 0),
+                                  Eigen::Vector4d(y_dot0[axis], 0, 0, 0));
+        const double scale = std::abs(y0[axis]) + std::abs(y_dot0[axis]);
+        worst = std::max({worst, std::abs(tr.mu(t)[axis] - ref.mu(t)[0]) / scale,
+                          std::abs(tr.mu_dot(t)[axis] - ref.mu_dot(t)[0]) / scale});
+      }
+      BOOST_TEST(tr.mu(t)[3] == 0.0);
+    }
+    BOOST_TEST_MESSAGE(law.reference_form() << " diagonal gains: max relative |e^At x0 - (3.2)/(3.4)/(3.6)| = " << worst);
+    BOOST_TEST(worst < 1e-12);
+    // At t = 0 it is the start itself.
+    BOOST_TEST((tr.mu(0.0).head<3>() - y0).norm() < 1e-15);
+    BOOST_TEST((tr.mu_dot(0.0).head<3>() - y_dot0).norm() < 1e-15);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(matrix_transient_matches_odeint_for_skew_gains_in_both_forms) {
+  const Eigen::Vector3d y0 = kMu0.head<3>(), y_dot0 = kMuDot0.head<3>();
+  const std::vector<double> times{0.0, 0.5, 1.7, 4.0, 9.0, 20.0, 40.0};
+  for (const auto& [pv, qv] : {std::pair{kPv, kQv}, std::pair{kPvBig, kQvBig}}) {
+    double forms_differ = 0;
+    for (const generated::LawEntry* entry : {&kInertialMatrixEntry, &kBodyMatrixEntry}) {
+      const Law law(*entry);
+      const double sigma = law.inertial_error() ? 1.0 : -1.0;  // (1.1) +K, (1.2) −K
+      const LawGains gains = LawGains::matrix(kP0, pv, kQ0, qv);
+      BOOST_TEST(reference_form_stable(law, gains));
+      const LawTransient tr(law, gains, {Eigen::Vector4d(y0[0], y0[1], y0[2], 0), Eigen::Vector4d(y_dot0[0], y_dot0[1], y_dot0[2], 0)});
+      const auto ref = numerical_matrix_form(sigma, kP0, pv, kQ0, qv, y0, y_dot0, times);
+      const auto other = numerical_matrix_form(-sigma, kP0, pv, kQ0, qv, y0, y_dot0, times);
+      double worst = 0;
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        worst = std::max({worst, (tr.mu(times[i]).head<3>() - ref[i].head<3>()).cwiseAbs().maxCoeff(),
+                          (tr.mu_dot(times[i]).head<3>() - ref[i].tail<3>()).cwiseAbs().maxCoeff()});
+        forms_differ = std::max(forms_differ, (ref[i] - other[i]).cwiseAbs().maxCoeff());
+      }
+      BOOST_TEST_MESSAGE(law.reference_form() << " skew gains |p_v| = " << pv.norm()
+                                               << ": max |e^At x0 - odeint| = " << worst);
+      BOOST_TEST(worst < 1e-11);
+      // The transient decays (stable gains: e^{-0.19 t} or faster) and is not trivially zero on the way.
+      BOOST_TEST(tr.mu(80.0).norm() < 1e-4 * y0.norm());
+      BOOST_TEST(tr.mu(1.7).norm() > 1e-2);
+    }
+    BOOST_TEST(forms_differ > (pv == kPvBig ? 1e-2 : 1e-4));  // +K and −K are different forms
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reference_form_system_is_the_form_of_the_laws_variable) {
+  // (1.1): [[0, E], [−(Q0 + K(q_v)), −(P0 + K(p_v))]]; (1.2) the same with −K.
+  for (const generated::LawEntry* entry : {&kInertialMatrixEntry, &kBodyMatrixEntry}) {
+    const Law law(*entry);
+    const double sigma = law.inertial_error() ? 1.0 : -1.0;
+    const Eigen::MatrixXd A = reference_form_system(law, LawGains::matrix(kP0, kPvBig, kQ0, kQvBig));
+    BOOST_TEST_REQUIRE(A.rows() == 6);
+    BOOST_TEST_REQUIRE(A.cols() == 6);
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 6);
+    expected.topRightCorner(3, 3).setIdentity();
+    expected.bottomLeftCorner(3, 3) = -(Eigen::Matrix3d(kQ0.asDiagonal()) + sigma * cross_matrix(kQvBig));
+    expected.bottomRightCorner(3, 3) = -(Eigen::Matrix3d(kP0.asDiagonal()) + sigma * cross_matrix(kPvBig));
+    BOOST_TEST((A - expected).norm() == 0.0);
+  }
+  // Scalar gains: −p0 E, −q0 E in the law's dimension; stable for any p0, q0 > 0.
+  for (const Law& law : test::every_law()) {
+    if (law.gain_structure() != GainStructure::scalar) continue;
+    const Eigen::MatrixXd A = reference_form_system(law, ScalarGains(1.2, 0.8));
+    const int d = law.error_dimension();
+    BOOST_TEST(A.rows() == 2 * d);
+    BOOST_TEST((A.bottomRightCorner(d, d) + 1.2 * Eigen::MatrixXd::Identity(d, d)).norm() == 0.0);
+    BOOST_TEST(reference_form_max_real_part(law, ScalarGains(1.2, 0.8)) == -0.6,
+               boost::test_tools::tolerance(1e-12));
+    require_throw_naming([&] { reference_form_system(law, LawGains::matrix(kP0, kPv, kQ0, kQv)); },
+                         {law.id(), "matrix gains"});
+  }
+}
+
+BOOST_AUTO_TEST_CASE(unstable_matrix_gains_are_refused_where_a_loop_is_built) {
+  // q_v = (2, 0, 0): det(s²E + sP + Q) gets roots with real part +0.45 (both forms: the (1.2)
+  // system's polynomial is the transpose's, the same).
+  const LawGains unstable = LawGains::matrix(kP0, kPv, kQ0, {2.0, 0.0, 0.0});
+  const LawGains stable = LawGains::matrix(kP0, kPv, kQ0, kQv);
+  const InertiaTensor J(Eigen::Matrix3d(Eigen::Vector3d(3, 4, 5).asDiagonal()));
+  const RestProgram rest(Eigen::Quaterniond::Identity());
+  const BodyState start{Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX())), Eigen::Vector3d::Zero()};
+  for (const generated::LawEntry* entry : {&kInertialMatrixEntry, &kBodyMatrixEntry}) {
+    const Law law(*entry);
+    BOOST_TEST_CONTEXT(law.reference_form()) {
+      const double re = reference_form_max_real_part(law, unstable);
+      BOOST_TEST(re == 0.451319, boost::test_tools::tolerance(1e-5));
+      BOOST_TEST(!reference_form_stable(law, unstable));
+      BOOST_TEST(reference_form_stable(law, stable));
+      BOOST_TEST(reference_form_max_real_part(law, stable) < -0.1);
+      const std::initializer_list<std::string> naming{law.id(), "largest real part", format_number(re),
+                                                     "not", law.reference_form()};
+      require_throw_naming([&] { require_stable_matrix_gains(law, unstable); }, naming);
+      require_throw_naming([&] { OnboardController(law, unstable, J, start.lambda); }, naming);
+      require_throw_naming([&] { simulate_closed_loop({law, unstable, J}, rest, {}, start, 1.0, 0.1); },
+                           naming);
+      BOOST_CHECK_NO_THROW(require_stable_matrix_gains(law, stable));
+      // The exact transient of an unstable form exists and grows.
+      const LawTransient tr(law, unstable, {Eigen::Vector4d(0.1, 0.2, -0.1, 0), Eigen::Vector4d::Zero()});
+      BOOST_TEST(tr.mu(30.0).norm() > 1e3);
+    }
+  }
+  // Scalar gains are never refused by it.
+  for (const Law& law : test::every_law())
+    if (law.gain_structure() == GainStructure::scalar)
+      BOOST_CHECK_NO_THROW(require_stable_matrix_gains(law, ScalarGains(1.2, 0.8)));
 }
 
 BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {

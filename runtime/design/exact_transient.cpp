@@ -1,9 +1,13 @@
 #include "runtime/design/exact_transient.hpp"
 
 #include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <cmath>
+#include <stdexcept>
 
 namespace etalon {
 
@@ -73,6 +77,28 @@ Eigen::Vector4d ScalarTransient::mu_dot(double t) const {
   return -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
 }
 
+MatrixTransient::MatrixTransient(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Vector3d& y0,
+                                 const Eigen::Vector3d& y_dot0)
+    : A_(A) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (!std::isfinite(A(i, j)))
+        throw std::invalid_argument("matrix transient: system matrix entry (" + std::to_string(i) +
+                                    ", " + std::to_string(j) + ") must be finite, got " +
+                                    format_number(A(i, j)));
+  x0_ << require_finite(y0, "y0"), require_finite(y_dot0, "y_dot0");
+}
+
+Eigen::Matrix<double, 6, 1> MatrixTransient::state(double t) const {
+  require_finite(t, "t");
+  const Eigen::Matrix<double, 6, 6> At = A_ * t;
+  const Eigen::Matrix<double, 6, 6> E = At.exp();
+  return E * x0_;
+}
+
+Eigen::Vector3d MatrixTransient::y(double t) const { return state(t).head<3>(); }
+Eigen::Vector3d MatrixTransient::y_dot(double t) const { return state(t).tail<3>(); }
+
 TransientStart transient_start(const Law& law, const LawGains& gains,
                                const Eigen::Quaterniond& lambda0, const Eigen::Vector3d& omega_x0,
                                const ProgramSample& program0, const LawStates& states0) {
@@ -108,20 +134,33 @@ LawTransient::LawTransient(const Law& law, const LawGains& gains, const Transien
         quaternion_.emplace(p, q, start.mu, start.mu_dot);
       return;
     }
-    case GainStructure::matrix: break;
+    case GainStructure::matrix: {
+      // reference_form_system: (1.1) with +K for ν_v, Θ_ξ; (1.2) with −K for ν*_v, Θ_X.
+      const Eigen::MatrixXd A = reference_form_system(law, gains);
+      matrix_.emplace(Eigen::Matrix<double, 6, 6>(A), start.mu.head<3>(), start.mu_dot.head<3>());
+      return;
+    }
   }
-  throw std::invalid_argument(std::string("no exact transient for the matrix gains of law ") +
-                              law.id());
+  throw std::invalid_argument(std::string("law ") + law.id() + ": unknown gain structure " +
+                              std::to_string(static_cast<int>(gains.structure())));
 }
 
 Eigen::Vector4d LawTransient::mu(double t) const {
   if (scalar_) return scalar_->mu(t);
+  if (matrix_) {
+    const Eigen::Vector3d y = matrix_->y(t);
+    return {y[0], y[1], y[2], 0.0};
+  }
   const Eigen::Vector4d m = quaternion_->mu(t);
   return conjugate_ ? conj4(m) : m;
 }
 
 Eigen::Vector4d LawTransient::mu_dot(double t) const {
   if (scalar_) return scalar_->mu_dot(t);
+  if (matrix_) {
+    const Eigen::Vector3d y = matrix_->y_dot(t);
+    return {y[0], y[1], y[2], 0.0};
+  }
   const Eigen::Vector4d m = quaternion_->mu_dot(t);
   return conjugate_ ? conj4(m) : m;
 }

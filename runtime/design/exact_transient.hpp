@@ -1,6 +1,7 @@
 #pragma once
 // Exact transient of the scalar-gain algorithms, sec. 3.1: every component of μ = N − 1 (δ) or
 // μ* = N* − 1 (Δ) obeys μ̈ + p μ̇ + q μ = 0, solved by (3.2), (3.4), (3.6) with constants from (3.7).
+// Matrix gains (1.1), (1.2): the 6×6 first-order system of (y, ẏ) solved by its matrix exponential.
 #include "runtime/design/quaternion_transient.hpp"
 #include "runtime/flight/law.hpp"
 #include "runtime/flight/law_gains.hpp"
@@ -31,6 +32,26 @@ class ScalarTransient {
   Eigen::Vector4d mu_dot0_;
 };
 
+// x(t) = e^{At} x(0) for x = (y, ẏ) of the matrix-gain forms (1.1), (1.2), A the 6×6 matrix of
+// reference_form_system (runtime/flight/reference_form.hpp):
+//   (1.1) ÿ = −(P0 + K(p_v)) ẏ − (Q0 + K(q_v)) y,   (1.2) z̈ = −(P0 − K(p_v)) ż − (Q0 − K(q_v)) z.
+// e^{At} by Eigen's MatrixFunctions (scaling and squaring with Padé approximants).
+class MatrixTransient {
+ public:
+  // A finite 6×6, y0 and y_dot0 finite, else std::invalid_argument naming the value.
+  MatrixTransient(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Vector3d& y0,
+                  const Eigen::Vector3d& y_dot0);
+  Eigen::Vector3d y(double t) const;
+  Eigen::Vector3d y_dot(double t) const;
+  // (y, ẏ)(t).
+  Eigen::Matrix<double, 6, 1> state(double t) const;
+  const Eigen::Matrix<double, 6, 6>& system() const noexcept { return A_; }
+
+ private:
+  Eigen::Matrix<double, 6, 6> A_;
+  Eigen::Matrix<double, 6, 1> x0_;
+};
+
 struct TransientStart {
   Eigen::Vector4d mu;      // x(0): μ(0) for (1.3), (1.4); y(0), z(0) (three components) for (1.1), (1.2)
   Eigen::Vector4d mu_dot;  // ẋ(0)
@@ -49,8 +70,10 @@ TransientStart transient_start(const Law& law, const LawGains& gains,
 
 // The exact solution of a law's reference form from its start: scalar gains, every component by
 // ScalarTransient (any form); quaternion gains, (1.3) by QuaternionTransient and (1.4) by the same
-// on the conjugates (μ̈* + μ̇*∘p + μ*∘q = 0 ⇔ its conjugate obeys (1.7) with p̄, q̄). Matrix gains
-// have no exact transient here yet: std::invalid_argument naming the law.
+// on the conjugates (μ̈* + μ̇*∘p + μ*∘q = 0 ⇔ its conjugate obeys (1.7) with p̄, q̄); matrix gains,
+// (1.1) or (1.2) by MatrixTransient (the fourth component 0). The gains need not be stable: an
+// unstable form has an exact solution too (the controllers refuse them, not the transient).
+// std::invalid_argument naming the law for gains of another structure than the law's.
 class LawTransient {
  public:
   LawTransient(const Law& law, const LawGains& gains, const TransientStart& start);
@@ -60,6 +83,7 @@ class LawTransient {
  private:
   std::optional<ScalarTransient> scalar_;
   std::optional<QuaternionTransient> quaternion_;
+  std::optional<MatrixTransient> matrix_;
   bool conjugate_ = false;
 };
 

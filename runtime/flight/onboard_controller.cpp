@@ -1,6 +1,7 @@
 #include "runtime/flight/onboard_controller.hpp"
 
 #include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"
 
 #include <cmath>
@@ -47,6 +48,7 @@ OnboardController::OnboardController(const Law& law, const LawGains& gains,
   if (gains.structure() != law.gain_structure())
     throw std::invalid_argument(std::string("law ") + law.id() + " takes " +
                                 to_string(law.gain_structure()) + " gains, got " + gains.describe());
+  require_stable_matrix_gains(law, gains);
 }
 
 Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omega_measured,

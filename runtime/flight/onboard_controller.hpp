@@ -16,7 +16,8 @@ namespace etalon {
 class OnboardController {
  public:
   // λ(0) = lambda0 (unit, else std::invalid_argument), states law.initial_states() (sec. 5:
-  // s(0) = 1, ω0(0) = 0). The gains must be of the law's structure (std::invalid_argument).
+  // s(0) = 1, ω0(0) = 0). The gains must be of the law's structure and, matrix gains, make its
+  // reference form asymptotically stable (require_stable_matrix_gains); std::invalid_argument.
   OnboardController(const Law& law, const LawGains& gains, const InertiaTensor& inertia,
                     const Eigen::Quaterniond& lambda0);
 
