@@ -3,7 +3,7 @@
 //   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
-//   etalon crosscheck [--json FILE] [--csv DIR] [--duration S]        Simbody vs exact transient
+//   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/design_command.hpp"
@@ -132,21 +132,25 @@ int run_generate(bool check, const std::string& root) {
   return 0;
 }
 
-int run_crosscheck(const std::string& json_path, const std::string& csv_dir, double duration) {
+int run_crosscheck(const std::vector<std::string>& laws, const std::string& json_path,
+                   const std::string& csv_dir, double duration) {
   CrosscheckScenario scenario = default_scenario();
   if (duration > 0) scenario.duration = duration;
+  scenario.cases = cases_of(scenario, laws);   // --law: an unknown law is std::invalid_argument (exit 2)
   if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
   json cases = json::array();
   bool ok = true;
-  std::printf("%-16s %-14s %-12s %-14s %-8s %s\n", "law", "equations", "regime", "max_mu_error",
-              "steps", "wall_s");
+  std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
+              "max_mu_error", "steps", "wall_s");
   for (const auto& c : scenario.cases) {
     const CrosscheckResult r = run_crosscheck_case(scenario, c);
     ok = ok && r.passed();
-    std::printf("%-16s %-14s %-12s %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
-                r.regime.c_str(), r.max_mu_error, r.steps, r.wall_s, r.passed() ? "" : "EXCEEDS TOLERANCE");
+    std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
+                r.regime.c_str(), r.initial_error_deg, r.max_mu_error, r.steps, r.wall_s,
+                r.passed() ? "" : "EXCEEDS TOLERANCE");
     json row = {{"law", r.law}, {"equations", r.equations}, {"reference_form", r.reference_form},
-                {"regime", r.regime}, {"max_mu_error", r.max_mu_error},
+                {"regime", r.regime}, {"initial_error_deg", r.initial_error_deg},
+                {"max_mu_error", r.max_mu_error},
                 {"duration_s", r.simulated_s},   // simulated seconds
                 {"wall_s", r.wall_s}, {"steps", r.steps}, {"tolerance", r.tolerance},
                 {"gain_structure", r.gain_structure}, {"gains", r.gain_values},
@@ -186,6 +190,9 @@ int main(int argc, char** argv) {
   generate->add_option("--root", root, "repository root holding generated/");
 
   auto* crosscheck = app.add_subcommand("crosscheck", "close the loop on Simbody, compare with exact transients");
+  std::vector<std::string> crosscheck_laws;
+  crosscheck->add_option("--law", crosscheck_laws,
+                         "only this law's cases, by id or equations (repeatable; default every law)");
   crosscheck->add_option("--json", json_path, "write the summary as JSON");
   crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
   crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
@@ -203,7 +210,7 @@ int main(int argc, char** argv) {
     if (*verify) return run_verify(law, witness_points, json_path);
     if (*errata) return run_errata(json_path);
     if (*generate) return run_generate(check, root);
-    if (*crosscheck) return run_crosscheck(json_path, csv_dir, duration);
+    if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration);
   } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());
     return 2;

@@ -138,3 +138,12 @@ etalon_test(test_probe_law_runtime
             SOURCES test_probe_law_runtime.cpp ${probe_root}/generated/probe_catalogue.hpp
             LIBS etalon_flight etalon_simulation etalon_design etalon_verify)
 target_include_directories(test_probe_law_runtime PRIVATE ${probe_root})
+# `etalon crosscheck --law`: one law's cases, by id or equations (repeatable), the initial error in
+# every case's JSON; an unknown law exits 2 naming it.
+etalon_cli(crosscheck_one_law 0 ARGS crosscheck --law "(5.7)-(5.12)" --duration 30
+  OUTPUT "every case within tolerance"
+  JSON_CHECKS "cases/*/law=law_5_7_5_12|cases/*/initial_error_deg=170.0|cases/*/duration_s=30.0|cases/*/max_mu_error=number|cases/2/regime=overdamped")
+etalon_cli(crosscheck_two_laws 0 ARGS crosscheck --law law_5_1_5_6 --law "(5.7)-(5.12)" --duration 10
+  JSON_CHECKS "cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/5/law=law_5_7_5_12|cases/*/initial_error_deg=number")
+etalon_cli(crosscheck_unknown_law 2 ARGS crosscheck --law "(9.9)" --duration 10
+  OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")

@@ -10,6 +10,7 @@
 #include "runtime/flight/onboard_controller.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "verify/crosscheck.hpp"
+#include "tests/test_runtime_singular_support.hpp"
 
 #include <cmath>
 
@@ -57,17 +58,45 @@ BOOST_AUTO_TEST_CASE(odeint_closed_loop_follows_the_exact_transient) {
 }
 
 BOOST_AUTO_TEST_CASE(simbody_closed_loop_follows_the_exact_transient) {
-  CrosscheckScenario sc = default_scenario();
-  sc.initial_error_deg = 120;
-  sc.duration = 100;
+  // The cross-check's own start for a singular law: 150° (default_initial_error_deg), the default
+  // scenario's rate error, J, disturbance and program, 300 s.
+  const CrosscheckScenario sc = default_scenario();
+  BOOST_TEST(default_initial_error_deg(probe()) == 150.0);
   for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped}) {
-    const CrosscheckResult res = run_crosscheck_case(sc, {probe(), to_string(r), regime_gains(r)});
-    BOOST_TEST_MESSAGE("probe (99.1) on Simbody, " << res.regime << ": max |z_sim - z_exact| = "
-                                                  << res.max_mu_error << " over " << res.simulated_s << " s");
+    const CrosscheckCase c(probe(), to_string(r), regime_gains(r));
+    BOOST_TEST(c.initial_error_deg == 150.0);
+    const CrosscheckResult res = run_crosscheck_case(sc, c);
+    BOOST_TEST_MESSAGE("probe (99.1) on Simbody from " << res.initial_error_deg << " deg, " << res.regime
+                                                      << ": max |z_sim - z_exact| = " << res.max_mu_error
+                                                      << " over " << res.simulated_s << " s");
     BOOST_TEST(res.law == "law_99_1");
+    BOOST_TEST(res.initial_error_deg == 150.0);
+    BOOST_TEST(res.simulated_s == sc.duration);
     BOOST_TEST(res.max_mu_error <= sc.mu_tolerance);
+    // |z(0)| = |ν*_v(0)| = sin 75°, and the transient decays.
+    BOOST_TEST(std::abs(res.rows.front().mu.head<3>().norm() - std::sin(75 * M_PI / 180)) < 1e-12);
     BOOST_TEST(res.rows.back().mu.norm() < 1e-6 * res.rows.front().mu.norm());
   }
+  // Started within its margin of 180°, the case is refused before any simulation, naming nu0.
+  test::require_throw_naming(
+      [&] { run_crosscheck_case(sc, CrosscheckCase(probe(), "critical", regime_gains(Regime::critical), 179.99)); },
+      {"law law_99_1", "nu0"});
+}
+
+BOOST_AUTO_TEST_CASE(the_singular_probe_fails_safe_near_180) {
+  const Law law = probe();
+  BOOST_TEST(law.singular_at_180());
+  test::check_singular_law_refuses_near_180(law, ScalarGains(1.2, 0.8));
+  test::check_onboard_refuses_near_180(law, ScalarGains(1.2, 0.8));
+  // The continuous loop from 150° converges (z → 0, ν0 → +1).
+  const test::Convergence r = test::converge_from(law, ScalarGains(1.2, 0.8), 150.0, 60.0);
+  BOOST_TEST_MESSAGE("probe from 150 deg: nu0 " << r.initial_nu0 << " -> " << r.final_nu0 << ", |z| "
+                                                << r.initial_mu << " -> " << r.final_mu);
+  BOOST_TEST(r.final_mu < 1e-6 * r.initial_mu);
+  BOOST_TEST(std::abs(r.final_nu0 - 1.0) < 1e-9);
+  // The continuous loop does not carry it through 180°: refused at its start there.
+  test::require_throw_naming([&] { test::converge_from(law, ScalarGains(1.2, 0.8), 179.99, 1.0); },
+                             {"law law_99_1", "nu0"});
 }
 
 BOOST_AUTO_TEST_CASE(the_onboard_controller_runs_it) {

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <string>
 
+#include "runtime/flight/reference_form.hpp"
+#include "runtime/flight/require.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_frames.hpp"
 
@@ -159,19 +161,120 @@ BOOST_AUTO_TEST_CASE(regime_gains_are_the_stated_ones) {
   }
 }
 
+namespace {
+
+// A law entry of the catalogue's shape with matrix gains and a vector error variable (form (1.1)
+// for ν_v, (1.2) for ν*_v); only its shape is used, never its kernels.
+etalon::generated::LawEntry matrix_gain_entry(etalon::ErrorVariable variable) {
+  etalon::generated::LawEntry e = etalon::Law::catalogue().front().entry();
+  e.error_variable = variable;
+  e.reference_form = variable == etalon::ErrorVariable::nu_v ? "(1.1)" : "(1.2)";
+  e.gains = etalon::GainStructure::matrix;
+  e.gain_count = etalon::generated::MatrixGainInputs::size;
+  e.state_count = 0;
+  e.error_dimension = 3;
+  return e;
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
-  // Every law of the catalogue in the three regimes, each once.
+  // Every law of the catalogue, three cases each (the regimes, or matrix-a/b/c), each label once.
   BOOST_TEST(sc.cases.size() == 3 * etalon::Law::catalogue().size());
-  for (const etalon::Law& law : etalon::Law::catalogue())
-    BOOST_TEST(std::count_if(sc.cases.begin(), sc.cases.end(),
-                             [&](const etalon::CrosscheckCase& c) { return c.law == law; }) == 3);
+  for (const etalon::Law& law : etalon::Law::catalogue()) {
+    BOOST_TEST_CONTEXT(law.id()) {
+      std::vector<std::string> labels;
+      for (const etalon::CrosscheckCase& c : sc.cases)
+        if (c.law == law) {
+          labels.push_back(c.regime);
+          BOOST_TEST((c.gains.structure() == law.gain_structure()));
+          // 150° for a law singular at 180°, 170° for a regular one.
+          BOOST_TEST(c.initial_error_deg == (law.singular_at_180() ? 150.0 : 170.0));
+          BOOST_TEST(c.initial_error_deg == etalon::default_initial_error_deg(law));
+          if (law.gain_structure() == etalon::GainStructure::matrix)
+            BOOST_TEST(etalon::reference_form_max_real_part(law, c.gains) < -0.1);
+        }
+      std::sort(labels.begin(), labels.end());
+      const std::vector<std::string> expected =
+          law.gain_structure() == etalon::GainStructure::matrix
+              ? std::vector<std::string>{"matrix-a", "matrix-b", "matrix-c"}
+              : std::vector<std::string>{"critical", "overdamped", "underdamped"};
+      BOOST_TEST(labels == expected, boost::test_tools::per_element());
+    }
+  }
   BOOST_TEST(sc.duration >= 300.0);
   BOOST_TEST(sc.accuracy <= 1e-10);
   BOOST_TEST(sc.mu_tolerance == 1e-7);
-  BOOST_TEST(sc.initial_error_deg == 170.0);
   BOOST_TEST(sc.initial_rate_error.norm() > 0);
   BOOST_TEST(std::abs(sc.inertia(0, 1)) + std::abs(sc.inertia(0, 2)) + std::abs(sc.inertia(1, 2)) > 0);
+}
+
+BOOST_AUTO_TEST_CASE(matrix_case_gains_are_unequal_skew_and_stable_in_both_forms) {
+  // What the comment on matrix_case_gains claims: unequal diagonals, non-zero skew parts, largest
+  // real part of the 6×6 system's eigenvalues below −0.1 for (1.1) and for (1.2).
+  const etalon::generated::LawEntry inertial = matrix_gain_entry(etalon::ErrorVariable::nu_v);
+  const etalon::generated::LawEntry body = matrix_gain_entry(etalon::ErrorVariable::nu_star_v);
+  for (int i = 0; i < 3; ++i) {
+    const etalon::LawGains g = etalon::matrix_case_gains(i);
+    const auto m = etalon::generated::MatrixGainInputs::from(g.packed());
+    BOOST_TEST(m.p0[0] != m.p0[1]);
+    BOOST_TEST(m.p0[1] != m.p0[2]);
+    BOOST_TEST(m.q0[0] != m.q0[1]);
+    BOOST_TEST(m.q0[1] != m.q0[2]);
+    for (int k = 0; k < 3; ++k) {
+      BOOST_TEST(m.p_v[k] != 0.0);
+      BOOST_TEST(m.q_v[k] != 0.0);
+    }
+    for (const etalon::generated::LawEntry* e : {&inertial, &body}) {
+      const double re = etalon::reference_form_max_real_part(etalon::Law(*e), g);
+      BOOST_TEST_MESSAGE("matrix case " << i << ", form " << e->reference_form << ": max Re = " << re);
+      BOOST_TEST(re < -0.1);
+    }
+  }
+  BOOST_CHECK_THROW(etalon::matrix_case_gains(3), std::invalid_argument);
+  BOOST_CHECK_THROW(etalon::matrix_case_gains(-1), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(cases_of_selects_a_laws_cases_by_id_or_equations) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  BOOST_TEST(etalon::cases_of(sc, {}).size() == sc.cases.size());
+  for (const etalon::Law& law : etalon::Law::catalogue()) {
+    for (const std::string key : {std::string(law.id()), std::string(law.equations())}) {
+      const std::vector<etalon::CrosscheckCase> cases = etalon::cases_of(sc, {key});
+      BOOST_TEST(cases.size() == 3u, key);
+      for (const etalon::CrosscheckCase& c : cases) BOOST_TEST((c.law == law));
+    }
+  }
+  // Two laws (the same one twice counts once).
+  const etalon::Law first = etalon::Law::catalogue().front(), last = etalon::Law::catalogue().back();
+  const auto two = etalon::cases_of(sc, {last.id(), first.equations(), first.id()});
+  BOOST_TEST(two.size() == (first == last ? 3u : 6u));
+  try {
+    etalon::cases_of(sc, {first.id(), "(9.9)"});
+    BOOST_ERROR("expected std::invalid_argument for an unknown law");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(std::string(e.what()).find("unknown law '(9.9)'") != std::string::npos, e.what());
+  }
+  etalon::CrosscheckScenario without = sc;
+  without.cases.clear();
+  BOOST_CHECK_THROW(etalon::cases_of(without, {first.id()}), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(bad_initial_errors_are_named) {
+  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  for (double bad : {-1.0, 360.5, std::nan(""), HUGE_VAL}) {
+    etalon::CrosscheckCase c = sc.cases.front();
+    c.initial_error_deg = bad;
+    try {
+      etalon::run_crosscheck_case(sc, c);
+      BOOST_ERROR("expected std::invalid_argument for initial_error_deg " << bad);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      BOOST_TEST(what.find("initial_error_deg") != std::string::npos, what);
+      BOOST_TEST(what.find(etalon::format_number(bad)) != std::string::npos, what);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(mismatched_regime_is_rejected) {
@@ -184,7 +287,8 @@ BOOST_AUTO_TEST_CASE(mismatched_regime_is_rejected) {
 namespace {
 
 void check_result(const etalon::CrosscheckScenario& sc, const etalon::CrosscheckResult& r,
-                  const etalon::Law& law) {
+                  const etalon::CrosscheckCase& c) {
+  const etalon::Law& law = c.law;
   BOOST_TEST_MESSAGE(r.equations << " " << r.regime << " (" << r.integrator
                                  << "): max |mu_sim - mu_exact| = " << r.max_mu_error
                                  << " at t = " << r.max_mu_error_time << ", " << r.steps
@@ -202,9 +306,10 @@ void check_result(const etalon::CrosscheckScenario& sc, const etalon::Crosscheck
   // The transient decays.
   BOOST_TEST(last.mu.norm() < 1e-6 * first.mu.norm());
   BOOST_TEST(first.u.norm() > 0.1);  // a real torque was applied
-  const double half_angle = 0.5 * sc.initial_error_deg * M_PI / 180.0;
+  BOOST_TEST(r.initial_error_deg == c.initial_error_deg);
+  const double half_angle = 0.5 * c.initial_error_deg * M_PI / 180.0;
   if (law.state_count() == 2) {
-    // The start is the 170° error with s = 1, ω0 = 0: μ0(0) = cos 85° − 1 ...
+    // The start is the case's error φ with s = 1, ω0 = 0: μ0(0) = cos(φ/2) − 1 ...
     BOOST_TEST(first.s == 1.0);
     BOOST_TEST(first.om0 == 0.0);
     BOOST_TEST(std::abs(first.mu[0] - (std::cos(half_angle) - 1.0)) < 1e-12);
@@ -215,7 +320,7 @@ void check_result(const etalon::CrosscheckScenario& sc, const etalon::Crosscheck
     BOOST_TEST(std::abs(last.s - 1.0) < 1e-6);
   } else if (law.error_dimension() == 3 && law.error_variable() != etalon::ErrorVariable::theta_x &&
              law.error_variable() != etalon::ErrorVariable::theta_xi) {
-    // y or z = ν_v: |ν_v(0)| = sin 85°.
+    // y or z = ν_v: |ν_v(0)| = sin(φ/2).
     BOOST_TEST(std::abs(first.mu.head<3>().norm() - std::sin(half_angle)) < 1e-12);
   }
 }
@@ -232,24 +337,27 @@ BOOST_AUTO_TEST_CASE(generated_laws_on_simbody_follow_the_exact_transient) {
     BOOST_TEST(results[i].law == sc.cases[i].law.id());
     BOOST_TEST(results[i].regime == sc.cases[i].regime);
     BOOST_TEST_CONTEXT(results[i].law << " " << results[i].regime) {
-      check_result(sc, results[i], sc.cases[i].law);
+      check_result(sc, results[i], sc.cases[i]);
     }
   }
 }
 
 // Simbody's other error-controlled integrators reach the same bound (shorter runs).
 BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
-  using etalon::Regime;
   for (etalon::SimbodyIntegrator integ :
        {etalon::SimbodyIntegrator::runge_kutta_feldberg, etalon::SimbodyIntegrator::cpodes}) {
     etalon::CrosscheckScenario sc = etalon::default_scenario();
     sc.integrator = integ;
     sc.duration = 100.0;
-    sc.cases.clear();   // every law, regimes alternating
+    // Every law once, its default cases alternating (the second, the third, the second, ...:
+    // critical, overdamped for scalar gains).
+    std::vector<etalon::CrosscheckCase> picked;
     for (const etalon::Law& law : etalon::Law::catalogue()) {
-      const Regime r = sc.cases.size() % 2 ? Regime::overdamped : Regime::critical;
-      sc.cases.push_back({law, etalon::to_string(r), etalon::regime_gains(r)});
+      const std::vector<etalon::CrosscheckCase> own = etalon::cases_of(sc, {law.id()});
+      BOOST_TEST_REQUIRE(own.size() == 3u);
+      picked.push_back(own[1 + picked.size() % 2]);
     }
+    sc.cases = picked;
     for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
       BOOST_TEST_CONTEXT(r.integrator << " " << r.equations << " " << r.regime) {
         BOOST_TEST(r.integrator == etalon::to_string(integ));
@@ -264,15 +372,15 @@ BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
 // Negative control: a torque Simbody applies but the law is not told breaks the exact transient
 // by far more than the bound, so the bound is not met by accident.
 BOOST_AUTO_TEST_CASE(an_uncompensated_torque_is_detected) {
-  using etalon::Regime;
   etalon::CrosscheckScenario sc = etalon::default_scenario();
   sc.duration = 60.0;
   sc.unmodelled_disturbance = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
     return Eigen::Vector3d(1e-3, -1e-3, 5e-4);
   };
-  sc.cases.clear();
-  for (const etalon::Law& law : etalon::Law::catalogue())
-    sc.cases.push_back({law, "underdamped", etalon::regime_gains(Regime::underdamped)});
+  // Every law once, its first default case (underdamped for scalar gains).
+  std::vector<etalon::CrosscheckCase> picked;
+  for (const etalon::Law& law : etalon::Law::catalogue()) picked.push_back(etalon::cases_of(sc, {law.id()}).front());
+  sc.cases = picked;
   BOOST_TEST_REQUIRE(!sc.cases.empty());
   for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {
     BOOST_TEST_MESSAGE(r.equations << " with 1e-3 N m uncompensated: max error " << r.max_mu_error);
@@ -288,7 +396,7 @@ BOOST_AUTO_TEST_CASE(simbody_realizes_the_laws_acceleration_and_controller_rates
   for (const etalon::Law& law : etalon::Law::catalogue()) {
     etalon::ClosedLoopConfig cfg;
     cfg.law = law;
-    cfg.gains = etalon::regime_gains(etalon::Regime::underdamped);
+    cfg.gains = etalon::cases_of(sc, {law.id()}).front().gains;  // the law's own structure
     cfg.inertia = sc.inertia;
     cfg.program = std::make_shared<etalon::ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
     cfg.disturbance = sc.disturbance;

@@ -2,12 +2,15 @@
 
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace etalon {
 
@@ -24,6 +27,25 @@ ScalarGains regime_gains(Regime regime) {
     case Regime::overdamped: return ScalarGains(1.0, 0.16);
   }
   throw std::invalid_argument("unknown regime " + std::to_string(static_cast<int>(regime)));
+}
+
+double default_initial_error_deg(const Law& law) { return law.singular_at_180() ? 150.0 : 170.0; }
+
+CrosscheckCase::CrosscheckCase(const Law& law_, std::string regime_, const LawGains& gains_)
+    : CrosscheckCase(law_, std::move(regime_), gains_, default_initial_error_deg(law_)) {}
+
+CrosscheckCase::CrosscheckCase(const Law& law_, std::string regime_, const LawGains& gains_,
+                               double initial_error_deg_)
+    : law(law_), regime(std::move(regime_)), gains(gains_), initial_error_deg(initial_error_deg_) {}
+
+LawGains matrix_case_gains(int index) {
+  switch (index) {
+    case 0: return LawGains::matrix({1.0, 1.2, 0.9}, {0.05, -0.03, 0.04}, {0.5, 0.3, 0.4}, {0.02, 0.03, -0.02});
+    case 1: return LawGains::matrix({1.4, 1.6, 1.2}, {-0.04, 0.06, 0.03}, {0.45, 0.6, 0.35}, {0.03, -0.02, 0.04});
+    case 2: return LawGains::matrix({2.0, 1.8, 2.2}, {0.03, 0.05, -0.04}, {0.5, 0.45, 0.55}, {-0.02, 0.02, 0.03});
+    default: break;
+  }
+  throw std::invalid_argument("matrix case index must be 0, 1 or 2, got " + std::to_string(index));
 }
 
 CrosscheckScenario default_scenario() {
@@ -46,19 +68,44 @@ CrosscheckScenario default_scenario() {
                   0.0, -0.04, 0.01,
                   0.01, 0.0, -0.03;
   sc.error_axis = Eigen::Vector3d(1.0, 2.0, -1.0).normalized();
-  sc.initial_error_deg = 170.0;
   sc.initial_rate_error = Eigen::Vector3d(0.05, -0.04, 0.03);
   sc.duration = 300.0;
   sc.output_interval = 1.0;
   sc.accuracy = 1e-11;
   for (const Law& law : Law::catalogue()) {
-    if (law.gain_structure() != GainStructure::scalar)
-      throw std::logic_error(std::string("crosscheck: no default gains of ") +
-                             to_string(law.gain_structure()) + " structure for law " + law.id());
-    for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped})
-      sc.cases.push_back({law, to_string(r), regime_gains(r)});
+    switch (law.gain_structure()) {
+      case GainStructure::scalar:
+        for (Regime r : {Regime::underdamped, Regime::critical, Regime::overdamped})
+          sc.cases.emplace_back(law, to_string(r), regime_gains(r));
+        break;
+      case GainStructure::matrix:
+        for (int i = 0; i < 3; ++i)
+          sc.cases.emplace_back(law, std::string("matrix-") + static_cast<char>('a' + i),
+                                matrix_case_gains(i));
+        break;
+      case GainStructure::quaternion:
+        throw std::logic_error(std::string("crosscheck: no default cases with quaternion gains yet, for law ") +
+                               law.id() + " " + law.equations());
+    }
   }
   return sc;
+}
+
+std::vector<CrosscheckCase> cases_of(const CrosscheckScenario& sc, const std::vector<std::string>& laws) {
+  if (laws.empty()) return sc.cases;
+  std::vector<Law> wanted;
+  for (const std::string& key : laws) {
+    const Law law = Law::find(key);
+    if (std::none_of(sc.cases.begin(), sc.cases.end(), [&](const CrosscheckCase& c) { return c.law == law; }))
+      throw std::invalid_argument(std::string("crosscheck: law ") + law.id() + " ('" + key +
+                                  "') has no case in the scenario");
+    wanted.push_back(law);
+  }
+  std::vector<CrosscheckCase> out;
+  for (const CrosscheckCase& c : sc.cases)
+    if (std::any_of(wanted.begin(), wanted.end(), [&](const Law& l) { return l == c.law; }))
+      out.push_back(c);
+  return out;
 }
 
 CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const CrosscheckCase& c) {
@@ -69,10 +116,14 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
                                 to_string(c.gains.scalar().regime()));
   if (!sc.error_axis.allFinite() || sc.error_axis.norm() == 0)
     throw std::invalid_argument("crosscheck: error_axis must be finite and non-zero");
+  if (!(std::isfinite(c.initial_error_deg) && c.initial_error_deg >= 0 && c.initial_error_deg <= 360))
+    throw std::invalid_argument(std::string("crosscheck case ") + c.law.id() + " " + c.regime +
+                                ": initial_error_deg must be finite and in [0, 360], got " +
+                                format_number(c.initial_error_deg));
 
   auto program = std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
   const ProgramSample program0 = program->at(0.0);
-  const double phi = sc.initial_error_deg * kPi / 180.0;
+  const double phi = c.initial_error_deg * kPi / 180.0;
   const Eigen::Quaterniond nu_star0 =
       make_quaternion(std::cos(phi / 2), std::sin(phi / 2) * sc.error_axis.normalized());
 
@@ -103,6 +154,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   res.equations = c.law.equations();
   res.reference_form = c.law.reference_form();
   res.regime = c.regime;
+  res.initial_error_deg = c.initial_error_deg;
   res.integrator = to_string(sc.integrator);
   res.gain_structure = to_string(c.gains.structure());
   res.gain_values.assign(c.gains.packed(), c.gains.packed() + c.gains.size());

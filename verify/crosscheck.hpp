@@ -19,11 +19,33 @@
 
 namespace etalon {
 
+// The initial error a law's cases start from by default: 150° for a law singular at φ = 180°
+// (Law::singular_at_180: it divides by ν0, and its loop is linear only while ν0 keeps its sign),
+// 170° for a regular one.
+double default_initial_error_deg(const Law& law);
+
 struct CrosscheckCase {
+  // initial_error_deg = default_initial_error_deg(law).
+  CrosscheckCase(const Law& law, std::string regime, const LawGains& gains);
+  CrosscheckCase(const Law& law, std::string regime, const LawGains& gains, double initial_error_deg);
+
   Law law;
-  std::string regime;  // scalar gains: to_string(gains.regime()), checked; else a label
+  std::string regime;  // scalar gains: to_string(gains.regime()), checked; else a label ("matrix-a")
   LawGains gains;
+  // φ of the initial error λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2)), degrees, finite and in [0, 360]
+  // (checked by run_crosscheck_case).
+  double initial_error_deg;
 };
+
+// Matrix gains of the three matrix cases "matrix-a", "matrix-b", "matrix-c" (index 0, 1, 2):
+// unequal diagonals and non-zero skew parts, stable for both (1.1) and (1.2) (the two forms'
+// 6×6 systems have one spectrum: det(s²E + s(P0 ± K(p_v)) + Q0 ± K(q_v)) is the same polynomial,
+// the − one being the transpose). a: P0 = diag(1, 1.2, 0.9), Q0 = diag(0.5, 0.3, 0.4), mostly
+// underdamped; b: P0 = diag(1.4, 1.6, 1.2), Q0 = diag(0.45, 0.6, 0.35); c: P0 = diag(2, 1.8, 2.2),
+// Q0 = diag(0.5, 0.45, 0.55), overdamped; skew parts |p_v|, |q_v| ≤ 0.08. The largest real parts of
+// the eigenvalues are −0.36, −0.44, −0.29 (< −0.1, checked in tests/test_verify_simbody.cpp), so
+// 300 s decay by e^{-87} or more. std::invalid_argument for another index.
+LawGains matrix_case_gains(int index);
 
 // Stated gains of the three regimes: p0 = 1 and q0 = 0.5 (underdamped, ζ = 0.71, roots −0.5 ± 0.5i),
 // 0.25 (critical, double root −0.5), 0.16 (overdamped, roots −0.2 and −0.8).
@@ -39,9 +61,9 @@ struct CrosscheckScenario {
   // Applied by Simbody only; the law is not told (negative control). Empty by default.
   ExternalTorque unmodelled_disturbance;
   // Initial state: λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2)), i.e. ν*(0) a rotation by φ about e
-  // (program/body axes); ω_X(0) = ω_Z°(0) + initial_rate_error; s(0) = 1, ω0(0) = 0.
+  // (program/body axes), φ the case's initial_error_deg; ω_X(0) = ω_Z°(0) + initial_rate_error;
+  // s(0) = 1, ω0(0) = 0.
   Eigen::Vector3d error_axis;
-  double initial_error_deg = 170.0;
   Eigen::Vector3d initial_rate_error;
   double duration = 300.0;         // simulated seconds
   double output_interval = 1.0;    // rows every output_interval seconds
@@ -51,11 +73,18 @@ struct CrosscheckScenario {
   std::vector<CrosscheckCase> cases;
 };
 
-// Every law of the catalogue × the three regimes (regime_gains) for scalar gains (a law with
-// gains of another structure has no default case yet: std::logic_error naming it), 170° initial
-// error, non-zero rate error,
-// 300 s, accuracy 1e-11, non-diagonal J, coning program, disturbance with all four parts.
+// Every law of the catalogue with three cases each: scalar gains, the three regimes (regime_gains);
+// matrix gains, matrix_case_gains(0, 1, 2) labelled "matrix-a", "matrix-b", "matrix-c"; quaternion
+// gains have no default cases yet (std::logic_error naming the law). Each case from the law's
+// default_initial_error_deg (150° singular, 170° regular), non-zero rate error, 300 s, accuracy
+// 1e-11, non-diagonal J, coning program, disturbance with all four parts.
 CrosscheckScenario default_scenario();
+
+// The cases of `scenario` whose law is one of `laws` (by id or equations, Law::find: an unknown
+// one is std::invalid_argument naming it), in scenario order; every case when `laws` is empty.
+// std::invalid_argument naming a law of the catalogue that has no case in the scenario.
+std::vector<CrosscheckCase> cases_of(const CrosscheckScenario& scenario,
+                                     const std::vector<std::string>& laws);
 
 struct CrosscheckRow {
   double t;
@@ -71,7 +100,8 @@ struct CrosscheckResult {
   std::string law;        // the law's id, e.g. "law_5_7_5_12"
   std::string equations;  // e.g. "(5.7)-(5.12)"
   std::string reference_form;  // e.g. "(1.4)"
-  std::string regime;     // "underdamped", "critical", "overdamped"
+  std::string regime;     // "underdamped", "critical", "overdamped"; "matrix-a" ...
+  double initial_error_deg = 0;  // the case's initial error φ, degrees
   std::string integrator; // Simbody integrator name
   std::string gain_structure;      // "scalar", "matrix", "quaternion"
   std::vector<double> gain_values; // packed in the generated struct's order (scalar: p0, q0)
@@ -88,7 +118,9 @@ struct CrosscheckResult {
 };
 
 // One result per scenario case, in order. Throws std::invalid_argument for an inconsistent case
-// (scalar gains whose regime is not the case's) or scenario; does not throw when the tolerance is missed (see passed()).
+// (scalar gains whose regime is not the case's, an initial error not finite or outside [0, 360],
+// matrix gains that are not stable) or scenario, and Law::error's refusal of a singular law's start
+// within its margin of φ = 180°; does not throw when the tolerance is missed (see passed()).
 std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario);
 CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const CrosscheckCase& c);
 
