@@ -48,7 +48,9 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     const auto start = std::chrono::steady_clock::now();
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
     bool agrees = true;
-    for (const auto& e : symbolic::compare_with_derivation(*l)) agrees = agrees && e.agrees;
+    // The law's own steps against the derivation; its other prints are errata findings.
+    for (const auto& e : symbolic::compare_with_derivation(*l))
+      if (!e.other_print) agrees = agrees && e.agrees;
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && agrees;   // proved() includes (L1)
@@ -92,7 +94,8 @@ int run_errata(const std::string& json_path) {
                   e.quantity.c_str(), e.equation.c_str(), verdict.c_str());
       entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},
                          {"printed_equation", e.equation}, {"agrees", e.agrees},
-                         {"status", e.status}, {"difference", e.difference}});
+                         {"status", e.status}, {"other_print", e.other_print},
+                         {"difference", e.difference}});
     }
   // Sec. 3 identities the transient formulas rest on, checked by expansion.
   json identities = json::array();

@@ -3,12 +3,52 @@
 #pragma once
 
 #include "generated/law_interface.hpp"
+#include "generated/law_2_1_2_5.hpp"
+#include "generated/law_2_2_2_6.hpp"
+#include "generated/law_2_3_2_5.hpp"
+#include "generated/law_2_4_2_6.hpp"
+#include "generated/law_2_11.hpp"
+#include "generated/law_2_12.hpp"
+#include "generated/law_2_13.hpp"
+#include "generated/law_2_14.hpp"
 #include "generated/law_5_1_5_6.hpp"
 #include "generated/law_5_7_5_12.hpp"
 
 namespace etalon::generated {
 
 inline constexpr LawEntry catalogue[] = {
+    {"law_2_1_2_5", "(2.1)+(2.5)",
+     "vector-part law, matrix gains, delta variant (singular at 180 deg)",
+     "(1.1)", ErrorVariable::nu_v, GainStructure::matrix, 12, 0, 3,
+     &law_2_1_2_5_packed, &law_2_1_2_5_error_packed, law_2_1_2_5_operations, law_2_1_2_5_error_operations},
+    {"law_2_2_2_6", "(2.2)+(2.6)",
+     "vector-part law, matrix gains, Delta variant (singular at 180 deg)",
+     "(1.2)", ErrorVariable::nu_star_v, GainStructure::matrix, 12, 0, 3,
+     &law_2_2_2_6_packed, &law_2_2_2_6_error_packed, law_2_2_2_6_operations, law_2_2_2_6_error_operations},
+    {"law_2_3_2_5", "(2.3)+(2.5)",
+     "Gibbs-vector law, matrix gains, delta variant (singular at 180 deg)",
+     "(1.1)", ErrorVariable::theta_xi, GainStructure::matrix, 12, 0, 3,
+     &law_2_3_2_5_packed, &law_2_3_2_5_error_packed, law_2_3_2_5_operations, law_2_3_2_5_error_operations},
+    {"law_2_4_2_6", "(2.4)+(2.6)",
+     "Gibbs-vector law, matrix gains, Delta variant (singular at 180 deg)",
+     "(1.2)", ErrorVariable::theta_x, GainStructure::matrix, 12, 0, 3,
+     &law_2_4_2_6_packed, &law_2_4_2_6_error_packed, law_2_4_2_6_operations, law_2_4_2_6_error_operations},
+    {"law_2_11", "(2.11)",
+     "vector-part law, scalar gains, delta variant (singular at 180 deg)",
+     "(1.1)", ErrorVariable::nu_v, GainStructure::scalar, 2, 0, 3,
+     &law_2_11_packed, &law_2_11_error_packed, law_2_11_operations, law_2_11_error_operations},
+    {"law_2_12", "(2.12)",
+     "vector-part law, scalar gains, Delta variant (singular at 180 deg)",
+     "(1.2)", ErrorVariable::nu_star_v, GainStructure::scalar, 2, 0, 3,
+     &law_2_12_packed, &law_2_12_error_packed, law_2_12_operations, law_2_12_error_operations},
+    {"law_2_13", "(2.13)",
+     "Gibbs-vector law, scalar gains, delta variant (singular at 180 deg)",
+     "(1.1)", ErrorVariable::theta_xi, GainStructure::scalar, 2, 0, 3,
+     &law_2_13_packed, &law_2_13_error_packed, law_2_13_operations, law_2_13_error_operations},
+    {"law_2_14", "(2.14)",
+     "Gibbs-vector law, scalar gains, Delta variant (singular at 180 deg)",
+     "(1.2)", ErrorVariable::theta_x, GainStructure::scalar, 2, 0, 3,
+     &law_2_14_packed, &law_2_14_error_packed, law_2_14_operations, law_2_14_error_operations},
     {"law_5_1_5_6", "(5.1)-(5.6)",
      "regular quaternion algorithm, scalar gains, delta variant (error in inertial axes)",
      "(1.3)", ErrorVariable::N, GainStructure::scalar, 2, 2, 4,

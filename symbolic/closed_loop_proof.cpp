@@ -96,6 +96,18 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
     for (int i = 0; i < 3; ++i)
       if (!vanishes_on(prog.flatten(out.rate_error[i]) - rate[i], spheres))
         algebraic = false, rep.nonzero_components.push_back("rate_error step " + std::to_string(i));
+    if (out.nu || out.rate_error_xi) {
+      if (!inertial_error(form.error_variable()))
+        throw std::logic_error(law.id() + ": inertial-axes error steps in a Delta law");
+      const Quat nu_xi = b.lambda * conj(b.lambda_p);
+      const Vec3 rate_xi = (b.lambda * Quat::from_vector(b.omega_x - b.omega_z) * conj(b.lambda)).v;
+      for (int i = 0; out.nu && i < 4; ++i)
+        if (!vanishes_on(prog.flatten((*out.nu)[i]) - nu_xi[i], spheres))
+          algebraic = false, rep.nonzero_components.push_back("nu step " + std::to_string(i));
+      for (int i = 0; out.rate_error_xi && i < 3; ++i)
+        if (!vanishes_on(prog.flatten((*out.rate_error_xi)[i]) - rate_xi[i], spheres))
+          algebraic = false, rep.nonzero_components.push_back("rate_error_xi step " + std::to_string(i));
+    }
     GiNaC::lst stab{out.stabilizing[0], out.stabilizing[1], out.stabilizing[2]};
     const Vec3 share = form.program_acceleration(b);
     for (int i = 0; i < 3; ++i)
@@ -104,7 +116,26 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
                                                             std::to_string(i));
   }
   const LawInErrorCoordinates law_e = in_error_coordinates(out, prog, ec);
-  const VectorField field_e = ec.field(ec.control(law_e.stabilizing), law_e.state_rates);
+  Vec3 control;
+  if (out.control) {
+    // The stabilizing acceleration is (2.5)/(2.6) of the named control, in body coordinates with
+    // the control kept as its step symbols; then the loop closes on that control.
+    GiNaC::lst keep;
+    for (int i = 0; i < 3; ++i) keep.append((*out.control)[i]);
+    const Vec3& u = *out.control;
+    const Vec3& rate = out.rate_error;
+    const Vec3 linked = inertial_error(form.error_variable())
+                            ? rotate_by_conjugate(b.lambda, u) - cross(b.omega_x, rate)   // (2.5)
+                            : u + cross(b.omega_x, rate);                                   // (2.6)
+    for (int i = 0; i < 3; ++i)
+      if (!vanishes_on(prog.flatten_except(out.stabilizing[i] - linked[i], keep), spheres))
+        algebraic = false, rep.nonzero_components.push_back("stabilizing - (2.5)/(2.6) of the control " +
+                                                            std::to_string(i));
+    for (int i = 0; i < 3; ++i) control[i] = in_error_coordinates(u[i], out, prog, ec);
+  } else {
+    control = ec.control(law_e.stabilizing);
+  }
+  const VectorField field_e = ec.field(control, law_e.state_rates);
   const std::vector<ex> xe = form.homogeneous_variable(ec.n(), b.s);
   std::vector<ex> xe_dot, xe_ddot;
   for (const ex& xi : xe) xe_dot.push_back(time_derivative(xi, field_e));

@@ -29,6 +29,7 @@ class Printer {
  public:
   explicit Printer(std::map<std::string, std::string> names) : names_(std::move(names)) {}
   int operations = 0;
+  void add_name(const std::string& symbol, const std::string& c_name) { names_[symbol] = c_name; }
 
   std::string print(const ex& e) {
     if (is_a<GiNaC::add>(e)) return print_add(e);
@@ -52,19 +53,37 @@ class Printer {
     return s;
   }
 
-  std::string atom(const ex& e) {
+  public:
+  // A sum inside a product has no sign of its own: GiNaC may hold x·(a − b) as −x·(b − a)
+  // depending on its internal term order. The canonical choice: the sum whose first term, in
+  // printed order, is positive; `flip` says whether that is the negated one.
+  bool needs_flip(const ex& sum) {
+    Printer scratch(names_);
+    std::string first;
+    bool first_negative = false;
+    for (const auto& t : sum) {
+      bool negative = false;
+      const std::string s = scratch.print_term(t, negative);
+      if (first.empty() || s < first) first = s, first_negative = negative;
+    }
+    return first_negative;
+  }
+  private:
+
+  std::string atom(const ex& e, bool flip = false) {
     if (is_a<GiNaC::symbol>(e)) {
       const auto it = names_.find(ex_to<GiNaC::symbol>(e).get_name());
       if (it == names_.end()) throw std::logic_error("codegen: unknown symbol " + ex_to<GiNaC::symbol>(e).get_name());
       return it->second;
     }
     if (is_a<GiNaC::numeric>(e)) return number(ex_to<GiNaC::numeric>(e));
+    if (is_a<GiNaC::add>(e)) return "(" + print_add(e, flip) + ")";
     return "(" + print(e) + ")";
   }
 
-  // b^n for integer n ≥ 1, as a product.
-  std::string power(const ex& base, int n) {
-    const std::string b = atom(base);
+  // b^n for integer n ≥ 1, as a product; a sum base in its canonical sign (`flip`).
+  std::string power(const ex& base, int n, bool flip = false) {
+    const std::string b = atom(base, flip);
     std::string s = b;
     for (int i = 1; i < n; ++i) s += "*" + b;
     operations += n - 1;
@@ -92,9 +111,15 @@ class Printer {
       if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
           ex_to<GiNaC::numeric>(f.op(1)).is_integer()) {
         const int n = ex_to<GiNaC::numeric>(f.op(1)).to_int();
-        (n > 0 ? num : den).push_back(power(f.op(0), std::abs(n)));
+        const bool flip = is_a<GiNaC::add>(f.op(0)) && needs_flip(f.op(0));
+        if (flip && n % 2 != 0) negative = !negative;
+        (n > 0 ? num : den).push_back(power(f.op(0), std::abs(n), flip));
       } else if (is_a<GiNaC::power>(f)) {
         throw std::logic_error("codegen: non-integer power");
+      } else if (is_a<GiNaC::add>(f)) {
+        const bool flip = needs_flip(f);
+        if (flip) negative = !negative;
+        num.push_back(atom(f, flip));
       } else {
         num.push_back(atom(f));
       }
@@ -114,12 +139,12 @@ class Printer {
     return s;
   }
 
-  std::string print_add(const ex& e) {
+  std::string print_add(const ex& e, bool flip = false) {
     std::vector<std::string> pos, neg;
     for (const auto& t : e) {
       bool negative = false;
       const std::string s = print_term(t, negative);
-      (negative ? neg : pos).push_back(s);
+      (negative != flip ? neg : pos).push_back(s);
     }
     std::sort(pos.begin(), pos.end());
     std::sort(neg.begin(), neg.end());
@@ -131,12 +156,18 @@ class Printer {
   }
 };
 
+// A sum and its negation are one candidate, kept in the printer's canonical sign (so the choice
+// does not depend on which sign GiNaC's term order gave each occurrence).
+ex canonical_sign(const ex& e, Printer& canon) {
+  return is_a<GiNaC::add>(e) && canon.needs_flip(e) ? ex(-e) : e;
+}
+
 // Subexpressions worth a temporary: sums, products and powers other than a bare negation.
-void count_subexpressions(const ex& e, std::map<ex, int, GiNaC::ex_is_less>& counts) {
+void count_subexpressions(const ex& e, std::map<ex, int, GiNaC::ex_is_less>& counts, Printer& canon) {
   if (is_a<GiNaC::symbol>(e) || is_a<GiNaC::numeric>(e)) return;
   const bool negation = is_a<GiNaC::mul>(e) && e.nops() == 2 && e.op(1).is_equal(-1);
-  if (!negation) ++counts[e];
-  for (const auto& c : e) count_subexpressions(c, counts);
+  if (!negation) ++counts[canonical_sign(e, canon)];
+  for (const auto& c : e) count_subexpressions(c, counts, canon);
 }
 
 // Hoists subexpressions that occur more than once (within or across steps) into temporaries.
@@ -145,7 +176,7 @@ std::vector<Assignment> eliminate_common_subexpressions(std::vector<Assignment> 
                                                         Printer& canon) {
   for (int k = 0;; ++k) {
     std::map<ex, int, GiNaC::ex_is_less> counts;
-    for (const auto& a : code) count_subexpressions(a.rhs, counts);
+    for (const auto& a : code) count_subexpressions(a.rhs, counts, canon);
     // Deterministic choice: the largest repeated subexpression, ties by canonical text.
     std::string best_text;
     ex best;
@@ -163,10 +194,13 @@ std::vector<Assignment> eliminate_common_subexpressions(std::vector<Assignment> 
     const std::string name = "_cse" + std::to_string(k);   // renamed in reading order below
     GiNaC::symbol t(name);
     names[name] = name;
+    canon.add_name(name, name);
     std::vector<Assignment> next;
     bool placed = false;
     for (auto& a : code) {
-      const ex replaced = a.rhs.subs(best == t, GiNaC::subs_options::no_pattern);
+      GiNaC::exmap both{{best, t}};
+      if (is_a<GiNaC::add>(best)) both[ex(-best)] = -t;   // the other sign of the same sum
+      const ex replaced = a.rhs.subs(both, GiNaC::subs_options::no_pattern);
       if (!placed && !replaced.is_equal(a.rhs)) {
         next.push_back({t, best, a.comment});
         placed = true;

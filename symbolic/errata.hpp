@@ -15,6 +15,7 @@ struct ErrataEntry {
   std::string equation;     // the printed equation the quantity comes from, e.g. "(5.11)"
   bool agrees = false;
   std::string status;       // "agrees", "differs" or "not self-contained"
+  bool other_print = false; // from Law::prints: a finding about the paper, not about the law's steps
   std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees);
                             // for a print that is not self-contained, the symbols it lacks
 };

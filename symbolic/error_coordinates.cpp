@@ -2,6 +2,8 @@
 
 #include "symbolic/unit_sphere.hpp"
 
+#include <optional>
+
 namespace etalon::symbolic {
 using GiNaC::symbol;
 
@@ -44,7 +46,9 @@ ErrorCoordinates::ErrorCoordinates(const ControlledBody& b)
 }
 
 Quat ErrorCoordinates::nu_star() const {
-  return inertial_ ? conj(b_->lambda) * n_ * b_->lambda : n_;
+  // δ: ν* = λ̄∘n∘λ, written as n0 + λ̄∘n_v∘λ (equal where ‖λ‖ = 1, and the scalar part stays n0
+  // rather than n0‖λ‖², which would put ‖λ‖ into every denominator of a law that divides by ν0).
+  return inertial_ ? Quat{n_.w, rotate_by_conjugate(b_->lambda, n_.v)} : n_;
 }
 
 Vec3 ErrorCoordinates::rate_error_x() const {
@@ -85,9 +89,57 @@ Vec3 ErrorCoordinates::control(const Vec3& stab) const {
   return stab - cross(w, d_);
 }
 
+namespace {
+
+// e at one exact rational point of the spheres (each constraint's quaternion a rational point of
+// S³), every other symbol a random non-integer rational; nullopt where a denominator vanishes.
+std::optional<GiNaC::numeric> value_at_a_point(const ex& e,
+                                               const std::vector<std::pair<symbol, ex>>& constraints) {
+  RationalSampler r(1957);
+  GiNaC::exmap point;
+  for (const auto& [x0, rest] : constraints) {
+    std::vector<symbol> others;
+    for (auto it = rest.preorder_begin(); it != rest.preorder_end(); ++it)
+      if (GiNaC::is_a<symbol>(*it)) {
+        const symbol s = GiNaC::ex_to<symbol>(*it);
+        bool seen = false;
+        for (const auto& o : others) seen = seen || o.is_equal(s);
+        if (!seen) others.push_back(s);
+      }
+    if (others.size() != 3) return std::nullopt;
+    const auto u = r.unit_quaternion();
+    point[x0] = u[0];
+    for (int i = 0; i < 3; ++i) point[others[i]] = u[i + 1];
+  }
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<symbol>(*it) && point.find(*it) == point.end()) point[*it] = r.uniform(-3, 3);
+  try {
+    const ex v = e.subs(point);
+    if (GiNaC::is_a<GiNaC::numeric>(v)) return GiNaC::ex_to<GiNaC::numeric>(v);
+  } catch (const std::exception&) {   // a vanishing denominator at this point
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 bool vanishes_on(const ex& e, const std::vector<std::pair<symbol, ex>>& constraints) {
-  const ex nd = GiNaC::normal(e).numer_denom();
-  return reduce_modulo(nd.op(0), constraints).is_zero();
+  // A non-zero exact value at a point of the spheres settles it at once (a wrong law's residual);
+  // a zero is then confirmed by the reduction below.
+  if (const auto v = value_at_a_point(e, constraints); v && !v->is_zero()) return false;
+  // A numerator by clearing the denominators of the expanded terms (powers of s, ν0 or n0 here):
+  // polynomial work only, without the multivariate gcds normal() would compute.
+  const ex x = GiNaC::expand(e);
+  ex L = 1;
+  auto add_term = [&](const ex& t) { L = GiNaC::lcm(L, t.denom()); };
+  if (GiNaC::is_a<GiNaC::add>(x))
+    for (const auto& t : x) add_term(t);
+  else
+    add_term(x);
+  ex numerator = GiNaC::expand(x * L);
+  // Nested denominators ((1 + Θ²)⁻¹) survive that: then the full normal form.
+  if (!numerator.info(GiNaC::info_flags::polynomial)) numerator = GiNaC::normal(e).numer();
+  return reduce_modulo(numerator, constraints).is_zero();
 }
 
 std::vector<LemmaReport> prove_error_lemmas(const ControlledBody& b) {
@@ -118,25 +170,37 @@ std::vector<LemmaReport> prove_error_lemmas(const ControlledBody& b) {
 
 namespace etalon::symbolic {
 
-ex in_error_coordinates(const ex& e, const LawOutputs& out, const Program& prog,
-                        const ErrorCoordinates& ec) {
-  GiNaC::lst keep;
-  GiNaC::exmap sub = ec.to_error();
+namespace {
+
+// The law's error steps kept as symbols and the map that turns them into error coordinates.
+void error_steps(const LawOutputs& out, const ErrorCoordinates& ec, GiNaC::lst& keep,
+                 GiNaC::exmap& sub) {
+  sub = ec.to_error();
   const Quat nu = ec.nu_star();
   const Vec3 rate = ec.rate_error_x();
   for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]), sub[out.nu_star[i]] = nu[i];
   for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]), sub[out.rate_error[i]] = rate[i];
+  if (ec.inertial() && out.nu)
+    for (int i = 0; i < 4; ++i) keep.append((*out.nu)[i]), sub[(*out.nu)[i]] = ec.n()[i];
+  if (ec.inertial() && out.rate_error_xi)
+    for (int i = 0; i < 3; ++i) keep.append((*out.rate_error_xi)[i]), sub[(*out.rate_error_xi)[i]] = ec.d()[i];
+}
+
+}  // namespace
+
+ex in_error_coordinates(const ex& e, const LawOutputs& out, const Program& prog,
+                        const ErrorCoordinates& ec) {
+  GiNaC::lst keep;
+  GiNaC::exmap sub;
+  error_steps(out, ec, keep, sub);
   return prog.flatten_except(e, keep).subs(sub);
 }
 
 LawInErrorCoordinates in_error_coordinates(const LawOutputs& out, const Program& prog,
                                            const ErrorCoordinates& ec) {
   GiNaC::lst keep;
-  GiNaC::exmap sub = ec.to_error();
-  const Quat nu = ec.nu_star();
-  const Vec3 rate = ec.rate_error_x();
-  for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]), sub[out.nu_star[i]] = nu[i];
-  for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]), sub[out.rate_error[i]] = rate[i];
+  GiNaC::exmap sub;
+  error_steps(out, ec, keep, sub);
   auto convert = [&](const ex& e) { return prog.flatten_except(e, keep).subs(sub); };
   LawInErrorCoordinates r;
   for (int i = 0; i < 3; ++i) r.stabilizing[i] = convert(out.stabilizing[i]), r.eps_x[i] = convert(out.eps_x[i]);

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ struct LawOutputs {
   Vec3 eps_x;                     // ε_X, the required absolute angular acceleration
   Vec3 torque;                    // U_X
   std::vector<ex> state_rates;    // ṡ, ω̇0 for the regular laws; empty without states
+  // δ laws that work in inertial axes may name their ν = λ∘λ̄° and δω_ξ = λ∘δω_X∘λ̄ steps too;
+  // the prover checks them against their definitions and reads them as the error coordinates.
+  std::optional<Quat> nu;
+  std::optional<Vec3> rate_error_xi;
+  // A law printed as a control u and (2.5)/(2.6) may name its u step (δu_ξ or Δu_X): the prover
+  // checks the stabilizing acceleration against (2.5)/(2.6) of it and closes the loop on u directly.
+  std::optional<Vec3> control;
 };
 
 // Another print of a law's stabilizing acceleration, for the errata: the paper prints some laws

@@ -27,7 +27,7 @@ Deviation run(const Law& law, const ScalarGains& g, double t_end, double interva
               const IntegrationTolerances& tol) {
   const InertiaTensor J(test::scenario_inertia());
   const ConingProgram program = test::scenario_program();
-  const BodyState start = test::scenario_start(program);
+  const BodyState start = test::scenario_start(program, test::scenario_angle_deg(law));
   const LawGains gains = test::gains_for(law, g);
   const std::vector<LoopSample> samples = simulate_closed_loop(
       {law, gains, J}, program, test::scenario_disturbance(J), start, t_end, interval, tol);
@@ -55,9 +55,12 @@ BOOST_AUTO_TEST_CASE(simulated_mu_follows_the_exact_transient) {
       BOOST_TEST_MESSAGE(test::label(law) << " " << to_string(g.regime()) << ": max |mu_sim - mu_exact| = "
                                       << d.mu << ", final error angle " << d.final_angle
                                       << " rad, max | |lambda| - 1 | = " << d.max_norm_drift);
-      // The start really is far away: |μ(0)| = |N − 1| = 2 sin(φ/4) for μ = N − 1 or N* − 1; for
-      // a vector variable y, z = ν_v, ν*_v (or a rotation vector) |x(0)| ≥ sin(φ/2) ≈ 0.996.
-      BOOST_TEST(d.mu0_norm > (test::has_regular_error(law) ? 1.0 : 0.99));
+      // The start really is far away: |μ(0)| = |N − 1| = 2 sin(φ/4) > 1 at 170° for μ = N − 1 or
+      // N* − 1; for a vector variable y, z = ν_v, ν*_v (or Θ = tan(φ/2) e) |x(0)| ≥ sin(φ/2),
+      // 0.966 at the 150° a singular law starts from.
+      BOOST_TEST(d.mu0_norm > (test::has_regular_error(law)
+                                   ? 1.0
+                                   : 0.999 * std::sin(test::scenario_angle_deg(law) * M_PI / 360)));
       BOOST_TEST(d.mu < 1e-9);
       BOOST_TEST(d.final_angle < 1e-2);   // and the body really converged onto the program
       BOOST_TEST(d.max_norm_drift < 1e-10);

@@ -5,6 +5,7 @@
 #include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/flight/law.hpp"
 #include "runtime/flight/quaternion.hpp"
 
 #include <cmath>
@@ -36,10 +37,14 @@ inline ExternalTorque scenario_disturbance(const InertiaTensor& inertia) {
   };
 }
 
-// The body starts 170° away from λ°(0) about a skew axis, with a rate error of about 0.27 rad/s.
-inline BodyState scenario_start(const ProgramMotion& program) {
+// The body starts 170° away from λ°(0) about a skew axis — 150° for a law singular at 180° (its
+// variable, a rotation vector tan(φ/2) e say, is then 3.7 rather than 11.4 at the start) — with a
+// rate error of about 0.27 rad/s.
+inline double scenario_angle_deg(const Law& law) { return law.singular_at_180() ? 150.0 : 170.0; }
+
+inline BodyState scenario_start(const ProgramMotion& program, double angle_deg = 170.0) {
   const ProgramSample p0 = program.at(0.0);
-  const double angle = 170.0 * M_PI / 180.0;
+  const double angle = angle_deg * M_PI / 180.0;
   const Eigen::Quaterniond error(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, -2, 0.5).normalized()));
   const Eigen::Quaterniond lambda0 = p0.lambda * error;  // ν* = λ̄°∘λ = error
   const Eigen::Vector3d program_rate_in_x = (error.conjugate() * pure(p0.omega_z) * error).vec();

@@ -187,12 +187,14 @@ BOOST_AUTO_TEST_CASE(derivation_reproduces_the_printed_laws) {
   for (const Law* l : law_catalogue()) {
     const auto entries = compare_with_derivation(*l);
     // The state rates (ṡ, ω̇0 for the regular laws), the stabilizing acceleration and ε_X.
+    // Then one entry per other print of the law (Law::prints), which may be an erratum.
     const std::size_t states = l->shape().states() == ControllerStates::s_omega0 ? 2 : 0;
-    BOOST_TEST(entries.size() == states + 6);
+    BOOST_TEST(entries.size() == states + 6 + l->prints().size());
     for (const auto& e : entries) {
-      BOOST_TEST_CONTEXT(l->id() << " " << e.quantity) {
-        BOOST_TEST(e.agrees);
+      BOOST_TEST_CONTEXT(l->id() << " " << e.quantity << " " << e.equation) {
         BOOST_TEST(!e.equation.empty());
+        if (!e.other_print) BOOST_TEST(e.agrees);
+        BOOST_TEST((e.status == "agrees") == e.agrees);
       }
     }
   }

@@ -35,7 +35,7 @@ class Law_99_1 final : public Law {
     const Vec3 d_eps = prog.define("Delta_eps", "(99.1)", d_u + cross(b.omega_x, d_omega));
     const Vec3 eps_x = prog.define("eps_x", "(99.1)", rotate_by_conjugate(nu, b.eps_z) + d_eps);
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(99.1)");
-    return {nu, d_omega, d_eps, eps_x, torque, {}};
+    return {nu, d_omega, d_eps, eps_x, torque, std::vector<ex>{}};
   }
 };
 
