@@ -14,6 +14,7 @@ etalon_test(test_symbolic_prover SOURCES test_symbolic_prover.cpp LIBS etalon_sy
 etalon_test(test_symbolic_codegen SOURCES test_symbolic_codegen.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_catalogue SOURCES test_symbolic_catalogue.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_catalogue_rules SOURCES test_symbolic_catalogue_rules.cpp LIBS etalon_symbolic)
+etalon_test(test_symbolic_vector_laws SOURCES test_symbolic_vector_laws.cpp LIBS etalon_symbolic)
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
