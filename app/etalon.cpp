@@ -42,8 +42,8 @@ std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
 int run_verify(const std::string& law, int witness_points, const std::string& json_path) {
   json laws = json::array();
   bool ok = true;
-  std::printf("%-14s %-14s %-6s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "L1",
-              "algebraic", "witness", "derivation", "seconds");
+  std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
+              "L1", "algebraic", "witness", "derivation", "seconds");
   for (const symbolic::Law* l : selected_laws(law)) {
     const auto start = std::chrono::steady_clock::now();
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
@@ -54,8 +54,9 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && agrees;   // proved() includes (L1)
-    std::printf("%-14s %-14s %-6s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
-                r.equations.c_str(), r.reference_form.c_str(), r.euler_gives_eps ? "holds" : "FAILS",
+    std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
+                r.equations.c_str(), r.reference_form.c_str(),
+                symbolic::to_string(l->shape().gains).c_str(), r.euler_gives_eps ? "holds" : "FAILS",
                 r.residual_reduces_to_zero ? "zero" : "NONZERO", r.witness_points - r.witness_nonzero,
                 r.witness_points, agrees ? "= printed" : "differs", seconds);
     json lemmas = json::array();
