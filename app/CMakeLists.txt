@@ -6,8 +6,8 @@ target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DI
 # The top of the pipeline sees every stage: app/ here, the others through what it links.
 etalon_stage_include_root(etalon app)
 target_link_libraries(etalon PRIVATE etalon_simulation)
-# etalon design (issue 3): scalar gains from specifications.
+# etalon design: scalar gains from specifications (sec. 3).
 target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
-# etalon roots (issue 3): quaternion gains — roots of (3.9), stability tests, eigenvalues.
+# etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)

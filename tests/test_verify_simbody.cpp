@@ -1,4 +1,4 @@
-// Simbody cross-check (issue item 8): frame conventions of the Free mobilizer, and the generated
+// Simbody cross-check: frame conventions of the Free mobilizer, and the generated
 // laws closing the loop on Simbody's rigid-body dynamics against the exact transient (3.1)-(3.7).
 #define BOOST_TEST_MODULE verify_simbody
 #include <boost/test/unit_test.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The generated law closing the loop on Simbody's rigid-body dynamics (issue item 8).
+// The generated law closing the loop on Simbody's rigid-body dynamics.
 //
 // One MobilizedBody::Free in a MultibodySystem, gravity off, body inertia the full (non-diagonal)
 // tensor J about the mass centre at the body origin. Two Force::Custom elements act on it:
