@@ -75,8 +75,15 @@ Worst max_relative_difference(const gen::LawEntry& entry, int states) {
     for (std::size_t i = 0; i < gains.size(); ++i) m[gains[i]] = g[i];
     const auto states_sym = b.state_symbols();
     for (std::size_t i = 0; i < states_sym.size(); ++i) m[states_sym[i]] = st[i];
+    // The error coordinates n, d at this state, from their body-coordinate definitions, so the
+    // derived expressions (in error coordinates) are evaluated without expanding them in λ, λ°.
+    GiNaC::exmap me = m;
+    for (const auto& [sym, def] : d.to_body) me[sym] = GiNaC::evalf(def.subs(m));
     auto value = [&](const GiNaC::ex& e) {
-      return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(d.in_body(e).subs(m))).to_double();
+      return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(me))).to_double();
+    };
+    auto body_value = [&](const GiNaC::ex& e) {
+      return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
     };
     Eigen::Vector3d eps_ref(value(d.eps_x[0]), value(d.eps_x[1]), value(d.eps_x[2]));
     const Eigen::Vector3d torque_ref = J * eps_ref + w.cross(J * w) - M;   // (2.9)
@@ -85,7 +92,7 @@ Worst max_relative_difference(const gen::LawEntry& entry, int states) {
       rate_ref[i] = value(d.state_rates[i]), rate[i] = out.state_rate[i];
     Eigen::VectorXd x_ref(x.size()), xd_ref(x.size()), xg(x.size()), xdg(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
-      x_ref[i] = value(x[i]), xd_ref[i] = value(x_dot[i]);
+      x_ref[i] = body_value(x[i]), xd_ref[i] = body_value(x_dot[i]);
       xg[i] = err.x[i], xdg[i] = err.x_dot[i];
     }
     worst.law = std::max({worst.law, rel(Eigen::Map<Eigen::Vector3d>(out.eps_x), eps_ref),
