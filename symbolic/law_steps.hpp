@@ -12,8 +12,4 @@ namespace etalon::symbolic {
 Vec3 define_control_torque(Program& prog, const ControlledBody& b, const Vec3& eps_x,
                            const std::string& equation);
 
-// [diag(d) + sign·K(v)] x = d∘x + sign·v × x: the matrix gains P0 + K(p_v) of (1.1) (sign +1) and
-// P0* − K(p_v*) of (1.2) (sign −1).
-Vec3 matrix_gain_times(const Vec3& diagonal, const Vec3& skew, int sign, const Vec3& x);
-
 }  // namespace etalon::symbolic

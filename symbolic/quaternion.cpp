@@ -25,6 +25,10 @@ Vec3 rotate_by_conjugate(const Quat& a, const Vec3& v) {
   return v + a.w * t - cross(a.v, t);
 }
 
+Vec3 matrix_gain_times(const Vec3& d, const Vec3& v, int sign, const Vec3& x) {
+  return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}} + ex(sign) * cross(v, x);
+}
+
 Vec3 symmetric_times(const std::array<ex, 6>& J, const Vec3& x) {
   return {{J[0] * x[0] + J[3] * x[1] + J[4] * x[2],
            J[3] * x[0] + J[1] * x[1] + J[5] * x[2],

@@ -42,6 +42,10 @@ ex norm(const Quat& a);                          // ‖a‖ = a∘ā (the paper'
 // Equal to the two Hamilton products only where ‖a‖ = 1; the proofs reduce modulo that constraint.
 Vec3 rotate_by_conjugate(const Quat& a, const Vec3& v);
 
+// [diag(d) + sign·K(v)] x = d∘x + sign·v × x: the matrix gains P0 + K(p_v) of (1.1) (sign +1) and
+// P0* − K(p_v*) of (1.2) (sign −1).
+Vec3 matrix_gain_times(const Vec3& diagonal, const Vec3& skew, int sign, const Vec3& x);
+
 // y = J x for the symmetric inertia tensor J = [[J11 J12 J13] [J12 J22 J23] [J13 J23 J33]],
 // packed as J11 J22 J33 J12 J13 J23.
 Vec3 symmetric_times(const std::array<ex, 6>& J, const Vec3& x);

@@ -9,7 +9,6 @@ Vec3 vec(const std::vector<ex>& c) { return Vec3{{c[0], c[1], c[2]}}; }
 Quat quat(const std::vector<ex>& c) { return Quat{c[0], {{c[1], c[2], c[3]}}}; }
 std::vector<ex> components(const Vec3& v) { return {v[0], v[1], v[2]}; }
 std::vector<ex> components(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
-Vec3 diagonal_times(const Vec3& d, const Vec3& x) { return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}}; }
 }  // namespace
 
 Quat ReferenceForm::unit_error(const ControlledBody& b) const {
@@ -48,12 +47,12 @@ std::vector<ex> ReferenceForm::residual(const std::vector<ex>& x, const std::vec
   switch (variable_) {
     case ErrorVariable::nu_v:
     case ErrorVariable::theta_xi:   // (1.1)
-      return components(vec(xdd) + diagonal_times(b.P0, vec(xd)) + cross(b.p_v, vec(xd)) +
-                        diagonal_times(b.Q0, vec(x)) + cross(b.q_v, vec(x)));
+      return components(vec(xdd) + matrix_gain_times(b.P0, b.p_v, +1, vec(xd)) +
+                        matrix_gain_times(b.Q0, b.q_v, +1, vec(x)));
     case ErrorVariable::nu_star_v:
     case ErrorVariable::theta_x:    // (1.2)
-      return components(vec(xdd) + diagonal_times(b.P0, vec(xd)) - cross(b.p_v, vec(xd)) +
-                        diagonal_times(b.Q0, vec(x)) - cross(b.q_v, vec(x)));
+      return components(vec(xdd) + matrix_gain_times(b.P0, b.p_v, -1, vec(xd)) +
+                        matrix_gain_times(b.Q0, b.q_v, -1, vec(x)));
     case ErrorVariable::N:          // (1.3), x = μ = N − 1
       return components(quat(xdd) + b.p * quat(xd) + b.q * quat(x));
     case ErrorVariable::N_star:     // (1.4), x = μ* = N* − 1
