@@ -11,6 +11,8 @@
 #include "generated/law_2_12.hpp"
 #include "generated/law_2_13.hpp"
 #include "generated/law_2_14.hpp"
+#include "generated/law_2_17.hpp"
+#include "generated/law_2_22_2_23.hpp"
 #include "generated/law_5_1_5_6.hpp"
 #include "generated/law_5_7_5_12.hpp"
 
@@ -49,6 +51,14 @@ inline constexpr LawEntry catalogue[] = {
      "Gibbs-vector law, scalar gains, Delta variant (singular at 180 deg)",
      "(1.2)", ErrorVariable::theta_x, GainStructure::scalar, 2, 0, 3,
      &law_2_14_packed, &law_2_14_error_packed, law_2_14_operations, law_2_14_error_operations},
+    {"law_2_17", "(2.17)",
+     "regular quaternion algorithm, quaternion gains, delta variant (error in inertial axes)",
+     "(1.3)", ErrorVariable::N, GainStructure::quaternion, 8, 2, 4,
+     &law_2_17_packed, &law_2_17_error_packed, law_2_17_operations, law_2_17_error_operations},
+    {"law_2_22_2_23", "(2.22)+(2.23)",
+     "regular quaternion algorithm, quaternion gains, Delta variant (error in body axes)",
+     "(1.4)", ErrorVariable::N_star, GainStructure::quaternion, 8, 2, 4,
+     &law_2_22_2_23_packed, &law_2_22_2_23_error_packed, law_2_22_2_23_operations, law_2_22_2_23_error_operations},
     {"law_5_1_5_6", "(5.1)-(5.6)",
      "regular quaternion algorithm, scalar gains, delta variant (error in inertial axes)",
      "(1.3)", ErrorVariable::N, GainStructure::scalar, 2, 2, 4,

@@ -4,7 +4,9 @@
 #include "symbolic/derivation.hpp"
 #include "symbolic/error_coordinates.hpp"
 
+#include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace etalon::symbolic {
 
@@ -19,7 +21,7 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     d = derive_control(b, law.reference_form());
   } catch (const DerivationFailure& failure) {
     entries.push_back({law.id(), law.equations(), "derivation", "", false, "differs", false,
-                       std::string("the derivation fails: ") + failure.what()});
+                       std::string("the derivation fails: ") + failure.what(), "", ""});
     return entries;
   }
 
@@ -28,7 +30,7 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   const LawInErrorCoordinates printed = in_error_coordinates(out, prog, ec);
   auto compare = [&](const std::string& quantity, const ex& step_symbol, const ex& printed_value,
                      const ex& derived) {
-    ErrataEntry e{law.id(), law.equations(), quantity, "", false, "", false, ""};
+    ErrataEntry e{law.id(), law.equations(), quantity, "", false, "", false, "", "", ""};
     for (const Step& s : prog.steps())
       for (const auto& l : s.lhs)
         if (step_symbol.is_equal(l)) e.equation = s.equation;
@@ -50,35 +52,74 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
             d.stabilizing[i]);
   for (int i = 0; i < 3; ++i)
     compare("eps_x[" + std::to_string(i) + "]", out.eps_x[i], printed.eps_x[i], d.eps_x[i]);
-  // The law's other prints, each as one entry over its three components.
+  std::map<std::string, std::string> readings;
+  for (const auto& r : law.readings()) readings[r.first] = r.second;
+  for (ErrataEntry& e : entries) {
+    const auto it = readings.find(e.equation);
+    if (it != readings.end()) e.reading = it->second;
+  }
+
+  // The law's other prints: one entry over its three components (a 4-D print: four, or two entries
+  // when its scalar part is an equation of its own). The difference is taken against the law's own
+  // steps (which agree with the derivation, or the entries above say otherwise) in error
+  // coordinates (n: ν or ν*, d: the rate error, as in the derivation), simplified on the spheres.
+  GiNaC::lst keep;
+  for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]);
+  for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]);
+  const std::vector<ex> own_steps{out.stabilizing[0], out.stabilizing[1], out.stabilizing[2]};
+  auto compare_print = [&](ErrataEntry e, const std::vector<ex>& print, const std::vector<ex>& derived,
+                           const std::vector<ex>& own) {
+    std::vector<ex> print_ec;
+    bool agrees = true;
+    for (std::size_t i = 0; i < print.size(); ++i) {
+      print_ec.push_back(in_error_coordinates(print[i], out, prog, ec));
+      agrees = agrees && vanishes_on(print_ec[i] - derived[i], ec.constraints());
+    }
+    e.agrees = agrees;
+    e.status = agrees ? "agrees" : "differs";
+    if (!agrees) {
+      std::ostringstream os;
+      for (std::size_t i = 0; i < print.size(); ++i) {
+        os << (i ? "; " : "") << "[" << i << "] ";
+        if (print.size() == 4 || print.size() == 1)   // 4-D prints: in error coordinates
+          os << simplify_on_spheres(print_ec[i] - own[i], ec.constraints());
+        else   // 3-D prints: in the printed quantities ν*, the rate error (cheaper for the δ laws)
+          os << GiNaC::expand(prog.flatten_except(print[i] - own_steps[i], keep));
+      }
+      e.difference = os.str();
+    }
+    entries.push_back(e);
+  };
+  const std::vector<ex> derived_v{d.stabilizing[0], d.stabilizing[1], d.stabilizing[2]};
+  const std::vector<ex> own_v{printed.stabilizing[0], printed.stabilizing[1], printed.stabilizing[2]};
   for (const Print& p : law.prints()) {
-    ErrataEntry e{law.id(), law.equations(), "stabilizing", p.equation, false, "", true, ""};
-    if (!p.missing.empty() || !p.build) {
+    ErrataEntry e{law.id(), law.equations(), "stabilizing", p.equation, false, "", true, "",
+                  p.reading, p.corrects};
+    if (!p.missing.empty() || !(p.build || p.build_4d)) {
       e.status = "not self-contained";
       for (const auto& m : p.missing) e.difference += (e.difference.empty() ? "lacks " : ", ") + m;
       entries.push_back(e);
       continue;
     }
-    const Vec3 v = p.build(b, prog, out);
-    bool agrees = true;
-    for (int i = 0; i < 3; ++i)
-      agrees = agrees && vanishes_on(in_error_coordinates(v[i], out, prog, ec) - d.stabilizing[i],
-                                     ec.constraints());
-    e.agrees = agrees;
-    e.status = agrees ? "agrees" : "differs";
-    if (!agrees) {
-      // Against the law's own steps (which agree with the derivation, or the entries above say
-      // otherwise), in the quantities the paper prints: ν*, the rate error, ω_X, ω_Z°, the gains.
-      GiNaC::lst keep;
-      for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]);
-      for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]);
-      std::ostringstream os;
-      for (int i = 0; i < 3; ++i)
-        os << (i ? "; " : "") << "[" << i << "] "
-           << GiNaC::expand(prog.flatten_except(v[i] - out.stabilizing[i], keep));
-      e.difference = os.str();
+    if (p.build) {
+      const Vec3 v = p.build(b, prog, out);
+      compare_print(e, {v[0], v[1], v[2]}, derived_v, own_v);
+      continue;
     }
-    entries.push_back(e);
+    if (out.state_rates.size() != 2)
+      throw std::logic_error(law.id() + ": a four-dimensional print needs the states s, omega0");
+    const Quat v = p.build_4d(b, prog, out);
+    if (p.scalar_equation.empty()) {
+      compare_print(e, {v.w, v.v[0], v.v[1], v.v[2]},
+                    {d.state_rates[1], d.stabilizing[0], d.stabilizing[1], d.stabilizing[2]},
+                    {printed.state_rates[1], own_v[0], own_v[1], own_v[2]});
+      continue;
+    }
+    ErrataEntry scalar = e;
+    scalar.quantity = "omega0_dot";
+    scalar.equation = p.scalar_equation;
+    compare_print(scalar, {v.w}, {d.state_rates[1]}, {printed.state_rates[1]});
+    compare_print(e, {v.v[0], v.v[1], v.v[2]}, derived_v, own_v);
   }
   return entries;
 }

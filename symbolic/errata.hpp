@@ -18,9 +18,12 @@ struct ErrataEntry {
   bool other_print = false; // from Law::prints: a finding about the paper, not about the law's steps
   std::string difference;   // printed − derived, simplified on the spheres (empty when it agrees);
                             // for a print that is not self-contained, the symbols it lacks
+  std::string reading;      // how the transcription was read (Print::reading, Law::readings)
+  std::string corrects;     // a corrected formula: the label of the print it corrects
 };
 
-// The law's quantities, then each of its other prints (Law::prints) as quantity "stabilizing".
+// The law's quantities, then each of its other prints (Law::prints) as quantity "stabilizing" (a
+// four-dimensional print: "omega0_dot" and "stabilizing", labelled by its two equations if it has).
 // `mutations` alter the printed law first (to show the comparison can fail).
 std::vector<ErrataEntry> compare_with_derivation(const Law& law,
                                                  const std::vector<Mutation>& mutations = {});

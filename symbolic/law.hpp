@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace etalon::symbolic {
@@ -32,15 +33,28 @@ struct LawOutputs {
   std::optional<Vec3> control;
 };
 
-// Another print of a law's stabilizing acceleration, for the errata: the paper prints some laws
-// more than once (both sides of the "=" in (2.11)-(2.14), the onboard (5.13)-(5.16)). `build` defines
-// its steps after the law's own and may read them through `out`; a print that uses symbols Part 2
-// does not define (C(v), S(Θ) of Part 1) lists them in `missing`, is reported "not self-contained"
-// and has no `build`.
+// Another print of a law, for the errata: the paper prints some laws more than once (both sides of
+// the "=" in (2.11)-(2.14), the four-dimensional (2.15)-(2.20), the splits (2.22)-(2.27), the
+// onboard (5.13)-(5.16)). `build` gives the print's stabilizing acceleration; `build_4d` instead a
+// four-dimensional print as the four-dimensional stabilizing acceleration E_X (scalar part ω̇0,
+// vector part δε_X or Δε_X), the print's own conversion included (the 4-D (2.5)/(2.6) for a printed
+// control δU_ξ, ΔU_X). Both define their steps after the law's own and may read them through `out`.
+// A print that uses symbols Part 2 does not define (C(v), S(Θ) of Part 1) lists them in `missing`,
+// is reported "not self-contained" and has no build.
 struct Print {
+  using Build3 = std::function<Vec3(const ControlledBody&, Program&, const LawOutputs& out)>;
+  using Build4 = std::function<Quat(const ControlledBody&, Program&, const LawOutputs& out)>;
   std::string equation;                 // e.g. "(2.11), right of the =" or "(5.13)"
   std::vector<std::string> missing;     // e.g. {"C(v)"}
-  std::function<Vec3(const ControlledBody&, Program&, const LawOutputs& out)> build;
+  Build3 build;
+  Build4 build_4d;
+  // For a 4-D print of two equations, the one of the scalar part (e.g. "(2.22)" of "(2.22)+(2.23)");
+  // empty: the scalar part belongs to `equation`.
+  std::string scalar_equation;
+  // How the transcription was read, e.g. "the bare omega0 = read as d(omega0)/dt =".
+  std::string reading;
+  // A print that corrects another (an erratum's corrected formula): that print's equation label.
+  std::string corrects;
 };
 
 class Law {
@@ -55,6 +69,12 @@ class Law {
 
   // The law's other prints of its stabilizing acceleration (none by default).
   virtual std::vector<Print> prints() const { return {}; }
+  // Readings of the transcription behind the law's own steps, by equation, e.g. {"(5.3)", "..."}.
+  virtual std::vector<std::pair<std::string, std::string>> readings() const { return {}; }
+  // A scalar-gain law that is a quaternion-gain law at p_v = q_v = 0 ((2.10)): that law's
+  // equations; empty otherwise. Proved by special_case.hpp, so the scalar law needs no mathematics
+  // of its own.
+  virtual std::string special_case_of() const { return {}; }
 
   // "law_5_7_5_12": the equation numbers of equations(), the file and function name.
   std::string id() const;

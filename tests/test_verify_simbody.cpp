@@ -12,6 +12,8 @@
 #include <fstream>
 #include <string>
 
+#include "runtime/design/quaternion_roots.hpp"
+#include "runtime/design/stability.hpp"
 #include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"
 #include "verify/crosscheck.hpp"
@@ -180,8 +182,12 @@ etalon::generated::LawEntry matrix_gain_entry(etalon::ErrorVariable variable) {
 
 BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
-  // Every law of the catalogue, three cases each (the regimes, or matrix-a/b/c), each label once.
-  BOOST_TEST(sc.cases.size() == 3 * etalon::Law::catalogue().size());
+  // Every law of the catalogue: three cases (the regimes, or matrix-a/b/c), two for quaternion
+  // gains (complex-roots, real-root), each label once.
+  std::size_t expected_cases = 0;
+  for (const etalon::Law& law : etalon::Law::catalogue())
+    expected_cases += law.gain_structure() == etalon::GainStructure::quaternion ? 2 : 3;
+  BOOST_TEST(sc.cases.size() == expected_cases);
   for (const etalon::Law& law : etalon::Law::catalogue()) {
     BOOST_TEST_CONTEXT(law.id()) {
       std::vector<std::string> labels;
@@ -199,6 +205,8 @@ BOOST_AUTO_TEST_CASE(default_scenario_is_the_required_one) {
       const std::vector<std::string> expected =
           law.gain_structure() == etalon::GainStructure::matrix
               ? std::vector<std::string>{"matrix-a", "matrix-b", "matrix-c"}
+          : law.gain_structure() == etalon::GainStructure::quaternion
+              ? std::vector<std::string>{"complex-roots", "real-root"}
               : std::vector<std::string>{"critical", "overdamped", "underdamped"};
       BOOST_TEST(labels == expected, boost::test_tools::per_element());
     }
@@ -236,13 +244,47 @@ BOOST_AUTO_TEST_CASE(matrix_case_gains_are_unequal_skew_and_stable_in_both_forms
   BOOST_CHECK_THROW(etalon::matrix_case_gains(-1), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(quaternion_case_gains_have_vector_parts_the_stated_roots_and_are_stable) {
+  // What the comment on quaternion_case_gains claims, from independent computations: the roots of
+  // (3.9) by (3.10)-(3.13), the 8x8 eigenvalues of (1.11), the stability tests of sec. 3.2.
+  for (int i = 0; i < 2; ++i) {
+    BOOST_TEST_CONTEXT(etalon::quaternion_case_label(i)) {
+      const etalon::LawGains g = etalon::quaternion_case_gains(i);
+      BOOST_TEST_REQUIRE((g.structure() == etalon::GainStructure::quaternion));
+      const auto qg = etalon::generated::QuaternionGainInputs::from(g.packed());
+      const Eigen::Vector4d p(qg.p[0], qg.p[1], qg.p[2], qg.p[3]);
+      const Eigen::Vector4d q(qg.q[0], qg.q[1], qg.q[2], qg.q[3]);
+      BOOST_TEST(p.tail<3>().norm() > 0.05);
+      BOOST_TEST(q.tail<3>().norm() > 0.05);
+      const etalon::StabilityVerdict v = etalon::stability_tests(p, q);
+      BOOST_TEST(v.roots);
+      BOOST_TEST(v.routh_hurwitz);
+      const etalon::QuaternionRoots r = etalon::quaternion_roots(p, q);
+      BOOST_TEST(r.residual < 1e-12);
+      const double z1v = r.z1.tail<3>().norm(), z2v = r.z2.tail<3>().norm();
+      if (i == 0) {   // both roots non-real: two complex-conjugate eigenvalue pairs
+        BOOST_TEST(std::min(z1v, z2v) > 0.1);
+      } else {        // one real root -0.40
+        BOOST_TEST(std::min(z1v, z2v) < 1e-9);
+        BOOST_TEST(std::max(z1v, z2v) > 0.1);
+        BOOST_TEST(std::abs((z1v < z2v ? r.z1 : r.z2)(0) + 0.40) < 1e-9);
+      }
+      const Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> es(etalon::first_order_matrix(p, q));
+      BOOST_TEST(es.eigenvalues().real().maxCoeff() < -0.3);
+    }
+  }
+  BOOST_CHECK_THROW(etalon::quaternion_case_gains(2), std::invalid_argument);
+  BOOST_CHECK_THROW(etalon::quaternion_case_label(-1), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(cases_of_selects_a_laws_cases_by_id_or_equations) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
   BOOST_TEST(etalon::cases_of(sc, {}).size() == sc.cases.size());
   for (const etalon::Law& law : etalon::Law::catalogue()) {
     for (const std::string key : {std::string(law.id()), std::string(law.equations())}) {
       const std::vector<etalon::CrosscheckCase> cases = etalon::cases_of(sc, {key});
-      BOOST_TEST(cases.size() == 3u, key);
+      const std::size_t expected = law.gain_structure() == etalon::GainStructure::quaternion ? 2u : 3u;
+      BOOST_TEST(cases.size() == expected, key);
       for (const etalon::CrosscheckCase& c : cases) BOOST_TEST((c.law == law));
     }
   }
@@ -350,12 +392,12 @@ BOOST_AUTO_TEST_CASE(other_simbody_integrators_also_meet_the_bound) {
     sc.integrator = integ;
     sc.duration = 100.0;
     // Every law once, its default cases alternating (the second, the third, the second, ...:
-    // critical, overdamped for scalar gains).
+    // critical, overdamped for scalar gains; the two quaternion cases in turn).
     std::vector<etalon::CrosscheckCase> picked;
     for (const etalon::Law& law : etalon::Law::catalogue()) {
       const std::vector<etalon::CrosscheckCase> own = etalon::cases_of(sc, {law.id()});
-      BOOST_TEST_REQUIRE(own.size() == 3u);
-      picked.push_back(own[1 + picked.size() % 2]);
+      BOOST_TEST_REQUIRE(own.size() >= 2u);
+      picked.push_back(own[(own.size() == 3 ? 1 : 0) + picked.size() % 2]);
     }
     sc.cases = picked;
     for (const etalon::CrosscheckResult& r : etalon::run_crosscheck(sc)) {

@@ -1,6 +1,7 @@
 #include "verify/crosscheck.hpp"
 
 #include "runtime/design/exact_transient.hpp"
+#include "runtime/design/modal_design.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 
@@ -48,6 +49,27 @@ LawGains matrix_case_gains(int index) {
   throw std::invalid_argument("matrix case index must be 0, 1 or 2, got " + std::to_string(index));
 }
 
+LawGains quaternion_case_gains(int index) {
+  Eigen::Vector4d z1, z2;
+  switch (index) {
+    case 0: z1 << -0.45, 0.30, -0.20, 0.10; z2 << -0.70, -0.15, 0.25, 0.35; break;
+    case 1: z1 << -0.40, 0.0, 0.0, 0.0; z2 << -0.85, 0.20, -0.30, 0.15; break;
+    default:
+      throw std::invalid_argument("quaternion case index must be 0 or 1, got " + std::to_string(index));
+  }
+  const QuaternionGainPair g = gains_from_roots(z1, z2);
+  return LawGains::quaternion(g.p, g.q);
+}
+
+const char* quaternion_case_label(int index) {
+  switch (index) {
+    case 0: return "complex-roots";
+    case 1: return "real-root";
+    default: break;
+  }
+  throw std::invalid_argument("quaternion case index must be 0 or 1, got " + std::to_string(index));
+}
+
 CrosscheckScenario default_scenario() {
   CrosscheckScenario sc;
   sc.inertia << 12.0, -1.5, 0.8,
@@ -84,8 +106,9 @@ CrosscheckScenario default_scenario() {
                                 matrix_case_gains(i));
         break;
       case GainStructure::quaternion:
-        throw std::logic_error(std::string("crosscheck: no default cases with quaternion gains yet, for law ") +
-                               law.id() + " " + law.equations());
+        for (int i = 0; i < 2; ++i)
+          sc.cases.emplace_back(law, quaternion_case_label(i), quaternion_case_gains(i));
+        break;
     }
   }
   return sc;

@@ -47,6 +47,18 @@ struct CrosscheckCase {
 // 300 s decay by e^{-87} or more. std::invalid_argument for another index.
 LawGains matrix_case_gains(int index);
 
+// Quaternion gains of the two quaternion cases, built by gains_from_roots (modal design, sec. 3.2)
+// from chosen roots of (3.9) z² + p∘z + q = 0, both with non-zero vector parts p_v, q_v:
+// "complex-roots" (index 0): z1 = −0.45 + 0.30 i1 − 0.20 i2 + 0.10 i3, z2 = −0.70 − 0.15 i1 +
+// 0.25 i2 + 0.35 i3, so every eigenvalue z_i0 ± i|z_iv| of (1.11) is one of two complex-conjugate
+// pairs; "real-root" (index 1): z1 = −0.40 (real), z2 = −0.85 + 0.20 i1 − 0.30 i2 + 0.15 i3, so four
+// eigenvalues are the real −0.40 and four the pair −0.85 ± 0.39i. (Two real roots would force real p,
+// q, i.e. scalar gains, so a real root comes paired with a quaternion one.) The sec. 3.2 stability
+// tests (roots and Routh–Hurwitz) call both stable (checked in tests/test_verify_simbody.cpp).
+// std::invalid_argument for another index.
+LawGains quaternion_case_gains(int index);
+const char* quaternion_case_label(int index);   // "complex-roots", "real-root"
+
 // Stated gains of the three regimes: p0 = 1 and q0 = 0.5 (underdamped, ζ = 0.71, roots −0.5 ± 0.5i),
 // 0.25 (critical, double root −0.5), 0.16 (overdamped, roots −0.2 and −0.8).
 ScalarGains regime_gains(Regime regime);
@@ -75,7 +87,7 @@ struct CrosscheckScenario {
 
 // Every law of the catalogue with three cases each: scalar gains, the three regimes (regime_gains);
 // matrix gains, matrix_case_gains(0, 1, 2) labelled "matrix-a", "matrix-b", "matrix-c"; quaternion
-// gains have no default cases yet (std::logic_error naming the law). Each case from the law's
+// gains, quaternion_case_gains(0, 1) labelled by quaternion_case_label. Each case from the law's
 // default_initial_error_deg (150° singular, 170° regular), non-zero rate error, 300 s, accuracy
 // 1e-11, non-diagonal J, coning program, disturbance with all four parts.
 CrosscheckScenario default_scenario();

@@ -55,7 +55,8 @@ class Law_2_13 final : public Law {
             {"(2.13), left of the =, with delta omega_X in the last term", {},
              [](const ControlledBody& b, Program&, const LawOutputs& o) {
                return first_line(b, o.nu_star, o.rate_error, o.rate_error, -1);
-             }},
+             },
+             nullptr, "", "", "(2.13), left of the = (omega_X x Delta omega_X as printed)"},
             {"(5.15)", {},
              [](const ControlledBody& b, Program&, const LawOutputs& o) {
                return onboard(b, o.nu_star, o.rate_error, -1);

@@ -45,6 +45,36 @@ class Law_5_7_5_12 final : public Law {
     const Vec3 torque = define_control_torque(prog, b, eps_x, "(5.12)");
     return {nu, d_omega, d_eps, eps_x, torque, {s_dot, omega0_dot}};
   }
+
+  std::string special_case_of() const override { return "(2.22)+(2.23)"; }
+
+  // Its prints in sec. 2: the four-dimensional (2.20) and the split (2.26), (2.27).
+  // (N*)⁻¹ = s ν̄* by (2.28); ΔΩ_X = ω0 + Δω_X.
+  std::vector<Print> prints() const override {
+    const ex half = ex(1) / 2;
+    Print p20{"(2.20)", {}, nullptr,
+              [half](const ControlledBody& b, Program&, const LawOutputs& o) {
+                const Vec3& r = o.rate_error;
+                return ex(-2) * b.q0 * (Quat::from_scalar(1) - b.s * conj(o.nu_star)) -
+                       b.p0 * Quat{b.omega0, r} +
+                       Quat::from_scalar(half * (dot(r, r) - b.omega0 * b.omega0)) +
+                       Quat::from_vector(cross(b.omega_x, r) - b.omega0 * r);
+              },
+              "", "", ""};
+    Print p26{"(2.27)", {}, nullptr,
+              [half](const ControlledBody& b, Program&, const LawOutputs& o) {
+                const Vec3& r = o.rate_error;
+                const ex w = -2 * b.q0 * (1 - b.s * o.nu_star.w) - b.p0 * b.omega0 +
+                             half * (dot(r, r) - b.omega0 * b.omega0);
+                return Quat{w, ex(-2) * b.q0 * b.s * o.nu_star.v - (b.p0 + b.omega0) * r +
+                                   cross(b.omega_x, r)};
+              },
+              "(2.26)", "the bare omega0 = read as d(omega0)/dt =, s' as ds/dt (overdots lost)", ""};
+    return {p20, p26};
+  }
+  std::vector<std::pair<std::string, std::string>> readings() const override {
+    return {{"(5.9)", "s' read as ds/dt"}};
+  }
 };
 
 ETALON_REGISTER_LAW(Law_5_7_5_12);

@@ -1,0 +1,197 @@
+#include "symbolic/reference_form_equivalence.hpp"
+
+#include <sstream>
+
+namespace etalon::symbolic {
+namespace {
+
+Quat quat_symbols(const std::string& stem) {
+  Quat q;
+  for (int i = 0; i < 4; ++i) q[i] = GiNaC::symbol(stem + std::to_string(i));
+  return q;
+}
+Vec3 vec_symbols(const std::string& stem) {
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = GiNaC::symbol(stem + std::to_string(i + 1));
+  return v;
+}
+std::vector<ex> components(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
+std::vector<ex> components(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Quat one() { return Quat::from_scalar(1); }
+Vec3 scaled(const ex& k, const Vec3& v) { return k * v; }
+Vec3 diagonal(const Vec3& d, const Vec3& x) {
+  return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}};
+}
+Vec3 same(const ex& k) { return Vec3{{k, k, k}}; }
+
+// (1.3) N̈ + p∘Ṅ + q∘(N − 1) and (1.4) N̈* + Ṅ*∘p* + (N* − 1)∘q*, in N = 1 + μ (Ṅ = μ̇, N̈ = μ̈).
+std::vector<ex> form_1_3(const FormSymbols& f) {
+  const Quat N = one() + f.mu;
+  return components(f.mu_ddot + f.p * f.mu_dot + f.q * (N - one()));
+}
+std::vector<ex> form_1_4(const FormSymbols& f) {
+  const Quat N = one() + f.mu;
+  return components(f.mu_ddot + f.mu_dot * f.p + (N - one()) * f.q);
+}
+// (1.1) ÿ + P0 ẏ + K(p_v) ẏ + Q0 y + K(q_v) y and (1.2) with −K(·), at P0 = p0 E, Q0 = q0 E.
+std::vector<ex> form_1_1_scalar_diagonal(const FormSymbols& f) {
+  return components(f.y_ddot + matrix_gain_times(same(f.p0), f.p_v, +1, f.y_dot) +
+                    matrix_gain_times(same(f.q0), f.q_v, +1, f.y));
+}
+std::vector<ex> form_1_2_scalar_diagonal(const FormSymbols& f) {
+  return components(f.y_ddot + matrix_gain_times(same(f.p0), f.p_v, -1, f.y_dot) +
+                    matrix_gain_times(same(f.q0), f.q_v, -1, f.y));
+}
+
+const char* const kOverdots = "overdots restored (the transcription lost them): ";
+
+}  // namespace
+
+FormSymbols::FormSymbols()
+    : mu(quat_symbols("mu")), mu_dot(quat_symbols("mu_dot")), mu_ddot(quat_symbols("mu_ddot")),
+      p(quat_symbols("p")), q(quat_symbols("q")), y(vec_symbols("y")), y_dot(vec_symbols("y_dot")),
+      y_ddot(vec_symbols("y_ddot")), P0(vec_symbols("P0_")), p_v(vec_symbols("pv")),
+      Q0(vec_symbols("Q0_")), q_v(vec_symbols("qv")), p0(GiNaC::symbol("p0")), q0(GiNaC::symbol("q0")) {}
+
+// (1.13) as printed.
+Matrix4 m_matrix(const Quat& x) {
+  return {{{x[0], -x[1], -x[2], -x[3]},
+           {x[1], x[0], -x[3], x[2]},
+           {x[2], x[3], x[0], -x[1]},
+           {x[3], -x[2], x[1], x[0]}}};
+}
+Matrix4 n_matrix(const Quat& x) {
+  return {{{x[0], -x[1], -x[2], -x[3]},
+           {x[1], x[0], x[3], -x[2]},
+           {x[2], -x[3], x[0], x[1]},
+           {x[3], x[2], -x[1], x[0]}}};
+}
+Quat times(const Matrix4& m, const Quat& y) {
+  Quat r;
+  for (int i = 0; i < 4; ++i) {
+    ex acc = 0;
+    for (int j = 0; j < 4; ++j) acc += m[i][j] * y[j];
+    r[i] = acc;
+  }
+  return r;
+}
+
+std::vector<FormCheck> section1_form_checks() {
+  std::vector<FormCheck> c;
+  c.push_back({"(1.5)", "(1.1) with P0 = p0 E, Q0 = q0 E", std::string(kOverdots) + "the first y-dot read as y-ddot",
+               [](const FormSymbols& f) {
+                 return components(f.y_ddot + f.p0 * f.y_dot + cross(f.p_v, f.y_dot) + f.q0 * f.y +
+                                   cross(f.q_v, f.y));
+               },
+               form_1_1_scalar_diagonal, "", nullptr});
+  c.push_back({"(1.6)", "(1.2) with P0* = p0* E, Q0* = q0* E",
+               std::string(kOverdots) + "the first z-dot read as z-ddot, z x p_v* as z-dot x p_v*",
+               [](const FormSymbols& f) {
+                 return components(f.y_ddot + f.p0 * f.y_dot + cross(f.y_dot, f.p_v) + f.q0 * f.y +
+                                   cross(f.y, f.q_v));
+               },
+               form_1_2_scalar_diagonal, "", nullptr});
+  c.push_back({"(1.7)", "(1.3) with mu = N - 1", "",
+               [](const FormSymbols& f) { return components(f.mu_ddot + f.p * f.mu_dot + f.q * f.mu); },
+               form_1_3, "", nullptr});
+  c.push_back({"(1.8)", "(1.4) with mu* = N* - 1", "",
+               [](const FormSymbols& f) { return components(f.mu_ddot + f.p * f.mu_dot + f.q * f.mu); },
+               form_1_4, "mu*'' + mu*' o p* + mu* o q* = 0 (operand order of (1.4))",
+               [](const FormSymbols& f) { return components(f.mu_ddot + f.mu_dot * f.p + f.mu * f.q); }});
+  c.push_back({"(1.9)", "scalar part of (1.7)", "",
+               [](const FormSymbols& f) {
+                 return std::vector<ex>{f.mu_ddot.w + f.p.w * f.mu_dot.w - dot(f.p.v, f.mu_dot.v) +
+                                        f.q.w * f.mu.w - dot(f.q.v, f.mu.v)};
+               },
+               [](const FormSymbols& f) {
+                 return std::vector<ex>{(f.mu_ddot + f.p * f.mu_dot + f.q * f.mu).w};
+               },
+               "", nullptr});
+  c.push_back({"(1.10)", "vector part of (1.7)", std::string(kOverdots) + "mu_0 p_v read as mu_0-dot p_v",
+               [](const FormSymbols& f) {
+                 return components(f.mu_ddot.v + f.p.w * f.mu_dot.v + f.mu_dot.w * f.p.v +
+                                   cross(f.p.v, f.mu_dot.v) + f.q.w * f.mu.v + f.mu.w * f.q.v +
+                                   cross(f.q.v, f.mu.v));
+               },
+               [](const FormSymbols& f) { return components((f.mu_ddot + f.p * f.mu_dot + f.q * f.mu).v); },
+               "", nullptr});
+  c.push_back({"(1.11)", "(1.3) with mu = N - 1, m(.) of (1.13)", "",
+               [](const FormSymbols& f) {
+                 return components(f.mu_ddot + times(m_matrix(f.p), f.mu_dot) + times(m_matrix(f.q), f.mu));
+               },
+               form_1_3, "", nullptr});
+  c.push_back({"(1.12)", "(1.4) with mu* = N* - 1, n(.) of (1.13)", "",
+               [](const FormSymbols& f) {
+                 return components(f.mu_ddot + times(n_matrix(f.p), f.mu_dot) + times(n_matrix(f.q), f.mu));
+               },
+               form_1_4, "", nullptr});
+  c.push_back({"(1.13)", "m(x) y = x o y and n(x) y = y o x", "",
+               [](const FormSymbols& f) {
+                 std::vector<ex> r = components(times(m_matrix(f.p), f.q));
+                 for (const ex& e : components(times(n_matrix(f.p), f.q))) r.push_back(e);
+                 return r;
+               },
+               [](const FormSymbols& f) {
+                 std::vector<ex> r = components(f.p * f.q);
+                 for (const ex& e : components(f.q * f.p)) r.push_back(e);
+                 return r;
+               },
+               "", nullptr});
+  c.push_back({"(1.14)", "m(x) = x0 E + m(x_v), n(x) = x0 E + n(x_v)", "",
+               [](const FormSymbols& f) {
+                 std::vector<ex> r = components(times(m_matrix(f.p), f.q));
+                 for (const ex& e : components(times(n_matrix(f.p), f.q))) r.push_back(e);
+                 return r;
+               },
+               [](const FormSymbols& f) {
+                 const Quat pv = Quat::from_vector(f.p.v);
+                 std::vector<ex> r = components(f.p.w * f.q + times(m_matrix(pv), f.q));
+                 for (const ex& e : components(f.p.w * f.q + times(n_matrix(pv), f.q))) r.push_back(e);
+                 return r;
+               },
+               "", nullptr});
+  c.push_back({"(1.15)", "(1.11) by (1.14), so (1.3)",
+               std::string(kOverdots) + "mu'' + p0 mu' + m(p_v) mu' + q0 mu + m(q_v) mu",
+               [](const FormSymbols& f) {
+                 return components(f.mu_ddot + f.p.w * f.mu_dot + times(m_matrix(Quat::from_vector(f.p.v)), f.mu_dot) +
+                                   f.q.w * f.mu + times(m_matrix(Quat::from_vector(f.q.v)), f.mu));
+               },
+               form_1_3, "", nullptr});
+  c.push_back({"(1.16)", "(1.12) by (1.14), so (1.4)",
+               std::string(kOverdots) + "mu*'' + p0* mu*' + n(p_v*) mu*' + q0* mu* + n(q_v*) mu*",
+               [](const FormSymbols& f) {
+                 return components(f.mu_ddot + f.p.w * f.mu_dot + times(n_matrix(Quat::from_vector(f.p.v)), f.mu_dot) +
+                                   f.q.w * f.mu + times(n_matrix(Quat::from_vector(f.q.v)), f.mu));
+               },
+               form_1_4, "", nullptr});
+  return c;
+}
+
+FormCheckResult check_form(const FormCheck& check) {
+  const FormSymbols f;
+  FormCheckResult r{check.equation, check.claim, check.reading, check.correction, false, false, ""};
+  auto difference = [&](const FormSide& side, std::string* text) {
+    const std::vector<ex> a = side(f), b = check.anchor(f);
+    if (a.size() != b.size()) {
+      if (text) *text = "the forms have " + std::to_string(a.size()) + " and " +
+                        std::to_string(b.size()) + " components";
+      return false;
+    }
+    bool zero = true;
+    std::ostringstream os;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const ex d = GiNaC::expand(a[i] - b[i]);
+      if (!d.is_zero()) {
+        zero = false;
+        os << (os.tellp() > 0 ? "; " : "") << "[" << i << "] " << d;
+      }
+    }
+    if (text) *text = os.str();
+    return zero;
+  };
+  r.agrees = difference(check.printed, &r.difference);
+  if (check.corrected) r.correction_agrees = difference(check.corrected, nullptr);
+  return r;
+}
+
+}  // namespace etalon::symbolic
