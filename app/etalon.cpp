@@ -13,6 +13,8 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
+#include "symbolic/errata_table.hpp"
+#include "symbolic/special_case.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <CLI/CLI.hpp>
@@ -83,21 +85,23 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
 }
 
 int run_errata(const std::string& json_path) {
-  json entries = json::array();
-  std::printf("%-14s %-14s %-15s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
-  for (const symbolic::Law* l : symbolic::law_catalogue())
-    for (const auto& e : symbolic::compare_with_derivation(*l)) {
-      const std::string verdict =
-          e.status == "agrees" ? "agrees with the derivation"
-          : e.status == "differs" ? "erratum: printed - derived = " + e.difference
-                                  : "not self-contained: " + e.difference;
-      std::printf("%-14s %-14s %-15s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
-                  e.quantity.c_str(), e.equation.c_str(), verdict.c_str());
-      entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},
-                         {"printed_equation", e.equation}, {"agrees", e.agrees},
-                         {"status", e.status}, {"other_print", e.other_print},
-                         {"difference", e.difference}});
-    }
+  // The paper's errata for secs. 1, 2 and 5: one row per numbered formula and print.
+  json table = json::array();
+  bool lemmas_hold = true;
+  std::printf("%-8s %-19s %-14s %s\n", "formula", "status", "source", "part / difference / reading");
+  for (const symbolic::ErrataRow& r : symbolic::errata_table()) {
+    if (r.source == "lemma" && r.status != "agrees") lemmas_hold = false;
+    std::printf("%-8s %-19s %-14s %s\n", r.equation.c_str(), r.status.c_str(), r.source.c_str(),
+                r.part.c_str());
+    if (!r.difference.empty())
+      std::printf("%-8s %-19s %-14s %s %s\n", "", "", "",
+                  r.status == "differs" ? "printed - derived =" : "", r.difference.c_str());
+    if (!r.corrected.empty()) std::printf("%-43s corrected: %s (agrees)\n", "", r.corrected.c_str());
+    if (!r.reading.empty()) std::printf("%-43s reading: %s\n", "", r.reading.c_str());
+    table.push_back({{"equation", r.equation}, {"part", r.part}, {"source", r.source},
+                     {"status", r.status}, {"difference", r.difference}, {"corrected", r.corrected},
+                     {"reading", r.reading}, {"checked", r.checked}});
+  }
   // Sec. 3 identities the transient formulas rest on, checked by expansion.
   json identities = json::array();
   const symbolic::CharacteristicSymbols sym;
@@ -115,9 +119,10 @@ int run_errata(const std::string& json_path) {
     std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
     identities.push_back({{"identity", what}, {"holds", holds}});
   }
-  if (!json_path.empty()) write_json(json_path, {{"errata", entries}, {"identities", identities}});
-  // An erratum is a finding; a failing identity is a failure.
-  return square.proved && m_agrees ? 0 : 1;
+  if (!json_path.empty())
+    write_json(json_path, {{"table", table}, {"identities", identities}});
+  // An erratum is a finding; a failing lemma or identity is a failure.
+  return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
 
 int run_generate(bool check, const std::string& root) {

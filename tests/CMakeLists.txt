@@ -39,13 +39,17 @@ etalon_cli(verify_by_equations 0 ARGS verify --law "(5.7)-(5.12)" --witness-poin
   JSON_CHECKS "laws/0/id=law_5_7_5_12|laws/0/error_variable=N_star|laws/0/gain_structure=scalar|laws/0/states=s_omega0|laws/0/proved=ON")
 etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
 etalon_cli(verify_bad_witness_points nonzero ARGS verify --witness-points 0 OUTPUT "witness-points")
-etalon_cli(errata 0 ARGS errata OUTPUT "agrees with the derivation")
+# The errata table: the paper's findings by row (the operand order of (1.8), the missing -omega0 term
+# of (2.15), (2.16), the last term of (2.13)), not-self-contained rows, and the lemmas.
+etalon_cli(errata 0 ARGS errata OUTPUT "corrected: \\(2.15\\), with -omega0 delta omega_xi \\(agrees\\)"
+  JSON_CHECKS "table/?/equation=(1.16)|table/?/equation=(2.28)|table/?/equation=(5.16)|table/?/status=not self-contained|table/?/corrected=(2.15), with -omega0 delta omega_xi|table/?/corrected=(2.16), with -omega0 Delta omega_X|table/?/corrected=mu*'' + mu*' o p* + mu* o q* = 0 (operand order of (1.4))")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
   JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
+etalon_test(test_symbolic_quaternion_gain_laws SOURCES test_symbolic_quaternion_gain_laws.cpp LIBS etalon_symbolic)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_flight)
 etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_flight)
