@@ -7,7 +7,7 @@ target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DI
 etalon_stage_include_root(etalon app)
 target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon design: scalar gains from specifications (sec. 3).
-target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
+target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)

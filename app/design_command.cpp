@@ -1,5 +1,8 @@
 #include "app/design_command.hpp"
 
+#include "app/quaternion_design.hpp"
+#include "app/roots_command.hpp"
+
 #include "app/design_scenario.hpp"
 #include "runtime/design/limit_design.hpp"
 #include "runtime/flight/require.hpp"
@@ -30,6 +33,8 @@ struct DesignOptions {
   std::string scenario_file, law, program, json_path;
   double angle_deg = 0;
   std::vector<double> axis, rate_error, coning, inertia, disturbance;
+  std::string z1, z2;   // quaternion roots (quaternion_design.hpp)
+  CLI::Option *o_z1 = nullptr, *o_z2 = nullptr;
 
   CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_band, *o_zeta_range, *o_zeta_points,
       *o_max_rate, *o_max_accel, *o_max_torque, *o_law, *o_angle, *o_axis, *o_rate_error,
@@ -267,6 +272,14 @@ int run_design(const DesignOptions& o) {
 
 int run_and_report(const DesignOptions& o) {
   try {
+    if (o.has(o.o_z1) || o.has(o.o_z2)) {   // quaternion gains from two roots
+      if (!o.has(o.o_z1) || !o.has(o.o_z2)) bad("--z1 and --z2 go together");
+      reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel,
+                 o.o_max_torque, o.o_law, o.o_angle, o.o_axis, o.o_rate_error, o.o_program},
+             "--z1/--z2");
+      return run_quaternion_design(parse_quaternion(o.z1, "--z1"), parse_quaternion(o.z2, "--z2"),
+                                   o.json_path);
+    }
     return run_design(o);
   } catch (const UnattainableSpecification& e) {
     std::fprintf(stderr, "etalon design: unattainable specification: %s\n", e.what());
@@ -348,6 +361,8 @@ CLI::App* add_design_command(CLI::App& app) {
                                    "M1,M2,M3 constant external torque, N m (compensated)")
                          ->delimiter(',')
                          ->expected(3);
+  o->o_z1 = d->add_option("--z1", o->z1, "Z0,Z1,Z2,Z3: first root of (3.9) for quaternion gains p, q (with --z2)");
+  o->o_z2 = d->add_option("--z2", o->z2, "Z0,Z1,Z2,Z3: second root of (3.9) (not similar to --z1)");
   d->add_option("--json", o->json_path, "write the design as JSON");
   d->callback([o] {
     if (const int status = run_and_report(*o)) throw CLI::RuntimeError(status);

@@ -42,6 +42,7 @@ std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
 }
 
 int run_verify(const std::string& law, int witness_points, const std::string& json_path) {
+  const auto verify_start = std::chrono::steady_clock::now();
   json laws = json::array();
   bool ok = true;
   std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
@@ -51,8 +52,7 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
     bool agrees = true;
     // The law's own steps against the derivation; its other prints are errata findings.
-    for (const auto& e : symbolic::compare_with_derivation(*l))
-      if (!e.other_print) agrees = agrees && e.agrees;
+    for (const auto& e : symbolic::compare_with_derivation(*l, {}, false)) agrees = agrees && e.agrees;
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && agrees;   // proved() includes (L1)
@@ -79,8 +79,23 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
                     {"derivation_equals_printed", agrees},
                     {"seconds", seconds}});
   }
-  if (!json_path.empty()) write_json(json_path, {{"laws", laws}});
-  std::printf("%s\n", ok ? "verify: every law proved" : "verify: FAILED");
+  // (2.10): a selected scalar law that names its quaternion-gain law is that law at p_v = q_v = 0.
+  json special = json::array();
+  for (const symbolic::Law* l : selected_laws(law)) {
+    if (l->special_case_of().empty()) continue;
+    const symbolic::SpecialCaseReport r = symbolic::prove_special_case(*l);
+    ok = ok && r.holds;
+    std::printf("special case (2.10): %s is %s at p_v = q_v = 0: %s (%.2f s)\n", r.equations.c_str(),
+                r.general_equations.c_str(), r.holds ? "proved" : "FAILS", r.seconds);
+    special.push_back({{"law", r.law_id}, {"general_law", r.general_id}, {"holds", r.holds},
+                       {"differing", r.differing}, {"seconds", r.seconds}});
+  }
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_start).count();
+  if (!json_path.empty())
+    write_json(json_path, {{"laws", laws}, {"special_cases", special}, {"total_s", total}});
+  std::printf("%s (%zu laws, %.1f s)\n", ok ? "verify: every law proved" : "verify: FAILED",
+              laws.size(), total);
   return ok ? 0 : 1;
 }
 

@@ -67,6 +67,13 @@ function(etalon_design_cli name expect_rc)
   etalon_cli(design_${name} ${expect_rc} ARGS design ${D_ARGS} OUTPUT "${D_OUTPUT}"
              JSON_CHECKS "${D_JSON_CHECKS}")
 endfunction()
+# Quaternion gains for (2.17), (2.22)+(2.23) from two roots of (3.9): the roots come back, the tests agree.
+etalon_design_cli(quaternion_roots 0 ARGS --z1=-0.45,0.30,-0.20,0.10 --z2=-0.70,-0.15,0.25,0.35
+  OUTPUT "stable quaternion gains"
+  JSON_CHECKS "mode=quaternion_roots|p/0=number|q/3=number|stable=ON|tests/roots=ON|tests/routh_hurwitz=ON|max_real_eigenvalue=number|roots_residual=number")
+etalon_design_cli(quaternion_similar_roots 2 ARGS --z1=-0.45,0.30,-0.20,0.10 --z2=-0.45,-0.30,0.20,-0.10 OUTPUT "are similar")
+etalon_design_cli(quaternion_unstable_roots 3 ARGS --z1=0.1,0.30,-0.20,0.10 --z2=-0.70,-0.15,0.25,0.35 OUTPUT "UNSTABLE")
+etalon_design_cli(quaternion_one_root 2 ARGS --z1=-0.45,0.30,-0.20,0.10 OUTPUT "--z1 and --z2 go together")
 set(design_predicted "predicted/settling_s=number|predicted/overshoot=number|predicted/peak_rate=number|predicted/peak_accel=number|predicted/peak_torque=number")
 etalon_design_cli(zeta_wn 0 ARGS --zeta 0.75 --wn 0.5 OUTPUT "p0 = 0.75, q0 = 0.25"
                   JSON_CHECKS "p/0=0.75|p/1=0.0|p/3=0.0|q/0=0.25|q/2=0.0|${design_predicted}")
