@@ -11,7 +11,8 @@
 namespace etalon::symbolic {
 
 std::vector<ErrataEntry> compare_with_derivation(const Law& law,
-                                                 const std::vector<Mutation>& mutations) {
+                                                 const std::vector<Mutation>& mutations,
+                                                 bool with_prints) {
   ControlledBody b(law.shape());
   Program prog(mutations, b);
   const LawOutputs out = law.build(b, prog);
@@ -58,6 +59,7 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     const auto it = readings.find(e.equation);
     if (it != readings.end()) e.reading = it->second;
   }
+  if (!with_prints) return entries;
 
   // The law's other prints: one entry over its three components (a 4-D print: four, or two entries
   // when its scalar part is an equation of its own). The difference is taken against the law's own

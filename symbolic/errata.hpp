@@ -25,7 +25,9 @@ struct ErrataEntry {
 // The law's quantities, then each of its other prints (Law::prints) as quantity "stabilizing" (a
 // four-dimensional print: "omega0_dot" and "stabilizing", labelled by its two equations if it has).
 // `mutations` alter the printed law first (to show the comparison can fail).
+// `with_prints` false: the law's own quantities only (what `etalon verify` needs).
 std::vector<ErrataEntry> compare_with_derivation(const Law& law,
-                                                 const std::vector<Mutation>& mutations = {});
+                                                 const std::vector<Mutation>& mutations = {},
+                                                 bool with_prints = true);
 
 }  // namespace etalon::symbolic

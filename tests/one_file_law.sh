@@ -5,7 +5,8 @@
 # numbers changed, and nothing else is edited. Then: configure, build `etalon`, `etalon generate`,
 # build everything, and require that the new law gets its header, is proved by `etalon verify`
 # (alone, and among all laws in numeric equation order), is cross-checked on Simbody by
-# `etalon crosscheck`, and that the copy's own test suite passes.
+# `etalon crosscheck`, and that the copy's catalogue-wide tests (kernels against the derivation,
+# the runtime front end, the catalogue's rules) pass with it.
 #
 #   one_file_law.sh SRC_ROOT WORK_DIR [JOBS]
 #
@@ -86,8 +87,12 @@ phase "etalon generate --root $src"
 [[ -f $src/generated/law_7_1_7_6.hpp ]] || die "etalon generate wrote no generated/law_7_1_7_6.hpp"
 "$etalon" generate --check --root "$src" || die "generated/ is stale right after etalon generate"
 
-phase "build everything"
-cmake --build "$build" -j "$jobs" || die "building everything failed"
+# The tests that run over the whole catalogue and meet a new law without an edit: the catalogue's
+# rules, every generated kernel against its derivation, the runtime front end on every law. (The
+# rest of the copy's suite is this repository's suite, which CI runs anyway.)
+catalogue_tests=(test_symbolic_catalogue test_generated_kernels test_runtime_law_kernel)
+phase "build ${catalogue_tests[*]}"
+cmake --build "$build" -j "$jobs" --target "${catalogue_tests[@]}" || die "building the catalogue tests failed"
 
 phase "etalon verify --law (7.1)-(7.6)"
 "$etalon" verify --law "(7.1)-(7.6)" --witness-points 4 --json "$work/verify_7_1_7_6.json" ||
@@ -109,12 +114,13 @@ phase "etalon crosscheck --duration 20"
 json_check "$work/crosscheck.json" 'any(c["law"] == "law_7_1_7_6" for c in j["cases"])' \
   "crosscheck has no case for law law_7_1_7_6"
 
-phase "ctest in $build (every test but one_file_law)"
-n=$(ctest --test-dir "$build" -N -E '^one_file_law$' | sed -n 's/^Total Tests: *//p')
-[[ ${n:-0} -gt 0 ]] || die "the copy's build has no tests"
-ctest --test-dir "$build" -j "$jobs" -E '^one_file_law$' --output-on-failure ||
-  die "the copy's test suite failed"
+phase "ctest in $build: ${catalogue_tests[*]}"
+pattern="^($(IFS='|'; echo "${catalogue_tests[*]}"))\$"
+n=$(ctest --test-dir "$build" -N -R "$pattern" | sed -n 's/^Total Tests: *//p')
+[[ ${n:-0} -eq ${#catalogue_tests[@]} ]] || die "the copy's build has $n of the ${#catalogue_tests[@]} catalogue tests"
+ctest --test-dir "$build" -j "$jobs" -R "$pattern" --output-on-failure ||
+  die "the copy's catalogue tests failed"
 
 phase ''
 echo "one_file_law: PASS: one new file in symbolic/laws/ made law_7_1_7_6 generated, proved," \
-     "cross-checked and tested ($n tests); $SECONDS s in all; trees left in $work"
+     "cross-checked and tested ($n catalogue tests); $SECONDS s in all; trees left in $work"

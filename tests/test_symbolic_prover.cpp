@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(mutants_of_5_7_5_12_are_rejected) {
   BOOST_TEST(!r.proved());
   BOOST_TEST(!r.euler_gives_eps);
   BOOST_TEST(r.witness_nonzero == r.witness_points);
-  BOOST_TEST(compare_with_derivation(find_law(law), {swapped_J}).size() == 8u);
+  BOOST_TEST(compare_with_derivation(find_law(law), {swapped_J}, false).size() == 8u);
 }
 
 // The algebraic path's other links, each on its own: a wrong ν* step and a wrong rate-error step
@@ -187,9 +187,12 @@ BOOST_AUTO_TEST_CASE(derivation_reproduces_the_printed_laws) {
   for (const Law* l : law_catalogue()) {
     const auto entries = compare_with_derivation(*l);
     // The state rates (ṡ, ω̇0 for the regular laws), the stabilizing acceleration and ε_X.
-    // Then one entry per other print of the law (Law::prints), which may be an erratum.
+    // Then one entry per other print of the law (Law::prints), which may be an erratum; two for a
+    // four-dimensional print whose scalar part is an equation of its own.
     const std::size_t states = l->shape().states() == ControllerStates::s_omega0 ? 2 : 0;
-    BOOST_TEST(entries.size() == states + 6 + l->prints().size());
+    std::size_t print_entries = 0;
+    for (const Print& p : l->prints()) print_entries += p.scalar_equation.empty() ? 1 : 2;
+    BOOST_TEST(entries.size() == states + 6 + print_entries);
     for (const auto& e : entries) {
       BOOST_TEST_CONTEXT(l->id() << " " << e.quantity << " " << e.equation) {
         BOOST_TEST(!e.equation.empty());
@@ -205,6 +208,12 @@ BOOST_AUTO_TEST_CASE(derivation_comparison_flags_a_wrong_printed_law) {
     BOOST_TEST_CONTEXT(law) {
       int differing = 0;
       for (const auto& e : compare_with_derivation(find_law(law), {q_for_2q()})) {
+        // The law's other prints (2.19), (2.24)... are read from ν*, the rate error and the gains,
+        // not from the mutated step: they still agree with the derivation.
+        if (e.other_print) {
+          BOOST_TEST(e.agrees, e.equation);
+          continue;
+        }
         const bool position_part = e.quantity.rfind("stabilizing", 0) == 0 || e.quantity.rfind("eps_x", 0) == 0;
         BOOST_TEST(e.agrees == !position_part);   // ṡ and ω̇0 do not use the position gain
         if (!e.agrees) {
