@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE runtime_closed_loop
 #include "runtime/design/exact_transient.hpp"
+#include "runtime/design/modal_design.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
@@ -64,6 +65,39 @@ BOOST_AUTO_TEST_CASE(simulated_mu_follows_the_exact_transient) {
       BOOST_TEST(d.mu < 1e-9);
       BOOST_TEST(d.final_angle < 1e-2);   // and the body really converged onto the program
       BOOST_TEST(d.max_norm_drift < 1e-10);
+    }
+}
+
+// The quaternion-gain laws with gains whose vector parts are not zero (modal design from two roots
+// of (3.9)): the runtime closed loop follows LawTransient ((3.8), checked against the 8×8 matrix
+// exponential in test_runtime_quaternion_gains_transient), and the body converges.
+BOOST_AUTO_TEST_CASE(quaternion_gain_laws_follow_the_exact_transient_with_vector_gains) {
+  Eigen::Vector4d z1, z2, z3, z4;
+  z1 << -0.45, 0.30, -0.20, 0.10;
+  z2 << -0.70, -0.15, 0.25, 0.35;
+  z3 << -0.40, 0.0, 0.0, 0.0;
+  z4 << -0.85, 0.20, -0.30, 0.15;
+  const QuaternionGainPair pairs[] = {gains_from_roots(z1, z2), gains_from_roots(z3, z4)};
+  const auto laws = test::laws_with(
+      [](const Law& l) { return l.gain_structure() == GainStructure::quaternion; }, "quaternion gains");
+  BOOST_TEST_REQUIRE(laws.size() >= 2u);
+  const InertiaTensor J(test::scenario_inertia());
+  const ConingProgram program = test::scenario_program();
+  for (const Law& law : laws)
+    for (const QuaternionGainPair& g : pairs) BOOST_TEST_CONTEXT(test::label(law) << " p0 = " << g.p[0]) {
+      BOOST_TEST_REQUIRE(g.p.tail<3>().norm() > 0.05);
+      const LawGains gains = LawGains::quaternion(g.p, g.q);
+      const BodyState start = test::scenario_start(program, test::scenario_angle_deg(law));
+      const std::vector<LoopSample> samples = simulate_closed_loop(
+          {law, gains, J}, program, test::scenario_disturbance(J), start, 40.0, 0.1, {1e-12, 1e-12});
+      const TransientStart s0 = transient_start(law, gains, start.lambda, start.omega_x, program.at(0.0));
+      const LawTransient exact(law, gains, s0);
+      double dev = 0;
+      for (const LoopSample& s : samples) dev = std::max(dev, (s.mu - exact.mu(s.t)).cwiseAbs().maxCoeff());
+      BOOST_TEST_MESSAGE(test::label(law) << ": max |mu_sim - mu_exact| = " << dev);
+      BOOST_TEST(s0.mu.norm() > 1.0);   // 170°: |N − 1| = 2 sin(φ/4)
+      BOOST_TEST(dev < 1e-9);
+      BOOST_TEST(test::error_angle(samples.back().lambda, program.at(samples.back().t).lambda) < 1e-4);
     }
 }
 
