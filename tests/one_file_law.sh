@@ -91,8 +91,10 @@ phase "etalon generate --root $src"
 # rules, every generated kernel against its derivation, the runtime front end on every law. (The
 # rest of the copy's suite is this repository's suite, which CI runs anyway.)
 catalogue_tests=(test_symbolic_catalogue test_generated_kernels test_runtime_law_kernel)
-phase "build ${catalogue_tests[*]}"
-cmake --build "$build" -j "$jobs" --target "${catalogue_tests[@]}" || die "building the catalogue tests failed"
+# etalon again too: its runtime catalogue (crosscheck) is the generated one, now with the new law.
+phase "build etalon ${catalogue_tests[*]}"
+cmake --build "$build" -j "$jobs" --target etalon "${catalogue_tests[@]}" ||
+  die "building etalon and the catalogue tests failed"
 
 phase "etalon verify --law (7.1)-(7.6)"
 "$etalon" verify --law "(7.1)-(7.6)" --witness-points 4 --json "$work/verify_7_1_7_6.json" ||
