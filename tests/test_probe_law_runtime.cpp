@@ -105,7 +105,7 @@ BOOST_AUTO_TEST_CASE(the_onboard_controller_runs_it) {
   const Eigen::Quaterniond lambda0(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
   OnboardController ctl(law, ScalarGains(1.0, 0.25), J, lambda0);
   const RestProgram rest(Eigen::Quaterniond::Identity());
-  const Eigen::Vector3d U = ctl.update(0.01, Eigen::Vector3d(0.01, 0, 0), rest.at(0), rest.at(0.01),
+  const Eigen::Vector3d U = ctl.update(0.01, Eigen::Vector3d(0.01, 0, 0), rest.at(0),
                                        Eigen::Vector3d::Zero());
   BOOST_TEST(U.allFinite());
   BOOST_TEST(U.norm() > 0);

@@ -55,9 +55,12 @@ Gap gap(const Law& law, double dt) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(onboard_controller_converges_with_first_order_error_in_dt) {
-  // 50 Hz and 100 Hz. Torque held over each step and λ propagated with the held measured rate:
-  // a first-order method, so halving dt should halve the gap to the continuous law (ratio → 2).
+BOOST_AUTO_TEST_CASE(onboard_loop_tracks_a_moving_program_first_order_in_dt_by_its_held_torque) {
+  // 50 Hz and 100 Hz on the coning program. The torque is held over each step (zero-order hold),
+  // so against the continuous law the loop is first order whatever the attitude propagation: the
+  // gap should halve with dt (ratio → 2). The propagation itself is second order (coning
+  // increment, RK4 of s, ω0 on the interpolated rate): its offset at rest is measured in
+  // tests/test_runtime_onboard_flight.cpp.
   for (const Law& law : test::every_law()) {
     BOOST_TEST_CONTEXT(test::label(law)) {
       const Gap coarse = gap(law, 0.02);
@@ -69,12 +72,11 @@ BOOST_AUTO_TEST_CASE(onboard_controller_converges_with_first_order_error_in_dt) 
                                       << "; ratios " << ratio_mu << ", " << ratio_state
                                       << "; final angle " << coarse.final_angle << ", " << fine.final_angle);
       // Converged from 170° (150°) onto the moving program, to the O(dt) floor the ratio below
-      // measures. At 50 Hz that floor is 0.0099 rad for (5.1)-(5.6) and 0.011 for the Δ laws in ν*_v
-      // or Θ_X: the 1e-2 bound holds at 100 Hz for every law, at 50 Hz for the regular ones.
-      if (!law.singular_at_180()) BOOST_TEST(coarse.final_angle < 1e-2);
-      BOOST_TEST(fine.final_angle < 1e-2);
-      // What is left after convergence is O(dt) as well: the held torque's lag and the drift of λ
-      // integrated from the held rate (sec. 5 has no absolute attitude fix).
+      // measures: at 50 Hz 0.0026 to 0.0033 rad for every law (0.0099 with the held-rate
+      // propagation this controller had before).
+      BOOST_TEST(coarse.final_angle < 5e-3);
+      BOOST_TEST(fine.final_angle < 2.5e-3);
+      // What is left after convergence on a moving program is the held torque's O(dt) lag.
       BOOST_TEST(coarse.final_angle / fine.final_angle > 1.8);
       BOOST_TEST(coarse.final_angle / fine.final_angle < 2.2);
       BOOST_TEST(coarse.mu < 0.05);
@@ -101,12 +103,13 @@ BOOST_AUTO_TEST_CASE(controller_starts_at_s_1_omega0_0_and_integrates_the_attitu
         BOOST_TEST((c.states() == LawStates::Zero()));
       }
       BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
-      // With a held rate, n steps of dt give exactly λ∘exp(n ω dt / 2), whatever the torques.
+      // With a constant rate, 100 samples dt apart (99 intervals: the first sample starts the run)
+      // give exactly λ∘exp(99 ω dt / 2), whatever the torques: the coning term vanishes.
       const Eigen::Vector3d omega(0.3, -0.2, 0.1);
       const double dt = 0.01;
       for (int k = 0; k < 100; ++k)
-        c.update(dt, omega, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
-      const Eigen::Quaterniond expected = start.lambda * rotation_increment(omega, 100 * dt);
+        c.update(dt, omega, program.at(k * dt), Eigen::Vector3d::Zero());
+      const Eigen::Quaterniond expected = start.lambda * rotation_increment(omega, 99 * dt);
       BOOST_TEST((c.lambda().coeffs() - expected.coeffs()).norm() < 1e-14);
       if (law.state_count() == 2) {  // the states moved: (5.3)/(5.9) were integrated
         BOOST_TEST(c.s() != 1.0);
@@ -135,16 +138,17 @@ BOOST_AUTO_TEST_CASE(bad_controller_inputs_are_named) {
                            {law.id(), "gains"});
       OnboardController c(law, gains, J, start.lambda);
       const ProgramSample p0 = program.at(0.0), p1 = program.at(0.01);
-      require_throw_naming([&] { c.update(0.0, start.omega_x, p0, p1, Eigen::Vector3d::Zero()); },
+      require_throw_naming([&] { c.update(0.0, start.omega_x, p0, Eigen::Vector3d::Zero()); },
                            {"dt", "0"});
       require_throw_naming(
-          [&] { c.update(0.01, {std::nan(""), 0, 0}, p0, p1, Eigen::Vector3d::Zero()); },
+          [&] { c.update(0.01, {std::nan(""), 0, 0}, p0, Eigen::Vector3d::Zero()); },
           {"omega_x", "nan"});
+      c.update(0.01, start.omega_x, p0, Eigen::Vector3d::Zero());  // the run's first sample
       ProgramSample flipped = p1;
       flipped.lambda.coeffs() = -p1.lambda.coeffs();
-      require_throw_naming([&] { c.update(0.01, start.omega_x, p0, flipped, Eigen::Vector3d::Zero()); },
+      require_throw_naming([&] { c.update(0.01, start.omega_x, flipped, Eigen::Vector3d::Zero()); },
                            {"continuous", "dot product"});
-      // A rejected step leaves the state untouched.
+      // A rejected step leaves the state untouched (the first sample advanced nothing).
       BOOST_TEST((c.states() == law.initial_states()));
       BOOST_TEST((c.lambda().coeffs() - start.lambda.coeffs()).norm() == 0.0);
       require_throw_naming(
@@ -165,30 +169,13 @@ void require_unchanged(const OnboardController& c, const Eigen::Quaterniond& lam
   BOOST_TEST(c.omega0() == states[1]);
 }
 
-// f() must throw std::runtime_error naming every fragment; a std::invalid_argument (a caller
-// mistake) is a failure of its own, reported with its message.
-template <class F>
-void require_divergence(F&& f, std::initializer_list<std::string> fragments) {
-  try {
-    f();
-    BOOST_ERROR("expected std::runtime_error for a diverging step, the step was accepted");
-  } catch (const std::invalid_argument& e) {
-    BOOST_ERROR("a diverging step must be std::runtime_error, got std::invalid_argument: " << e.what());
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    for (const std::string& fragment : fragments)
-      BOOST_TEST(what.find(fragment) != std::string::npos,
-                 "message \"" << what << "\" should contain \"" << fragment << "\"");
-  }
-}
-
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(a_step_that_diverges_is_a_runtime_error_and_changes_nothing) {
-  // Inputs the checks accept (dt > 0 and finite, a finite measured rate, continuous program
-  // samples), but a step whose result is not a state: with a measured rate of ~270 rad/s, dt = 1 s
-  // or 1e6 s of (5.3)/(5.9) drives s through 0 within the step's RK4 stages; a measured rate of
-  // 1e200 rad/s overflows in the kernel. Needs laws with the controller states s, ω0.
+BOOST_AUTO_TEST_CASE(a_refused_step_changes_nothing_and_the_controller_goes_on) {
+  // Inputs the controller refuses as the caller's (std::invalid_argument naming the value): a dt
+  // above the bound for a fast measured rate (1 s, 1e6 s at ~270 rad/s: the bound is ~1.8 ms), a
+  // rate beyond max_rate. The controller is left exactly as it was and then takes the same step a
+  // twin that never saw the failed calls takes. Laws with the controller states s, omega0.
   const ConingProgram program = test::scenario_program();
   const BodyState start = test::scenario_start(program);
   const InertiaTensor J(test::scenario_inertia());
@@ -200,7 +187,7 @@ BOOST_AUTO_TEST_CASE(a_step_that_diverges_is_a_runtime_error_and_changes_nothing
       OnboardController c(law, test::gains_for(law, kGains), J, start.lambda);
       // A few ordinary steps first, so that s, ω0 and λ are not their start values.
       for (int k = 0; k < 20; ++k)
-        c.update(dt, start.omega_x, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
+        c.update(dt, start.omega_x, program.at(k * dt), Eigen::Vector3d::Zero());
       const ProgramSample p_t = program.at(20 * dt);
       BOOST_TEST(c.s() != 1.0);
       BOOST_TEST(c.omega0() != 0.0);
@@ -209,26 +196,20 @@ BOOST_AUTO_TEST_CASE(a_step_that_diverges_is_a_runtime_error_and_changes_nothing
 
       const Eigen::Vector3d fast = 1000 * start.omega_x;  // |ω| ≈ 270 rad/s: finite, accepted
       for (double long_dt : {1.0, 1e6}) {
-        // The program held over the step: continuous whatever dt, so only the step can fail.
-        require_divergence([&] { c.update(long_dt, fast, p_t, p_t, Eigen::Vector3d::Zero()); },
-                           {"onboard step diverged: s", "dt = " + format_number(long_dt)});
+        require_throw_naming([&] { c.update(long_dt, fast, p_t, Eigen::Vector3d::Zero()); },
+                             {"dt = " + format_number(long_dt), "bound", "|omega_x| = "});
         require_unchanged(c, lambda_before, states_before);
       }
-      // A huge but finite measured rate: the law overflows, the step is refused as a whole.
-      require_divergence([&] { c.update(dt, {1e200, 0, 0}, p_t, program.at(21 * dt), Eigen::Vector3d::Zero()); },
-                         {"non-finite"});
+      require_throw_naming([&] { c.update(dt, {1e200, 0, 0}, p_t, Eigen::Vector3d::Zero()); },
+                           {"omega_x", "1e+200"});
       require_unchanged(c, lambda_before, states_before);
 
-      // Recoverable: the controller still takes a normal step, from exactly where it was, the
-      // same step a twin that never saw the failed calls takes.
       OnboardController twin(law, test::gains_for(law, kGains), J, start.lambda);
       for (int k = 0; k < 20; ++k)
-        twin.update(dt, start.omega_x, program.at(k * dt), program.at((k + 1) * dt), Eigen::Vector3d::Zero());
+        twin.update(dt, start.omega_x, program.at(k * dt), Eigen::Vector3d::Zero());
       Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-      BOOST_CHECK_NO_THROW(torque = c.update(dt, start.omega_x, p_t, program.at(21 * dt),
-                                              Eigen::Vector3d::Zero()));
-      const Eigen::Vector3d twin_torque =
-          twin.update(dt, start.omega_x, p_t, program.at(21 * dt), Eigen::Vector3d::Zero());
+      BOOST_CHECK_NO_THROW(torque = c.update(dt, start.omega_x, p_t, Eigen::Vector3d::Zero()));
+      const Eigen::Vector3d twin_torque = twin.update(dt, start.omega_x, p_t, Eigen::Vector3d::Zero());
       BOOST_TEST(torque.norm() > 0.1);
       BOOST_TEST((c.lambda().coeffs() != lambda_before.coeffs()));
       BOOST_TEST(c.s() != states_before[0]);
@@ -269,8 +250,7 @@ BOOST_AUTO_TEST_CASE(singular_laws_refuse_near_180_and_regular_laws_do_not) {
       }
       // ... and the onboard controller runs there.
       OnboardController c(strict, gains, J, test::start_at(program, 180.0).lambda);
-      BOOST_CHECK_NO_THROW(c.update(0.01, Eigen::Vector3d(0.01, 0, 0), p0, program.at(0.01),
-                                    Eigen::Vector3d::Zero()));
+      BOOST_CHECK_NO_THROW(c.update(0.01, Eigen::Vector3d(0.01, 0, 0), p0, Eigen::Vector3d::Zero()));
     }
   }
 }
@@ -289,8 +269,9 @@ BOOST_AUTO_TEST_CASE(the_singularity_margin_is_checked) {
 }
 
 BOOST_AUTO_TEST_CASE(laws_converge_from_their_limits_in_the_continuous_loop) {
-  // Singular laws from 150°; regular laws from 179.99° and from 200° (ν0 < 0): N (N*) → +1, so
-  // the final ν0 is +1 (the body went the long way round), not −1.
+  // Singular laws from 150°; regular laws from 179.99° and from 200° (ν0 < 0). The loop starts on
+  // λ°(0)'s hemisphere (its λ(0) has ν0 ≥ 0: from 200° that is −λ(0), 160° the short way round),
+  // so N (N*) → +1 ends at ν0 = +1 on the loop's quaternion.
   for (const Law& law : test::every_law()) {
     BOOST_TEST_CONTEXT(test::label(law)) {
       const LawGains gains = test::gains_for(law, kGains);
@@ -303,6 +284,8 @@ BOOST_AUTO_TEST_CASE(laws_converge_from_their_limits_in_the_continuous_loop) {
                                             << " -> " << r.final_mu);
         BOOST_TEST(r.final_mu < 1e-6 * r.initial_mu, "from " << phi << " deg");
         BOOST_TEST(std::abs(r.final_nu0 - 1.0) < 1e-9, "from " << phi << " deg: final nu0 " << r.final_nu0);
+        BOOST_TEST(r.first_sample_nu0 >= 0.0);
+        BOOST_TEST(std::abs(r.first_sample_nu0) == std::abs(r.initial_nu0), boost::test_tools::tolerance(1e-12));
         if (phi > 180) BOOST_TEST(r.initial_nu0 < -0.1);
       }
     }

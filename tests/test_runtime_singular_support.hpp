@@ -103,7 +103,7 @@ inline void check_onboard_refuses_near_180(const Law& law, const LawGains& gains
   const Eigen::Quaterniond lambda_before = c.lambda();
   const LawStates states_before = c.states();
   require_singular_refusal(
-      law, [&] { c.update(0.01, near.omega_x, program.at(0.0), program.at(0.01), Eigen::Vector3d::Zero()); },
+      law, [&] { c.update(0.01, near.omega_x, program.at(0.0), Eigen::Vector3d::Zero()); },
       1e-3);
   for (int i = 0; i < 4; ++i) BOOST_TEST(c.lambda().coeffs()[i] == lambda_before.coeffs()[i]);
   BOOST_TEST((c.states() == states_before));
@@ -111,7 +111,7 @@ inline void check_onboard_refuses_near_180(const Law& law, const LawGains& gains
   const BodyState far = start_at(program, 150.0);
   OnboardController ok(law, gains, InertiaTensor(scenario_inertia()), far.lambda);
   Eigen::Vector3d U = Eigen::Vector3d::Zero();
-  BOOST_CHECK_NO_THROW(U = ok.update(0.01, far.omega_x, program.at(0.0), program.at(0.01), Eigen::Vector3d::Zero()));
+  BOOST_CHECK_NO_THROW(U = ok.update(0.01, far.omega_x, program.at(0.0), Eigen::Vector3d::Zero()));
   BOOST_TEST(U.allFinite());
 }
 
@@ -122,6 +122,7 @@ struct Convergence {
   double final_nu0;
   double final_mu;  // |μ| (or |y|, |z|) at the end
   double initial_mu;
+  double first_sample_nu0;  // ν0 of the loop's own λ(0): on λ°(0)'s hemisphere, ≥ 0
 };
 
 inline Convergence converge_from(const Law& law, const LawGains& gains, double phi_deg, double t_end) {
@@ -132,7 +133,7 @@ inline Convergence converge_from(const Law& law, const LawGains& gains, double p
                                             t_end, 1.0, {1e-11, 1e-11});
   const LoopSample& last = samples.back();
   return {nu0(start.lambda, program.at(0.0).lambda), nu0(last.lambda, program.at(last.t).lambda),
-          last.mu.norm(), samples.front().mu.norm()};
+          last.mu.norm(), samples.front().mu.norm(), nu0(samples.front().lambda, program.at(0.0).lambda)};
 }
 
 }  // namespace etalon::test

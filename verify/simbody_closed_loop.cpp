@@ -144,7 +144,10 @@ Model::Model(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {
 
 SimTK::State Model::initial_state() {
   SimTK::State state = system.getDefaultState();
-  sf::set_attitude_and_rate(body, state, config.lambda0, config.omega_x0);
+  // The run starts on λ°(0)'s hemisphere, as the onboard controller and the runtime loops do.
+  sf::set_attitude_and_rate(body, state,
+                            in_hemisphere_of(config.lambda0.normalized(), config.program->at(0.0).lambda),
+                            config.omega_x0);
   return state;
 }
 

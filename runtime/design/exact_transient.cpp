@@ -102,7 +102,9 @@ Eigen::Vector3d MatrixTransient::y_dot(double t) const { return state(t).tail<3>
 TransientStart transient_start(const Law& law, const LawGains& gains,
                                const Eigen::Quaterniond& lambda0, const Eigen::Vector3d& omega_x0,
                                const ProgramSample& program0, const LawStates& states0) {
-  const ErrorState e = law.error(lambda0, omega_x0, program0, states0, gains);
+  // The start of a run is on λ°(0)'s hemisphere (the loops' and the controller's sign choice).
+  const ErrorState e = law.error(in_hemisphere_of(lambda0, program0.lambda), omega_x0, program0,
+                                 states0, gains);
   return {e.x, e.x_dot};
 }
 

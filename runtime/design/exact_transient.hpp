@@ -59,7 +59,8 @@ struct TransientStart {
 
 // Initial constants (3.7) from the state at t = 0: the law's error variable and its rate from its
 // generated error kernel (Law::error), e.g. for (5.1)-(5.6) μ(0) = N − 1, μ̇(0) = ½ Λ∘δΩ_X∘λ̄°.
-// The states default to the law's start (s(0) = 1, ω0(0) = 0). Throws std::invalid_argument
+// The states default to the law's start (s(0) = 1, ω0(0) = 0); λ(0) is taken in λ°(0)'s
+// hemisphere, as every loop starts (onboard_controller.hpp). Throws std::invalid_argument
 // naming the input as Law::error does.
 TransientStart transient_start(const Law& law, const LawGains& gains,
                                const Eigen::Quaterniond& lambda0, const Eigen::Vector3d& omega_x0,

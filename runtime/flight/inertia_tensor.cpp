@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -24,20 +25,40 @@ Eigen::Matrix3d validated(const Eigen::Matrix3d& J) {
             "inertia tensor J must be symmetric, got J" + std::to_string(i + 1) +
             std::to_string(j + 1) + " = " + format_number(J(i, j)) + " but J" +
             std::to_string(j + 1) + std::to_string(i + 1) + " = " + format_number(J(j, i)));
-  const Eigen::Matrix3d symmetric = 0.5 * (J + J.transpose());
-  const Eigen::Vector3d eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(symmetric, Eigen::EigenvaluesOnly)
-          .eigenvalues();
-  if (!(eigenvalues.minCoeff() > 0))
+  return 0.5 * (J + J.transpose());
+}
+
+// The principal moments, ascending, checked against the bounds of the header.
+Eigen::Vector3d checked_moments(const Eigen::Vector3d& I) {
+  const std::string moments = " (principal moments " + format_vector(I) + ")";
+  if (!(I[0] > 0))
     throw std::invalid_argument("inertia tensor J must be positive definite, got eigenvalues " +
-                                format_vector(eigenvalues));
-  return symmetric;
+                                format_vector(I));
+  if (!(I[0] >= InertiaTensor::min_principal_moment && I[2] <= InertiaTensor::max_principal_moment))
+    throw std::invalid_argument("inertia tensor J: principal moments must lie in [" +
+                                format_number(InertiaTensor::min_principal_moment) + ", " +
+                                format_number(InertiaTensor::max_principal_moment) + "], got " +
+                                format_vector(I));
+  if (!(I[0] + I[1] >= I[2] * (1 - InertiaTensor::triangle_tolerance)))
+    throw std::invalid_argument(
+        "inertia tensor J is no real body's: principal moments must satisfy I1 + I2 >= I3, got " +
+        format_number(I[0]) + " + " + format_number(I[1]) + " < " + format_number(I[2]) + moments);
+  const double condition = I[2] / I[0];
+  if (!(condition <= InertiaTensor::max_condition_number))
+    throw std::invalid_argument("inertia tensor J is ill-conditioned: I3 / I1 = " +
+                                format_number(condition) + " exceeds " +
+                                format_number(InertiaTensor::max_condition_number) + moments);
+  return I;
 }
 
 }  // namespace
 
-InertiaTensor::InertiaTensor(const Eigen::Matrix3d& J)
-    : J_(validated(J)), J_inverse_(J_.inverse()) {}
+InertiaTensor::InertiaTensor(const Eigen::Matrix3d& J) : J_(validated(J)) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(J_);
+  moments_ = checked_moments(eigen.eigenvalues());
+  const Eigen::Matrix3d& V = eigen.eigenvectors();
+  J_inverse_ = V * moments_.cwiseInverse().asDiagonal() * V.transpose();
+}
 
 std::array<double, 6> InertiaTensor::packed() const noexcept {
   return {J_(0, 0), J_(1, 1), J_(2, 2), J_(0, 1), J_(0, 2), J_(1, 2)};

@@ -94,7 +94,9 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
                         const Eigen::Vector3d& M) const {
   require_inputs(lambda, omega_x, program, states, gains);
   require_finite(M, "M");
-  generated::LawInputs in = inputs(lambda, omega_x, program, M);
+  // Within unit_quaternion_tolerance the kernel sees the normalized quaternions.
+  const ProgramSample p{program.lambda.normalized(), program.omega_z, program.eps_z};
+  generated::LawInputs in = inputs(lambda.normalized(), omega_x, p, M);
   const auto J = inertia.packed();
   for (int i = 0; i < 6; ++i) in.J[i] = J[i];
   generated::LawOutputs out{};
@@ -112,7 +114,8 @@ ErrorState Law::error(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& o
                       const ProgramSample& program, const LawStates& states,
                       const LawGains& gains) const {
   require_inputs(lambda, omega_x, program, states, gains);
-  const generated::LawInputs in = inputs(lambda, omega_x, program, Eigen::Vector3d::Zero());
+  const ProgramSample p{program.lambda.normalized(), program.omega_z, program.eps_z};
+  const generated::LawInputs in = inputs(lambda.normalized(), omega_x, p, Eigen::Vector3d::Zero());
   generated::ErrorOutputs out{};
   entry_->error_kernel(in, gains.packed(), states.data(), &out);
   ErrorState e{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};

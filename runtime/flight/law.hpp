@@ -44,9 +44,11 @@ struct ErrorState {
 // The N, N* laws (sec. 2.3, 5) never refuse: they divide by nothing that vanishes on the unit
 // sphere. At φ = 180° (ν0 = 0) their μ = N − 1 (or N* − 1) is finite and the reference form drives
 // it to 0 like any other start. With ν0 < 0 (φ > 180°: λ and −λ are the same attitude, but not the
-// same quaternion) the law still drives N (N*) → +1, never → −1: the body turns the long way round,
-// back through φ = 180° down to 0 (by φ, not by the shorter 360° − φ), and ends at ν0 = +1 on the
-// quaternion it started from (tests/test_runtime_onboard.cpp checks the final ν0 from 200°).
+// same quaternion) the law, which has no memory, still drives N (N*) → +1, never → −1: given such
+// a λ it would turn the body the long way round (by φ, not by the shorter 360° − φ), and from
+// λ = −λ° exactly it would need N to pass through 0 (s → ∞). The onboard controller and the
+// simulators therefore start every run with λ in λ°'s hemisphere (ν0 ≥ 0; in_hemisphere_of,
+// onboard_controller.hpp), so the body turns the short way.
 class Law {
  public:
   static constexpr double default_singularity_margin = 1e-3;

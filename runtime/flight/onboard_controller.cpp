@@ -4,6 +4,8 @@
 #include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -17,22 +19,23 @@ ProgramSample interpolate(const ProgramSample& a, const ProgramSample& b, double
           (1 - f) * a.eps_z + f * b.eps_z};
 }
 
-// A state the step produced, at an RK4 stage or as its result: s ≤ 0 or a non-finite state means
-// the step diverged (too long for the dynamics it met), not that an argument was bad, so it is a
-// std::runtime_error naming the state, never the law's std::invalid_argument for its inputs.
-void require_step_state(const Law& law, const LawStates& y, const LawStates& from, double dt,
-                        const char* where) {
-  const std::string step = " (from s = " + format_number(from[0]) + ", omega0 = " +
-                           format_number(from[1]) + ", dt = " + format_number(dt) + ")";
-  if (law.state_count() == 2 && !(y[0] > 0 && std::isfinite(y[0])))
-    throw std::runtime_error(std::string("onboard step diverged: s ") + where + " would be " +
-                             format_number(y[0]) + step);
-  if (law.state_count() == 2 && !std::isfinite(y[1]))
-    throw std::runtime_error(std::string("onboard step diverged: omega0 ") + where + " would be " +
-                             format_number(y[1]) + step);
-  if (!y.allFinite())
-    throw std::runtime_error(std::string("onboard step diverged: states ") + where + " would be " +
-                             format_vector(y) + step);
+double spectral_radius(const Law& law, const LawGains& gains) {
+  const Eigen::MatrixXd A = reference_form_system(law, gains);
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+const Eigen::Vector3d& require_rate(const Eigen::Vector3d& omega, const char* name) {
+  require_finite(omega, name);
+  if (!(omega.norm() <= OnboardController::max_rate))
+    throw std::invalid_argument(std::string(name) + " must have |" + name + "| <= " +
+                                format_number(OnboardController::max_rate) + " rad/s, got " +
+                                format_vector(omega));
+  return omega;
+}
+
+ProgramSample checked_program(const ProgramSample& p) {
+  return {normalized_unit(p.lambda, "program lambda"), require_rate(p.omega_z, "program omega_z"),
+          require_finite(p.eps_z, "program eps_z")};
 }
 
 }  // namespace
@@ -43,53 +46,158 @@ OnboardController::OnboardController(const Law& law, const LawGains& gains,
     : law_(law),
       gains_(gains),
       inertia_(inertia),
-      lambda_(require_unit(lambda0, "lambda0")),
+      rho_(0.0),
+      lambda_(normalized_unit(lambda0, "lambda0")),
       states_(law.initial_states()) {
   if (gains.structure() != law.gain_structure())
     throw std::invalid_argument(std::string("law ") + law.id() + " takes " +
                                 to_string(law.gain_structure()) + " gains, got " + gains.describe());
   require_stable_matrix_gains(law, gains);
+  rho_ = spectral_radius(law, gains);
+}
+
+double OnboardController::dt_bound(const Eigen::Vector3d& omega_x,
+                                   const Eigen::Vector3d& omega_z) const {
+  return max_step_phase / (rho_ + omega_x.norm() + omega_z.norm());
+}
+
+void OnboardController::reset(const Eigen::Quaterniond& attitude, const Eigen::Vector3d& rate) {
+  const Eigen::Quaterniond lambda = normalized_unit(attitude, "reset attitude");
+  require_rate(rate, "reset rate");
+  lambda_ = lambda;
+  states_ = law_.initial_states();
+  previous_.has_rate = true;
+  previous_.has_program = false;
+  previous_.omega = rate;
+  hemisphere_pending_ = true;
+}
+
+// The law at one instant of the step. A non-finite output (the front end's std::runtime_error) is
+// blamed on whoever caused it: if the law's start states give a finite output at the same inputs,
+// the controller's states did (ControllerDivergence); otherwise the inputs are beyond the range the
+// law can form a torque in (std::invalid_argument naming them).
+LawOutput OnboardController::evaluate(const Eigen::Quaterniond& lambda,
+                                      const Eigen::Vector3d& omega, const ProgramSample& program,
+                                      const LawStates& states, const Eigen::Vector3d& M,
+                                      const char* where) const {
+  try {
+    return law_.evaluate(lambda, omega, program, states, gains_, inertia_, M);
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    bool inputs_fine = true;
+    try {
+      (void)law_.evaluate(lambda, omega, program, law_.initial_states(), gains_, inertia_, M);
+    } catch (const std::runtime_error&) {
+      inputs_fine = false;
+    }
+    if (inputs_fine)
+      throw ControllerDivergence("states", states[0],
+                                 "(s, omega0) = " + format_vector(states) + " " + where +
+                                 " make the law's output non-finite (" + e.what() + ")");
+    throw std::invalid_argument(std::string("the law cannot form a finite torque at omega_x = ") +
+                                format_vector(omega) + ", M = " + format_vector(M) +
+                                ", program omega_z = " + format_vector(program.omega_z) +
+                                ", eps_z = " + format_vector(program.eps_z) + " (" + e.what() +
+                                ")");
+  }
+}
+
+void OnboardController::require_states_in_range(const LawStates& y, double dt,
+                                                const char* where) const {
+  if (law_.state_count() != 2) return;
+  const std::string from = " " + std::string(where) + " (from s = " + format_number(states_[0]) +
+                           ", omega0 = " + format_number(states_[1]) +
+                           ", dt = " + format_number(dt) + ")";
+  if (!(y[0] > 0 && std::isfinite(y[0])))
+    throw ControllerDivergence("s", y[0], "= " + format_number(y[0]) + " (must be > 0)" + from);
+  if (!std::isfinite(y[1]))
+    throw ControllerDivergence("omega0", y[1], "= " + format_number(y[1]) + from);
+  if (!(y[0] <= max_s))
+    throw ControllerDivergence("s", y[0],
+                               "= " + format_number(y[0]) + " exceeds " + format_number(max_s) +
+                                   " (N = nu/s passed near 0)" + from);
+  const double phase = dt * (rho_ * std::sqrt(y[0]) + std::abs(y[1]));
+  if (!(phase <= max_state_phase))
+    throw ControllerDivergence(
+        std::abs(y[1]) >= rho_ * std::sqrt(y[0]) ? "omega0" : "s",
+        std::abs(y[1]) >= rho_ * std::sqrt(y[0]) ? y[1] : y[0],
+        "too fast for the step: dt (rho sqrt(s) + |omega0|) = " + format_number(phase) + " > " +
+            format_number(max_state_phase) + " with s = " + format_number(y[0]) +
+            ", omega0 = " + format_number(y[1]) + from);
 }
 
 Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omega_measured,
-                                          const ProgramSample& program_t,
-                                          const ProgramSample& program_t_plus_dt,
+                                          const ProgramSample& program_in,
                                           const Eigen::Vector3d& M) {
   require_positive(dt, "dt");
-  require_unit(program_t_plus_dt.lambda, "program lambda at t + dt");
-  const double hemisphere = program_t.lambda.dot(program_t_plus_dt.lambda);
-  if (!(hemisphere > 0))
+  require_rate(omega_measured, "omega_x");
+  require_finite(M, "M");
+  const ProgramSample program = checked_program(program_in);
+  const double bound = dt_bound(omega_measured, program.omega_z);
+  if (!(dt <= bound))
     throw std::invalid_argument(
-        "program lambda at t and at t + dt must be continuous, got dot product " +
-        format_number(hemisphere));
+        "dt = " + format_number(dt) + " s exceeds the onboard step bound " +
+        format_number(max_step_phase) + " / (rho + |omega_x| + |omega_z|) = " +
+        format_number(bound) + " s (rho = " + format_number(rho_) +
+        " of the reference form for " + gains_.describe() +
+        ", |omega_x| = " + format_number(omega_measured.norm()) +
+        ", |omega_z| = " + format_number(program.omega_z.norm()) +
+        "): above it the discrete integration of lambda, s and omega0 is not stable");
+  if (previous_.has_program) {
+    const double hemisphere = previous_.program.lambda.dot(program.lambda);
+    if (!(hemisphere > 0))
+      throw std::invalid_argument(
+          "program lambda at t - dt and at t must be continuous, got dot product " +
+          format_number(hemisphere));
+  }
 
-  // The torque at t; its state rates are also the first RK4 stage.
-  const LawOutput now = law_.evaluate(lambda_, omega_measured, program_t, states_, gains_,
-                                      inertia_, M);
-  const Eigen::Quaterniond lambda_next = (lambda_ * rotation_increment(omega_measured, dt)).normalized();
+  // The hemisphere of λ° at the run's first sample (see the header), chosen before the states
+  // are integrated (their rates depend on the sign of ν0); the sign never changes later.
+  Eigen::Quaterniond lambda_start = lambda_;
+  Eigen::Quaterniond lambda_next = lambda_;
   LawStates next = states_;
-  if (law_.state_count() > 0) {
-    // State rates at fraction f of the step for the RK4 stage state y.
-    auto rate = [&](double f, const LawStates& y) -> LawStates {
-      require_step_state(law_, y, states_, dt, "at an RK4 stage of the step");
-      const Eigen::Quaterniond lambda_f = lambda_ * rotation_increment(omega_measured, f * dt);
-      return law_.evaluate(lambda_f, omega_measured, interpolate(program_t, program_t_plus_dt, f),
-                           y, gains_, inertia_, M)
-          .state_rate;
-    };
-    const LawStates k1 = now.state_rate;
-    const LawStates k2 = rate(0.5, states_ + 0.5 * dt * k1);
-    const LawStates k3 = rate(0.5, states_ + 0.5 * dt * k2);
-    const LawStates k4 = rate(1.0, states_ + dt * k3);
-    next = states_ + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  if (!previous_.has_rate) {
+    lambda_next = in_hemisphere_of(lambda_, program.lambda);
+  } else {
+    const Eigen::Vector3d& omega_a = previous_.omega;
+    const ProgramSample& program_a = previous_.has_program ? previous_.program : program;
+    const Eigen::Quaterniond increment = coning_increment(omega_a, omega_measured, dt, dt);
+    if (hemisphere_pending_ && (lambda_start * increment).dot(program.lambda) < 0)
+      lambda_start.coeffs() = -lambda_start.coeffs();  // −λ: the same attitude
+    lambda_next = (lambda_start * increment).normalized();
+    if (law_.state_count() > 0) {
+      // State rates at fraction f of the interval for the RK4 stage state y.
+      auto rate = [&](double f, const LawStates& y) -> LawStates {
+        require_states_in_range(y, dt, "at an RK4 stage of the step");
+        const Eigen::Quaterniond lambda_f =
+            f == 0 ? lambda_start : lambda_start * coning_increment(omega_a, omega_measured, dt, f * dt);
+        return evaluate(lambda_f, (1 - f) * omega_a + f * omega_measured,
+                        interpolate(program_a, program, f), y, Eigen::Vector3d::Zero(),
+                        "at an RK4 stage of the step")
+            .state_rate;
+      };
+      const LawStates k1 = rate(0.0, states_);
+      const LawStates k2 = rate(0.5, states_ + 0.5 * dt * k1);
+      const LawStates k3 = rate(0.5, states_ + 0.5 * dt * k2);
+      const LawStates k4 = rate(1.0, states_ + dt * k3);
+      next = states_ + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    if (!lambda_next.coeffs().allFinite())
+      throw ControllerDivergence("lambda", lambda_next.w(),
+                                 "after the step would be " +
+                                     format_vector(to_vector4(lambda_next)));
   }
   // Checked before any state changes, so a rejected step leaves the controller as it was.
-  if (!lambda_next.coeffs().allFinite())
-    throw std::runtime_error("onboard step diverged: attitude after the step is " +
-                             format_vector(to_vector4(lambda_next)));
-  require_step_state(law_, next, states_, dt, "after the step");
+  require_states_in_range(next, dt, "after the step");
+  const LawOutput now = evaluate(lambda_next, omega_measured, program, next, M, "at the sample");
   lambda_ = lambda_next;
   states_ = next;
+  previous_.has_rate = true;
+  previous_.has_program = true;
+  previous_.omega = omega_measured;
+  previous_.program = program;
+  hemisphere_pending_ = false;
   return now.torque;
 }
 

@@ -45,6 +45,15 @@ const Eigen::Quaterniond& require_unit(const Eigen::Quaterniond& q, const char* 
   return q;
 }
 
+Eigen::Quaterniond normalized_unit(const Eigen::Quaterniond& q, const char* name) {
+  return require_unit(q, name).normalized();
+}
+
+Eigen::Quaterniond in_hemisphere_of(const Eigen::Quaterniond& q, const Eigen::Quaterniond& reference) {
+  if (q.dot(reference) >= 0) return q;
+  return Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z());
+}
+
 Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& omega, double dt) {
   require_finite(omega, "omega");
   require_finite(dt, "dt");
@@ -53,6 +62,19 @@ Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& omega, double dt) {
   const double x = v.norm();
   const double sinc = x < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x;
   return make_quaternion(std::cos(x), sinc * v);
+}
+
+
+Eigen::Quaterniond coning_increment(const Eigen::Vector3d& omega_a, const Eigen::Vector3d& omega_b,
+                                    double dt, double tau) {
+  require_finite(omega_a, "omega_a");
+  require_finite(omega_b, "omega_b");
+  require_positive(dt, "dt");
+  require_finite(tau, "tau");
+  const Eigen::Vector3d c = (omega_b - omega_a) / dt;
+  const Eigen::Vector3d phi =
+      tau * omega_a + 0.5 * tau * tau * c + (tau * tau * tau / 12.0) * omega_a.cross(c);
+  return rotation_increment(phi, 1.0);
 }
 
 }  // namespace etalon

@@ -70,7 +70,9 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   std::vector<double> times(count + 1);
   for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * output_interval;
 
-  const Eigen::Vector4d l0 = to_vector4(initial.lambda);
+  // The run starts on λ°(0)'s hemisphere, as the onboard controller does (onboard_controller.hpp).
+  const Eigen::Vector4d l0 =
+      to_vector4(in_hemisphere_of(initial.lambda.normalized(), program.at(0.0).lambda));
   const LawStates z0 = setup.law.initial_states();
   State x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2],
           z0[0], z0[1]};

@@ -12,6 +12,8 @@ namespace etalon {
 
 // Samples at t = k·output_interval for k = 0 … ⌊t_end/output_interval⌋ (a relative 1e-9 slack lets
 // 10/0.1 give 101 samples). states law.initial_states() (s(0) = 1, ω0(0) = 0). Controlled runge_kutta_fehlberg78.
+// λ(0) is taken in λ°(0)'s hemisphere (ν0(0) ≥ 0, the same attitude; in_hemisphere_of), the sign
+// choice of the onboard controller, so the samples' λ carry that sign and the body turns the short way.
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end,
 // output_interval or tolerances, and matrix gains that leave the law's reference form unstable
 // (require_stable_matrix_gains); Law::evaluate's exceptions (a singular law near φ = 180°) pass through.

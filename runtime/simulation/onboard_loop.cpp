@@ -54,23 +54,23 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
           tolerances.abs_tol, tolerances.rel_tol)};
   std::vector<LoopSample> samples;
   samples.reserve(count + 1);
-  ProgramSample program_now = program.at(0.0);
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
-    const ProgramSample program_next = program.at(t_next);
-    const LawStates states = controller.states();
+    const ProgramSample program_now = program.at(t);
     // The measured rate is the body's; M is known exactly, as in the continuous loop.
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
-    const Eigen::Vector3d torque = controller.update(dt, omega, program_now, program_next, M);
-    samples.push_back({t, lambda, omega, states[0], states[1], torque,
-                       setup.law.error(lambda, omega, program_now, states, setup.gains).x,
+    const Eigen::Vector3d torque = controller.update(dt, omega, program_now, M);
+    const LawStates states = controller.states();
+    // The body's λ on the controller's hemisphere (the same attitude), so μ is the law's variable.
+    const Eigen::Quaterniond body = in_hemisphere_of(lambda, controller.lambda());
+    samples.push_back({t, body, omega, states[0], states[1], torque,
+                       setup.law.error(body, omega, program_now, states, setup.gains).x,
                        std::abs(raw_attitude(x).norm() - 1.0)});
     if (k == count) break;
     odeint::integrate_adaptive(stepper, Body{setup.inertia, disturbance, torque}, x, t, t_next, dt);
-    program_now = program_next;
   }
   return samples;
 }
