@@ -53,6 +53,7 @@ etalon_test(test_runtime_transient SOURCES test_runtime_transient.cpp LIBS etalo
 etalon_test(test_runtime_law_kernel SOURCES test_runtime_law_kernel.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS etalon_simulation etalon_design)
 etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_simulation)
+etalon_test(test_runtime_onboard_flight SOURCES test_runtime_onboard_flight.cpp LIBS etalon_simulation)
 # Gains from specifications (sec. 3): damping/settling/overshoot, exact peaks, limit design.
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_design etalon_simulation)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_design etalon_simulation)

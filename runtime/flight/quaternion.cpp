@@ -41,7 +41,8 @@ const Eigen::Quaterniond& require_unit(const Eigen::Quaterniond& q, const char* 
   if (!(std::abs(tensor - 1.0) <= unit_quaternion_tolerance))
     throw std::invalid_argument(std::string(name) + " must be a unit quaternion, got " +
                                 format_vector(v) + " with |" + name +
-                                "| = " + format_number(tensor));
+                                "| = " + format_number(tensor) + " (unit within " +
+                                format_number(unit_quaternion_tolerance) + ")");
   return q;
 }
 
