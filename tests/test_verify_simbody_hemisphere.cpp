@@ -7,6 +7,7 @@
 
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/simulation/closed_loop.hpp"
+#include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 
 #include <Eigen/Dense>
@@ -80,6 +81,28 @@ BOOST_AUTO_TEST_CASE(simbody_starts_on_the_program_hemisphere_and_turns_the_shor
         BOOST_TEST(error_deg(out.back().lambda) < 1e-6);
         BOOST_TEST(out.back().lambda.dot(kProgram) > 0.999999);
         BOOST_TEST(gap < 1e-6);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(crosscheck_from_beyond_180_follows_the_exact_transient_of_the_chosen_hemisphere) {
+  // The cross-check's own scenario (coning program, disturbance, rate error) from 200° and 340°:
+  // Simbody and the exact transient (transient_start) both start on λ°(0)'s hemisphere, so they
+  // agree to the cross-check's tolerance, and μ(0) is that of ν0(0) ≥ 0.
+  etalon::CrosscheckScenario sc = etalon::default_scenario();
+  sc.duration = 60.0;
+  for (const etalon::Law& law : regular_laws()) {
+    BOOST_TEST_CONTEXT(law.id()) {
+      for (double phi : {200.0, 340.0}) {
+        const etalon::CrosscheckCase c(law, "critical", etalon::regime_gains(etalon::Regime::critical), phi);
+        const etalon::CrosscheckResult r = etalon::run_crosscheck_case(sc, c);
+        BOOST_TEST_MESSAGE(law.id() << " from " << phi << " deg: max |mu_sim - mu_exact| " << r.max_mu_error
+                                    << ", final |mu| " << r.final_mu);
+        BOOST_TEST(r.passed(), "max |mu_sim - mu_exact| = " << r.max_mu_error);
+        BOOST_TEST(r.final_mu < 1e-6);
+        // μ(0) of the hemisphere chosen: |μ0(0) + 1| = |ν0(0)| = |cos(φ/2)| with ν0(0) ≥ 0.
+        BOOST_TEST(r.rows.front().mu[0] + 1 >= 0.0);
       }
     }
   }
