@@ -92,7 +92,7 @@ class Law {
 
   // The law at the body state (λ, ω_X), the program sample, the controller states, the gains and
   // the external torque M_X it compensates. Throws std::invalid_argument naming the input unless
-  // λ and λ° are unit, rates, ε_Z° and M finite, s finite and > 0, ω0 finite, the gains of the
+  // λ and λ° are unit within unit_quaternion_tolerance (the kernel then sees them normalized), rates, ε_Z° and M finite, s finite and > 0, ω0 finite, the gains of the
   // law's structure and, for a singular law, |ν0| ≥ singularity_margin() ("law law_99_1 is singular
   // at phi = 180 deg: |nu0| = 1.7e-05 is below its margin 0.001"); std::runtime_error naming the
   // output if the kernel returns a non-finite value.
