@@ -46,7 +46,6 @@ etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crossc
   JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
-etalon_test(test_verify_simbody_hemisphere SOURCES test_verify_simbody_hemisphere.cpp LIBS etalon_verify etalon_simulation)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_flight)
 etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_flight)
@@ -56,6 +55,7 @@ etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS e
 etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_onboard_flight SOURCES test_runtime_onboard_flight.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_onboard_fuzz SOURCES test_runtime_onboard_fuzz.cpp LIBS etalon_flight)
+etalon_test(test_verify_simbody_hemisphere SOURCES test_verify_simbody_hemisphere.cpp LIBS etalon_verify etalon_simulation)
 # Gains from specifications (sec. 3): damping/settling/overshoot, exact peaks, limit design.
 etalon_test(test_runtime_gain_design SOURCES test_runtime_gain_design.cpp LIBS etalon_design etalon_simulation)
 etalon_test(test_runtime_transient_peaks SOURCES test_runtime_transient_peaks.cpp LIBS etalon_design etalon_simulation)
