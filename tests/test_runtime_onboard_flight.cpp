@@ -392,3 +392,21 @@ BOOST_AUTO_TEST_CASE(internal_divergence_is_a_distinct_error_naming_the_state_th
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(the_bound_holds_for_both_samples_of_the_interval) {
+  // After a sample at 10 rad/s, an interval ending at rest still turns at up to 10 rad/s: its dt is
+  // bounded by the larger rate (0.5 / 10.5 s), not by the rest the last sample shows (1 s).
+  const InertiaTensor J(test::scenario_inertia());
+  const RestProgram rest(kProgramAttitude);
+  for (const Law& law : regular_laws()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      OnboardController c(law, gains_of(law), J, start(30.0, Eigen::Vector3d::Zero()).lambda);
+      c.update(0.01, 10 * kTumbleAxis, rest.at(0.0), Eigen::Vector3d::Zero());
+      const Snapshot before(c);
+      require_throw_naming([&] { c.update(0.5, Eigen::Vector3d::Zero(), rest.at(0.5), Eigen::Vector3d::Zero()); },
+                           {"dt = 0.5", "|omega_x| = 10"});
+      BOOST_TEST((Snapshot(c) == before));
+      BOOST_CHECK_NO_THROW(c.update(0.04, Eigen::Vector3d::Zero(), rest.at(0.04), Eigen::Vector3d::Zero()));
+    }
+  }
+}

@@ -134,15 +134,20 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   require_rate(omega_measured, "omega_x");
   require_finite(M, "M");
   const ProgramSample program = checked_program(program_in);
-  const double bound = dt_bound(omega_measured, program.omega_z);
+  // The interval turns at the larger of the two samples' rates.
+  Eigen::Vector3d omega_x = omega_measured, omega_z = program.omega_z;
+  if (previous_.has_rate && previous_.omega.norm() > omega_x.norm()) omega_x = previous_.omega;
+  if (previous_.has_program && previous_.program.omega_z.norm() > omega_z.norm())
+    omega_z = previous_.program.omega_z;
+  const double bound = dt_bound(omega_x, omega_z);
   if (!(dt <= bound))
     throw std::invalid_argument(
         "dt = " + format_number(dt) + " s exceeds the onboard step bound " +
         format_number(max_step_phase) + " / (rho + |omega_x| + |omega_z|) = " +
         format_number(bound) + " s (rho = " + format_number(rho_) +
         " of the reference form for " + gains_.describe() +
-        ", |omega_x| = " + format_number(omega_measured.norm()) +
-        ", |omega_z| = " + format_number(program.omega_z.norm()) +
+        ", |omega_x| = " + format_number(omega_x.norm()) +
+        ", |omega_z| = " + format_number(omega_z.norm()) +
         "): above it the discrete integration of lambda, s and omega0 is not stable");
   if (previous_.has_program) {
     const double hemisphere = previous_.program.lambda.dot(program.lambda);

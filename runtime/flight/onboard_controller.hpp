@@ -82,7 +82,8 @@ class OnboardController {
   // non-unit attitude or a non-finite or out-of-range rate; then nothing changes.
   void reset(const Eigen::Quaterniond& attitude, const Eigen::Vector3d& rate);
 
-  // The largest accepted dt for these rates: max_step_phase / (ρ + |ω_X| + |ω_Z°|).
+  // The largest accepted dt for these rates: max_step_phase / (ρ + |ω_X| + |ω_Z°|). update applies
+  // it with the larger of the two samples' |ω_X| (and |ω_Z°|) that bound the interval.
   double dt_bound(const Eigen::Vector3d& omega_x, const Eigen::Vector3d& omega_z) const;
   // ρ: the largest |eigenvalue| of the law's reference form x' = A x for its gains.
   double reference_rate() const noexcept { return rho_; }
