@@ -2,6 +2,7 @@
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/design/modal_design.hpp"
 #include "runtime/simulation/closed_loop.hpp"
+#include "runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 
@@ -98,6 +99,48 @@ BOOST_AUTO_TEST_CASE(quaternion_gain_laws_follow_the_exact_transient_with_vector
       BOOST_TEST(s0.mu.norm() > 1.0);   // 170°: |N − 1| = 2 sin(φ/4)
       BOOST_TEST(dev < 1e-9);
       BOOST_TEST(test::error_angle(samples.back().lambda, program.at(samples.back().t).lambda) < 1e-4);
+    }
+}
+
+// The same laws on board (OnboardController: s, ω0 integrated in real time from the gyro samples):
+// the sampled loop converges and its offset from the continuous loop is second order in dt.
+BOOST_AUTO_TEST_CASE(quaternion_gain_laws_on_board_with_vector_gains) {
+  Eigen::Vector4d z1, z2;
+  z1 << -0.45, 0.30, -0.20, 0.10;
+  z2 << -0.70, -0.15, 0.25, 0.35;
+  const QuaternionGainPair g = gains_from_roots(z1, z2);
+  const InertiaTensor J(test::scenario_inertia());
+  const ConingProgram program = test::scenario_program();
+  for (const Law& law : test::laws_with(
+           [](const Law& l) { return l.gain_structure() == GainStructure::quaternion; }, "quaternion gains"))
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains gains = LawGains::quaternion(g.p, g.q);
+      const BodyState start = test::scenario_start(program, test::scenario_angle_deg(law));
+      const LoopSetup setup{law, gains, J};
+      const auto continuous = simulate_closed_loop(setup, program, test::scenario_disturbance(J), start,
+                                                   40.0, 1.0, {1e-12, 1e-12});
+      const ExternalTorque none = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
+        return Eigen::Vector3d::Zero().eval();
+      };
+      auto offset = [&](const ProgramMotion& prog, const std::vector<LoopSample>& reference, double dt) {
+        const auto sampled = simulate_onboard(setup, prog, &prog == &program ? test::scenario_disturbance(J) : none,
+                                              start, 40.0, dt, {1e-12, 1e-12});
+        return test::error_angle(sampled.back().lambda, reference.back().lambda);
+      };
+      // The coning program: the torque held over a step tracks it to first order (ratio 2).
+      const double e100 = offset(program, continuous, 0.01), e50 = offset(program, continuous, 0.02);
+      // At rest: second order (ratio 4), as the propagation of λ, s and ω0 is.
+      const RestProgram rest(program.at(0.0).lambda);
+      const auto at_rest = simulate_closed_loop(setup, rest, none, start, 40.0, 1.0, {1e-12, 1e-12});
+      const double r100 = offset(rest, at_rest, 0.01), r50 = offset(rest, at_rest, 0.02);
+      BOOST_TEST_MESSAGE(test::label(law) << " on board, vector gains: offset from the continuous loop, coning "
+                                          << e100 << " rad at 100 Hz, " << e50 << " at 50 Hz (ratio "
+                                          << e50 / e100 << "); rest " << r100 << ", " << r50 << " (ratio "
+                                          << r50 / r100 << ")");
+      BOOST_TEST(test::error_angle(continuous.back().lambda, program.at(40.0).lambda) < 1e-4);
+      BOOST_TEST(e100 < 5e-3);
+      BOOST_TEST(e50 / e100 > 1.8);
+      BOOST_TEST(r50 / r100 > 3.0);
     }
 }
 
