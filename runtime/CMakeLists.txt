@@ -10,11 +10,18 @@ add_library(etalon_flight
   flight/inertia_tensor.cpp      # validated symmetric positive-definite J
   flight/program_motion.cpp      # program sample, interface, rest program
   flight/coning_program.cpp      # closed-form time-varying program satisfying (4.1)
+  flight/tracking_program.cpp    # sec. 4: a streamed moving object, consistent interpolation
+  flight/kepler_orbit.cpp        # elliptic orbit, true anomaly through Kepler's equation
+  flight/orbital_frame_program.cpp  # sec. 4: the orbital frame on an elliptic orbit
+  flight/gravity_gradient.cpp    # gravity-gradient torque M_X on that orbit
+  flight/euler_rotation_program.cpp  # (4.2)-(4.3): plane Euler rotation to a final state
+  flight/reference_program.cpp   # (4.4), (4.5): reference program motions, two-point problem
   flight/law_gains.cpp           # gains of any structure, packed for the generated kernels
   flight/law.cpp                 # a law of the generated catalogue: lookup, checked evaluation, error variable
   flight/reference_form.cpp      # the law's reference form as x' = A x, its stability (matrix gains)
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
-  # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates)
+  # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates),
+  # cubic_hermite.hpp (interpolant of the stream and of the two-point problems)
 )
 etalon_stage_include_root(etalon_flight runtime/flight)
 target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
