@@ -21,7 +21,7 @@ add_library(etalon_flight
   flight/reference_form.cpp      # the law's reference form as x' = A x, its stability (matrix gains)
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
   # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates),
-  # cubic_hermite.hpp (interpolant of the stream and of the two-point problems)
+  # hermite_interpolation.hpp (the stream's and the two-point problems' interpolants)
 )
 etalon_stage_include_root(etalon_flight runtime/flight)
 target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)

@@ -148,3 +148,5 @@ etalon_cli(crosscheck_two_laws 0 ARGS crosscheck --law law_5_1_5_6 --law "(5.7)-
   JSON_CHECKS "cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/5/law=law_5_7_5_12|cases/*/initial_error_deg=number")
 etalon_cli(crosscheck_unknown_law 2 ARGS crosscheck --law "(9.9)" --duration 10
   OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
+# Program motions of sec. 4: (4.1) integrated independently, boundary conditions, closed forms.
+etalon_test(test_runtime_program_motions SOURCES test_runtime_program_motions.cpp LIBS etalon_simulation)

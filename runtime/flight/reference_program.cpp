@@ -1,6 +1,6 @@
 #include "runtime/flight/reference_program.hpp"
 
-#include "runtime/flight/cubic_hermite.hpp"
+#include "runtime/flight/hermite_interpolation.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 
@@ -32,6 +32,12 @@ Eigen::Matrix3d gibbs_kinematics(const Eigen::Vector3d& th) {
   return Eigen::Matrix3d::Identity() + K + th * th.transpose();
 }
 
+// Θ̈ of a rotation at constant ω (ε_Z° = 0): d/dt ½ M(Θ) ω = ½ (K(Θ̇) + Θ̇Θᵀ + ΘΘ̇ᵀ) ω.
+Eigen::Vector3d gibbs_acceleration_at_constant_rate(const Eigen::Vector3d& th, const Eigen::Vector3d& th_dot,
+                                                     const Eigen::Vector3d& omega) {
+  return 0.5 * (th_dot.cross(omega) + th_dot * th.dot(omega) + th * th_dot.dot(omega));
+}
+
 Eigen::Vector4d product(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return quaternion_product(a, b);
 }
@@ -61,6 +67,13 @@ GibbsReferenceProgram::GibbsReferenceProgram(const ProgramState& from, const Pro
   theta_b_ = to_.lambda.vec() / to_.lambda.w();
   theta_dot_a_ = 0.5 * gibbs_kinematics(theta_a_) * from_.omega_z;
   theta_dot_b_ = 0.5 * gibbs_kinematics(theta_b_) * to_.omega_z;
+  theta_ddot_a_ = gibbs_acceleration_at_constant_rate(theta_a_, theta_dot_a_, from_.omega_z);
+  theta_ddot_b_ = gibbs_acceleration_at_constant_rate(theta_b_, theta_dot_b_, to_.omega_z);
+}
+
+HermiteValue<Eigen::Vector3d> GibbsReferenceProgram::path(double t) const {
+  return quintic_hermite<Eigen::Vector3d>(t0_, theta_a_, theta_dot_a_, theta_ddot_a_, t0_ + T_,
+                                          theta_b_, theta_dot_b_, theta_ddot_b_, t);
 }
 
 ProgramSample GibbsReferenceProgram::at(double t) const {
@@ -68,7 +81,7 @@ ProgramSample GibbsReferenceProgram::at(double t) const {
   if (t < t0_) return turning(from_, t - t0_);
   if (t > t0_ + T_) return turning(to_, t - t0_ - T_);
   const HermiteValue<Eigen::Vector3d> h =
-      cubic_hermite<Eigen::Vector3d>(t0_, theta_a_, theta_dot_a_, t0_ + T_, theta_b_, theta_dot_b_, t);
+      path(t);
   const Eigen::Vector3d& th = h.x;
   const double n2 = 1 + th.squaredNorm();
   const Eigen::Vector3d omega = gibbs_kinematics(th).lu().solve(2 * h.x_dot);
@@ -83,7 +96,7 @@ Eigen::Vector3d GibbsReferenceProgram::control(double t) const {
   require_finite(t, "t");
   if (t < t0_ || t > t0_ + T_) return Eigen::Vector3d::Zero();
   const HermiteValue<Eigen::Vector3d> h =
-      cubic_hermite<Eigen::Vector3d>(t0_, theta_a_, theta_dot_a_, t0_ + T_, theta_b_, theta_dot_b_, t);
+      path(t);
   return h.x_ddot + p_ * h.x_dot + q_ * h.x;
 }
 
@@ -105,10 +118,13 @@ QuaternionReferenceProgram::QuaternionReferenceProgram(const ProgramState& from,
   n_b_ = to_vector4(to_.lambda);
   n_dot_a_ = 0.5 * to_vector4(from_.lambda * pure(from_.omega_z));  // 2Ṅ = N∘Ω, ω0° = 0
   n_dot_b_ = 0.5 * to_vector4(to_.lambda * pure(to_.omega_z));
+  // N̈ = ½ Ṅ∘Ω = ¼ N∘ω∘ω at constant rate (ε_Z° = 0, ω0° = 0).
+  n_ddot_a_ = 0.25 * to_vector4(from_.lambda * pure(from_.omega_z) * pure(from_.omega_z));
+  n_ddot_b_ = 0.25 * to_vector4(to_.lambda * pure(to_.omega_z) * pure(to_.omega_z));
   double smallest = 1, where = t0_;
   for (int i = 0; i <= 1000; ++i) {
     const double t = t0_ + T_ * i / 1000.0;
-    const double n = cubic_hermite<Eigen::Vector4d>(t0_, n_a_, n_dot_a_, t0_ + T_, n_b_, n_dot_b_, t).x.norm();
+    const double n = path(t).x.norm();
     if (n < smallest) smallest = n, where = t;
   }
   if (!(smallest >= min_tensor))
@@ -119,12 +135,17 @@ QuaternionReferenceProgram::QuaternionReferenceProgram(const ProgramState& from,
                                 " s, choose a longer T");
 }
 
+HermiteValue<Eigen::Vector4d> QuaternionReferenceProgram::path(double t) const {
+  return quintic_hermite<Eigen::Vector4d>(t0_, n_a_, n_dot_a_, n_ddot_a_, t0_ + T_, n_b_, n_dot_b_,
+                                          n_ddot_b_, t);
+}
+
 ProgramSample QuaternionReferenceProgram::at(double t) const {
   require_finite(t, "t");
   if (t < t0_) return turning(from_, t - t0_);
   if (t > t0_ + T_) return turning(to_, t - t0_ - T_);
   const HermiteValue<Eigen::Vector4d> h =
-      cubic_hermite<Eigen::Vector4d>(t0_, n_a_, n_dot_a_, t0_ + T_, n_b_, n_dot_b_, t);
+      path(t);
   const Eigen::Vector4d& N = h.x;
   const Eigen::Vector4d N_inv = quaternion_inverse(N);
   const Eigen::Vector4d Omega = 2 * product(N_inv, h.x_dot);  // 2Ṅ = N∘Ω_Z°
@@ -139,7 +160,7 @@ Eigen::Vector4d QuaternionReferenceProgram::control(double t) const {
   require_finite(t, "t");
   if (t < t0_ || t > t0_ + T_) return Eigen::Vector4d::Zero();
   const HermiteValue<Eigen::Vector4d> h =
-      cubic_hermite<Eigen::Vector4d>(t0_, n_a_, n_dot_a_, t0_ + T_, n_b_, n_dot_b_, t);
+      path(t);
   return h.x_ddot + product(h.x_dot, p_) + product(h.x - Eigen::Vector4d(1, 0, 0, 0), q_);
 }
 

@@ -9,15 +9,18 @@
 // (Formal check: symbolic/program_equations.hpp.)
 //
 // The boundary-value problem, in closed form. Its unknown is the trajectory x(t) = Θ(t) or N(t)
-// with x, ẋ given at both ends (from λ°, ω_Z° there, ω0° = 0). Writing the reference equation as
-// ẍ = v with v = u° − p°ẋ − q°x (resp. v = U° − ẋ∘p° − (x − 1)∘q°), the control of least energy
-// ∫|v|² dt is the cubic Hermite curve (cubic_hermite.hpp); u° (U°) is then formed from it by the
-// reference equation itself, for the given p°, q°. It is the minimum-energy control of (4.4)/(4.5)
-// in the variable v, not of ∫|u°|² (that one would need the Gramian of the damped form). The
-// accelerations ε_Z° are the printed ones above, evaluated on that trajectory.
+// with x, ẋ, ẍ given at both ends: x, ẋ from λ°, ω_Z° there (ω0° = 0), ẍ that of the boundary rate
+// held constant (ε_Z° = 0 at both ends). Writing the reference equation as ẍ = v with
+// v = u° − p°ẋ − q°x (resp. v = U° − ẋ∘p° − (x − 1)∘q°), the trajectory is the quintic Hermite
+// curve (hermite_interpolation.hpp), the one of least ∫|v̇|² dt (minimum jerk); u° (U°) is then
+// formed from it by the reference equation itself, for the given p°, q°. It is a minimum-energy
+// control of (4.4)/(4.5) in the variable v̇, not of ∫|u°|² (that one needs the Gramian of the
+// damped form; not done). The accelerations ε_Z° are the printed ones above, evaluated on that
+// trajectory.
 //
 // Outside [t0, t0 + T] the program turns at its boundary rate: λ°(t) = λ°_b∘exp(ω_b (t − t_b)/2)
-// (plane Euler rotation, ε_Z° = 0), so at t0 + T ε_Z° jumps to 0 unless the cubic ends with ẍ = 0.
+// (plane Euler rotation, ε_Z° = 0; rest when ω_b = 0). ε_Z° is continuous at t0 and t0 + T.
+#include "runtime/flight/hermite_interpolation.hpp"
 #include "runtime/flight/program_motion.hpp"
 
 namespace etalon {
@@ -46,10 +49,11 @@ class GibbsReferenceProgram final : public ProgramMotion {
  private:
   ProgramState from_, to_;
   double T_, p_, q_, t0_;
-  Eigen::Vector3d theta_a_, theta_dot_a_, theta_b_, theta_dot_b_;
+  HermiteValue<Eigen::Vector3d> path(double t) const;
+  Eigen::Vector3d theta_a_, theta_dot_a_, theta_ddot_a_, theta_b_, theta_dot_b_, theta_ddot_b_;
 };
 
-// (4.5): the cubic N(t) must keep away from N = 0 (λ° = N/|N| and N⁻¹ need |N| > 0): the
+// (4.5): the path N(t) must keep away from N = 0 (λ° = N/|N| and N⁻¹ need |N| > 0): the
 // constructor refuses a path with min |N| < min_tensor on a 1000-point grid of [t0, t0 + T]
 // (std::invalid_argument naming the minimum and where; choose a longer T). The final attitude is
 // taken in the hemisphere of the initial one (the shorter way). p°, q° finite quaternions
@@ -70,7 +74,8 @@ class QuaternionReferenceProgram final : public ProgramMotion {
   double T_;
   Eigen::Vector4d p_, q_;
   double t0_;
-  Eigen::Vector4d n_a_, n_dot_a_, n_b_, n_dot_b_;
+  HermiteValue<Eigen::Vector4d> path(double t) const;
+  Eigen::Vector4d n_a_, n_dot_a_, n_ddot_a_, n_b_, n_dot_b_, n_ddot_b_;
 };
 
 }  // namespace etalon

@@ -1,6 +1,6 @@
 #include "runtime/flight/tracking_program.hpp"
 
-#include "runtime/flight/cubic_hermite.hpp"
+#include "runtime/flight/hermite_interpolation.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 
