@@ -121,7 +121,9 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
                                 ": initial_error_deg must be finite and in [0, 360], got " +
                                 format_number(c.initial_error_deg));
 
-  auto program = std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
+  const std::shared_ptr<const ProgramMotion> program =
+      sc.program ? sc.program
+                 : std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
   const ProgramSample program0 = program->at(0.0);
   const double phi = c.initial_error_deg * kPi / 180.0;
   const Eigen::Quaterniond nu_star0 =
@@ -133,10 +135,10 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   cfg.inertia = sc.inertia;
   cfg.mass = sc.mass;
   cfg.program = program;
-  cfg.disturbance = sc.disturbance;
+  cfg.disturbance = sc.torque_model ? sc.torque_model : ExternalTorque(sc.disturbance);
   cfg.unmodelled_disturbance = sc.unmodelled_disturbance;
-  cfg.lambda0 = (program0.lambda * nu_star0).normalized();
-  cfg.omega_x0 = program0.omega_z + sc.initial_rate_error;
+  cfg.lambda0 = sc.initial_state ? sc.initial_state->lambda : (program0.lambda * nu_star0).normalized();
+  cfg.omega_x0 = sc.initial_state ? sc.initial_state->omega_x : program0.omega_z + sc.initial_rate_error;
   cfg.s0 = 1.0;
   cfg.omega00 = 0.0;
   cfg.duration = sc.duration;
@@ -155,6 +157,10 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   res.reference_form = c.law.reference_form();
   res.regime = c.regime;
   res.initial_error_deg = c.initial_error_deg;
+  if (sc.initial_state) {  // the error angle φ of ν* = λ̄°(0)∘λ(0), in [0, 360]
+    const Eigen::Quaterniond nu = program0.lambda.conjugate() * cfg.lambda0;
+    res.initial_error_deg = 2 * std::atan2(nu.vec().norm(), nu.w()) * 180.0 / kPi;
+  }
   res.integrator = to_string(sc.integrator);
   res.gain_structure = to_string(c.gains.structure());
   res.gain_values.assign(c.gains.packed(), c.gains.packed() + c.gains.size());

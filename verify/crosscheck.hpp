@@ -4,6 +4,8 @@
 // the simulated variable of its reference form (μ = N − 1, μ* = N* − 1, y or z; Law::error) with the
 // exact transient (LawTransient: (3.2)/(3.4)/(3.6) or (3.8)) whose constants (3.7) come from the
 // same initial state.
+#include "runtime/flight/body_state.hpp"
+#include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/law.hpp"
 #include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/coning_program.hpp"
@@ -14,6 +16,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +69,12 @@ struct CrosscheckScenario {
   // s(0) = 1, ω0(0) = 0.
   Eigen::Vector3d error_axis;
   Eigen::Vector3d initial_rate_error;
+  // A scenario's own case (sec. 4 program motions, scenario files): when set, `program` replaces the
+  // coning program, `torque_model` replaces `disturbance` (Simbody applies it, the law is told it),
+  // and `initial_state` replaces the start from φ, error_axis and initial_rate_error.
+  std::shared_ptr<const ProgramMotion> program;
+  ExternalTorque torque_model;
+  std::optional<BodyState> initial_state;
   double duration = 300.0;         // simulated seconds
   double output_interval = 1.0;    // rows every output_interval seconds
   double accuracy = 1e-11;         // Simbody integrator accuracy
