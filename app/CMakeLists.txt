@@ -11,3 +11,5 @@ target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)
+# Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
+target_sources(etalon PRIVATE case_scenario.cpp case_commands.cpp)

@@ -1,6 +1,10 @@
 #include "app/design_scenario.hpp"
 
+#include "app/case_scenario.hpp"
+#include "app/scenario_fields.hpp"
+
 #include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/gravity_gradient.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 
@@ -18,51 +22,6 @@ namespace {
 using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
-
-class FileError {
- public:
-  explicit FileError(const std::string& path) : path_(path) {}
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument("scenario file '" + path_ + "': " + what);
-  }
-  [[noreturn]] void bad_value(const std::string& key, const json& value,
-                              const std::string& expected) const {
-    fail("key \"" + key + "\" must be " + expected + ", got " + value.dump());
-  }
-
-  double number(const std::string& key, const json& value) const {
-    if (!value.is_number()) bad_value(key, value, "a number");
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) bad_value(key, value, "a finite number");
-    return x;
-  }
-
-  template <std::size_t N>
-  std::array<double, N> numbers(const std::string& key, const json& value) const {
-    const std::string expected = "an array of " + std::to_string(N) + " finite numbers";
-    if (!value.is_array() || value.size() != N) bad_value(key, value, expected);
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) {
-      if (!value[i].is_number() || !std::isfinite(value[i].get<double>()))
-        bad_value(key, value, expected);
-      out[i] = value[i].get<double>();
-    }
-    return out;
-  }
-
-  Eigen::Vector3d vector(const std::string& key, const json& value) const {
-    const auto a = numbers<3>(key, value);
-    return {a[0], a[1], a[2]};
-  }
-
-  std::string text(const std::string& key, const json& value) const {
-    if (!value.is_string()) bad_value(key, value, "a string");
-    return value.get<std::string>();
-  }
-
- private:
-  std::string path_;
-};
 
 std::string fmt(double x) { return format_number(x); }
 
@@ -86,6 +45,9 @@ void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
   }
   if (!j.is_object()) err.fail("must hold a JSON object, got " + j.dump());
   for (const auto& [key, value] : j.items()) {
+    spec.keys.insert(key);
+    // The keys of a whole case, and the object forms of "program" and "disturbance".
+    if (read_case_key(err, key, value, spec)) continue;
     if (key == "law") {
       try {
         spec.law = Law::find(err.text(key, value));
@@ -114,9 +76,9 @@ void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
       if (std::abs(spec.program_attitude.norm() - 1) > unit_quaternion_tolerance)
         err.bad_value(key, value, "a unit quaternion (scalar first)");
     } else {
-      err.fail("unknown key \"" + key +
-               "\" (known: law, angle_deg, axis, rate_error, inertia, disturbance, "
-               "program, coning, program_attitude)");
+      err.fail("unknown key \"" + key + "\" (known: " + std::string(case_keys_known) +
+               ", law, angle_deg, axis, rate_error, inertia, disturbance, program, coning, "
+               "program_attitude)");
     }
   }
 }
@@ -135,12 +97,12 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
   m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
   const InertiaTensor inertia(m);
 
-  std::shared_ptr<const ProgramMotion> program;
-  if (spec.coning) {
+  std::shared_ptr<const ProgramMotion> program = spec.program_motion;  // a program object, if any
+  if (!program && spec.coning) {
     const auto& c = spec.coning_parameters;
     program = std::make_shared<ConingProgram>(spec.program_attitude, ConingAngle{c[0], c[1], c[2]},
                                               ConingAngle{c[3], c[4], c[5]});
-  } else {
+  } else if (!program) {
     program = std::make_shared<RestProgram>(spec.program_attitude);
   }
   const ProgramSample p0 = program->at(0);
@@ -153,11 +115,18 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
           ? p0.omega_z
           : rotate_by_conjugate(nu, p0.omega_z);
   ExternalTorque disturbance;
-  if (!spec.disturbance.isZero())
+  if (spec.gravity_gradient) {
+    if (!spec.orbit)
+      throw std::invalid_argument("disturbance \"gravity_gradient\" needs the orbital program "
+                                  "(program type \"orbital\"), which gives the orbit");
+    disturbance = GravityGradientTorque(*spec.orbit, inertia);
+  } else if (!spec.disturbance.isZero()) {
     disturbance = [M = spec.disturbance](double, const Eigen::Quaterniond&,
                                          const Eigen::Vector3d&) { return M; };
-  return {spec.law, inertia, program, {lambda0, program_rate + spec.rate_error},
-          disturbance};
+  }
+  const BodyState start = spec.initial ? *spec.initial
+                                       : BodyState{lambda0, program_rate + spec.rate_error};
+  return {spec.law, inertia, program, start, disturbance};
 }
 
 PeakOptions peak_options(const ScenarioSpec& spec) {
@@ -180,11 +149,20 @@ std::string describe(const ScenarioSpec& s) {
                     fmt(s.axis[0]) + ", " + fmt(s.axis[1]) + ", " + fmt(s.axis[2]) +
                     "), rate error (" + fmt(s.rate_error[0]) + ", " + fmt(s.rate_error[1]) + ", " +
                     fmt(s.rate_error[2]) + ") rad/s, program ";
-  out += s.coning ? "coning (" + fmt(c[0]) + ", " + fmt(c[1]) + ", " + fmt(c[2]) + "; " +
+  if (s.initial) {
+    const Eigen::Quaterniond& l = s.initial->lambda;
+    const Eigen::Vector3d& w = s.initial->omega_x;
+    out = std::string("law ") + s.law.id() + " " + s.law.equations() + ", start lambda (" + fmt(l.w()) + ", " +
+          fmt(l.x()) + ", " + fmt(l.y()) + ", " + fmt(l.z()) + "), omega_X (" + fmt(w[0]) + ", " + fmt(w[1]) +
+          ", " + fmt(w[2]) + ") rad/s, program ";
+  }
+  out += !s.program_description.empty() ? s.program_description
+        : s.coning ? "coning (" + fmt(c[0]) + ", " + fmt(c[1]) + ", " + fmt(c[2]) + "; " +
                         fmt(c[3]) + ", " + fmt(c[4]) + ", " + fmt(c[5]) + ")"
                   : std::string("rest");
   out += ", J (" + fmt(J[0]) + ", " + fmt(J[1]) + ", " + fmt(J[2]) + "; " + fmt(J[3]) + ", " +
          fmt(J[4]) + ", " + fmt(J[5]) + ") kg m^2";
+  if (s.gravity_gradient) out += ", gravity-gradient torque";
   if (!s.disturbance.isZero())
     out += ", disturbance (" + fmt(s.disturbance[0]) + ", " + fmt(s.disturbance[1]) + ", " +
            fmt(s.disturbance[2]) + ") N m";

@@ -14,6 +14,9 @@
 //    "program": "rest" | "coning",
 //    "coning": [0.3, 0.2, 1.3, 0.05, 0.4, 0.9],   θ1 rate, amplitude, frequency; θ2 the same
 //    "program_attitude": [1, 0, 0, 0]}        λ°(0), unit, scalar first
+// The same file can describe a whole case for `etalon simulate` / `etalon crosscheck` (more keys,
+// object forms of "program" and "disturbance", an absolute "initial" state): docs/scenario.md,
+// read by case_scenario.hpp. `design` uses the law, start, inertia, program and disturbance of it.
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
 #include "runtime/design/transient_peaks.hpp"
@@ -21,7 +24,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "runtime/flight/body_state.hpp"
+#include "runtime/flight/law_gains.hpp"
+#include "runtime/flight/orbital_frame_program.hpp"
+
 #include <array>
+#include <memory>
+#include <optional>
+#include <set>
 #include <string>
 
 namespace etalon::app {
@@ -37,6 +47,20 @@ struct ScenarioSpec {
   bool coning = false;
   std::array<double, 6> coning_parameters{0.3, 0.2, 1.3, 0.05, 0.4, 0.9};
   Eigen::Quaterniond program_attitude = Eigen::Quaterniond::Identity();
+
+  // The keys of a whole case (docs/scenario.md, case_scenario.hpp); unset in a design-only file.
+  std::set<std::string> keys;                           // top-level keys the file has
+  std::shared_ptr<const ProgramMotion> program_motion;  // "program" as an object; else rest/coning
+  std::string program_description;                     // one line for describe()
+  std::shared_ptr<const OrbitalFrameProgram> orbit;     // of an orbital program
+  bool gravity_gradient = false;                        // "disturbance": "gravity_gradient"
+  std::optional<BodyState> initial;                     // "initial": {"attitude", "rate"}
+  std::optional<LawGains> gains;                        // "gains"
+  double rate_hz = 0;                                   // "controller": 0 = continuous
+  double duration = 0;                                  // "duration", s
+  double output_interval = 1;                           // "output_interval", s
+  double mu_tolerance = 1e-7;                           // "mu_tolerance"
+  std::string description;                              // "description"
 };
 
 // "rest" → false, "coning" → true.

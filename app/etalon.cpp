@@ -4,8 +4,11 @@
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
+//   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]     a scenario file's case
+//   etalon simulate   SCENARIO --csv FILE [--json FILE] [--duration S]      runtime closed loop
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
+#include "app/case_commands.hpp"
 #include "app/design_command.hpp"
 #include "app/exit_status.hpp"
 #include "app/roots_command.hpp"
@@ -201,6 +204,9 @@ int main(int argc, char** argv) {
   crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
   crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
       ->check(CLI::PositiveNumber);
+  std::string crosscheck_scenario;  // a scenario file's case instead of the built-in ones
+  crosscheck->add_option("scenario", crosscheck_scenario, "scenario file (docs/scenario.md)");
+  etalon::app::add_simulate_command(app);  // etalon simulate SCENARIO: runtime closed loop
 
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
@@ -214,6 +220,11 @@ int main(int argc, char** argv) {
     if (*verify) return run_verify(law, witness_points, json_path);
     if (*errata) return run_errata(json_path);
     if (*generate) return run_generate(check, root);
+    if (*crosscheck && !crosscheck_scenario.empty()) {
+      if (!crosscheck_laws.empty())
+        throw std::invalid_argument("crosscheck: --law selects built-in cases; a scenario file names its own law");
+      return etalon::app::crosscheck_case(crosscheck_scenario, json_path, csv_dir, duration);
+    }
     if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration);
   } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());

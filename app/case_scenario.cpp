@@ -1,0 +1,253 @@
+#include "app/case_scenario.hpp"
+
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/euler_rotation_program.hpp"
+#include "runtime/flight/kepler_orbit.hpp"
+#include "runtime/flight/orbital_frame_program.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/reference_form.hpp"
+#include "runtime/flight/reference_program.hpp"
+#include "runtime/flight/require.hpp"
+#include "runtime/flight/tracking_program.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+namespace etalon::app {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMuEarth = 3.986004418e14;  // m³/s², the default "mu" of an orbit
+
+// Runs `build`, turning the runtime's refusal (which names the quantity) into one naming the key.
+template <class F>
+auto checked(const FileError& err, const std::string& key, F&& build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    err.fail("key \"" + key + "\": " + e.what());
+  }
+}
+
+const json& at(const json& obj, const char* name) { return obj.at(name); }
+
+ProgramState program_state(const FileError& err, const std::string& key, const json& v) {
+  err.object(key, v, {"attitude", "rate"}, {"attitude", "rate"});
+  return {err.attitude(key + ".attitude", at(v, "attitude")), err.vector(key + ".rate", at(v, "rate"))};
+}
+
+std::string fmt(double x) { return format_number(x); }
+
+void read_program(const FileError& err, const json& v, ScenarioSpec& spec) {
+  const std::string k = "program";
+  if (!v.is_object()) err.bad_value(k, v, "\"rest\", \"coning\" or an object with a \"type\"");
+  if (!v.contains("type")) err.fail("key \"program.type\" is missing (rest, coning, tracking, orbital, euler_rotation, reference_gibbs, reference_quaternion)");
+  const std::string type = err.text(k + ".type", at(v, "type"));
+  auto key = [&](const char* name) { return k + "." + name; };
+  if (type == "rest") {
+    err.object(k, v, {"type", "attitude"}, {"attitude"});
+    const Eigen::Quaterniond l = err.attitude(key("attitude"), at(v, "attitude"));
+    spec.program_motion = std::make_shared<RestProgram>(l);
+    spec.program_description = "rest";
+  } else if (type == "coning") {
+    err.object(k, v, {"type", "attitude", "theta1", "theta2"}, {"attitude", "theta1", "theta2"});
+    const Eigen::Quaterniond l = err.attitude(key("attitude"), at(v, "attitude"));
+    const auto a = err.numbers<3>(key("theta1"), at(v, "theta1"));
+    const auto b = err.numbers<3>(key("theta2"), at(v, "theta2"));
+    spec.program_motion = std::make_shared<ConingProgram>(l, ConingAngle{a[0], a[1], a[2]}, ConingAngle{b[0], b[1], b[2]});
+    spec.program_description = "coning";
+  } else if (type == "tracking") {
+    err.object(k, v, {"type", "csv", "tolerance_rad"}, {"csv"});
+    std::filesystem::path csv = err.text(key("csv"), at(v, "csv"));
+    if (csv.is_relative()) csv = std::filesystem::path(err.path()).parent_path() / csv;
+    const double tol = v.contains("tolerance_rad") ? err.positive(key("tolerance_rad"), at(v, "tolerance_rad"))
+                                                   : TrackingProgram::default_tolerance;
+    const auto stream = checked(err, key("csv"), [&] {
+      return std::make_shared<TrackingProgram>(read_stream_csv(csv.string()), tol);
+    });
+    spec.program_motion = stream;
+    spec.program_description = "tracking stream " + csv.filename().string() + " [" + fmt(stream->start_time()) +
+                               ", " + fmt(stream->end_time()) + "] s (worst sample gap " + fmt(stream->worst_gap()) + " rad)";
+  } else if (type == "orbital") {
+    err.object(k, v, {"type", "parameter_m", "eccentricity", "mu", "true_anomaly0_deg", "attitude0"},
+               {"parameter_m", "eccentricity", "attitude0"});
+    const double p = err.positive(key("parameter_m"), at(v, "parameter_m"));
+    const double e = err.number(key("eccentricity"), at(v, "eccentricity"));
+    if (!(e >= 0 && e < 1)) err.bad_value(key("eccentricity"), at(v, "eccentricity"), "in [0, 1) (an ellipse)");
+    const double mu = v.contains("mu") ? err.positive(key("mu"), at(v, "mu")) : kMuEarth;
+    const double th0 = v.contains("true_anomaly0_deg") ? err.number(key("true_anomaly0_deg"), at(v, "true_anomaly0_deg")) : 0.0;
+    const Eigen::Quaterniond l = err.attitude(key("attitude0"), at(v, "attitude0"));
+    spec.orbit = std::make_shared<OrbitalFrameProgram>(KeplerOrbit(p, e, mu, th0 * kPi / 180), l);
+    spec.program_motion = spec.orbit;
+    spec.program_description = "orbital frame, p = " + fmt(p) + " m, e = " + fmt(e);
+  } else if (type == "euler_rotation") {
+    err.object(k, v, {"type", "final_attitude", "final_rate", "rate_axes", "T"},
+               {"final_attitude", "final_rate", "rate_axes", "T"});
+    const std::string axes = err.text(key("rate_axes"), at(v, "rate_axes"));
+    if (axes != "Z" && axes != "xi") err.bad_value(key("rate_axes"), at(v, "rate_axes"), "\"Z\" or \"xi\"");
+    const Eigen::Quaterniond l = err.attitude(key("final_attitude"), at(v, "final_attitude"));
+    const Eigen::Vector3d w = err.vector(key("final_rate"), at(v, "final_rate"));
+    const double T = err.positive(key("T"), at(v, "T"));
+    spec.program_motion = std::make_shared<EulerRotationProgram>(
+        l, w, axes == "Z" ? RateAxes::program_z : RateAxes::inertial_xi, T);
+    spec.program_description = "plane Euler rotation (4.2)-(4.3), rate in " + axes + ", T = " + fmt(T) + " s";
+  } else if (type == "reference_gibbs" || type == "reference_quaternion") {
+    err.object(k, v, {"type", "from", "to", "T", "p", "q"}, {"from", "to", "T", "p", "q"});
+    const ProgramState from = program_state(err, key("from"), at(v, "from"));
+    const ProgramState to = program_state(err, key("to"), at(v, "to"));
+    const double T = err.positive(key("T"), at(v, "T"));
+    if (type == "reference_gibbs") {
+      const double p = err.number(key("p"), at(v, "p")), q = err.number(key("q"), at(v, "q"));
+      spec.program_motion = checked(err, k, [&] { return std::make_shared<GibbsReferenceProgram>(from, to, T, p, q); });
+      spec.program_description = "reference program (4.4), T = " + fmt(T) + " s";
+    } else {
+      const Eigen::Vector4d p = err.vector4(key("p"), at(v, "p")), q = err.vector4(key("q"), at(v, "q"));
+      spec.program_motion = checked(err, k, [&] { return std::make_shared<QuaternionReferenceProgram>(from, to, T, p, q); });
+      spec.program_description = "reference program (4.5), T = " + fmt(T) + " s";
+    }
+  } else {
+    err.bad_value(key("type"), at(v, "type"),
+                  "one of \"rest\", \"coning\", \"tracking\", \"orbital\", \"euler_rotation\", "
+                  "\"reference_gibbs\", \"reference_quaternion\"");
+  }
+}
+
+LawGains read_gains(const FileError& err, const json& v) {
+  const std::string k = "gains";
+  if (!v.is_object()) err.bad_value(k, v, "an object: {p0, q0}, {P0, p_v, Q0, q_v} or {p, q}");
+  if (v.contains("p0")) {
+    err.object(k, v, {"p0", "q0"}, {"p0", "q0"});
+    const double p0 = err.number("gains.p0", at(v, "p0")), q0 = err.number("gains.q0", at(v, "q0"));
+    return checked(err, k, [&] { return LawGains(ScalarGains(p0, q0)); });
+  }
+  if (v.contains("P0")) {
+    err.object(k, v, {"P0", "p_v", "Q0", "q_v"}, {"P0", "p_v", "Q0", "q_v"});
+    const Eigen::Vector3d P0 = err.vector("gains.P0", at(v, "P0")), pv = err.vector("gains.p_v", at(v, "p_v")),
+                          Q0 = err.vector("gains.Q0", at(v, "Q0")), qv = err.vector("gains.q_v", at(v, "q_v"));
+    return checked(err, k, [&] { return LawGains::matrix(P0, pv, Q0, qv); });
+  }
+  err.object(k, v, {"p", "q"}, {"p", "q"});
+  const Eigen::Vector4d p = err.vector4("gains.p", at(v, "p")), q = err.vector4("gains.q", at(v, "q"));
+  return checked(err, k, [&] { return LawGains::quaternion(p, q); });
+}
+
+}  // namespace
+
+Eigen::Quaterniond FileError::attitude(const std::string& key, const json& value) const {
+  const auto q = numbers<4>(key, value);
+  const Eigen::Quaterniond l(q[0], q[1], q[2], q[3]);
+  if (!(std::abs(l.norm() - 1) <= unit_quaternion_tolerance))
+    bad_value(key, value, "a unit quaternion (scalar first, |q| within 1e-9 of 1)");
+  return l.normalized();
+}
+
+void FileError::object(const std::string& key, const json& value,
+                       std::initializer_list<const char*> allowed,
+                       std::initializer_list<const char*> required) const {
+  if (!value.is_object()) bad_value(key, value, "an object");
+  for (const auto& item : value.items()) {
+    bool known = false;
+    std::string list;
+    for (const char* a : allowed) known = known || item.key() == a, list += (list.empty() ? "" : ", ") + std::string(a);
+    if (!known) fail("unknown key \"" + key + "." + item.key() + "\" (known: " + list + ")");
+  }
+  for (const char* r : required)
+    if (!value.contains(r)) fail("key \"" + key + "." + r + "\" is missing");
+}
+
+bool read_case_key(const FileError& err, const std::string& key, const json& value, ScenarioSpec& spec) {
+  if (key == "program" && !value.is_string()) {
+    read_program(err, value, spec);
+  } else if (key == "disturbance" && !value.is_array()) {
+    if (value == "none") {
+      spec.disturbance.setZero();
+    } else if (value == "gravity_gradient") {
+      spec.gravity_gradient = true;
+    } else if (value.is_object()) {
+      err.object(key, value, {"constant"}, {"constant"});
+      spec.disturbance = err.vector("disturbance.constant", value.at("constant"));
+    } else {
+      err.bad_value(key, value, "\"none\", \"gravity_gradient\", {\"constant\": [M1, M2, M3]} or [M1, M2, M3]");
+    }
+  } else if (key == "gains") {
+    spec.gains = read_gains(err, value);
+  } else if (key == "initial") {
+    err.object(key, value, {"attitude", "rate"}, {"attitude", "rate"});
+    spec.initial = BodyState{err.attitude("initial.attitude", value.at("attitude")),
+                             err.vector("initial.rate", value.at("rate"))};
+  } else if (key == "controller") {
+    if (value == "continuous") {
+      spec.rate_hz = 0;
+    } else if (value.is_object()) {
+      err.object(key, value, {"rate_hz"}, {"rate_hz"});
+      spec.rate_hz = err.positive("controller.rate_hz", value.at("rate_hz"));
+    } else {
+      err.bad_value(key, value, "\"continuous\" or {\"rate_hz\": N}");
+    }
+  } else if (key == "duration") {
+    spec.duration = err.positive(key, value);
+  } else if (key == "output_interval") {
+    spec.output_interval = err.positive(key, value);
+  } else if (key == "mu_tolerance") {
+    spec.mu_tolerance = err.positive(key, value);
+  } else if (key == "description") {
+    spec.description = err.text(key, value);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+ScenarioCase load_case(const std::string& path, double duration_override) {
+  ScenarioSpec s;
+  read_scenario_file(path, s);
+  const FileError err(path);
+  for (const char* k : {"law", "gains", "inertia", "program", "duration"})
+    if (!s.keys.count(k)) err.fail(std::string("key \"") + k + "\" is missing (a case needs law, gains, inertia, program, duration and a start)");
+  const bool error_start = s.keys.count("angle_deg") > 0;
+  if (s.initial && (error_start || s.keys.count("axis") || s.keys.count("rate_error")))
+    err.fail("key \"initial\" and the error start (angle_deg, axis, rate_error) exclude each other");
+  if (!s.initial && !(error_start && s.keys.count("axis")))
+    err.fail("the start is missing: key \"initial\" ({attitude, rate}) or keys \"angle_deg\" and \"axis\"");
+  if (s.keys.count("coning") && s.program_motion)
+    err.fail("key \"coning\" belongs to \"program\": \"coning\"; with a program object give \"theta1\", \"theta2\" in it");
+  const DesignScenario d = checked(err, "program", [&] { return build_scenario(s); });
+  const LawGains gains = *s.gains;
+  if (gains.structure() != s.law.gain_structure())
+    err.fail(std::string("key \"gains\": law ") + s.law.id() + " " + s.law.equations() + " takes " +
+             to_string(s.law.gain_structure()) + " gains, got " + gains.describe());
+  checked(err, "gains", [&] { require_stable_matrix_gains(s.law, gains); return 0; });
+  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial};
+  if (!c.torque)  // "none": the loops and Simbody take a model that gives 0
+    c.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+  c.duration = duration_override > 0 ? duration_override : s.duration;
+  c.output_interval = s.output_interval;
+  if (c.output_interval > c.duration)
+    err.fail("key \"output_interval\" must be at most the duration " + fmt(c.duration) + " s, got " + fmt(c.output_interval));
+  c.rate_hz = s.rate_hz;
+  c.mu_tolerance = s.mu_tolerance;
+  if (const auto* stream = dynamic_cast<const TrackingProgram*>(c.program.get()))
+    if (stream->start_time() > 0 || stream->end_time() < c.duration)
+      err.fail("key \"program.csv\": the stream covers [" + fmt(stream->start_time()) + ", " + fmt(stream->end_time()) +
+               "] s, not the run [0, " + fmt(c.duration) + "] s");
+  c.regime = gains.structure() == GainStructure::scalar ? to_string(gains.scalar().regime())
+                                                         : to_string(gains.structure());
+  // The law must accept the start (a singular law refuses one within its margin of 180 deg).
+  checked(err, "initial", [&] {
+    return s.law.error(c.initial.lambda, c.initial.omega_x, c.program->at(0), s.law.initial_states(), gains);
+  });
+  return c;
+}
+
+std::string describe(const ScenarioCase& c) {
+  std::string out = describe(c.spec) + ", " + c.setup.gains.describe() + ", " +
+                    (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" : std::string("continuous control")) +
+                    ", " + fmt(c.duration) + " s";
+  if (!c.spec.description.empty()) out = c.spec.description + "\n          " + out;
+  return out;
+}
+
+}  // namespace etalon::app

@@ -1,0 +1,50 @@
+#pragma once
+// A whole case from a scenario file (docs/scenario.md): the keys a case adds to the design keys of
+// design_scenario.hpp, and the runnable case `etalon simulate` and `etalon crosscheck SCENARIO`
+// build from it. Everything is checked while the file is read and the case is built, before
+// anything runs; every failure is std::invalid_argument naming the file and the field.
+#include "app/design_scenario.hpp"
+#include "app/scenario_fields.hpp"
+#include "runtime/simulation/simulation.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <string>
+
+namespace etalon::app {
+
+// The case keys, for the unknown-key message.
+inline constexpr const char* case_keys_known =
+    "description, gains, initial, controller, duration, output_interval, mu_tolerance";
+
+// Reads `key` if it is a case key or the object/string form of "program" or "disturbance" (true),
+// else leaves it to the design keys (false). Program objects are built here (a tracking stream is
+// read and checked for consistency here, its "csv" path relative to the scenario file).
+bool read_case_key(const FileError& err, const std::string& key, const nlohmann::json& value,
+                   ScenarioSpec& spec);
+
+struct ScenarioCase {
+  std::string path;            // the scenario file
+  ScenarioSpec spec;
+  LoopSetup setup;             // law, gains, inertia
+  std::shared_ptr<const ProgramMotion> program;
+  ExternalTorque torque;       // M_X applied to the body and told to the law (empty: none)
+  BodyState initial;
+  double duration = 0;         // s (the file's, or the command line's override)
+  double output_interval = 1;  // s
+  double rate_hz = 0;          // 0: continuous law
+  double mu_tolerance = 1e-7;
+  std::string regime;          // crosscheck label: the scalar regime, "matrix", "quaternion"
+};
+
+// Reads and checks the file and builds the case. The keys law, gains, inertia, program, duration
+// and a start ("initial", or "angle_deg" with "axis") are required. duration_override > 0
+// replaces the file's duration (a short CI run of a long case). A tracking stream must cover
+// [0, duration].
+ScenarioCase load_case(const std::string& path, double duration_override = 0);
+
+// One line describing the case.
+std::string describe(const ScenarioCase& c);
+
+}  // namespace etalon::app
