@@ -214,6 +214,8 @@ ScenarioCase load_case(const std::string& path, double duration_override) {
     err.fail("the start is missing: key \"initial\" ({attitude, rate}) or keys \"angle_deg\" and \"axis\"");
   if (s.keys.count("coning") && s.program_motion)
     err.fail("key \"coning\" belongs to \"program\": \"coning\"; with a program object give \"theta1\", \"theta2\" in it");
+  if (s.gravity_gradient && !s.orbit)
+    err.fail("key \"disturbance\": \"gravity_gradient\" needs the orbital program (\"program\": {\"type\": \"orbital\", ...}), which gives the orbit");
   const DesignScenario d = checked(err, "program", [&] { return build_scenario(s); });
   const LawGains gains = *s.gains;
   if (gains.structure() != s.law.gain_structure())

@@ -21,11 +21,14 @@ add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJEC
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
-  cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS;ABSENT" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${C_ARGS}")
   set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
   if(C_OUTPUT)
     list(APPEND defs "-DEXPECT_OUTPUT=${C_OUTPUT}")
+  endif()
+  if(C_ABSENT)
+    list(APPEND defs "-DABSENT=${C_ABSENT}")
   endif()
   if(C_JSON_CHECKS)
     list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}.json" "-DJSON_CHECKS=${C_JSON_CHECKS}")
@@ -151,3 +154,42 @@ etalon_cli(crosscheck_unknown_law 2 ARGS crosscheck --law "(9.9)" --duration 10
 # Program motions of sec. 4: (4.1) integrated independently, boundary conditions, closed forms.
 etalon_test(test_runtime_program_motions SOURCES test_runtime_program_motions.cpp LIBS etalon_simulation)
 etalon_test(test_verify_program_motions SOURCES test_verify_program_motions.cpp LIBS etalon_verify)
+
+# Scenario files (docs/scenario.md): every example through `simulate` (runtime loop) and
+# `crosscheck SCENARIO` (Simbody) at its full duration (each runs in well under a second).
+set(examples ${PROJECT_SOURCE_DIR}/examples)
+set(case_json "status=ok|final_error_deg=number|max_torque=number|max_mu_error=number|controller=continuous")
+foreach(example slew_170 docking_tumbling_target orbital_pointing_e01 bvp_spin_to_rest)
+  etalon_cli(simulate_${example} 0 ARGS simulate ${examples}/${example}.json
+             --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_${example}.csv
+             OUTPUT "simulate: .*: ok" JSON_CHECKS "${case_json}")
+  etalon_cli(crosscheck_${example} 0 ARGS crosscheck ${examples}/${example}.json
+             --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_${example}
+             OUTPUT "every case within tolerance" JSON_CHECKS "cases/0/status=ok|cases/0/max_mu_error=number|cases/0/tolerance=number")
+endforeach()
+etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/slew_sampled.json
+           --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_sampled.csv --duration 20
+           OUTPUT "sampled control at 100 Hz" JSON_CHECKS "controller/rate_hz=100.0|status=ok|duration_s=20.0|final_error_deg=number")
+# Malformed files: refused before anything runs, exit 2, the field named, no output file left.
+function(etalon_bad_scenario name expect_output)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/bad_scenario_${name})
+  etalon_cli(simulate_bad_${name} 2 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${name}.json
+             --csv ${out}.csv --json ${out}.json OUTPUT "${expect_output}" ABSENT "${out}.csv|${out}.json")
+  etalon_cli(crosscheck_bad_${name} 2 ARGS crosscheck ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${name}.json
+             --csv ${out}_dir --json ${out}_cc.json OUTPUT "${expect_output}" ABSENT "${out}_dir|${out}_cc.json")
+endfunction()
+etalon_bad_scenario(bad_json "is not valid JSON: .*parse error at line 3, column 1")
+etalon_bad_scenario(missing_gains "key \"gains\" is missing")
+etalon_bad_scenario(unknown_key "unknown key \"gain\"")
+etalon_bad_scenario(misspelt_orbit_key "unknown key \"program.eccentrcity\"")
+etalon_bad_scenario(wrong_type "key \"duration\" must be a number, got \"long\"")
+etalon_bad_scenario(bad_eccentricity "key \"program.eccentricity\" must be in .0, 1. .an ellipse., got 1.2")
+etalon_bad_scenario(unknown_law "key \"law\" must be a law of the catalogue.*\\(9.9\\)")
+etalon_bad_scenario(wrong_gain_structure "key \"gains\": law law_2_4_2_6 .* takes matrix gains")
+etalon_bad_scenario(gravity_gradient_without_orbit "key \"disturbance\": \"gravity_gradient\" needs the orbital program")
+etalon_bad_scenario(contradicting_stream "key \"program.csv\": sample 20 \\(t = 5\\).*above the tolerance 1e-09 rad")
+etalon_cli(simulate_no_file 2 ARGS simulate /nonexistent.json --csv ${CMAKE_CURRENT_BINARY_DIR}/no_file.csv
+           OUTPUT "scenario file '/nonexistent.json': cannot be read" ABSENT "${CMAKE_CURRENT_BINARY_DIR}/no_file.csv")
+etalon_cli(simulate_needs_csv nonzero ARGS simulate ${examples}/slew_170.json OUTPUT "--csv is required")
+etalon_cli(crosscheck_scenario_with_law 2 ARGS crosscheck ${examples}/slew_170.json --law law_5_1_5_6
+           OUTPUT "a scenario file names its own law")

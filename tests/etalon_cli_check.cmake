@@ -1,6 +1,7 @@
 # Runs the built `etalon` once and checks its exit status, its output and its JSON file.
 #   cmake -DETALON=path -DARGS="verb|--option|value|..." -DEXPECT_RC=0|2|3|4|nonzero
 #         [-DEXPECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
+#         [-DABSENT="file|..."]  (removed before the run, must not exist after it)
 #         -P etalon_cli_check.cmake
 # Lists are "|"-separated (add_test would split ";"). JSON_CHECKS: path=value pairs, the path's
 # members separated by "/", array indices as numbers; the value "number" accepts any number.
@@ -12,6 +13,10 @@ if(JSON)
   file(REMOVE "${JSON}")
   list(APPEND ARGS --json "${JSON}")
 endif()
+string(REPLACE "|" ";" ABSENT "${ABSENT}")
+foreach(f IN LISTS ABSENT)
+  file(REMOVE "${f}" "${f}.partial")
+endforeach()
 execute_process(COMMAND "${ETALON}" ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 message(STATUS "etalon ${ARGS}\n-- exit status ${rc}\n${out}${err}")
@@ -22,6 +27,11 @@ if(EXPECT_RC STREQUAL "nonzero")
 elseif(NOT rc EQUAL EXPECT_RC)
   message(FATAL_ERROR "expected exit status ${EXPECT_RC}, got ${rc}")
 endif()
+foreach(f IN LISTS ABSENT)
+  if(EXISTS "${f}" OR EXISTS "${f}.partial")
+    message(FATAL_ERROR "output file ${f} was left behind")
+  endif()
+endforeach()
 if(DEFINED EXPECT_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "output does not match \"${EXPECT_OUTPUT}\"")
 endif()
