@@ -2,6 +2,7 @@
 // generated code on Simbody.
 //   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
+//   etalon program-equations [--json FILE]                            sec. 4 formulas vs (4.1)
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]     a scenario file's case
@@ -16,6 +17,7 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
+#include "symbolic/program_equations.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <CLI/CLI.hpp>
@@ -123,6 +125,23 @@ int run_errata(const std::string& json_path) {
   return square.proved && m_agrees ? 0 : 1;
 }
 
+// Sec. 4: the program-motion formulas against (4.1); rows for the errata table.
+int run_program_equations(const std::string& json_path) {
+  json rows = json::array();
+  bool ok = true;
+  std::printf("%-22s %-8s %s\n", "equation", "status", "checked");
+  for (const auto& r : symbolic::check_program_equations()) {
+    ok = ok && r.agrees();
+    std::printf("%-22s %-8s %s%s\n", r.equation.c_str(), r.status.c_str(), r.checked.c_str(),
+                r.agrees() ? "" : ("; printed - derived = " + r.difference).c_str());
+    rows.push_back({{"equation", r.equation}, {"status", r.status}, {"difference", r.difference},
+                    {"checked", r.checked}});
+  }
+  if (!json_path.empty()) write_json(json_path, {{"program_equations", rows}});
+  std::printf("program-equations: %s\n", ok ? "every printed formula agrees" : "a printed formula differs");
+  return ok ? 0 : 1;
+}
+
 int run_generate(bool check, const std::string& root) {
   if (!std::filesystem::is_directory(root + "/generated"))
     throw std::invalid_argument("--root '" + root + "' has no generated/ directory");
@@ -192,6 +211,10 @@ int main(int argc, char** argv) {
   auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
   errata->add_option("--json", json_path, "write the report as JSON");
 
+  auto* program_equations =
+      app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");
+  program_equations->add_option("--json", json_path, "write the rows as JSON");
+
   auto* generate = app.add_subcommand("generate", "write generated/ from the laws");
   generate->add_flag("--check", check, "only compare; exit 1 naming each stale file");
   generate->add_option("--root", root, "repository root holding generated/");
@@ -219,6 +242,7 @@ int main(int argc, char** argv) {
   try {
     if (*verify) return run_verify(law, witness_points, json_path);
     if (*errata) return run_errata(json_path);
+    if (*program_equations) return run_program_equations(json_path);
     if (*generate) return run_generate(check, root);
     if (*crosscheck && !crosscheck_scenario.empty()) {
       if (!crosscheck_laws.empty())

@@ -18,6 +18,7 @@ add_library(etalon_symbolic OBJECT
   errata.cpp
   codegen.cpp
   characteristic_polynomial.cpp  # det(s²E + s m(p) + m(q)) = quartic², sec. 3.2
+  program_equations.cpp  # sec. 4: program motions and (4.4), (4.5) against (4.1)
   ${law_files}
 )
 etalon_stage_include_root(etalon_symbolic symbolic)  # not generated/ (it writes it, never includes it)

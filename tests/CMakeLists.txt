@@ -193,3 +193,7 @@ etalon_cli(simulate_no_file 2 ARGS simulate /nonexistent.json --csv ${CMAKE_CURR
 etalon_cli(simulate_needs_csv nonzero ARGS simulate ${examples}/slew_170.json OUTPUT "--csv is required")
 etalon_cli(crosscheck_scenario_with_law 2 ARGS crosscheck ${examples}/slew_170.json --law law_5_1_5_6
            OUTPUT "a scenario file names its own law")
+# Sec. 4 formulas against (4.1), GiNaC; mutants rejected.
+etalon_test(test_symbolic_program_equations SOURCES test_symbolic_program_equations.cpp LIBS etalon_symbolic)
+etalon_cli(program_equations 0 ARGS program-equations OUTPUT "every printed formula agrees"
+  JSON_CHECKS "program_equations/*/status=agrees|program_equations/*/difference=0|program_equations/?/equation=(4.4)|program_equations/?/equation=(4.5)|program_equations/?/equation=(4.3)")
