@@ -197,3 +197,5 @@ etalon_cli(crosscheck_scenario_with_law 2 ARGS crosscheck ${examples}/slew_170.j
 etalon_test(test_symbolic_program_equations SOURCES test_symbolic_program_equations.cpp LIBS etalon_symbolic)
 etalon_cli(program_equations 0 ARGS program-equations OUTPUT "every printed formula agrees"
   JSON_CHECKS "program_equations/*/status=agrees|program_equations/*/difference=0|program_equations/?/equation=(4.4)|program_equations/?/equation=(4.5)|program_equations/?/equation=(4.3)")
+# The README's main job on examples/: every scenario through simulate and crosscheck, one table.
+add_test(NAME run_examples COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/run-examples ${CMAKE_BINARY_DIR})
