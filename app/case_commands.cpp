@@ -160,11 +160,7 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path,
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
                 c.rate_hz);
-  CrosscheckScenario sc = default_scenario();
-  sc.inertia = c.setup.inertia.matrix();
-  sc.program = c.program;
-  sc.torque_model = c.torque;
-  sc.initial_state = c.initial;
+  CrosscheckScenario sc = own_scenario(c.setup.inertia.matrix(), c.program, c.torque, c.initial);
   sc.duration = c.duration;
   sc.output_interval = c.output_interval;
   sc.mu_tolerance = c.mu_tolerance;

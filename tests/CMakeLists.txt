@@ -152,7 +152,7 @@ etalon_cli(crosscheck_two_laws 0 ARGS crosscheck --law law_5_1_5_6 --law "(5.7)-
 etalon_cli(crosscheck_unknown_law 2 ARGS crosscheck --law "(9.9)" --duration 10
   OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
 # Program motions of sec. 4: (4.1) integrated independently, boundary conditions, closed forms.
-etalon_test(test_runtime_program_motions SOURCES test_runtime_program_motions.cpp LIBS etalon_simulation)
+etalon_test(test_runtime_program_motions SOURCES test_runtime_program_motions.cpp LIBS etalon_simulation etalon_design)
 etalon_test(test_verify_program_motions SOURCES test_verify_program_motions.cpp LIBS etalon_verify)
 
 # Scenario files (docs/scenario.md): every example through `simulate` (runtime loop) and

@@ -9,6 +9,8 @@
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/reference_program.hpp"
 #include "runtime/flight/tracking_program.hpp"
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
 
@@ -328,4 +330,33 @@ BOOST_AUTO_TEST_CASE(reference_programs_refuse_bad_inputs) {
   const ProgramState nan_rate{kStart, Eigen::Vector3d(NAN, 0, 0)};
   require_throw_naming([&] { QuaternionReferenceProgram(nan_rate, kRestAtTarget, 10, Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector4d(1, 0, 0, 0)); },
                        {"reference program initial rate", "nan"});
+}
+
+// ---- the runtime plant with the gravity-gradient torque -----------------------------------------
+
+BOOST_AUTO_TEST_CASE(runtime_loop_compensates_the_gravity_gradient) {
+  // The orbital frame on an e = 0.1 orbit; the plant and the law's M_X evaluate the same model.
+  const OrbitalFrameProgram frame(sample_orbit(), kStart);
+  Eigen::Matrix3d J;
+  J << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7;
+  const InertiaTensor inertia(J);
+  const GravityGradientTorque gg(frame, inertia);
+  const Law law = Law::find("(5.7)-(5.12)");
+  const LoopSetup setup{law, ScalarGains(1.0, 0.25), inertia};
+  const ProgramSample p0 = frame.at(0);
+  const BodyState start{(p0.lambda * Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d(1, 2, -1).normalized()))).normalized(),
+                        p0.omega_z + Eigen::Vector3d(0.02, -0.01, 0.015)};
+  const LawTransient exact(law, setup.gains,
+                           transient_start(law, setup.gains, start.lambda, start.omega_x, p0, law.initial_states()));
+  auto worst = [&](const std::vector<LoopSample>& run) {
+    double w = 0;
+    for (const LoopSample& x : run) w = std::max(w, (x.mu - exact.mu(x.t)).norm());
+    return w;
+  };
+  const double told = worst(simulate_closed_loop(setup, frame, gg, start, 300.0, 1.0));
+  BOOST_TEST_MESSAGE("runtime loop, gravity gradient told to the law: max |mu - mu_exact| = " << told);
+  BOOST_TEST(told < 1e-9);
+  // The torque compensated is not negligible next to the loop's accuracy (the negative control,
+  // the torque applied but not told to the law, is on Simbody: test_verify_program_motions).
+  BOOST_TEST(gg(0, start.lambda, start.omega_x).norm() > 1e-6);
 }

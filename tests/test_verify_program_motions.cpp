@@ -21,12 +21,17 @@ namespace {
 const Eigen::Quaterniond kTarget(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -1, 0.5).normalized()));
 const Eigen::Quaterniond kStart(Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 0.4, -0.2).normalized()));
 
+Eigen::Matrix3d inertia() {
+  Eigen::Matrix3d J;
+  J << 12.0, -1.5, 0.8, -1.5, 9.0, -0.6, 0.8, -0.6, 7.0;
+  return J;
+}
+
+// 170° about (1, 2, −1) with a rate error, the law compensating `torque`.
 CrosscheckScenario scenario_for(std::shared_ptr<const ProgramMotion> program, ExternalTorque torque = {}) {
-  CrosscheckScenario sc = default_scenario();
-  sc.program = std::move(program);
-  sc.torque_model = torque ? torque : [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
-    return Eigen::Vector3d::Zero().eval();
-  };
+  CrosscheckScenario sc = own_scenario(inertia(), std::move(program), std::move(torque));
+  sc.error_axis = Eigen::Vector3d(1.0, 2.0, -1.0).normalized();
+  sc.initial_rate_error = Eigen::Vector3d(0.05, -0.04, 0.03);
   const Law law = Law::find("(5.7)-(5.12)");
   sc.cases = {CrosscheckCase(law, "critical", regime_gains(Regime::critical))};
   return sc;

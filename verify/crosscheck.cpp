@@ -91,6 +91,24 @@ CrosscheckScenario default_scenario() {
   return sc;
 }
 
+CrosscheckScenario own_scenario(const Eigen::Matrix3d& inertia,
+                                std::shared_ptr<const ProgramMotion> program, ExternalTorque torque,
+                                std::optional<BodyState> initial) {
+  CrosscheckScenario sc;
+  sc.inertia = inertia;
+  sc.mass = 1.0;
+  sc.program_lambda0 = Eigen::Quaterniond::Identity();  // unused: `program` replaces the coning one
+  sc.error_axis = Eigen::Vector3d::UnitX();
+  sc.initial_rate_error = Eigen::Vector3d::Zero();
+  sc.program = std::move(program);
+  sc.torque_model = torque ? std::move(torque)
+                           : ExternalTorque([](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
+                               return Eigen::Vector3d::Zero().eval();
+                             });
+  sc.initial_state = std::move(initial);
+  return sc;
+}
+
 std::vector<CrosscheckCase> cases_of(const CrosscheckScenario& sc, const std::vector<std::string>& laws) {
   if (laws.empty()) return sc.cases;
   std::vector<Law> wanted;

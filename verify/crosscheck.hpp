@@ -90,6 +90,14 @@ struct CrosscheckScenario {
 // 1e-11, non-diagonal J, coning program, disturbance with all four parts.
 CrosscheckScenario default_scenario();
 
+// A scenario for one's own case (sec. 4 program motions, scenario files), independent of the
+// built-in cases: J (mass 1), `program`, `torque` (empty: M_X = 0) and, if given, an absolute
+// start; otherwise each case starts from its φ about (1, 0, 0) with no rate error. Duration 300 s,
+// rows every 1 s, accuracy 1e-11, RungeKuttaMerson, tolerance 1e-7; no cases.
+CrosscheckScenario own_scenario(const Eigen::Matrix3d& inertia,
+                                std::shared_ptr<const ProgramMotion> program, ExternalTorque torque,
+                                std::optional<BodyState> initial = std::nullopt);
+
 // The cases of `scenario` whose law is one of `laws` (by id or equations, Law::find: an unknown
 // one is std::invalid_argument naming it), in scenario order; every case when `laws` is empty.
 // std::invalid_argument naming a law of the catalogue that has no case in the scenario.
