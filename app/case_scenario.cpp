@@ -231,10 +231,13 @@ ScenarioCase load_case(const std::string& path, double duration_override) {
     err.fail("key \"output_interval\" must be at most the duration " + fmt(c.duration) + " s, got " + fmt(c.output_interval));
   c.rate_hz = s.rate_hz;
   c.mu_tolerance = s.mu_tolerance;
+  // The sampled controller also reads the program one step past the end (simulate_onboard).
+  const double needed = c.rate_hz > 0 ? c.duration + 1 / c.rate_hz : c.duration;
   if (const auto* stream = dynamic_cast<const TrackingProgram*>(c.program.get()))
-    if (stream->start_time() > 0 || stream->end_time() < c.duration)
+    if (stream->start_time() > 0 || stream->end_time() < needed)
       err.fail("key \"program.csv\": the stream covers [" + fmt(stream->start_time()) + ", " + fmt(stream->end_time()) +
-               "] s, not the run [0, " + fmt(c.duration) + "] s");
+               "] s, not the run's [0, " + fmt(needed) + "] s" +
+               (c.rate_hz > 0 ? " (duration plus one control step)" : ""));
   c.regime = gains.structure() == GainStructure::scalar ? to_string(gains.scalar().regime())
                                                          : to_string(gains.structure());
   // The law must accept the start (a singular law refuses one within its margin of 180 deg).

@@ -199,3 +199,11 @@ etalon_cli(program_equations 0 ARGS program-equations OUTPUT "every printed form
   JSON_CHECKS "program_equations/*/status=agrees|program_equations/*/difference=0|program_equations/?/equation=(4.4)|program_equations/?/equation=(4.5)|program_equations/?/equation=(4.3)")
 # The README's main job on examples/: every scenario through simulate and crosscheck, one table.
 add_test(NAME run_examples COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/run-examples ${CMAKE_BINARY_DIR})
+# A sampled controller on a stream: it reads one step past the end, so the stream must cover it.
+etalon_cli(simulate_sampled_stream 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/docking_sampled.json
+           --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_sampled.csv --duration 30
+           JSON_CHECKS "controller/rate_hz=50.0|status=ok|duration_s=30.0")
+etalon_cli(simulate_sampled_stream_too_short 2 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/docking_sampled.json
+           --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv
+           OUTPUT "key \"program.csv\": the stream covers .0, 120. s, not the run's .0, 120.02. s"
+           ABSENT "${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv")

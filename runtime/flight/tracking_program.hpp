@@ -5,9 +5,10 @@
 // Interpolation. On [t_k, t_k+1] ω_Z°(t) is the cubic Hermite interpolant of (ω°_k, ε°_k) and
 // (ω°_k+1, ε°_k+1), and ε_Z°(t) is its exact derivative, so dω_Z°/dt = ε_Z° holds exactly. λ°(t) is
 // the solution of 2 λ̇° = λ°∘ω_Z° from λ°_k at t_k (classical Runge-Kutta on substeps of at most
-// max_substep seconds and of at most max_substep_angle radians of rotation, then normalized; its
-// error is below 1e-12 rad for rates up to 1 rad/s, checked in tests/test_runtime_program_motions.cpp).
-// So λ° is the integral of the interpolated ω° on every segment.
+// max_substep seconds and of at most max_substep_angle radians of rotation, then normalized; against
+// Odeint at 1e-14 its error is 4e-12 rad on a 0.25 s stream of a 0.14 rad/s tumble,
+// tests/test_runtime_program_motions.cpp). So λ° is the integral of the interpolated ω° on every
+// segment, to that accuracy.
 //
 // Consistency. The stream is accepted only if, on every segment, that integral reaches the
 // stream's own λ°_k+1 within `tolerance` (the rotation angle between the two, radians): a larger
