@@ -47,6 +47,15 @@ void write_json_file(const std::string& path, const json& j) {
   });
 }
 
+// An output path's directory must exist (checked before the run: the caller's mistake, exit 2).
+void require_output_directory(const char* option, const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw std::invalid_argument(std::string(option) + " '" + path + "': directory '" + dir.string() +
+                                "' does not exist");
+}
+
 // The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike).
 double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program) {
   const Eigen::Quaterniond nu = program.conjugate() * lambda;
@@ -64,6 +73,8 @@ struct SimulateOptions {
 
 int run_simulate(const SimulateOptions& o) {
   const ScenarioCase c = load_case(o.scenario, o.duration);
+  require_output_directory("--csv", o.csv);
+  require_output_directory("--json", o.json_path);
   std::printf("scenario: %s\n          %s\n", o.scenario.c_str(), describe(c).c_str());
   const Law& law = c.setup.law;
   std::vector<LoopSample> samples;
@@ -157,6 +168,7 @@ CLI::App* add_simulate_command(CLI::App& app) {
 int crosscheck_case(const std::string& scenario, const std::string& json_path,
                     const std::string& csv_dir, double duration) {
   const ScenarioCase c = load_case(scenario, duration);
+  require_output_directory("--json", json_path);
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
                 c.rate_hz);

@@ -207,3 +207,5 @@ etalon_cli(simulate_sampled_stream_too_short 2 ARGS simulate ${CMAKE_CURRENT_SOU
            --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv
            OUTPUT "key \"program.csv\": the stream covers .0, 120. s, not the run's .0, 120.02. s"
            ABSENT "${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv")
+etalon_cli(simulate_csv_directory_missing 2 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/slew_170.json
+           --csv /nonexistent/dir/slew.csv OUTPUT "--csv '/nonexistent/dir/slew.csv': directory '/nonexistent/dir' does not exist")

@@ -98,6 +98,13 @@ std::vector<StreamSample> stream_of(const ProgramMotion& program, double t_end, 
 
 }  // namespace
 
+// ---- rest and the coning program -------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(rest_and_coning_satisfy_4_1_over_300_s) {
+  require_4_1("rest", RestProgram(kTarget), 0.0, 300.0, 10.0);
+  require_4_1("coning (tumbling target)", tumbling_target(), 0.0, 300.0, 5.0);
+}
+
 // ---- plane Euler rotation (4.2)-(4.3) -----------------------------------------------------------
 
 BOOST_AUTO_TEST_CASE(euler_rotation_reaches_the_final_state_in_both_readings) {
