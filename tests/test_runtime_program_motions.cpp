@@ -253,6 +253,10 @@ BOOST_AUTO_TEST_CASE(tracking_stream_refuses_contradicting_samples) {
   require_throw_naming([&] { TrackingProgram(bad, 1e-9); }, {"sample 4", "unit quaternion"});
   const TrackingProgram ok(s);
   require_throw_naming([&] { ok.at(10.5); }, {"t = 10.5", "outside the stream's span [0, 10]"});
+  // Past the end by rounding only (a k·dt grid): the last segment, continued, which differs from
+  // the last sample by at most the stream's tolerance (the jump at a sample).
+  BOOST_TEST(attitude_gap(ok.at(10.0 + 1e-12).lambda, ok.at(10.0).lambda) < 1e-9);
+  BOOST_TEST(attitude_gap(ok.at(10.0).lambda, s.back().lambda) < 1e-15);
 }
 
 BOOST_AUTO_TEST_CASE(tracking_stream_csv_round_trip_and_errors) {

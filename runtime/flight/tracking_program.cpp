@@ -104,7 +104,10 @@ ProgramSample TrackingProgram::on_segment(std::size_t k, double t) const {
 
 ProgramSample TrackingProgram::at(double t) const {
   require_finite(t, "t");
-  if (!(t >= start_time() && t <= end_time()))
+  // A time past the ends by rounding only (k·dt grids, integrator stages) is the last segment's
+  // polynomial, continued; anything farther is refused.
+  const double slack = 1e-9 * (1 + std::max(std::abs(start_time()), std::abs(end_time())));
+  if (!(t >= start_time() - slack && t <= end_time() + slack))
     throw std::invalid_argument("tracking stream: t = " + format_number(t) +
                                 " is outside the stream's span [" + format_number(start_time()) +
                                 ", " + format_number(end_time()) + "]");
@@ -113,9 +116,10 @@ ProgramSample TrackingProgram::at(double t) const {
                                    [](double x, const StreamSample& s) { return x < s.t; });
   std::size_t k = static_cast<std::size_t>(it - samples_.begin());
   k = k == 0 ? 0 : k - 1;
-  if (k + 1 >= samples_.size()) {
-    const StreamSample& last = samples_.back();
-    return {last.lambda, last.omega_z, last.eps_z};
+  if (k + 1 >= samples_.size()) k = samples_.size() - 2;  // t = t_last (or past it by rounding)
+  if (t == samples_[k + 1].t) {
+    const StreamSample& b = samples_[k + 1];  // the sample itself at its own time
+    return {b.lambda, b.omega_z, b.eps_z};
   }
   return on_segment(k, t);
 }

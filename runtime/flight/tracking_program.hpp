@@ -40,7 +40,8 @@ class TrackingProgram final : public ProgramMotion {
   // ("sample 12 (t = 1.2): the integral of the interpolated omega reaches lambda within 3.1e-06 rad,
   // above the tolerance 1e-09 rad") otherwise.
   explicit TrackingProgram(std::vector<StreamSample> samples, double tolerance = default_tolerance);
-  // t in [first t, last t]; std::invalid_argument naming t and the stream's span otherwise.
+  // t in [first t, last t] (up to a rounding slack of 1e-9 (1 + |t_end|), where the end segment's
+  // polynomial continues); std::invalid_argument naming t and the stream's span otherwise.
   ProgramSample at(double t) const override;
 
   double start_time() const noexcept { return samples_.front().t; }
