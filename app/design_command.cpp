@@ -122,7 +122,7 @@ json scenario_json(const ScenarioSpec& s) {
           {"rate_error", {s.rate_error[0], s.rate_error[1], s.rate_error[2]}},
           {"inertia", s.inertia},
           {"disturbance", {s.disturbance[0], s.disturbance[1], s.disturbance[2]}},
-          {"program", s.coning ? "coning" : "rest"},
+          {"program", !s.program_description.empty() ? s.program_description : s.coning ? "coning" : "rest"},
           {"coning", s.coning_parameters},
           {"program_attitude", {q.w(), q.x(), q.y(), q.z()}}};
 }
