@@ -17,7 +17,9 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
+#include "symbolic/errata_table.hpp"
 #include "symbolic/program_equations.hpp"
+#include "symbolic/special_case.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <CLI/CLI.hpp>
@@ -45,6 +47,7 @@ std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
 }
 
 int run_verify(const std::string& law, int witness_points, const std::string& json_path) {
+  const auto verify_start = std::chrono::steady_clock::now();
   json laws = json::array();
   bool ok = true;
   std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
@@ -54,8 +57,7 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
     bool agrees = true;
     // The law's own steps against the derivation; its other prints are errata findings.
-    for (const auto& e : symbolic::compare_with_derivation(*l))
-      if (!e.other_print) agrees = agrees && e.agrees;
+    for (const auto& e : symbolic::compare_with_derivation(*l, {}, false)) agrees = agrees && e.agrees;
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && agrees;   // proved() includes (L1)
@@ -82,27 +84,44 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
                     {"derivation_equals_printed", agrees},
                     {"seconds", seconds}});
   }
-  if (!json_path.empty()) write_json(json_path, {{"laws", laws}});
-  std::printf("%s\n", ok ? "verify: every law proved" : "verify: FAILED");
+  // (2.10): a selected scalar law that names its quaternion-gain law is that law at p_v = q_v = 0.
+  json special = json::array();
+  for (const symbolic::Law* l : selected_laws(law)) {
+    if (l->special_case_of().empty()) continue;
+    const symbolic::SpecialCaseReport r = symbolic::prove_special_case(*l);
+    ok = ok && r.holds;
+    std::printf("special case (2.10): %s is %s at p_v = q_v = 0: %s (%.2f s)\n", r.equations.c_str(),
+                r.general_equations.c_str(), r.holds ? "proved" : "FAILS", r.seconds);
+    special.push_back({{"law", r.law_id}, {"general_law", r.general_id}, {"holds", r.holds},
+                       {"differing", r.differing}, {"seconds", r.seconds}});
+  }
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_start).count();
+  if (!json_path.empty())
+    write_json(json_path, {{"laws", laws}, {"special_cases", special}, {"total_s", total}});
+  std::printf("%s (%zu laws, %.1f s)\n", ok ? "verify: every law proved" : "verify: FAILED",
+              laws.size(), total);
   return ok ? 0 : 1;
 }
 
 int run_errata(const std::string& json_path) {
-  json entries = json::array();
-  std::printf("%-14s %-14s %-15s %-8s %s\n", "law", "equations", "quantity", "printed", "verdict");
-  for (const symbolic::Law* l : symbolic::law_catalogue())
-    for (const auto& e : symbolic::compare_with_derivation(*l)) {
-      const std::string verdict =
-          e.status == "agrees" ? "agrees with the derivation"
-          : e.status == "differs" ? "erratum: printed - derived = " + e.difference
-                                  : "not self-contained: " + e.difference;
-      std::printf("%-14s %-14s %-15s %-8s %s\n", e.law_id.c_str(), e.equations.c_str(),
-                  e.quantity.c_str(), e.equation.c_str(), verdict.c_str());
-      entries.push_back({{"law", e.law_id}, {"equations", e.equations}, {"quantity", e.quantity},
-                         {"printed_equation", e.equation}, {"agrees", e.agrees},
-                         {"status", e.status}, {"other_print", e.other_print},
-                         {"difference", e.difference}});
-    }
+  // The paper's errata for secs. 1, 2 and 5: one row per numbered formula and print.
+  json table = json::array();
+  bool lemmas_hold = true;
+  std::printf("%-8s %-19s %-14s %s\n", "formula", "status", "source", "part / difference / reading");
+  for (const symbolic::ErrataRow& r : symbolic::errata_table()) {
+    if (r.source == "lemma" && r.status != "agrees") lemmas_hold = false;
+    std::printf("%-8s %-19s %-14s %s\n", r.equation.c_str(), r.status.c_str(), r.source.c_str(),
+                r.part.c_str());
+    if (!r.difference.empty())
+      std::printf("%-8s %-19s %-14s %s %s\n", "", "", "",
+                  r.status == "differs" ? "printed - derived =" : "", r.difference.c_str());
+    if (!r.corrected.empty()) std::printf("%-43s corrected: %s (agrees)\n", "", r.corrected.c_str());
+    if (!r.reading.empty()) std::printf("%-43s reading: %s\n", "", r.reading.c_str());
+    table.push_back({{"equation", r.equation}, {"part", r.part}, {"source", r.source},
+                     {"status", r.status}, {"difference", r.difference}, {"corrected", r.corrected},
+                     {"reading", r.reading}, {"checked", r.checked}});
+  }
   // Sec. 3 identities the transient formulas rest on, checked by expansion.
   json identities = json::array();
   const symbolic::CharacteristicSymbols sym;
@@ -120,9 +139,10 @@ int run_errata(const std::string& json_path) {
     std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
     identities.push_back({{"identity", what}, {"holds", holds}});
   }
-  if (!json_path.empty()) write_json(json_path, {{"errata", entries}, {"identities", identities}});
-  // An erratum is a finding; a failing identity is a failure.
-  return square.proved && m_agrees ? 0 : 1;
+  if (!json_path.empty())
+    write_json(json_path, {{"table", table}, {"identities", identities}});
+  // An erratum is a finding; a failing lemma or identity is a failure.
+  return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
 
 // Sec. 4: the program-motion formulas against (4.1); rows for the errata table.

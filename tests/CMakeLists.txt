@@ -42,13 +42,17 @@ etalon_cli(verify_by_equations 0 ARGS verify --law "(5.7)-(5.12)" --witness-poin
   JSON_CHECKS "laws/0/id=law_5_7_5_12|laws/0/error_variable=N_star|laws/0/gain_structure=scalar|laws/0/states=s_omega0|laws/0/proved=ON")
 etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
 etalon_cli(verify_bad_witness_points nonzero ARGS verify --witness-points 0 OUTPUT "witness-points")
-etalon_cli(errata 0 ARGS errata OUTPUT "agrees with the derivation")
+# The errata table: the paper's findings by row (the operand order of (1.8), the missing -omega0 term
+# of (2.15), (2.16), the last term of (2.13)), not-self-contained rows, and the lemmas.
+etalon_cli(errata 0 ARGS errata OUTPUT "corrected: \\(2.15\\), with -omega0 delta omega_xi \\(agrees\\)"
+  JSON_CHECKS "table/?/equation=(1.16)|table/?/equation=(2.28)|table/?/equation=(5.16)|table/?/status=not self-contained|table/?/corrected=(2.15), with -omega0 delta omega_xi|table/?/corrected=(2.16), with -omega0 Delta omega_X|table/?/corrected=mu*'' + mu*' o p* + mu* o q* = 0 (operand order of (1.4))")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
   JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
 etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
+etalon_test(test_symbolic_quaternion_gain_laws SOURCES test_symbolic_quaternion_gain_laws.cpp LIBS etalon_symbolic)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_flight)
 etalon_test(test_runtime_program SOURCES test_runtime_program.cpp LIBS etalon_flight)
@@ -66,6 +70,13 @@ function(etalon_design_cli name expect_rc)
   etalon_cli(design_${name} ${expect_rc} ARGS design ${D_ARGS} OUTPUT "${D_OUTPUT}"
              JSON_CHECKS "${D_JSON_CHECKS}")
 endfunction()
+# Quaternion gains for (2.17), (2.22)+(2.23) from two roots of (3.9): the roots come back, the tests agree.
+etalon_design_cli(quaternion_roots 0 ARGS --z1=-0.45,0.30,-0.20,0.10 --z2=-0.70,-0.15,0.25,0.35
+  OUTPUT "stable quaternion gains"
+  JSON_CHECKS "mode=quaternion_roots|p/0=number|q/3=number|stable=ON|tests/roots=ON|tests/routh_hurwitz=ON|max_real_eigenvalue=number|roots_residual=number")
+etalon_design_cli(quaternion_similar_roots 2 ARGS --z1=-0.45,0.30,-0.20,0.10 --z2=-0.45,-0.30,0.20,-0.10 OUTPUT "are similar")
+etalon_design_cli(quaternion_unstable_roots 3 ARGS --z1=0.1,0.30,-0.20,0.10 --z2=-0.70,-0.15,0.25,0.35 OUTPUT "UNSTABLE")
+etalon_design_cli(quaternion_one_root 2 ARGS --z1=-0.45,0.30,-0.20,0.10 OUTPUT "--z1 and --z2 go together")
 set(design_predicted "predicted/settling_s=number|predicted/overshoot=number|predicted/peak_rate=number|predicted/peak_accel=number|predicted/peak_torque=number")
 etalon_design_cli(zeta_wn 0 ARGS --zeta 0.75 --wn 0.5 OUTPUT "p0 = 0.75, q0 = 0.25"
                   JSON_CHECKS "p/0=0.75|p/1=0.0|p/3=0.0|q/0=0.25|q/2=0.0|${design_predicted}")
