@@ -149,13 +149,13 @@ int run_errata(const std::string& json_path) {
 int run_program_equations(const std::string& json_path) {
   json rows = json::array();
   bool ok = true;
-  std::printf("%-22s %-8s %s\n", "equation", "status", "checked");
+  std::printf("%-22s %-18s %-8s %s\n", "equation", "part", "status", "checked");
   for (const auto& r : symbolic::check_program_equations()) {
     ok = ok && r.agrees();
-    std::printf("%-22s %-8s %s%s\n", r.equation.c_str(), r.status.c_str(), r.checked.c_str(),
+    std::printf("%-22s %-18s %-8s %s%s\n", r.equation.c_str(), r.part.c_str(), r.status.c_str(), r.checked.c_str(),
                 r.agrees() ? "" : ("; printed - derived = " + r.difference).c_str());
-    rows.push_back({{"equation", r.equation}, {"status", r.status}, {"difference", r.difference},
-                    {"checked", r.checked}});
+    rows.push_back({{"equation", r.equation}, {"part", r.part}, {"status", r.status},
+                    {"difference", r.difference}, {"reading", r.reading}, {"checked", r.checked}});
   }
   if (!json_path.empty()) write_json(json_path, {{"program_equations", rows}});
   std::printf("program-equations: %s\n", ok ? "every printed formula agrees" : "a printed formula differs");

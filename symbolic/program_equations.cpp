@@ -48,10 +48,12 @@ std::string shown(const std::vector<ex>& residual) {
   return s;
 }
 
-ProgramEquationCheck row(std::string equation, const std::vector<ex>& residual, std::string checked) {
+ProgramEquationCheck row(std::string equation, std::string part, const std::vector<ex>& residual,
+                         std::string reading, std::string checked) {
   bool zero = true;
   for (const ex& r : residual) zero = zero && r.is_zero();
-  return {std::move(equation), zero ? "agrees" : "differs", shown(residual), std::move(checked)};
+  return {std::move(equation), std::move(part), zero ? "agrees" : "differs", shown(residual),
+          std::move(reading), std::move(checked)};
 }
 
 std::vector<ex> components(const Vec3& v, const lst& relations) {
@@ -102,7 +104,8 @@ ProgramEquationCheck check_gibbs_reference_program(const GibbsProgramAcceleratio
   for (int i = 0; i < 3; ++i) D.rate(std::array<symbol, 3>{w1, w2, w3}[i], e[i]);
   const Vec3 theta_dot = D(theta);
   const Vec3 residual = D(theta_dot) + p * theta_dot + q * theta - u;
-  return row("(4.4)", components(residual, lst{}),
+  return row("(4.4)", "eps_Z after (4.4)", components(residual, lst{}),
+             "overdots restored: (Theta)'' + p (Theta)' + q Theta = u",
              "with the printed eps_Z after (4.4), (4.1) gives Theta'' + p Theta' + q Theta - u = 0 "
              "for Theta = lambda_v/lambda_0 (any lambda, omega, u, p, q)");
 }
@@ -119,7 +122,8 @@ ProgramEquationCheck check_quaternion_reference_program(const QuaternionProgramA
   const std::array<symbol, 4> ns{n0, n1, n2, n3}, os{o0, o1, o2, o3};
   for (int i = 0; i < 4; ++i) D.rate(ns[i], N_dot[i]), D.rate(os[i], e[i]);
   const Quat residual = D(D(N)) + D(N) * p + (N - Quat::from_scalar(1)) * q - U;
-  return row("(4.5)", components(residual, lst{}),
+  return row("(4.5)", "E_Z after (4.5)", components(residual, lst{}),
+             "overdots restored: N'' + N' o p + (N - 1) o q = U",
              "with the printed E_Z after (4.5), 2N' = N o Omega, Omega' = E give "
              "N'' + N' o p + (N - 1) o q - U = 0 (any N != 0, Omega, U, quaternion p, q)");
 }
@@ -139,10 +143,11 @@ std::vector<ProgramEquationCheck> check_orbital_program(const OrbitalProgramAcce
   const Quat kin = ex(2) * D(lambda) - lambda * omega;
   const ex eps_derived = D(theta_dot);  // d(c r⁻²)/dt along the true-anomaly ODE
   const ex residual = eps(c, e, p, r, S, theta_dot) - eps_derived;
-  return {row("sec. 4 orbital frame", components(kin, lst{}),
+  const std::string rate_reading = "theta' = c r^-2 for the printed 'phi_rr = c r^-2' (overdot lost)";
+  return {row("sec. 4 orbital frame", "lambda, omega_Z", components(kin, lst{}), rate_reading,
               "lambda = lambda(t0) o [cos(dtheta/2) + i2 sin(dtheta/2)] satisfies (4.1) with "
               "omega_Z = c r^-2 i2 along theta' = c r^-2"),
-          row("sec. 4 orbital frame", {reduce(residual, lst{})},
+          row("sec. 4 orbital frame", "eps_Z", {reduce(residual, lst{})}, rate_reading,
               "the printed eps_Z = -2 (e c^2/p) r^-3 sin(theta) i2 is d(c r^-2)/dt along "
               "theta' = c r^-2, r = p/(1 + e cos theta)")};
 }
@@ -168,14 +173,15 @@ std::vector<ProgramEquationCheck> check_euler_rotation(const EulerRotationReadin
   const Quat e_xi = reading.xi_by_conjugate ? conj(star) * e * star : star * e * conj(star);
   const Quat xi_form = (Quat::from_scalar(C) + S * e_xi) * lambda0 - lambda0 * turn;
   const Quat reach = lambda0 * (Quat::from_scalar(Cs) + Ss * e) - star;  // φ(t0 + T) = φ*
-  return {row("(4.2)", components(kin, relations),
+  return {row("(4.2)", "e_Z form", components(kin, relations), "",
               "lambda(t0) o [cos(phi/2) + e_Z sin(phi/2)], phi = |omega|(t - t0), satisfies (4.1) "
               "with omega_Z = |omega| e_Z constant, eps_Z = 0 (mod |omega|^2 = omega.omega)"),
-          row("(4.2)", components(xi_form, relations),
+          row("(4.2)", "e_xi form", components(xi_form, relations),
+              "the last factor 'lambda_0^*' of the printed omega*_Z read as lambda*",
               "[cos(phi/2) + e_xi sin(phi/2)] o lambda(t0) is the same motion for "
               "e_xi = lambda* o e_Z o conj(lambda*), i.e. omega*_Z = conj(lambda*) o omega*_xi o lambda* "
-              "(the print's last factor 'lambda_0^*' read as lambda*; mod |lambda*| = 1)"),
-          row("(4.3)", components(reach, relations),
+              "(mod |lambda*| = 1)"),
+          row("(4.3)", "lambda(t0)", components(reach, relations), "",
               "lambda(t0) = lambda* o [cos(phi*/2) - e_Z sin(phi*/2)], phi* = |omega| T, gives "
               "lambda(t0 + T) = lambda* (mod cos^2 + sin^2 = 1)")};
 }

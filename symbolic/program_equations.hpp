@@ -20,10 +20,13 @@
 
 namespace etalon::symbolic {
 
+// The fields of an errata-table row (errata_table.hpp's ErrataRow without source and corrected).
 struct ProgramEquationCheck {
   std::string equation;    // "(4.4)", "(4.5)", "sec. 4 orbital frame", "(4.2)", "(4.3)"
+  std::string part;        // what of it: "eps_Z", "kinematics", "e_xi form", ...
   std::string status;      // "agrees" or "differs"
   std::string difference;  // the residual (printed − derived), simplified; "0" when it agrees
+  std::string reading;     // how the transcription was read ("" if as printed)
   std::string checked;     // what was checked, in one line
   bool agrees() const { return status == "agrees"; }
 };

@@ -15,7 +15,9 @@ BOOST_AUTO_TEST_CASE(every_printed_program_formula_agrees) {
     BOOST_TEST_MESSAGE(r.equation << ": " << r.status << " — " << r.checked);
     BOOST_TEST(r.agrees(), r.equation << " " << r.checked << ": " << r.difference);
     BOOST_TEST(r.difference == "0");
+    BOOST_TEST(!r.part.empty());
   }
+  BOOST_TEST(rows.front().reading.find("overdot lost") != std::string::npos);  // ϑ̇ = c r⁻²
 }
 
 BOOST_AUTO_TEST_CASE(gibbs_reference_mutants_are_rejected) {
