@@ -2,10 +2,14 @@
 // generated code on Simbody.
 //   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
 //   etalon errata     [--json FILE]                                   printed formulas vs derivation
+//   etalon program-equations [--json FILE]                            sec. 4 formulas vs (4.1)
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
+//   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]     a scenario file's case
+//   etalon simulate   SCENARIO --csv FILE [--json FILE] [--duration S]      runtime closed loop
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
+#include "app/case_commands.hpp"
 #include "app/design_command.hpp"
 #include "app/exit_status.hpp"
 #include "app/roots_command.hpp"
@@ -14,6 +18,7 @@
 #include "symbolic/codegen.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/errata_table.hpp"
+#include "symbolic/program_equations.hpp"
 #include "symbolic/special_case.hpp"
 #include "verify/crosscheck.hpp"
 
@@ -140,6 +145,23 @@ int run_errata(const std::string& json_path) {
   return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
 
+// Sec. 4: the program-motion formulas against (4.1); rows for the errata table.
+int run_program_equations(const std::string& json_path) {
+  json rows = json::array();
+  bool ok = true;
+  std::printf("%-22s %-18s %-8s %s\n", "equation", "part", "status", "checked");
+  for (const auto& r : symbolic::check_program_equations()) {
+    ok = ok && r.agrees();
+    std::printf("%-22s %-18s %-8s %s%s\n", r.equation.c_str(), r.part.c_str(), r.status.c_str(), r.checked.c_str(),
+                r.agrees() ? "" : ("; printed - derived = " + r.difference).c_str());
+    rows.push_back({{"equation", r.equation}, {"part", r.part}, {"status", r.status},
+                    {"difference", r.difference}, {"reading", r.reading}, {"checked", r.checked}});
+  }
+  if (!json_path.empty()) write_json(json_path, {{"program_equations", rows}});
+  std::printf("program-equations: %s\n", ok ? "every printed formula agrees" : "a printed formula differs");
+  return ok ? 0 : 1;
+}
+
 int run_generate(bool check, const std::string& root) {
   if (!std::filesystem::is_directory(root + "/generated"))
     throw std::invalid_argument("--root '" + root + "' has no generated/ directory");
@@ -209,6 +231,10 @@ int main(int argc, char** argv) {
   auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
   errata->add_option("--json", json_path, "write the report as JSON");
 
+  auto* program_equations =
+      app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");
+  program_equations->add_option("--json", json_path, "write the rows as JSON");
+
   auto* generate = app.add_subcommand("generate", "write generated/ from the laws");
   generate->add_flag("--check", check, "only compare; exit 1 naming each stale file");
   generate->add_option("--root", root, "repository root holding generated/");
@@ -221,6 +247,9 @@ int main(int argc, char** argv) {
   crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
   crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
       ->check(CLI::PositiveNumber);
+  std::string crosscheck_scenario;  // a scenario file's case instead of the built-in ones
+  crosscheck->add_option("scenario", crosscheck_scenario, "scenario file (docs/scenario.md)");
+  etalon::app::add_simulate_command(app);  // etalon simulate SCENARIO: runtime closed loop
 
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
@@ -233,7 +262,13 @@ int main(int argc, char** argv) {
   try {
     if (*verify) return run_verify(law, witness_points, json_path);
     if (*errata) return run_errata(json_path);
+    if (*program_equations) return run_program_equations(json_path);
     if (*generate) return run_generate(check, root);
+    if (*crosscheck && !crosscheck_scenario.empty()) {
+      if (!crosscheck_laws.empty())
+        throw std::invalid_argument("crosscheck: --law selects built-in cases; a scenario file names its own law");
+      return etalon::app::crosscheck_case(crosscheck_scenario, json_path, csv_dir, duration);
+    }
     if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration);
   } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());
