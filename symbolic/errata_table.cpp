@@ -2,6 +2,7 @@
 
 #include "symbolic/errata.hpp"
 #include "symbolic/error_coordinates.hpp"
+#include "symbolic/program_equations.hpp"
 #include "symbolic/reference_form_equivalence.hpp"
 #include "symbolic/special_case.hpp"
 
@@ -182,6 +183,11 @@ std::vector<ErrataRow> errata_table() {
   }
   rows.push_back({"(2.10)", "", "lemma", verdict(special_ok && !which.empty()), failing, "", "",
                   "special cases p_v = q_v = 0: " + which});
+
+  // Sec. 4: the program motions' printed formulas ((4.2)-(4.5), the orbital frame).
+  for (const ProgramEquationCheck& c : check_program_equations())
+    rows.push_back({c.equation, c.part, "sec. 4", c.status, c.agrees() ? "" : c.difference, "", c.reading,
+                    c.checked});
 
   std::stable_sort(rows.begin(), rows.end(), [](const ErrataRow& a, const ErrataRow& b) {
     return number_of(a.equation) < number_of(b.equation);

@@ -5,7 +5,8 @@
 // transcription it rests on (an overdot restored, a bar the transcription lost). Sources: every
 // law's steps and other prints against its derivation (errata.hpp), the equivalences of sec. 1
 // (reference_form_equivalence.hpp), the lemmas (L1)-(L3) and (2.21), (2.28) in error coordinates,
-// and the special cases (2.10) (special_case.hpp).
+// the special cases (2.10) (special_case.hpp), and the program motions of sec. 4
+// (program_equations.hpp).
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace etalon::symbolic {
 struct ErrataRow {
   std::string equation;    // "(2.15)"
   std::string part;        // what of it, e.g. "right of the =", "s_dot, omega0_dot", "" (all of it)
-  std::string source;      // the law it belongs to (id), or "sec. 1", "lemma"
+  std::string source;      // the law it belongs to (id), or "sec. 1", "sec. 4", "lemma"
   std::string status;      // "agrees", "differs", "not self-contained"
   std::string difference;  // printed − derived (differs) or "lacks C(v)" (not self-contained)
   std::string corrected;   // for differs: the corrected formula that agrees, if there is one
