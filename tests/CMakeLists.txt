@@ -184,6 +184,10 @@ endforeach()
 etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/slew_sampled.json
            --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_sampled.csv --duration 20
            OUTPUT "sampled control at 100 Hz" JSON_CHECKS "controller/rate_hz=100.0|status=ok|duration_s=20.0|final_error_deg=number")
+# The onboard controller's examples: 0.01 deg after 100 s at 100 Hz, second order (>= 3x at 50 Hz),
+# the antipodal start at rest.
+add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
 # Malformed files: refused before anything runs, exit 2, the field named, no output file left.
 function(etalon_bad_scenario name expect_output)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/bad_scenario_${name})
