@@ -3,6 +3,7 @@
 #include "app/case_scenario.hpp"
 #include "app/exit_status.hpp"
 #include "runtime/design/exact_transient.hpp"
+#include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
@@ -81,7 +82,20 @@ int run_simulate(const SimulateOptions& o) {
   std::size_t stride = 1;
   if (c.rate_hz > 0) {
     const double dt = 1 / c.rate_hz;
-    samples = simulate_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt);
+    try {
+      samples = simulate_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt);
+    } catch (const ControllerDivergence& d) {
+      // A run outcome, not etalon's failure: the sampled controller met a state outside its range
+      // (runtime/flight/controller_divergence.hpp). The summary says so; no CSV is written.
+      std::fprintf(stderr, "simulate: %s\n", d.what());
+      std::printf("simulate: %s: diverged (%s = %.6g)\n", law.id(), d.state().c_str(), d.value());
+      if (!o.json_path.empty())
+        write_json_file(o.json_path, {{"scenario", o.scenario}, {"law", law.id()},
+                                      {"equations", law.equations()}, {"controller", controller_json(c)},
+                                      {"status", "diverged"}, {"diverged_state", d.state()},
+                                      {"diverged_value", d.value()}, {"message", d.what()}});
+      return kCheckFailed;
+    }
     stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
   } else {
     samples = simulate_closed_loop(c.setup, *c.program, c.torque, c.initial, c.duration, c.output_interval);

@@ -188,6 +188,12 @@ etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DI
 # the antipodal start at rest.
 add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
+# A sampled run whose controller diverges (ControllerDivergence) is an outcome, not an internal
+# error: status "diverged" naming the state, exit 1, no CSV.
+etalon_cli(simulate_diverging_controller 1 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/diverging_eigenaxis_tumble.json
+           --csv ${CMAKE_CURRENT_BINARY_DIR}/diverging.csv OUTPUT "diverged \\(omega0 = "
+           JSON_CHECKS "status=diverged|diverged_state=omega0|diverged_value=number"
+           ABSENT "${CMAKE_CURRENT_BINARY_DIR}/diverging.csv")
 # Malformed files: refused before anything runs, exit 2, the field named, no output file left.
 function(etalon_bad_scenario name expect_output)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/bad_scenario_${name})
