@@ -28,6 +28,7 @@ add_subdirectory(symbolic)    # GiNaC: derive, prove, emit generated/
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
 add_subdirectory(verify)      # Simbody cross-check
 add_subdirectory(app)         # the etalon command
+include(etalon_package)       # cmake --install: find_package(etalon), etalon::runtime
 
 enable_testing()
 add_subdirectory(tests)

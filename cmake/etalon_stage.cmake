@@ -78,6 +78,7 @@ function(etalon_stage_include_root target)
   string(REPLACE ";" "\n" lines "${dirs}")
   file(WRITE "${manifest}" "${lines}\n")
 
-  target_include_directories(${target} ${scope} "${root}")
+  # Build tree only: an installed package has its own include root (cmake/etalon_package.cmake).
+  target_include_directories(${target} ${scope} "$<BUILD_INTERFACE:${root}>")
   set_property(GLOBAL PROPERTY ETALON_INCLUDE_ROOT_${target} "${root}")
 endfunction()

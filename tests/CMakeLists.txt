@@ -159,3 +159,25 @@ etalon_cli(crosscheck_two_laws 0 ARGS crosscheck --law law_5_1_5_6 --law "(5.7)-
   JSON_CHECKS "cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/5/law=law_5_7_5_12|cases/*/initial_error_deg=number")
 etalon_cli(crosscheck_unknown_law 2 ARGS crosscheck --law "(9.9)" --duration 10
   OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
+
+# The installed package (cmake/etalon_package.cmake) from another project: install into a scratch
+# prefix, find_package(etalon) + etalon::runtime in tests/consumer, build and run it.
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_consumer "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
+set_tests_properties(package_consumer PROPERTIES PASS_REGULAR_EXPRESSION "U_X = -M_X on the program")
+# Each generated header compiles alone against an include root holding generated/ only (the
+# etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
+add_test(NAME generated_standalone
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATED=${PROJECT_SOURCE_DIR}/generated
+                 -DROOT=${CMAKE_BINARY_DIR}/include/etalon_generated
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated_standalone
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
+set(standalone_fixture ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone_fixture)
+add_test(NAME generated_standalone_detects
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATED=${standalone_fixture}/generated
+                 -DROOT=${standalone_fixture} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated_standalone_detects
+                 "-DEXPECT_FAIL=law_needs_eigen.hpp|law_not_self_contained.hpp"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
+
