@@ -11,3 +11,7 @@ target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp quaternion_
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)
+# Progress and logs of long runs on stderr (a terminal only, --quiet, --verbose).
+find_package(Threads REQUIRED)
+target_sources(etalon PRIVATE progress.cpp)
+target_link_libraries(etalon PRIVATE Threads::Threads)

@@ -6,8 +6,10 @@
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
+//   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/progress.hpp)
 #include "app/design_command.hpp"
 #include "app/exit_status.hpp"
+#include "app/progress.hpp"
 #include "app/roots_command.hpp"
 #include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -29,6 +31,8 @@
 namespace {
 using namespace etalon;
 using app::kInternalError;
+using app::Progress;
+using app::Verbosity;
 using nlohmann::json;
 
 void write_json(const std::string& path, const json& j) {
@@ -41,13 +45,18 @@ std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
   return {&symbolic::find_law(law)};
 }
 
-int run_verify(const std::string& law, int witness_points, const std::string& json_path) {
+int run_verify(const std::string& law, int witness_points, const std::string& json_path,
+               Verbosity verbosity) {
   const auto verify_start = std::chrono::steady_clock::now();
+  std::size_t steps = 0;   // each law's proof, then each special case (2.10)
+  for (const symbolic::Law* l : selected_laws(law)) steps += l->special_case_of().empty() ? 1 : 2;
+  Progress progress("verify", steps, verbosity);
   json laws = json::array();
   bool ok = true;
   std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
               "L1", "algebraic", "witness", "derivation", "seconds");
   for (const symbolic::Law* l : selected_laws(law)) {
+    progress.begin(l->id() + std::string(" ") + l->equations());
     const auto start = std::chrono::steady_clock::now();
     const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
     bool agrees = true;
@@ -56,6 +65,9 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
     const double seconds =   // proof and derivation together
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ok = ok && r.proved() && agrees;   // proved() includes (L1)
+    progress.end(std::string(r.proved() ? "proved" : "NOT proved") + ", witness " +
+                 std::to_string(r.witness_points - r.witness_nonzero) + "/" +
+                 std::to_string(r.witness_points) + ", derivation " + (agrees ? "= printed" : "differs"));
     std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
                 r.equations.c_str(), r.reference_form.c_str(),
                 symbolic::to_string(l->shape().gains).c_str(), r.euler_gives_eps ? "holds" : "FAILS",
@@ -83,8 +95,10 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
   json special = json::array();
   for (const symbolic::Law* l : selected_laws(law)) {
     if (l->special_case_of().empty()) continue;
+    progress.begin("special case (2.10) " + std::string(l->equations()));
     const symbolic::SpecialCaseReport r = symbolic::prove_special_case(*l);
     ok = ok && r.holds;
+    progress.end(r.holds ? "proved" : "FAILS");
     std::printf("special case (2.10): %s is %s at p_v = q_v = 0: %s (%.2f s)\n", r.equations.c_str(),
                 r.general_equations.c_str(), r.holds ? "proved" : "FAILS", r.seconds);
     special.push_back({{"law", r.law_id}, {"general_law", r.general_id}, {"holds", r.holds},
@@ -157,7 +171,7 @@ int run_generate(bool check, const std::string& root) {
 }
 
 int run_crosscheck(const std::vector<std::string>& laws, const std::string& json_path,
-                   const std::string& csv_dir, double duration) {
+                   const std::string& csv_dir, double duration, Verbosity verbosity) {
   CrosscheckScenario scenario = default_scenario();
   if (duration > 0) scenario.duration = duration;
   scenario.cases = cases_of(scenario, laws);   // --law: an unknown law is std::invalid_argument (exit 2)
@@ -166,9 +180,15 @@ int run_crosscheck(const std::vector<std::string>& laws, const std::string& json
   bool ok = true;
   std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
               "max_mu_error", "steps", "wall_s");
+  Progress progress("crosscheck", scenario.cases.size(), verbosity);
   for (const auto& c : scenario.cases) {
+    progress.begin(std::string(c.law.id()) + " " + c.regime);
     const CrosscheckResult r = run_crosscheck_case(scenario, c);
     ok = ok && r.passed();
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "max |mu - mu_exact| %.3e, %ld steps, %s", r.max_mu_error,
+                  r.steps, r.passed() ? "within tolerance" : "EXCEEDS TOLERANCE");
+    progress.end(detail);
     std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
                 r.regime.c_str(), r.initial_error_deg, r.max_mu_error, r.steps, r.wall_s,
                 r.passed() ? "" : "EXCEEDS TOLERANCE");
@@ -194,6 +214,11 @@ int run_crosscheck(const std::vector<std::string>& laws, const std::string& json
 int main(int argc, char** argv) {
   CLI::App app{"etalon: proved, generated and cross-validated reference-form attitude control"};
   app.require_subcommand(1);
+  // Progress on a terminal (stderr), for every verb: before or after the verb (fallthrough).
+  bool quiet = false, verbose = false;
+  auto* quiet_flag = app.add_flag("--quiet", quiet, "no progress or log lines on stderr (errors still)");
+  app.add_flag("--verbose", verbose, "a log line per step on stderr, terminal or not")->excludes(quiet_flag);
+  app.fallthrough();
 
   std::string law, json_path, csv_dir, root = ETALON_SOURCE_DIR;
   int witness_points = 16;
@@ -231,10 +256,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*verify) return run_verify(law, witness_points, json_path);
+    const Verbosity verbosity = app::verbosity_from(quiet, verbose);
+    if (*verify) return run_verify(law, witness_points, json_path, verbosity);
     if (*errata) return run_errata(json_path);
     if (*generate) return run_generate(check, root);
-    if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration);
+    if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration, verbosity);
   } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());
     return 2;

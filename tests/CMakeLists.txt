@@ -21,11 +21,14 @@ add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJEC
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
-  cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "STDERR_EMPTY" "OUTPUT;JSON_CHECKS" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${C_ARGS}")
   set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
   if(C_OUTPUT)
     list(APPEND defs "-DEXPECT_OUTPUT=${C_OUTPUT}")
+  endif()
+  if(C_STDERR_EMPTY)
+    list(APPEND defs "-DSTDERR_EMPTY=ON")
   endif()
   if(C_JSON_CHECKS)
     list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}.json" "-DJSON_CHECKS=${C_JSON_CHECKS}")
@@ -181,3 +184,15 @@ add_test(NAME generated_standalone_detects
                  "-DEXPECT_FAIL=law_needs_eigen.hpp|law_not_self_contained.hpp"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
 
+# Progress (app/progress.hpp): none when stderr is not a terminal (ctest captures it), a log line
+# per step under --verbose, the live line on a terminal (a pseudo-terminal from `script`) but not
+# under --quiet.
+etalon_cli(progress_not_terminal 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2
+  OUTPUT "every law proved" STDERR_EMPTY)
+etalon_cli(progress_not_terminal_crosscheck 0 ARGS crosscheck --law "(5.7)-(5.12)" --duration 5
+  OUTPUT "every case within tolerance" STDERR_EMPTY)
+etalon_cli(progress_verbose 0 ARGS --verbose verify --law "(5.7)-(5.12)" --witness-points 2
+  OUTPUT "verify \\[1/2\\] law_5_7_5_12 \\(5.7\\)-\\(5.12\\): proved, witness 2/2, derivation = printed, [0-9.]+ s")
+etalon_cli(progress_quiet_verbose nonzero ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
+add_test(NAME progress_terminal
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.sh $<TARGET_FILE:etalon>)

@@ -1,7 +1,8 @@
 # Runs the built `etalon` once and checks its exit status, its output and its JSON file.
 #   cmake -DETALON=path -DARGS="verb|--option|value|..." -DEXPECT_RC=0|2|3|4|nonzero
 #         [-DEXPECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
-#         -P etalon_cli_check.cmake
+#         [-DSTDERR_EMPTY=ON] -P etalon_cli_check.cmake
+# STDERR_EMPTY: nothing on stderr (a run that is not on a terminal shows no progress).
 # Lists are "|"-separated (add_test would split ";"). JSON_CHECKS: path=value pairs, the path's
 # members separated by "/", array indices as numbers; the value "number" accepts any number.
 # An index "*" means every element of a non-empty array, "?" some element: "laws/*/proved=ON",
@@ -24,6 +25,9 @@ elseif(NOT rc EQUAL EXPECT_RC)
 endif()
 if(DEFINED EXPECT_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "output does not match \"${EXPECT_OUTPUT}\"")
+endif()
+if(STDERR_EMPTY AND NOT err STREQUAL "")
+  message(FATAL_ERROR "expected nothing on stderr, got \"${err}\"")
 endif()
 # True when `value` (a JSON scalar as string(JSON) returns it) is `expected`.
 function(value_matches value expected out)
