@@ -196,3 +196,10 @@ etalon_cli(progress_verbose 0 ARGS --verbose verify --law "(5.7)-(5.12)" --witne
 etalon_cli(progress_quiet_verbose nonzero ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
 add_test(NAME progress_terminal
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.sh $<TARGET_FILE:etalon>)
+# `etalon bench` (Google Benchmark) reports every kernel and the simulators in the JSON schema;
+# figures are reported, never asserted (a short run: the schema and the columns, not the speed).
+if(benchmark_FOUND)
+  etalon_cli(bench 0 ARGS bench --no-proofs --min-time 0.001 --accuracy 1e-6 OUTPUT "bench: done" STDERR_EMPTY
+    JSON_CHECKS "kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
+  etalon_cli(bench_bad_accuracy nonzero ARGS bench --accuracy -1 OUTPUT "--accuracy")
+endif()

@@ -205,7 +205,7 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const ClosedLoopConfig& c,
   integ->setAccuracy(c.accuracy);
   integ->setConstraintTolerance(c.accuracy);
   integ->setAllowInterpolation(false);     // output times are stepped to, not interpolated
-  integ->setReturnEveryInternalStep(true);  // the observer sees every accepted step
+  integ->setReturnEveryInternalStep(c.report_internal_steps);  // the observer sees every accepted step
   integ->setInternalStepLimit(0);          // no limit on steps per stepTo()
   return integ;
 }

@@ -47,6 +47,9 @@ struct ClosedLoopConfig {
   double output_interval = 1.0;
   double accuracy = 1e-11;  // Simbody integrator accuracy (relative); constraint tolerance the same
   SimbodyIntegrator integrator = SimbodyIntegrator::runge_kutta_merson;
+  // false: the integrator returns (and the observer is called) only at t = 0 and the output
+  // times, not after every accepted step; the steps taken are the same (benchmarks time this).
+  bool report_internal_steps = true;
 };
 
 struct ClosedLoopSample {

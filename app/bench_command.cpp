@@ -1,0 +1,153 @@
+#include "app/bench_command.hpp"
+
+#include "bench/benchmarks.hpp"
+#include "symbolic/closed_loop_proof.hpp"
+#include "symbolic/errata.hpp"
+#include "symbolic/law.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace etalon::app {
+namespace {
+using nlohmann::json;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bench::StepHooks hooks_of(Progress& progress) {
+  bench::StepHooks h;
+  h.begin = [&progress](const std::string& item) { progress.begin(item); };
+  h.end = [&progress](const std::string& detail) { progress.end(detail); };
+  return h;
+}
+
+json kernels_report(const std::vector<bench::KernelFigures>& figures) {
+  std::printf("kernels: ns per call (Google Benchmark), operations; ratios measured in this run\n");
+  std::printf("%-14s %-14s %9s %9s %9s %9s %8s %8s %6s %6s %8s\n", "law", "equations", "generated",
+              "handwrit", "naive", "frontend", "gen/hand", "fe/gen", "ops", "naive", "ops x");
+  json rows = json::array();
+  int twins = 0, as_fast = 0, ops_halved = 0, frontend_ok = 0;
+  for (const auto& f : figures) {
+    const bool twin = f.handwritten_ns >= 0;
+    char hand[16] = "-", ratio[16] = "-";
+    if (twin) {
+      std::snprintf(hand, sizeof hand, "%.1f", f.handwritten_ns);
+      std::snprintf(ratio, sizeof ratio, "%.2f", f.generated_ns / f.handwritten_ns);
+      ++twins;
+      as_fast += f.generated_ns <= f.handwritten_ns;
+    }
+    const double ops_ratio = static_cast<double>(f.naive_ops) / f.generated_ops;
+    ops_halved += ops_ratio >= 2;
+    frontend_ok += f.frontend_ns <= 1.5 * f.generated_ns;
+    std::printf("%-14s %-14s %9.1f %9s %9.1f %9.1f %8s %8.2f %6d %6d %8.2f\n", f.law.c_str(),
+                f.equations.c_str(), f.generated_ns, hand, f.naive_ns, f.frontend_ns, ratio,
+                f.frontend_ns / f.generated_ns, f.generated_ops, f.naive_ops, ops_ratio);
+    rows.push_back({{"law", f.law}, {"equations", f.equations}, {"generated_ns", f.generated_ns},
+                    {"handwritten_ns", twin ? json(f.handwritten_ns) : json(nullptr)},
+                    {"naive_ns", f.naive_ns}, {"frontend_ns", f.frontend_ns},
+                    {"generated_ops", f.generated_ops}, {"naive_ops", f.naive_ops}});
+  }
+  const int n = static_cast<int>(figures.size());
+  std::printf("target generated <= hand-written: %d of %d laws with a twin (%d have none)\n", as_fast,
+              twins, n - twins);
+  std::printf("target operations >= 2x fewer than unsimplified: %d of %d laws\n", ops_halved, n);
+  std::printf("target front end <= 1.5x the bare kernel: %d of %d laws\n", frontend_ok, n);
+  return rows;
+}
+
+json simulators_report(const std::vector<bench::SimulatorFigures>& figures) {
+  std::printf("closed loop, (5.7)-(5.12) underdamped, 300 s from 170 deg, error at the 1-s outputs:\n");
+  std::printf("%-9s %-10s %-10s %-11s %-11s %-11s %-11s %-8s %s\n", "target", "etalon_tol", "simbody_acc",
+              "etalon_s", "simbody_s", "err_etalon", "err_simbody", "ratio", "matched");
+  json rows = json::array();
+  for (const auto& f : figures) {
+    std::printf("%-9.0e %-10.2e %-10.2e %-11.3e %-11.3e %-11.2e %-11.2e %-8.0f %s\n", f.accuracy,
+                f.etalon_tolerance, f.simbody_accuracy, f.etalon_run_s, f.simbody_run_s,
+                f.max_mu_error_etalon, f.max_mu_error_simbody, f.simbody_run_s / f.etalon_run_s,
+                f.matched ? "yes (errors within 2x)" : "NO (errors differ by more than 2x)");
+    std::printf("target simulator >= 150x Simbody at %.0e: %s\n", f.accuracy,
+                f.simbody_run_s >= 150 * f.etalon_run_s ? "met" : "missed");
+    rows.push_back({{"accuracy", f.accuracy}, {"etalon_run_s", f.etalon_run_s},
+                    {"simbody_run_s", f.simbody_run_s}, {"max_mu_error_etalon", f.max_mu_error_etalon},
+                    {"max_mu_error_simbody", f.max_mu_error_simbody},
+                    {"etalon_tolerance", f.etalon_tolerance}, {"simbody_accuracy", f.simbody_accuracy},
+                    {"matched", f.matched}, {"etalon_samples", f.etalon_samples},
+                    {"simbody_steps", f.simbody_steps}});
+  }
+  return rows;
+}
+
+// The proof suite as `etalon verify` runs it: each law's proof and derivation comparison.
+json proofs_report(int witness_points, Progress& progress) {
+  json laws = json::array();
+  const auto t0 = std::chrono::steady_clock::now();
+  bool ok = true;
+  for (const symbolic::Law* l : symbolic::law_catalogue()) {
+    progress.begin(l->id());
+    const auto start = std::chrono::steady_clock::now();
+    const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
+    bool agrees = true;
+    for (const auto& e : symbolic::compare_with_derivation(*l, {}, false)) agrees = agrees && e.agrees;
+    const double s = seconds_since(start);
+    ok = ok && r.proved() && agrees;
+    progress.end(r.proved() && agrees ? "proved" : "NOT proved");
+    laws.push_back({{"law", l->id()}, {"equations", l->equations()}, {"seconds", s}, {"proved", r.proved() && agrees}});
+  }
+  const double total = seconds_since(t0);
+  std::printf("proofs: %zu laws, %.2f s in all (%d witness points), %s; target under 10 s: %s\n",
+              laws.size(), total, witness_points, ok ? "every law proved" : "NOT every law proved",
+              total < 10 ? "met" : "missed");
+  return {{"total_s", total}, {"laws", laws}, {"witness_points", witness_points}, {"proved", ok}};
+}
+
+}  // namespace
+
+CLI::App* add_bench_command(CLI::App& app, BenchOptions& o) {
+  CLI::App* b = app.add_subcommand("bench", "benchmarks: kernels, front end, simulators, proofs");
+  b->add_option("--json", o.json_path, "write the figures as JSON");
+  b->add_option("--min-time", o.min_time_s, "Google Benchmark's minimum seconds per kernel benchmark")
+      ->check(CLI::PositiveNumber);
+  b->add_option("--accuracy", o.accuracies, "target max |mu - mu_exact| of the simulator runs (repeatable)")
+      ->check(CLI::PositiveNumber);
+  b->add_flag("!--no-simulators", o.simulators, "skip the closed-loop simulators");
+  b->add_flag("!--no-proofs", o.proofs, "skip the proof suite");
+  b->add_option("--witness-points", o.witness_points, "witness points per proof (as etalon verify)")
+      ->check(CLI::Range(1, 100000));
+  return b;
+}
+
+int run_bench(const BenchOptions& o, Verbosity verbosity) {
+  const auto t0 = std::chrono::steady_clock::now();
+  json report;
+  {
+    Progress progress("bench kernels", bench::kernel_benchmark_count(), verbosity);
+    report["kernels"] = kernels_report(bench::benchmark_kernels(o.min_time_s, hooks_of(progress)));
+  }
+  report["simulator"] = json::array();
+  if (o.simulators) {
+    Progress progress("bench simulators", 2 * o.accuracies.size(), verbosity);
+    report["simulator"] = simulators_report(bench::benchmark_simulators(o.accuracies, hooks_of(progress)));
+  }
+  report["proofs"] = json::object();
+  if (o.proofs) {
+    Progress progress("bench proofs", symbolic::law_catalogue().size(), verbosity);
+    report["proofs"] = proofs_report(o.witness_points, progress);
+  }
+  report["total_s"] = seconds_since(t0);
+  if (!o.json_path.empty()) {
+    std::ofstream out(o.json_path);
+    if (!(out << report.dump(2) << '\n'))
+      throw std::runtime_error("cannot write JSON file '" + o.json_path + "'");
+  }
+  std::printf("bench: done in %.1f s%s%s\n", seconds_since(t0), o.json_path.empty() ? "" : ", figures in ",
+              o.json_path.c_str());
+  return 0;
+}
+
+}  // namespace etalon::app

@@ -1,0 +1,98 @@
+// The benchmarks' hand-written Eigen laws (bench/handwritten_laws.cpp, written from the printed
+// formulas) against the generated kernels (derived and proved by symbolic/): two independent
+// implementations must agree at random states, and a twin with a dropped term must not.
+#define BOOST_TEST_MODULE bench_twins
+#include <boost/test/unit_test.hpp>
+
+#include "bench/handwritten_laws.hpp"
+#include "generated/catalogue.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+namespace {
+using namespace etalon;
+
+struct Sample {
+  generated::LawInputs in{};
+  double gains[generated::max_gains]{};
+  double states[generated::max_states]{};
+};
+
+void put(const Eigen::Quaterniond& q, double* a) { a[0] = q.w(), a[1] = q.x(), a[2] = q.y(), a[3] = q.z(); }
+
+// λ° random, λ = λ°∘(rotation by φ < 140°): inside the singular laws' hemisphere.
+Sample random_sample(std::mt19937& rng, const generated::LawEntry& law) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto v3 = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  Sample x;
+  const Eigen::Quaterniond lp = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+  const double phi = (0.5 + 0.5 * u(rng)) * 140.0 * M_PI / 180.0;
+  const Eigen::Quaterniond l = lp * Eigen::Quaterniond(Eigen::AngleAxisd(phi, v3().normalized()));
+  put(l, x.in.lambda);
+  put(lp, x.in.lambda_p);
+  const Eigen::Vector3d w = 0.3 * v3(), wz = 0.2 * v3(), ez = 0.05 * v3(), M = 0.01 * v3();
+  for (int i = 0; i < 3; ++i) x.in.omega_x[i] = w[i], x.in.omega_z[i] = wz[i], x.in.eps_z[i] = ez[i], x.in.M[i] = M[i];
+  const double J[6] = {12, 9, 7, -1.5, 0.8, -0.6};
+  std::memcpy(x.in.J, J, sizeof J);
+  for (int i = 0; i < law.gain_count; ++i) x.gains[i] = 0.3 * u(rng);
+  x.gains[0] = 1 + 0.5 * u(rng);   // p0 > 0 (scalar and quaternion gains)
+  if (law.gains == generated::GainStructure::scalar) x.gains[1] = 0.4 + 0.2 * u(rng);
+  if (law.gains == generated::GainStructure::quaternion) x.gains[4] = 0.4 + 0.2 * u(rng);
+  x.states[0] = 1 + 0.3 * u(rng);
+  x.states[1] = 0.2 * u(rng);
+  return x;
+}
+
+double max_difference(const generated::LawOutputs& a, const generated::LawOutputs& b, int states) {
+  double d = 0;
+  for (int i = 0; i < 3; ++i) d = std::max({d, std::abs(a.eps_x[i] - b.eps_x[i]), std::abs(a.torque[i] - b.torque[i])});
+  for (int i = 0; i < states; ++i) d = std::max(d, std::abs(a.state_rate[i] - b.state_rate[i]));
+  return d;
+}
+
+const generated::LawEntry& entry(const char* id) {
+  for (const auto& e : generated::catalogue)
+    if (std::strcmp(e.id, id) == 0) return e;
+  BOOST_FAIL("no law " << id << " in the generated catalogue");
+  throw;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_twin_agrees_with_its_generated_kernel) {
+  BOOST_REQUIRE(!bench::handwritten_laws().empty());
+  std::mt19937 rng(2002);
+  for (const auto& twin : bench::handwritten_laws()) {
+    const generated::LawEntry& law = entry(twin.id);
+    double worst = 0;
+    for (int k = 0; k < 200; ++k) {
+      const Sample x = random_sample(rng, law);
+      generated::LawOutputs g{}, h{};
+      law.kernel(x.in, x.gains, x.states, &g);
+      twin.kernel(x.in, x.gains, x.states, &h);
+      worst = std::max(worst, max_difference(g, h, law.state_count));
+    }
+    BOOST_TEST_MESSAGE(twin.id << " " << twin.printed << ": max difference " << worst);
+    BOOST_TEST(worst < 1e-12, twin.id << " differs from its generated kernel by " << worst);
+  }
+}
+
+// The comparison can fail: the (5.7)-(5.12) twin evaluated with the program rate ignored
+// (ω_Z° = 0 for the twin only, i.e. the ν̄*∘ω_Z°∘ν* term dropped) is caught.
+BOOST_AUTO_TEST_CASE(a_twin_missing_a_term_is_caught) {
+  std::mt19937 rng(7);
+  const generated::LawEntry& law = entry("law_5_7_5_12");
+  const auto* twin = bench::find_handwritten("law_5_7_5_12");
+  BOOST_REQUIRE(twin);
+  Sample x = random_sample(rng, law);
+  generated::LawOutputs g{}, h{};
+  law.kernel(x.in, x.gains, x.states, &g);
+  for (double& w : x.in.omega_z) w = 0;
+  twin->kernel(x.in, x.gains, x.states, &h);
+  BOOST_TEST(max_difference(g, h, law.state_count) > 1e-3);
+}
