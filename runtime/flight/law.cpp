@@ -32,6 +32,21 @@ void require_finite_output(const V& v, const char* name, const Law& law) {
                              " " + format_vector(v));
 }
 
+// x·0 is 0 for a finite x and NaN otherwise: one test for many values. The usual case passes it
+// cheaply; otherwise the per-value checks run and name the bad one.
+template <class... V>
+bool all_finite(const V&... v) {
+  double zero = 0;
+  ((zero += (v * 0.0).sum()), ...);
+  return zero == 0;
+}
+
+// |‖q‖ − 1| ≤ |‖q‖² − 1|, so this accepts only quaternions require_unit accepts (half its
+// tolerance covers rounding) without its square root; require_unit decides the rest.
+bool surely_unit(const Eigen::Quaterniond& q) {
+  return std::abs(q.squaredNorm() - 1.0) <= 0.5 * unit_quaternion_tolerance;
+}
+
 }  // namespace
 
 Law Law::find(const std::string& key) {
@@ -65,14 +80,19 @@ LawStates Law::initial_states() const {
 void Law::require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                          const ProgramSample& program, const LawStates& states,
                          const LawGains& gains) const {
-  require_unit(lambda, "lambda");
-  require_finite(omega_x, "omega_x");
-  require_unit(program.lambda, "program lambda");
-  require_finite(program.omega_z, "program omega_z");
-  require_finite(program.eps_z, "program eps_z");
+  const bool usual = all_finite(lambda.coeffs(), omega_x, program.lambda.coeffs(), program.omega_z,
+                                program.eps_z, states) &&
+                     surely_unit(lambda) && surely_unit(program.lambda);
+  if (!usual) {
+    require_unit(lambda, "lambda");
+    require_finite(omega_x, "omega_x");
+    require_unit(program.lambda, "program lambda");
+    require_finite(program.omega_z, "program omega_z");
+    require_finite(program.eps_z, "program eps_z");
+  }
   if (state_count() == 2) {
     require_positive(states[0], "s");
-    require_finite(states[1], "omega0");
+    if (!usual) require_finite(states[1], "omega0");
   }
   if (gains.structure() != gain_structure())
     throw std::invalid_argument(std::string("law ") + id() + " takes " + to_string(gain_structure()) +
@@ -93,7 +113,7 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
                         const LawGains& gains, const InertiaTensor& inertia,
                         const Eigen::Vector3d& M) const {
   require_inputs(lambda, omega_x, program, states, gains);
-  require_finite(M, "M");
+  if (!all_finite(M)) require_finite(M, "M");
   generated::LawInputs in = inputs(lambda, omega_x, program, M);
   const auto J = inertia.packed();
   for (int i = 0; i < 6; ++i) in.J[i] = J[i];
@@ -102,9 +122,11 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
   LawOutput r{Eigen::Vector3d(out.eps_x[0], out.eps_x[1], out.eps_x[2]),
               Eigen::Vector3d(out.torque[0], out.torque[1], out.torque[2]), Eigen::Vector2d::Zero()};
   for (int i = 0; i < state_count(); ++i) r.state_rate[i] = out.state_rate[i];
-  require_finite_output(r.eps_x, "eps_x", *this);
-  require_finite_output(r.torque, "torque", *this);
-  require_finite_output(r.state_rate, "state rates", *this);
+  if (!all_finite(r.eps_x, r.torque, r.state_rate)) {
+    require_finite_output(r.eps_x, "eps_x", *this);
+    require_finite_output(r.torque, "torque", *this);
+    require_finite_output(r.state_rate, "state rates", *this);
+  }
   return r;
 }
 
