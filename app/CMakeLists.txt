@@ -21,3 +21,5 @@ if(benchmark_FOUND)
   target_link_libraries(etalon PRIVATE etalon_benchmarks)
   target_compile_definitions(etalon PRIVATE ETALON_HAVE_BENCH=1)
 endif()
+# etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
+target_sources(etalon PRIVATE report_command.cpp gnuplot.cpp)

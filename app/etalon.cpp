@@ -6,12 +6,14 @@
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
+//   etalon report     DIR [--law ID]... [--duration S] [--errata-json FILE]  HTML page with plots
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/progress.hpp)
 #include "app/bench_command.hpp"
 #include "app/design_command.hpp"
 #include "app/exit_status.hpp"
 #include "app/progress.hpp"
+#include "app/report_command.hpp"
 #include "app/roots_command.hpp"
 #include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -251,6 +253,8 @@ int main(int argc, char** argv) {
 
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
+  etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
+  CLI::App* report = etalon::app::add_report_command(app, report_options);
 #ifdef ETALON_HAVE_BENCH
   etalon::app::BenchOptions bench_options;  // etalon bench: figures and ratios (bench/)
   CLI::App* bench = etalon::app::add_bench_command(app, bench_options);
@@ -266,6 +270,7 @@ int main(int argc, char** argv) {
     if (*verify) return run_verify(law, witness_points, json_path, verbosity);
     if (*errata) return run_errata(json_path);
     if (*generate) return run_generate(check, root);
+    if (*report) return etalon::app::run_report(report_options, verbosity);
 #ifdef ETALON_HAVE_BENCH
     if (*bench) return etalon::app::run_bench(bench_options, verbosity);
 #endif

@@ -203,3 +203,15 @@ if(benchmark_FOUND)
     JSON_CHECKS "kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
   etalon_cli(bench_bad_accuracy nonzero ARGS bench --accuracy -1 OUTPUT "--accuracy")
 endif()
+# `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
+# from cli_errata's JSON (not recomputed); without gnuplot it says so (exit 69); a bad errata file
+# is named at once.
+set_tests_properties(cli_errata PROPERTIES FIXTURES_SETUP errata_json)
+add_test(NAME report_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_render.sh $<TARGET_FILE:etalon>
+                                    ${CMAKE_CURRENT_BINARY_DIR}/report_render ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json)
+set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP_RETURN_CODE 77)
+add_test(NAME report_without_gnuplot
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
+set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
+etalon_cli(report_bad_errata_json 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --errata-json /nonexistent.json
+  OUTPUT "--errata-json '/nonexistent.json' cannot be read")

@@ -1,0 +1,284 @@
+#include "app/report_command.hpp"
+
+#include "app/exit_status.hpp"
+#include "app/gnuplot.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/law.hpp"
+#include "symbolic/closed_loop_proof.hpp"
+#include "symbolic/errata.hpp"
+#include "symbolic/errata_table.hpp"
+#include "symbolic/law.hpp"
+#include "verify/crosscheck.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace etalon::app {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(const char* format, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, x);
+  return b;
+}
+
+// A gnuplot string literal: '...' with ' doubled.
+std::string gp(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+struct ProofRow {
+  std::string id, equations, form;
+  double seconds;
+  int agreeing, witness_points;
+  bool proved;
+};
+
+std::vector<ProofRow> proofs(const std::vector<std::string>& laws, int witness_points, Verbosity v) {
+  std::vector<const symbolic::Law*> selected;
+  if (laws.empty()) selected = symbolic::law_catalogue();
+  for (const auto& key : laws) selected.push_back(&symbolic::find_law(key));
+  Progress progress("report proofs", selected.size(), v);
+  std::vector<ProofRow> rows;
+  for (const symbolic::Law* l : selected) {
+    progress.begin(l->id() + " " + l->equations());
+    const auto start = std::chrono::steady_clock::now();
+    const symbolic::ProofReport r = symbolic::prove_closed_loop(*l, {}, witness_points);
+    bool agrees = true;
+    for (const auto& e : symbolic::compare_with_derivation(*l, {}, false)) agrees = agrees && e.agrees;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rows.push_back({r.law_id, r.equations, r.reference_form, s, r.witness_points - r.witness_nonzero,
+                    r.witness_points, r.proved() && agrees});
+    progress.end(rows.back().proved ? "proved" : "NOT proved");
+  }
+  return rows;
+}
+
+// The errata rows: computed, or read from `etalon errata --json` (its "table").
+std::vector<symbolic::ErrataRow> errata(const std::string& json_path) {
+  if (json_path.empty()) return symbolic::errata_table();
+  std::ifstream in(json_path);
+  if (!in) throw std::invalid_argument("--errata-json '" + json_path + "' cannot be read");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw std::invalid_argument("--errata-json '" + json_path + "' is not JSON: " + e.what());
+  }
+  if (!j.contains("table") || !j["table"].is_array() || j["table"].empty())
+    throw std::invalid_argument("--errata-json '" + json_path + "' has no non-empty \"table\" (write it with etalon errata --json)");
+  std::vector<symbolic::ErrataRow> rows;
+  for (const auto& r : j["table"]) {
+    symbolic::ErrataRow row;
+    for (const auto& [field, target] : std::vector<std::pair<const char*, std::string*>>{
+             {"equation", &row.equation}, {"part", &row.part}, {"source", &row.source},
+             {"status", &row.status}, {"difference", &row.difference}, {"corrected", &row.corrected},
+             {"reading", &row.reading}, {"checked", &row.checked}}) {
+      if (!r.contains(field) || !r[field].is_string())
+        throw std::invalid_argument("--errata-json '" + json_path + "': a row's \"" + field +
+                                    "\" is missing or not a string");
+      *target = r[field].get<std::string>();
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// One case's plotted columns: t, φ (deg), |rate error|, U_X, |μ_sim − μ_exact|.
+void write_case_data(const CrosscheckResult& r, const CrosscheckScenario& sc, const std::string& path) {
+  const Law law = Law::find(r.law);
+  const ConingProgram program(sc.program_lambda0, sc.theta1, sc.theta2);
+  std::ofstream out(path);
+  out << "# t phi_deg rate_error u1 u2 u3 mu_deviation  (" << r.law << " " << r.regime << ")\n";
+  auto positive = [](double x) { return x > 0 ? number("%.10e", x) : std::string("NaN"); };
+  for (const CrosscheckRow& row : r.rows) {
+    const ProgramSample p = program.at(row.t);
+    const Eigen::Quaterniond lambda(row.q[0], row.q[1], row.q[2], row.q[3]);
+    const Eigen::Quaterniond nu = p.lambda.conjugate() * lambda;   // ν* = λ̄°∘λ
+    // φ from ν* = cos(φ/2) + e sin(φ/2), by atan2 (accurate near 0, where acos is not).
+    const double phi = 2 * std::atan2(nu.vec().norm(), nu.w()) * 180.0 / M_PI;
+    const Eigen::Vector3d rate_error = law.inertial_error()
+                                           ? Eigen::Vector3d(row.w - p.omega_z)               // δω_X
+                                           : Eigen::Vector3d(row.w - nu.conjugate() * p.omega_z);  // Δω_X
+    out << number("%.6f", row.t) << ' ' << positive(phi) << ' ' << number("%.10e", rate_error.norm()) << ' '
+        << number("%.10e", row.u[0]) << ' ' << number("%.10e", row.u[1]) << ' ' << number("%.10e", row.u[2])
+        << ' ' << positive((row.mu - row.ref).norm()) << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+std::string plot_script(const std::string& data, const std::string& svg, const std::string& title,
+                        const std::string& rate_name) {
+  std::ostringstream s;
+  s << "set encoding utf8\nset terminal svg size 960,640 dynamic font 'sans,10'\n"
+    << "set output " << gp(svg) << "\n"
+    << "set multiplot layout 2,2 title " << gp(title) << " noenhanced\n"
+    << "set grid\nset xlabel 't, s'\n"
+    << "set logscale y\nset format y '10^{%L}'\n"
+    << "set title 'error angle φ, deg (log scale)'\n"
+    << "plot " << gp(data) << " using 1:2 with lines lw 1.5 notitle\n"
+    << "unset logscale y\nset format y '%g'\n"
+    << "set title " << gp("rate error |" + rate_name + "|, rad/s") << "\n"
+    << "plot " << gp(data) << " using 1:3 with lines lw 1.5 notitle\n"
+    << "set title 'torque U_X, N m'\n"
+    << "plot " << gp(data) << " using 1:4 with lines title 'U_1', '' using 1:5 with lines title 'U_2', "
+    << "'' using 1:6 with lines title 'U_3'\n"
+    << "set logscale y\nset format y '10^{%L}'\n"
+    << "set title '|μ_{sim} − μ_{exact}| (log scale)'\n"
+    << "plot " << gp(data) << " using 1:7 with lines lw 1.5 notitle\n"
+    << "unset multiplot\nunset output\n";
+  return s.str();
+}
+
+}  // namespace
+
+CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
+  CLI::App* r = app.add_subcommand("report", "one HTML page: proofs, errata, cross-check plots (gnuplot)");
+  r->add_option("dir", o.dir, "directory to write (index.html, plots/, data/)")->required();
+  r->add_option("--law", o.laws, "only this law's proof and cases, by id or equations (repeatable)");
+  r->add_option("--duration", o.duration, "simulated seconds per case (default 300)")->check(CLI::PositiveNumber);
+  r->add_option("--witness-points", o.witness_points, "witness points per proof")->check(CLI::Range(1, 100000));
+  r->add_option("--errata-json", o.errata_json, "errata rows from `etalon errata --json FILE` instead of recomputing");
+  return r;
+}
+
+int run_report(const ReportOptions& o, Verbosity verbosity) {
+  // The caller's input first (an unknown law, a bad errata file), then the tool, then the work.
+  CrosscheckScenario scenario = default_scenario();
+  if (o.duration > 0) scenario.duration = o.duration;
+  scenario.cases = cases_of(scenario, o.laws);   // an unknown law: std::invalid_argument naming it
+  std::vector<symbolic::ErrataRow> errata_rows;
+  if (!o.errata_json.empty()) errata_rows = errata(o.errata_json);
+  const std::string gnuplot = find_gnuplot();
+  if (gnuplot.empty()) {
+    std::fprintf(stderr, "etalon report: gnuplot is not on PATH (Debian package gnuplot-nox; "
+                         "scripts/install-deps installs it)\n");
+    return kToolMissing;
+  }
+  const fs::path dir = fs::absolute(o.dir);
+  std::error_code ec;
+  fs::create_directories(dir / "plots", ec);
+  fs::create_directories(dir / "data", ec);
+  if (!fs::is_directory(dir / "plots") || !fs::is_directory(dir / "data"))
+    throw std::invalid_argument("report directory '" + o.dir + "' cannot be created");
+  if (o.errata_json.empty()) {
+    Progress progress("report errata", 1, verbosity);
+    progress.begin("every numbered formula of secs. 1, 2, 5");
+    errata_rows = errata("");
+    progress.end(std::to_string(errata_rows.size()) + " rows");
+  }
+  const std::vector<ProofRow> proof_rows = proofs(o.laws, o.witness_points, verbosity);
+
+  std::vector<CrosscheckResult> results;
+  std::string script;
+  {
+    Progress progress("report crosscheck", scenario.cases.size(), verbosity);
+    for (const CrosscheckCase& c : scenario.cases) {
+      progress.begin(std::string(c.law.id()) + " " + c.regime);
+      results.push_back(run_crosscheck_case(scenario, c));
+      const CrosscheckResult& r = results.back();
+      const std::string name = r.law + "_" + r.regime;
+      const std::string data = (dir / "data" / (name + ".dat")).string();
+      write_case_data(r, scenario, data);
+      script += plot_script(data, (dir / "plots" / (name + ".svg")).string(),
+                            r.law + " " + r.equations + ", " + r.regime + ", from " +
+                                number("%.0f", r.initial_error_deg) + " deg",
+                            c.law.inertial_error() ? "δω_X" : "Δω_X");
+      progress.end(number("max |mu - mu_exact| %.3e", r.max_mu_error));
+    }
+  }
+  const std::string script_path = (dir / "plots.gp").string();
+  {
+    std::ofstream f(script_path);
+    if (!(f << script)) throw std::runtime_error("cannot write '" + script_path + "'");
+  }
+  run_gnuplot(gnuplot, script_path, (dir / "gnuplot.log").string());
+
+  bool ok = true;
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+    << "<title>etalon report</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1100px}"
+       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
+       "font-size:90%}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}"
+       "</style></head><body>\n<h1>etalon report</h1>\n"
+    << "<p>Chelnokov (2002), part 2: every law proved by computer algebra, its generated kernel "
+       "closed around Simbody's rigid body and compared with the exact transient of its reference "
+       "form.</p>\n";
+  h << "<h2>Proofs</h2>\n<table id=\"proofs\"><thead><tr><th>law</th><th>equations</th>"
+       "<th>reference form</th><th>seconds</th><th>witness points (zero residual)</th><th>verdict</th>"
+       "</tr></thead><tbody>\n";
+  for (const ProofRow& p : proof_rows) {
+    ok = ok && p.proved;
+    h << "<tr><td>" << html(p.id) << "</td><td>" << html(p.equations) << "</td><td>" << html(p.form)
+      << "</td><td>" << number("%.2f", p.seconds) << "</td><td>" << p.agreeing << "/" << p.witness_points
+      << "</td><td" << (p.proved ? ">proved" : " class=\"bad\">NOT proved") << "</td></tr>\n";
+  }
+  h << "</tbody></table>\n<h2>Errata</h2>\n<p>Each numbered formula of secs. 1, 2, 5 against the "
+       "derivation (an erratum is a finding, not a failure).</p>\n<table id=\"errata\"><thead><tr>"
+       "<th>formula</th><th>status</th><th>source</th><th>part</th><th>difference / correction / "
+       "reading</th></tr></thead><tbody>\n";
+  for (const symbolic::ErrataRow& r : errata_rows) {
+    std::string note = r.difference;
+    if (!r.corrected.empty()) note += (note.empty() ? "" : "; ") + std::string("corrected: ") + r.corrected;
+    if (!r.reading.empty()) note += (note.empty() ? "" : "; ") + std::string("reading: ") + r.reading;
+    h << "<tr><td>" << html(r.equation) << "</td><td" << (r.status == "agrees" ? ">" : " class=\"bad\">")
+      << html(r.status) << "</td><td>" << html(r.source) << "</td><td>" << html(r.part) << "</td><td>"
+      << html(note) << "</td></tr>\n";
+  }
+  h << "</tbody></table>\n<h2>Cross-check on Simbody</h2>\n<p>" << results.size() << " cases, "
+    << number("%.0f", scenario.duration) << " s each, tolerance " << number("%.1e", scenario.mu_tolerance)
+    << " on max |&mu;<sub>sim</sub> &minus; &mu;<sub>exact</sub>|.</p>\n<table id=\"crosscheck\"><thead>"
+       "<tr><th>law</th><th>equations</th><th>regime</th><th>initial error, deg</th><th>max |&mu;<sub>sim"
+       "</sub> &minus; &mu;<sub>exact</sub>|</th><th>steps</th><th>verdict</th></tr></thead><tbody>\n";
+  for (const CrosscheckResult& r : results) {
+    ok = ok && r.passed();
+    h << "<tr><td><a href=\"#" << html(r.law + "_" + r.regime) << "\">" << html(r.law) << "</a></td><td>"
+      << html(r.equations) << "</td><td>" << html(r.regime) << "</td><td>" << number("%.0f", r.initial_error_deg)
+      << "</td><td>" << number("%.3e", r.max_mu_error) << "</td><td>" << r.steps << "</td><td"
+      << (r.passed() ? ">within tolerance" : " class=\"bad\">EXCEEDS TOLERANCE") << "</td></tr>\n";
+  }
+  h << "</tbody></table>\n";
+  for (const CrosscheckResult& r : results) {
+    const std::string name = r.law + "_" + r.regime;
+    h << "<h3 id=\"" << html(name) << "\">" << html(r.law + " " + r.equations + ", " + r.regime)
+      << "</h3>\n<img src=\"plots/" << html(name) << ".svg\" alt=\"" << html(name)
+      << ": error angle, rate error, torque, deviation from the exact transient\">\n";
+  }
+  h << "</body></html>\n";
+  const std::string page = (dir / "index.html").string();
+  {
+    std::ofstream f(page);
+    if (!(f << h.str())) throw std::runtime_error("cannot write '" + page + "'");
+  }
+  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases%s\n", proof_rows.size(),
+              errata_rows.size(), results.size(), ok ? "" : " (SOMETHING FAILED: see the page)");
+  std::printf("report: %s\n", page.c_str());
+  return ok ? kOk : kCheckFailed;
+}
+
+}  // namespace etalon::app

@@ -1,0 +1,26 @@
+#pragma once
+// etalon report DIR [--law ID]... [--duration S] [--witness-points N] [--errata-json FILE]:
+// one HTML page, DIR/index.html, for a reviewer: the proof table, the errata table, the
+// cross-check summary and, for each cross-check case, gnuplot's plots of the error angle φ(t) (log
+// scale), the rate error, the torque and |μ_sim − μ_exact|(t). Prints the page's path.
+#include "app/progress.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace etalon::app {
+
+struct ReportOptions {
+  std::string dir;
+  std::vector<std::string> laws;   // proofs and cases of these laws only; default every law
+  double duration = 0;             // simulated seconds per case; 0: the scenario's (300 s)
+  int witness_points = 16;
+  std::string errata_json;         // the errata rows from `etalon errata --json FILE` (not recomputed)
+};
+
+CLI::App* add_report_command(CLI::App& app, ReportOptions& options);
+int run_report(const ReportOptions& options, Verbosity verbosity);
+
+}  // namespace etalon::app

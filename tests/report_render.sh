@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# `etalon report` as a reviewer sees it: the page rendered by headless Chromium, every image loaded
+# and every table with its rows. Skipped (exit 77) where Chromium is not installed.
+#   report_render.sh ETALON WORK_DIR ERRATA_JSON
+set -u
+etalon=$1 work=$2 errata=$3
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "report_render: SKIPPED: Chromium is not installed (Debian package chromium; scripts/install-deps installs it)"
+  exit 77
+fi
+rm -rf "$work"
+"$etalon" report "$work" --law "(5.7)-(5.12)" --duration 20 --witness-points 2 --errata-json "$errata" ||
+  { echo "report_render: etalon report failed"; exit 1; }
+# A page beside the report reads it in a frame once it (and its images) have loaded.
+cat > "$work/check.html" <<'HTML'
+<!DOCTYPE html><html><body><pre id="out">NOT CHECKED</pre>
+<iframe id="f" src="index.html" width="1200" height="800"></iframe>
+<script>
+document.getElementById('f').addEventListener('load', () => {
+  const d = document.getElementById('f').contentDocument;
+  if (!d) { document.getElementById('out').textContent = 'NO ACCESS'; return; }
+  const imgs = Array.from(d.images);
+  const loaded = imgs.filter(i => i.complete && i.naturalWidth > 0).length;
+  const tables = Array.from(d.querySelectorAll('table')).map(t => t.id + '=' + t.tBodies[0].rows.length);
+  document.getElementById('out').textContent = 'IMAGES ' + loaded + '/' + imgs.length + ' TABLES ' + tables.join(' ');
+});
+</script></body></html>
+HTML
+dom=$("$browser" --headless --no-sandbox --disable-gpu --allow-file-access-from-files \
+        --virtual-time-budget=15000 --dump-dom "file://$work/check.html" 2>/dev/null)
+line=$(grep -o 'IMAGES [^<]*\|NO ACCESS\|NOT CHECKED' <<<"$dom" | head -1)
+echo "report_render: $line"
+fail=0
+if [[ ! $line =~ ^IMAGES\ ([0-9]+)/([0-9]+)\ TABLES ]]; then
+  echo "report_render: the page was not checked ($line)"; exit 1
+fi
+loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
+# (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof.
+[ "$total" -eq 3 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 3 of 3"; fail=1; }
+grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
+grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
+grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
+exit $fail
