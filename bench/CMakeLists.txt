@@ -3,13 +3,21 @@ add_executable(bench_kernels bench_kernels.cpp)
 target_link_libraries(bench_kernels PRIVATE etalon_generated benchmark::benchmark)
 etalon_stage_include_root(bench_kernels bench)
 
-# GiNaC's unsimplified C output of every law (naive_generate.cpp), written at build time.
+# GiNaC's unsimplified C output of every law (naive_generate.cpp), written at build time, one
+# translation unit per law (the laws of generated/, so a new law gets its file without an edit here).
 add_executable(naive_generate naive_generate.cpp)
 target_link_libraries(naive_generate PRIVATE etalon_symbolic)
-set(naive_root ${CMAKE_CURRENT_BINARY_DIR}/naive_root)
-add_custom_command(OUTPUT ${naive_root}/bench_naive/naive_kernels.hpp
-                   COMMAND ${CMAKE_COMMAND} -E make_directory ${naive_root}/bench_naive
-                   COMMAND naive_generate ${naive_root}/bench_naive/naive_kernels.hpp
+set(naive_dir ${CMAKE_CURRENT_BINARY_DIR}/naive_root/bench_naive)
+file(GLOB law_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/law_*.hpp)
+list(FILTER law_headers EXCLUDE REGEX "/law_interface\\.hpp$")
+set(naive_sources "")
+foreach(h IN LISTS law_headers)
+  get_filename_component(id ${h} NAME_WE)
+  list(APPEND naive_sources ${naive_dir}/naive_${id}.cpp)
+endforeach()
+add_custom_command(OUTPUT ${naive_dir}/naive_kernels.hpp ${naive_sources}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${naive_dir}
+                   COMMAND naive_generate ${naive_dir}
                    DEPENDS naive_generate
                    COMMENT "Writing GiNaC's unsimplified C output of every law (bench)")
 
@@ -21,8 +29,8 @@ etalon_stage_include_root(etalon_bench_twins bench)
 etalon_test(test_bench_twins SOURCES ${PROJECT_SOURCE_DIR}/tests/test_bench_twins.cpp LIBS etalon_bench_twins)
 
 # The figures of `etalon bench`: kernels (Google Benchmark), front end, simulators.
-add_library(etalon_benchmarks STATIC benchmarks.cpp ${naive_root}/bench_naive/naive_kernels.hpp)
+add_library(etalon_benchmarks STATIC benchmarks.cpp ${naive_dir}/naive_kernels.hpp ${naive_sources})
 target_link_libraries(etalon_benchmarks PUBLIC etalon_bench_twins etalon_simulation etalon_verify
                                        PRIVATE benchmark::benchmark)
 etalon_stage_include_root(etalon_benchmarks bench)
-target_include_directories(etalon_benchmarks PRIVATE ${naive_root})
+target_include_directories(etalon_benchmarks PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/naive_root)

@@ -3,7 +3,8 @@
 // printer (print_csrc_double) without the generator's dead-step removal, common-subexpression
 // hoisting or power expansion. Operations are counted on the printed text by the generator's rule
 // (each +, -, *, /, unary minus and function call counts one).
-//   naive_generate OUT.hpp   (run at build time by bench/CMakeLists.txt)
+//   naive_generate DIR   (run at build time by bench/CMakeLists.txt: DIR/naive_kernels.hpp with
+//                         the table, one DIR/naive_<law id>.cpp per law)
 #include "symbolic/codegen.hpp"
 #include "symbolic/controlled_body.hpp"
 #include "symbolic/kernel_interface.hpp"
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,19 +38,25 @@ std::string c_of(const GiNaC::ex& e) {
   return s.str();
 }
 
+void write(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!(f << text)) throw std::runtime_error("cannot write '" + path + "'");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: naive_generate OUT.hpp\n";
+    std::cerr << "usage: naive_generate DIR   (writes DIR/naive_kernels.hpp, DIR/naive_<law id>.cpp)\n";
     return 2;
   }
-  std::ostringstream h;
-  h << "// Written at build time by bench/naive_generate.cpp: GiNaC's C output of each law's\n"
-       "// flattened outputs, no simplification. Benchmarks only; never flight code.\n"
-       "#pragma once\n\n#include \"generated/law_interface.hpp\"\n\n#include <cmath>\n\n"
-       "namespace etalon::bench::naive {\nusing namespace etalon::generated;\n\n";
-  std::ostringstream table;
+  const std::string dir = argv[1];
+  const char* banner =
+      "// Written at build time by bench/naive_generate.cpp: GiNaC's C output of each law's\n"
+      "// flattened outputs, no simplification. Benchmarks only; never flight code.\n";
+  std::ostringstream h, table;
+  h << banner << "#pragma once\n\n#include \"generated/law_interface.hpp\"\n\n"
+    << "namespace etalon::bench::naive {\n\n";
   for (const Law* law : law_catalogue()) {
     const LawShape shape = law->shape();
     ControlledBody body(shape);
@@ -63,30 +71,34 @@ int main(int argc, char** argv) {
       outs.emplace_back("out->state_rate[" + std::to_string(i) + "]", out.state_rates[i]);
     int operations = 0;
     const std::string id = law->id();
-    h << "// " << law->equations() << ": " << law->title() << "\n"
-      << "inline void " << id << "(const LawInputs& in, const double* gains_packed, "
+    // One translation unit per law: the largest take most of the compile time and memory.
+    std::ostringstream c;
+    c << banner << "#include \"bench_naive/naive_kernels.hpp\"\n\n#include <cmath>\n\n"
+      << "namespace etalon::bench::naive {\nusing namespace etalon::generated;\n\n"
+      << "// " << law->equations() << ": " << law->title() << "\n"
+      << "void " << id << "(const LawInputs& in, const double* gains_packed, "
       << "const double* states_packed, LawOutputs* out) {\n"
       << "  const " << gain_inputs(shape.gains).type << " gains = " << gain_inputs(shape.gains).type
       << "::from(gains_packed);\n  (void)gains;\n";
     if (const KernelStruct* st = state_inputs(shape.states()))
-      h << "  const " << st->type << " states = " << st->type << "::from(states_packed);\n";
+      c << "  const " << st->type << " states = " << st->type << "::from(states_packed);\n";
     else
-      h << "  (void)states_packed;\n";
+      c << "  (void)states_packed;\n";
     for (const auto& [lhs, value] : outs) {
       const std::string rhs = c_of(program.flatten(value).subs(named));
       operations += count_operations(rhs);
-      h << "  " << lhs << " = " << rhs << ";\n";
+      c << "  " << lhs << " = " << rhs << ";\n";
     }
-    h << "}\nconstexpr int " << id << "_operations = " << operations << ";\n\n";
-    table << "    {\"" << id << "\", &" << id << ", " << id << "_operations},\n";
+    c << "}\n\n}  // namespace etalon::bench::naive\n";
+    write(dir + "/naive_" + id + ".cpp", c.str());
+    h << "// " << law->equations() << ", " << operations << " operations\n"
+      << "void " << id << "(const generated::LawInputs& in, const double* gains, const double* states,\n"
+      << "    generated::LawOutputs* out);\n";
+    table << "    {\"" << id << "\", &" << id << ", " << operations << "},\n";
   }
-  h << "struct NaiveKernel {\n  const char* id;\n  LawKernel kernel;\n  int operations;\n};\n\n"
+  h << "\nstruct NaiveKernel {\n  const char* id;\n  generated::LawKernel kernel;\n  int operations;\n};\n\n"
     << "inline constexpr NaiveKernel kernels[] = {\n" << table.str() << "};\n\n"
     << "}  // namespace etalon::bench::naive\n";
-  std::ofstream f(argv[1]);
-  if (!(f << h.str())) {
-    std::cerr << "naive_generate: cannot write '" << argv[1] << "'\n";
-    return 1;
-  }
+  write(dir + "/naive_kernels.hpp", h.str());
   return 0;
 }
