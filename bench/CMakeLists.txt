@@ -11,14 +11,16 @@ set(naive_dir ${CMAKE_CURRENT_BINARY_DIR}/naive_root/bench_naive)
 file(GLOB law_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/law_*.hpp)
 list(FILTER law_headers EXCLUDE REGEX "/law_interface\\.hpp$")
 set(naive_sources "")
+set(naive_ids "")
 foreach(h IN LISTS law_headers)
   get_filename_component(id ${h} NAME_WE)
+  list(APPEND naive_ids ${id})
   list(APPEND naive_sources ${naive_dir}/naive_${id}.cpp)
 endforeach()
 add_custom_command(OUTPUT ${naive_dir}/naive_kernels.hpp ${naive_sources}
                    COMMAND ${CMAKE_COMMAND} -E make_directory ${naive_dir}
-                   COMMAND naive_generate ${naive_dir}
-                   DEPENDS naive_generate
+                   COMMAND naive_generate ${naive_dir} ${naive_ids}
+                   DEPENDS naive_generate ${law_headers}
                    COMMENT "Writing GiNaC's unsimplified C output of every law (bench)")
 
 # Hand-written Eigen twins of the printed laws (no Google Benchmark: the test links them too).

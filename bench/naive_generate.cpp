@@ -3,8 +3,9 @@
 // printer (print_csrc_double) without the generator's dead-step removal, common-subexpression
 // hoisting or power expansion. Operations are counted on the printed text by the generator's rule
 // (each +, -, *, /, unary minus and function call counts one).
-//   naive_generate DIR   (run at build time by bench/CMakeLists.txt: DIR/naive_kernels.hpp with
-//                         the table, one DIR/naive_<law id>.cpp per law)
+//   naive_generate DIR ID...   (run at build time by bench/CMakeLists.txt with the ids of the
+//                               kernels in generated/: DIR/naive_kernels.hpp with the table, one
+//                               DIR/naive_<id>.cpp per law; an id no law has is an error)
 #include "symbolic/codegen.hpp"
 #include "symbolic/controlled_body.hpp"
 #include "symbolic/kernel_interface.hpp"
@@ -46,18 +47,27 @@ void write(const std::string& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: naive_generate DIR   (writes DIR/naive_kernels.hpp, DIR/naive_<law id>.cpp)\n";
+  if (argc < 3) {
+    std::cerr << "usage: naive_generate DIR ID...   (writes DIR/naive_kernels.hpp, DIR/naive_<ID>.cpp)\n";
     return 2;
   }
   const std::string dir = argv[1];
+  // The laws of generated/ (what the benchmarks time), not every law registered now: a law file
+  // added before `etalon generate` has no kernel to compare with yet.
+  std::vector<const Law*> laws;
+  try {
+    for (int i = 2; i < argc; ++i) laws.push_back(&find_law(argv[i]));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "naive_generate: " << e.what() << "\n";
+    return 2;
+  }
   const char* banner =
       "// Written at build time by bench/naive_generate.cpp: GiNaC's C output of each law's\n"
       "// flattened outputs, no simplification. Benchmarks only; never flight code.\n";
   std::ostringstream h, table;
   h << banner << "#pragma once\n\n#include \"generated/law_interface.hpp\"\n\n"
     << "namespace etalon::bench::naive {\n\n";
-  for (const Law* law : law_catalogue()) {
+  for (const Law* law : laws) {
     const LawShape shape = law->shape();
     ControlledBody body(shape);
     Program program;
