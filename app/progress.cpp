@@ -80,13 +80,4 @@ void Progress::end(const std::string& detail) {
   }
 }
 
-void Progress::detail(const std::string& line) {
-  if (verbosity_ != Verbosity::verbose) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (active_ && live_) clear_locked();
-  std::fprintf(out_, "%s: %s\n", task_.c_str(), line.c_str());
-  if (active_ && live_) draw_locked();
-  std::fflush(out_);
-}
-
 }  // namespace etalon::app

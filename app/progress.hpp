@@ -39,8 +39,6 @@ class Progress {
   // The step finished: the live line is cleared (so a result printed next starts a clean line);
   // under --verbose one line "task [i/n] item: detail, seconds" is written.
   void end(const std::string& detail = {});
-  // A per-step detail line, written only under --verbose.
-  void detail(const std::string& line);
 
   std::size_t count() const noexcept { return count_; }
   bool draws() const noexcept { return live_; }
