@@ -13,3 +13,15 @@ target_link_libraries(etalon PRIVATE etalon_design)
 target_sources(etalon PRIVATE roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
 target_sources(etalon PRIVATE case_scenario.cpp case_commands.cpp)
+# Progress and logs of long runs on stderr (a terminal only, --quiet, --verbose).
+find_package(Threads REQUIRED)
+target_sources(etalon PRIVATE progress.cpp)
+target_link_libraries(etalon PRIVATE Threads::Threads)
+# etalon bench: the figures of bench/ (Google Benchmark), when it is installed.
+if(benchmark_FOUND)
+  target_sources(etalon PRIVATE bench_command.cpp)
+  target_link_libraries(etalon PRIVATE etalon_benchmarks)
+  target_compile_definitions(etalon PRIVATE ETALON_HAVE_BENCH=1)
+endif()
+# etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
+target_sources(etalon PRIVATE report_command.cpp gnuplot.cpp)

@@ -21,7 +21,7 @@ add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJEC
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
-  cmake_parse_arguments(C "" "OUTPUT;JSON_CHECKS;ABSENT" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "STDERR_EMPTY" "OUTPUT;JSON_CHECKS;ABSENT" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${C_ARGS}")
   set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
   if(C_OUTPUT)
@@ -29,6 +29,9 @@ function(etalon_cli name expect_rc)
   endif()
   if(C_ABSENT)
     list(APPEND defs "-DABSENT=${C_ABSENT}")
+  endif()
+  if(C_STDERR_EMPTY)
+    list(APPEND defs "-DSTDERR_EMPTY=ON")
   endif()
   if(C_JSON_CHECKS)
     list(APPEND defs "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}.json" "-DJSON_CHECKS=${C_JSON_CHECKS}")
@@ -233,3 +236,56 @@ etalon_cli(simulate_sampled_stream_too_short 2 ARGS simulate ${CMAKE_CURRENT_SOU
            ABSENT "${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv")
 etalon_cli(simulate_csv_directory_missing 2 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/slew_170.json
            --csv /nonexistent/dir/slew.csv OUTPUT "--csv '/nonexistent/dir/slew.csv': directory '/nonexistent/dir' does not exist")
+
+# The installed package (cmake/etalon_package.cmake) from another project: install into a scratch
+# prefix, find_package(etalon) + etalon::runtime in tests/consumer, build and run it.
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_consumer "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
+set_tests_properties(package_consumer PROPERTIES PASS_REGULAR_EXPRESSION "U_X = -M_X on the program")
+# Each generated header compiles alone against an include root holding generated/ only (the
+# etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
+add_test(NAME generated_standalone
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATED=${PROJECT_SOURCE_DIR}/generated
+                 -DROOT=${CMAKE_BINARY_DIR}/include/etalon_generated
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated_standalone
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
+set(standalone_fixture ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone_fixture)
+add_test(NAME generated_standalone_detects
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATED=${standalone_fixture}/generated
+                 -DROOT=${standalone_fixture} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated_standalone_detects
+                 "-DEXPECT_FAIL=law_needs_eigen.hpp|law_not_self_contained.hpp"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
+
+# Progress (app/progress.hpp): none when stderr is not a terminal (ctest captures it), a log line
+# per step under --verbose, the live line on a terminal (a pseudo-terminal from `script`) but not
+# under --quiet.
+etalon_cli(progress_not_terminal 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2
+  OUTPUT "every law proved" STDERR_EMPTY)
+etalon_cli(progress_not_terminal_crosscheck 0 ARGS crosscheck --law "(5.7)-(5.12)" --duration 5
+  OUTPUT "every case within tolerance" STDERR_EMPTY)
+etalon_cli(progress_verbose 0 ARGS --verbose verify --law "(5.7)-(5.12)" --witness-points 2
+  OUTPUT "verify \\[1/2\\] law_5_7_5_12 \\(5.7\\)-\\(5.12\\): proved, witness 2/2, derivation = printed, [0-9.]+ s")
+etalon_cli(progress_quiet_verbose nonzero ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
+add_test(NAME progress_terminal
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.sh $<TARGET_FILE:etalon>)
+# `etalon bench` (Google Benchmark) reports every kernel and the simulators in the JSON schema;
+# figures are reported, never asserted (a short run: the schema and the columns, not the speed).
+if(benchmark_FOUND)
+  etalon_cli(bench 0 ARGS bench --no-proofs --min-time 0.001 --accuracy 1e-6 OUTPUT "bench: done" STDERR_EMPTY
+    JSON_CHECKS "kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
+  etalon_cli(bench_bad_accuracy nonzero ARGS bench --accuracy -1 OUTPUT "--accuracy")
+endif()
+# `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
+# from cli_errata's JSON (not recomputed); without gnuplot it says so (exit 69); a bad errata file
+# is named at once.
+set_tests_properties(cli_errata PROPERTIES FIXTURES_SETUP errata_json)
+add_test(NAME report_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_render.sh $<TARGET_FILE:etalon>
+                                    ${CMAKE_CURRENT_BINARY_DIR}/report_render ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json)
+set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP_RETURN_CODE 77)
+add_test(NAME report_without_gnuplot
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
+set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
+etalon_cli(report_bad_errata_json 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --errata-json /nonexistent.json
+  OUTPUT "--errata-json '/nonexistent.json' cannot be read")
