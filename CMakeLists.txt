@@ -17,6 +17,12 @@ find_package(Simbody REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(benchmark QUIET)
+# The benchmarks (bench/, `etalon bench`) compile GiNaC's unsimplified kernels, megabytes of C:
+# -DETALON_BENCH=OFF leaves them out (the one_file_law scratch build does).
+option(ETALON_BENCH "build bench/ and etalon bench (needs Google Benchmark)" ON)
+if(NOT ETALON_BENCH)
+  set(benchmark_FOUND FALSE)
+endif()
 
 # The pipeline, in dependency order: each stage sees only the ones before it
 # (runtime/ and generated/ never see symbolic/; runtime/ never sees verify/). Enforced by per-target

@@ -77,7 +77,8 @@ diff symbolic/laws/law_5_7_5_12.cpp "$new_law" || true
 if [[ -n ${ONE_FILE_LAW_DRY:-} ]]; then echo "ONE_FILE_LAW_DRY set: stopping before the build"; exit 0; fi
 
 phase "configure $build (Release) and build etalon"
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release || die "configure failed"
+# Without the benchmarks: they would add GiNaC's unsimplified kernels to the copy's etalon.
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DETALON_BENCH=OFF || die "configure failed"
 cmake --build "$build" --target etalon -j "$jobs" || die "building etalon failed"
 etalon=$build/app/etalon
 [[ -x $etalon ]] || die "no $etalon after building the etalon target"
