@@ -69,8 +69,10 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   for (int i = 0; i < 4; ++i) keep.append(out.nu_star[i]);
   for (int i = 0; i < 3; ++i) keep.append(out.rate_error[i]);
   const std::vector<ex> own_steps{out.stabilizing[0], out.stabilizing[1], out.stabilizing[2]};
+  // four_d: a 4-D print, its difference in error coordinates; else in the printed quantities ν*,
+  // the rate error (cheaper for the δ laws, whose error coordinates keep λ).
   auto compare_print = [&](ErrataEntry e, const std::vector<ex>& print, const std::vector<ex>& derived,
-                           const std::vector<ex>& own) {
+                           const std::vector<ex>& own, bool four_d) {
     std::vector<ex> print_ec;
     bool agrees = true;
     for (std::size_t i = 0; i < print.size(); ++i) {
@@ -83,9 +85,9 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
       std::ostringstream os;
       for (std::size_t i = 0; i < print.size(); ++i) {
         os << (i ? "; " : "") << "[" << i << "] ";
-        if (print.size() == 4 || print.size() == 1)   // 4-D prints: in error coordinates
+        if (four_d)
           os << simplify_on_spheres(print_ec[i] - own[i], ec.constraints());
-        else   // 3-D prints: in the printed quantities ν*, the rate error (cheaper for the δ laws)
+        else
           os << GiNaC::expand(prog.flatten_except(print[i] - own_steps[i], keep));
       }
       e.difference = os.str();
@@ -105,7 +107,7 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     }
     if (p.build) {
       const Vec3 v = p.build(b, prog, out);
-      compare_print(e, {v[0], v[1], v[2]}, derived_v, own_v);
+      compare_print(e, {v[0], v[1], v[2]}, derived_v, own_v, false);
       continue;
     }
     if (out.state_rates.size() != 2)
@@ -114,14 +116,14 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
     if (p.scalar_equation.empty()) {
       compare_print(e, {v.w, v.v[0], v.v[1], v.v[2]},
                     {d.state_rates[1], d.stabilizing[0], d.stabilizing[1], d.stabilizing[2]},
-                    {printed.state_rates[1], own_v[0], own_v[1], own_v[2]});
+                    {printed.state_rates[1], own_v[0], own_v[1], own_v[2]}, true);
       continue;
     }
     ErrataEntry scalar = e;
     scalar.quantity = "omega0_dot";
     scalar.equation = p.scalar_equation;
-    compare_print(scalar, {v.w}, {d.state_rates[1]}, {printed.state_rates[1]});
-    compare_print(e, {v.v[0], v.v[1], v.v[2]}, derived_v, own_v);
+    compare_print(scalar, {v.w}, {d.state_rates[1]}, {printed.state_rates[1]}, true);
+    compare_print(e, {v.v[0], v.v[1], v.v[2]}, derived_v, own_v, true);
   }
   return entries;
 }

@@ -20,8 +20,9 @@ std::pair<int, int> number_of(const std::string& equation) {
   return n.size() >= 2 ? std::make_pair(n[0], n[1]) : std::make_pair(99, 99);
 }
 
-// (L1): the torque step `equation` of `law` in Euler's equations gives ω̇_X = ε_X.
-bool torque_gives_eps(const Law& law) {
+// (L1) for `law`: its torque step in Euler's equations gives ω̇_X = ε_X. Returns the torque step's
+// equation and whether it holds.
+std::pair<std::string, bool> torque_gives_eps(const Law& law) {
   ControlledBody b(law.shape());
   Program prog;
   const LawOutputs out = law.build(b, prog);
@@ -29,16 +30,9 @@ bool torque_gives_eps(const Law& law) {
   Vec3 torque;
   for (int i = 0; i < 3; ++i) torque[i] = prog.flatten_except(out.torque[i], eps);
   const Vec3 w = b.angular_acceleration(torque);
-  for (int i = 0; i < 3; ++i)
-    if (!GiNaC::normal(w[i] - out.eps_x[i]).is_zero()) return false;
-  return true;
-}
-
-std::string torque_equation(const Law& law) {
-  ControlledBody b(law.shape());
-  Program prog;
-  law.build(b, prog);
-  return prog.step("torque").equation;
+  bool holds = true;
+  for (int i = 0; i < 3; ++i) holds = holds && GiNaC::normal(w[i] - out.eps_x[i]).is_zero();
+  return {prog.step("torque").equation, holds};
 }
 
 // (5.1)/(5.7): 2λ̇ = λ∘ω_X keeps ‖λ‖: d‖λ‖/dt = 0.
@@ -159,9 +153,9 @@ std::vector<ErrataRow> errata_table() {
                     "the error variables of (L2), (L3): 2 nu' = delta omega_xi o nu, 2 nu*' = nu* o Delta omega_X"});
   std::set<std::string> torque_done;
   for (const Law* law : law_catalogue()) {
-    const std::string eq = torque_equation(*law);
+    const auto [eq, holds] = torque_gives_eps(*law);
     if (!torque_done.insert(eq).second) continue;
-    rows.push_back({eq, "", "lemma", verdict(torque_gives_eps(*law)), "", "", "",
+    rows.push_back({eq, "", "lemma", verdict(holds), "", "", "",
                     "(L1): the torque in Euler's equations with a full symbolic J gives omega_X' = eps_X"});
   }
   const bool kin = kinematics_keeps_norm();

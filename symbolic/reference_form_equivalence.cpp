@@ -1,5 +1,7 @@
 #include "symbolic/reference_form_equivalence.hpp"
 
+#include "symbolic/characteristic_polynomial.hpp"
+
 #include <sstream>
 
 namespace etalon::symbolic {
@@ -18,10 +20,6 @@ Vec3 vec_symbols(const std::string& stem) {
 std::vector<ex> components(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
 std::vector<ex> components(const Vec3& v) { return {v[0], v[1], v[2]}; }
 Quat one() { return Quat::from_scalar(1); }
-Vec3 scaled(const ex& k, const Vec3& v) { return k * v; }
-Vec3 diagonal(const Vec3& d, const Vec3& x) {
-  return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}};
-}
 Vec3 same(const ex& k) { return Vec3{{k, k, k}}; }
 
 // (1.3) N̈ + p∘Ṅ + q∘(N − 1) and (1.4) N̈* + Ṅ*∘p* + (N* − 1)∘q*, in N = 1 + μ (Ṅ = μ̇, N̈ = μ̈).
@@ -54,24 +52,19 @@ FormSymbols::FormSymbols()
       Q0(vec_symbols("Q0_")), q_v(vec_symbols("qv")), p0(GiNaC::symbol("p0")), q0(GiNaC::symbol("q0")) {}
 
 // (1.13) as printed.
-Matrix4 m_matrix(const Quat& x) {
-  return {{{x[0], -x[1], -x[2], -x[3]},
-           {x[1], x[0], -x[3], x[2]},
-           {x[2], x[3], x[0], -x[1]},
-           {x[3], -x[2], x[1], x[0]}}};
+GiNaC::matrix m_matrix(const Quat& x) { return printed_matrix_1_13(x); }
+GiNaC::matrix n_matrix(const Quat& x) {
+  return GiNaC::matrix(4, 4, GiNaC::lst{x[0], -x[1], -x[2], -x[3],
+                                        x[1], x[0], x[3], -x[2],
+                                        x[2], -x[3], x[0], x[1],
+                                        x[3], x[2], -x[1], x[0]});
 }
-Matrix4 n_matrix(const Quat& x) {
-  return {{{x[0], -x[1], -x[2], -x[3]},
-           {x[1], x[0], x[3], -x[2]},
-           {x[2], -x[3], x[0], x[1]},
-           {x[3], x[2], -x[1], x[0]}}};
-}
-Quat times(const Matrix4& m, const Quat& y) {
+Quat times(const GiNaC::matrix& m, const Quat& y) {
   Quat r;
-  for (int i = 0; i < 4; ++i) {
+  for (unsigned i = 0; i < 4; ++i) {
     ex acc = 0;
-    for (int j = 0; j < 4; ++j) acc += m[i][j] * y[j];
-    r[i] = acc;
+    for (unsigned j = 0; j < 4; ++j) acc += m(i, j) * y[static_cast<int>(j)];
+    r[static_cast<int>(i)] = acc;
   }
   return r;
 }

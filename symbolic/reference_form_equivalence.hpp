@@ -24,11 +24,11 @@ struct FormSymbols {
   ex p0, q0;
 };
 
-// m(x), n(x) of (1.13) as printed: m(x) y = x∘y, n(x) y = y∘x (4×4, row-major, scalar first).
-using Matrix4 = std::array<std::array<ex, 4>, 4>;
-Matrix4 m_matrix(const Quat& x);
-Matrix4 n_matrix(const Quat& x);
-Quat times(const Matrix4& m, const Quat& y);
+// m(x), n(x) of (1.13) as printed (scalar first): m(x) y = x∘y, n(x) y = y∘x. m(x) is the one
+// transcription printed_matrix_1_13 (characteristic_polynomial.hpp) also uses.
+GiNaC::matrix m_matrix(const Quat& x);
+GiNaC::matrix n_matrix(const Quat& x);
+Quat times(const GiNaC::matrix& m, const Quat& y);
 
 using FormSide = std::function<std::vector<ex>(const FormSymbols&)>;
 
