@@ -1,12 +1,10 @@
 #include "app/case_commands.hpp"
 
+#include "app/case_run.hpp"
 #include "app/case_scenario.hpp"
 #include "app/exit_status.hpp"
-#include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <nlohmann/json.hpp>
@@ -26,7 +24,6 @@ namespace etalon::app {
 namespace {
 
 using nlohmann::json;
-constexpr double kPi = 3.14159265358979323846;
 
 // Writes `path` through `path.partial`, renamed into place only when complete.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
@@ -57,12 +54,6 @@ void require_output_directory(const char* option, const std::string& path) {
                                 "' does not exist");
 }
 
-// The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike).
-double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program) {
-  const Eigen::Quaterniond nu = program.conjugate() * lambda;
-  return 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * 180 / kPi;
-}
-
 json controller_json(const ScenarioCase& c) {
   return c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}} : json("continuous");
 }
@@ -78,41 +69,22 @@ int run_simulate(const SimulateOptions& o) {
   require_output_directory("--json", o.json_path);
   std::printf("scenario: %s\n          %s\n", o.scenario.c_str(), describe(c).c_str());
   const Law& law = c.setup.law;
-  std::vector<LoopSample> samples;
-  std::size_t stride = 1;
-  if (c.rate_hz > 0) {
-    const double dt = 1 / c.rate_hz;
-    try {
-      samples = simulate_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt);
-    } catch (const ControllerDivergence& d) {
-      // A run outcome, not etalon's failure: the sampled controller met a state outside its range
-      // (runtime/flight/controller_divergence.hpp). The summary says so; no CSV is written.
-      std::fprintf(stderr, "simulate: %s\n", d.what());
-      std::printf("simulate: %s: diverged (%s = %.6g)\n", law.id(), d.state().c_str(), d.value());
-      if (!o.json_path.empty())
-        write_json_file(o.json_path, {{"scenario", o.scenario}, {"law", law.id()},
-                                      {"equations", law.equations()}, {"controller", controller_json(c)},
-                                      {"status", "diverged"}, {"diverged_state", d.state()},
-                                      {"diverged_value", d.value()}, {"message", d.what()}});
-      return kCheckFailed;
-    }
-    stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
-  } else {
-    samples = simulate_closed_loop(c.setup, *c.program, c.torque, c.initial, c.duration, c.output_interval);
+  SimulatedCase run;
+  try {
+    run = simulate_case(c);
+  } catch (const ControllerDivergence& d) {
+    // A run outcome, not etalon's failure: the sampled controller met a state outside its range
+    // (runtime/flight/controller_divergence.hpp). The summary says so; no CSV is written.
+    std::fprintf(stderr, "simulate: %s\n", d.what());
+    std::printf("simulate: %s: diverged (%s = %.6g)\n", law.id(), d.state().c_str(), d.value());
+    if (!o.json_path.empty())
+      write_json_file(o.json_path, {{"scenario", o.scenario}, {"law", law.id()},
+                                    {"equations", law.equations()}, {"controller", controller_json(c)},
+                                    {"status", "diverged"}, {"diverged_state", d.state()},
+                                    {"diverged_value", d.value()}, {"message", d.what()}});
+    return kCheckFailed;
   }
-  const ProgramSample p0 = c.program->at(0);
-  const LawTransient exact(law, c.setup.gains,
-                           transient_start(law, c.setup.gains, c.initial.lambda, c.initial.omega_x, p0,
-                                           law.initial_states()));
-  double max_mu_error = 0, max_mu_error_t = 0, max_torque = 0;
-  for (const LoopSample& s : samples) {
-    const double e = (s.mu - exact.mu(s.t)).norm();
-    if (!(e <= max_mu_error)) max_mu_error = std::isnan(e) ? INFINITY : e, max_mu_error_t = s.t;
-    max_torque = std::max(max_torque, s.torque.norm());
-  }
-  const LoopSample& last = samples.back();
-  const double final_error = error_deg(last.lambda, c.program->at(last.t).lambda);
-  const bool ok = max_mu_error <= c.mu_tolerance;
+  const bool ok = run.passed(c.mu_tolerance);
   const char* status = ok ? "ok" : "tolerance_exceeded";
 
   write_atomically(o.csv, [&](const std::string& p) {
@@ -120,9 +92,9 @@ int run_simulate(const SimulateOptions& o) {
     if (!f) throw std::runtime_error("cannot write " + p);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
     std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
-    for (std::size_t k = 0; k < samples.size(); k += stride) {
-      const LoopSample& x = samples[k];
-      const Eigen::Vector4d q = to_vector4(x.lambda), ref = exact.mu(x.t);
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+      const LoopSample& x = run.samples[k];
+      const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
       std::fprintf(f, "%.17g", x.t);
       for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
       for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
@@ -137,18 +109,18 @@ int run_simulate(const SimulateOptions& o) {
   });
   std::printf("simulate: %s, %.0f s, final error %.3e deg, max |U_X| %.4g N m, max |mu - mu_exact| %.3e "
               "(tolerance %.1e): %s\n",
-              law.id(), last.t, final_error, max_torque, max_mu_error, c.mu_tolerance, status);
+              law.id(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance, status);
   if (!o.json_path.empty())
     write_json_file(o.json_path, {{"scenario", o.scenario},
                                   {"law", law.id()},
                                   {"equations", law.equations()},
                                   {"controller", controller_json(c)},
-                                  {"duration_s", last.t},
-                                  {"samples", samples.size()},
-                                  {"final_error_deg", final_error},
-                                  {"max_torque", max_torque},
-                                  {"max_mu_error", max_mu_error},
-                                  {"max_mu_error_time", max_mu_error_t},
+                                  {"duration_s", run.end_time},
+                                  {"samples", run.run_samples},
+                                  {"final_error_deg", run.final_error_deg},
+                                  {"max_torque", run.max_torque},
+                                  {"max_mu_error", run.max_mu_error},
+                                  {"max_mu_error_time", run.max_mu_error_time},
                                   {"mu_tolerance", c.mu_tolerance},
                                   {"status", status}});
   return ok ? kOk : kCheckFailed;
@@ -186,13 +158,8 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path,
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
                 c.rate_hz);
-  CrosscheckScenario sc = own_scenario(c.setup.inertia.matrix(), c.program, c.torque, c.initial);
-  sc.duration = c.duration;
-  sc.output_interval = c.output_interval;
-  sc.mu_tolerance = c.mu_tolerance;
-  sc.cases = {CrosscheckCase(c.setup.law, c.regime, c.setup.gains)};
   std::printf("scenario: %s\n          %s\n", scenario.c_str(), describe(c).c_str());
-  const CrosscheckResult r = run_crosscheck_case(sc, sc.cases.front());
+  const CrosscheckResult r = crosscheck_on_simbody(c);
   std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
               "max_mu_error", "steps", "wall_s");
   std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),

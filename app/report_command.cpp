@@ -1,8 +1,10 @@
 #include "app/report_command.hpp"
 
 #include "app/exit_status.hpp"
+#include "app/case_run.hpp"
 #include "app/gnuplot.hpp"
 #include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/law.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
@@ -12,11 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,51 +113,117 @@ std::vector<symbolic::ErrataRow> errata(const std::string& json_path) {
   return rows;
 }
 
-// One case's plotted columns: t, φ (deg), |rate error|, U_X, |μ_sim − μ_exact|.
-void write_case_data(const CrosscheckResult& r, const CrosscheckScenario& sc, const std::string& path) {
-  const Law law = Law::find(r.law);
-  const ConingProgram program(sc.program_lambda0, sc.theta1, sc.theta2);
+// One simulated trajectory as the plots read it: body state, torque, μ and the exact μ(t).
+struct TraceRow {
+  double t;
+  Eigen::Quaterniond lambda;
+  Eigen::Vector3d omega_x, torque;
+  Eigen::Vector4d mu, exact_mu;
+};
+using Trace = std::vector<TraceRow>;
+
+Trace trace_of(const CrosscheckResult& r) {
+  Trace out;
+  for (const CrosscheckRow& row : r.rows)
+    out.push_back({row.t, Eigen::Quaterniond(row.q[0], row.q[1], row.q[2], row.q[3]), row.w, row.u, row.mu, row.ref});
+  return out;
+}
+
+Trace trace_of(const SimulatedCase& r) {
+  Trace out;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const LoopSample& s = r.samples[k];
+    out.push_back({s.t, s.lambda, s.omega_x, s.torque, s.mu, r.exact_mu[k]});
+  }
+  return out;
+}
+
+// The plotted columns: t, φ (deg), |rate error|, U_X, |μ_sim − μ_exact|.
+void write_trace(const Trace& trace, const ProgramMotion& program, const Law& law, const std::string& label,
+                 const std::string& path) {
   std::ofstream out(path);
-  out << "# t phi_deg rate_error u1 u2 u3 mu_deviation  (" << r.law << " " << r.regime << ")\n";
+  out << "# t phi_deg rate_error u1 u2 u3 mu_deviation  (" << label << ")\n";
   auto positive = [](double x) { return x > 0 ? number("%.10e", x) : std::string("NaN"); };
-  for (const CrosscheckRow& row : r.rows) {
+  for (const TraceRow& row : trace) {
     const ProgramSample p = program.at(row.t);
-    const Eigen::Quaterniond lambda(row.q[0], row.q[1], row.q[2], row.q[3]);
-    const Eigen::Quaterniond nu = p.lambda.conjugate() * lambda;   // ν* = λ̄°∘λ
+    const Eigen::Quaterniond nu = p.lambda.conjugate() * row.lambda;   // ν* = λ̄°∘λ
     // φ from ν* = cos(φ/2) + e sin(φ/2), by atan2 (accurate near 0, where acos is not).
-    const double phi = 2 * std::atan2(nu.vec().norm(), nu.w()) * 180.0 / M_PI;
+    const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * 180.0 / M_PI;
     const Eigen::Vector3d rate_error = law.inertial_error()
-                                           ? Eigen::Vector3d(row.w - p.omega_z)               // δω_X
-                                           : Eigen::Vector3d(row.w - nu.conjugate() * p.omega_z);  // Δω_X
+                                           ? Eigen::Vector3d(row.omega_x - p.omega_z)               // δω_X
+                                           : Eigen::Vector3d(row.omega_x - nu.conjugate() * p.omega_z);  // Δω_X
     out << number("%.6f", row.t) << ' ' << positive(phi) << ' ' << number("%.10e", rate_error.norm()) << ' '
-        << number("%.10e", row.u[0]) << ' ' << number("%.10e", row.u[1]) << ' ' << number("%.10e", row.u[2])
-        << ' ' << positive((row.mu - row.ref).norm()) << '\n';
+        << number("%.10e", row.torque[0]) << ' ' << number("%.10e", row.torque[1]) << ' '
+        << number("%.10e", row.torque[2]) << ' ' << positive((row.mu - row.exact_mu).norm()) << '\n';
   }
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-std::string plot_script(const std::string& data, const std::string& svg, const std::string& title,
-                        const std::string& rate_name) {
+// One 2×2 figure of `runs` (data file, legend): φ on a log scale, the rate error, the torque
+// (components of the first run, |U_X| of the others) and |μ_sim − μ_exact| on a log scale.
+std::string plot_script(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& svg,
+                        const std::string& title, const std::string& rate_name) {
+  const bool legend = runs.size() > 1;
+  auto each = [&](const std::string& columns, const char* style) {
+    std::string p = "plot ";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      p += (k ? ", " : "") + gp(runs[k].first) + " using " + columns + " with lines " + style + " dt " +
+           std::to_string(k + 1) + (legend ? " title " + gp(runs[k].second) : std::string(" notitle"));
+    return p + "\n";
+  };
   std::ostringstream s;
   s << "set encoding utf8\nset terminal svg size 960,640 dynamic font 'sans,10'\n"
     << "set output " << gp(svg) << "\n"
     << "set multiplot layout 2,2 title " << gp(title) << " noenhanced\n"
-    << "set grid\nset xlabel 't, s'\n"
+    << "set grid\nset xlabel 't, s'\nset key noenhanced\n"
     << "set logscale y\nset format y '10^{%L}'\n"
-    << "set title 'error angle φ, deg (log scale)'\n"
-    << "plot " << gp(data) << " using 1:2 with lines lw 1.5 notitle\n"
+    << "set title 'error angle φ, deg (log scale)'\n" << each("1:2", "lw 1.5")
     << "unset logscale y\nset format y '%g'\n"
-    << "set title " << gp("rate error |" + rate_name + "|, rad/s") << "\n"
-    << "plot " << gp(data) << " using 1:3 with lines lw 1.5 notitle\n"
-    << "set title 'torque U_X, N m'\n"
-    << "plot " << gp(data) << " using 1:4 with lines title 'U_1', '' using 1:5 with lines title 'U_2', "
-    << "'' using 1:6 with lines title 'U_3'\n"
-    << "set logscale y\nset format y '10^{%L}'\n"
-    << "set title '|μ_{sim} − μ_{exact}| (log scale)'\n"
-    << "plot " << gp(data) << " using 1:7 with lines lw 1.5 notitle\n"
+    << "set title " << gp("rate error |" + rate_name + "|, rad/s") << "\n" << each("1:3", "lw 1.5");
+  if (legend) {
+    s << "set title '|U_X|, N m'\n" << each("1:(sqrt($4**2+$5**2+$6**2))", "lw 1.5");
+  } else {
+    s << "set title 'torque U_X, N m'\n"
+      << "plot " << gp(runs[0].first) << " using 1:4 with lines title 'U_1', '' using 1:5 with lines title 'U_2', "
+      << "'' using 1:6 with lines title 'U_3'\n";
+  }
+  s << "set logscale y\nset format y '10^{%L}'\n"
+    << "set title '|μ_{sim} − μ_{exact}| (log scale)'\n" << each("1:7", "lw 1.5")
     << "unset multiplot\nunset output\n";
   return s.str();
 }
+
+// The scenario files named by --scenario: a file, or every *.json of a directory (sorted).
+std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
+  std::vector<std::string> files;
+  for (const std::string& a : args) {
+    if (fs::is_directory(a)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(a))
+        if (e.path().extension() == ".json") in_dir.push_back(e.path().string());
+      if (in_dir.empty()) throw std::invalid_argument("--scenario '" + a + "': the directory has no .json file");
+      std::sort(in_dir.begin(), in_dir.end());
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else if (fs::is_regular_file(a)) {
+      files.push_back(a);
+    } else {
+      throw std::invalid_argument("--scenario '" + a + "': no such file or directory");
+    }
+  }
+  return files;
+}
+
+// An example scenario: its case, the runtime loop (unless it diverged) and Simbody.
+struct ExampleRun {
+  std::string name;   // the file's stem
+  ScenarioCase c;
+  std::optional<SimulatedCase> runtime;   // empty: the sampled controller diverged
+  std::string divergence;                 // the ControllerDivergence message
+  CrosscheckResult simbody;
+  bool passed() const {
+    return runtime && runtime->passed(c.mu_tolerance) && simbody.passed();
+  }
+};
 
 }  // namespace
 
@@ -163,6 +233,9 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   r->add_option("--law", o.laws, "only this law's proof and cases, by id or equations (repeatable)");
   r->add_option("--duration", o.duration, "simulated seconds per case (default 300)")->check(CLI::PositiveNumber);
   r->add_option("--witness-points", o.witness_points, "witness points per proof")->check(CLI::Range(1, 100000));
+  r->add_option("--scenario", o.scenarios,
+                 "also run and plot a scenario file, or every *.json of a directory (repeatable; "
+                 "e.g. examples)");
   r->add_option("--errata-json", o.errata_json, "errata rows from `etalon errata --json FILE` instead of recomputing");
   return r;
 }
@@ -172,6 +245,9 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   CrosscheckScenario scenario = default_scenario();
   if (o.duration > 0) scenario.duration = o.duration;
   scenario.cases = cases_of(scenario, o.laws);   // an unknown law: std::invalid_argument naming it
+  std::vector<ExampleRun> examples;
+  for (const std::string& f : scenario_files(o.scenarios))   // a malformed file: named, exit 2
+    examples.push_back({fs::path(f).stem().string(), load_case(f, o.duration), std::nullopt, "", {}});
   std::vector<symbolic::ErrataRow> errata_rows;
   if (!o.errata_json.empty()) errata_rows = errata(o.errata_json);
   const std::string gnuplot = find_gnuplot();
@@ -204,12 +280,38 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       const CrosscheckResult& r = results.back();
       const std::string name = r.law + "_" + r.regime;
       const std::string data = (dir / "data" / (name + ".dat")).string();
-      write_case_data(r, scenario, data);
-      script += plot_script(data, (dir / "plots" / (name + ".svg")).string(),
+      write_trace(trace_of(r), ConingProgram(scenario.program_lambda0, scenario.theta1, scenario.theta2), c.law,
+                  r.law + " " + r.regime, data);
+      script += plot_script({{data, "Simbody"}}, (dir / "plots" / (name + ".svg")).string(),
                             r.law + " " + r.equations + ", " + r.regime + ", from " +
                                 number("%.0f", r.initial_error_deg) + " deg",
                             c.law.inertial_error() ? "δω_X" : "Δω_X");
       progress.end(number("max |mu - mu_exact| %.3e", r.max_mu_error));
+    }
+  }
+  if (!examples.empty()) {
+    Progress progress("report examples", examples.size(), verbosity);
+    for (ExampleRun& e : examples) {
+      progress.begin(e.name);
+      const Law& law = e.c.setup.law;
+      std::vector<std::pair<std::string, std::string>> runs;
+      try {
+        e.runtime = simulate_case(e.c);
+        const std::string data = (dir / "data" / ("example_" + e.name + "_runtime.dat")).string();
+        write_trace(trace_of(*e.runtime), *e.c.program, law, e.name + " runtime", data);
+        runs.emplace_back(data, e.c.rate_hz > 0 ? "runtime, OnboardController at " + number("%g", e.c.rate_hz) + " Hz"
+                                                : std::string("runtime closed loop"));
+      } catch (const ControllerDivergence& d) {
+        e.divergence = d.what();
+      }
+      e.simbody = crosscheck_on_simbody(e.c);
+      const std::string data = (dir / "data" / ("example_" + e.name + "_simbody.dat")).string();
+      write_trace(trace_of(e.simbody), *e.c.program, law, e.name + " Simbody", data);
+      runs.emplace_back(data, "Simbody, continuous law");
+      script += plot_script(runs, (dir / "plots" / ("example_" + e.name + ".svg")).string(),
+                            e.name + ": " + law.id() + " " + law.equations(),
+                            law.inertial_error() ? "δω_X" : "Δω_X");
+      progress.end(e.passed() ? "ok" : "FAILED");
     }
   }
   const std::string script_path = (dir / "plots.gp").string();
@@ -270,14 +372,46 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       << "</h3>\n<img src=\"plots/" << html(name) << ".svg\" alt=\"" << html(name)
       << ": error angle, rate error, torque, deviation from the exact transient\">\n";
   }
+  if (!examples.empty()) {
+    h << "<h2>Example scenarios</h2>\n<p>Each scenario file run by the runtime closed loop (as <code>etalon "
+         "simulate</code>: the continuous law, or the OnboardController at the file's rate) and on Simbody (as "
+         "<code>etalon crosscheck SCENARIO</code>: the continuous law), both against the exact transient of "
+         "the law's reference form, judged by the file's <code>mu_tolerance</code>.</p>\n<table id=\"examples\">"
+         "<thead><tr><th>example</th><th>law</th><th>controller</th><th>duration, s</th><th>final error, deg"
+         "</th><th>max |U<sub>X</sub>|, N m</th><th>max |&mu; &minus; &mu;<sub>exact</sub>| runtime</th>"
+         "<th>max |&mu; &minus; &mu;<sub>exact</sub>| Simbody</th><th>tolerance</th><th>verdict</th></tr>"
+         "</thead><tbody>\n";
+    for (const ExampleRun& e : examples) {
+      ok = ok && e.passed();
+      const Law& law = e.c.setup.law;
+      h << "<tr><td><a href=\"#example_" << html(e.name) << "\">" << html(e.name) << "</a></td><td>"
+        << html(std::string(law.id()) + " " + law.equations()) << "</td><td>"
+        << (e.c.rate_hz > 0 ? number("%g Hz", e.c.rate_hz) : std::string("continuous")) << "</td><td>"
+        << number("%g", e.c.duration) << "</td>";
+      if (e.runtime)
+        h << "<td>" << number("%.3e", e.runtime->final_error_deg) << "</td><td>" << number("%.4g", e.runtime->max_torque)
+          << "</td><td>" << number("%.3e", e.runtime->max_mu_error) << "</td>";
+      else
+        h << "<td colspan=\"3\" class=\"bad\">diverged: " << html(e.divergence) << "</td>";
+      h << "<td>" << number("%.3e", e.simbody.max_mu_error) << "</td><td>" << number("%.1e", e.c.mu_tolerance)
+        << "</td><td" << (e.passed() ? ">within tolerance" : " class=\"bad\">FAILED") << "</td></tr>\n";
+    }
+    h << "</tbody></table>\n";
+    for (const ExampleRun& e : examples) {
+      h << "<h3 id=\"example_" << html(e.name) << "\">" << html(e.name) << "</h3>\n<p>" << html(e.c.spec.description)
+        << "</p>\n<img src=\"plots/example_" << html(e.name) << ".svg\" alt=\"" << html(e.name)
+        << ": error angle, rate error, torque, deviation from the exact transient\">\n";
+    }
+  }
   h << "</body></html>\n";
   const std::string page = (dir / "index.html").string();
   {
     std::ofstream f(page);
     if (!(f << h.str())) throw std::runtime_error("cannot write '" + page + "'");
   }
-  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases%s\n", proof_rows.size(),
-              errata_rows.size(), results.size(), ok ? "" : " (SOMETHING FAILED: see the page)");
+  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios%s\n",
+              proof_rows.size(), errata_rows.size(), results.size(), examples.size(),
+              ok ? "" : " (SOMETHING FAILED: see the page)");
   std::printf("report: %s\n", page.c_str());
   return ok ? kOk : kCheckFailed;
 }

@@ -1,8 +1,11 @@
 #pragma once
-// etalon report DIR [--law ID]... [--duration S] [--witness-points N] [--errata-json FILE]:
+// etalon report DIR [--law ID]... [--scenario FILE|DIR]... [--duration S] [--witness-points N]
+//                   [--errata-json FILE]:
 // one HTML page, DIR/index.html, for a reviewer: the proof table, the errata table, the
-// cross-check summary and, for each cross-check case, gnuplot's plots of the error angle φ(t) (log
-// scale), the rate error, the torque and |μ_sim − μ_exact|(t). Prints the page's path.
+// cross-check summary, the example scenarios' summary and, for each cross-check case and each
+// scenario, gnuplot's plots of the error angle φ(t) (log scale), the rate error, the torque and
+// |μ_sim − μ_exact|(t) (a scenario: the runtime loop and Simbody in one figure). Prints the
+// page's path.
 #include "app/progress.hpp"
 
 #include <CLI/CLI.hpp>
@@ -15,8 +18,9 @@ namespace etalon::app {
 struct ReportOptions {
   std::string dir;
   std::vector<std::string> laws;   // proofs and cases of these laws only; default every law
-  double duration = 0;             // simulated seconds per case; 0: the scenario's (300 s)
+  double duration = 0;             // simulated seconds per case and scenario; 0: their own (300 s)
   int witness_points = 16;
+  std::vector<std::string> scenarios;   // scenario files or directories of them, run and plotted
   std::string errata_json;         // the errata rows from `etalon errata --json FILE` (not recomputed)
 };
 

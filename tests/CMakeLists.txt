@@ -278,14 +278,19 @@ if(benchmark_FOUND)
   etalon_cli(bench_bad_accuracy nonzero ARGS bench --accuracy -1 OUTPUT "--accuracy")
 endif()
 # `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
-# from cli_errata's JSON (not recomputed); without gnuplot it says so (exit 69); a bad errata file
-# is named at once.
+# from cli_errata's JSON (not recomputed), with one example scenario; without gnuplot it says so
+# (exit 69); a bad errata file or scenario path is named at once.
 set_tests_properties(cli_errata PROPERTIES FIXTURES_SETUP errata_json)
 add_test(NAME report_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_render.sh $<TARGET_FILE:etalon>
-                                    ${CMAKE_CURRENT_BINARY_DIR}/report_render ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json)
+                                    ${CMAKE_CURRENT_BINARY_DIR}/report_render ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json
+                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json)
 set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP_RETURN_CODE 77)
 add_test(NAME report_without_gnuplot
          COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
 set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
 etalon_cli(report_bad_errata_json 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --errata-json /nonexistent.json
   OUTPUT "--errata-json '/nonexistent.json' cannot be read")
+etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --scenario /nonexistent.json
+  OUTPUT "--scenario '/nonexistent.json': no such file or directory")
+etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
+  --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")

@@ -60,8 +60,4 @@ InertiaTensor::InertiaTensor(const Eigen::Matrix3d& J) : J_(validated(J)) {
   J_inverse_ = V * moments_.cwiseInverse().asDiagonal() * V.transpose();
 }
 
-std::array<double, 6> InertiaTensor::packed() const noexcept {
-  return {J_(0, 0), J_(1, 1), J_(2, 2), J_(0, 1), J_(0, 2), J_(1, 2)};
-}
-
 }  // namespace etalon

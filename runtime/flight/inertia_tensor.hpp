@@ -31,7 +31,9 @@ class InertiaTensor {
   // I1 ≤ I2 ≤ I3, the eigenvalues of J.
   const Eigen::Vector3d& principal_moments() const noexcept { return moments_; }
   // Matrix entries J11 J22 J33 J12 J13 J23: the layout the generated kernels take.
-  std::array<double, 6> packed() const noexcept;
+  std::array<double, 6> packed() const noexcept {
+    return {J_(0, 0), J_(1, 1), J_(2, 2), J_(0, 1), J_(0, 2), J_(1, 2)};
+  }
 
  private:
   Eigen::Matrix3d J_;

@@ -5,24 +5,51 @@
 #include "runtime/flight/require.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace etalon {
 
 namespace {
 
+// q/‖q‖ for a q that passed require_unit (|‖q‖ − 1| ≤ 1e-9): one Newton step of 1/√(q·q) from 1,
+// whose error 3/8 (q·q − 1)² < 2e-18 is below rounding, without a square root or a division.
+void store_normalized(const Eigen::Quaterniond& q, double out[4]) {
+  const double n = 1.5 - 0.5 * q.squaredNorm();
+  out[0] = q.w() * n;
+  out[1] = q.x() * n;
+  out[2] = q.y() * n;
+  out[3] = q.z() * n;
+}
+
+void store(const Eigen::Vector3d& v, double out[3]) {
+  out[0] = v[0];
+  out[1] = v[1];
+  out[2] = v[2];
+}
+
+// The kernel's inputs; the quaternions, already checked unit, enter normalized.
 generated::LawInputs inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                             const ProgramSample& program, const Eigen::Vector3d& M) {
-  generated::LawInputs in{};
-  to_array(lambda, in.lambda);
-  to_array(program.lambda, in.lambda_p);
-  for (int i = 0; i < 3; ++i) {
-    in.omega_x[i] = omega_x[i];
-    in.omega_z[i] = program.omega_z[i];
-    in.eps_z[i] = program.eps_z[i];
-    in.M[i] = M[i];
-  }
+  generated::LawInputs in;
+  store_normalized(lambda, in.lambda);
+  store_normalized(program.lambda, in.lambda_p);
+  store(omega_x, in.omega_x);
+  store(program.omega_z, in.omega_z);
+  store(program.eps_z, in.eps_z);
+  store(M, in.M);
   return in;
+}
+
+// The kernel stores its outputs one double at a time; a paired (16-byte) load of two of them, which
+// the compiler would otherwise emit, cannot be forwarded from those stores and waits until they
+// reach the cache (a third of the front end's time in `etalon bench`). Volatile reads stay scalar.
+template <int N>
+Eigen::Matrix<double, N, 1> scalar_loads(const double* p) {
+  const volatile double* q = p;
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = q[i];
+  return v;
 }
 
 template <class V>
@@ -32,13 +59,17 @@ void require_finite_output(const V& v, const char* name, const Law& law) {
                              " " + format_vector(v));
 }
 
-// x·0 is 0 for a finite x and NaN otherwise: one test for many values. The usual case passes it
-// cheaply; otherwise the per-value checks run and name the bad one.
+// One test for many values: independent comparisons joined by a bitwise and (no chain of
+// floating-point additions, no branch per value). The usual case passes it cheaply; otherwise the
+// per-value checks run and name the bad one.
 template <class... V>
 bool all_finite(const V&... v) {
-  double zero = 0;
-  ((zero += (v * 0.0).sum()), ...);
-  return zero == 0;
+  bool ok = true;
+  const auto finite = [&ok](const auto& x) {
+    for (Eigen::Index i = 0; i < x.size(); ++i) ok &= std::abs(x.data()[i]) <= std::numeric_limits<double>::max();
+  };
+  (finite(v), ...);
+  return ok;
 }
 
 // |‖q‖ − 1| ≤ |‖q‖² − 1|, so this accepts only quaternions require_unit accepts (half its
@@ -77,22 +108,31 @@ LawStates Law::initial_states() const {
   return state_count() == 2 ? LawStates(1.0, 0.0) : LawStates::Zero();
 }
 
+// Every check of require_inputs, decided without a branch per value or a message: true only for
+// inputs require_inputs accepts. The usual call passes it and skips require_inputs.
+bool Law::surely_valid(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                       const ProgramSample& program, const LawStates& states,
+                       const LawGains& gains) const {
+  bool ok = all_finite(lambda.coeffs(), omega_x, program.lambda.coeffs(), program.omega_z,
+                       program.eps_z, states);
+  ok &= surely_unit(lambda) & surely_unit(program.lambda);
+  ok &= gains.structure() == gain_structure();
+  if (state_count() == 2) ok &= states[0] > 0;
+  if (singular_at_180()) ok &= std::abs(program.lambda.dot(lambda)) >= margin_;
+  return ok;
+}
+
 void Law::require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                          const ProgramSample& program, const LawStates& states,
                          const LawGains& gains) const {
-  const bool usual = all_finite(lambda.coeffs(), omega_x, program.lambda.coeffs(), program.omega_z,
-                                program.eps_z, states) &&
-                     surely_unit(lambda) && surely_unit(program.lambda);
-  if (!usual) {
-    require_unit(lambda, "lambda");
-    require_finite(omega_x, "omega_x");
-    require_unit(program.lambda, "program lambda");
-    require_finite(program.omega_z, "program omega_z");
-    require_finite(program.eps_z, "program eps_z");
-  }
+  require_unit(lambda, "lambda");
+  require_finite(omega_x, "omega_x");
+  require_unit(program.lambda, "program lambda");
+  require_finite(program.omega_z, "program omega_z");
+  require_finite(program.eps_z, "program eps_z");
   if (state_count() == 2) {
     require_positive(states[0], "s");
-    if (!usual) require_finite(states[1], "omega0");
+    require_finite(states[1], "omega0");
   }
   if (gains.structure() != gain_structure())
     throw std::invalid_argument(std::string("law ") + id() + " takes " + to_string(gain_structure()) +
@@ -112,18 +152,19 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
                         const ProgramSample& program, const LawStates& states,
                         const LawGains& gains, const InertiaTensor& inertia,
                         const Eigen::Vector3d& M) const {
-  require_inputs(lambda, omega_x, program, states, gains);
-  if (!all_finite(M)) require_finite(M, "M");
+  if (!(surely_valid(lambda, omega_x, program, states, gains) & all_finite(M))) {
+    require_inputs(lambda, omega_x, program, states, gains);
+    require_finite(M, "M");
+  }
   // Within unit_quaternion_tolerance the kernel sees the normalized quaternions.
-  const ProgramSample p{program.lambda.normalized(), program.omega_z, program.eps_z};
-  generated::LawInputs in = inputs(lambda.normalized(), omega_x, p, M);
-  const auto J = inertia.packed();
+  generated::LawInputs in = inputs(lambda, omega_x, program, M);
+  const std::array<double, 6> J = inertia.packed();
   for (int i = 0; i < 6; ++i) in.J[i] = J[i];
-  generated::LawOutputs out{};
+  generated::LawOutputs out;
   entry_->kernel(in, gains.packed(), states.data(), &out);
-  LawOutput r{Eigen::Vector3d(out.eps_x[0], out.eps_x[1], out.eps_x[2]),
-              Eigen::Vector3d(out.torque[0], out.torque[1], out.torque[2]), Eigen::Vector2d::Zero()};
-  for (int i = 0; i < state_count(); ++i) r.state_rate[i] = out.state_rate[i];
+  const bool with_states = state_count() == 2;
+  LawOutput r{scalar_loads<3>(out.eps_x), scalar_loads<3>(out.torque),
+              with_states ? scalar_loads<2>(out.state_rate) : Eigen::Vector2d::Zero()};
   if (!all_finite(r.eps_x, r.torque, r.state_rate)) {
     require_finite_output(r.eps_x, "eps_x", *this);
     require_finite_output(r.torque, "torque", *this);
@@ -135,9 +176,9 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
 ErrorState Law::error(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                       const ProgramSample& program, const LawStates& states,
                       const LawGains& gains) const {
-  require_inputs(lambda, omega_x, program, states, gains);
-  const ProgramSample p{program.lambda.normalized(), program.omega_z, program.eps_z};
-  const generated::LawInputs in = inputs(lambda.normalized(), omega_x, p, Eigen::Vector3d::Zero());
+  if (!surely_valid(lambda, omega_x, program, states, gains))
+    require_inputs(lambda, omega_x, program, states, gains);
+  const generated::LawInputs in = inputs(lambda, omega_x, program, Eigen::Vector3d::Zero());
   generated::ErrorOutputs out{};
   entry_->error_kernel(in, gains.packed(), states.data(), &out);
   ErrorState e{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};

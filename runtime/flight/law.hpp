@@ -109,7 +109,11 @@ class Law {
   friend bool operator!=(const Law& a, const Law& b) { return !(a == b); }
 
  private:
-  void require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+  bool surely_valid(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                    const ProgramSample& program, const LawStates& states,
+                    const LawGains& gains) const;
+  // The checks above, each naming its value; out of line, run only when surely_valid fails.
+  [[gnu::noinline, gnu::cold]] void require_inputs(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                       const ProgramSample& program, const LawStates& states,
                       const LawGains& gains) const;
   const generated::LawEntry* entry_;
