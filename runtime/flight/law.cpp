@@ -59,21 +59,17 @@ void require_finite_output(const V& v, const char* name, const Law& law) {
                              " " + format_vector(v));
 }
 
-// One test for many values: independent comparisons joined by a bitwise and (no chain of
-// floating-point additions, no branch per value). The usual case passes it cheaply; otherwise the
-// per-value checks run and name the bad one.
+// One test for many values without a branch per value: a sum of squares is finite only if every
+// entry is (NaN and ±∞ propagate). Finite entries beyond ~1e154 overflow it and fail the test too;
+// the per-value checks that follow a failed test accept them.
 template <class... V>
-bool all_finite(const V&... v) {
-  bool ok = true;
-  const auto finite = [&ok](const auto& x) {
-    for (Eigen::Index i = 0; i < x.size(); ++i) ok &= std::abs(x.data()[i]) <= std::numeric_limits<double>::max();
-  };
-  (finite(v), ...);
-  return ok;
+bool surely_finite(const V&... v) {
+  return (v.squaredNorm() + ...) <= std::numeric_limits<double>::max();
 }
 
 // |‖q‖ − 1| ≤ |‖q‖² − 1|, so this accepts only quaternions require_unit accepts (half its
-// tolerance covers rounding) without its square root; require_unit decides the rest.
+// tolerance covers rounding) without its square root; require_unit decides the rest. A q it
+// accepts is finite.
 bool surely_unit(const Eigen::Quaterniond& q) {
   return std::abs(q.squaredNorm() - 1.0) <= 0.5 * unit_quaternion_tolerance;
 }
@@ -110,11 +106,10 @@ LawStates Law::initial_states() const {
 
 // Every check of require_inputs, decided without a branch per value or a message: true only for
 // inputs require_inputs accepts. The usual call passes it and skips require_inputs.
-bool Law::surely_valid(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
-                       const ProgramSample& program, const LawStates& states,
-                       const LawGains& gains) const {
-  bool ok = all_finite(lambda.coeffs(), omega_x, program.lambda.coeffs(), program.omega_z,
-                       program.eps_z, states);
+inline bool Law::surely_valid(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                              const ProgramSample& program, const LawStates& states,
+                              const LawGains& gains) const {
+  bool ok = surely_finite(omega_x, program.omega_z, program.eps_z, states);
   ok &= surely_unit(lambda) & surely_unit(program.lambda);
   ok &= gains.structure() == gain_structure();
   if (state_count() == 2) ok &= states[0] > 0;
@@ -152,7 +147,7 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
                         const ProgramSample& program, const LawStates& states,
                         const LawGains& gains, const InertiaTensor& inertia,
                         const Eigen::Vector3d& M) const {
-  if (!(surely_valid(lambda, omega_x, program, states, gains) & all_finite(M))) {
+  if (!(surely_valid(lambda, omega_x, program, states, gains) & surely_finite(M))) {
     require_inputs(lambda, omega_x, program, states, gains);
     require_finite(M, "M");
   }
@@ -165,7 +160,7 @@ LawOutput Law::evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d&
   const bool with_states = state_count() == 2;
   LawOutput r{scalar_loads<3>(out.eps_x), scalar_loads<3>(out.torque),
               with_states ? scalar_loads<2>(out.state_rate) : Eigen::Vector2d::Zero()};
-  if (!all_finite(r.eps_x, r.torque, r.state_rate)) {
+  if (!surely_finite(r.eps_x, r.torque, r.state_rate)) {
     require_finite_output(r.eps_x, "eps_x", *this);
     require_finite_output(r.torque, "torque", *this);
     require_finite_output(r.state_rate, "state rates", *this);
