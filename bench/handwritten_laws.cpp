@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <cstring>
 
@@ -10,6 +11,7 @@ namespace {
 
 using generated::LawInputs;
 using generated::LawOutputs;
+using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
@@ -35,6 +37,55 @@ void finish(const LawInputs& in, const Vector3d& eps, LawOutputs* out) {
 
 // ν* = λ̄°∘λ (5.2)/(5.8).
 Quaterniond nu_star(const LawInputs& in) { return quat(in.lambda_p).conjugate() * quat(in.lambda); }
+
+// Quaternion arithmetic Eigen leaves out: sums and real multiples (coefficients, any order), and a
+// vector as a quaternion with zero scalar part.
+Quaterniond plus(const Quaterniond& a, const Quaterniond& b) {
+  return Quaterniond(a.coeffs() + b.coeffs());
+}
+Quaterniond minus(const Quaterniond& a, const Quaterniond& b) {
+  return Quaterniond(a.coeffs() - b.coeffs());
+}
+Quaterniond times(double k, const Quaterniond& a) { return Quaterniond(k * a.coeffs()); }
+Quaterniond pure(const Vector3d& v) { return Quaterniond(0, v.x(), v.y(), v.z()); }
+
+// K(x): K(x) y = x × y.
+Matrix3d skew(const Vector3d& x) {
+  Matrix3d k;
+  k << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0;
+  return k;
+}
+
+// The matrix gains of (1.1), P0 + K(p_v) and Q0 + K(q_v) (sign +1), or of (1.2), P0* − K(p_v*) and
+// Q0* − K(q_v*) (sign −1); packed p0[3] p_v[3] q0[3] q_v[3].
+struct MatrixGains {
+  Matrix3d P, Q;
+};
+MatrixGains matrix_gains(const double* g, double sign) {
+  return {Matrix3d(vec(g).asDiagonal()) + sign * skew(vec(g + 3)),
+          Matrix3d(vec(g + 6).asDiagonal()) + sign * skew(vec(g + 9))};
+}
+
+// The 3-D error variable x of (1.1)/(1.2) has ẍ = A u + b, u the control (δu_ξ or Δu_X): the
+// control that makes ẍ + P ẋ + Q x = 0, u = A⁻¹(−P ẋ − Q x − b) (Eigen's closed-form 3×3 inverse).
+Vector3d reference_form_control(const Matrix3d& A, const Vector3d& b, const MatrixGains& k,
+                                const Vector3d& x, const Vector3d& x_dot) {
+  return A.inverse() * (-k.P * x_dot - k.Q * x - b);
+}
+
+// Θ = e_v/e0 of an error quaternion e (ν or ν*), Θ̇ from ė, and the part of Θ̈ the control does not
+// enter, from the part ë_free of ë it does not enter: Θ̈ = (ë_v − Θ ë0)/e0 − 2 (ė0/e0) Θ̇.
+struct Gibbs {
+  Vector3d theta, theta_dot, theta_ddot_free;
+};
+Gibbs gibbs(const Quaterniond& e, const Quaterniond& e_dot, const Quaterniond& e_ddot_free) {
+  Gibbs g;
+  g.theta = e.vec() / e.w();
+  g.theta_dot = (e_dot.vec() - g.theta * e_dot.w()) / e.w();
+  g.theta_ddot_free =
+      (e_ddot_free.vec() - g.theta * e_ddot_free.w()) / e.w() - 2 * e_dot.w() / e.w() * g.theta_dot;
+  return g;
+}
 
 // (5.1)-(5.6): δω_X = ω_X − ω_Z°; (5.3) ṡ, ω̇0; (5.4) δε_X; (5.5) ε_X = ε_Z° + δε_X.
 void law_5_1_5_6(const LawInputs& in, const double* g, const double* st, LawOutputs* out) {
@@ -121,12 +172,107 @@ void law_2_14(const LawInputs& in, const double* g, const double*, LawOutputs* o
   finish(in, conj_rotate(nu, vec(in.eps_z)) + deps, out);
 }
 
+// The matrix-gain laws (2.1)-(2.4) print their control through C(v), S(Θ) of Part 1; the twins solve
+// the reference form (1.1)/(1.2) for it instead, from the error kinematics (MATH.md sec. 3).
+//
+// (2.1)+(2.5): y = ν_v, ν = λ∘λ̄°, δω_ξ = λ∘δω_X∘λ̄. 2ν̇ = δω_ξ∘ν and d(δω_ξ)/dt = δu_ξ give
+// 2ν̈ = δu_ξ∘ν + δω_ξ∘ν̇, so ÿ = ½(ν0 E − K(ν_v)) δu_ξ + ½ vec(δω_ξ∘ν̇); δu_ξ from
+// (1.1); then (2.5) δε_X = λ̄∘δu_ξ∘λ − ω_X × δω_X, (2.7), (2.9).
+void law_2_1_2_5(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
+  const Quaterniond lambda = quat(in.lambda);
+  const Quaterniond nu = lambda * quat(in.lambda_p).conjugate();
+  const Vector3d w = vec(in.omega_x);
+  const Vector3d dw = w - vec(in.omega_z);
+  const Vector3d dw_xi = lambda * dw;
+  const Quaterniond nu_dot = times(0.5, pure(dw_xi) * nu);
+  const Matrix3d A = 0.5 * (nu.w() * Matrix3d::Identity() - skew(nu.vec()));
+  const Vector3d b = (times(0.5, pure(dw_xi) * nu_dot)).vec();
+  const Vector3d u = reference_form_control(A, b, matrix_gains(g, +1), nu.vec(), nu_dot.vec());
+  const Vector3d deps = conj_rotate(lambda, u) - w.cross(dw);
+  finish(in, vec(in.eps_z) + deps, out);
+}
+
+// (2.2)+(2.6): z = ν*_v, Δω_X = ω_X − ν̄*∘ω_Z°∘ν*. 2ν̇* = ν*∘Δω_X and d(Δω_X)/dt = Δu_X give
+// 2ν̈* = ν*∘Δu_X + ν̇*∘Δω_X, so z̈ = ½(ν0* E + K(ν*_v)) Δu_X + ½ vec(ν̇*∘Δω_X); Δu_X from (1.2); then
+// (2.6) Δε_X = Δu_X + ω_X × Δω_X, (2.8), (2.9).
+void law_2_2_2_6(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
+  const Quaterniond nu = nu_star(in);
+  const Vector3d w = vec(in.omega_x);
+  const Vector3d dw = w - conj_rotate(nu, vec(in.omega_z));
+  const Quaterniond nu_dot = times(0.5, nu * pure(dw));
+  const Matrix3d A = 0.5 * (nu.w() * Matrix3d::Identity() + skew(nu.vec()));
+  const Vector3d b = (times(0.5, nu_dot * pure(dw))).vec();
+  const Vector3d u = reference_form_control(A, b, matrix_gains(g, -1), nu.vec(), nu_dot.vec());
+  const Vector3d deps = u + w.cross(dw);
+  finish(in, conj_rotate(nu, vec(in.eps_z)) + deps, out);
+}
+
+// (2.3)+(2.5): y = Θ_ξ = ν_v/ν0, ν and δω_ξ as in (2.1). The part of 2ν̈ with δu_ξ, δu_ξ∘ν, enters
+// Θ̈ as ½(E − K(Θ_ξ) + Θ_ξ Θ_ξᵀ) δu_ξ; δu_ξ from (1.1); then (2.5), (2.7), (2.9).
+void law_2_3_2_5(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
+  const Quaterniond lambda = quat(in.lambda);
+  const Quaterniond nu = lambda * quat(in.lambda_p).conjugate();
+  const Vector3d w = vec(in.omega_x);
+  const Vector3d dw = w - vec(in.omega_z);
+  const Vector3d dw_xi = lambda * dw;
+  const Quaterniond nu_dot = times(0.5, pure(dw_xi) * nu);
+  const Gibbs th = gibbs(nu, nu_dot, times(0.5, pure(dw_xi) * nu_dot));
+  const Matrix3d A =
+      0.5 * (Matrix3d::Identity() - skew(th.theta) + th.theta * th.theta.transpose());
+  const Vector3d u =
+      reference_form_control(A, th.theta_ddot_free, matrix_gains(g, +1), th.theta, th.theta_dot);
+  const Vector3d deps = conj_rotate(lambda, u) - w.cross(dw);
+  finish(in, vec(in.eps_z) + deps, out);
+}
+
+// (2.4)+(2.6): z = Θ_X = ν*_v/ν0*, ν* and Δω_X as in (2.2). ν*∘Δu_X enters Θ̈ as
+// ½(E + K(Θ_X) + Θ_X Θ_Xᵀ) Δu_X; Δu_X from (1.2); then (2.6), (2.8), (2.9).
+void law_2_4_2_6(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
+  const Quaterniond nu = nu_star(in);
+  const Vector3d w = vec(in.omega_x);
+  const Vector3d dw = w - conj_rotate(nu, vec(in.omega_z));
+  const Quaterniond nu_dot = times(0.5, nu * pure(dw));
+  const Gibbs th = gibbs(nu, nu_dot, times(0.5, nu_dot * pure(dw)));
+  const Matrix3d A =
+      0.5 * (Matrix3d::Identity() + skew(th.theta) + th.theta * th.theta.transpose());
+  const Vector3d u =
+      reference_form_control(A, th.theta_ddot_free, matrix_gains(g, -1), th.theta, th.theta_dot);
+  const Vector3d deps = u + w.cross(dw);
+  finish(in, conj_rotate(nu, vec(in.eps_z)) + deps, out);
+}
+
+// (2.17) as printed, quaternion gains p, q (scalar first), Λ = λ/s (s = |N*|⁻¹ (2.28), λ unit):
+// δE_X = −2Λ⁻¹∘q∘(Λ − λ°) − Λ⁻¹∘p∘Λ∘δΩ_X + ½(|δω|² − ω0²) − ω0 δω_X − ω_X × δω_X,
+// δΩ_X = ω0 + δω_X, δω_X = ω_X − ω_Z°. Its scalar part is ω̇0, its vector part δε_X; ṡ = −½ ω0 s
+// from (2.21); then (2.7), (2.9).
+void law_2_17(const LawInputs& in, const double* g, const double* st, LawOutputs* out) {
+  const Quaterniond p = quat(g), q = quat(g + 4);
+  const double s = st[0], w0 = st[1];
+  const Quaterniond Lambda = times(1 / s, quat(in.lambda));
+  const Quaterniond Lambda_inv = Lambda.inverse();
+  const Vector3d w = vec(in.omega_x);
+  const Vector3d dw = w - vec(in.omega_z);
+  const Quaterniond dOmega(w0, dw.x(), dw.y(), dw.z());
+  const Quaterniond position = times(-2, Lambda_inv * q * minus(Lambda, quat(in.lambda_p)));
+  const Quaterniond rate = Lambda_inv * p * Lambda * dOmega;
+  const Quaterniond norm(0.5 * (dw.squaredNorm() - w0 * w0), 0, 0, 0);
+  const Quaterniond dE = minus(plus(minus(position, rate), norm), pure(w0 * dw + w.cross(dw)));
+  out->state_rate[0] = -0.5 * w0 * s;
+  out->state_rate[1] = dE.w();
+  finish(in, vec(in.eps_z) + dE.vec(), out);
+}
+
 const std::vector<HandwrittenLaw> laws = {
     {"law_2_11", "(5.13), (5.5), (5.6)", &law_2_11},
     {"law_2_12", "(5.14), (5.11), (5.12)", &law_2_12},
     {"law_2_13", "(5.15), (5.5), (5.6)", &law_2_13},
     {"law_2_14", "(5.16), (5.11), (5.12)", &law_2_14},
+    {"law_2_17", "(2.17), (2.21), (2.7), (2.9)", &law_2_17},
+    {"law_2_1_2_5", "(1.1) for y = nu_v, (2.5), (2.7), (2.9)", &law_2_1_2_5},
     {"law_2_22_2_23", "(2.22), (2.23), (2.8), (2.9)", &law_2_22_2_23},
+    {"law_2_2_2_6", "(1.2) for z = nu*_v, (2.6), (2.8), (2.9)", &law_2_2_2_6},
+    {"law_2_3_2_5", "(1.1) for y = Theta_xi, (2.5), (2.7), (2.9)", &law_2_3_2_5},
+    {"law_2_4_2_6", "(1.2) for z = Theta_X, (2.6), (2.8), (2.9)", &law_2_4_2_6},
     {"law_5_1_5_6", "(5.2)-(5.6)", &law_5_1_5_6},
     {"law_5_7_5_12", "(5.8)-(5.12)", &law_5_7_5_12},
 };

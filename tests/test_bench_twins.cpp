@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -64,6 +65,12 @@ const generated::LawEntry& entry(const char* id) {
 
 }  // namespace
 
+BOOST_AUTO_TEST_CASE(every_generated_law_has_a_twin) {
+  for (const auto& law : generated::catalogue)
+    BOOST_TEST(bench::find_handwritten(law.id) != nullptr,
+               law.id << " " << law.equations << " has no twin");
+}
+
 BOOST_AUTO_TEST_CASE(every_twin_agrees_with_its_generated_kernel) {
   BOOST_REQUIRE(!bench::handwritten_laws().empty());
   std::mt19937 rng(2002);
@@ -95,4 +102,37 @@ BOOST_AUTO_TEST_CASE(a_twin_missing_a_term_is_caught) {
   for (double& w : x.in.omega_z) w = 0;
   twin->kernel(x.in, x.gains, x.states, &h);
   BOOST_TEST(max_difference(g, h, law.state_count) > 1e-3);
+}
+
+// The same for the matrix-gain twins (2.1)-(2.4) and the quaternion-gain twin (2.17): each twin
+// evaluated with the vector part of one gain zeroed (for the twin only) is caught, i.e. a twin that
+// dropped the K(p_v) ẏ or K(q_v) y term of (1.1)/(1.2), or the p_v, q_v parts of p, q in (2.17).
+BOOST_AUTO_TEST_CASE(a_twin_missing_a_vector_gain_term_is_caught) {
+  struct Case {
+    const char* id;
+    int p_v, q_v;   // offsets of p_v and q_v in the packed gains
+  };
+  const Case cases[] = {{"law_2_1_2_5", 3, 9}, {"law_2_2_2_6", 3, 9}, {"law_2_3_2_5", 3, 9},
+                        {"law_2_4_2_6", 3, 9}, {"law_2_17", 1, 5}};
+  std::mt19937 rng(11);
+  for (const Case& c : cases) {
+    const generated::LawEntry& law = entry(c.id);
+    const auto* twin = bench::find_handwritten(c.id);
+    BOOST_REQUIRE(twin);
+    for (const int offset : {c.p_v, c.q_v}) {
+      double least = 1e300;
+      for (int k = 0; k < 20; ++k) {
+        Sample x = random_sample(rng, law);
+        generated::LawOutputs g{}, h{};
+        law.kernel(x.in, x.gains, x.states, &g);
+        for (int i = 0; i < 3; ++i) x.gains[offset + i] = 0;
+        twin->kernel(x.in, x.gains, x.states, &h);
+        least = std::min(least, max_difference(g, h, law.state_count));
+      }
+      BOOST_TEST_MESSAGE(c.id << " without gains[" << offset << ".." << offset + 2
+                              << "]: least difference " << least);
+      BOOST_TEST(least > 1e-4, c.id << " with gains[" << offset << ".." << offset + 2
+                                    << "] dropped differs by only " << least);
+    }
+  }
 }
