@@ -135,7 +135,15 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   } else {
     control = ec.control(law_e.stabilizing);
   }
-  const VectorField field_e = ec.field(control, law_e.state_rates);
+  // The field (L2), (L3) moves n, d and the states, not the body's other quaternion (λ for δ, λ° for
+  // Δ): there d/dt(‖·‖²) = 0, so reducing the control and the state rates modulo that quaternion's
+  // unit norm changes x, ẋ, ẍ and the residual only by multiples of ‖·‖² − 1 — the same residual on
+  // the spheres, without carrying the δ laws' rotations λ∘…∘λ̄ (degree 8 in λ) through the
+  // differentiation.
+  std::vector<ex> state_rates_e;
+  for (int i = 0; i < 3; ++i) control[i] = ec.reduce_on_fixed_sphere(control[i]);
+  for (const ex& r : law_e.state_rates) state_rates_e.push_back(ec.reduce_on_fixed_sphere(r));
+  const VectorField field_e = ec.field(control, state_rates_e);
   const std::vector<ex> xe = form.homogeneous_variable(ec.n(), b.s);
   std::vector<ex> xe_dot, xe_ddot;
   for (const ex& xi : xe) xe_dot.push_back(time_derivative(xi, field_e));
@@ -172,13 +180,19 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   rep.witness_points = witness_points;
   for (int k = 0; k < witness_points; ++k) {
     GiNaC::exmap point = witness_point(b, sampler);
-    const ex q = Q.subs(point);
-    for (int j = 0; j < 3; ++j) point[W[j]] = P[j].subs(point) / q;
+    const GiNaC::numeric q = exact_value(Q, point);
+    for (int j = 0; j < 3; ++j) point[W[j]] = exact_value(P[j], point) / q;
     bool zero = true;
     for (int i = 0; i < dim; ++i) {
-      const ex v = R[i].subs(point);
-      if (!GiNaC::is_a<GiNaC::numeric>(v))
+      // R[i].subs(point), evaluated once per shared subexpression (unit_sphere.hpp).
+      GiNaC::numeric v;
+      try {
+        v = exact_value(R[i], point);
+      } catch (const GiNaC::pole_error&) {   // a vanishing denominator, as from subs
+        throw;
+      } catch (const std::logic_error&) {
         throw std::logic_error("witness left a symbol in the residual of " + law.id());
+      }
       zero = zero && v.is_zero();
     }
     if (!zero) ++rep.witness_nonzero;

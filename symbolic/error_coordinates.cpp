@@ -58,9 +58,20 @@ Vec3 ErrorCoordinates::rate_error_x() const {
 Vec3 ErrorCoordinates::omega_x() const { return subs(b_->omega_x, to_error_); }
 
 std::vector<std::pair<symbol, ex>> ErrorCoordinates::constraints() const {
-  auto rest = [](const Quat& x) { return 1 - dot(x.v, x.v); };
+  return {{as_symbol(n_.w), 1 - dot(n_.v, n_.v)}, fixed_sphere()};
+}
+
+std::pair<symbol, ex> ErrorCoordinates::fixed_sphere() const {
   const Quat& other = inertial_ ? b_->lambda : b_->lambda_p;
-  return {{as_symbol(n_.w), rest(n_)}, {as_symbol(other.w), rest(other)}};
+  return {as_symbol(other.w), 1 - dot(other.v, other.v)};
+}
+
+ex ErrorCoordinates::reduce_on_fixed_sphere(const ex& e) const {
+  const auto [x0, rest] = fixed_sphere();
+  const ex x = GiNaC::expand(e);
+  // reduce_modulo splits x by its powers x0^k, k ≥ 0: x0 in a denominator would be lost.
+  if (!x.is_polynomial(x0)) return e;
+  return reduce_modulo(x, x0, rest);
 }
 
 VectorField ErrorCoordinates::field(const Vec3& u, const std::vector<ex>& state_rates) const {
@@ -121,23 +132,79 @@ std::optional<GiNaC::numeric> value_at_a_point(const ex& e,
   return std::nullopt;
 }
 
+// Each negative integer power of a non-polynomial base (1 + Θ², Θ = ν_v/ν0) written over the
+// base's own fraction: (a/b)^-k = a^-k b^k, a, b polynomials (an identity of rational functions).
+ex denest_inverses(const ex& e) {
+  if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
+    const ex base = denest_inverses(e.op(0));
+    const ex k = e.op(1);
+    if (GiNaC::is_exactly_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_negative() &&
+        GiNaC::ex_to<GiNaC::numeric>(k).is_integer() && !base.info(GiNaC::info_flags::polynomial)) {
+      const ex nd = GiNaC::normal(base).numer_denom();
+      return GiNaC::pow(nd.op(0), k) * GiNaC::pow(nd.op(1), -k);
+    }
+    return GiNaC::pow(base, k);
+  }
+  if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) return e.map(denest_inverses);
+  return e;
+}
+
+// e over one denominator L without gcds: the expanded terms' denominators are products of powers of
+// polynomial bases (after denest_inverses); L is the product of each base to its highest power, and
+// the numerator Σ t·L is built term by term, so that each base cancels against its own power in L.
+// L must not vanish on the spheres (then e = numerator / L wherever e is defined there); otherwise, or
+// when a term keeps a non-polynomial factor, e itself comes back (not a polynomial: the caller falls
+// back to the normal form).
+ex numerator_over_factors(const ex& e, const std::vector<std::pair<symbol, ex>>& constraints) {
+  const ex x = GiNaC::expand(denest_inverses(e));
+  std::vector<std::pair<ex, GiNaC::numeric>> bases;
+  auto note = [&](const ex& f) {
+    if (!GiNaC::is_exactly_a<GiNaC::power>(f) || !GiNaC::is_exactly_a<GiNaC::numeric>(f.op(1))) return;
+    const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
+    if (!k.is_integer() || !k.is_negative()) return;
+    for (auto& [b, m] : bases)
+      if (b.is_equal(f.op(0))) {
+        if (-k > m) m = -k;
+        return;
+      }
+    bases.emplace_back(f.op(0), -k);
+  };
+  auto note_term = [&](const ex& t) {
+    if (GiNaC::is_exactly_a<GiNaC::mul>(t))
+      for (const auto& f : t) note(f);
+    else
+      note(t);
+  };
+  if (GiNaC::is_exactly_a<GiNaC::add>(x))
+    for (const auto& t : x) note_term(t);
+  else
+    note_term(x);
+  ex L = 1;
+  for (const auto& [b, m] : bases) {
+    if (!b.info(GiNaC::info_flags::polynomial)) return e;
+    L *= GiNaC::pow(b, m);
+  }
+  if (reduce_modulo(GiNaC::expand(L), constraints).is_zero()) return e;
+  GiNaC::exvector terms;
+  if (GiNaC::is_exactly_a<GiNaC::add>(x))
+    for (const auto& t : x) terms.push_back(GiNaC::expand(t * L));
+  else
+    terms.push_back(GiNaC::expand(x * L));
+  return GiNaC::add(terms);
+}
+
 }  // namespace
 
 bool vanishes_on(const ex& e, const std::vector<std::pair<symbol, ex>>& constraints) {
   // A non-zero exact value at a point of the spheres settles it at once (a wrong law's residual);
   // a zero is then confirmed by the reduction below.
   if (const auto v = value_at_a_point(e, constraints); v && !v->is_zero()) return false;
-  // A numerator by clearing the denominators of the expanded terms (powers of s, ν0 or n0 here):
-  // polynomial work only, without the multivariate gcds normal() would compute.
-  const ex x = GiNaC::expand(e);
-  ex L = 1;
-  auto add_term = [&](const ex& t) { L = GiNaC::lcm(L, t.denom()); };
-  if (GiNaC::is_a<GiNaC::add>(x))
-    for (const auto& t : x) add_term(t);
-  else
-    add_term(x);
-  ex numerator = GiNaC::expand(x * L);
-  // Nested denominators ((1 + Θ²)⁻¹) survive that: then the full normal form.
+  // A numerator by clearing the denominators of the expanded terms (powers of s, ν0 or n0, and of
+  // 1 + Θ² over its own fraction): polynomial work only, without the multivariate gcds normal()
+  // would compute.
+  ex numerator = numerator_over_factors(e, constraints);
+  // Otherwise (a denominator that vanishes on the spheres, a factor not a power of a polynomial):
+  // the full normal form.
   if (!numerator.info(GiNaC::info_flags::polynomial)) numerator = GiNaC::normal(e).numer();
   return reduce_modulo(numerator, constraints).is_zero();
 }

@@ -35,6 +35,12 @@ class ErrorCoordinates {
   Vec3 omega_x() const;
   // The unit constraints: ‖n‖ = 1 and ‖λ°‖ = 1 (Δ) or ‖λ‖ = 1 (δ).
   std::vector<std::pair<GiNaC::symbol, ex>> constraints() const;
+  // The unit constraint of the body's quaternion that the field does not move: ‖λ‖ = 1 (δ) or
+  // ‖λ°‖ = 1 (Δ), the second of constraints().
+  std::pair<GiNaC::symbol, ex> fixed_sphere() const;
+  // e reduced modulo fixed_sphere() (equal to e on that sphere); e itself unless e is a polynomial
+  // in that quaternion's scalar part (its other factors may be fractions).
+  ex reduce_on_fixed_sphere(const ex& e) const;
   // The field (L2), (L3) with control u and the states' rates.
   VectorField field(const Vec3& u, const std::vector<ex>& state_rates) const;
   // The stabilizing acceleration δε_X / Δε_X that gives control u by (L3), and back.

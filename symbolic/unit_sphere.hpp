@@ -17,6 +17,13 @@ GiNaC::ex reduce_modulo(const GiNaC::ex& p, const GiNaC::symbol& x0, const GiNaC
 GiNaC::ex reduce_modulo(const GiNaC::ex& p,
                         const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& constraints);
 
+// The exact value of e with every symbol replaced by its value in `point`: the number
+// e.subs(point) evaluates to, computed bottom-up in exact rational arithmetic with each shared
+// subexpression (the closed loop's derivatives share their factors) evaluated once, not once per
+// occurrence. Throws std::logic_error when e keeps a symbol that `point` does not give, and as subs
+// does where a denominator vanishes at the point.
+GiNaC::numeric exact_value(const GiNaC::ex& e, const GiNaC::exmap& point);
+
 // Random non-zero rationals with small numerators and denominators.
 class RationalSampler {
  public:
