@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(mutants_of_5_1_5_6_are_rejected) {
   expect_rejected(law, gyroscopic_dropped("delta_eps", "delta_omega", -1));
   // Δω (true relative rate) in place of the column difference δω.
   expect_rejected(law, {"delta_omega", "Delta omega in place of delta omega",
-                        [](const std::vector<ex>&, const Program& p, const ControlledBody& b) {
+                        [](const std::vector<ex>&, const Program&, const ControlledBody& b) {
                           const Quat nu = conj(b.lambda_p) * b.lambda;
                           return components(b.omega_x - rotate_by_conjugate(nu, b.omega_z));
                         }});
