@@ -41,7 +41,7 @@ BOOST_AUTO_TEST_CASE(odeint_closed_loop_follows_the_exact_transient) {
   const Eigen::Quaterniond error(Eigen::AngleAxisd(120 * M_PI / 180, Eigen::Vector3d(1, 2, -1).normalized()));
   const BodyState start{p0.lambda * error,
                         rotate_by_conjugate(error, p0.omega_z) + Eigen::Vector3d(0.05, -0.04, 0.03)};
-  const ExternalTorque M = [](double t, const Eigen::Quaterniond&, const Eigen::Vector3d& w) {
+  const ExternalTorque M = [](double t, const Eigen::Quaterniond&, const Eigen::Vector3d& w) -> Eigen::Vector3d {
     return Eigen::Vector3d(0.1 * std::sin(t), -0.05, 0.02) - 0.01 * w;
   };
   const auto samples = simulate_closed_loop({law, g, J}, program, M, start, 30.0, 0.1, {1e-12, 1e-12});
