@@ -31,7 +31,8 @@ SimulatedCase simulate_case(const ScenarioCase& c);
 // The continuous law on Simbody (verify/crosscheck.hpp), the case's rows every output_interval.
 CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c);
 
-// The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike).
+// The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike), by atan2
+// from ν* = λ̄°∘λ = cos(φ/2) + e sin(φ/2) (accurate near 0, where acos is not).
 double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program);
 
 }  // namespace etalon::app

@@ -3,7 +3,6 @@
 #include "app/exit_status.hpp"
 #include "app/case_run.hpp"
 #include "app/gnuplot.hpp"
-#include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/law.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -147,8 +146,7 @@ void write_trace(const Trace& trace, const ProgramMotion& program, const Law& la
   for (const TraceRow& row : trace) {
     const ProgramSample p = program.at(row.t);
     const Eigen::Quaterniond nu = p.lambda.conjugate() * row.lambda;   // ν* = λ̄°∘λ
-    // φ from ν* = cos(φ/2) + e sin(φ/2), by atan2 (accurate near 0, where acos is not).
-    const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * 180.0 / M_PI;
+    const double phi = error_deg(row.lambda, p.lambda);
     const Eigen::Vector3d rate_error = law.inertial_error()
                                            ? Eigen::Vector3d(row.omega_x - p.omega_z)               // δω_X
                                            : Eigen::Vector3d(row.omega_x - nu.conjugate() * p.omega_z);  // Δω_X
@@ -274,13 +272,14 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   std::string script;
   {
     Progress progress("report crosscheck", scenario.cases.size(), verbosity);
+    const std::shared_ptr<const ProgramMotion> program = program_motion(scenario);
     for (const CrosscheckCase& c : scenario.cases) {
       progress.begin(std::string(c.law.id()) + " " + c.regime);
       results.push_back(run_crosscheck_case(scenario, c));
       const CrosscheckResult& r = results.back();
       const std::string name = r.law + "_" + r.regime;
       const std::string data = (dir / "data" / (name + ".dat")).string();
-      write_trace(trace_of(r), ConingProgram(scenario.program_lambda0, scenario.theta1, scenario.theta2), c.law,
+      write_trace(trace_of(r), *program, c.law,
                   r.law + " " + r.regime, data);
       script += plot_script({{data, "Simbody"}}, (dir / "plots" / (name + ".svg")).string(),
                             r.law + " " + r.equations + ", " + r.regime + ", from " +

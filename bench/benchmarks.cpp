@@ -4,7 +4,6 @@
 #include "bench_naive/naive_kernels.hpp"
 #include "generated/catalogue.hpp"
 #include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/law.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "verify/crosscheck.hpp"
@@ -174,8 +173,7 @@ struct SimCase {
   CrosscheckScenario sc = default_scenario();
   Law law = Law::find("(5.7)-(5.12)");
   LawGains gains = regime_gains(Regime::underdamped);
-  std::shared_ptr<ConingProgram> program =
-      std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
+  std::shared_ptr<const ProgramMotion> program = program_motion(sc);
   BodyState start;
   std::unique_ptr<LawTransient> exact;
   SimCase() {

@@ -175,70 +175,84 @@ void law_2_14(const LawInputs& in, const double* g, const double*, LawOutputs* o
 // The matrix-gain laws (2.1)-(2.4) print their control through C(v), S(Θ) of Part 1; the twins solve
 // the reference form (1.1)/(1.2) for it instead, from the error kinematics (MATH.md sec. 3).
 //
-// (2.1)+(2.5): y = ν_v, ν = λ∘λ̄°, δω_ξ = λ∘δω_X∘λ̄. 2ν̇ = δω_ξ∘ν and d(δω_ξ)/dt = δu_ξ give
-// 2ν̈ = δu_ξ∘ν + δω_ξ∘ν̇, so ÿ = ½(ν0 E − K(ν_v)) δu_ξ + ½ vec(δω_ξ∘ν̇); δu_ξ from
-// (1.1); then (2.5) δε_X = λ̄∘δu_ξ∘λ − ω_X × δω_X, (2.7), (2.9).
+// The error quaternion of a matrix law, its rate and the part of its second derivative without the
+// control. δ variants: ν = λ∘λ̄°, δω_X = ω_X − ω_Z°, δω_ξ = λ∘δω_X∘λ̄; 2ν̇ = δω_ξ∘ν and
+// d(δω_ξ)/dt = δu_ξ give 2ν̈ = δu_ξ∘ν + δω_ξ∘ν̇. Δ variants: ν* = λ̄°∘λ, Δω_X = ω_X − ν̄*∘ω_Z°∘ν*;
+// 2ν̇* = ν*∘Δω_X and d(Δω_X)/dt = Δu_X give 2ν̈* = ν*∘Δu_X + ν̇*∘Δω_X.
+struct ErrorKinematics {
+  Quaterniond lambda;                             // λ (set by the δ variants, which turn δu_ξ back)
+  Quaterniond nu, nu_dot, nu_ddot_free;           // nu_ddot_free: ½ δω_ξ∘ν̇ or ½ ν̇*∘Δω_X
+  Vector3d w, dw;                                 // ω_X and the rate error δω_X or Δω_X
+};
+
+ErrorKinematics inertial_error(const LawInputs& in) {
+  ErrorKinematics k;
+  k.lambda = quat(in.lambda);
+  k.nu = k.lambda * quat(in.lambda_p).conjugate();
+  k.w = vec(in.omega_x);
+  k.dw = k.w - vec(in.omega_z);
+  const Vector3d dw_xi = k.lambda * k.dw;
+  k.nu_dot = times(0.5, pure(dw_xi) * k.nu);
+  k.nu_ddot_free = times(0.5, pure(dw_xi) * k.nu_dot);
+  return k;
+}
+
+ErrorKinematics body_error(const LawInputs& in) {
+  ErrorKinematics k;
+  k.nu = nu_star(in);
+  k.w = vec(in.omega_x);
+  k.dw = k.w - conj_rotate(k.nu, vec(in.omega_z));
+  k.nu_dot = times(0.5, k.nu * pure(k.dw));
+  k.nu_ddot_free = times(0.5, k.nu_dot * pure(k.dw));
+  return k;
+}
+
+// (2.1)+(2.5): y = ν_v, so ÿ = ½(ν0 E − K(ν_v)) δu_ξ + vec(nu_ddot_free); δu_ξ from (1.1); then
+// (2.5) δε_X = λ̄∘δu_ξ∘λ − ω_X × δω_X, (2.7), (2.9).
 void law_2_1_2_5(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
-  const Quaterniond lambda = quat(in.lambda);
-  const Quaterniond nu = lambda * quat(in.lambda_p).conjugate();
-  const Vector3d w = vec(in.omega_x);
-  const Vector3d dw = w - vec(in.omega_z);
-  const Vector3d dw_xi = lambda * dw;
-  const Quaterniond nu_dot = times(0.5, pure(dw_xi) * nu);
-  const Matrix3d A = 0.5 * (nu.w() * Matrix3d::Identity() - skew(nu.vec()));
-  const Vector3d b = (times(0.5, pure(dw_xi) * nu_dot)).vec();
-  const Vector3d u = reference_form_control(A, b, matrix_gains(g, +1), nu.vec(), nu_dot.vec());
-  const Vector3d deps = conj_rotate(lambda, u) - w.cross(dw);
+  const ErrorKinematics k = inertial_error(in);
+  const Matrix3d A = 0.5 * (k.nu.w() * Matrix3d::Identity() - skew(k.nu.vec()));
+  const Vector3d u =
+      reference_form_control(A, k.nu_ddot_free.vec(), matrix_gains(g, +1), k.nu.vec(), k.nu_dot.vec());
+  const Vector3d deps = conj_rotate(k.lambda, u) - k.w.cross(k.dw);
   finish(in, vec(in.eps_z) + deps, out);
 }
 
-// (2.2)+(2.6): z = ν*_v, Δω_X = ω_X − ν̄*∘ω_Z°∘ν*. 2ν̇* = ν*∘Δω_X and d(Δω_X)/dt = Δu_X give
-// 2ν̈* = ν*∘Δu_X + ν̇*∘Δω_X, so z̈ = ½(ν0* E + K(ν*_v)) Δu_X + ½ vec(ν̇*∘Δω_X); Δu_X from (1.2); then
+// (2.2)+(2.6): z = ν*_v, so z̈ = ½(ν0* E + K(ν*_v)) Δu_X + vec(nu_ddot_free); Δu_X from (1.2); then
 // (2.6) Δε_X = Δu_X + ω_X × Δω_X, (2.8), (2.9).
 void law_2_2_2_6(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
-  const Quaterniond nu = nu_star(in);
-  const Vector3d w = vec(in.omega_x);
-  const Vector3d dw = w - conj_rotate(nu, vec(in.omega_z));
-  const Quaterniond nu_dot = times(0.5, nu * pure(dw));
-  const Matrix3d A = 0.5 * (nu.w() * Matrix3d::Identity() + skew(nu.vec()));
-  const Vector3d b = (times(0.5, nu_dot * pure(dw))).vec();
-  const Vector3d u = reference_form_control(A, b, matrix_gains(g, -1), nu.vec(), nu_dot.vec());
-  const Vector3d deps = u + w.cross(dw);
-  finish(in, conj_rotate(nu, vec(in.eps_z)) + deps, out);
+  const ErrorKinematics k = body_error(in);
+  const Matrix3d A = 0.5 * (k.nu.w() * Matrix3d::Identity() + skew(k.nu.vec()));
+  const Vector3d u =
+      reference_form_control(A, k.nu_ddot_free.vec(), matrix_gains(g, -1), k.nu.vec(), k.nu_dot.vec());
+  const Vector3d deps = u + k.w.cross(k.dw);
+  finish(in, conj_rotate(k.nu, vec(in.eps_z)) + deps, out);
 }
 
 // (2.3)+(2.5): y = Θ_ξ = ν_v/ν0, ν and δω_ξ as in (2.1). The part of 2ν̈ with δu_ξ, δu_ξ∘ν, enters
 // Θ̈ as ½(E − K(Θ_ξ) + Θ_ξ Θ_ξᵀ) δu_ξ; δu_ξ from (1.1); then (2.5), (2.7), (2.9).
 void law_2_3_2_5(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
-  const Quaterniond lambda = quat(in.lambda);
-  const Quaterniond nu = lambda * quat(in.lambda_p).conjugate();
-  const Vector3d w = vec(in.omega_x);
-  const Vector3d dw = w - vec(in.omega_z);
-  const Vector3d dw_xi = lambda * dw;
-  const Quaterniond nu_dot = times(0.5, pure(dw_xi) * nu);
-  const Gibbs th = gibbs(nu, nu_dot, times(0.5, pure(dw_xi) * nu_dot));
+  const ErrorKinematics k = inertial_error(in);
+  const Gibbs th = gibbs(k.nu, k.nu_dot, k.nu_ddot_free);
   const Matrix3d A =
       0.5 * (Matrix3d::Identity() - skew(th.theta) + th.theta * th.theta.transpose());
   const Vector3d u =
       reference_form_control(A, th.theta_ddot_free, matrix_gains(g, +1), th.theta, th.theta_dot);
-  const Vector3d deps = conj_rotate(lambda, u) - w.cross(dw);
+  const Vector3d deps = conj_rotate(k.lambda, u) - k.w.cross(k.dw);
   finish(in, vec(in.eps_z) + deps, out);
 }
 
 // (2.4)+(2.6): z = Θ_X = ν*_v/ν0*, ν* and Δω_X as in (2.2). ν*∘Δu_X enters Θ̈ as
 // ½(E + K(Θ_X) + Θ_X Θ_Xᵀ) Δu_X; Δu_X from (1.2); then (2.6), (2.8), (2.9).
 void law_2_4_2_6(const LawInputs& in, const double* g, const double*, LawOutputs* out) {
-  const Quaterniond nu = nu_star(in);
-  const Vector3d w = vec(in.omega_x);
-  const Vector3d dw = w - conj_rotate(nu, vec(in.omega_z));
-  const Quaterniond nu_dot = times(0.5, nu * pure(dw));
-  const Gibbs th = gibbs(nu, nu_dot, times(0.5, nu_dot * pure(dw)));
+  const ErrorKinematics k = body_error(in);
+  const Gibbs th = gibbs(k.nu, k.nu_dot, k.nu_ddot_free);
   const Matrix3d A =
       0.5 * (Matrix3d::Identity() + skew(th.theta) + th.theta * th.theta.transpose());
   const Vector3d u =
       reference_form_control(A, th.theta_ddot_free, matrix_gains(g, -1), th.theta, th.theta_dot);
-  const Vector3d deps = u + w.cross(dw);
-  finish(in, conj_rotate(nu, vec(in.eps_z)) + deps, out);
+  const Vector3d deps = u + k.w.cross(k.dw);
+  finish(in, conj_rotate(k.nu, vec(in.eps_z)) + deps, out);
 }
 
 // (2.17) as printed, quaternion gains p, q (scalar first), Λ = λ/s (s = |N*|⁻¹ (2.28), λ unit):

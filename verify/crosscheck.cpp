@@ -70,6 +70,11 @@ const char* quaternion_case_label(int index) {
   throw std::invalid_argument("quaternion case index must be 0 or 1, got " + std::to_string(index));
 }
 
+std::shared_ptr<const ProgramMotion> program_motion(const CrosscheckScenario& scenario) {
+  if (scenario.program) return scenario.program;
+  return std::make_shared<ConingProgram>(scenario.program_lambda0, scenario.theta1, scenario.theta2);
+}
+
 CrosscheckScenario default_scenario() {
   CrosscheckScenario sc;
   sc.inertia << 12.0, -1.5, 0.8,
@@ -162,9 +167,7 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
                                 ": initial_error_deg must be finite and in [0, 360], got " +
                                 format_number(c.initial_error_deg));
 
-  const std::shared_ptr<const ProgramMotion> program =
-      sc.program ? sc.program
-                 : std::make_shared<ConingProgram>(sc.program_lambda0, sc.theta1, sc.theta2);
+  const std::shared_ptr<const ProgramMotion> program = program_motion(sc);
   const ProgramSample program0 = program->at(0.0);
   const double phi = c.initial_error_deg * kPi / 180.0;
   const Eigen::Quaterniond nu_star0 =

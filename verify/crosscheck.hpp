@@ -95,6 +95,10 @@ struct CrosscheckScenario {
   std::vector<CrosscheckCase> cases;
 };
 
+// The scenario's program motion: `program` when set, else ConingProgram(program_lambda0, theta1,
+// theta2).
+std::shared_ptr<const ProgramMotion> program_motion(const CrosscheckScenario& scenario);
+
 // Every law of the catalogue with three cases each: scalar gains, the three regimes (regime_gains);
 // matrix gains, matrix_case_gains(0, 1, 2) labelled "matrix-a", "matrix-b", "matrix-c"; quaternion
 // gains, quaternion_case_gains(0, 1) labelled by quaternion_case_label. Each case from the law's

@@ -38,8 +38,14 @@ Eigen::Vector3d gibbs_acceleration_at_constant_rate(const Eigen::Vector3d& th, c
   return 0.5 * (th_dot.cross(omega) + th_dot * th.dot(omega) + th * th_dot.dot(omega));
 }
 
-Eigen::Vector4d product(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
-  return quaternion_product(a, b);
+// u° of (4.4) and U° of (4.5) on the path: the program's own reference form solved for its control.
+Eigen::Vector3d gibbs_control(const HermiteValue<Eigen::Vector3d>& h, double p, double q) {
+  return h.x_ddot + p * h.x_dot + q * h.x;
+}
+
+Eigen::Vector4d quaternion_control(const HermiteValue<Eigen::Vector4d>& h, const Eigen::Vector4d& p,
+                                   const Eigen::Vector4d& q) {
+  return h.x_ddot + quaternion_product(h.x_dot, p) + quaternion_product(h.x - Eigen::Vector4d(1, 0, 0, 0), q);
 }
 
 }  // namespace
@@ -80,12 +86,11 @@ ProgramSample GibbsReferenceProgram::at(double t) const {
   require_finite(t, "t");
   if (t < t0_) return turning(from_, t - t0_);
   if (t > t0_ + T_) return turning(to_, t - t0_ - T_);
-  const HermiteValue<Eigen::Vector3d> h =
-      path(t);
+  const HermiteValue<Eigen::Vector3d> h = path(t);
   const Eigen::Vector3d& th = h.x;
   const double n2 = 1 + th.squaredNorm();
   const Eigen::Vector3d omega = gibbs_kinematics(th).lu().solve(2 * h.x_dot);
-  const Eigen::Vector3d u = h.x_ddot + p_ * h.x_dot + q_ * th;  // (4.4)
+  const Eigen::Vector3d u = gibbs_control(h, p_, q_);  // (4.4)
   const Eigen::Vector3d eps = -2 * q_ / n2 * th - (p_ + th.dot(omega)) * omega +
                               2 / n2 * (u - th.cross(u));  // the printed ε_Z° after (4.4)
   const double c = 1 / std::sqrt(n2);
@@ -95,9 +100,7 @@ ProgramSample GibbsReferenceProgram::at(double t) const {
 Eigen::Vector3d GibbsReferenceProgram::control(double t) const {
   require_finite(t, "t");
   if (t < t0_ || t > t0_ + T_) return Eigen::Vector3d::Zero();
-  const HermiteValue<Eigen::Vector3d> h =
-      path(t);
-  return h.x_ddot + p_ * h.x_dot + q_ * h.x;
+  return gibbs_control(path(t), p_, q_);
 }
 
 QuaternionReferenceProgram::QuaternionReferenceProgram(const ProgramState& from,
@@ -144,24 +147,22 @@ ProgramSample QuaternionReferenceProgram::at(double t) const {
   require_finite(t, "t");
   if (t < t0_) return turning(from_, t - t0_);
   if (t > t0_ + T_) return turning(to_, t - t0_ - T_);
-  const HermiteValue<Eigen::Vector4d> h =
-      path(t);
+  const HermiteValue<Eigen::Vector4d> h = path(t);
   const Eigen::Vector4d& N = h.x;
   const Eigen::Vector4d N_inv = quaternion_inverse(N);
-  const Eigen::Vector4d Omega = 2 * product(N_inv, h.x_dot);  // 2Ṅ = N∘Ω_Z°
+  const Eigen::Vector4d Omega = 2 * quaternion_product(N_inv, h.x_dot);  // 2Ṅ = N∘Ω_Z°
   const Eigen::Vector4d one(1, 0, 0, 0);
-  const Eigen::Vector4d U = h.x_ddot + product(h.x_dot, p_) + product(N - one, q_);  // (4.5)
-  const Eigen::Vector4d E = -2 * product(one - N_inv, q_) - product(Omega, p_) -
-                            0.5 * product(Omega, Omega) + 2 * product(N_inv, U);  // printed E_Z°
+  const Eigen::Vector4d U = quaternion_control(h, p_, q_);  // (4.5)
+  const Eigen::Vector4d E = -2 * quaternion_product(one - N_inv, q_) - quaternion_product(Omega, p_) -
+                            0.5 * quaternion_product(Omega, Omega) +
+                            2 * quaternion_product(N_inv, U);  // printed E_Z°
   return {from_vector4(N / N.norm()), Omega.tail<3>(), E.tail<3>()};
 }
 
 Eigen::Vector4d QuaternionReferenceProgram::control(double t) const {
   require_finite(t, "t");
   if (t < t0_ || t > t0_ + T_) return Eigen::Vector4d::Zero();
-  const HermiteValue<Eigen::Vector4d> h =
-      path(t);
-  return h.x_ddot + product(h.x_dot, p_) + product(h.x - Eigen::Vector4d(1, 0, 0, 0), q_);
+  return quaternion_control(path(t), p_, q_);
 }
 
 }  // namespace etalon
