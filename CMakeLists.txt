@@ -8,6 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# CI builds with -Werror: a clean build prints no warning, and a new one fails the build.
+option(ETALON_WERROR "treat compiler warnings as errors" OFF)
+if(ETALON_WERROR)
+  add_compile_options(-Werror)
+endif()
+# AddressSanitizer + UndefinedBehaviorSanitizer for the runtime, verify and CLI tests (CI's second
+# build, scripts/quickstart test; the target `sanitized_suite` and the CTest label `sanitize`).
+option(ETALON_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(ETALON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)

@@ -270,6 +270,7 @@ etalon_cli(progress_verbose 0 ARGS --verbose verify --law "(5.7)-(5.12)" --witne
 etalon_cli(progress_quiet_verbose nonzero ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
 add_test(NAME progress_terminal
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.sh $<TARGET_FILE:etalon>)
+set_tests_properties(progress_terminal PROPERTIES SKIP_RETURN_CODE 77)
 # `etalon bench` (Google Benchmark) reports every kernel and the simulators in the JSON schema;
 # figures are reported, never asserted (a short run: the schema and the columns, not the speed).
 if(benchmark_FOUND)
@@ -294,3 +295,18 @@ etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_
   OUTPUT "--scenario '/nonexistent.json': no such file or directory")
 etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")
+
+# The sanitized suite (ETALON_SANITIZE=ON, scripts/quickstart test): the runtime, verify and CLI
+# tests under AddressSanitizer + UndefinedBehaviorSanitizer, by the CTest label `sanitize`; the
+# target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
+get_property(etalon_all_tests DIRECTORY PROPERTY TESTS)
+set(etalon_sanitized_targets etalon)
+foreach(t IN LISTS etalon_all_tests)
+  if(t MATCHES "^(test_runtime_|test_verify_|test_probe_law_runtime$|cli_)")
+    set_property(TEST ${t} APPEND PROPERTY LABELS sanitize)
+    if(TARGET ${t})
+      list(APPEND etalon_sanitized_targets ${t})
+    endif()
+  endif()
+endforeach()
+add_custom_target(sanitized_suite DEPENDS ${etalon_sanitized_targets})

@@ -5,8 +5,8 @@
 set -u
 etalon=$1
 if ! command -v script >/dev/null; then
-  echo "progress_terminal: SKIPPED: no 'script' (util-linux) to make a pseudo-terminal"
-  exit 0
+  echo "progress_terminal: SKIPPED: no 'script' (bsdutils) to make a pseudo-terminal"
+  exit 77   # CTest's SKIP_RETURN_CODE: shown as skipped, never as a pass
 fi
 args="verify --law '(5.7)-(5.12)' --witness-points 2"
 on_tty=$(script -qec "'$etalon' $args" /dev/null) || { echo "etalon failed on a terminal"; exit 1; }
