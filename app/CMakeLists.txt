@@ -12,7 +12,9 @@ target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
-target_sources(etalon PRIVATE case_scenario.cpp case_run.cpp case_commands.cpp)
+target_sources(etalon PRIVATE case_scenario.cpp case_run.cpp case_commands.cpp scenario_envelope.cpp input_files.cpp)
+# What every verb shares: values echoed on the terminal, output files written as a set.
+target_sources(etalon PRIVATE terminal_text.cpp output_files.cpp)
 # Progress and logs of long runs on stderr (a terminal only, --quiet, --verbose).
 find_package(Threads REQUIRED)
 target_sources(etalon PRIVATE progress.cpp)

@@ -2,7 +2,10 @@
 
 #include "app/case_run.hpp"
 #include "app/case_scenario.hpp"
+#include "app/cli_checks.hpp"
 #include "app/exit_status.hpp"
+#include "app/output_files.hpp"
+#include "app/terminal_text.hpp"
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "verify/crosscheck.hpp"
@@ -12,10 +15,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -25,104 +27,155 @@ namespace {
 
 using nlohmann::json;
 
-// Writes `path` through `path.partial`, renamed into place only when complete.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-  const std::string partial = path + ".partial";
+json controller_json(const ScenarioCase& c) {
+  return c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}} : json("continuous");
+}
+
+// The inputs of a case's run, which no output may overwrite.
+void declare_inputs(OutputFiles& out, const ScenarioCase& c) {
+  out.input("scenario file", c.path);
+  if (!c.spec.stream_csv.empty()) out.input("tracking stream (program.csv)", c.spec.stream_csv);
+}
+
+// The key a refusal of the runtime during the run comes from.
+std::string refusal_key(const ScenarioCase& c, const std::string& what) {
+  if (c.rate_hz > 0 && what.rfind("dt = ", 0) == 0) return "controller.rate_hz";
+  if (what.find("external torque") != std::string::npos) return "disturbance";
+  if (what.find("program") != std::string::npos) return "program";
+  return c.spec.initial ? "initial" : "angle_deg";
+}
+
+// Runs `run`, turning the runtime's refusal into one naming the file and the key.
+template <class F>
+auto refused_with_key(const ScenarioCase& c, F&& run) -> decltype(run()) {
   try {
-    write(partial);
-    std::filesystem::rename(partial, path);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    throw;
+    return run();
+  } catch (const std::invalid_argument& e) {
+    FileError(c.path).bad_key(refusal_key(c, e.what()), std::string("refused during the run: ") + e.what());
   }
 }
 
-void write_json_file(const std::string& path, const json& j) {
-  write_atomically(path, [&](const std::string& p) {
-    std::ofstream out(p);
-    if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + p + "'");
-  });
+// A loop that did not stay finite, or diverged: the outcome of the run (exit 1), not a result.
+struct Divergence {
+  std::string state, message;
+  std::optional<double> value;
+};
+
+std::optional<std::string> first_non_finite(const SimulatedCase& r) {
+  const std::pair<const char*, double> figures[] = {{"final_error_deg", r.final_error_deg},
+                                                     {"max_torque", r.max_torque},
+                                                     {"max_mu_error", r.max_mu_error},
+                                                     {"end_time", r.end_time}};
+  for (const auto& [name, x] : figures)
+    if (!std::isfinite(x)) return std::string(name);
+  for (const LoopSample& s : r.samples)
+    if (!s.lambda.coeffs().allFinite() || !s.omega_x.allFinite() || !std::isfinite(s.s) ||
+        !std::isfinite(s.omega0) || !s.torque.allFinite() || !s.mu.allFinite())
+      return "the sample at t = " + format_number(s.t);
+  for (const Eigen::Vector4d& m : r.exact_mu)
+    if (!m.allFinite()) return std::string("exact transient");
+  return std::nullopt;
 }
 
-// An output path's directory must exist (checked before the run: the caller's mistake, exit 2).
-void require_output_directory(const char* option, const std::string& path) {
-  if (path.empty()) return;
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw std::invalid_argument(std::string(option) + " '" + path + "': directory '" + dir.string() +
-                                "' does not exist");
+std::optional<std::string> first_non_finite(const CrosscheckResult& r) {
+  const std::pair<const char*, double> figures[] = {{"max_mu_error", r.max_mu_error},
+                                                     {"final_mu", r.final_mu},
+                                                     {"initial_error_deg", r.initial_error_deg}};
+  for (const auto& [name, x] : figures)
+    if (!std::isfinite(x)) return std::string(name);
+  for (const CrosscheckRow& row : r.rows)
+    if (!row.q.allFinite() || !row.w.allFinite() || !std::isfinite(row.s) || !std::isfinite(row.om0) ||
+        !row.mu.allFinite() || !row.ref.allFinite() || !row.u.allFinite())
+      return "the row at t = " + format_number(row.t);
+  return std::nullopt;
 }
 
-json controller_json(const ScenarioCase& c) {
-  return c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}} : json("continuous");
+json divergence_json(const ScenarioCase& c, const Divergence& d) {
+  json j = {{"scenario", c.path}, {"law", c.setup.law.id()}, {"equations", c.setup.law.equations()},
+            {"controller", controller_json(c)}, {"status", "diverged"}, {"diverged_state", d.state},
+            {"message", d.message}};
+  if (d.value && std::isfinite(*d.value)) j["diverged_value"] = *d.value;
+  return j;
+}
+
+void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
+  std::FILE* f = std::fopen(p.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + p);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const LoopSample& x = run.samples[k];
+    const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
+    std::fprintf(f, "%.17g", x.t);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
+    std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+    std::fputc('\n', f);
+  }
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
 }
 
 struct SimulateOptions {
   std::string scenario, csv, json_path;
   double duration = 0;
+  CLI::Option *o_csv = nullptr, *o_json = nullptr;
 };
 
 int run_simulate(const SimulateOptions& o) {
   const ScenarioCase c = load_case(o.scenario, o.duration);
-  require_output_directory("--csv", o.csv);
-  require_output_directory("--json", o.json_path);
-  std::printf("scenario: %s\n          %s\n", o.scenario.c_str(), describe(c).c_str());
+  OutputFiles out;
+  declare_inputs(out, c);
+  const std::string csv = o.o_csv->count() ? out.add("--csv", o.csv) : "";
+  const std::string json_file = o.o_json->count() ? out.add("--json", o.json_path) : "";
+  std::printf("scenario: %s\n          %s\n", terminal_text(o.scenario, kEchoPathChars).c_str(), describe(c).c_str());
   const Law& law = c.setup.law;
   SimulatedCase run;
+  std::optional<Divergence> diverged;
   try {
-    run = simulate_case(c);
+    run = refused_with_key(c, [&] { return simulate_case(c); });
+    if (const auto bad = first_non_finite(run))
+      diverged = Divergence{*bad, "the loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt};
   } catch (const ControllerDivergence& d) {
     // A run outcome, not etalon's failure: the sampled controller met a state outside its range
-    // (runtime/flight/controller_divergence.hpp). The summary says so; no CSV is written.
-    std::fprintf(stderr, "simulate: %s\n", d.what());
-    std::printf("simulate: %s: diverged (%s = %.6g)\n", law.id(), d.state().c_str(), d.value());
-    if (!o.json_path.empty())
-      write_json_file(o.json_path, {{"scenario", o.scenario}, {"law", law.id()},
-                                    {"equations", law.equations()}, {"controller", controller_json(c)},
-                                    {"status", "diverged"}, {"diverged_state", d.state()},
-                                    {"diverged_value", d.value()}, {"message", d.what()}});
+    // (runtime/flight/controller_divergence.hpp).
+    diverged = Divergence{d.state(), d.what(), d.value()};
+  } catch (const std::runtime_error& d) {   // the loop's own divergence (a non-finite state)
+    diverged = Divergence{"loop", d.what(), std::nullopt};
+  }
+  if (diverged) {   // the summary says so; no CSV is written
+    std::fprintf(stderr, "simulate: %s\n", terminal_text(diverged->message, 400).c_str());
+    std::printf("simulate: %s: diverged (%s", law.id(), diverged->state.c_str());
+    if (diverged->value && std::isfinite(*diverged->value)) std::printf(" = %.6g", *diverged->value);
+    std::printf(")\n");
+    if (!csv.empty()) out.discard(o.csv);
+    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
+    out.commit();
     return kCheckFailed;
   }
   const bool ok = run.passed(c.mu_tolerance);
   const char* status = ok ? "ok" : "tolerance_exceeded";
-
-  write_atomically(o.csv, [&](const std::string& p) {
-    std::FILE* f = std::fopen(p.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + p);
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
-    for (std::size_t k = 0; k < run.samples.size(); ++k) {
-      const LoopSample& x = run.samples[k];
-      const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
-      std::fprintf(f, "%.17g", x.t);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-      std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
-      std::fputc('\n', f);
-    }
-    const bool failed = std::ferror(f) != 0;
-    if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
-  });
+  if (!csv.empty()) write_simulated_csv(run, csv);
   std::printf("simulate: %s, %.0f s, final error %.3e deg, max |U_X| %.4g N m, max |mu - mu_exact| %.3e "
               "(tolerance %.1e): %s\n",
               law.id(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance, status);
-  if (!o.json_path.empty())
-    write_json_file(o.json_path, {{"scenario", o.scenario},
-                                  {"law", law.id()},
-                                  {"equations", law.equations()},
-                                  {"controller", controller_json(c)},
-                                  {"duration_s", run.end_time},
-                                  {"samples", run.run_samples},
-                                  {"final_error_deg", run.final_error_deg},
-                                  {"max_torque", run.max_torque},
-                                  {"max_mu_error", run.max_mu_error},
-                                  {"max_mu_error_time", run.max_mu_error_time},
-                                  {"mu_tolerance", c.mu_tolerance},
-                                  {"status", status}});
+  if (!json_file.empty())
+    write_json_file(json_file, {{"scenario", o.scenario},
+                                {"law", law.id()},
+                                {"equations", law.equations()},
+                                {"controller", controller_json(c)},
+                                {"duration_s", run.end_time},
+                                {"samples", run.run_samples},
+                                {"final_error_deg", run.final_error_deg},
+                                {"max_torque", run.max_torque},
+                                {"max_mu_error", run.max_mu_error},
+                                {"max_mu_error_time", run.max_mu_error_time},
+                                {"mu_tolerance", c.mu_tolerance},
+                                {"status", status}});
+  out.commit();
   return ok ? kOk : kCheckFailed;
 }
 
@@ -132,9 +185,9 @@ CLI::App* add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* s = app.add_subcommand("simulate", "run a scenario file's case in the runtime closed loop");
   s->add_option("scenario", o->scenario, "scenario file (docs/scenario.md)")->required();
-  s->add_option("--csv", o->csv, "write the samples as CSV (columns as crosscheck --csv)")->required();
-  s->add_option("--json", o->json_path, "write the summary as JSON");
-  s->add_option("--duration", o->duration, "simulated seconds instead of the file's")->check(CLI::PositiveNumber);
+  o->o_csv = s->add_option("--csv", o->csv, "write the samples as CSV (columns as crosscheck --csv)");
+  o->o_json = s->add_option("--json", o->json_path, "write the summary as JSON");
+  s->add_option("--duration", o->duration, "simulated seconds instead of the file's")->check(duration_check());
   s->callback([o] {
     int status = kOk;
     try {
@@ -143,7 +196,7 @@ CLI::App* add_simulate_command(CLI::App& app) {
       std::fprintf(stderr, "etalon: %s\n", e.what());
       status = kBadInput;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "etalon: internal error: %s\n", e.what());
+      std::fprintf(stderr, "etalon: internal error: %s\n", terminal_text(e.what(), 400).c_str());
       status = kInternalError;
     }
     if (status != kOk) throw CLI::RuntimeError(status);
@@ -151,27 +204,45 @@ CLI::App* add_simulate_command(CLI::App& app) {
   return s;
 }
 
-int crosscheck_case(const std::string& scenario, const std::string& json_path,
-                    const std::string& csv_dir, double duration) {
+int crosscheck_case(const std::string& scenario, const std::string& json_path, bool has_json,
+                    const std::string& csv_dir, bool has_csv, double duration) {
   const ScenarioCase c = load_case(scenario, duration);
-  require_output_directory("--json", json_path);
+  OutputFiles out;
+  declare_inputs(out, c);
+  const std::string json_file = has_json ? out.add("--json", json_path) : "";
+  std::string csv;
+  if (has_csv) {
+    out.directory("--csv", csv_dir);
+    csv = out.add("--csv", csv_dir + "/" + c.setup.law.id() + "_" + c.regime + ".csv");
+  }
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
                 c.rate_hz);
-  std::printf("scenario: %s\n          %s\n", scenario.c_str(), describe(c).c_str());
-  const CrosscheckResult r = crosscheck_on_simbody(c);
+  std::printf("scenario: %s\n          %s\n", terminal_text(scenario, kEchoPathChars).c_str(), describe(c).c_str());
+  std::optional<Divergence> diverged;
+  CrosscheckResult r;
+  try {
+    r = refused_with_key(c, [&] { return crosscheck_on_simbody(c); });
+    if (const auto bad = first_non_finite(r))
+      diverged = Divergence{*bad, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt};
+  } catch (const std::runtime_error& d) {
+    diverged = Divergence{"loop", d.what(), std::nullopt};
+  }
+  if (diverged) {
+    std::printf("crosscheck: %s: diverged (%s)\n", c.setup.law.id(), diverged->state.c_str());
+    if (!csv.empty()) out.discard(csv_dir + "/" + c.setup.law.id() + "_" + c.regime + ".csv");
+    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
+    out.commit();
+    return kCheckFailed;
+  }
   std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
               "max_mu_error", "steps", "wall_s");
   std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
               r.regime.c_str(), r.initial_error_deg, r.max_mu_error, r.steps, r.wall_s,
               r.passed() ? "" : "EXCEEDS TOLERANCE");
-  if (!csv_dir.empty()) {
-    std::filesystem::create_directories(csv_dir);
-    const std::string path = csv_dir + "/" + csv_file_name(r);
-    write_atomically(path, [&](const std::string& p) { write_csv(r, p); });
-  }
-  if (!json_path.empty())
-    write_json_file(json_path, {{"scenario", scenario},
+  if (!csv.empty()) write_csv(r, csv);
+  if (!json_file.empty())
+    write_json_file(json_file, {{"scenario", scenario},
                                 {"cases", json::array({{{"law", r.law}, {"equations", r.equations},
                                                         {"reference_form", r.reference_form}, {"regime", r.regime},
                                                         {"initial_error_deg", r.initial_error_deg},
@@ -183,6 +254,7 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path,
                                                         {"gain_structure", r.gain_structure}, {"gains", r.gain_values},
                                                         {"integrator", r.integrator},
                                                         {"status", r.passed() ? "ok" : "tolerance_exceeded"}}})}});
+  out.commit();
   std::printf("crosscheck: %s (tolerance %.1e on max |mu_sim - mu_exact| over %.0f s)\n",
               r.passed() ? "every case within tolerance" : "FAILED", r.tolerance, r.simulated_s);
   return r.passed() ? kOk : kCheckFailed;

@@ -1,13 +1,15 @@
 #pragma once
 // A user's own case from a scenario file (docs/scenario.md):
-//   etalon simulate SCENARIO --csv FILE [--json FILE] [--duration S]
+//   etalon simulate SCENARIO [--csv FILE] [--json FILE] [--duration S]
 //       the runtime closed loop (continuous law, Boost.Odeint, or the OnboardController at
 //       "controller": {"rate_hz": N}); CSV columns as `crosscheck --csv`, the exact transient in ref*;
 //   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]
 //       the case closed on Simbody against the exact transient.
-// The file is read and the case built before anything runs; a malformed file exits 2 naming the
-// field. Outputs are written only after the run, through a temporary file renamed into place, so a
-// refused or failed run leaves no output file. Exit status: 0 within "mu_tolerance", 1 not,
+// The file is read, the case built and its envelope and work budget checked (scenario_envelope.hpp)
+// before anything runs; a malformed file exits 2 naming the field. The output paths are checked
+// before the run and the outputs written as a set after it (output_files.hpp), so a refused or
+// failed run leaves no output file. Exit status: 0 within "mu_tolerance", 1 not or diverged (a
+// loop that met a state outside its range or did not stay finite: "status": "diverged", no CSV),
 // 2 bad input, 70 internal error.
 #include <CLI/CLI.hpp>
 
@@ -19,7 +21,8 @@ namespace etalon::app {
 CLI::App* add_simulate_command(CLI::App& app);
 
 // `crosscheck SCENARIO`: returns the exit status; std::invalid_argument for bad input.
-int crosscheck_case(const std::string& scenario, const std::string& json_path,
-                    const std::string& csv_dir, double duration);
+// has_json, has_csv: the options were given (an empty path given is refused).
+int crosscheck_case(const std::string& scenario, const std::string& json_path, bool has_json,
+                    const std::string& csv_dir, bool has_csv, double duration);
 
 }  // namespace etalon::app

@@ -1,6 +1,10 @@
 #include "app/case_scenario.hpp"
 
+#include "app/input_files.hpp"
+#include "app/scenario_envelope.hpp"
+#include "app/terminal_text.hpp"
 #include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/euler_rotation_program.hpp"
 #include "runtime/flight/kepler_orbit.hpp"
 #include "runtime/flight/orbital_frame_program.hpp"
@@ -10,6 +14,7 @@
 #include "runtime/flight/require.hpp"
 #include "runtime/flight/tracking_program.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -22,24 +27,37 @@ using nlohmann::json;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMuEarth = 3.986004418e14;  // m³/s², the default "mu" of an orbit
 
-// Runs `build`, turning the runtime's refusal (which names the quantity) into one naming the key.
 template <class F>
 auto checked(const FileError& err, const std::string& key, F&& build) -> decltype(build()) {
-  try {
-    return build();
-  } catch (const std::invalid_argument& e) {
-    err.fail("key \"" + key + "\": " + e.what());
-  }
+  return err.checked(key, std::forward<F>(build));
 }
 
 const json& at(const json& obj, const char* name) { return obj.at(name); }
 
 ProgramState program_state(const FileError& err, const std::string& key, const json& v) {
   err.object(key, v, {"attitude", "rate"}, {"attitude", "rate"});
-  return {err.attitude(key + ".attitude", at(v, "attitude")), err.vector(key + ".rate", at(v, "rate"))};
+  return {err.attitude(key + ".attitude", at(v, "attitude")),
+          err.bounded_vector(key + ".rate", at(v, "rate"), envelope::max_rate, "rad/s")};
 }
 
 std::string fmt(double x) { return format_number(x); }
+
+double program_time(const FileError& err, const std::string& key, const json& v) {
+  return err.number_in(key, v, envelope::min_program_time_s, envelope::max_duration_s, "s");
+}
+
+double gain(const FileError& err, const std::string& key, const json& v) {
+  return err.number_in(key, v, 0, envelope::max_gain, "", true);
+}
+
+Eigen::Vector3d gain3(const FileError& err, const std::string& key, const json& v) {
+  return err.bounded_vector(key, v, envelope::max_gain, "");
+}
+
+Eigen::Vector4d gain4(const FileError& err, const std::string& key, const json& v) {
+  const auto a = err.bounded<4>(key, v, envelope::max_gain, "a quaternion [x0, x1, x2, x3]", "");
+  return {a[0], a[1], a[2], a[3]};
+}
 
 void read_program(const FileError& err, const json& v, ScenarioSpec& spec) {
   const std::string k = "program";
@@ -57,28 +75,39 @@ void read_program(const FileError& err, const json& v, ScenarioSpec& spec) {
     const Eigen::Quaterniond l = err.attitude(key("attitude"), at(v, "attitude"));
     const auto a = err.numbers<3>(key("theta1"), at(v, "theta1"));
     const auto b = err.numbers<3>(key("theta2"), at(v, "theta2"));
+    check_coning_angle(err, key("theta1"), at(v, "theta1"), a[0], a[1], a[2]);
+    check_coning_angle(err, key("theta2"), at(v, "theta2"), b[0], b[1], b[2]);
+    spec.program_frequency = std::max(std::abs(a[2]), std::abs(b[2]));
     spec.program_motion = std::make_shared<ConingProgram>(l, ConingAngle{a[0], a[1], a[2]}, ConingAngle{b[0], b[1], b[2]});
     spec.program_description = "coning";
   } else if (type == "tracking") {
     err.object(k, v, {"type", "csv", "tolerance_rad"}, {"csv"});
     std::filesystem::path csv = err.text(key("csv"), at(v, "csv"));
     if (csv.is_relative()) csv = std::filesystem::path(err.path()).parent_path() / csv;
-    const double tol = v.contains("tolerance_rad") ? err.positive(key("tolerance_rad"), at(v, "tolerance_rad"))
-                                                   : TrackingProgram::default_tolerance;
+    if (const std::string problem = input_file_problem(csv.string(), kMaxStreamBytes); !problem.empty())
+      err.bad_key(key("csv"), "'" + terminal_text(csv.string(), kEchoPathChars) + "' " + problem);
+    spec.stream_csv = csv.string();
+    const double tol = v.contains("tolerance_rad")
+                           ? err.number_in(key("tolerance_rad"), at(v, "tolerance_rad"), 0, 1, "rad", true)
+                           : TrackingProgram::default_tolerance;
     const auto stream = checked(err, key("csv"), [&] {
       return std::make_shared<TrackingProgram>(read_stream_csv(csv.string()), tol);
     });
     spec.program_motion = stream;
-    spec.program_description = "tracking stream " + csv.filename().string() + " [" + fmt(stream->start_time()) +
+    spec.program_description = "tracking stream " + terminal_text(csv.filename().string()) + " [" + fmt(stream->start_time()) +
                                ", " + fmt(stream->end_time()) + "] s (worst sample gap " + fmt(stream->worst_gap()) + " rad)";
   } else if (type == "orbital") {
     err.object(k, v, {"type", "parameter_m", "eccentricity", "mu", "true_anomaly0_deg", "attitude0"},
                {"parameter_m", "eccentricity", "attitude0"});
-    const double p = err.positive(key("parameter_m"), at(v, "parameter_m"));
+    namespace env = envelope;
+    const double p = err.number_in(key("parameter_m"), at(v, "parameter_m"), env::min_orbit_parameter_m,
+                                   env::max_orbit_parameter_m, "m");
     const double e = err.number(key("eccentricity"), at(v, "eccentricity"));
     if (!(e >= 0 && e < 1)) err.bad_value(key("eccentricity"), at(v, "eccentricity"), "in [0, 1) (an ellipse)");
-    const double mu = v.contains("mu") ? err.positive(key("mu"), at(v, "mu")) : kMuEarth;
-    const double th0 = v.contains("true_anomaly0_deg") ? err.number(key("true_anomaly0_deg"), at(v, "true_anomaly0_deg")) : 0.0;
+    const double mu = v.contains("mu") ? err.number_in(key("mu"), at(v, "mu"), 0, env::max_mu, "m^3/s^2", true) : kMuEarth;
+    const double th0 = v.contains("true_anomaly0_deg")
+                           ? err.magnitude(key("true_anomaly0_deg"), at(v, "true_anomaly0_deg"), env::max_angle_deg, "deg")
+                           : 0.0;
     const Eigen::Quaterniond l = err.attitude(key("attitude0"), at(v, "attitude0"));
     spec.orbit = std::make_shared<OrbitalFrameProgram>(KeplerOrbit(p, e, mu, th0 * kPi / 180), l);
     spec.program_motion = spec.orbit;
@@ -89,8 +118,8 @@ void read_program(const FileError& err, const json& v, ScenarioSpec& spec) {
     const std::string axes = err.text(key("rate_axes"), at(v, "rate_axes"));
     if (axes != "Z" && axes != "xi") err.bad_value(key("rate_axes"), at(v, "rate_axes"), "\"Z\" or \"xi\"");
     const Eigen::Quaterniond l = err.attitude(key("final_attitude"), at(v, "final_attitude"));
-    const Eigen::Vector3d w = err.vector(key("final_rate"), at(v, "final_rate"));
-    const double T = err.positive(key("T"), at(v, "T"));
+    const Eigen::Vector3d w = err.bounded_vector(key("final_rate"), at(v, "final_rate"), envelope::max_rate, "rad/s");
+    const double T = program_time(err, key("T"), at(v, "T"));
     spec.program_motion = std::make_shared<EulerRotationProgram>(
         l, w, axes == "Z" ? RateAxes::program_z : RateAxes::inertial_xi, T);
     spec.program_description = "plane Euler rotation (4.2)-(4.3), rate in " + axes + ", T = " + fmt(T) + " s";
@@ -98,13 +127,14 @@ void read_program(const FileError& err, const json& v, ScenarioSpec& spec) {
     err.object(k, v, {"type", "from", "to", "T", "p", "q"}, {"from", "to", "T", "p", "q"});
     const ProgramState from = program_state(err, key("from"), at(v, "from"));
     const ProgramState to = program_state(err, key("to"), at(v, "to"));
-    const double T = err.positive(key("T"), at(v, "T"));
+    const double T = program_time(err, key("T"), at(v, "T"));
     if (type == "reference_gibbs") {
-      const double p = err.number(key("p"), at(v, "p")), q = err.number(key("q"), at(v, "q"));
+      const double p = err.magnitude(key("p"), at(v, "p"), envelope::max_gain, ""),
+                   q = err.magnitude(key("q"), at(v, "q"), envelope::max_gain, "");
       spec.program_motion = checked(err, k, [&] { return std::make_shared<GibbsReferenceProgram>(from, to, T, p, q); });
       spec.program_description = "reference program (4.4), T = " + fmt(T) + " s";
     } else {
-      const Eigen::Vector4d p = err.vector4(key("p"), at(v, "p")), q = err.vector4(key("q"), at(v, "q"));
+      const Eigen::Vector4d p = gain4(err, key("p"), at(v, "p")), q = gain4(err, key("q"), at(v, "q"));
       spec.program_motion = checked(err, k, [&] { return std::make_shared<QuaternionReferenceProgram>(from, to, T, p, q); });
       spec.program_description = "reference program (4.5), T = " + fmt(T) + " s";
     }
@@ -120,17 +150,17 @@ LawGains read_gains(const FileError& err, const json& v) {
   if (!v.is_object()) err.bad_value(k, v, "an object: {p0, q0}, {P0, p_v, Q0, q_v} or {p, q}");
   if (v.contains("p0")) {
     err.object(k, v, {"p0", "q0"}, {"p0", "q0"});
-    const double p0 = err.number("gains.p0", at(v, "p0")), q0 = err.number("gains.q0", at(v, "q0"));
+    const double p0 = gain(err, "gains.p0", at(v, "p0")), q0 = gain(err, "gains.q0", at(v, "q0"));
     return checked(err, k, [&] { return LawGains(ScalarGains(p0, q0)); });
   }
   if (v.contains("P0")) {
     err.object(k, v, {"P0", "p_v", "Q0", "q_v"}, {"P0", "p_v", "Q0", "q_v"});
-    const Eigen::Vector3d P0 = err.vector("gains.P0", at(v, "P0")), pv = err.vector("gains.p_v", at(v, "p_v")),
-                          Q0 = err.vector("gains.Q0", at(v, "Q0")), qv = err.vector("gains.q_v", at(v, "q_v"));
+    const Eigen::Vector3d P0 = gain3(err, "gains.P0", at(v, "P0")), pv = gain3(err, "gains.p_v", at(v, "p_v")),
+                          Q0 = gain3(err, "gains.Q0", at(v, "Q0")), qv = gain3(err, "gains.q_v", at(v, "q_v"));
     return checked(err, k, [&] { return LawGains::matrix(P0, pv, Q0, qv); });
   }
   err.object(k, v, {"p", "q"}, {"p", "q"});
-  const Eigen::Vector4d p = err.vector4("gains.p", at(v, "p")), q = err.vector4("gains.q", at(v, "q"));
+  const Eigen::Vector4d p = gain4(err, "gains.p", at(v, "p")), q = gain4(err, "gains.q", at(v, "q"));
   return checked(err, k, [&] { return LawGains::quaternion(p, q); });
 }
 
@@ -168,7 +198,7 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
       spec.gravity_gradient = true;
     } else if (value.is_object()) {
       err.object(key, value, {"constant"}, {"constant"});
-      spec.disturbance = err.vector("disturbance.constant", value.at("constant"));
+      spec.disturbance = err.bounded_vector("disturbance.constant", value.at("constant"), envelope::max_torque, "N m");
     } else {
       err.bad_value(key, value, "\"none\", \"gravity_gradient\", {\"constant\": [M1, M2, M3]} or [M1, M2, M3]");
     }
@@ -177,22 +207,23 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
   } else if (key == "initial") {
     err.object(key, value, {"attitude", "rate"}, {"attitude", "rate"});
     spec.initial = BodyState{err.attitude("initial.attitude", value.at("attitude")),
-                             err.vector("initial.rate", value.at("rate"))};
+                             err.bounded_vector("initial.rate", value.at("rate"), envelope::max_rate, "rad/s")};
   } else if (key == "controller") {
     if (value == "continuous") {
       spec.rate_hz = 0;
     } else if (value.is_object()) {
       err.object(key, value, {"rate_hz"}, {"rate_hz"});
-      spec.rate_hz = err.positive("controller.rate_hz", value.at("rate_hz"));
+      spec.rate_hz = err.number_in("controller.rate_hz", value.at("rate_hz"), 0, envelope::max_rate_hz, "Hz", true);
     } else {
       err.bad_value(key, value, "\"continuous\" or {\"rate_hz\": N}");
     }
   } else if (key == "duration") {
-    spec.duration = err.positive(key, value);
+    spec.duration = err.number_in(key, value, 0, envelope::max_duration_s, "s", true);
   } else if (key == "output_interval") {
-    spec.output_interval = err.positive(key, value);
+    spec.output_interval =
+        err.number_in(key, value, envelope::min_output_interval_s, envelope::max_duration_s, "s");
   } else if (key == "mu_tolerance") {
-    spec.mu_tolerance = err.positive(key, value);
+    spec.mu_tolerance = err.number_in(key, value, 0, envelope::max_mu_tolerance, "", true);
   } else if (key == "description") {
     spec.description = err.text(key, value);
   } else {
@@ -202,6 +233,7 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
 }
 
 ScenarioCase load_case(const std::string& path, double duration_override) {
+  namespace e = envelope;
   ScenarioSpec s;
   read_scenario_file(path, s);
   const FileError err(path);
@@ -216,21 +248,39 @@ ScenarioCase load_case(const std::string& path, double duration_override) {
     err.fail("key \"coning\" belongs to \"program\": \"coning\"; with a program object give \"theta1\", \"theta2\" in it");
   if (s.gravity_gradient && !s.orbit)
     err.fail("key \"disturbance\": \"gravity_gradient\" needs the orbital program (\"program\": {\"type\": \"orbital\", ...}), which gives the orbit");
+  if (!s.initial && s.angle_deg != 0 && s.axis.isZero(0))
+    err.bad_key("axis", "must be non-zero for the error angle " + fmt(s.angle_deg) + " deg, got [0, 0, 0]");
+  {  // the inertia tensor alone, so that its refusal names "inertia"
+    const auto& J = s.inertia;
+    Eigen::Matrix3d m;
+    m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+    const InertiaTensor inertia = checked(err, "inertia", [&] { return InertiaTensor(m); });
+    if (const std::string problem = inertia_problem(inertia); !problem.empty()) err.bad_key("inertia", problem);
+  }
+  if (!s.program_motion && s.coning)
+    s.program_frequency = std::max(std::abs(s.coning_parameters[2]), std::abs(s.coning_parameters[5]));
   const DesignScenario d = checked(err, "program", [&] { return build_scenario(s); });
   const LawGains gains = *s.gains;
   if (gains.structure() != s.law.gain_structure())
     err.fail(std::string("key \"gains\": law ") + s.law.id() + " " + s.law.equations() + " takes " +
              to_string(s.law.gain_structure()) + " gains, got " + gains.describe());
   checked(err, "gains", [&] { require_stable_matrix_gains(s.law, gains); return 0; });
-  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial};
+  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial, 0, 1, 0, 1e-7, ""};
   if (!c.torque)  // "none": the loops and Simbody take a model that gives 0
     c.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
   c.duration = duration_override > 0 ? duration_override : s.duration;
+  const std::string duration_key = duration_override > 0 ? "--duration" : "duration";
   c.output_interval = s.output_interval;
   if (c.output_interval > c.duration)
     err.fail("key \"output_interval\" must be at most the duration " + fmt(c.duration) + " s, got " + fmt(c.output_interval));
   c.rate_hz = s.rate_hz;
   c.mu_tolerance = s.mu_tolerance;
+  if (c.rate_hz > 0) {  // the rows are every k-th control step
+    const double steps = c.output_interval * c.rate_hz, k = std::round(steps);
+    if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))
+      err.fail("key \"output_interval\" (" + fmt(c.output_interval) + " s) must be a whole number of control steps dt = 1 / \"controller.rate_hz\" = " +
+               fmt(1 / c.rate_hz) + " s, got " + fmt(steps) + " steps");
+  }
   // The sampled controller also reads the program one step past the end (simulate_onboard).
   const double needed = c.rate_hz > 0 ? c.duration + 1 / c.rate_hz : c.duration;
   if (const auto* stream = dynamic_cast<const TrackingProgram*>(c.program.get()))
@@ -241,9 +291,33 @@ ScenarioCase load_case(const std::string& path, double duration_override) {
   c.regime = gains.structure() == GainStructure::scalar ? to_string(gains.scalar().regime())
                                                          : to_string(gains.structure());
   // The law must accept the start (a singular law refuses one within its margin of 180 deg).
-  checked(err, "initial", [&] {
+  const std::string start_key = s.initial ? "initial" : "angle_deg";
+  checked(err, start_key, [&] {
     return s.law.error(c.initial.lambda, c.initial.omega_x, c.program->at(0), s.law.initial_states(), gains);
   });
+  // The program's rates over the run, and the work of the run, before it starts.
+  const double program_rate = checked(err, "program", [&] { return program_peak_rate(*c.program, needed); });
+  if (!(program_rate <= e::max_rate))
+    err.bad_key("program", "turns at up to " + fmt(program_rate) + " rad/s over the run, beyond the envelope's " +
+                               fmt(e::max_rate) + " rad/s");
+  const double fastest = reference_rate(s.law, gains) + c.initial.omega_x.norm() + program_rate + s.program_frequency;
+  require_within_budget(estimate_work(c.duration, c.output_interval, c.rate_hz, fastest), c.duration, fastest,
+                        duration_key, "output_interval", "controller.rate_hz",
+                        [&](const std::string& key, const std::string& what) {
+                          if (key.rfind("--", 0) == 0) err.fail("option " + key + " " + what);
+                          err.bad_key(key, what);
+                        });
+  if (c.rate_hz > 0) {  // the onboard step bound at the start (onboard_controller.hpp)
+    const OnboardController controller = checked(err, "controller", [&] {
+      return OnboardController(s.law, gains, d.inertia, c.initial.lambda);
+    });
+    const double bound = controller.dt_bound(c.initial.omega_x, c.program->at(0).omega_z);
+    if (!(1 / c.rate_hz <= bound))
+      err.bad_key("controller.rate_hz",
+                  "(" + fmt(c.rate_hz) + " Hz, dt = " + fmt(1 / c.rate_hz) + " s) exceeds the onboard step bound " +
+                      fmt(OnboardController::max_step_phase) + " / (rho + |omega_X(0)| + |omega_Z(0)|) = " + fmt(bound) +
+                      " s at the start: the controller needs at least " + fmt(std::ceil(1 / bound)) + " Hz");
+  }
   return c;
 }
 
@@ -251,7 +325,7 @@ std::string describe(const ScenarioCase& c) {
   std::string out = describe(c.spec) + ", " + c.setup.gains.describe() + ", " +
                     (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" : std::string("continuous control")) +
                     ", " + fmt(c.duration) + " s";
-  if (!c.spec.description.empty()) out = c.spec.description + "\n          " + out;
+  if (!c.spec.description.empty()) out = terminal_text(c.spec.description, kDescriptionChars) + "\n          " + out;
   return out;
 }
 

@@ -4,12 +4,16 @@
 #include "app/roots_command.hpp"
 
 #include "app/design_scenario.hpp"
+#include "app/output_files.hpp"
+#include "app/scenario_envelope.hpp"
+#include "app/terminal_text.hpp"
 #include "runtime/design/limit_design.hpp"
 #include "runtime/flight/require.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -34,7 +38,7 @@ struct DesignOptions {
   double angle_deg = 0;
   std::vector<double> axis, rate_error, coning, inertia, disturbance;
   std::string z1, z2;   // quaternion roots (quaternion_design.hpp)
-  CLI::Option *o_z1 = nullptr, *o_z2 = nullptr;
+  CLI::Option *o_z1 = nullptr, *o_z2 = nullptr, *o_json = nullptr;
 
   CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_band, *o_zeta_range, *o_zeta_points,
       *o_max_rate, *o_max_accel, *o_max_torque, *o_law, *o_angle, *o_axis, *o_rate_error,
@@ -55,26 +59,82 @@ std::array<double, N> array_of(const std::vector<double>& v) {
   return a;
 }
 
+// The envelope (scenario_envelope.hpp) on a value given as an option.
+void require_option_magnitude(const CLI::Option* opt, const std::vector<double>& v, double max, const char* unit) {
+  double sq = 0;
+  for (double x : v) sq += std::abs(x) <= max ? x * x : INFINITY;
+  if (!(std::sqrt(sq) <= max))
+    bad(opt->get_name() + " must have magnitude at most " + format_number(max) + " " + unit + ", got " +
+        format_vector(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))));
+}
+
 ScenarioSpec scenario_from(const DesignOptions& o) {
+  namespace e = envelope;
   ScenarioSpec spec;
   if (!o.scenario_file.empty()) read_scenario_file(o.scenario_file, spec);
+  const FileError err(o.scenario_file);
+  // Where a value came from, for its refusal: the option, else the file's key.
+  const auto source = [&](const CLI::Option* opt, const char* key) -> std::function<void(const std::string&)> {
+    if (o.has(opt) || o.scenario_file.empty() || !spec.keys.count(key))
+      return [name = o.has(opt) ? opt->get_name() : std::string(key)](const std::string& what) { bad(name + " " + what); };
+    return [&err, k = std::string(key)](const std::string& what) { err.bad_key(k, what); };
+  };
   if (o.has(o.o_law)) spec.law = Law::find(o.law);
-  if (o.has(o.o_angle)) spec.angle_deg = o.angle_deg;
+  if (spec.law.gain_structure() != GainStructure::scalar)
+    source(o.o_law, "law")(std::string("is ") + spec.law.id() + " " + spec.law.equations() + ", which takes " +
+                           to_string(spec.law.gain_structure()) +
+                           " gains: design gives scalar gains p0, q0 (quaternion gains: --z1, --z2)");
+  if (o.has(o.o_angle)) {
+    if (!(std::abs(o.angle_deg) <= e::max_angle_deg))
+      bad("--angle must be in [-" + format_number(e::max_angle_deg) + ", " + format_number(e::max_angle_deg) +
+          "] deg, got " + format_number(o.angle_deg));
+    spec.angle_deg = o.angle_deg;
+  }
   if (o.has(o.o_axis)) spec.axis = vector3(o.axis);
-  if (o.has(o.o_rate_error)) spec.rate_error = vector3(o.rate_error);
+  if (spec.angle_deg != 0 && spec.axis.isZero(0))
+    source(o.o_axis, "axis")("must be non-zero for the error angle " + format_number(spec.angle_deg) + " deg, got [0, 0, 0]");
+  if (o.has(o.o_rate_error)) {
+    require_option_magnitude(o.o_rate_error, o.rate_error, e::max_rate, "rad/s");
+    spec.rate_error = vector3(o.rate_error);
+  }
   if (o.has(o.o_coning)) {
     spec.coning_parameters = array_of<6>(o.coning);
     spec.coning = true;
+    const nlohmann::json value = o.coning;
+    const FileError option_err("--coning");
+    try {
+      for (int k = 0; k < 2; ++k)
+        check_coning_angle(option_err, "--coning", value, o.coning[3 * k], o.coning[3 * k + 1], o.coning[3 * k + 2]);
+    } catch (const std::invalid_argument& x) {
+      const std::string what = x.what();
+      bad(what.substr(what.find("key ")));
+    }
   }
   if (o.has(o.o_program)) {
     spec.coning = parse_program(o.program);
     if (!spec.coning && o.has(o.o_coning))
       bad("--coning sets a coning program's parameters, but --program is \"rest\"");
   }
-  if (o.has(o.o_inertia)) spec.inertia = array_of<6>(o.inertia);
-  if (o.has(o.o_disturbance)) spec.disturbance = vector3(o.disturbance);
-  for (double x : spec.coning_parameters) require_finite(x, "coning parameter");
-  for (double x : spec.inertia) require_finite(x, "inertia entry");
+  if (o.has(o.o_inertia)) {
+    require_option_magnitude(o.o_inertia, o.inertia, e::max_moment, "kg m^2");
+    spec.inertia = array_of<6>(o.inertia);
+  }
+  if (o.has(o.o_disturbance)) {
+    require_option_magnitude(o.o_disturbance, o.disturbance, e::max_torque, "N m");
+    spec.disturbance = vector3(o.disturbance);
+  }
+  {  // the inertia tensor alone, so that its refusal names its source
+    const auto& J = spec.inertia;
+    Eigen::Matrix3d m;
+    m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+    std::string problem;
+    try {
+      problem = inertia_problem(InertiaTensor(m));
+    } catch (const std::invalid_argument& x) {
+      problem = std::string(": ") + x.what();
+    }
+    if (!problem.empty()) source(o.o_inertia, "inertia")(problem);
+  }
   return spec;
 }
 
@@ -132,11 +192,6 @@ json scenario_json(const ScenarioSpec& s) {
           {"program_attitude", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-void write_json(const std::string& path, const json& j) {
-  std::ofstream out(path);
-  if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + path + "'");
-}
-
 void print_design(const std::string& mode, const ScenarioSpec& spec, const GainDesign& d,
                   const Limits& limits) {
   const PredictedFigures& f = d.predicted;
@@ -185,10 +240,12 @@ void require_finite_options(const DesignOptions& o) {
         bad(opt->get_name() + " must be finite, got " + format_number(x));
 }
 
-int run_design(const DesignOptions& o) {
+int run_design(const DesignOptions& o, const std::string& json_file) {
   require_finite_options(o);
   const ScenarioSpec spec = scenario_from(o);
-  const DesignScenario scenario = build_scenario(spec);
+  const DesignScenario scenario = o.scenario_file.empty()
+                                      ? build_scenario(spec)
+                                      : FileError(o.scenario_file).checked("program", [&] { return build_scenario(spec); });
   const PeakOptions peaks = peak_options(spec);
 
   if (!(o.band_percent > 0 && o.band_percent < 100))
@@ -259,38 +316,46 @@ int run_design(const DesignOptions& o) {
   }
 
   print_design(mode, spec, design, limits);
-  if (!o.json_path.empty()) {
+  if (!json_file.empty()) {
     json j = figures_json(design);
     j["mode"] = mode;
     j["scenario"] = scenario_json(spec);
     j["limits"] = limits_json(limits);
     if (!limits_json(limits).empty()) j["binding"] = binding_limit(design.predicted, limits);
-    write_json(o.json_path, j);
+    write_json_file(json_file, j);
   }
   return 0;
 }
 
 int run_and_report(const DesignOptions& o) {
+  OutputFiles out;   // --json: checked before any work, written after it
+  std::string json_file;
   try {
+    if (o.has(o.o_json)) json_file = out.add("--json", o.json_path);
+    if (!o.scenario_file.empty()) out.input("scenario file (--scenario)", o.scenario_file);
+    int status = 0;
     if (o.has(o.o_z1) || o.has(o.o_z2)) {   // quaternion gains from two roots
       if (!o.has(o.o_z1) || !o.has(o.o_z2)) bad("--z1 and --z2 go together");
       reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel,
                  o.o_max_torque, o.o_law, o.o_angle, o.o_axis, o.o_rate_error, o.o_program},
              "--z1/--z2");
-      return run_quaternion_design(parse_quaternion(o.z1, "--z1"), parse_quaternion(o.z2, "--z2"),
-                                   o.json_path);
+      status = run_quaternion_design(parse_quaternion(o.z1, "--z1"), parse_quaternion(o.z2, "--z2"), json_file);
+    } else {
+      status = run_design(o, json_file);
     }
-    return run_design(o);
+    out.commit();
+    return status;
   } catch (const UnattainableSpecification& e) {
     std::fprintf(stderr, "etalon design: unattainable specification: %s\n", e.what());
     const GainDesign& c = e.closest();
     std::fprintf(stderr,
                  "etalon design: closest attainable: p0 = %.10g, q0 = %.10g; %s\n",
                  c.gains.p0(), c.gains.q0(), describe(c).c_str());
-    if (!o.json_path.empty()) {
+    if (!json_file.empty()) {
       try {
-        write_json(o.json_path, {{"error", std::string("unattainable specification: ") + e.what()},
-                                 {"closest", figures_json(c)}});
+        write_json_file(json_file, {{"error", std::string("unattainable specification: ") + e.what()},
+                                    {"closest", figures_json(c)}});
+        out.commit();
       } catch (const std::exception& w) {
         std::fprintf(stderr, "etalon design: %s\n", w.what());
       }
@@ -303,7 +368,7 @@ int run_and_report(const DesignOptions& o) {
     std::fprintf(stderr, "etalon design: %s\n", e.what());
     return kDesignBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "etalon design: internal error: %s\n", e.what());
+    std::fprintf(stderr, "etalon design: internal error: %s\n", terminal_text(e.what(), 400).c_str());
     return kInternalError;
   }
 }
@@ -363,7 +428,7 @@ CLI::App* add_design_command(CLI::App& app) {
                          ->expected(3);
   o->o_z1 = d->add_option("--z1", o->z1, "Z0,Z1,Z2,Z3: first root of (3.9) for quaternion gains p, q (with --z2)");
   o->o_z2 = d->add_option("--z2", o->z2, "Z0,Z1,Z2,Z3: second root of (3.9) (not similar to --z1)");
-  d->add_option("--json", o->json_path, "write the design as JSON");
+  o->o_json = d->add_option("--json", o->json_path, "write the design as JSON");
   d->callback([o] {
     if (const int status = run_and_report(*o)) throw CLI::RuntimeError(status);
   });

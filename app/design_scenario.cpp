@@ -1,7 +1,10 @@
 #include "app/design_scenario.hpp"
 
 #include "app/case_scenario.hpp"
+#include "app/input_files.hpp"
+#include "app/scenario_envelope.hpp"
 #include "app/scenario_fields.hpp"
+#include "app/terminal_text.hpp"
 
 #include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/gravity_gradient.hpp"
@@ -33,17 +36,31 @@ bool parse_program(const std::string& name) {
   throw std::invalid_argument("program must be \"rest\" or \"coning\", got \"" + name + "\"");
 }
 
+namespace {
+
+std::array<double, 6> read_coning(const FileError& err, const std::string& key, const json& value) {
+  const auto c = err.numbers<6>(key, value);
+  for (int k = 0; k < 2; ++k) check_coning_angle(err, key, value, c[3 * k], c[3 * k + 1], c[3 * k + 2]);
+  return c;
+}
+
+}  // namespace
+
+void check_coning_angle(const FileError& err, const std::string& key, const json& value, double a, double b,
+                        double w) {
+  namespace e = envelope;
+  if (!(std::abs(a) <= e::max_rate && std::abs(w) <= e::max_rate && std::abs(b) <= e::max_coning_amplitude &&
+        std::abs(a) + std::abs(b * w) <= e::max_rate))
+    err.bad_value(key, value,
+                  "coning angles theta = a t + b sin(w t) with |a|, |w| and the peak rate |a| + |b w| at most " +
+                      fmt(e::max_rate) + " rad/s and |b| at most " + fmt(e::max_coning_amplitude) + " rad");
+}
+
 void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
+  namespace e = envelope;
   const FileError err(path);
-  std::ifstream in(path);
-  if (!in) err.fail("cannot be read");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    err.fail(std::string("is not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) err.fail("must hold a JSON object, got " + j.dump());
+  const json j = read_json_file("scenario file", path);
+  if (!j.is_object()) err.fail("must hold a JSON object, got " + echo_json(j));
   for (const auto& [key, value] : j.items()) {
     spec.keys.insert(key);
     // The keys of a whole case, and the object forms of "program" and "disturbance".
@@ -55,32 +72,38 @@ void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
         err.bad_value(key, value, "a law of the catalogue, by id or equation numbers");
       }
     } else if (key == "angle_deg") {
-      spec.angle_deg = err.number(key, value);
+      spec.angle_deg = err.magnitude(key, value, e::max_angle_deg, "deg");
     } else if (key == "axis") {
       spec.axis = err.vector(key, value);
     } else if (key == "rate_error") {
-      spec.rate_error = err.vector(key, value);
+      spec.rate_error = err.bounded_vector(key, value, e::max_rate, "rad/s");
     } else if (key == "inertia") {
-      spec.inertia = err.numbers<6>(key, value);
+      spec.inertia = err.bounded<6>(key, value, e::max_moment, "an array [J11, J22, J33, J12, J13, J23]", "kg m^2");
     } else if (key == "disturbance") {
-      spec.disturbance = err.vector(key, value);
+      spec.disturbance = err.bounded_vector(key, value, e::max_torque, "N m");
     } else if (key == "program") {
       const std::string name = err.text(key, value);
       if (name != "rest" && name != "coning") err.bad_value(key, value, "\"rest\" or \"coning\"");
       spec.coning = name == "coning";
     } else if (key == "coning") {
-      spec.coning_parameters = err.numbers<6>(key, value);
+      spec.coning_parameters = read_coning(err, key, value);
     } else if (key == "program_attitude") {
       const auto q = err.numbers<4>(key, value);
       spec.program_attitude = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
       if (std::abs(spec.program_attitude.norm() - 1) > unit_quaternion_tolerance)
         err.bad_value(key, value, "a unit quaternion (scalar first)");
     } else {
-      err.fail("unknown key \"" + key + "\" (known: " + std::string(case_keys_known) +
+      err.fail("unknown key \"" + terminal_text(key) + "\" (known: " + std::string(case_keys_known) +
                ", law, angle_deg, axis, rate_error, inertia, disturbance, program, coning, "
                "program_attitude)");
     }
   }
+}
+
+Eigen::Vector3d unit_axis(const Eigen::Vector3d& axis) {
+  const double scale = axis.cwiseAbs().maxCoeff();   // first, so |axis|² cannot overflow
+  if (!(scale > 0)) return Eigen::Vector3d::UnitX();
+  return (axis / scale).normalized();
 }
 
 DesignScenario build_scenario(const ScenarioSpec& spec) {
@@ -88,7 +111,7 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
   require_finite(spec.axis, "error axis");
   require_finite(spec.rate_error, "rate error");
   require_finite(spec.disturbance, "disturbance");
-  if (spec.angle_deg != 0 && spec.axis.norm() == 0)
+  if (spec.angle_deg != 0 && spec.axis.isZero(0))
     throw std::invalid_argument("error axis must be non-zero for an error angle of " +
                                 fmt(spec.angle_deg) + " deg");
   require_unit(spec.program_attitude, "program attitude");
@@ -106,8 +129,7 @@ DesignScenario build_scenario(const ScenarioSpec& spec) {
     program = std::make_shared<RestProgram>(spec.program_attitude);
   }
   const ProgramSample p0 = program->at(0);
-  const Eigen::Vector3d axis =
-      spec.axis.norm() > 0 ? Eigen::Vector3d(spec.axis.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d axis = unit_axis(spec.axis);
   const Eigen::Quaterniond nu(Eigen::AngleAxisd(spec.angle_deg * kPi / 180, axis));
   const Eigen::Quaterniond lambda0 = (p0.lambda * nu).normalized();
   const Eigen::Vector3d program_rate =

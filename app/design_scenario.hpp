@@ -19,6 +19,7 @@
 // read by case_scenario.hpp. `design` uses the law, start, inertia, program and disturbance of it.
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
+#include "app/scenario_fields.hpp"
 #include "runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>
@@ -61,15 +62,28 @@ struct ScenarioSpec {
   double output_interval = 1;                           // "output_interval", s
   double mu_tolerance = 1e-7;                           // "mu_tolerance"
   std::string description;                              // "description"
+  std::string stream_csv;                               // a tracking program's CSV (an input)
+  double program_frequency = 0;                         // rad/s: a coning program's largest |w|
 };
 
 // "rest" → false, "coning" → true.
 bool parse_program(const std::string& name);
 
 // Reads the file over `spec` (keys absent from the file keep spec's values). Throws
-// std::invalid_argument naming the file and the bad key or value: unreadable file, invalid JSON,
-// not an object, unknown key, wrong type or length, non-finite number.
+// std::invalid_argument naming the file and the bad key or value: unreadable file (a directory, a
+// device, beyond 16 MiB: input_files.hpp), invalid JSON or nested deeper than 64 levels, not an
+// object, unknown key, wrong type or length, non-finite number, a value outside the envelope of
+// scenario_envelope.hpp.
 void read_scenario_file(const std::string& path, ScenarioSpec& spec);
+
+// Refuses (err.bad_value on key) a coning angle θ = a t + b sin(w t) outside the envelope
+// (scenario_envelope.hpp): |a|, |w|, |a| + |b w| within max_rate, |b| within max_coning_amplitude.
+void check_coning_angle(const FileError& err, const std::string& key, const nlohmann::json& value, double a,
+                        double b, double w);
+
+// The unit vector along a non-zero axis, scaled by its largest |component| first so that no
+// finite axis overflows (|[1e200, 1e200, 0]|² would); UnitX for the zero axis.
+Eigen::Vector3d unit_axis(const Eigen::Vector3d& axis);
 
 // The runtime scenario; std::invalid_argument for a zero axis with φ ≠ 0, a non-unit program
 // attitude, non-finite values or an inertia tensor that is not symmetric positive definite.

@@ -14,8 +14,12 @@
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/progress.hpp)
 #include "app/bench_command.hpp"
+#include "app/cli_checks.hpp"
 #include "app/design_command.hpp"
 #include "app/exit_status.hpp"
+#include "app/output_files.hpp"
+#include "app/scenario_envelope.hpp"
+#include "app/terminal_text.hpp"
 #include "app/progress.hpp"
 #include "app/report_command.hpp"
 #include "app/roots_command.hpp"
@@ -31,7 +35,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,17 +50,26 @@ using app::Progress;
 using app::Verbosity;
 using nlohmann::json;
 
-void write_json(const std::string& path, const json& j) {
-  std::ofstream out(path);
-  if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + path + "'");
-}
+// A verb's --json output: checked before the verb's work (output_files.hpp), written after it.
+struct JsonOutput {
+  app::OutputFiles files;
+  std::string temporary;
+  JsonOutput(const CLI::Option* option, const std::string& path) {
+    if (option->count()) temporary = files.add("--json", path);
+  }
+  void write(const json& j) {
+    if (temporary.empty()) return;
+    app::write_json_file(temporary, j);
+    files.commit();
+  }
+};
 
 std::vector<const symbolic::Law*> selected_laws(const std::string& law) {
   if (law.empty()) return symbolic::law_catalogue();
   return {&symbolic::find_law(law)};
 }
 
-int run_verify(const std::string& law, int witness_points, const std::string& json_path,
+int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
                Verbosity verbosity) {
   const auto verify_start = std::chrono::steady_clock::now();
   std::size_t steps = 0;   // each law's proof, then each special case (2.10)
@@ -115,14 +130,13 @@ int run_verify(const std::string& law, int witness_points, const std::string& js
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_start).count();
-  if (!json_path.empty())
-    write_json(json_path, {{"laws", laws}, {"special_cases", special}, {"total_s", total}});
+  json_out.write({{"laws", laws}, {"special_cases", special}, {"total_s", total}});
   std::printf("%s (%zu laws, %.1f s)\n", ok ? "verify: every law proved" : "verify: FAILED",
               laws.size(), total);
   return ok ? 0 : 1;
 }
 
-int run_errata(const std::string& json_path) {
+int run_errata(JsonOutput& json_out) {
   // The paper's errata for secs. 1, 2 and 5: one row per numbered formula and print.
   json table = json::array();
   bool lemmas_hold = true;
@@ -157,14 +171,13 @@ int run_errata(const std::string& json_path) {
     std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
     identities.push_back({{"identity", what}, {"holds", holds}});
   }
-  if (!json_path.empty())
-    write_json(json_path, {{"table", table}, {"identities", identities}});
+  json_out.write({{"table", table}, {"identities", identities}});
   // An erratum is a finding; a failing lemma or identity is a failure.
   return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
 
 // Sec. 4: the program-motion formulas against (4.1); rows for the errata table.
-int run_program_equations(const std::string& json_path) {
+int run_program_equations(JsonOutput& json_out) {
   json rows = json::array();
   bool ok = true;
   std::printf("%-22s %-18s %-8s %s\n", "equation", "part", "status", "checked");
@@ -175,14 +188,14 @@ int run_program_equations(const std::string& json_path) {
     rows.push_back({{"equation", r.equation}, {"part", r.part}, {"status", r.status},
                     {"difference", r.difference}, {"reading", r.reading}, {"checked", r.checked}});
   }
-  if (!json_path.empty()) write_json(json_path, {{"program_equations", rows}});
+  json_out.write({{"program_equations", rows}});
   std::printf("program-equations: %s\n", ok ? "every printed formula agrees" : "a printed formula differs");
   return ok ? 0 : 1;
 }
 
 int run_generate(bool check, const std::string& root) {
   if (!std::filesystem::is_directory(root + "/generated"))
-    throw std::invalid_argument("--root '" + root + "' has no generated/ directory");
+    throw std::invalid_argument("--root '" + app::terminal_text(root, app::kEchoPathChars) + "' has no generated/ directory");
   if (check) {
     const auto stale = symbolic::stale_files(root);
     for (const auto& f : stale)
@@ -196,12 +209,38 @@ int run_generate(bool check, const std::string& root) {
   return 0;
 }
 
-int run_crosscheck(const std::vector<std::string>& laws, const std::string& json_path,
-                   const std::string& csv_dir, double duration, Verbosity verbosity) {
+// The built-in cases' work before they run (scenario_envelope.hpp): --duration beyond the budget
+// is refused naming it.
+void require_builtin_budget(const CrosscheckScenario& scenario) {
+  const auto program = program_motion(scenario);
+  const double program_rate = app::program_peak_rate(*program, scenario.duration) +
+                              std::max(std::abs(scenario.theta1.frequency), std::abs(scenario.theta2.frequency));
+  const double body = (program->at(0).omega_z + scenario.initial_rate_error).norm();
+  for (const CrosscheckCase& c : scenario.cases) {
+    const double fastest = app::reference_rate(c.law, c.gains) + body + program_rate;
+    app::require_within_budget(
+        app::estimate_work(scenario.duration, scenario.output_interval, 0, fastest), scenario.duration, fastest,
+        "--duration", "--duration", "--duration", [&](const std::string& key, const std::string& what) {
+          throw std::invalid_argument("crosscheck " + std::string(c.law.id()) + " " + c.regime + ": option " + key +
+                                      " " + what);
+        });
+  }
+}
+
+int run_crosscheck(const std::vector<std::string>& laws, const std::string& json_path, bool has_json,
+                   const std::string& csv_dir, bool has_csv, double duration, Verbosity verbosity) {
   CrosscheckScenario scenario = default_scenario();
   if (duration > 0) scenario.duration = duration;
   scenario.cases = cases_of(scenario, laws);   // --law: an unknown law is std::invalid_argument (exit 2)
-  if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
+  require_builtin_budget(scenario);
+  app::OutputFiles out;
+  const std::string json_file = has_json ? out.add("--json", json_path) : "";
+  std::vector<std::string> csv_files;
+  if (has_csv) {
+    out.directory("--csv", csv_dir);
+    for (const auto& c : scenario.cases)
+      csv_files.push_back(out.add("--csv", csv_dir + "/" + c.law.id() + "_" + c.regime + ".csv"));
+  }
   json cases = json::array();
   bool ok = true;
   std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
@@ -227,9 +266,10 @@ int run_crosscheck(const std::vector<std::string>& laws, const std::string& json
                 {"integrator", r.integrator}};
     if (r.gain_structure == "scalar") row["p0"] = r.gain_values.at(0), row["q0"] = r.gain_values.at(1);
     cases.push_back(row);
-    if (!csv_dir.empty()) write_csv(r, csv_dir + "/" + csv_file_name(r));
+    if (has_csv) write_csv(r, csv_files[cases.size() - 1]);
   }
-  if (!json_path.empty()) write_json(json_path, {{"cases", cases}});
+  if (has_json) app::write_json_file(json_file, {{"cases", cases}});
+  out.commit();
   std::printf("crosscheck: %s (tolerance %.1e on max |mu_sim - mu_exact| over %.0f s)\n",
               ok ? "every case within tolerance" : "FAILED", scenario.mu_tolerance, scenario.duration);
   return ok ? 0 : 1;
@@ -255,14 +295,14 @@ int main(int argc, char** argv) {
   verify->add_option("--law", law, "one law, by id (law_5_7_5_12) or equations ((5.7)-(5.12))");
   verify->add_option("--witness-points", witness_points, "exact rational witness points per law")
       ->check(CLI::Range(1, 100000));
-  verify->add_option("--json", json_path, "write the report as JSON");
+  auto* verify_json = verify->add_option("--json", json_path, "write the report as JSON");
 
   auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
-  errata->add_option("--json", json_path, "write the report as JSON");
+  auto* errata_json = errata->add_option("--json", json_path, "write the report as JSON");
 
   auto* program_equations =
       app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");
-  program_equations->add_option("--json", json_path, "write the rows as JSON");
+  auto* program_equations_json = program_equations->add_option("--json", json_path, "write the rows as JSON");
 
   auto* generate = app.add_subcommand("generate", "write generated/ from the laws");
   generate->add_flag("--check", check, "only compare; exit 1 naming each stale file");
@@ -272,10 +312,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> crosscheck_laws;
   crosscheck->add_option("--law", crosscheck_laws,
                          "only this law's cases, by id or equations (repeatable; default every law)");
-  crosscheck->add_option("--json", json_path, "write the summary as JSON");
-  crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
+  auto* crosscheck_json = crosscheck->add_option("--json", json_path, "write the summary as JSON");
+  auto* crosscheck_csv = crosscheck->add_option("--csv", csv_dir, "write one CSV per case into this directory");
   crosscheck->add_option("--duration", duration, "simulated seconds per case (default 300)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::duration_check());
   std::string crosscheck_scenario;  // a scenario file's case instead of the built-in ones
   crosscheck->add_option("scenario", crosscheck_scenario, "scenario file (docs/scenario.md)");
   etalon::app::add_simulate_command(app);  // etalon simulate SCENARIO: runtime closed loop
@@ -291,30 +331,45 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {   // a verb's own status (design, roots, simulate)
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {     // --help: 0; a usage error: CLI11's message, exit 2
+    const int status = app.exit(e);
+    return status == 0 ? 0 : app::kBadInput;
   }
   try {
     const Verbosity verbosity = app::verbosity_from(quiet, verbose);
-    if (*verify) return run_verify(law, witness_points, json_path, verbosity);
-    if (*errata) return run_errata(json_path);
-    if (*program_equations) return run_program_equations(json_path);
+    if (*verify) {
+      JsonOutput out(verify_json, json_path);
+      return run_verify(law, witness_points, out, verbosity);
+    }
+    if (*errata) {
+      JsonOutput out(errata_json, json_path);
+      return run_errata(out);
+    }
+    if (*program_equations) {
+      JsonOutput out(program_equations_json, json_path);
+      return run_program_equations(out);
+    }
     if (*generate) return run_generate(check, root);
     if (*crosscheck && !crosscheck_scenario.empty()) {
       if (!crosscheck_laws.empty())
         throw std::invalid_argument("crosscheck: --law selects built-in cases; a scenario file names its own law");
-      return etalon::app::crosscheck_case(crosscheck_scenario, json_path, csv_dir, duration);
+      return etalon::app::crosscheck_case(crosscheck_scenario, json_path, crosscheck_json->count() > 0, csv_dir,
+                                          crosscheck_csv->count() > 0, duration);
     }
     if (*report) return etalon::app::run_report(report_options, verbosity);
 #ifdef ETALON_HAVE_BENCH
     if (*bench) return etalon::app::run_bench(bench_options, verbosity);
 #endif
-    if (*crosscheck) return run_crosscheck(crosscheck_laws, json_path, csv_dir, duration, verbosity);
+    if (*crosscheck)
+      return run_crosscheck(crosscheck_laws, json_path, crosscheck_json->count() > 0, csv_dir,
+                            crosscheck_csv->count() > 0, duration, verbosity);
   } catch (const std::invalid_argument& e) {   // the caller's mistake, naming the value
     std::fprintf(stderr, "etalon: %s\n", e.what());
-    return 2;
+    return app::kBadInput;
   } catch (const std::exception& e) {          // anything else is etalon's own failure
-    std::fprintf(stderr, "etalon: internal error: %s\n", e.what());
+    std::fprintf(stderr, "etalon: internal error: %s\n", app::terminal_text(e.what(), 400).c_str());
     return kInternalError;
   }
   return 0;

@@ -1,6 +1,7 @@
 #include "app/quaternion_design.hpp"
 
 #include "app/exit_status.hpp"
+#include "app/output_files.hpp"
 #include "runtime/design/modal_design.hpp"
 #include "runtime/design/quaternion_roots.hpp"
 #include "runtime/design/stability.hpp"
@@ -45,8 +46,7 @@ int run_quaternion_design(const Eigen::Vector4d& z1, const Eigen::Vector4d& z2, 
         {"stable", stable},
         {"tests", {{"roots", v.roots}, {"routh_hurwitz", v.routh_hurwitz}, {"sufficient_3_15", v.sufficient_3_15}}},
         {"max_real_eigenvalue", max_re}};
-    std::ofstream out(json_path);
-    if (!(out << j.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + json_path + "'");
+    write_json_file(json_path, j);
   }
   return stable ? 0 : kDesignUnstable;
 }

@@ -1,5 +1,8 @@
 #include "app/roots_command.hpp"
 
+#include "app/output_files.hpp"
+#include "app/terminal_text.hpp"
+
 #include "runtime/design/quaternion_roots.hpp"
 #include "runtime/design/stability.hpp"
 #include "runtime/flight/require.hpp"
@@ -42,18 +45,18 @@ Eigen::Vector4d parse_quaternion(const std::string& text, const std::string& opt
   fields.push_back(text.substr(start));
   if (fields.size() != 4)
     throw std::invalid_argument(option + " needs 4 comma-separated numbers (scalar part first), got " +
-                                std::to_string(fields.size()) + " in '" + text + "'");
+                                std::to_string(fields.size()) + " in '" + terminal_text(text) + "'");
   Eigen::Vector4d v;
   for (int i = 0; i < 4; ++i) {
     const std::string f = trim(fields[i]);
     double x = 0;
     const auto res = std::from_chars(f.data(), f.data() + f.size(), x);
     if (f.empty() || res.ec != std::errc() || res.ptr != f.data() + f.size())
-      throw std::invalid_argument(option + " component " + std::to_string(i) + " '" + fields[i] +
-                                  "' is not a number (in '" + text + "')");
+      throw std::invalid_argument(option + " component " + std::to_string(i) + " '" + terminal_text(fields[i]) +
+                                  "' is not a number (in '" + terminal_text(text) + "')");
     if (!std::isfinite(x))
       throw std::invalid_argument(option + " component " + std::to_string(i) + " must be finite, got '" +
-                                  fields[i] + "' (in '" + text + "')");
+                                  terminal_text(fields[i]) + "' (in '" + terminal_text(text) + "')");
     v[i] = x;
   }
   return v;
@@ -123,8 +126,7 @@ int run_roots(const Eigen::Vector4d& p, const Eigen::Vector4d& q, const std::str
         {"decay_rates", decay},
         {"frequencies", freq},
     };
-    std::ofstream f(json_path);
-    if (!(f << out.dump(2) << '\n')) throw std::runtime_error("cannot write JSON file '" + json_path + "'");
+    write_json_file(json_path, out);
   }
   return 0;
 }
@@ -132,16 +134,20 @@ int run_roots(const Eigen::Vector4d& p, const Eigen::Vector4d& q, const std::str
 CLI::App* add_roots_command(CLI::App& app) {
   struct Options {
     std::string p, q, json;
+    CLI::Option* o_json = nullptr;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("roots", "quaternion gains: roots of (3.9), stability tests, eigenvalues");
   cmd->add_option("--p", opt->p, "P0,P1,P2,P3: the gain p of (1.3), scalar first")->required();
   cmd->add_option("--q", opt->q, "Q0,Q1,Q2,Q3: the gain q of (1.3), scalar first")->required();
-  cmd->add_option("--json", opt->json, "write the report as JSON");
+  opt->o_json = cmd->add_option("--json", opt->json, "write the report as JSON");
   cmd->callback([opt] {
     int status = 0;
     try {
-      status = run_roots(parse_quaternion(opt->p, "--p"), parse_quaternion(opt->q, "--q"), opt->json);
+      OutputFiles out;   // --json: checked before any work, written after it
+      const std::string json_file = opt->o_json->count() ? out.add("--json", opt->json) : "";
+      status = run_roots(parse_quaternion(opt->p, "--p"), parse_quaternion(opt->q, "--q"), json_file);
+      out.commit();
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "etalon roots: %s\n", e.what());
       status = kRootsBadInput;

@@ -1,8 +1,11 @@
 #pragma once
 // Typed reading of one scenario file's JSON values: every failure is std::invalid_argument
 // "scenario file 'PATH': key \"KEY\" must be EXPECTED, got VALUE", KEY the full dotted path of the
-// field ("program.eccentricity"). Shared by the design keys (design_scenario.cpp) and the case keys
+// field ("program.eccentricity"), PATH and VALUE as terminal_text.hpp echoes them (escaped, elided,
+// depth-limited). Shared by the design keys (design_scenario.cpp) and the case keys
 // (case_scenario.cpp) of the one scenario schema (docs/scenario.md).
+#include "app/terminal_text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Core>
@@ -10,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -21,11 +25,14 @@ class FileError {
   explicit FileError(const std::string& path) : path_(path) {}
   const std::string& path() const noexcept { return path_; }
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument("scenario file '" + path_ + "': " + what);
+    throw std::invalid_argument("scenario file '" + terminal_text(path_, kEchoPathChars) + "': " + what);
   }
   [[noreturn]] void bad_value(const std::string& key, const nlohmann::json& value,
                               const std::string& expected) const {
-    fail("key \"" + key + "\" must be " + expected + ", got " + value.dump());
+    fail("key \"" + key + "\" must be " + expected + ", got " + echo_json(value));
+  }
+  [[noreturn]] void bad_key(const std::string& key, const std::string& what) const {
+    fail("key \"" + key + "\" " + what);
   }
 
   double number(const std::string& key, const nlohmann::json& value) const {
@@ -39,6 +46,47 @@ class FileError {
     const double x = number(key, value);
     if (!(x > 0)) bad_value(key, value, "a number > 0");
     return x;
+  }
+
+  // Runs `build`, turning the runtime's refusal (std::invalid_argument, which names the quantity)
+  // into one naming the file and `key`.
+  template <class F>
+  auto checked(const std::string& key, F&& build) const -> decltype(build()) {
+    try {
+      return build();
+    } catch (const std::invalid_argument& e) {
+      fail("key \"" + key + "\": " + e.what());
+    }
+  }
+
+  // A number in [lo, hi] (lo_open: (lo, hi]); `unit` follows the bound in the message.
+  double number_in(const std::string& key, const nlohmann::json& value, double lo, double hi,
+                   const char* unit, bool lo_open = false) const {
+    const double x = number(key, value);
+    if (lo_open ? !(x > lo && x <= hi) : !(x >= lo && x <= hi))
+      bad_value(key, value, std::string("in ") + (lo_open ? "(" : "[") + format_bound(lo) + ", " +
+                                format_bound(hi) + "]" + (*unit ? " " : "") + unit);
+    return x;
+  }
+  double magnitude(const std::string& key, const nlohmann::json& value, double max, const char* unit) const {
+    return number_in(key, value, -max, max, unit);
+  }
+
+  // Each component finite with |x_i| <= max, and the Euclidean norm <= max.
+  template <std::size_t N>
+  std::array<double, N> bounded(const std::string& key, const nlohmann::json& value, double max,
+                                const char* what, const char* unit) const {
+    const auto a = numbers<N>(key, value);
+    double sq = 0;
+    for (double x : a) sq += std::abs(x) <= max ? x * x : INFINITY;
+    if (!(std::sqrt(sq) <= max))
+      bad_value(key, value, std::string(what) + " of magnitude at most " + format_bound(max) + " " + unit);
+    return a;
+  }
+  Eigen::Vector3d bounded_vector(const std::string& key, const nlohmann::json& value, double max,
+                                 const char* unit) const {
+    const auto a = bounded<3>(key, value, max, "a vector [x, y, z]", unit);
+    return {a[0], a[1], a[2]};
   }
 
   template <std::size_t N>
@@ -78,6 +126,11 @@ class FileError {
               std::initializer_list<const char*> required) const;
 
  private:
+  static std::string format_bound(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+  }
   std::string path_;
 };
 
