@@ -106,8 +106,8 @@ ScenarioSpec scenario_from(const DesignOptions& o) {
       for (int k = 0; k < 2; ++k)
         check_coning_angle(option_err, "--coning", value, o.coning[3 * k], o.coning[3 * k + 1], o.coning[3 * k + 2]);
     } catch (const std::invalid_argument& x) {
-      const std::string what = x.what();
-      bad(what.substr(what.find("key ")));
+      const std::string what = x.what(), key = "key \"--coning\" ";
+      bad("--coning " + what.substr(what.find(key) + key.size()));
     }
   }
   if (o.has(o.o_program)) {
@@ -271,7 +271,28 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
   }
 
   std::string mode;
-  GainDesign design = [&]() -> GainDesign {
+  // The specification options given, for a refusal of the runtime that names only its quantity.
+  std::string given;
+  for (const CLI::Option* opt : {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_max_rate, o.o_max_accel,
+                                 o.o_max_torque, o.o_zeta_range, o.o_wn_range})
+    if (o.has(opt)) given += (given.empty() ? "" : ", ") + opt->get_name() + " " + opt->as<std::string>();
+  const auto design_of = [&](auto&& build) -> GainDesign {
+    try {
+      return build();
+    } catch (const UnattainableSpecification&) {
+      throw;
+    } catch (const UnstableRequest&) {
+      throw;
+    } catch (const std::invalid_argument& e) {
+      if (std::string(e.what()).rfind("--", 0) == 0) throw;   // names its option already
+      bad("the specification " + given + ": " + e.what());
+    } catch (const std::runtime_error& e) {
+      // The work budget of the peak sampling (PeakOptions::max_samples): the caller's mix of a
+      // slow specification and a fast scenario, refused naming what was asked.
+      bad("the specification " + given + " with this scenario is beyond the work budget: " + e.what());
+    }
+  };
+  GainDesign design = design_of([&]() -> GainDesign {
     if (o.has(o.o_wn)) {
       if (!o.has(o.o_zeta)) bad("--wn needs --zeta (the damping ratio)");
       reject(o, {o.o_settling, o.o_overshoot, o.o_zeta_range, o.o_zeta_points}, "--zeta/--wn");
@@ -309,9 +330,9 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
     }
     bad("nothing to design from: give --zeta Z --wn W, or --settling T with --overshoot PCT or "
         "--zeta Z, or limits (--max-rate, --max-accel, --max-torque)");
-  }();
+  });
   if (o.has_limits() && (o.has(o.o_wn) || o.has(o.o_settling))) {
-    require_within_limits(design, scenario, limits, search);
+    design_of([&] { require_within_limits(design, scenario, limits, search); return design; });
     mode += ", checked against the limits";
   }
 

@@ -67,6 +67,9 @@ void OutputFiles::input(const std::string& what, const std::string& path) {
 
 void OutputFiles::directory(const std::string& option, const std::string& path) {
   if (path.empty()) refuse(option, path, "an empty path");
+  const Entry e{option, path, canonical_of(path), "", true};   // no temporary: nothing to rename
+  check_distinct(e);
+  entries_.push_back(e);
   std::error_code ec;
   if (fs::exists(path, ec)) {
     if (!fs::is_directory(path, ec)) refuse(option, path, "exists and is not a directory");

@@ -80,7 +80,7 @@ class FileError {
     double sq = 0;
     for (double x : a) sq += std::abs(x) <= max ? x * x : INFINITY;
     if (!(std::sqrt(sq) <= max))
-      bad_value(key, value, std::string(what) + " of magnitude at most " + format_bound(max) + " " + unit);
+      bad_value(key, value, std::string(what) + " of magnitude at most " + format_bound(max) + (*unit ? " " : "") + unit);
     return a;
   }
   Eigen::Vector3d bounded_vector(const std::string& key, const nlohmann::json& value, double max,
