@@ -21,11 +21,14 @@ add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJEC
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
-  cmake_parse_arguments(C "STDERR_EMPTY" "OUTPUT;JSON_CHECKS;ABSENT" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "STDERR_EMPTY" "OUTPUT;REJECT_OUTPUT;JSON_CHECKS;ABSENT" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${C_ARGS}")
   set(defs "-DETALON=$<TARGET_FILE:etalon>" "-DARGS=${args}" "-DEXPECT_RC=${expect_rc}")
   if(C_OUTPUT)
     list(APPEND defs "-DEXPECT_OUTPUT=${C_OUTPUT}")
+  endif()
+  if(C_REJECT_OUTPUT)
+    list(APPEND defs "-DREJECT_OUTPUT=${C_REJECT_OUTPUT}")
   endif()
   if(C_ABSENT)
     list(APPEND defs "-DABSENT=${C_ABSENT}")
@@ -44,7 +47,7 @@ etalon_cli(verify 0 ARGS verify --witness-points 4 OUTPUT "every law proved"
 etalon_cli(verify_by_equations 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2
   JSON_CHECKS "laws/0/id=law_5_7_5_12|laws/0/error_variable=N_star|laws/0/gain_structure=scalar|laws/0/states=s_omega0|laws/0/proved=ON")
 etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
-etalon_cli(verify_bad_witness_points nonzero ARGS verify --witness-points 0 OUTPUT "witness-points")
+etalon_cli(verify_bad_witness_points 2 ARGS verify --witness-points 0 OUTPUT "--witness-points: Value 0 not in range 1 to 100000")
 # The errata table: the paper's findings by row (the operand order of (1.8), the missing -omega0 term
 # of (2.15), (2.16), the last term of (2.13)), not-self-contained rows, and the lemmas.
 etalon_cli(errata 0 ARGS errata OUTPUT "corrected: \\(2.15\\), with -omega0 delta omega_xi \\(agrees\\)"
@@ -53,7 +56,7 @@ etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT 
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
   JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
-etalon_cli(crosscheck_bad_duration nonzero ARGS crosscheck --duration -5 OUTPUT "duration")
+etalon_cli(crosscheck_bad_duration 2 ARGS crosscheck --duration -5 OUTPUT "--duration: must be a finite number in \\(0, 1e\\+07. s, got '-5'")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
 etalon_test(test_symbolic_quaternion_gain_laws SOURCES test_symbolic_quaternion_gain_laws.cpp LIBS etalon_symbolic)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
@@ -108,7 +111,7 @@ etalon_design_cli(bad_limit 2 ARGS --max-torque -1 OUTPUT "max torque must be > 
 etalon_design_cli(bad_scenario_value 2
                   ARGS --zeta 1 --wn 1 --scenario ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_gain_design_scenario_bad.json
                   OUTPUT "key \"angle_deg\" must be a number, got \"big\"")
-etalon_design_cli(not_a_number nonzero ARGS --zeta 0.7 --wn abc OUTPUT "--wn")
+etalon_design_cli(not_a_number 2 ARGS --zeta 0.7 --wn abc OUTPUT "Could not convert: --wn = abc")
 # Quaternion gains (sec. 3.2): roots, exact transient, stability tests, modal design.
 etalon_test(test_runtime_quaternion_gains_roots SOURCES test_runtime_quaternion_gains_roots.cpp LIBS etalon_design)
 etalon_test(test_runtime_quaternion_gains_transient SOURCES test_runtime_quaternion_gains_transient.cpp LIBS etalon_design)
@@ -125,7 +128,7 @@ etalon_cli(roots_repeated 0 ARGS roots --p 1,2,0,0 --q -0.5,1,1,0 OUTPUT "repeat
 etalon_cli(roots_malformed 2 ARGS roots --p 1,x,3,4 --q 1,0,0,0 OUTPUT "--p component 1 'x' is not a number")
 etalon_cli(roots_not_finite 2 ARGS roots --p 1,0,0,0 --q 1,0,inf,0 OUTPUT "--q component 2 must be finite, got 'inf'")
 etalon_cli(roots_three_numbers 2 ARGS roots --p 1,0,0 --q 1,0,0,0 OUTPUT "--p needs 4 comma-separated numbers")
-etalon_cli(roots_missing_q nonzero ARGS roots --p 1,0,0,0 OUTPUT "--q is required")
+etalon_cli(roots_missing_q 2 ARGS roots --p 1,0,0,0 OUTPUT "--q is required")
 # Layering on the sources (the build's include roots cannot hide /usr/include or "../" includes):
 # GiNaC/Simbody/symbolic/verify/app never in runtime/ or generated/, flight without simulation or
 # design, design without simulation, generated/ standard headers only, no "..".
@@ -217,7 +220,9 @@ etalon_bad_scenario(gravity_gradient_without_orbit "key \"disturbance\": \"gravi
 etalon_bad_scenario(contradicting_stream "key \"program.csv\": sample 20 \\(t = 5\\).*above the tolerance 1e-09 rad")
 etalon_cli(simulate_no_file 2 ARGS simulate /nonexistent.json --csv ${CMAKE_CURRENT_BINARY_DIR}/no_file.csv
            OUTPUT "scenario file '/nonexistent.json': cannot be read" ABSENT "${CMAKE_CURRENT_BINARY_DIR}/no_file.csv")
-etalon_cli(simulate_needs_csv nonzero ARGS simulate ${examples}/slew_170.json OUTPUT "--csv is required")
+# --csv is optional: the summary alone.
+etalon_cli(simulate_json_only 0 ARGS simulate ${examples}/slew_170.json OUTPUT "simulate: .*: ok"
+           JSON_CHECKS "status=ok|duration_s=60.0|final_error_deg=number")
 etalon_cli(crosscheck_scenario_with_law 2 ARGS crosscheck ${examples}/slew_170.json --law law_5_1_5_6
            OUTPUT "a scenario file names its own law")
 # Sec. 4 formulas against (4.1), GiNaC; mutants rejected.
@@ -236,6 +241,110 @@ etalon_cli(simulate_sampled_stream_too_short 2 ARGS simulate ${CMAKE_CURRENT_SOU
            ABSENT "${CMAKE_CURRENT_BINARY_DIR}/simulate_docking_short.csv")
 etalon_cli(simulate_csv_directory_missing 2 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/slew_170.json
            --csv /nonexistent/dir/slew.csv OUTPUT "--csv '/nonexistent/dir/slew.csv': directory '/nonexistent/dir' does not exist")
+
+# Hostile inputs (docs/scenario.md, "Envelope"): a value outside the envelope or a run beyond the
+# work budget is refused before the run, exit 2, the file and the full key named, no output left;
+# a valid extreme value gives a finite, correct result. Files in scenarios/hostile/; those not
+# committed (nesting 100 000 deep, a 100 kB description, copies a test tries to overwrite) are
+# made by hostile_inputs.sh, the fixture hostile_inputs.
+set(hostile ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/hostile)
+set(hostile_out ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+add_test(NAME cli_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh ${hostile_out} ${examples})
+set_tests_properties(cli_hostile_inputs PROPERTIES FIXTURES_SETUP hostile_inputs)
+function(etalon_hostile name file expect_output)
+  set(out ${hostile_out}/out_${name})
+  etalon_cli(hostile_simulate_${name} 2 ARGS simulate ${file} --csv ${out}.csv --json ${out}.json
+             OUTPUT "${expect_output}" ABSENT "${out}.csv|${out}.json")
+  etalon_cli(hostile_crosscheck_${name} 2 ARGS crosscheck ${file} --csv ${out}_dir --json ${out}_cc.json
+             OUTPUT "${expect_output}" ABSENT "${out}_dir|${out}_cc.json")
+  set_tests_properties(cli_hostile_simulate_${name} cli_hostile_crosscheck_${name} PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+endfunction()
+set(in_file "scenario file '[^']*")
+etalon_hostile(duration_2e19 ${hostile}/duration_2e19.json "${in_file}duration_2e19.json': key \"duration\" must be in \\(0, 1e\\+07. s, got 2e\\+19")
+etalon_hostile(duration_1e9 ${hostile}/duration_1e9.json "key \"duration\" must be in \\(0, 1e\\+07. s, got 1000000000")
+etalon_hostile(rate_hz_1e308 ${hostile}/rate_hz_1e308.json "key \"controller.rate_hz\" must be in \\(0, 10000. Hz, got 1e\\+308")
+etalon_hostile(rate_hz_1e9 ${hostile}/rate_hz_1e9.json "key \"controller.rate_hz\" must be in \\(0, 10000. Hz")
+etalon_hostile(rate_hz_1e4_long ${hostile}/rate_hz_1e4_long.json "key \"controller.rate_hz\" gives 10000001 controller steps over 1000 s, beyond the work budget of 2e\\+06 steps")
+etalon_hostile(output_interval_5e-324 ${hostile}/output_interval_5e-324.json "key \"output_interval\" must be in .1e-06, 1e\\+07. s, got 5e-324")
+etalon_hostile(output_interval_1e-9 ${hostile}/output_interval_1e-9.json "key \"output_interval\" must be in .1e-06, 1e\\+07. s, got 1e-09")
+etalon_hostile(output_interval_not_multiple ${hostile}/output_interval_not_multiple.json "key \"output_interval\" \\(0.015 s\\) must be a whole number of control steps dt = 1 / \"controller.rate_hz\" = 0.01 s")
+etalon_hostile(disturbance_1e308 ${hostile}/disturbance_1e308.json "key \"disturbance\" must be a vector .x, y, z. of magnitude at most 1e\\+09 N m")
+etalon_hostile(coning_rate_1e300 ${hostile}/coning_rate_1e300.json "key \"program.theta1\" must be coning angles .* at most 1000 rad/s")
+etalon_hostile(coning_1e6 ${hostile}/coning_1e6.json "key \"program.theta1\" must be coning angles .* at most 1000 rad/s .*got .0, 0.1, 1000000")
+etalon_hostile(rate_error_1e300 ${hostile}/rate_error_1e300.json "key \"rate_error\" must be a vector .x, y, z. of magnitude at most 1000 rad/s, got .1e\\+300")
+etalon_hostile(gains_1e150 ${hostile}/gains_1e150.json "key \"gains.p0\" must be in \\(0, 1e\\+06., got 1e\\+150")
+etalon_hostile(gains_1e6_2s ${hostile}/gains_1e6_2s.json "key \"duration\" 2 s at the loop's fastest rate 999999.* needs an estimated [0-9]+ integrator steps .*beyond the work budget of 1e\\+06 steps")
+etalon_hostile(inertia_1e-100 ${hostile}/inertia_1e-100.json "key \"inertia\" principal moments \\(1e-100, 1e-100, 1e-100\\) kg m.2 outside the envelope \\[1e-06, 1e\\+09\\]")
+etalon_hostile(reference_q_1.8e19 ${hostile}/reference_q_1.8e19.json "key \"program.q\" must be a quaternion .* of magnitude at most 1e\\+06, got .1.8e\\+19")
+etalon_hostile(tracking_dev_zero ${hostile}/tracking_dev_zero.json "key \"program.csv\" '/dev/zero' is not a regular file")
+etalon_hostile(axis_zero ${hostile}/axis_zero.json "key \"axis\" must be non-zero for the error angle 170 deg")
+etalon_hostile(angle_1e308 ${hostile}/angle_1e308.json "key \"angle_deg\" must be in \\[-360, 360\\] deg, got 1e\\+308")
+etalon_hostile(onboard_step_bound ${hostile}/onboard_step_bound.json "key \"controller.rate_hz\" \\(1 Hz, dt = 1 s\\) exceeds the onboard step bound")
+etalon_hostile(directory ${hostile} "${in_file}hostile': is a directory, not a file")
+etalon_hostile(deep_duration ${hostile_out}/deep_duration.json "${in_file}deep_duration.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 77\\)")
+etalon_hostile(deep_top ${hostile_out}/deep_top.json "${in_file}deep_top.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 65\\)")
+foreach(deep deep_duration deep_top)
+  etalon_cli(hostile_design_${deep} 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile_out}/${deep}.json
+             OUTPUT "${deep}.json': nests arrays and objects deeper than 64 levels")
+  set_tests_properties(cli_hostile_design_${deep} PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+endforeach()
+etalon_cli(hostile_design_matrix_law 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile}/matrix_law.json
+           OUTPUT "${in_file}matrix_law.json': key \"law\" is law_2_4_2_6 \\(2.4\\)\\+\\(2.6\\), which takes matrix gains: design gives scalar gains")
+etalon_cli(hostile_design_axis_zero 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile}/axis_zero.json
+           OUTPUT "${in_file}axis_zero.json': key \"axis\" must be non-zero")
+etalon_cli(hostile_design_wn_1e-9 2 ARGS design --zeta 1 --wn 1e-9
+           OUTPUT "the specification --zeta 1, --wn 1e-9 with this scenario is beyond the work budget")
+# A valid extreme value: the axis [1e200, 1e200, 0] normalized without overflow, a 170 deg start.
+etalon_cli(hostile_axis_1e200 0 ARGS crosscheck ${hostile}/axis_1e200.json
+           OUTPUT "every case within tolerance" JSON_CHECKS "cases/0/initial_error_deg=170.0|cases/0/status=ok|cases/0/max_mu_error=number")
+etalon_cli(hostile_simulate_axis_1e200 0 ARGS simulate ${hostile}/axis_1e200.json
+           OUTPUT "simulate: .*: ok" JSON_CHECKS "status=ok|max_torque=number|final_error_deg=number")
+# Command-line numbers: the same envelope.
+foreach(bad nan 1e20 inf)
+  etalon_cli(hostile_crosscheck_duration_${bad} 2 ARGS crosscheck --duration ${bad}
+             OUTPUT "--duration: must be a finite number in \\(0, 1e\\+07. s, got '${bad}'")
+  etalon_cli(hostile_simulate_duration_${bad} 2 ARGS simulate ${examples}/slew_170.json --duration ${bad}
+             OUTPUT "--duration: must be a finite number in \\(0, 1e\\+07. s, got '${bad}'")
+endforeach()
+etalon_cli(hostile_crosscheck_builtin_budget 2 ARGS crosscheck --duration 1e5 --json ${hostile_out}/budget.json
+           OUTPUT "option --duration 1e\\+05 s at the loop's fastest rate .* beyond the work budget" ABSENT "${hostile_out}/budget.json")
+etalon_cli(hostile_simulate_duration_budget 2 ARGS simulate ${examples}/slew_170.json --duration 1e5
+           OUTPUT "${in_file}slew_170.json': option --duration 1e\\+05 s at the loop's fastest rate 0.5 rad/s")
+# Terminal output: control characters escaped, a 100 kB description elided.
+string(ASCII 27 7 raw_controls)
+string(REPEAT "x" 300 long_run)
+etalon_cli(hostile_long_description 0 ARGS simulate ${hostile_out}/long_description.json
+           OUTPUT "evil.x1B.31mred.x07.nnext line x+\\.\\.\\. \\(100[0-9]+ bytes\\)" REJECT_OUTPUT "[${raw_controls}]|${long_run}")
+set_tests_properties(cli_hostile_long_description PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+# Output paths: checked before any work, never an input or another output; a failed output
+# leaves none of the set.
+set(slew ${hostile_out}/slew.json)
+etalon_cli(hostile_csv_is_scenario 2 ARGS simulate ${slew} --csv ${slew} --json ${hostile_out}/p1.json
+           OUTPUT "--csv '[^']*slew.json': is also the run's scenario file" ABSENT "${hostile_out}/p1.json")
+etalon_cli(hostile_json_is_scenario 2 ARGS crosscheck ${slew} --json ${hostile_out}/../hostile/slew.json
+           OUTPUT "--json '[^']*slew.json': is also the run's scenario file")
+etalon_cli(hostile_csv_is_stream 2 ARGS simulate ${hostile_out}/docking_tumbling_target.json --csv ${hostile_out}/tumbling_target.csv
+           OUTPUT "--csv '[^']*tumbling_target.csv': is also the run's tracking stream \\(program.csv\\)")
+etalon_cli(hostile_csv_is_json 2 ARGS simulate ${slew} --csv ${hostile_out}/same.out --json ${hostile_out}/same.out
+           OUTPUT "--json '[^']*same.out': is also the output of --csv" ABSENT "${hostile_out}/same.out")
+etalon_cli(hostile_json_is_directory 2 ARGS simulate ${slew} --csv ${hostile_out}/p2.csv --json ${hostile_out}
+           OUTPUT "--json '[^']*hostile': is a directory" ABSENT "${hostile_out}/p2.csv")
+etalon_cli(hostile_json_in_proc 2 ARGS simulate ${slew} --csv ${hostile_out}/p3.csv --json /proc/etalon.json
+           OUTPUT "--json '/proc/etalon.json': cannot be created" ABSENT "${hostile_out}/p3.csv")
+etalon_cli(hostile_crosscheck_json_is_csv_dir 2 ARGS crosscheck ${slew} --json ${hostile_out}/cc --csv ${hostile_out}/cc
+           OUTPUT "--csv '[^']*cc': is also the output of --json" ABSENT "${hostile_out}/cc")
+etalon_cli(hostile_verify_json_in_proc 2 ARGS verify --json /proc/etalon.json OUTPUT "--json '/proc/etalon.json': cannot be created")
+etalon_cli(hostile_roots_json_is_directory 2 ARGS roots --p 1,0,0,0 --q 1,0,0,0 --json ${hostile_out}
+           OUTPUT "--json '[^']*hostile': is a directory")
+etalon_cli(hostile_design_json_is_scenario 2 ARGS design --zeta 1 --wn 1 --scenario ${slew} --json ${slew}
+           OUTPUT "--json '[^']*slew.json': is also the run's scenario file \\(--scenario\\)")
+foreach(t csv_is_scenario json_is_scenario csv_is_stream csv_is_json json_is_directory json_in_proc
+          crosscheck_json_is_csv_dir roots_json_is_directory design_json_is_scenario)
+  set_tests_properties(cli_hostile_${t} PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+endforeach()
+add_test(NAME cli_hostile_non_utf8_path
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_non_utf8_path.sh $<TARGET_FILE:etalon> ${examples} ${hostile_out}/non_utf8)
+set_tests_properties(cli_hostile_non_utf8_path PROPERTIES FIXTURES_REQUIRED hostile_inputs)
 
 # The installed package (cmake/etalon_package.cmake) from another project: install into a scratch
 # prefix, find_package(etalon) + etalon::runtime in tests/consumer, build and run it.
@@ -267,7 +376,7 @@ etalon_cli(progress_not_terminal_crosscheck 0 ARGS crosscheck --law "(5.7)-(5.12
   OUTPUT "every case within tolerance" STDERR_EMPTY)
 etalon_cli(progress_verbose 0 ARGS --verbose verify --law "(5.7)-(5.12)" --witness-points 2
   OUTPUT "verify \\[1/2\\] law_5_7_5_12 \\(5.7\\)-\\(5.12\\): proved, witness 2/2, derivation = printed, [0-9.]+ s")
-etalon_cli(progress_quiet_verbose nonzero ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
+etalon_cli(progress_quiet_verbose 2 ARGS verify --quiet --verbose OUTPUT "--quiet excludes --verbose")
 add_test(NAME progress_terminal
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.sh $<TARGET_FILE:etalon>)
 # `etalon bench` (Google Benchmark) reports every kernel and the simulators in the JSON schema;
@@ -275,7 +384,7 @@ add_test(NAME progress_terminal
 if(benchmark_FOUND)
   etalon_cli(bench 0 ARGS bench --no-proofs --min-time 0.001 --accuracy 1e-6 OUTPUT "bench: done" STDERR_EMPTY
     JSON_CHECKS "kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
-  etalon_cli(bench_bad_accuracy nonzero ARGS bench --accuracy -1 OUTPUT "--accuracy")
+  etalon_cli(bench_bad_accuracy 2 ARGS bench --accuracy -1 OUTPUT "--accuracy: Value -1 not in range")
 endif()
 # `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
 # from cli_errata's JSON (not recomputed), with one example scenario; without gnuplot it says so

@@ -1,8 +1,9 @@
 # Runs the built `etalon` once and checks its exit status, its output and its JSON file.
 #   cmake -DETALON=path -DARGS="verb|--option|value|..." -DEXPECT_RC=0|2|3|4|nonzero
-#         [-DEXPECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
+#         [-DEXPECT_OUTPUT=regex] [-DREJECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
 #         [-DABSENT="file|..."]  (removed before the run, must not exist after it)
 #         [-DSTDERR_EMPTY=ON] -P etalon_cli_check.cmake
+# REJECT_OUTPUT: a regex the output must not match (a raw control character, a value echoed whole).
 # STDERR_EMPTY: nothing on stderr (a run that is not on a terminal shows no progress).
 # Lists are "|"-separated (add_test would split ";"). JSON_CHECKS: path=value pairs, the path's
 # members separated by "/", array indices as numbers; the value "number" accepts any number.
@@ -35,6 +36,9 @@ foreach(f IN LISTS ABSENT)
 endforeach()
 if(DEFINED EXPECT_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "output does not match \"${EXPECT_OUTPUT}\"")
+endif()
+if(DEFINED REJECT_OUTPUT AND "${out}${err}" MATCHES "${REJECT_OUTPUT}")
+  message(FATAL_ERROR "output matches \"${REJECT_OUTPUT}\", which it must not")
 endif()
 if(STDERR_EMPTY AND NOT err STREQUAL "")
   message(FATAL_ERROR "expected nothing on stderr, got \"${err}\"")
