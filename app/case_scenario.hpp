@@ -37,11 +37,14 @@ struct ScenarioCase {
   double mu_tolerance = 1e-7;
   std::string regime;          // crosscheck label: the scalar regime, "matrix", "quaternion"
 };
+// The inputs of its run, which no output may be: `path` and spec.stream_csv (if a tracking program).
 
 // Reads and checks the file and builds the case. The keys law, gains, inertia, program, duration
 // and a start ("initial", or "angle_deg" with "axis") are required. duration_override > 0
-// replaces the file's duration (a short CI run of a long case). A tracking stream must cover
-// [0, duration].
+// replaces the file's duration (a short CI run of a long case; refusals name it "--duration"). A
+// tracking stream must cover [0, duration]. Every value must be within the envelope and the run
+// within the work budget of scenario_envelope.hpp (estimated here, before it runs); a sampled
+// run's output_interval a whole number of steps, its step within the onboard bound at the start.
 ScenarioCase load_case(const std::string& path, double duration_override = 0);
 
 // One line describing the case.

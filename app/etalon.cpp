@@ -6,7 +6,7 @@
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]     a scenario file's case
-//   etalon simulate   SCENARIO --csv FILE [--json FILE] [--duration S]      runtime closed loop
+//   etalon simulate   SCENARIO [--csv FILE] [--json FILE] [--duration S]    runtime closed loop
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/case_commands.hpp"
