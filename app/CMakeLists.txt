@@ -24,4 +24,4 @@ if(benchmark_FOUND)
   target_compile_definitions(etalon PRIVATE ETALON_HAVE_BENCH=1)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
-target_sources(etalon PRIVATE report_command.cpp gnuplot.cpp)
+target_sources(etalon PRIVATE report_command.cpp report_directory.cpp gnuplot.cpp)

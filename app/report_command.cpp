@@ -3,6 +3,7 @@
 #include "app/exit_status.hpp"
 #include "app/case_run.hpp"
 #include "app/gnuplot.hpp"
+#include "app/report_directory.hpp"
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/law.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -36,7 +37,84 @@ std::string html(const std::string& s) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
       default: out += c;
+    }
+  }
+  return out;
+}
+
+// A caller's string (a path, a description) as visible text: valid UTF-8 kept, a control character
+// or an invalid byte written as \n, \t, \r or \xNN (`keep_lines`: newlines and tabs kept).
+std::string printable(const std::string& s, bool keep_lines = false) {
+  std::string out;
+  auto escaped = [&](unsigned char u) {
+    if (u == '\n') return std::string("\\n");
+    if (u == '\t') return std::string("\\t");
+    if (u == '\r') return std::string("\\r");
+    char b[8];
+    std::snprintf(b, sizeof b, "\\x%02X", u);
+    return std::string(b);
+  };
+  for (std::size_t k = 0; k < s.size();) {
+    const auto u = static_cast<unsigned char>(s[k]);
+    if (u < 0x80) {
+      const bool control = u < 0x20 || u == 0x7f;
+      out += control && !(keep_lines && (u == '\n' || u == '\t')) ? escaped(u) : std::string(1, s[k]);
+      ++k;
+      continue;
+    }
+    // A UTF-8 sequence: its length from the lead byte, continuation bytes 10xxxxxx, no overlong
+    // form, no surrogate, at most U+10FFFF.
+    const std::size_t n = u >= 0xc2 && u <= 0xdf ? 2 : u >= 0xe0 && u <= 0xef ? 3 : u >= 0xf0 && u <= 0xf4 ? 4 : 0;
+    bool ok = n > 0 && k + n <= s.size();
+    for (std::size_t j = 1; ok && j < n; ++j) ok = (static_cast<unsigned char>(s[k + j]) & 0xc0) == 0x80;
+    if (ok && n >= 3) {
+      const auto u1 = static_cast<unsigned char>(s[k + 1]);
+      ok = !(u == 0xe0 && u1 < 0xa0) && !(u == 0xed && u1 >= 0xa0) && !(u == 0xf0 && u1 < 0x90) &&
+           !(u == 0xf4 && u1 >= 0x90);
+    }
+    if (ok) {
+      out.append(s, k, n);
+      k += n;
+    } else {
+      out += escaped(u);
+      ++k;
+    }
+  }
+  return out;
+}
+
+// An id for HTML and file names: `prefix` and the letters, digits, '-' and '_' of `name`, each run
+// of other bytes one '_', at most 48 of them. With an index in `prefix` it cannot collide.
+std::string safe_id(const std::string& prefix, const std::string& name) {
+  std::string out = prefix;
+  std::size_t kept = 0;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool safe = (u >= '0' && u <= '9') || (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || c == '-' || c == '_';
+    if (kept == 48) break;
+    if (!safe && !out.empty() && out.back() == '_') continue;
+    out += safe ? c : '_';
+    ++kept;
+  }
+  return out;
+}
+
+// A URL's path or fragment: every byte outside RFC 3986's unreserved set percent-encoded
+// ('/' kept between segments when `path`).
+std::string url(const std::string& s, bool path = false) {
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool unreserved = (u >= '0' && u <= '9') || (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') ||
+                            c == '-' || c == '.' || c == '_' || c == '~' || (path && c == '/');
+    if (unreserved) {
+      out += c;
+    } else {
+      char b[4];
+      std::snprintf(b, sizeof b, "%%%02X", u);
+      out += b;
     }
   }
   return out;
@@ -48,12 +126,8 @@ std::string number(const char* format, double x) {
   return b;
 }
 
-// A gnuplot string literal: '...' with ' doubled.
-std::string gp(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
+// Generated text in the gnuplot script (app/gnuplot.hpp refuses anything else).
+std::string gp(const std::string& s) { return gnuplot_literal(s); }
 
 struct ProofRow {
   std::string id, equations, form;
@@ -137,11 +211,11 @@ Trace trace_of(const SimulatedCase& r) {
   return out;
 }
 
-// The plotted columns: t, φ (deg), |rate error|, U_X, |μ_sim − μ_exact|.
-void write_trace(const Trace& trace, const ProgramMotion& program, const Law& law, const std::string& label,
-                 const std::string& path) {
+// The plotted columns: t, φ (deg), |rate error|, U_X, |μ_sim − μ_exact|; `id` is generated.
+void write_trace(const Trace& trace, const ProgramMotion& program, const Law& law, const std::string& id,
+                 const std::filesystem::path& path) {
   std::ofstream out(path);
-  out << "# t phi_deg rate_error u1 u2 u3 mu_deviation  (" << label << ")\n";
+  out << "# t phi_deg rate_error u1 u2 u3 mu_deviation  (" << id << ")\n";
   auto positive = [](double x) { return x > 0 ? number("%.10e", x) : std::string("NaN"); };
   for (const TraceRow& row : trace) {
     const ProgramSample p = program.at(row.t);
@@ -154,10 +228,10 @@ void write_trace(const Trace& trace, const ProgramMotion& program, const Law& la
         << number("%.10e", row.torque[0]) << ' ' << number("%.10e", row.torque[1]) << ' '
         << number("%.10e", row.torque[2]) << ' ' << positive((row.mu - row.exact_mu).norm()) << '\n';
   }
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
-// One 2×2 figure of `runs` (data file, legend): φ on a log scale, the rate error, the torque
+// One 2×2 figure of `runs` (data file relative to the report, legend; both generated): φ on a log scale, the rate error, the torque
 // (components of the first run, |U_X| of the others) and |μ_sim − μ_exact| on a log scale.
 std::string plot_script(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& svg,
                         const std::string& title, const std::string& rate_name) {
@@ -165,13 +239,13 @@ std::string plot_script(const std::vector<std::pair<std::string, std::string>>& 
   auto each = [&](const std::string& columns, const char* style) {
     std::string p = "plot ";
     for (std::size_t k = 0; k < runs.size(); ++k)
-      p += (k ? ", " : "") + gp(runs[k].first) + " using " + columns + " with lines " + style + " dt " +
+      p += (k ? ", " : "") + gnuplot_file(runs[k].first) + " using " + columns + " with lines " + style + " dt " +
            std::to_string(k + 1) + (legend ? " title " + gp(runs[k].second) : std::string(" notitle"));
     return p + "\n";
   };
   std::ostringstream s;
   s << "set encoding utf8\nset terminal svg size 960,640 dynamic font 'sans,10'\n"
-    << "set output " << gp(svg) << "\n"
+    << "set output " << gnuplot_file(svg) << "\n"
     << "set multiplot layout 2,2 title " << gp(title) << " noenhanced\n"
     << "set grid\nset xlabel 't, s'\nset key noenhanced\n"
     << "set logscale y\nset format y '10^{%L}'\n"
@@ -182,7 +256,7 @@ std::string plot_script(const std::vector<std::pair<std::string, std::string>>& 
     s << "set title '|U_X|, N m'\n" << each("1:(sqrt($4**2+$5**2+$6**2))", "lw 1.5");
   } else {
     s << "set title 'torque U_X, N m'\n"
-      << "plot " << gp(runs[0].first) << " using 1:4 with lines title 'U_1', '' using 1:5 with lines title 'U_2', "
+      << "plot " << gnuplot_file(runs[0].first) << " using 1:4 with lines title 'U_1', '' using 1:5 with lines title 'U_2', "
       << "'' using 1:6 with lines title 'U_3'\n";
   }
   s << "set logscale y\nset format y '10^{%L}'\n"
@@ -211,9 +285,24 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
   return files;
 }
 
+// The tracking stream a scenario file reads ("program.csv", relative to the file), or "".
+std::string tracking_csv(const std::string& scenario) {
+  try {
+    std::ifstream in(scenario);
+    const json j = json::parse(in);
+    const json& csv = j.at("program").at("csv");
+    if (!csv.is_string()) return {};
+    fs::path p = csv.get<std::string>();
+    return (p.is_relative() ? fs::path(scenario).parent_path() / p : p).string();
+  } catch (const json::exception&) {
+    return {};
+  }
+}
+
 // An example scenario: its case, the runtime loop (unless it diverged) and Simbody.
 struct ExampleRun {
-  std::string name;   // the file's stem
+  std::string path;   // the file as named (the caller's string: HTML only, escaped)
+  std::string id;     // "scenario_<k>_<stem's safe bytes>": ids, file names, the plot script
   ScenarioCase c;
   std::optional<SimulatedCase> runtime;   // empty: the sampled controller diverged
   std::string divergence;                 // the ControllerDivergence message
@@ -244,22 +333,32 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   if (o.duration > 0) scenario.duration = o.duration;
   scenario.cases = cases_of(scenario, o.laws);   // an unknown law: std::invalid_argument naming it
   std::vector<ExampleRun> examples;
-  for (const std::string& f : scenario_files(o.scenarios))   // a malformed file: named, exit 2
-    examples.push_back({fs::path(f).stem().string(), load_case(f, o.duration), std::nullopt, "", {}});
+  std::vector<std::string> inputs = o.scenarios;   // DIR is replaced whole: none of them in it
+  for (const std::string& f : scenario_files(o.scenarios)) {   // a malformed file: named, exit 2
+    examples.push_back({f, safe_id("scenario_" + std::to_string(examples.size() + 1) + "_", fs::path(f).stem().string()),
+                        load_case(f, o.duration), std::nullopt, "", {}});
+    inputs.push_back(f);
+    if (const std::string csv = tracking_csv(f); !csv.empty()) inputs.push_back(csv);
+  }
   std::vector<symbolic::ErrataRow> errata_rows;
-  if (!o.errata_json.empty()) errata_rows = errata(o.errata_json);
+  if (!o.errata_json.empty()) {
+    errata_rows = errata(o.errata_json);
+    inputs.push_back(o.errata_json);
+  }
+  const fs::path final_dir = checked_report_dir(o.dir, inputs);
   const std::string gnuplot = find_gnuplot();
   if (gnuplot.empty()) {
     std::fprintf(stderr, "etalon report: gnuplot is not on PATH (Debian package gnuplot-nox; "
                          "scripts/install-deps installs it)\n");
     return kToolMissing;
   }
-  const fs::path dir = fs::absolute(o.dir);
-  std::error_code ec;
-  fs::create_directories(dir / "plots", ec);
-  fs::create_directories(dir / "data", ec);
-  if (!fs::is_directory(dir / "plots") || !fs::is_directory(dir / "data"))
-    throw std::invalid_argument("report directory '" + o.dir + "' cannot be created");
+  // Everything is written into a temporary beside DIR, which replaces DIR at the end; an
+  // exception on the way removes it and leaves DIR as it was.
+  ReportDirectory out(final_dir);
+  const fs::path& dir = out.work();
+  for (const char* sub : {"plots", "data"})
+    if (!fs::create_directory(dir / sub))
+      throw std::runtime_error("cannot create '" + (dir / sub).string() + "'");
   if (o.errata_json.empty()) {
     Progress progress("report errata", 1, verbosity);
     progress.begin("every numbered formula of secs. 1, 2, 5");
@@ -277,11 +376,10 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       progress.begin(std::string(c.law.id()) + " " + c.regime);
       results.push_back(run_crosscheck_case(scenario, c));
       const CrosscheckResult& r = results.back();
-      const std::string name = r.law + "_" + r.regime;
-      const std::string data = (dir / "data" / (name + ".dat")).string();
-      write_trace(trace_of(r), *program, c.law,
-                  r.law + " " + r.regime, data);
-      script += plot_script({{data, "Simbody"}}, (dir / "plots" / (name + ".svg")).string(),
+      const std::string name = safe_id("", r.law + "_" + r.regime);
+      const std::string data = "data/" + name + ".dat";
+      write_trace(trace_of(r), *program, c.law, name, dir / data);
+      script += plot_script({{data, "Simbody"}}, "plots/" + name + ".svg",
                             r.law + " " + r.equations + ", " + r.regime + ", from " +
                                 number("%.0f", r.initial_error_deg) + " deg",
                             c.law.inertial_error() ? "δω_X" : "Δω_X");
@@ -291,34 +389,33 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   if (!examples.empty()) {
     Progress progress("report examples", examples.size(), verbosity);
     for (ExampleRun& e : examples) {
-      progress.begin(e.name);
+      progress.begin(e.id);
       const Law& law = e.c.setup.law;
       std::vector<std::pair<std::string, std::string>> runs;
       try {
         e.runtime = simulate_case(e.c);
-        const std::string data = (dir / "data" / ("example_" + e.name + "_runtime.dat")).string();
-        write_trace(trace_of(*e.runtime), *e.c.program, law, e.name + " runtime", data);
+        const std::string data = "data/" + e.id + "_runtime.dat";
+        write_trace(trace_of(*e.runtime), *e.c.program, law, e.id + " runtime", dir / data);
         runs.emplace_back(data, e.c.rate_hz > 0 ? "runtime, OnboardController at " + number("%g", e.c.rate_hz) + " Hz"
                                                 : std::string("runtime closed loop"));
       } catch (const ControllerDivergence& d) {
         e.divergence = d.what();
       }
       e.simbody = crosscheck_on_simbody(e.c);
-      const std::string data = (dir / "data" / ("example_" + e.name + "_simbody.dat")).string();
-      write_trace(trace_of(e.simbody), *e.c.program, law, e.name + " Simbody", data);
+      const std::string data = "data/" + e.id + "_simbody.dat";
+      write_trace(trace_of(e.simbody), *e.c.program, law, e.id + " Simbody", dir / data);
       runs.emplace_back(data, "Simbody, continuous law");
-      script += plot_script(runs, (dir / "plots" / ("example_" + e.name + ".svg")).string(),
-                            e.name + ": " + law.id() + " " + law.equations(),
+      // The title names the id; the file's name is the caller's, for the page only.
+      script += plot_script(runs, "plots/" + e.id + ".svg", e.id + ": " + law.id() + " " + law.equations(),
                             law.inertial_error() ? "δω_X" : "Δω_X");
       progress.end(e.passed() ? "ok" : "FAILED");
     }
   }
-  const std::string script_path = (dir / "plots.gp").string();
   {
-    std::ofstream f(script_path);
-    if (!(f << script)) throw std::runtime_error("cannot write '" + script_path + "'");
+    std::ofstream f(dir / "plots.gp");
+    if (!(f << script)) throw std::runtime_error("cannot write '" + (dir / "plots.gp").string() + "'");
   }
-  run_gnuplot(gnuplot, script_path, (dir / "gnuplot.log").string());
+  run_gnuplot(gnuplot, dir.string(), "plots.gp", "gnuplot.log");
 
   bool ok = true;
   std::ostringstream h;
@@ -359,16 +456,16 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
        "</sub> &minus; &mu;<sub>exact</sub>|</th><th>steps</th><th>verdict</th></tr></thead><tbody>\n";
   for (const CrosscheckResult& r : results) {
     ok = ok && r.passed();
-    h << "<tr><td><a href=\"#" << html(r.law + "_" + r.regime) << "\">" << html(r.law) << "</a></td><td>"
+    h << "<tr><td><a href=\"#" << url(safe_id("", r.law + "_" + r.regime)) << "\">" << html(r.law) << "</a></td><td>"
       << html(r.equations) << "</td><td>" << html(r.regime) << "</td><td>" << number("%.0f", r.initial_error_deg)
       << "</td><td>" << number("%.3e", r.max_mu_error) << "</td><td>" << r.steps << "</td><td"
       << (r.passed() ? ">within tolerance" : " class=\"bad\">EXCEEDS TOLERANCE") << "</td></tr>\n";
   }
   h << "</tbody></table>\n";
   for (const CrosscheckResult& r : results) {
-    const std::string name = r.law + "_" + r.regime;
+    const std::string name = safe_id("", r.law + "_" + r.regime);
     h << "<h3 id=\"" << html(name) << "\">" << html(r.law + " " + r.equations + ", " + r.regime)
-      << "</h3>\n<img src=\"plots/" << html(name) << ".svg\" alt=\"" << html(name)
+      << "</h3>\n<img src=\"" << html(url("plots/" + name + ".svg", true)) << "\" alt=\"" << html(name)
       << ": error angle, rate error, torque, deviation from the exact transient\">\n";
   }
   if (!examples.empty()) {
@@ -383,7 +480,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     for (const ExampleRun& e : examples) {
       ok = ok && e.passed();
       const Law& law = e.c.setup.law;
-      h << "<tr><td><a href=\"#example_" << html(e.name) << "\">" << html(e.name) << "</a></td><td>"
+      h << "<tr><td><a href=\"#" << html(url(e.id)) << "\">" << html(printable(e.path)) << "</a></td><td>"
         << html(std::string(law.id()) + " " + law.equations()) << "</td><td>"
         << (e.c.rate_hz > 0 ? number("%g Hz", e.c.rate_hz) : std::string("continuous")) << "</td><td>"
         << number("%g", e.c.duration) << "</td>";
@@ -397,17 +494,19 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     }
     h << "</tbody></table>\n";
     for (const ExampleRun& e : examples) {
-      h << "<h3 id=\"example_" << html(e.name) << "\">" << html(e.name) << "</h3>\n<p>" << html(e.c.spec.description)
-        << "</p>\n<img src=\"plots/example_" << html(e.name) << ".svg\" alt=\"" << html(e.name)
+      h << "<h3 id=\"" << html(e.id) << "\">" << html(printable(e.path)) << "</h3>\n<p>"
+        << html(printable(e.c.spec.description, true)) << "</p>\n<img src=\"" << html(url("plots/" + e.id + ".svg", true))
+        << "\" alt=\"" << html(e.id)
         << ": error angle, rate error, torque, deviation from the exact transient\">\n";
     }
   }
   h << "</body></html>\n";
-  const std::string page = (dir / "index.html").string();
   {
-    std::ofstream f(page);
-    if (!(f << h.str())) throw std::runtime_error("cannot write '" + page + "'");
+    std::ofstream f(dir / "index.html");
+    if (!(f << h.str())) throw std::runtime_error("cannot write '" + (dir / "index.html").string() + "'");
   }
+  out.publish();
+  const std::string page = (final_dir / "index.html").string();
   std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios%s\n",
               proof_rows.size(), errata_rows.size(), results.size(), examples.size(),
               ok ? "" : " (SOMETHING FAILED: see the page)");

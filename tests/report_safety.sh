@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# `etalon report` against hostile input and failures (app/report_directory.hpp, app/gnuplot.hpp):
+#   1. a scenario whose file name holds a newline, gnuplot's `system "..."`, quotes, $(...),
+#      backquotes and a backslash: exit 0, no command run (no MARKER file anywhere), the name on the
+#      page escaped, nothing of it in the gnuplot script but its [A-Za-z0-9_-] bytes;
+#   2. two files slew.json in two folders: two figures, two rows, every id on the page distinct,
+#      every img src percent-encoded and naming a file that exists;
+#   3. DIR an input, or holding one, or a directory that is not a report: exit 2, nothing touched;
+#   4. a re-run that fails after the work (a gnuplot that fails, first on PATH) and a re-run refused
+#      (a malformed scenario): the old DIR byte for byte, no temporary left beside it;
+#   5. a re-run that succeeds replaces DIR whole (the old run's extra figure gone).
+#   report_safety.sh ETALON WORK_DIR ERRATA_JSON SCENARIO BAD_SCENARIO
+set -u
+etalon=$1 work=$2 errata=$3 scenario=$4 bad=$5
+fail=0
+no() { echo "report_safety: FAIL: $*"; fail=1; }
+rm -rf "$work"
+mkdir -p "$work/in/a" "$work/in/b" "$work/in/h" "$work/cwd" "$work/fakebin" || exit 1
+cp "$scenario" "$work/in/a/slew.json" && cp "$scenario" "$work/in/b/slew.json" || exit 1
+evil=$'evil\nsystem "touch MARKER"\n'"'\$(touch MARKER2)\`touch MARKER3\`\\\\\".json"
+cp "$scenario" "$work/in/h/$evil" || exit 1
+fast=(--law "(5.7)-(5.12)" --duration 5 --witness-points 2 --errata-json "$errata")
+report() { (cd "$work/cwd" && "$etalon" report "$@") >"$work/last.log" 2>&1; }
+markers() { find "$work" -name 'MARKER*' | head -3; }
+temporaries() { find "$work" -maxdepth 1 -name '.rep.*' | head -3; }
+
+# 1 and 2: hostile name, two same-stem files.
+report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json" --scenario "$work/in/b" --scenario "$work/in/h/$evil"
+rc=$?
+[ "$rc" -eq 0 ] || no "the report exited $rc, expected 0: $(tail -3 "$work/last.log")"
+[ -z "$(markers)" ] || no "gnuplot ran an injected command: $(markers)"
+page=$work/rep/index.html
+[ -f "$page" ] || { no "no page $page"; exit 1; }
+# The name, escaped: \n for the newline, &quot; &#39; for the quotes.
+grep -qF 'evil\nsystem &quot;touch MARKER&quot;\n&#39;$(touch MARKER2)`touch MARKER3`\\&quot;.json' "$page" ||
+  no "the page does not show the hostile file name escaped"
+script=$work/rep/plots.gp
+grep -q '"' "$script" && no "the gnuplot script holds a double quote"
+grep -q '`' "$script" && no "the gnuplot script holds a backquote"
+grep -qF '$(' "$script" && no "the gnuplot script holds \$("
+grep -qE '^[[:space:]]*(system|!|shell|load|call)' "$script" && no "the gnuplot script runs a command"
+# Every quoted literal is generated text (app/gnuplot.hpp's alphabet).
+if grep -o "'[^']*'" "$script" | LC_ALL=C grep -vqP "^'([A-Za-z0-9 _.,:+()/|*=^{}%\\[\\]-]|[\\x80-\\xff])*'\$"; then
+  no "a literal of the gnuplot script is not generated text"
+fi
+rows=$(grep -c '<tr><td><a href="#scenario_' "$page")
+[ "$rows" -eq 3 ] || no "$rows scenario rows, expected 3"
+for id in scenario_1_slew scenario_2_slew; do
+  [ -s "$work/rep/plots/$id.svg" ] || no "no figure plots/$id.svg"
+done
+[ "$(ls "$work/rep/plots" | grep -c '^scenario_')" -eq 3 ] || no "not 3 scenario figures: $(ls "$work/rep/plots")"
+cmp -s "$work/rep/plots/scenario_1_slew.svg" "$work/rep/plots/scenario_2_slew.svg" && : # same data, own files
+dups=$(grep -o ' id="[^"]*"' "$page" | sort | uniq -d)
+[ -z "$dups" ] || no "duplicate ids on the page: $dups"
+srcs=$(grep -o ' \(src\|href\)="[^"]*"' "$page" | sed 's/^ [a-z]*="\(.*\)"$/\1/')
+[ -n "$srcs" ] || no "no src or href on the page"
+while IFS= read -r s; do
+  [[ $s =~ ^#?[A-Za-z0-9._~/%-]+$ ]] || no "src/href not percent-encoded: $s"
+  if [[ $s != \#* ]]; then
+    f=$(printf '%b' "${s//%/\\x}")
+    [ -f "$work/rep/$f" ] || no "src $s names no file"
+  else
+    grep -qF " id=\"${s#\#}\"" "$page" || no "href $s names no id"
+  fi
+done <<<"$srcs"
+
+# 3: DIR must not be an input, hold one, or be another directory.
+cp -a "$work/in" "$work/in.copy"
+report "$work/in/a" "${fast[@]}" --scenario "$work/in/a"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "is or contains the input" "$work/last.log" || no "DIR = a scenario directory: exit $rc, $(cat "$work/last.log")"
+report "$work/in" "${fast[@]}" --scenario "$work/in/a/slew.json"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "is or contains the input" "$work/last.log" || no "DIR holding a scenario: exit $rc, $(cat "$work/last.log")"
+report "$work/in/a/slew.json" "${fast[@]}" --scenario "$work/in/a/slew.json"
+rc=$?
+[ "$rc" -eq 2 ] || no "DIR = the scenario file: exit $rc"
+mkdir -p "$work/other" && echo keep >"$work/other/notes.txt"
+report "$work/other" "${fast[@]}"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "holds 'notes.txt'" "$work/last.log" || no "DIR another directory: exit $rc, $(cat "$work/last.log")"
+[ "$(cat "$work/other/notes.txt")" = keep ] || no "the other directory was touched"
+diff -r "$work/in" "$work/in.copy" >/dev/null || no "an input was changed"
+
+# 4: failed re-runs leave the old report as it was.
+cp -a "$work/rep" "$work/rep.copy"
+printf '#!/bin/sh\necho "fake gnuplot fails" >&2\nexit 3\n' >"$work/fakebin/gnuplot" && chmod +x "$work/fakebin/gnuplot"
+(cd "$work/cwd" && PATH="$work/fakebin:$PATH" "$etalon" report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json") \
+  >"$work/last.log" 2>&1
+rc=$?
+[ "$rc" -ne 0 ] && grep -q "gnuplot .* failed (exit status 3" "$work/last.log" || no "a failing gnuplot: exit $rc, $(cat "$work/last.log")"
+diff -r "$work/rep" "$work/rep.copy" >/dev/null || no "the failed run changed the old report"
+[ -z "$(temporaries)" ] || no "the failed run left $(temporaries)"
+report "$work/rep" "${fast[@]}" --scenario "$bad"
+rc=$?
+[ "$rc" -eq 2 ] || no "a malformed scenario: exit $rc, expected 2"
+diff -r "$work/rep" "$work/rep.copy" >/dev/null || no "the refused run changed the old report"
+[ -z "$(temporaries)" ] || no "the refused run left $(temporaries)"
+
+# 5: a successful re-run replaces DIR whole.
+report "$work/rep" "${fast[@]}" --scenario "$work/in/b/slew.json"
+rc=$?
+[ "$rc" -eq 0 ] || no "the re-run exited $rc: $(tail -3 "$work/last.log")"
+[ "$(ls "$work/rep/plots" | grep -c '^scenario_')" -eq 1 ] || no "the re-run kept old figures: $(ls "$work/rep/plots")"
+[ "$(grep -c '<tr><td><a href="#scenario_' "$work/rep/index.html")" -eq 1 ] || no "the re-run's page has not 1 scenario row"
+[ -z "$(temporaries)" ] || no "the re-run left $(temporaries)"
+[ -z "$(markers)" ] || no "a command was run: $(markers)"
+[ "$fail" -eq 0 ] && echo "report_safety: hostile name, same stems, DIR checks, failed and refused re-runs, replacement: ok"
+exit $fail
