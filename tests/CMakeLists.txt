@@ -294,3 +294,14 @@ etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_
   OUTPUT "--scenario '/nonexistent.json': no such file or directory")
 etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")
+
+# --- The report's safety and the scenario fuzz test ---
+# `etalon report` with hostile scenario names (a newline and gnuplot's `system`, quotes, $(...),
+# backquotes): no command run, the name escaped on the page only; two same-stem files in two
+# folders: two figures, distinct ids; DIR replaced whole, never an input, left intact by a failed run.
+add_test(NAME report_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_safety.sh $<TARGET_FILE:etalon>
+                                    ${CMAKE_CURRENT_BINARY_DIR}/report_safety ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json
+                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json)
+set_tests_properties(report_safety PROPERTIES FIXTURES_REQUIRED errata_json)
+# Mutated scenario files through simulate, crosscheck and design (tests/fuzz/run_fuzz.sh).
+add_subdirectory(fuzz)
