@@ -231,8 +231,9 @@ void write_trace(const Trace& trace, const ProgramMotion& program, const Law& la
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
-// One 2×2 figure of `runs` (data file relative to the report, legend; both generated): φ on a log scale, the rate error, the torque
-// (components of the first run, |U_X| of the others) and |μ_sim − μ_exact| on a log scale.
+// One 2×2 figure of `runs` (data file relative to the report, legend; both generated): φ on a
+// log scale, the rate error, the torque (components of the first run, |U_X| of the others) and
+// |μ_sim − μ_exact| on a log scale.
 std::string plot_script(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& svg,
                         const std::string& title, const std::string& rate_name) {
   const bool legend = runs.size() > 1;

@@ -6,7 +6,9 @@ target_link_libraries(etalon_fuzz_output_check PRIVATE nlohmann_json::nlohmann_j
 # Files per CI run (a prefix of the corpus); ETALON_FUZZ_COUNT or ETALON_FUZZ_FULL=1 at test time
 # runs more (run_fuzz.sh).
 set(ETALON_FUZZ_COUNT 300 CACHE STRING "fuzz corpus files per CTest run")
-file(GLOB fuzz_sources ${PROJECT_SOURCE_DIR}/examples/*.json ${PROJECT_SOURCE_DIR}/tests/scenarios/*.json)
+file(GLOB fuzz_examples ${PROJECT_SOURCE_DIR}/examples/*.json)
+file(GLOB fuzz_scenarios ${PROJECT_SOURCE_DIR}/tests/scenarios/*.json)
+set(fuzz_sources --primary ${fuzz_examples} --secondary ${fuzz_scenarios})
 add_test(NAME scenario_fuzz
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:etalon>
                  $<TARGET_FILE:etalon_scenario_mutator> $<TARGET_FILE:etalon_fuzz_output_check>

@@ -13,10 +13,12 @@
 # Prints the counts (files, classes, exit statuses per command, failures per kind) and each
 # failing class with an example file; exit 1 if any run breaks the contract.
 #
-#   run_fuzz.sh ETALON MUTATOR CHECKER WORK COUNT SOURCE...
+#   run_fuzz.sh ETALON MUTATOR CHECKER WORK COUNT SOURCE...   (SOURCE: the mutator's arguments,
+#   e.g. --primary examples/*.json --secondary tests/scenarios/*.json)
 # Environment: ETALON_FUZZ_SEED (default 16), ETALON_FUZZ_COUNT (overrides COUNT),
 # ETALON_FUZZ_FULL=1 (the whole corpus, 3000 files), ETALON_FUZZ_JOBS (default: the CPUs),
-# ETALON_FUZZ_TIMEOUT (seconds per command, default 20), ETALON_FUZZ_MEMORY_KB (per command,
+# ETALON_FUZZ_CORPUS=DIR (replay DIR's *.json instead of mutating, e.g. saved failing files; the
+# class is "replay"), ETALON_FUZZ_TIMEOUT (seconds per command, default 20), ETALON_FUZZ_MEMORY_KB (per command,
 # default 3000000: an allocation beyond it fails as bad_alloc, exit 70).
 set -u
 etalon=$1 mutator=$2 checker=$3 work=$4 count=$5
@@ -32,17 +34,32 @@ command -v timeout >/dev/null || { echo "run_fuzz: timeout (coreutils) is requir
 start=$(date +%s)
 rm -rf "$work"
 mkdir -p "$work/results" "$work/out" || exit 1
-"$mutator" --seed "$seed" --count "$count" --out "$work/corpus" "$@" || { echo "run_fuzz: the mutator failed"; exit 1; }
+corpus=$work/corpus
+if [ -n "${ETALON_FUZZ_CORPUS:-}" ]; then
+  corpus=$ETALON_FUZZ_CORPUS
+  count=$(find "$corpus" -maxdepth 1 -name '*.json' | wc -l)
+else
+  "$mutator" --seed "$seed" --count "$count" --out "$corpus" "$@" || { echo "run_fuzz: the mutator failed"; exit 1; }
+fi
 
 # One corpus file through the three commands; one result line per command:
 #   index, class, command, exit status, verdicts (ok, or space-separated failure kinds), ms, the
 #   first line of stderr.
 one() {
-  local file=$1 base idx class
+  local LC_ALL=C file=$1 base idx class
+  shopt -s nullglob dotglob
   base=$(basename -- "$file")
-  idx=${base%%-*}
-  class=${base#*-}
-  class=${class%%-*}
+  local named   # what a refusal must quote of the file's name
+  if [[ $base =~ ^[0-9]{5}- ]]; then   # NNNNN-<class>-<source>.json (the mutator's)
+    idx=${base%%-*}
+    class=${base#*-}
+    class=${class%%-*}
+    named="$idx-"
+  else                                 # a replayed file: its name, up to a byte a message may escape
+    idx=${base%.json}
+    class=replay
+    [[ $base =~ ^[A-Za-z0-9_.+-]+ ]] && named=${BASH_REMATCH[0]} || named=$base
+  fi
   local cmd
   for cmd in simulate crosscheck design; do
     local dir="$work/out/$idx/$cmd" o
@@ -55,7 +72,7 @@ one() {
       crosscheck) args=(crosscheck "$file" --json "$o/cc.json" --csv "$o/cc_csv"); allowed=(0 1 2)
                   required=("$o/cc.json") ;;
       design) # even files a (ζ, ωn) design with its predicted peaks, odd files the limit search
-              if (( 10#$idx % 2 == 0 )); then
+              if [[ $idx =~ ^[0-9]+$ ]] && (( 10#$idx % 2 == 0 )) || [[ $class == replay ]]; then
                 args=(design --scenario "$file" --zeta 0.9 --wn 0.5 --json "$o/design.json")
               else
                 args=(design --scenario "$file" --max-rate 0.3 --max-accel 0.05 --max-torque 0.5 --json "$o/design.json")
@@ -75,22 +92,25 @@ one() {
     elif [[ " ${allowed[*]} " != *" $rc "* ]]; then
       v+=" bad_status"
     fi
+    local -a written=("$o"/*)
     if [ "$rc" -eq 2 ]; then
-      [ -z "$(ls -A "$o")" ] || v+=" output_after_refusal"
-      grep -qaF -- "$idx-" "$dir/stderr" || v+=" refusal_unnamed"
-    elif [ -n "$(ls -A "$o")" ]; then
+      [ "${#written[@]}" -eq 0 ] || v+=" output_after_refusal"
+      grep -qaF -- "$named" "$dir/stderr" || v+=" refusal_unnamed"
+    elif [ "${#written[@]}" -gt 0 ]; then
       "$checker" "$o" >"$dir/check" 2>&1 || v+=" nonfinite"
     fi
     if [ "$rc" -eq 0 ]; then
       local r
       for r in "${required[@]}"; do [ -e "$r" ] || { v+=" missing_output"; break; }; done
     fi
-    if LC_ALL=C grep -qaP '[\x00-\x08\x0b-\x1f\x7f]' "$dir/stdout" "$dir/stderr"; then v+=" raw_control"; fi
+    if grep -qaP '[\x00-\x08\x0b-\x1f\x7f]' "$dir/stdout" "$dir/stderr"; then v+=" raw_control"; fi
     if { [ "$rc" -eq 0 ] || [ "$rc" -eq 1 ]; } && grep -qaiwE 'nan|inf|infinity' "$dir/stdout"; then
       v+=" nonfinite_stdout"
     fi
-    local said
-    said=$(head -c 4000 "$dir/stderr" | head -n 1 | LC_ALL=C tr -c '[:print:]' '?' | cut -c 1-160)
+    local said=""
+    IFS= read -r -n 4000 said <"$dir/stderr"
+    said=${said//[^[:print:]]/?}
+    said=${said:0:160}
     printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$idx" "$class" "$cmd" "$rc" "${v:- ok}" "$ms" "$said" \
       >>"$work/results/$idx.tsv"
   done
@@ -98,7 +118,7 @@ one() {
 export -f one
 export work etalon checker limit memory
 
-find "$work/corpus" -name '*.json' -print0 | sort -z |
+find "$corpus" -maxdepth 1 -name '*.json' -print0 | sort -z |
   xargs -0 -P "$jobs" -n 1 bash -c 'one "$1"' one
 # The hostile names hold `touch INJECTED`: a shell that ran one would have made it in its directory.
 injected=0
@@ -106,7 +126,7 @@ injected=0
 cat "$work"/results/*.tsv | sort >"$work/results.tsv"
 elapsed=$(( $(date +%s) - start ))
 
-awk -F'\t' -v files="$count" -v injected="$injected" -v elapsed="$elapsed" -v seed="$seed" -v corpus="$work/corpus" '
+awk -F'\t' -v files="$count" -v injected="$injected" -v elapsed="$elapsed" -v seed="$seed" -v corpus="$corpus" '
   { classes[$2] = 1; status[$3 " " $4]++; runs++
     if ($6 > slowest) { slowest = $6; slowest_run = $1 " " $3 }
     n = split(substr($5, 2), kinds, " ")
@@ -131,7 +151,7 @@ awk -F'\t' -v files="$count" -v injected="$injected" -v elapsed="$elapsed" -v se
     printf " injected=%d\n", injected
     printf "run_fuzz: slowest run %d ms (%s)\n", slowest, slowest_run
     for (k = 1; k <= keys; k++)
-      printf "run_fuzz: FAIL %s (%d), e.g. %s/%s-* (exit %s)\n", order[k], count_of[order[k]], corpus,
-             example[order[k]], said[order[k]]
+      printf "run_fuzz: FAIL %s (%d), e.g. %s/%s%s (exit %s)\n", order[k], count_of[order[k]], corpus,
+             example[order[k]], example[order[k]] ~ /^[0-9]+$/ ? "-*" : ".json", said[order[k]]
     exit (failing > 0 || injected > 0 || runs != 3 * files) ? 1 : 0
   }' "$work/results.tsv"

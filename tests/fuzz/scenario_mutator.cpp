@@ -1,13 +1,16 @@
-// etalon_scenario_mutator --seed S --count N --out DIR [--first K] [--full-every M] SOURCE...
+// etalon_scenario_mutator --seed S --count N --out DIR [--first K] [--full-every M]
+//                         [--primary] SOURCE... [--secondary SOURCE...]
 //
 // The fuzz corpus: N scenario files mutated from the SOURCE files (examples/*.json,
 // tests/scenarios/*.json), written to DIR as NNNNN-<class>-<source stem>.json with one line per
 // file in DIR/manifest.tsv (file, class, source, what was changed). File k depends only on
 // (S, k), so the first N of a larger corpus are the corpus of N (CI runs a prefix; the whole
-// corpus is the same files and more). --first K starts at file K.
+// corpus is the same files and more). --first K starts at file K. Two thirds of the files start
+// from a --primary source (the examples: valid cases, so mutations reach the runs), one third from
+// a --secondary one (tests/scenarios: many are refused already); without --secondary, uniformly.
 //
 // Before mutating, a relative "program.csv" is made absolute (the file moves to DIR), and for all
-// but every M-th file (--full-every, default 10) "duration" is clamped to 3 s and
+// but every M-th file (--full-every, default 25) "duration" is clamped to 3 s and
 // "output_interval" to the duration, so most runs are short; the mutation comes after, so extreme
 // durations stay. A source that is not valid JSON gets the text classes only.
 //
@@ -77,6 +80,7 @@ struct Source {
   std::string text;
   bool parsed = false;
   json doc;
+  bool primary = true;
 };
 
 // A node of a document: its pointer and its value's type.
@@ -452,14 +456,16 @@ std::string field(const std::string& s) {
 
 int usage(const std::string& why) {
   std::cerr << "etalon_scenario_mutator: " << why
-            << "\nusage: etalon_scenario_mutator --seed S --count N --out DIR [--first K] [--full-every M] SOURCE...\n";
+            << "\nusage: etalon_scenario_mutator --seed S --count N --out DIR [--first K] [--full-every M] "
+               "[--primary] SOURCE... [--secondary SOURCE...]\n";
   return 2;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::uint64_t seed = 0;
-  std::size_t count = 0, first = 0, full_every = 10;
+  std::size_t count = 0, first = 0, full_every = 25;
+  bool primary = true;
   bool have_seed = false, have_count = false;
   fs::path out;
   std::vector<Source> sources;
@@ -475,8 +481,10 @@ int main(int argc, char** argv) {
       else if (a == "--first") first = std::stoull(value());
       else if (a == "--full-every") full_every = std::stoull(value());
       else if (a == "--out") out = value();
+      else if (a == "--primary") primary = true;
+      else if (a == "--secondary") primary = false;
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
-      else sources.push_back({a, "", false, {}});
+      else sources.push_back({a, "", false, {}, primary});
     }
   } catch (const std::exception& e) {
     return usage(e.what());
@@ -503,7 +511,10 @@ int main(int argc, char** argv) {
   for (std::size_t k = first; k < first + count; ++k) {
     Rng rng{seed * 0x100000001b3ULL ^ (k + 1) * 0x9e3779b97f4a7c15ULL};
     rng.next();
-    const Source& src = sources[rng.below(sources.size())];
+    std::vector<const Source*> group[2];
+    for (const Source& s : sources) group[s.primary ? 0 : 1].push_back(&s);
+    const bool from_primary = group[1].empty() || (!group[0].empty() && rng.below(3) != 0);
+    const Source& src = *rng.pick(group[from_primary ? 0 : 1]);
     const bool full = full_every > 0 && k % full_every == full_every - 1;
     std::size_t c = rng.below(n_classes);
     if (!src.parsed && c < classes.size() + 1) c = classes.size() + 1 + rng.below(2);   // text classes only
@@ -555,7 +566,7 @@ int main(int argc, char** argv) {
       hostile = "-" + rng.pick(kHostileNames);
       m = {base_text, "the file name holds " + json(hostile.substr(1)).dump(-1, ' ', true, json::error_handler_t::replace)};
     }
-    char index[16];
+    char index[24];
     std::snprintf(index, sizeof index, "%05zu", k);
     const std::string file = std::string(index) + "-" + name + "-" + stem_of(src.path) + hostile + ".json";
     std::ofstream f(out / file, std::ios::binary);
