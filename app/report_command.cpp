@@ -317,7 +317,10 @@ struct ExampleRun {
 
 CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   CLI::App* r = app.add_subcommand("report", "one HTML page: proofs, errata, cross-check plots (gnuplot)");
-  r->add_option("dir", o.dir, "directory to write (index.html, plots/, data/)")->required();
+  r->add_option("dir", o.dir,
+                "directory to write (index.html, plots/, data/): built aside, then replaces DIR whole "
+                "(new, empty or an earlier report only; never holding an input)")
+      ->required();
   r->add_option("--law", o.laws, "only this law's proof and cases, by id or equations (repeatable)");
   r->add_option("--duration", o.duration, "simulated seconds per case (default 300)")->check(CLI::PositiveNumber);
   r->add_option("--witness-points", o.witness_points, "witness points per proof")->check(CLI::Range(1, 100000));

@@ -8,7 +8,8 @@
 #   - no null or non-finite number in any output file (output_check.cpp), and a run that exits 0
 #     writes the outputs it was asked for;
 #   - a refusal (exit 2) leaves no output file and names the scenario file on stderr;
-#   - no raw control character on stdout or stderr, no nan or inf printed by a run that exits 0 or 1;
+#   - no raw control character on stdout or stderr, no nan or inf printed by a run that ends with an
+#     outcome (any documented status but 2);
 #   - no command run from the file's content or name (no INJECTED file appears).
 # Prints the counts (files, classes, exit statuses per command, failures per kind) and each
 # failing class with an example file; exit 1 if any run breaks the contract.
@@ -104,7 +105,8 @@ one() {
       for r in "${required[@]}"; do [ -e "$r" ] || { v+=" missing_output"; break; }; done
     fi
     if grep -qaP '[\x00-\x08\x0b-\x1f\x7f]' "$dir/stdout" "$dir/stderr"; then v+=" raw_control"; fi
-    if { [ "$rc" -eq 0 ] || [ "$rc" -eq 1 ]; } && grep -qaiwE 'nan|inf|infinity' "$dir/stdout"; then
+    # An outcome (not a refusal, which may quote the file's "nan") prints no non-finite figure.
+    if [ "$rc" -ne 2 ] && [[ " ${allowed[*]} " == *" $rc "* ]] && grep -qaiwE 'nan|inf|infinity' "$dir/stdout" "$dir/stderr"; then
       v+=" nonfinite_stdout"
     fi
     local said=""
