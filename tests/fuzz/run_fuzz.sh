@@ -19,8 +19,9 @@
 # Environment: ETALON_FUZZ_SEED (default 16), ETALON_FUZZ_COUNT (overrides COUNT),
 # ETALON_FUZZ_FULL=1 (the whole corpus, 3000 files), ETALON_FUZZ_JOBS (default: the CPUs),
 # ETALON_FUZZ_CORPUS=DIR (replay DIR's *.json instead of mutating, e.g. saved failing files; the
-# class is "replay"), ETALON_FUZZ_TIMEOUT (seconds per command, default 20), ETALON_FUZZ_MEMORY_KB (per command,
-# default 3000000: an allocation beyond it fails as bad_alloc, exit 70).
+# class is "replay"), ETALON_FUZZ_TIMEOUT (seconds per command, default 20),
+# ETALON_FUZZ_MEMORY_KB (per command, default 3000000: an allocation beyond it fails as bad_alloc,
+# exit 70).
 set -u
 etalon=$1 mutator=$2 checker=$3 work=$4 count=$5
 shift 5
