@@ -284,8 +284,17 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
     } catch (const UnstableRequest&) {
       throw;
     } catch (const std::invalid_argument& e) {
-      if (std::string(e.what()).rfind("--", 0) == 0) throw;   // names its option already
-      bad("the specification " + given + ": " + e.what());
+      const std::string what = e.what();
+      if (what.rfind("--", 0) == 0) throw;   // names its option already
+      // A tracking stream read past its end: the transient's sampling horizon (the slowest decay
+      // the specification allows) reaches beyond what the file's stream covers.
+      if (!o.scenario_file.empty() && what.rfind("tracking stream", 0) == 0)
+        FileError(o.scenario_file)
+            .fail("key \"program.csv\": the stream does not cover the exact transient's sampling horizon "
+                  "for the specification " + given + ": " + what);
+      bad("the specification " + given +
+          (o.scenario_file.empty() ? std::string() : " with scenario file '" + terminal_text(o.scenario_file, 240) + "'") +
+          ": " + what);
     } catch (const std::runtime_error& e) {
       // The work budget of the peak sampling (PeakOptions::max_samples): the caller's mix of a
       // slow specification and a fast scenario, refused naming what was asked.

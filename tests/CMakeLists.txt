@@ -416,6 +416,12 @@ set_tests_properties(report_safety PROPERTIES FIXTURES_REQUIRED errata_json)
 # Mutated scenario files through simulate, crosscheck and design (tests/fuzz/run_fuzz.sh).
 add_subdirectory(fuzz)
 
+# A limit design on a tracking stream whose exact-transient horizon reaches past the stream's end:
+# refused naming the scenario file and program.csv (the runtime's message alone named neither).
+etalon_cli(design_tracking_horizon 2 ARGS design --scenario ${PROJECT_SOURCE_DIR}/examples/docking_tumbling_target.json
+  --max-rate 0.3 --max-accel 0.05 --max-torque 0.5
+  OUTPUT "scenario file '.*docking_tumbling_target.json': key \"program.csv\": the stream does not cover")
+
 # The sanitized suite (ETALON_SANITIZE=ON, scripts/quickstart test): the runtime, verify and CLI
 # tests under AddressSanitizer + UndefinedBehaviorSanitizer, by the CTest label `sanitize`; the
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
