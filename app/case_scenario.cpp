@@ -221,7 +221,7 @@ ScenarioCase load_case(const std::string& path, double duration_override) {
   if (gains.structure() != s.law.gain_structure())
     err.fail(std::string("key \"gains\": law ") + s.law.id() + " " + s.law.equations() + " takes " +
              to_string(s.law.gain_structure()) + " gains, got " + gains.describe());
-  checked(err, "gains", [&] { require_stable_matrix_gains(s.law, gains); return 0; });
+  checked(err, "gains", [&] { require_stable_gains(s.law, gains); return 0; });
   ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial};
   if (!c.torque)  // "none": the loops and Simbody take a model that gives 0
     c.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };

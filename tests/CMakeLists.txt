@@ -294,3 +294,6 @@ etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_
   OUTPUT "--scenario '/nonexistent.json': no such file or directory")
 etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")
+# Runtime hardening: unstable/marginal quaternion gains refused for (1.3) and (1.4) alike; closed
+# loops that leave the finite numbers raise LoopDivergence.
+etalon_test(test_runtime_quaternion_gains_refused SOURCES test_runtime_quaternion_gains_refused.cpp LIBS etalon_design)

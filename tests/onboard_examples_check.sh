@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The onboard controller's two examples through `etalon simulate --json` (issue-independent
-# acceptance figures, README "The onboard controller"): the 179.99° tumble at 100 Hz ends within
-# 0.01° of the program with status ok, and at 50 Hz its offset is at least 3× larger (second order:
-# about 4×); the antipodal start at rest (λ = −λ°) ends within 0.01° with status ok.
+# acceptance figures, README "The onboard controller"), each at about 2.4x of the figure measured
+# and cited there: the 179.99° tumble at 100 Hz ends within 3e-4° of the program (measured
+# 1.257e-4°) with status ok, at 50 Hz within 1.2e-3° (5.033e-4°), and the ratio of the two is the
+# second order's 4 (measured 4.004, asked in [3.8, 4.2]); the antipodal start at rest (λ = −λ°)
+# ends within 1e-12° (measured 1.3e-14°) with status ok.
 #   onboard_examples_check.sh ETALON SOURCE_ROOT WORK_DIR
 set -euo pipefail
 etalon=$1 src=$2 work=$3
@@ -19,11 +21,21 @@ import json, sys
 w = sys.argv[1]
 t100, t50, anti = (json.load(open(f"{w}/{n}.json")) for n in ("tumble100", "tumble50", "antipodal"))
 ratio = t50["final_error_deg"] / t100["final_error_deg"]
-print(f"tumble 179.99 deg: final_error_deg {t100['final_error_deg']:.3e} at 100 Hz, "
-      f"{t50['final_error_deg']:.3e} at 50 Hz (ratio {ratio:.2f}), max_torque {t100['max_torque']:.4g}, "
+print(f"tumble 179.99 deg: final_error_deg {t100['final_error_deg']:.4e} at 100 Hz, "
+      f"{t50['final_error_deg']:.4e} at 50 Hz (ratio {ratio:.4f}), max_torque {t100['max_torque']:.4g}, "
       f"status {t100['status']}")
 print(f"antipodal at rest: final_error_deg {anti['final_error_deg']:.3e}, status {anti['status']}")
-ok = (t100["status"] == "ok" and t100["final_error_deg"] <= 0.01 and ratio >= 3.0 and
-      anti["status"] == "ok" and anti["final_error_deg"] <= 0.01)
+checks = {
+    "100 Hz status ok": t100["status"] == "ok",
+    "100 Hz final_error_deg <= 3e-4": t100["final_error_deg"] <= 3e-4,
+    "50 Hz final_error_deg <= 1.2e-3": t50["final_error_deg"] <= 1.2e-3,
+    "ratio 50/100 Hz in [3.8, 4.2]": 3.8 <= ratio <= 4.2,
+    "antipodal status ok": anti["status"] == "ok",
+    "antipodal final_error_deg <= 1e-12": anti["final_error_deg"] <= 1e-12,
+}
+for name, passed in checks.items():
+    if not passed:
+        print(f"FAIL: {name}", file=sys.stderr)
+ok = all(checks.values())
 sys.exit(0 if ok else 1)
 PY

@@ -193,3 +193,77 @@ BOOST_AUTO_TEST_CASE(non_finite_kernel_output_is_an_error_not_a_torque) {
         },
         {"returned non-finite", law.equations()});
 }
+
+BOOST_AUTO_TEST_CASE(a_quaternion_within_the_unit_tolerance_enters_the_kernel_normalized) {
+  // λ, λ° or both off unit by 5e-10 (within unit_quaternion_tolerance): the same torque as at the
+  // unit quaternions to rounding, while the kernel itself, given them as they are, is off by
+  // 1e-10 to 5e-9 — so the test fails if Law::evaluate skipped the normalization. At the 170°
+  // scenario start on the coning program. A law whose torque does not depend on the norms (a
+  // ratio such as Θ = ν_v/ν0 with the program at rest in it) is reported, not failed; most are not.
+  const BodyState st = test::scenario_start(kProgram);
+  const ProgramSample p = kProgram.at(0.4);
+  const LawStates z(1.1, -0.3);
+  std::size_t sensitive = 0, laws = 0;
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawGains g = test::gains_for(law, kGains);
+      const Eigen::Vector3d unit = law.evaluate(st.lambda, st.omega_x, p, z, g, kJ, kM).torque;
+      double worst_normalized = 0, largest_raw = 0;
+      for (const auto& [body, program] : {std::pair{1 + 5e-10, 1.0}, std::pair{1.0, 1 - 5e-10}, std::pair{1 + 5e-10, 1 + 5e-10}}) {
+        ProgramSample scaled_p = p;
+        scaled_p.lambda.coeffs() *= program;
+        Eigen::Quaterniond scaled_lambda = st.lambda;
+        scaled_lambda.coeffs() *= body;
+        BOOST_TEST_REQUIRE(std::abs(scaled_lambda.norm() - 1) <= unit_quaternion_tolerance);
+        const Eigen::Vector3d normalized = law.evaluate(scaled_lambda, st.omega_x, scaled_p, z, g, kJ, kM).torque;
+        // The generated kernel on the scaled quaternions as they are.
+        generated::LawInputs in{};
+        for (int i = 0; i < 4; ++i) {
+          in.lambda[i] = i == 0 ? scaled_lambda.w() : scaled_lambda.vec()[i - 1];
+          in.lambda_p[i] = i == 0 ? scaled_p.lambda.w() : scaled_p.lambda.vec()[i - 1];
+        }
+        for (int i = 0; i < 3; ++i)
+          in.omega_x[i] = st.omega_x[i], in.omega_z[i] = p.omega_z[i], in.eps_z[i] = p.eps_z[i], in.M[i] = kM[i];
+        const std::array<double, 6> J = kJ.packed();
+        for (int i = 0; i < 6; ++i) in.J[i] = J[i];
+        generated::LawOutputs out{};
+        law.entry().kernel(in, g.packed(), z.data(), &out);
+        const Eigen::Vector3d raw(out.torque[0], out.torque[1], out.torque[2]);
+        worst_normalized = std::max(worst_normalized, (normalized - unit).norm() / unit.norm());
+        largest_raw = std::max(largest_raw, (raw - unit).norm() / unit.norm());
+      }
+      BOOST_TEST_MESSAGE(test::label(law) << ": |U(off-unit) - U(unit)| / |U| = " << worst_normalized
+                                          << " through Law::evaluate, " << largest_raw << " through the raw kernel");
+      // Measured up to 1.25e-15 (rounding of the scaled input); asserted at 3e-15.
+      BOOST_TEST(worst_normalized < 3e-15);
+      BOOST_TEST(largest_raw < 1e-8);  // the raw difference is the norm's first-order effect, no more
+      sensitive += largest_raw > 5e-11;
+      ++laws;
+    }
+  }
+  BOOST_TEST_MESSAGE(sensitive << " of " << laws << " laws' torques depend on the quaternions' norms");
+  BOOST_TEST(sensitive * 4 >= laws * 3);
+}
+
+BOOST_AUTO_TEST_CASE(the_torque_turns_the_body_towards_the_program_not_away) {
+  // λ = λ°∘exp(u φ/2), φ = 1e-3 rad, body and program at rest, states at their start: every law's
+  // reference form linearizes to ẍ = −q0 x with x ≈ (φ/2) u, so ε_X ≈ −q0 φ u (body axes). The
+  // roles of λ and λ° matter: swapped, the error and ε_X change sign (deviation 2). Measured
+  // relative deviation from −q0 φ u: 1.7e-7 (≈ φ²/6); asserted at 5e-7.
+  const Eigen::Vector3d u = Eigen::Vector3d(1, -2, 0.5).normalized();
+  const double phi = 1e-3;
+  const ProgramSample p{kProgram.at(0.0).lambda, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  const Eigen::Quaterniond lambda = p.lambda * Eigen::Quaterniond(Eigen::AngleAxisd(phi, u));
+  const Eigen::Vector3d expected = -kGains.q0() * phi * u;
+  double worst = 0;
+  for (const Law& law : test::every_law()) {
+    BOOST_TEST_CONTEXT(test::label(law)) {
+      const LawOutput out = law.evaluate(lambda, Eigen::Vector3d::Zero(), p, law.initial_states(),
+                                         test::gains_for(law, kGains), kJ, kM);
+      const double deviation = (out.eps_x - expected).norm() / expected.norm();
+      worst = std::max(worst, deviation);
+      BOOST_TEST(deviation < 5e-7);
+    }
+  }
+  BOOST_TEST_MESSAGE("eps_X vs -q0 phi u at phi = 1e-3: worst relative deviation " << worst);
+}

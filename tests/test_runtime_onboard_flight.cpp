@@ -112,11 +112,14 @@ BOOST_AUTO_TEST_CASE(tumble_from_179_99_deg_comes_to_rest_on_the_program_second_
                          << ", 10/50 Hz " << r10.final_error_deg / r50.final_error_deg
                          << "; max_torque " << r100.max_torque << " (100 Hz); max s " << r100.max_s
                          << "; continuous " << cont_deg);
-      BOOST_TEST(r100.final_error_deg <= 0.01);
-      BOOST_TEST(r10.final_error_deg < 1.0);
-      // Second order: halving dt divides the offset by about 4 (at least 3 asked).
-      BOOST_TEST(r50.final_error_deg / r100.final_error_deg >= 3.0);
-      BOOST_TEST(r50.final_error_deg / r100.final_error_deg < 5.0);
+      // Measured (every law alike): 1.257e-4° at 100 Hz, 5.033e-4° at 50 Hz, 0.01268° at 10 Hz,
+      // asserted at 2.4× (README, "Order: second").
+      BOOST_TEST(r100.final_error_deg <= 3e-4);
+      BOOST_TEST(r50.final_error_deg <= 1.2e-3);
+      BOOST_TEST(r10.final_error_deg < 0.03);
+      // Second order: halving dt divides the offset by 4 (measured 4.004).
+      BOOST_TEST(r50.final_error_deg / r100.final_error_deg >= 3.8);
+      BOOST_TEST(r50.final_error_deg / r100.final_error_deg <= 4.2);
       BOOST_TEST(r100.final_rate < 1e-6);
       BOOST_TEST(cont_deg < 1e-6);
     }
@@ -132,7 +135,7 @@ BOOST_AUTO_TEST_CASE(antipodal_start_at_rest_is_already_there) {
       const Run r = onboard_run(law, s0, 0.01);
       BOOST_TEST_MESSAGE(test::label(law) << " antipodal at rest: final_error_deg " << r.final_error_deg
                                           << ", max_torque " << r.max_torque << ", max s " << r.max_s);
-      BOOST_TEST(r.final_error_deg <= 0.01);
+      BOOST_TEST(r.final_error_deg <= 1e-12);  // measured 0 (1.3e-14° through `etalon simulate`)
       BOOST_TEST(r.max_s < 1.0 + 1e-12);
       BOOST_TEST(r.max_torque < 1e-12);
       // The continuous loop makes the same choice: no motion, s = 1 throughout.
@@ -227,7 +230,8 @@ BOOST_AUTO_TEST_CASE(within_the_bound_the_sampled_loop_is_stable) {
         BOOST_TEST_MESSAGE(test::label(law) << " rate " << rate << ": peak rate " << fine.peak_rate
                                             << ", dt " << dt << " (0.9 of the bound): final error "
                                             << coarse.final_error_deg << " deg, final rate " << coarse.final_rate);
-        BOOST_TEST(coarse.final_error_deg < 5.0);
+        // Measured 0.0485° at rest, 0.108° tumbling (every law alike); asserted at 2.5×.
+        BOOST_TEST(coarse.final_error_deg < (rate == 0.0 ? 0.12 : 0.27));
         BOOST_TEST(coarse.final_rate < 1e-6);
       }
     }

@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <typeinfo>
 #include <vector>
 
 using namespace etalon;
@@ -109,7 +111,7 @@ BOOST_AUTO_TEST_CASE(update_never_returns_a_non_finite_torque_and_a_rejected_upd
     controllers.emplace_back(law, test::gains_for(law, ScalarGains(1.0, 0.25)), J, f.unit());
   std::vector<ProgramSample> program(controllers.size(),
                                      ProgramSample{f.unit(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
-  long accepted = 0, caller = 0, divergence = 0, other = 0, copies_checked = 0;
+  long accepted = 0, caller = 0, divergence = 0, other = 0, copies_checked = 0, copies_refused = 0;
   const int n = 100000;
   for (int i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i) % controllers.size();
@@ -147,16 +149,27 @@ BOOST_AUTO_TEST_CASE(update_never_returns_a_non_finite_torque_and_a_rejected_upd
         OnboardController copy = before;
         const ProgramSample next{program[k].lambda, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
         const Eigen::Vector3d w = 1e-3 * f.direction();
-        try {
-          const Eigen::Vector3d a = c.update(1e-3, w, next, Eigen::Vector3d::Zero());
-          const Eigen::Vector3d b = copy.update(1e-3, w, next, Eigen::Vector3d::Zero());
-          if (!((a.array() == b.array()).all() && same(c, copy)))
-            BOOST_ERROR("after a rejected update the controller differs from its copy at iteration " << i);
-          ++copies_checked;
-        } catch (const std::exception&) {
-          // Both refuse alike (checked by the comparison of the states below).
-          BOOST_TEST(same(c, copy));
-        }
+        // Both are updated, whatever either does, and must do the same: equal torques, or the
+        // same refusal (type and message), and equal observables afterwards.
+        struct Outcome {
+          std::string refusal;  // empty: accepted
+          Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+        };
+        const auto run = [&](OnboardController& x) {
+          Outcome o;
+          try {
+            o.torque = x.update(1e-3, w, next, Eigen::Vector3d::Zero());
+          } catch (const std::exception& r) {
+            o.refusal = std::string(typeid(r).name()) + ": " + r.what();
+          }
+          return o;
+        };
+        const Outcome a = run(c), b = run(copy);
+        if (!(a.refusal == b.refusal && (a.torque.array() == b.torque.array()).all() && same(c, copy)))
+          BOOST_ERROR("after a rejected update the controller differs from its copy at iteration "
+                      << i << " (\"" << a.refusal << "\" vs \"" << b.refusal << "\")");
+        ++copies_checked;
+        if (!a.refusal.empty()) ++copies_refused;
       }
       // A controller that diverged, or drifted far, is reset, as flight software would.
       if (dynamic_cast<const ControllerDivergence*>(&e) || f.chance(0.01)) c.reset(f.unit(), f.vector(-3, 0));
@@ -164,8 +177,10 @@ BOOST_AUTO_TEST_CASE(update_never_returns_a_non_finite_torque_and_a_rejected_upd
   }
   BOOST_TEST_MESSAGE("update: " << n << " random inputs, " << accepted << " accepted, " << caller
                                 << " caller errors, " << divergence << " divergences, " << other
-                                << " other runtime errors; " << copies_checked << " copies compared");
+                                << " other runtime errors; " << copies_checked << " copies compared (" << copies_refused
+                                << " of them refused by both)");
   BOOST_TEST(accepted > n / 10);
   BOOST_TEST(caller > n / 10);
   BOOST_TEST(copies_checked > 100);
+  BOOST_TEST(copies_refused > 10);  // the refusal branch is compared too (measured 104)
 }

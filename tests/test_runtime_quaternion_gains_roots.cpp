@@ -209,6 +209,14 @@ BOOST_AUTO_TEST_CASE(near_the_3_14_boundary_the_roots_stay_accurate) {
     const QuaternionRoots r = quaternion_roots(p, q);
     BOOST_TEST(r.residual <= 1e-15);
     BOOST_TEST(r.r > 0.0);
+    // The two roots are the 8×8 form's eigenvalues, not one root twice.
+    QuaternionRoots twice = r;
+    twice.z2 = r.z1;
+    const double m = eigenvalue_mismatch(r, p, q), m_twice = eigenvalue_mismatch(twice, p, q);
+    std::cout << "near (3.14), d = " << d << ": eigenvalue mismatch " << m << " (one root twice: " << m_twice
+              << ")\n";
+    BOOST_TEST(m <= 1e-13);
+    BOOST_TEST(m_twice > 0.1);
   }
 }
 

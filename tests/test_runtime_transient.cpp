@@ -480,11 +480,11 @@ BOOST_AUTO_TEST_CASE(unstable_matrix_gains_are_refused_where_a_loop_is_built) {
       BOOST_TEST(reference_form_max_real_part(law, stable) < -0.1);
       const std::initializer_list<std::string> naming{law.id(), "largest real part", format_number(re),
                                                      "not", law.reference_form()};
-      require_throw_naming([&] { require_stable_matrix_gains(law, unstable); }, naming);
+      require_throw_naming([&] { require_stable_gains(law, unstable); }, naming);
       require_throw_naming([&] { OnboardController(law, unstable, J, start.lambda); }, naming);
       require_throw_naming([&] { simulate_closed_loop({law, unstable, J}, rest, {}, start, 1.0, 0.1); },
                            naming);
-      BOOST_CHECK_NO_THROW(require_stable_matrix_gains(law, stable));
+      BOOST_CHECK_NO_THROW(require_stable_gains(law, stable));
       // The exact transient of an unstable form exists and grows.
       const LawTransient tr(law, unstable, {Eigen::Vector4d(0.1, 0.2, -0.1, 0), Eigen::Vector4d::Zero()});
       BOOST_TEST(tr.mu(30.0).norm() > 1e3);
@@ -493,7 +493,7 @@ BOOST_AUTO_TEST_CASE(unstable_matrix_gains_are_refused_where_a_loop_is_built) {
   // Scalar gains are never refused by it.
   for (const Law& law : test::every_law())
     if (law.gain_structure() == GainStructure::scalar)
-      BOOST_CHECK_NO_THROW(require_stable_matrix_gains(law, ScalarGains(1.2, 0.8)));
+      BOOST_CHECK_NO_THROW(require_stable_gains(law, ScalarGains(1.2, 0.8)));
 }
 
 BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {

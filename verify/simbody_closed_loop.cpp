@@ -45,7 +45,7 @@ void validate(const ClosedLoopConfig& c) {
   if (c.gains.structure() != c.law->gain_structure())
     throw std::invalid_argument(std::string("closed loop: law ") + c.law->id() + " takes " +
                                 to_string(c.law->gain_structure()) + " gains, got " + c.gains.describe());
-  require_stable_matrix_gains(*c.law, c.gains);
+  require_stable_gains(*c.law, c.gains);
   require_positive(c.mass, "closed loop mass");
   require_positive(c.duration, "closed loop duration");
   require_positive(c.output_interval, "closed loop output_interval");

@@ -1,5 +1,6 @@
 #include "runtime/flight/law_gains.hpp"
 
+#include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"
 
 #include <stdexcept>
@@ -41,6 +42,7 @@ LawGains LawGains::quaternion(const Eigen::Vector4d& p, const Eigen::Vector4d& q
   require_finite(q, "quaternion gain q");
   require_positive(p[0], "quaternion gain p0");
   require_positive(q[0], "quaternion gain q0");
+  require_stable_quaternion_gains(p, q);  // once here: the same for (1.3) and (1.4)
   LawGains out(GainStructure::quaternion, generated::QuaternionGainInputs::size);
   generated::QuaternionGainInputs g{};
   for (int i = 0; i < 4; ++i) g.p[i] = p[i], g.q[i] = q[i];

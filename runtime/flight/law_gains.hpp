@@ -23,7 +23,9 @@ class LawGains {
   // Diagonal entries finite and > 0, skew vectors finite; std::invalid_argument naming the value.
   static LawGains matrix(const Eigen::Vector3d& p0, const Eigen::Vector3d& p_v,
                          const Eigen::Vector3d& q0, const Eigen::Vector3d& q_v);
-  // p, q scalar first, finite, p0 > 0 and q0 > 0 (necessary for stability, sec. 3.2).
+  // p, q scalar first, finite, p0 > 0 and q0 > 0 (necessary, sec. 3.2), and asymptotically stable
+  // for (1.3) and (1.4) alike (require_stable_quaternion_gains, reference_form.hpp: an 8×8 eigen
+  // decomposition, here once rather than per evaluation); std::invalid_argument naming the value.
   static LawGains quaternion(const Eigen::Vector4d& p, const Eigen::Vector4d& q);
 
   GainStructure structure() const noexcept { return structure_; }

@@ -52,7 +52,7 @@ OnboardController::OnboardController(const Law& law, const LawGains& gains,
   if (gains.structure() != law.gain_structure())
     throw std::invalid_argument(std::string("law ") + law.id() + " takes " +
                                 to_string(law.gain_structure()) + " gains, got " + gains.describe());
-  require_stable_matrix_gains(law, gains);
+  require_stable_gains(law, gains);
   rho_ = spectral_radius(law, gains);
 }
 

@@ -59,8 +59,8 @@ class OnboardController {
   // λ = lambda0 (unit within unit_quaternion_tolerance, then normalized; else
   // std::invalid_argument), states law.initial_states() (sec. 5: s(0) = 1, ω0(0) = 0); the first
   // update is the run's first sample and takes λ as the attitude at its own time. The gains must
-  // be of the law's structure and, matrix gains, make its reference form asymptotically stable
-  // (require_stable_matrix_gains); std::invalid_argument.
+  // be of the law's structure and make its reference form asymptotically stable
+  // (require_stable_gains: matrix and quaternion gains); std::invalid_argument.
   OnboardController(const Law& law, const LawGains& gains, const InertiaTensor& inertia,
                     const Eigen::Quaterniond& lambda0);
 

@@ -4,6 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <cmath>
+
 #include <stdexcept>
 #include <string>
 
@@ -95,14 +98,91 @@ bool reference_form_stable(const Law& law, const LawGains& gains) {
   return reference_form_max_real_part(law, gains) < 0;
 }
 
-void require_stable_matrix_gains(const Law& law, const LawGains& gains) {
-  if (gains.structure() != GainStructure::matrix) return;
-  const double re = reference_form_max_real_part(law, gains);
-  if (!(re < 0))
-    throw std::invalid_argument(std::string("law ") + law.id() + ": " + gains.describe() +
-                                " do not make its reference form " + law.reference_form() +
-                                " asymptotically stable: the largest real part of its eigenvalues is " +
-                                format_number(re));
+namespace {
+
+// σ of the header: the gains' size, so that p/σ and q/σ² have entries of at most 1.
+double gain_scale(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
+  return std::max(p.cwiseAbs().maxCoeff(), std::sqrt(q.cwiseAbs().maxCoeff()));
+}
+
+void require_quaternion_gains(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
+  require_finite(p, "quaternion gain p");
+  require_finite(q, "quaternion gain q");
+  require_positive(p[0], "quaternion gain p0");
+}
+
+std::string describe_pair(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
+  return "quaternion gains p = " + format_vector(p) + ", q = " + format_vector(q);
+}
+
+}  // namespace
+
+std::complex<double> quaternion_gains_rightmost_eigenvalue(const Eigen::Vector4d& p,
+                                                           const Eigen::Vector4d& q) {
+  require_quaternion_gains(p, q);
+  // The roots of the quartic (its companion matrix, simple roots where the 8×8 has double ones, on
+  // which Eigen's QR iteration can stall), scaled back by σ.
+  const double sigma = gain_scale(p, q);
+  const Eigen::Vector4d ps = p / sigma, qs = q / sigma / sigma;
+  Eigen::Matrix4d C = Eigen::Matrix4d::Zero();
+  C.row(0) << -2 * ps[0], -(2 * qs[0] + ps.squaredNorm()), -2 * ps.dot(qs), -qs.squaredNorm();
+  C.bottomLeftCorner<3, 3>().setIdentity();
+  const Eigen::EigenSolver<Eigen::Matrix4d> es(C, false);
+  if (es.info() != Eigen::Success)
+    throw std::runtime_error("roots of the characteristic quartic of (1.3) did not converge for " +
+                             describe_pair(p, q));
+  Eigen::Index k = 0;
+  es.eigenvalues().real().maxCoeff(&k);
+  return sigma * es.eigenvalues()[k];
+}
+
+bool quaternion_gains_stable(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
+  require_finite(p, "quaternion gain p");
+  require_finite(q, "quaternion gain q");
+  if (!(p[0] > 0) || q.cwiseAbs().maxCoeff() == 0) return false;
+  const double sigma = gain_scale(p, q);
+  const Eigen::Vector4d ps = p / sigma, qs = q / sigma / sigma;
+  const double k3 = 2 * ps[0], k2 = 2 * qs[0] + ps.squaredNorm(), k1 = 2 * ps.dot(qs),
+               k0 = qs.squaredNorm();
+  const double d2 = k3 * k2 - k1, d2_terms = k3 * k2 + std::abs(k1);
+  const double d3 = k1 * d2 - k3 * k3 * k0, d3_terms = std::abs(k1) * d2_terms + k3 * k3 * k0;
+  return k0 > 0 && d2 > quaternion_gains_margin * d2_terms && d3 > quaternion_gains_margin * d3_terms;
+}
+
+void require_stable_quaternion_gains(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
+  if (quaternion_gains_stable(p, q)) return;
+  const std::complex<double> z = quaternion_gains_rightmost_eigenvalue(p, q);
+  throw std::invalid_argument(
+      describe_pair(p, q) + " do not make (1.3) mu'' + p o mu' + q o mu = 0 (nor (1.4) mu'' + mu' o p + "
+      "mu o q = 0, the same eigenvalues) asymptotically stable: eigenvalue " + format_number(z.real()) +
+      (z.imag() < 0 ? " - " : " + ") + format_number(std::abs(z.imag())) + "i has real part " +
+      format_number(z.real()) + (z.real() < 0 ? " (marginal: within rounding of the imaginary axis)" : " >= 0"));
+}
+
+void require_stable_gains(const Law& law, const LawGains& gains) {
+  switch (gains.structure()) {
+    case GainStructure::scalar:
+      return;
+    case GainStructure::quaternion: {
+      const auto g = generated::QuaternionGainInputs::from(gains.packed());
+      try {
+        require_stable_quaternion_gains(Eigen::Vector4d(g.p[0], g.p[1], g.p[2], g.p[3]),
+                                        Eigen::Vector4d(g.q[0], g.q[1], g.q[2], g.q[3]));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("law ") + law.id() + ": " + e.what());
+      }
+      return;
+    }
+    case GainStructure::matrix: {
+      const double re = reference_form_max_real_part(law, gains);
+      if (!(re < 0))
+        throw std::invalid_argument(std::string("law ") + law.id() + ": " + gains.describe() +
+                                    " do not make its reference form " + law.reference_form() +
+                                    " asymptotically stable: the largest real part of its eigenvalues is " +
+                                    format_number(re));
+      return;
+    }
+  }
 }
 
 }  // namespace etalon

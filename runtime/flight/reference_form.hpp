@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <complex>
+
 namespace etalon {
 
 // A (2d × 2d, d = law.error_dimension()): [[0, E], [−Q, −P]]. std::invalid_argument naming the law
@@ -25,10 +27,34 @@ double reference_form_max_real_part(const Law& law, const LawGains& gains);
 // μ = μ̇ = 0 is asymptotically stable: every eigenvalue of A has a negative real part.
 bool reference_form_stable(const Law& law, const LawGains& gains);
 
-// For matrix gains, std::invalid_argument naming the law, the gains and the largest real part
-// unless reference_form_stable(law, gains); nothing for scalar gains (p0, q0 > 0 is stable) or
-// quaternion gains (see runtime/design/stability.hpp). Called where a controller or a closed loop
-// is built: OnboardController, simulate_closed_loop, simulate_onboard, the Simbody loop.
-void require_stable_matrix_gains(const Law& law, const LawGains& gains);
+// Quaternion gains p, q (scalar first), any law: (1.3) and (1.4) have the same eigenvalues. With
+// w(s) = s² + s p + q (a quaternion, complex for complex s): s²E + s m(p) + m(q) = m(w(s)) and
+// s²E + s n(p) + n(q) = n(w(s)), and det m(w) = det n(w) = (Σ w_i²)² (m(w)ᵀm(w) = n(w)ᵀn(w) = |w|²E
+// for real w, a polynomial identity), so both 8×8 forms have the characteristic polynomial
+// [s⁴ + k3 s³ + k2 s² + k1 s + k0]², k3 = 2p0, k2 = 2q0 + |p|², k1 = 2 p·q, k0 = |q|² (sec. 3.2).
+// Stable iff the quartic is Hurwitz: k3 > 0, D2 = k3 k2 − k1 > 0, D3 = k1 D2 − k3² k0 > 0, k0 > 0,
+// each decided on the gains scaled to unit size (p/σ, q/σ², σ = max(max|p_i|, √max|q_i|): the
+// eigenvalues scale by 1/σ) with D2, D3 required to exceed quaternion_gains_margin times the sum of
+// their terms' magnitudes: a marginal pair (an eigenvalue on the imaginary axis, D3 = 0) is
+// refused, also when rounding gives it either sign.
+constexpr double quaternion_gains_margin = 1e-12;
+
+// The eigenvalue of the (1.3) form's A (= the (1.4) form's) with the largest real part: the root of
+// the quartic with the largest real part, from the scaled gains. p, q finite with p0 > 0 (else std::invalid_argument naming them).
+std::complex<double> quaternion_gains_rightmost_eigenvalue(const Eigen::Vector4d& p,
+                                                           const Eigen::Vector4d& q);
+// The Hurwitz test above (false for p0 <= 0 or q = 0).
+bool quaternion_gains_stable(const Eigen::Vector4d& p, const Eigen::Vector4d& q);
+// std::invalid_argument naming p, q and the rightmost eigenvalue unless quaternion_gains_stable.
+// LawGains::quaternion calls it, so every quaternion LawGains is stable for either law.
+void require_stable_quaternion_gains(const Eigen::Vector4d& p, const Eigen::Vector4d& q);
+
+// std::invalid_argument naming the law, the gains and the largest real part unless they make the
+// law's reference form asymptotically stable: matrix gains by reference_form_stable (the sign of
+// K depends on the law's form), quaternion gains by require_stable_quaternion_gains (law-free);
+// nothing for scalar gains (p0, q0 > 0 is stable). Called once where a controller or a closed loop
+// is built (OnboardController, simulate_closed_loop, simulate_onboard, the Simbody loop), never
+// per step.
+void require_stable_gains(const Law& law, const LawGains& gains);
 
 }  // namespace etalon

@@ -64,7 +64,7 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              double output_interval,
                                              const IntegrationTolerances& tolerances) {
   require_valid_run(initial, t_end, output_interval, "output_interval", tolerances);
-  require_stable_matrix_gains(setup.law, setup.gains);
+  require_stable_gains(setup.law, setup.gains);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
   std::vector<double> times(count + 1);

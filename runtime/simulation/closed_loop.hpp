@@ -15,8 +15,8 @@ namespace etalon {
 // λ(0) is taken in λ°(0)'s hemisphere (ν0(0) ≥ 0, the same attitude; in_hemisphere_of), the sign
 // choice of the onboard controller, so the samples' λ carry that sign and the body turns the short way.
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end,
-// output_interval or tolerances, and matrix gains that leave the law's reference form unstable
-// (require_stable_matrix_gains); Law::evaluate's exceptions (a singular law near φ = 180°) pass through.
+// output_interval or tolerances, and gains that leave the law's reference form unstable
+// (require_stable_gains); Law::evaluate's exceptions (a singular law near φ = 180°) pass through.
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                                              const ExternalTorque& disturbance,
                                              const BodyState& initial, double t_end,
