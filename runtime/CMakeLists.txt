@@ -31,7 +31,8 @@ add_library(etalon_simulation
   simulation/rigid_body.cpp      # kinematics (5.1) and Euler's equations of the plant
   simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
-  # header only: simulation.hpp (what both loops share), odeint.hpp (Boost.Odeint, warnings off)
+  # header only: simulation.hpp (what both loops share), loop_divergence.hpp (a run that left the
+  # finite numbers), odeint.hpp (Boost.Odeint, warnings off)
 )
 etalon_stage_include_root(etalon_simulation runtime/simulation)
 target_link_libraries(etalon_simulation PUBLIC etalon_flight PRIVATE Boost::headers)

@@ -297,3 +297,4 @@ etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/r
 # Runtime hardening: unstable/marginal quaternion gains refused for (1.3) and (1.4) alike; closed
 # loops that leave the finite numbers raise LoopDivergence.
 etalon_test(test_runtime_quaternion_gains_refused SOURCES test_runtime_quaternion_gains_refused.cpp LIBS etalon_design)
+etalon_test(test_runtime_loop_divergence SOURCES test_runtime_loop_divergence.cpp LIBS etalon_simulation)

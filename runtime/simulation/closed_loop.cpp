@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace etalon {
 
@@ -34,14 +37,26 @@ struct ClosedLoop {
     LawOutput law;
   };
 
+  // LoopDivergence for a state that left the finite numbers, or at which the law cannot form a
+  // finite output (loop_divergence.hpp).
   Evaluation evaluate(const State& x, double t) const {
+    require_finite_state(x, t);
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
     const ProgramSample p = program.at(t);
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
-    return {lambda, p, M,
-            setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia,
-                               M)};
+    try {
+      return {lambda, p, M,
+              setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia,
+                                 M)};
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      throw LoopDivergence("torque", std::numeric_limits<double>::quiet_NaN(), t,
+                           std::string("cannot be formed at omega_x = ") + format_vector(omega) +
+                               ", s = " + format_number(x[7]) + ", omega0 = " + format_number(x[8]) +
+                               " (" + e.what() + ")");
+    }
   }
 
   void operator()(const State& x, State& dxdt, double t) const {
@@ -81,9 +96,11 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   samples.reserve(times.size());
   auto observe = [&](const State& s, double t) {
     const ClosedLoop::Evaluation e = loop.evaluate(s, t);
-    samples.push_back({t, e.lambda, rate(s), s[7], s[8], e.law.torque,
-                       setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]), setup.gains).x,
-                       std::abs(raw_attitude(s).norm() - 1.0)});
+    const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.law.torque,
+                            setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]), setup.gains).x,
+                            std::abs(raw_attitude(s).norm() - 1.0)};
+    require_finite_sample(sample);
+    samples.push_back(sample);
   };
   odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
       odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(

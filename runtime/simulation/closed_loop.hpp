@@ -16,7 +16,9 @@ namespace etalon {
 // choice of the onboard controller, so the samples' λ carry that sign and the body turns the short way.
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end,
 // output_interval or tolerances, and gains that leave the law's reference form unstable
-// (require_stable_gains); Law::evaluate's exceptions (a singular law near φ = 180°) pass through.
+// (require_stable_gains); Law::evaluate's std::invalid_argument (a singular law near φ = 180°)
+// passes through. A run that leaves the finite numbers (state, sample, or a law output it cannot
+// form) throws LoopDivergence (loop_divergence.hpp) naming the state and the time.
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                                              const ExternalTorque& disturbance,
                                              const BodyState& initial, double t_end,

@@ -26,6 +26,7 @@ struct Body {
   Eigen::Vector3d torque;
 
   void operator()(const State& x, State& dxdt, double t) const {
+    require_finite_state(x, t);  // LoopDivergence (loop_divergence.hpp)
     const Eigen::Quaterniond lambda = raw_attitude(x);
     const Eigen::Vector3d omega = rate(x);
     const Eigen::Vector3d M =
@@ -57,8 +58,15 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
+    require_finite_state(x, t);
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
+    // A body spun beyond what any controller measures is the loop's divergence, not a caller's rate
+    // (at k = 0 it is the caller's: the controller refuses it).
+    if (k > 0 && !(omega.norm() <= OnboardController::max_rate))
+      throw LoopDivergence("omega_x", omega.norm(), t,
+                           "= " + format_vector(omega) + ": |omega_x| exceeds the controller's " +
+                               format_number(OnboardController::max_rate) + " rad/s");
     const ProgramSample program_now = program.at(t);
     // The measured rate is the body's; M is known exactly, as in the continuous loop.
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
@@ -66,9 +74,11 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
     const LawStates states = controller.states();
     // The body's λ on the controller's hemisphere (the same attitude), so μ is the law's variable.
     const Eigen::Quaterniond body = in_hemisphere_of(lambda, controller.lambda());
-    samples.push_back({t, body, omega, states[0], states[1], torque,
-                       setup.law.error(body, omega, program_now, states, setup.gains).x,
-                       std::abs(raw_attitude(x).norm() - 1.0)});
+    const LoopSample sample{t, body, omega, states[0], states[1], torque,
+                            setup.law.error(body, omega, program_now, states, setup.gains).x,
+                            std::abs(raw_attitude(x).norm() - 1.0)};
+    require_finite_sample(sample);
+    samples.push_back(sample);
     if (k == count) break;
     odeint::integrate_adaptive(stepper, Body{setup.inertia, disturbance, torque}, x, t, t_next, dt);
   }

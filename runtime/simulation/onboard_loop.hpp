@@ -17,7 +17,8 @@ namespace etalon {
 // the hemisphere of λ°(0) (onboard_controller.hpp).
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end, dt or
 // tolerances, and whatever OnboardController::update throws (dt above its bound: invalid_argument;
-// ControllerDivergence).
+// ControllerDivergence). A body state or sample that leaves the finite numbers, or a body rate
+// beyond OnboardController::max_rate, throws LoopDivergence (loop_divergence.hpp).
 std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMotion& program,
                                          const ExternalTorque& disturbance,
                                          const BodyState& initial, double t_end, double dt,

@@ -10,9 +10,15 @@
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 #include "runtime/flight/scalar_gains.hpp"
+#include "runtime/simulation/loop_divergence.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
 
 namespace etalon {
 
@@ -49,5 +55,48 @@ struct LoopSample {
   Eigen::Vector4d mu;         // simulated variable of the law's form: Law::error(...).x (μ = N − 1 …)
   double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
 };
+
+// LoopDivergence (loop_divergence.hpp) for a part of a sample or state whose entries' squares do
+// not sum to a finite double; the value named is its first non-finite entry, else its largest.
+template <class V>
+void require_finite_part(const V& v, const char* name, double t) {
+  if (v.squaredNorm() <= std::numeric_limits<double>::max()) return;
+  double worst = 0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      worst = v[i];
+      break;
+    }
+    if (std::abs(v[i]) > std::abs(worst)) worst = v[i];
+  }
+  throw LoopDivergence(name, worst, t,
+                       "= " + format_vector(Eigen::VectorXd(v)) +
+                           (std::isfinite(worst) ? " is beyond the range a run can square (|x| > 1e154)"
+                                                 : " is not finite"));
+}
+
+// Every part of a sample: λ, ω_X, (s, ω0), U_X, μ. Once per sample.
+inline void require_finite_sample(const LoopSample& x) {
+  require_finite_part(x.lambda.coeffs(), "lambda", x.t);
+  require_finite_part(x.omega_x, "omega_x", x.t);
+  require_finite_part(Eigen::Matrix<double, 1, 1>(x.s), "s", x.t);
+  require_finite_part(Eigen::Matrix<double, 1, 1>(x.omega0), "omega0", x.t);
+  require_finite_part(x.torque, "torque", x.t);
+  require_finite_part(x.mu, "mu", x.t);
+}
+
+// An integrator state λ0..λ3, ω_X (then s, ω0 in the continuous loop) at time t, with one sum of
+// squares when it is fine.
+template <std::size_t N>
+void require_finite_state(const std::array<double, N>& x, double t) {
+  const Eigen::Map<const Eigen::Matrix<double, N, 1>> v(x.data());
+  if (v.squaredNorm() <= std::numeric_limits<double>::max()) return;
+  require_finite_part(v.template head<4>(), "lambda", t);
+  require_finite_part(v.template segment<3>(4), "omega_x", t);
+  if constexpr (N > 7) {
+    require_finite_part(v.template segment<1>(7), "s", t);
+    require_finite_part(v.template segment<1>(8), "omega0", t);
+  }
+}
 
 }  // namespace etalon
