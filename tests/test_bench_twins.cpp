@@ -85,23 +85,46 @@ BOOST_AUTO_TEST_CASE(every_twin_agrees_with_its_generated_kernel) {
       worst = std::max(worst, max_difference(g, h, law.state_count));
     }
     BOOST_TEST_MESSAGE(twin.id << " " << twin.printed << ": max difference " << worst);
-    BOOST_TEST(worst < 1e-12, twin.id << " differs from its generated kernel by " << worst);
+    // Measured up to 1.8e-14 (README: within 2e-14); asserted at 5e-14.
+    BOOST_TEST(worst < 5e-14, twin.id << " differs from its generated kernel by " << worst);
   }
 }
 
-// The comparison can fail: the (5.7)-(5.12) twin evaluated with the program rate ignored
-// (ω_Z° = 0 for the twin only, i.e. the ν̄*∘ω_Z°∘ν* term dropped) is caught.
-BOOST_AUTO_TEST_CASE(a_twin_missing_a_term_is_caught) {
+// The comparison can fail: every twin evaluated, at each of 200 random states, without ONE term —
+// ε_Z° = 0 for the twin only drops the feed-forward term of ε_X (ε_Z° or ν̄*∘ε_Z°∘ν*, e.g. (5.11)),
+// M = 0 drops the −M_X of U_X (2.9) — differs from its kernel at every state by far more than the
+// agreement above.
+BOOST_AUTO_TEST_CASE(a_twin_missing_one_term_is_caught_at_every_state) {
+  struct Term {
+    const char* name;
+    double* (*input)(generated::LawInputs&);
+  };
+  const Term terms[] = {{"eps_Z feed-forward", [](generated::LawInputs& in) { return in.eps_z; }},
+                        {"-M_X of (2.9)", [](generated::LawInputs& in) { return in.M; }}};
   std::mt19937 rng(7);
-  const generated::LawEntry& law = entry("law_5_7_5_12");
-  const auto* twin = bench::find_handwritten("law_5_7_5_12");
-  BOOST_REQUIRE(twin);
-  Sample x = random_sample(rng, law);
-  generated::LawOutputs g{}, h{};
-  law.kernel(x.in, x.gains, x.states, &g);
-  for (double& w : x.in.omega_z) w = 0;
-  twin->kernel(x.in, x.gains, x.states, &h);
-  BOOST_TEST(max_difference(g, h, law.state_count) > 1e-3);
+  for (const auto& twin : bench::handwritten_laws()) {
+    const generated::LawEntry& law = entry(twin.id);
+    for (const Term& term : terms) {
+      double least = 1e300;
+      int states = 0;
+      for (int k = 0; k < 200; ++k) {
+        Sample x = random_sample(rng, law);
+        generated::LawOutputs g{}, h{};
+        law.kernel(x.in, x.gains, x.states, &g);
+        double* v = term.input(x.in);
+        v[0] = v[1] = v[2] = 0;
+        twin.kernel(x.in, x.gains, x.states, &h);
+        least = std::min(least, max_difference(g, h, law.state_count));
+        ++states;
+      }
+      BOOST_TEST_MESSAGE(twin.id << " without its " << term.name << " term: least difference over "
+                                 << states << " states " << least);
+      BOOST_TEST(states == 200);
+      // Measured least 6.6e-4 ((5.7)-(5.12) without M_X, whose entries are ≤ 0.017), asserted
+      // above 1e-4: 2000× the agreement bound above.
+      BOOST_TEST(least > 1e-4, twin.id << " without its " << term.name << " term differs by only " << least);
+    }
+  }
 }
 
 // The same for the matrix-gain twins (2.1)-(2.4) and the quaternion-gain twin (2.17): each twin

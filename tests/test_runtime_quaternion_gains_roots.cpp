@@ -215,8 +215,8 @@ BOOST_AUTO_TEST_CASE(near_the_3_14_boundary_the_roots_stay_accurate) {
     const double m = eigenvalue_mismatch(r, p, q), m_twice = eigenvalue_mismatch(twice, p, q);
     std::cout << "near (3.14), d = " << d << ": eigenvalue mismatch " << m << " (one root twice: " << m_twice
               << ")\n";
-    BOOST_TEST(m <= 1e-13);
-    BOOST_TEST(m_twice > 0.1);
+    BOOST_TEST(m <= 1e-14);      // measured up to 2.7e-15
+    BOOST_TEST(m_twice > 0.1);   // measured 1.73: the comparison can fail
   }
 }
 
