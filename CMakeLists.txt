@@ -13,13 +13,7 @@ option(ETALON_WERROR "treat compiler warnings as errors" OFF)
 if(ETALON_WERROR)
   add_compile_options(-Werror)
 endif()
-# AddressSanitizer + UndefinedBehaviorSanitizer for the runtime, verify and CLI tests (CI's second
-# build, scripts/quickstart test; the target `sanitized_suite` and the CTest label `sanitize`).
-option(ETALON_SANITIZE "build with -fsanitize=address,undefined" OFF)
-if(ETALON_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+option(ETALON_SANITIZE "build runtime/, verify/, app/ and tests/ with -fsanitize=address,undefined" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -43,6 +37,14 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(etalon_stage)
 add_subdirectory(generated)   # header-only, standard headers only
 add_subdirectory(symbolic)    # GiNaC: derive, prove, emit generated/
+# AddressSanitizer + UndefinedBehaviorSanitizer for the runtime, verify and CLI tests (CI's second
+# build, scripts/quickstart test; the target `sanitized_suite` and the CTest label `sanitize`).
+# From here on only: the computer algebra of symbolic/ is not what the sanitizers are for, and with
+# its flags unchanged its objects are the Release build's (ccache), not a second compilation.
+if(ETALON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
 add_subdirectory(verify)      # Simbody cross-check
 add_subdirectory(app)         # the etalon command

@@ -422,6 +422,11 @@ etalon_cli(design_tracking_horizon 2 ARGS design --scenario ${PROJECT_SOURCE_DIR
   --max-rate 0.3 --max-accel 0.05 --max-torque 0.5
   OUTPUT "scenario file '.*docking_tumbling_target.json': key \"program.csv\": the stream does not cover")
 
+# Runtime hardening: unstable/marginal quaternion gains refused for (1.3) and (1.4) alike; closed
+# loops that leave the finite numbers raise LoopDivergence.
+etalon_test(test_runtime_quaternion_gains_refused SOURCES test_runtime_quaternion_gains_refused.cpp LIBS etalon_design)
+etalon_test(test_runtime_loop_divergence SOURCES test_runtime_loop_divergence.cpp LIBS etalon_simulation)
+
 # The sanitized suite (ETALON_SANITIZE=ON, scripts/quickstart test): the runtime, verify and CLI
 # tests under AddressSanitizer + UndefinedBehaviorSanitizer, by the CTest label `sanitize`; the
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
