@@ -281,7 +281,7 @@ BOOST_AUTO_TEST_CASE(cases_of_selects_a_laws_cases_by_id_or_equations) {
   const etalon::CrosscheckScenario sc = etalon::default_scenario();
   BOOST_TEST(etalon::cases_of(sc, {}).size() == sc.cases.size());
   for (const etalon::Law& law : etalon::Law::catalogue()) {
-    for (const std::string key : {std::string(law.id()), std::string(law.equations())}) {
+    for (const std::string& key : {std::string(law.id()), std::string(law.equations())}) {
       const std::vector<etalon::CrosscheckCase> cases = etalon::cases_of(sc, {key});
       const std::size_t expected = law.gain_structure() == etalon::GainStructure::quaternion ? 2u : 3u;
       BOOST_TEST(cases.size() == expected, key);
