@@ -4,6 +4,8 @@
 file(GLOB law_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/laws/law_*.cpp)
 add_library(etalon_symbolic OBJECT
   quaternion.cpp
+  helper_faults.cpp      # deliberate faults in the shared helpers, for the prover's tests
+  algebra_anchors.cpp    # fixed values of the algebra and of (1.1)-(1.4)
   straight_line_program.cpp
   law_shape.cpp          # error variable, gain structure, controller states
   kernel_interface.cpp   # the generated kernels' arguments, described once

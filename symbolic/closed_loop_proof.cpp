@@ -76,6 +76,9 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
   for (int i = 0; i < 3; ++i)
     rep.euler_gives_eps = rep.euler_gives_eps && (omega_dot_eps[i] - out.eps_x[i]).is_zero();
   if (!rep.euler_gives_eps) rep.nonzero_components.push_back("(L1) omega_dot - eps_x");
+  rep.anchors = algebra_anchors();
+  for (const auto& a : rep.anchors)
+    if (!a.holds) rep.nonzero_components.push_back("anchor: " + a.name);
 
   // The algebraic path, in error coordinates (error_coordinates.hpp): the lemmas, the law's ν* and
   // rate-error steps and its ε_X = program share + stabilizing part, then the form's residual.
@@ -85,6 +88,9 @@ ProofReport prove_closed_loop(const Law& law, const std::vector<Mutation>& mutat
     if (!l.holds) algebraic = false, rep.nonzero_components.push_back(l.name + " " + l.variant);
   const auto spheres = b.unit_constraints();
   const ErrorCoordinates ec(b);
+  const std::vector<std::string> round_trip = ec.round_trip_failures();
+  rep.coordinates_round_trip = round_trip.empty();
+  for (const auto& f : round_trip) algebraic = false, rep.nonzero_components.push_back("round trip " + f);
   {
     const Quat nu = conj(b.lambda_p) * b.lambda;
     const Vec3 rate = inertial_error(form.error_variable())

@@ -1,8 +1,10 @@
 #include "symbolic/error_coordinates.hpp"
 
+#include "symbolic/helper_faults.hpp"
 #include "symbolic/unit_sphere.hpp"
 
 #include <optional>
+#include <sstream>
 
 namespace etalon::symbolic {
 using GiNaC::symbol;
@@ -43,6 +45,23 @@ ErrorCoordinates::ErrorCoordinates(const ControlledBody& b)
     for (int i = 0; i < 4; ++i) to_body_[n_[i]] = nu[i];
     for (int i = 0; i < 3; ++i) to_body_[d_[i]] = d[i];
   }
+  if (const HelperFaults* f = helper_faults(); f && f->to_error) f->to_error(to_error_, b);
+}
+
+std::vector<std::string> ErrorCoordinates::round_trip_failures() const {
+  std::vector<std::string> failures;
+  auto check = [&](const GiNaC::exmap& there, const GiNaC::exmap& back, const char* way,
+                   const std::vector<std::pair<symbol, ex>>& spheres) {
+    for (const auto& [x, value] : there)
+      if (!vanishes_on(value.subs(back) - x, spheres)) {
+        std::ostringstream os;
+        os << way << " " << x;
+        failures.push_back(os.str());
+      }
+  };
+  check(to_body_, to_error_, "error -> body -> error:", constraints());
+  check(to_error_, to_body_, "body -> error -> body:", b_->unit_constraints());
+  return failures;
 }
 
 Quat ErrorCoordinates::nu_star() const {

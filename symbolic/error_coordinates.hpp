@@ -41,6 +41,11 @@ class ErrorCoordinates {
   // e reduced modulo fixed_sphere() (equal to e on that sphere); e itself unless e is a polynomial
   // in that quaternion's scalar part (its other factors may be fractions).
   ex reduce_on_fixed_sphere(const ex& e) const;
+  // to_error() and to_body() compose to the identity on the spheres both ways: n, d taken to the
+  // body and back are n, d (modulo constraints()), and λ (Δ) or λ° (δ), ω_X taken to error
+  // coordinates and back are themselves (modulo ‖λ‖ = ‖λ°‖ = 1). The components that are not; empty
+  // when it holds. A wrong substitution cancels in the algebraic path, which uses only to_error().
+  std::vector<std::string> round_trip_failures() const;
   // The field (L2), (L3) with control u and the states' rates.
   VectorField field(const Vec3& u, const std::vector<ex>& state_rates) const;
   // The stabilizing acceleration δε_X / Δε_X that gives control u by (L3), and back.

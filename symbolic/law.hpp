@@ -16,21 +16,21 @@
 
 namespace etalon::symbolic {
 
-// The step symbols of a law's outputs.
+// The step symbols of a law's outputs; a law's initializer may stop before the members with defaults.
 struct LawOutputs {
   Quat nu_star;                   // the law's ν* = λ̄°∘λ step
   Vec3 rate_error;                // its rate error in body axes: δω_X (δ) or Δω_X (Δ)
   Vec3 stabilizing;               // δε_X or Δε_X, the stabilizing acceleration
   Vec3 eps_x;                     // ε_X, the required absolute angular acceleration
   Vec3 torque;                    // U_X
-  std::vector<ex> state_rates;    // ṡ, ω̇0 for the regular laws; empty without states
+  std::vector<ex> state_rates{};  // ṡ, ω̇0 for the regular laws; empty without states
   // δ laws that work in inertial axes may name their ν = λ∘λ̄° and δω_ξ = λ∘δω_X∘λ̄ steps too;
   // the prover checks them against their definitions and reads them as the error coordinates.
-  std::optional<Quat> nu;
-  std::optional<Vec3> rate_error_xi;
+  std::optional<Quat> nu = std::nullopt;
+  std::optional<Vec3> rate_error_xi = std::nullopt;
   // A law printed as a control u and (2.5)/(2.6) may name its u step (δu_ξ or Δu_X): the prover
   // checks the stabilizing acceleration against (2.5)/(2.6) of it and closes the loop on u directly.
-  std::optional<Vec3> control;
+  std::optional<Vec3> control = std::nullopt;
 };
 
 // Another print of a law, for the errata: the paper prints some laws more than once (both sides of
@@ -40,21 +40,21 @@ struct LawOutputs {
 // vector part δε_X or Δε_X), the print's own conversion included (the 4-D (2.5)/(2.6) for a printed
 // control δU_ξ, ΔU_X). Both define their steps after the law's own and may read them through `out`.
 // A print that uses symbols Part 2 does not define (C(v), S(Θ) of Part 1) lists them in `missing`,
-// is reported "not self-contained" and has no build.
+// is reported "not self-contained" and has no build. Members with defaults may be left out.
 struct Print {
   using Build3 = std::function<Vec3(const ControlledBody&, Program&, const LawOutputs& out)>;
   using Build4 = std::function<Quat(const ControlledBody&, Program&, const LawOutputs& out)>;
   std::string equation;                 // e.g. "(2.11), right of the =" or "(5.13)"
-  std::vector<std::string> missing;     // e.g. {"C(v)"}
-  Build3 build;
-  Build4 build_4d;
+  std::vector<std::string> missing{};   // e.g. {"C(v)"}
+  Build3 build = nullptr;
+  Build4 build_4d = nullptr;
   // For a 4-D print of two equations, the one of the scalar part (e.g. "(2.22)" of "(2.22)+(2.23)");
   // empty: the scalar part belongs to `equation`.
-  std::string scalar_equation;
+  std::string scalar_equation{};
   // How the transcription was read, e.g. "the bare omega0 = read as d(omega0)/dt =".
-  std::string reading;
+  std::string reading{};
   // A print that corrects another (an erratum's corrected formula): that print's equation label.
-  std::string corrects;
+  std::string corrects{};
 };
 
 class Law {

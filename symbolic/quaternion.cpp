@@ -1,5 +1,7 @@
 #include "symbolic/quaternion.hpp"
 
+#include "symbolic/helper_faults.hpp"
+
 namespace etalon::symbolic {
 
 Vec3 operator+(const Vec3& a, const Vec3& b) { return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}}; }
@@ -8,6 +10,7 @@ Vec3 operator-(const Vec3& a) { return {{-a[0], -a[1], -a[2]}}; }
 Vec3 operator*(const ex& k, const Vec3& a) { return {{k * a[0], k * a[1], k * a[2]}}; }
 ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3 cross(const Vec3& a, const Vec3& b) {
+  if (const HelperFaults* f = helper_faults(); f && f->cross) return f->cross(a, b);
   return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
 
@@ -26,6 +29,8 @@ Vec3 rotate_by_conjugate(const Quat& a, const Vec3& v) {
 }
 
 Vec3 matrix_gain_times(const Vec3& d, const Vec3& v, int sign, const Vec3& x) {
+  if (const HelperFaults* f = helper_faults(); f && f->matrix_gain_times)
+    return f->matrix_gain_times(d, v, sign, x);
   return Vec3{{d[0] * x[0], d[1] * x[1], d[2] * x[2]}} + ex(sign) * cross(v, x);
 }
 

@@ -1,6 +1,7 @@
 #include "symbolic/reference_form_equivalence.hpp"
 
 #include "symbolic/characteristic_polynomial.hpp"
+#include "symbolic/reference_form.hpp"
 
 #include <sstream>
 
@@ -19,26 +20,27 @@ Vec3 vec_symbols(const std::string& stem) {
 }
 std::vector<ex> components(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
 std::vector<ex> components(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Quat one() { return Quat::from_scalar(1); }
 Vec3 same(const ex& k) { return Vec3{{k, k, k}}; }
 
-// (1.3) N̈ + p∘Ṅ + q∘(N − 1) and (1.4) N̈* + Ṅ*∘p* + (N* − 1)∘q*, in N = 1 + μ (Ṅ = μ̇, N̈ = μ̈).
+// The anchors (1.1)-(1.4): the very forms the laws are proved against (reference_form.hpp), in
+// μ = N − 1 (Ṅ = μ̇, N̈ = μ̈); (1.1), (1.2) at P0 = p0 E, Q0 = q0 E. A sec. 1 row then reads a helper
+// of quaternion.hpp against the paper's own operators, and a wrong helper fails `verify` first.
 std::vector<ex> form_1_3(const FormSymbols& f) {
-  const Quat N = one() + f.mu;
-  return components(f.mu_ddot + f.p * f.mu_dot + f.q * (N - one()));
+  return ReferenceForm(ErrorVariable::N).residual(components(f.mu), components(f.mu_dot),
+                                                  components(f.mu_ddot), FormGains{{}, {}, {}, {}, f.p, f.q});
 }
 std::vector<ex> form_1_4(const FormSymbols& f) {
-  const Quat N = one() + f.mu;
-  return components(f.mu_ddot + f.mu_dot * f.p + (N - one()) * f.q);
+  return ReferenceForm(ErrorVariable::N_star).residual(components(f.mu), components(f.mu_dot),
+                                                       components(f.mu_ddot), FormGains{{}, {}, {}, {}, f.p, f.q});
 }
-// (1.1) ÿ + P0 ẏ + K(p_v) ẏ + Q0 y + K(q_v) y and (1.2) with −K(·), at P0 = p0 E, Q0 = q0 E.
 std::vector<ex> form_1_1_scalar_diagonal(const FormSymbols& f) {
-  return components(f.y_ddot + matrix_gain_times(same(f.p0), f.p_v, +1, f.y_dot) +
-                    matrix_gain_times(same(f.q0), f.q_v, +1, f.y));
+  return ReferenceForm(ErrorVariable::nu_v).residual(components(f.y), components(f.y_dot), components(f.y_ddot),
+                                                     FormGains{same(f.p0), f.p_v, same(f.q0), f.q_v, {}, {}});
 }
 std::vector<ex> form_1_2_scalar_diagonal(const FormSymbols& f) {
-  return components(f.y_ddot + matrix_gain_times(same(f.p0), f.p_v, -1, f.y_dot) +
-                    matrix_gain_times(same(f.q0), f.q_v, -1, f.y));
+  return ReferenceForm(ErrorVariable::nu_star_v).residual(components(f.y), components(f.y_dot),
+                                                          components(f.y_ddot),
+                                                          FormGains{same(f.p0), f.p_v, same(f.q0), f.q_v, {}, {}});
 }
 
 const char* const kOverdots = "overdots restored (the transcription lost them): ";
