@@ -1,11 +1,14 @@
 // The prover accepts the printed laws and rejects deliberately wrong ones — by both of its paths,
 // the algebraic reduction and the exact rational witness. The derivation from the reference form
-// reproduces the printed laws.
+// reproduces the printed laws. Mistakes that a law would share with what it is proved against (the
+// algebra, the form, the error coordinates) are rejected too.
 #define BOOST_TEST_MODULE symbolic_prover
 #include <boost/test/unit_test.hpp>
 
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
+#include "symbolic/helper_faults.hpp"
+#include "symbolic/reference_form_equivalence.hpp"
 
 #include <algorithm>
 
@@ -70,6 +73,9 @@ BOOST_AUTO_TEST_CASE(printed_laws_are_proved) {
       BOOST_TEST(r.residual_reduces_to_zero);
       BOOST_TEST(r.witness_nonzero == 0);
       BOOST_TEST(r.witness_points == 8);
+      BOOST_TEST(r.anchors_hold());
+      BOOST_TEST(r.coordinates_round_trip);
+      BOOST_TEST(r.nonzero_components.empty());
       BOOST_TEST(r.proved());
     }
   }
@@ -222,6 +228,108 @@ BOOST_AUTO_TEST_CASE(derivation_comparison_flags_a_wrong_printed_law) {
         }
       }
       BOOST_TEST(differing == 6);
+    }
+  }
+}
+
+// Mistakes made the same way in a law and in what it is proved against, put in force everywhere
+// (ScopedHelperFaults): in the closed loop they cancel; the anchors and the round trip do not.
+namespace {
+
+bool names(const ProofReport& r, const std::string& prefix) {
+  return std::any_of(r.nonzero_components.begin(), r.nonzero_components.end(),
+                     [&](const std::string& c) { return c.rfind(prefix, 0) == 0; });
+}
+bool only_names(const ProofReport& r, const std::string& prefix) {
+  return !r.nonzero_components.empty() &&
+         std::all_of(r.nonzero_components.begin(), r.nonzero_components.end(),
+                     [&](const std::string& c) { return c.rfind(prefix, 0) == 0; });
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_anchors_hold_for_the_algebra_as_it_is) {
+  BOOST_TEST(helper_faults() == nullptr);
+  const std::vector<AnchorReport> anchors = algebra_anchors();
+  BOOST_TEST(anchors.size() == 13u);
+  for (const AnchorReport& a : anchors) BOOST_TEST(a.holds, a.name);
+}
+
+// A cross product of the wrong handedness everywhere (b × a for a × b): the mirrored algebra is
+// consistent, and the scalar law (2.11), whose form has no skew part, closes its loop by both paths
+// in it; i∘j = −k, the rotation about z turned the other way and K(u) v reject it.
+BOOST_AUTO_TEST_CASE(a_mirrored_cross_product_is_rejected_by_the_anchors) {
+  const ScopedHelperFaults mirrored({[](const Vec3& a, const Vec3& b) {
+                                       return Vec3{{a[2] * b[1] - a[1] * b[2], a[0] * b[2] - a[2] * b[0],
+                                                    a[1] * b[0] - a[0] * b[1]}};
+                                     },
+                                     nullptr, nullptr});
+  for (const std::string law : {"law_2_11", "law_5_7_5_12", "law_2_2_2_6"}) {
+    BOOST_TEST_CONTEXT(law) {
+      const ProofReport r = prove_closed_loop(find_law(law), {}, 4);
+      BOOST_TEST(!r.proved());
+      BOOST_TEST(!r.anchors_hold());
+      for (const char* a : {"anchor: i o j = k", "anchor: rotation by 90 deg about z",
+                            "anchor: rotate_by_conjugate", "anchor: u x v = K(u) v", "anchor: (5.1)"})
+        BOOST_TEST(names(r, a), a);
+      if (law == "law_2_11") {   // without the anchors it would pass
+        BOOST_TEST(r.residual_reduces_to_zero);
+        BOOST_TEST(r.witness_nonzero == 0);
+        BOOST_TEST(only_names(r, "anchor: "));
+      }
+    }
+  }
+}
+
+// matrix_gain_times ignoring its sign (P0* + K(p_v*) in the Delta laws' (1.2)): the form the laws are
+// proved against is written with its own operators, so the Delta matrix laws fail by both paths; the
+// (1.1) laws, sign +1, still close their loop, and the anchor rejects them all. Sec. 1 reads (1.6)
+// against that same form, so the paper is not blamed for the helper: its row still agrees.
+BOOST_AUTO_TEST_CASE(a_matrix_gain_that_ignores_its_sign_is_rejected) {
+  const ScopedHelperFaults unsigned_skew(
+      {nullptr,
+       [](const Vec3& d, const Vec3& v, int, const Vec3& x) {
+         return Vec3{{d[0] * x[0] + v[1] * x[2] - v[2] * x[1], d[1] * x[1] + v[2] * x[0] - v[0] * x[2],
+                      d[2] * x[2] + v[0] * x[1] - v[1] * x[0]}};
+       },
+       nullptr});
+  for (const std::string law : {"law_2_2_2_6", "law_2_4_2_6"}) {
+    BOOST_TEST_CONTEXT(law) {
+      const ProofReport r = prove_closed_loop(find_law(law), {}, 4);
+      BOOST_TEST(!r.proved());
+      BOOST_TEST(!r.residual_reduces_to_zero);
+      BOOST_TEST(r.witness_nonzero == r.witness_points);
+      BOOST_TEST(names(r, "anchor: matrix_gain_times(d, u, -1, v)"));
+    }
+  }
+  const ProofReport plus = prove_closed_loop(find_law("law_2_1_2_5"), {}, 4);
+  BOOST_TEST(!plus.proved());
+  BOOST_TEST(plus.residual_reduces_to_zero);
+  BOOST_TEST(plus.witness_nonzero == 0);
+  BOOST_TEST(only_names(plus, "anchor: matrix_gain_times(d, u, -1, v)"));
+  // The law's own steps now differ from the derivation from (1.2): `verify` says so as well.
+  const auto entries = compare_with_derivation(find_law("law_2_2_2_6"), {}, false);
+  BOOST_TEST(std::any_of(entries.begin(), entries.end(), [](const ErrataEntry& e) { return !e.agrees; }));
+  for (const FormCheck& c : section1_form_checks())
+    if (c.equation == "(1.5)" || c.equation == "(1.6)") BOOST_TEST(check_form(c).agrees, c.equation);
+}
+
+// The error coordinates' substitution with omega_X = d + omega_Z (the program rate not turned into
+// body axes for Delta, the rate error not for delta): the algebraic path converts the law and the
+// control with the same map, so it cancels there; the round trip back to body coordinates does not.
+BOOST_AUTO_TEST_CASE(error_coordinates_with_an_unrotated_rate_are_rejected_by_the_round_trip) {
+  const ScopedHelperFaults unrotated({nullptr, nullptr, [](GiNaC::exmap& to_error, const ControlledBody& b) {
+                                        for (int i = 0; i < 3; ++i) to_error[b.omega_x[i]] = b.d[i] + b.omega_z[i];
+                                      }});
+  for (const std::string law : {"law_5_7_5_12", "law_2_22_2_23", "law_2_12", "law_5_1_5_6"}) {
+    BOOST_TEST_CONTEXT(law) {
+      const ProofReport r = prove_closed_loop(find_law(law), {}, 4);
+      BOOST_TEST(!r.proved());
+      BOOST_TEST(!r.coordinates_round_trip);
+      BOOST_TEST(!r.residual_reduces_to_zero);
+      BOOST_TEST(names(r, "round trip error -> body -> error: d1"));
+      BOOST_TEST(names(r, "round trip body -> error -> body: omega"));
+      if (law != "law_5_1_5_6") BOOST_TEST(only_names(r, "round trip "));   // the rest cancels (Delta)
     }
   }
 }
