@@ -5,15 +5,14 @@
 # numbers changed, and nothing else is edited. Then: configure, build `etalon`, `etalon generate`,
 # build everything, and require that the new law gets its header, is proved by `etalon verify`
 # (alone, and among all laws in numeric equation order), is cross-checked on Simbody by
-# `etalon crosscheck`, and that the copy's catalogue-wide tests (kernels against the derivation,
-# the runtime front end, the catalogue's rules) pass with it.
+# `etalon crosscheck`, and that the copy's catalogue-wide tests (every test whose assertions range
+# over the catalogue, listed at catalogue_tests below) pass with it.
 #
 #   one_file_law.sh SRC_ROOT WORK_DIR [JOBS]
 #
 # SRC_ROOT: the top of a git work tree; its tracked and untracked-but-not-ignored files are copied
 # (so no build/ directory). WORK_DIR/src and WORK_DIR/build are removed at the start (refused
 # unless the marker WORK_DIR/.one_file_law says an earlier run made them) and left at the end.
-# ONE_FILE_LAW_DRY=1 stops after the copy and the edit (no build).
 # The generator is CMake's default, or $CMAKE_GENERATOR (the CTest registration passes the parent's).
 set -euo pipefail
 
@@ -74,7 +73,6 @@ sed -i 's/(5\.7)-(5\.12)/(7.1)-(7.6)/' "$new_law"
 grep -qF '"(7.1)-(7.6)"' "$new_law" ||
   die "$new_law has no \"(7.1)-(7.6)\": law_5_7_5_12.cpp no longer says \"(5.7)-(5.12)\"; update this script"
 diff symbolic/laws/law_5_7_5_12.cpp "$new_law" || true
-if [[ -n ${ONE_FILE_LAW_DRY:-} ]]; then echo "ONE_FILE_LAW_DRY set: stopping before the build"; exit 0; fi
 
 phase "configure $build (Release) and build etalon"
 # Without the benchmarks: they would add GiNaC's unsimplified kernels to the copy's etalon.
@@ -88,10 +86,17 @@ phase "etalon generate --root $src"
 [[ -f $src/generated/law_7_1_7_6.hpp ]] || die "etalon generate wrote no generated/law_7_1_7_6.hpp"
 "$etalon" generate --check --root "$src" || die "generated/ is stale right after etalon generate"
 
-# The tests that run over the whole catalogue and meet a new law without an edit: the catalogue's
-# rules, every generated kernel against its derivation, the runtime front end on every law. (The
-# rest of the copy's suite is this repository's suite, which CI runs anyway.)
-catalogue_tests=(test_symbolic_catalogue test_generated_kernels test_runtime_law_kernel)
+# The tests whose assertions range over the whole catalogue and must meet a new law without an
+# edit: the catalogue's rules and order (with the probe law last), every law proved and derived
+# (prover), its special case (2.10) and errata rows (quaternion-gain laws), its shape and generated
+# file (vector laws, codegen), every generated kernel against its derivation, the runtime front end,
+# the transient peaks and the Simbody hemisphere check on every law. (The rest of the copy's suite
+# tests fixed laws or is this repository's suite, which CI runs anyway; the Simbody cross-check of
+# the new law is `etalon crosscheck` below.)
+catalogue_tests=(test_symbolic_catalogue test_symbolic_prover test_symbolic_quaternion_gain_laws
+                 test_symbolic_vector_laws test_symbolic_codegen test_probe_law_symbolic
+                 test_generated_kernels test_runtime_law_kernel test_runtime_transient_peaks
+                 test_verify_simbody_hemisphere)
 # etalon again too: its runtime catalogue (crosscheck) is the generated one, now with the new law.
 phase "build etalon ${catalogue_tests[*]}"
 cmake --build "$build" -j "$jobs" --target etalon "${catalogue_tests[@]}" ||

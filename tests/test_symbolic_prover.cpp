@@ -251,8 +251,13 @@ bool only_names(const ProofReport& r, const std::string& prefix) {
 BOOST_AUTO_TEST_CASE(the_anchors_hold_for_the_algebra_as_it_is) {
   BOOST_TEST(helper_faults() == nullptr);
   const std::vector<AnchorReport> anchors = algebra_anchors();
-  BOOST_TEST(anchors.size() == 13u);
   for (const AnchorReport& a : anchors) BOOST_TEST(a.holds, a.name);
+  for (const char* name : {"i o j = k", "a o b = m(a) b", "u x v = K(u) v", "matrix_gain_times(d, u, +1, v)",
+                           "matrix_gain_times(d, u, -1, v)", "rotation by 90 deg about z",
+                           "rotate_by_conjugate", "(5.1)", "(1.1)", "(1.2)", "(1.3)", "(1.4)"})
+    BOOST_TEST(std::any_of(anchors.begin(), anchors.end(),
+                           [&](const AnchorReport& a) { return a.name.rfind(name, 0) == 0; }),
+               name);
 }
 
 // A cross product of the wrong handedness everywhere (b × a for a × b): the mirrored algebra is

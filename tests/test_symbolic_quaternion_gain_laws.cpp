@@ -101,9 +101,27 @@ BOOST_AUTO_TEST_CASE(mutants_of_the_quaternion_gain_laws_are_rejected_by_both_pa
 }
 
 BOOST_AUTO_TEST_CASE(scalar_laws_are_the_quaternion_gain_laws_at_zero_vector_parts) {
+  // Over any catalogue: every regular scalar-gain law (the states s, omega0) names its quaternion-gain
+  // law, of the same error variable, and is proved its special case; the reports are exactly those.
   const std::vector<SpecialCaseReport> all = prove_special_cases();
-  BOOST_TEST_REQUIRE(all.size() == 2u);
-  for (const SpecialCaseReport& r : all) BOOST_TEST(r.holds, r.equations << " = " << r.general_equations);
+  std::set<std::string> regular_scalar, reported;
+  for (const Law* l : law_catalogue()) {
+    if (l->shape().gains != GainStructure::scalar || l->shape().states() != ControllerStates::s_omega0) continue;
+    regular_scalar.insert(l->id());
+    BOOST_TEST_CONTEXT(l->id()) {
+      BOOST_TEST_REQUIRE(!l->special_case_of().empty());
+      const Law& general = find_law(l->special_case_of());
+      BOOST_TEST(to_string(general.shape().gains) == "quaternion");
+      BOOST_TEST(to_string(general.shape().variable) == to_string(l->shape().variable));
+    }
+  }
+  for (const SpecialCaseReport& r : all) {
+    reported.insert(r.law_id);
+    BOOST_TEST(r.holds, r.equations << " = " << r.general_equations);
+  }
+  BOOST_TEST(!regular_scalar.empty());
+  BOOST_TEST((reported == regular_scalar));
+  BOOST_TEST(reported.size() == all.size());
   BOOST_TEST(prove_special_case(find_law("(5.7)-(5.12)")).general_id == "law_2_22_2_23");
   BOOST_TEST(prove_special_case(find_law("(5.1)-(5.6)")).general_id == "law_2_17");
   // A wrong general law (2 q for q in its position term) is caught ...
