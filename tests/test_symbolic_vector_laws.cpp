@@ -27,11 +27,11 @@ void expect_rejected(const std::string& law, const Mutation& m) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_ten_laws_have_their_shapes) {
-  int vector_laws = 0;
-  for (const Law* l : law_catalogue())
-    if (l->shape().states() == ControllerStates::none) ++vector_laws;
-  BOOST_TEST(vector_laws == 8);
+BOOST_AUTO_TEST_CASE(the_vector_laws_have_their_shapes) {
+  // The eight printed laws without controller states (named, so that a new law leaves this alone).
+  for (const char* eq : {"(2.1)+(2.5)", "(2.2)+(2.6)", "(2.3)+(2.5)", "(2.4)+(2.6)", "(2.11)", "(2.12)",
+                         "(2.13)", "(2.14)"})
+    BOOST_TEST((find_law(eq).shape().states() == ControllerStates::none), eq);
   BOOST_TEST((find_law("(2.13)").shape().variable == ErrorVariable::theta_xi));
   BOOST_TEST((find_law("(2.2)+(2.6)").shape().gains == GainStructure::matrix));
 }
