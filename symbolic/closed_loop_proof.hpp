@@ -24,8 +24,9 @@ struct ProofReport {
   // (ErrorCoordinates::round_trip_failures); part of the algebraic path.
   bool coordinates_round_trip = false;
   std::vector<LemmaReport> lemmas;   // (L2), (L3) of the law's variant
-  // The algebraic path: (L1), the lemmas, the law's ν* and rate-error steps, ε_X = program share +
-  // stabilizing part, and the form's residual in error coordinates, each zero on the spheres.
+  // The algebraic path: (L1), the lemmas, the round trip, the law's ν* and rate-error steps, ε_X =
+  // program share + stabilizing part, and the form's residual in error coordinates, each zero on
+  // the spheres.
   bool residual_reduces_to_zero = false;
   int witness_points = 0;
   int witness_nonzero = 0;           // points where the residual is not exactly zero
