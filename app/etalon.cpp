@@ -77,8 +77,8 @@ int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
   Progress progress("verify", steps, verbosity);
   json laws = json::array();
   bool ok = true;
-  std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
-              "L1", "algebraic", "witness", "derivation", "seconds");
+  std::printf("%-14s %-14s %-6s %-11s %-7s %-8s %-11s %-9s %-10s %s\n", "law", "equations", "form", "gains",
+              "L1", "anchors", "algebraic", "witness", "derivation", "seconds");
   for (const symbolic::Law* l : selected_laws(law)) {
     progress.begin(l->id() + std::string(" ") + l->equations());
     const auto start = std::chrono::steady_clock::now();
@@ -92,9 +92,10 @@ int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
     progress.end(std::string(r.proved() ? "proved" : "NOT proved") + ", witness " +
                  std::to_string(r.witness_points - r.witness_nonzero) + "/" +
                  std::to_string(r.witness_points) + ", derivation " + (agrees ? "= printed" : "differs"));
-    std::printf("%-14s %-14s %-6s %-11s %-7s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
+    std::printf("%-14s %-14s %-6s %-11s %-7s %-8s %-11s %3d/%-5d %-10s %.2f\n", r.law_id.c_str(),
                 r.equations.c_str(), r.reference_form.c_str(),
                 symbolic::to_string(l->shape().gains).c_str(), r.euler_gives_eps ? "holds" : "FAILS",
+                r.anchors_hold() ? "hold" : "FAIL",
                 r.residual_reduces_to_zero ? "zero" : "NONZERO", r.witness_points - r.witness_nonzero,
                 r.witness_points, agrees ? "= printed" : "differs", seconds);
     json lemmas = json::array();
@@ -111,6 +112,8 @@ int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
                     {"witness_points", r.witness_points},
                     {"witness_nonzero", r.witness_nonzero},
                     {"euler_gives_eps", r.euler_gives_eps},
+                    {"anchors_hold", r.anchors_hold()},
+                    {"coordinates_round_trip", r.coordinates_round_trip},
                     {"nonzero_components", r.nonzero_components},
                     {"derivation_equals_printed", agrees},
                     {"seconds", seconds}});

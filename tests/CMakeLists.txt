@@ -43,7 +43,7 @@ function(etalon_cli name expect_rc)
            COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/etalon_cli_check.cmake)
 endfunction()
 etalon_cli(verify 0 ARGS verify --witness-points 4 OUTPUT "every law proved"
-  JSON_CHECKS "laws/*/proved=ON|laws/*/euler_gives_eps=ON|laws/*/witness_points=4|laws/*/witness_nonzero=0|laws/*/derivation_equals_printed=ON|laws/*/seconds=number|laws/*/lemmas/0/holds=ON|laws/*/lemmas/1/holds=ON|laws/?/id=law_5_1_5_6|laws/?/reference_form=(1.3)|laws/?/id=law_5_7_5_12|laws/?/reference_form=(1.4)")
+  JSON_CHECKS "laws/*/proved=ON|laws/*/euler_gives_eps=ON|laws/*/anchors_hold=ON|laws/*/coordinates_round_trip=ON|laws/*/witness_points=4|laws/*/witness_nonzero=0|laws/*/derivation_equals_printed=ON|laws/*/seconds=number|laws/*/lemmas/0/holds=ON|laws/*/lemmas/1/holds=ON|laws/?/id=law_5_1_5_6|laws/?/reference_form=(1.3)|laws/?/id=law_5_7_5_12|laws/?/reference_form=(1.4)")
 etalon_cli(verify_by_equations 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2
   JSON_CHECKS "laws/0/id=law_5_7_5_12|laws/0/error_variable=N_star|laws/0/gain_structure=scalar|laws/0/states=s_omega0|laws/0/proved=ON")
 etalon_cli(verify_unknown_law 2 ARGS verify --law "(9.9)" OUTPUT "unknown law '\\(9.9\\)' \\(the catalogue has law_")
@@ -146,7 +146,7 @@ add_test(NAME layering_detects_violation
 # law (7.1)-(7.6) as a copy of law_5_7_5_12.cpp is generated, proved, cross-checked and tested.
 add_test(NAME one_file_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_law.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_file_law 2)
 set_tests_properties(one_file_law PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
-                     ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR}")
+                     ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR};ETALON_WERROR=${ETALON_WERROR}")
 
 # A test-only law of a second shape (ν*_v, no controller states), probe_law/law_99_1.cpp: proved
 # and derived by the same symbolic paths, generated at build time into its own catalogue, then

@@ -11,7 +11,7 @@
 #   one_file_law.sh SRC_ROOT WORK_DIR [JOBS]
 #
 # SRC_ROOT: the top of a git work tree; its tracked and untracked-but-not-ignored files are copied
-# (so no build/ directory). WORK_DIR/src and WORK_DIR/build are removed at the start (refused
+# (so no build/ directory). WORK_DIR/src (and its build/, WORK_DIR/src/build) is removed at the start (refused
 # unless the marker WORK_DIR/.one_file_law says an earlier run made them) and left at the end.
 # The generator is CMake's default, or $CMAKE_GENERATOR (the CTest registration passes the parent's).
 set -euo pipefail
@@ -45,7 +45,10 @@ esac
 case "$work/" in "$src_root/"*)  # else the copy would copy itself
   git -C "$src_root" check-ignore -q "$work" || die "WORK_DIR '$2' lies in SRC_ROOT and is not git-ignored" ;;
 esac
-src=$work/src build=$work/build new_law=symbolic/laws/law_7_1_7_6.cpp
+# The build inside the copy, at the same place relative to its sources as the parent's build/:
+# with CCACHE_BASEDIR above both (scripts/quickstart), every file the new law does not change is
+# the parent build's object from ccache, not a second compilation.
+src=$work/src build=$work/src/build new_law=symbolic/laws/law_7_1_7_6.cpp
 for d in "$src" "$build"; do  # remove only what an earlier run made
   [[ ! -e $d || -e $work/.one_file_law ]] || die "$d exists but was not made by this script; remove it yourself"
 done
@@ -76,7 +79,8 @@ diff symbolic/laws/law_5_7_5_12.cpp "$new_law" || true
 
 phase "configure $build (Release) and build etalon"
 # Without the benchmarks: they would add GiNaC's unsimplified kernels to the copy's etalon.
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DETALON_BENCH=OFF || die "configure failed"
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DETALON_BENCH=OFF -DETALON_WERROR="${ETALON_WERROR:-OFF}" ||
+  die "configure failed"
 cmake --build "$build" --target etalon -j "$jobs" || die "building etalon failed"
 etalon=$build/app/etalon
 [[ -x $etalon ]] || die "no $etalon after building the etalon target"
