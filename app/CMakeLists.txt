@@ -1,29 +1,33 @@
-# The etalon command: sits on top of every stage.
+# The etalon command: sits on top of every stage. app/ by concern: verbs/ (one file per verb),
+# scenario/ (scenario files: reading, envelope, a case's runs), report/ (etalon report), cli/ (what
+# every verb shares: exit statuses, outputs as a set, terminal text, progress).
 add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
-target_compile_definitions(etalon PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# On etalon.cpp alone: the other sources compile alike in every build tree (ccache shares them).
+set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The top of the pipeline sees every stage: app/ here, the others through what it links.
 etalon_stage_include_root(etalon app)
 target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon design: scalar gains from specifications (sec. 3).
-target_sources(etalon PRIVATE design_command.cpp design_scenario.cpp quaternion_design.cpp)
+target_sources(etalon PRIVATE verbs/design_command.cpp scenario/design_scenario.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
-target_sources(etalon PRIVATE roots_command.cpp)
+target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
-target_sources(etalon PRIVATE case_scenario.cpp case_run.cpp case_commands.cpp scenario_envelope.cpp input_files.cpp)
+target_sources(etalon PRIVATE scenario/case_scenario.cpp scenario/case_run.cpp verbs/case_commands.cpp
+                              scenario/scenario_envelope.cpp scenario/input_files.cpp)
 # What every verb shares: values echoed on the terminal, output files written as a set.
-target_sources(etalon PRIVATE terminal_text.cpp output_files.cpp)
+target_sources(etalon PRIVATE cli/terminal_text.cpp cli/output_files.cpp)
 # Progress and logs of long runs on stderr (a terminal only, --quiet, --verbose).
 find_package(Threads REQUIRED)
-target_sources(etalon PRIVATE progress.cpp)
+target_sources(etalon PRIVATE cli/progress.cpp)
 target_link_libraries(etalon PRIVATE Threads::Threads)
 # etalon bench: the figures of bench/ (Google Benchmark), when it is installed.
 if(benchmark_FOUND)
-  target_sources(etalon PRIVATE bench_command.cpp)
+  target_sources(etalon PRIVATE verbs/bench_command.cpp)
   target_link_libraries(etalon PRIVATE etalon_benchmarks)
-  target_compile_definitions(etalon PRIVATE ETALON_HAVE_BENCH=1)
+  set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_HAVE_BENCH=1)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
-target_sources(etalon PRIVATE report_command.cpp report_directory.cpp gnuplot.cpp)
+target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp)

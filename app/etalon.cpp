@@ -9,20 +9,20 @@
 //   etalon simulate   SCENARIO [--csv FILE] [--json FILE] [--duration S]    runtime closed loop
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
-#include "app/case_commands.hpp"
+#include "app/verbs/case_commands.hpp"
 //   etalon report     DIR [--law ID]... [--duration S] [--errata-json FILE]  HTML page with plots
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
-//   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/progress.hpp)
-#include "app/bench_command.hpp"
-#include "app/cli_checks.hpp"
-#include "app/design_command.hpp"
-#include "app/exit_status.hpp"
-#include "app/output_files.hpp"
-#include "app/scenario_envelope.hpp"
-#include "app/terminal_text.hpp"
-#include "app/progress.hpp"
-#include "app/report_command.hpp"
-#include "app/roots_command.hpp"
+//   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
+#include "app/verbs/bench_command.hpp"
+#include "app/cli/cli_checks.hpp"
+#include "app/verbs/design_command.hpp"
+#include "app/cli/exit_status.hpp"
+#include "app/cli/output_files.hpp"
+#include "app/scenario/scenario_envelope.hpp"
+#include "app/cli/terminal_text.hpp"
+#include "app/cli/progress.hpp"
+#include "app/report/report_command.hpp"
+#include "app/verbs/roots_command.hpp"
 #include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/codegen.hpp"

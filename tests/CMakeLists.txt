@@ -367,7 +367,7 @@ add_test(NAME generated_standalone_detects
                  "-DEXPECT_FAIL=law_needs_eigen.hpp|law_not_self_contained.hpp"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
 
-# Progress (app/progress.hpp): none when stderr is not a terminal (ctest captures it), a log line
+# Progress (app/cli/progress.hpp): none when stderr is not a terminal (ctest captures it), a log line
 # per step under --verbose, the live line on a terminal (a pseudo-terminal from `script`) but not
 # under --quiet.
 etalon_cli(progress_not_terminal 0 ARGS verify --law "(5.7)-(5.12)" --witness-points 2

@@ -3,7 +3,7 @@
 # (seeded), each file through `etalon simulate`, `etalon crosscheck SCENARIO` and
 # `etalon design --scenario`, each under a timeout, against the contract:
 #   - the exit status is documented for the command: simulate and crosscheck 0, 1 or 2; design
-#     0, 2, 3 or 4 (app/design_command.hpp) — never a signal (crash), 70 (internal error) or a
+#     0, 2, 3 or 4 (app/verbs/design_command.hpp) — never a signal (crash), 70 (internal error) or a
 #     timeout (hang);
 #   - no null or non-finite number in any output file (output_check.cpp), and a run that exits 0
 #     writes the outputs it was asked for;

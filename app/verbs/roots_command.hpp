@@ -8,7 +8,7 @@
 // "stable" is the printed Routh–Hurwitz verdict (coefficients only, no root finding).
 // Exit status: 0 for every well-formed pair, stable or not; 2 malformed input (the message names the
 // option and the value).
-#include "app/exit_status.hpp"
+#include "app/cli/exit_status.hpp"
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 

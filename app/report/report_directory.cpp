@@ -1,4 +1,4 @@
-#include "app/report_directory.hpp"
+#include "app/report/report_directory.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "app/gnuplot.hpp"
+#include "app/report/gnuplot.hpp"
 
 #include <cerrno>
 #include <cstdlib>

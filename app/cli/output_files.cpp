@@ -1,6 +1,6 @@
-#include "app/output_files.hpp"
+#include "app/cli/output_files.hpp"
 
-#include "app/terminal_text.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,12 +1,12 @@
-#include "app/design_command.hpp"
+#include "app/verbs/design_command.hpp"
 
-#include "app/quaternion_design.hpp"
-#include "app/roots_command.hpp"
+#include "app/verbs/quaternion_design.hpp"
+#include "app/verbs/roots_command.hpp"
 
-#include "app/design_scenario.hpp"
-#include "app/output_files.hpp"
-#include "app/scenario_envelope.hpp"
-#include "app/terminal_text.hpp"
+#include "app/scenario/design_scenario.hpp"
+#include "app/cli/output_files.hpp"
+#include "app/scenario/scenario_envelope.hpp"
+#include "app/cli/terminal_text.hpp"
 #include "runtime/design/limit_design.hpp"
 #include "runtime/flight/require.hpp"
 
@@ -432,7 +432,7 @@ CLI::App* add_design_command(CLI::App& app) {
                                 "MIN,MAX: omega_n search range, rad/s (default 0.001,1000)")
                       ->delimiter(',')
                       ->expected(2);
-  d->add_option("--scenario", o->scenario_file, "JSON scenario file (app/design_scenario.hpp)");
+  d->add_option("--scenario", o->scenario_file, "JSON scenario file (app/scenario/design_scenario.hpp)");
   o->o_law = d->add_option("--law", o->law, "a regular scalar-gain law by id or equation numbers (default (5.7)-(5.12))");
   o->o_angle = d->add_option("--angle", o->angle_deg, "initial error angle, deg (default 120)");
   o->o_axis = d->add_option("--axis", o->axis, "X,Y,Z initial error axis (default 1,-2,0.5)")

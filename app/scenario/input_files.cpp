@@ -1,6 +1,6 @@
-#include "app/input_files.hpp"
+#include "app/scenario/input_files.hpp"
 
-#include "app/terminal_text.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,8 +1,8 @@
-#include "app/case_scenario.hpp"
+#include "app/scenario/case_scenario.hpp"
 
-#include "app/input_files.hpp"
-#include "app/scenario_envelope.hpp"
-#include "app/terminal_text.hpp"
+#include "app/scenario/input_files.hpp"
+#include "app/scenario/scenario_envelope.hpp"
+#include "app/cli/terminal_text.hpp"
 #include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/euler_rotation_program.hpp"

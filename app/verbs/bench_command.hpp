@@ -2,7 +2,7 @@
 // etalon bench [--json FILE] [--min-time S] [--accuracy A]... [--no-simulators] [--no-proofs]:
 // the benchmarks of bench/ (Google Benchmark for the kernels) printed as figures and ratios, and
 // the proof suite's seconds. Targets are printed as met or missed, never asserted.
-#include "app/progress.hpp"
+#include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -3,8 +3,8 @@
 // design_scenario.hpp, and the runnable case `etalon simulate` and `etalon crosscheck SCENARIO`
 // build from it. Everything is checked while the file is read and the case is built, before
 // anything runs; every failure is std::invalid_argument naming the file and the field.
-#include "app/design_scenario.hpp"
-#include "app/scenario_fields.hpp"
+#include "app/scenario/design_scenario.hpp"
+#include "app/scenario/scenario_fields.hpp"
 #include "runtime/simulation/simulation.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
 #pragma once
-// Running one scenario case (app/case_scenario.hpp) the two ways etalon can: the runtime closed
+// Running one scenario case (app/scenario/case_scenario.hpp) the two ways etalon can: the runtime closed
 // loop (continuous law, or the OnboardController at the file's "controller" rate) and the
 // continuous law closed on Simbody; both against the exact transient of the law's reference form.
 // `etalon simulate`, `etalon crosscheck SCENARIO` and `etalon report --scenario` share them.
-#include "app/case_scenario.hpp"
+#include "app/scenario/case_scenario.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <Eigen/Core>

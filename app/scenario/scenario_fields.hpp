@@ -4,7 +4,7 @@
 // field ("program.eccentricity"), PATH and VALUE as terminal_text.hpp echoes them (escaped, elided,
 // depth-limited). Shared by the design keys (design_scenario.cpp) and the case keys
 // (case_scenario.cpp) of the one scenario schema (docs/scenario.md).
-#include "app/terminal_text.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "app/scenario_envelope.hpp"
+#include "app/scenario/scenario_envelope.hpp"
 
 #include "runtime/flight/reference_form.hpp"
 #include "runtime/flight/require.hpp"

@@ -1,4 +1,4 @@
-#include "app/bench_command.hpp"
+#include "app/verbs/bench_command.hpp"
 
 #include "bench/benchmarks.hpp"
 #include "symbolic/closed_loop_proof.hpp"

@@ -5,10 +5,10 @@
 // cross-check summary, the example scenarios' summary and, for each cross-check case and each
 // scenario, gnuplot's plots of the error angle φ(t) (log scale), the rate error, the torque and
 // |μ_sim − μ_exact|(t) (a scenario: the runtime loop and Simbody in one figure). Prints the
-// page's path. DIR is built aside and replaces an earlier report whole (app/report_directory.hpp);
+// page's path. DIR is built aside and replaces an earlier report whole (app/report/report_directory.hpp);
 // it must not hold an input. A scenario's figure, data files and anchor are named by a generated
 // id, scenario_<k>_<safe stem>; its file name appears, escaped, on the page only.
-#include "app/progress.hpp"
+#include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -20,7 +20,7 @@
 //
 // Exit status: 0 designed; 2 bad input (the message names the value); 3 a request only a
 // marginal or unstable loop could meet; 4 unattainable specification (with the closest figures).
-#include "app/exit_status.hpp"
+#include "app/cli/exit_status.hpp"
 #include <CLI/CLI.hpp>
 
 namespace etalon::app {

@@ -1,4 +1,4 @@
-#include "app/case_run.hpp"
+#include "app/scenario/case_run.hpp"
 
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/simulation/closed_loop.hpp"

@@ -1,9 +1,9 @@
-#include "app/report_command.hpp"
+#include "app/report/report_command.hpp"
 
-#include "app/exit_status.hpp"
-#include "app/case_run.hpp"
-#include "app/gnuplot.hpp"
-#include "app/report_directory.hpp"
+#include "app/cli/exit_status.hpp"
+#include "app/scenario/case_run.hpp"
+#include "app/report/gnuplot.hpp"
+#include "app/report/report_directory.hpp"
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/law.hpp"
 #include "symbolic/closed_loop_proof.hpp"
@@ -126,7 +126,7 @@ std::string number(const char* format, double x) {
   return b;
 }
 
-// Generated text in the gnuplot script (app/gnuplot.hpp refuses anything else).
+// Generated text in the gnuplot script (app/report/gnuplot.hpp refuses anything else).
 std::string gp(const std::string& s) { return gnuplot_literal(s); }
 
 struct ProofRow {

@@ -1,7 +1,7 @@
-#include "app/quaternion_design.hpp"
+#include "app/verbs/quaternion_design.hpp"
 
-#include "app/exit_status.hpp"
-#include "app/output_files.hpp"
+#include "app/cli/exit_status.hpp"
+#include "app/cli/output_files.hpp"
 #include "runtime/design/modal_design.hpp"
 #include "runtime/design/quaternion_roots.hpp"
 #include "runtime/design/stability.hpp"

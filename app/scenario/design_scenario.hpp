@@ -19,7 +19,7 @@
 // read by case_scenario.hpp. `design` uses the law, start, inertia, program and disturbance of it.
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
-#include "app/scenario_fields.hpp"
+#include "app/scenario/scenario_fields.hpp"
 #include "runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>

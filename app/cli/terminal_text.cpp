@@ -1,4 +1,4 @@
-#include "app/terminal_text.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,7 +1,7 @@
-#include "app/roots_command.hpp"
+#include "app/verbs/roots_command.hpp"
 
-#include "app/output_files.hpp"
-#include "app/terminal_text.hpp"
+#include "app/cli/output_files.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include "runtime/design/quaternion_roots.hpp"
 #include "runtime/design/stability.hpp"

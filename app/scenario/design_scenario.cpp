@@ -1,10 +1,10 @@
-#include "app/design_scenario.hpp"
+#include "app/scenario/design_scenario.hpp"
 
-#include "app/case_scenario.hpp"
-#include "app/input_files.hpp"
-#include "app/scenario_envelope.hpp"
-#include "app/scenario_fields.hpp"
-#include "app/terminal_text.hpp"
+#include "app/scenario/case_scenario.hpp"
+#include "app/scenario/input_files.hpp"
+#include "app/scenario/scenario_envelope.hpp"
+#include "app/scenario/scenario_fields.hpp"
+#include "app/cli/terminal_text.hpp"
 
 #include "runtime/flight/coning_program.hpp"
 #include "runtime/flight/gravity_gradient.hpp"
