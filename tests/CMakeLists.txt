@@ -432,8 +432,12 @@ etalon_test(test_runtime_loop_divergence SOURCES test_runtime_loop_divergence.cp
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
 get_property(etalon_all_tests DIRECTORY PROPERTY TESTS)
 set(etalon_sanitized_targets etalon)
+# Left out: the two 300-s runs of all 34 built-in cases on Simbody (test_verify_simbody,
+# cli_crosscheck: 5 min each under the sanitizers), whose code paths the shorter Simbody tests and
+# cli_crosscheck_one_law / _two_laws / the scenario cross-checks run too.
 foreach(t IN LISTS etalon_all_tests)
-  if(t MATCHES "^(test_runtime_|test_verify_|test_probe_law_runtime$|cli_)")
+  if(t MATCHES "^(test_runtime_|test_verify_|test_probe_law_runtime$|cli_)" AND
+     NOT t MATCHES "^(test_verify_simbody|cli_crosscheck)$")
     set_property(TEST ${t} APPEND PROPERTY LABELS sanitize)
     if(TARGET ${t})
       list(APPEND etalon_sanitized_targets ${t})
