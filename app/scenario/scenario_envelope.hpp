@@ -35,11 +35,14 @@ inline constexpr double max_mu_tolerance = 10;      // |μ| of a reference form 
 // Work budget, checked before the run.
 inline constexpr double max_output_samples = 1e6;    // rows kept and written (a CSV row is ~400 bytes)
 inline constexpr double max_controller_steps = 2e6;  // sampled run: steps, each kept (~150 bytes)
-inline constexpr double max_integrator_steps = 1e6;  // estimated steps of the continuous or Simbody loop
-// Radians the loop's fastest motion turns in one integrator step, the estimate's step size
-// (measured on the examples: Simbody's Runge-Kutta-Merson at 1e-11 turns 0.02-0.04 rad a step,
-// the runtime's Fehlberg 7(8) at 1e-12 more; docs/scenario.md).
-inline constexpr double phase_per_step = 0.02;
+// Estimated steps of the continuous or Simbody loop: at Simbody's measured 0.14-0.25 ms a step,
+// about a minute of run at most.
+inline constexpr double max_integrator_steps = 2.5e5;
+// Radians the loop's fastest motion turns in one integrator step, the estimate's step size. The
+// fewest measured: Simbody's Runge-Kutta-Merson at 1e-11 on a lightly damped 1000 rad/s mode
+// (p0 = 1, q0 = 1e6) turns 0.0044 rad a step (227 424 steps in 1 s); on the examples, whose fast
+// motion decays, 0.02-0.2 rad. The runtime's Fehlberg 7(8) takes longer steps. docs/scenario.md.
+inline constexpr double phase_per_step = 0.004;
 
 }  // namespace etalon::app::envelope
 

@@ -298,7 +298,10 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
     } catch (const std::runtime_error& e) {
       // The work budget of the peak sampling (PeakOptions::max_samples): the caller's mix of a
       // slow specification and a fast scenario, refused naming what was asked.
-      bad("the specification " + given + " with this scenario is beyond the work budget: " + e.what());
+      bad("the specification " + given + " with " +
+          (o.scenario_file.empty() ? std::string("this scenario")
+                                   : "scenario file '" + terminal_text(o.scenario_file, 240) + "'") +
+          " is beyond the work budget: " + e.what());
     }
   };
   GainDesign design = design_of([&]() -> GainDesign {
