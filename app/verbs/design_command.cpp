@@ -9,6 +9,7 @@
 #include "app/cli/terminal_text.hpp"
 #include "runtime/design/limit_design.hpp"
 #include "runtime/flight/require.hpp"
+#include "runtime/flight/tracking_program.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -283,15 +284,16 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
       throw;
     } catch (const UnstableRequest&) {
       throw;
+    } catch (const OutsideStreamSpan& e) {
+      // A tracking stream read past its end: the transient's sampling horizon (the slowest decay
+      // the specification allows) reaches beyond what the file's stream covers.
+      if (o.scenario_file.empty()) bad("the specification " + given + ": " + e.what());
+      FileError(o.scenario_file)
+          .fail("key \"program.csv\": the stream does not cover the exact transient's sampling horizon "
+                "for the specification " + given + ": " + e.what());
     } catch (const std::invalid_argument& e) {
       const std::string what = e.what();
       if (what.rfind("--", 0) == 0) throw;   // names its option already
-      // A tracking stream read past its end: the transient's sampling horizon (the slowest decay
-      // the specification allows) reaches beyond what the file's stream covers.
-      if (!o.scenario_file.empty() && what.rfind("tracking stream", 0) == 0)
-        FileError(o.scenario_file)
-            .fail("key \"program.csv\": the stream does not cover the exact transient's sampling horizon "
-                  "for the specification " + given + ": " + what);
       bad("the specification " + given +
           (o.scenario_file.empty() ? std::string() : " with scenario file '" + terminal_text(o.scenario_file, 240) + "'") +
           ": " + what);

@@ -108,7 +108,7 @@ ProgramSample TrackingProgram::at(double t) const {
   // polynomial, continued; anything farther is refused.
   const double slack = 1e-9 * (1 + std::max(std::abs(start_time()), std::abs(end_time())));
   if (!(t >= start_time() - slack && t <= end_time() + slack))
-    throw std::invalid_argument("tracking stream: t = " + format_number(t) +
+    throw OutsideStreamSpan("tracking stream: t = " + format_number(t) +
                                 " is outside the stream's span [" + format_number(start_time()) +
                                 ", " + format_number(end_time()) + "]");
   // The segment [t_k, t_k+1) holding t; the last sample closes the last segment.

@@ -17,6 +17,7 @@
 // λ° jumps by at most `tolerance` at a sample.
 #include "runtime/flight/program_motion.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ struct StreamSample {
   Eigen::Quaterniond lambda;  // λ°, unit (the sign is free: each sample is taken into the hemisphere of its predecessor)
   Eigen::Vector3d omega_z;    // ω_Z°
   Eigen::Vector3d eps_z;      // ε_Z°
+};
+
+// A time outside the stream's span, asked of TrackingProgram::at: still the caller's mistake
+// (std::invalid_argument), typed so that a caller who sampled the program itself (a design's
+// transient horizon) can tell it from a refusal of its own values.
+class OutsideStreamSpan : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
 };
 
 class TrackingProgram final : public ProgramMotion {
