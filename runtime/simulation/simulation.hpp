@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -55,6 +56,15 @@ struct LoopSample {
   Eigen::Vector4d mu;         // simulated variable of the law's form: Law::error(...).x (μ = N − 1 …)
   double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
 };
+
+// What a loop hands its caller at each sample it forms (the fly_* functions): the continuous loop at
+// every accepted integrator step, the sampled loop at every control step. A campaign reduces them to
+// its per-run figures without storing the run; simulate_* store them.
+using SampleObserver = std::function<void(const LoopSample&)>;
+
+// The rate the onboard controller is given at t for the body's true ω_X(t) (a gyro model: bias,
+// noise). Called once per control step, in time order.
+using RateSensor = std::function<Eigen::Vector3d(double t, const Eigen::Vector3d& omega_x)>;
 
 // LoopDivergence (loop_divergence.hpp) for a part of a sample or state whose entries' squares do
 // not sum to a finite double; the value named is its first non-finite entry, else its largest.
