@@ -22,6 +22,9 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(Simbody REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)          # oneTBB: the campaigns over threads
+set(MPI_CXX_SKIP_MPICXX ON)         # the C API only (the C++ bindings are deprecated)
+find_package(MPI REQUIRED COMPONENTS CXX)   # Open MPI: the campaigns over ranks
 find_package(benchmark QUIET)
 # The benchmarks (bench/, `etalon bench`) compile GiNaC's unsimplified kernels, megabytes of C:
 # -DETALON_BENCH=OFF leaves them out (the one_file_law scratch build does).

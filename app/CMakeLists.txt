@@ -31,3 +31,6 @@ if(benchmark_FOUND)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
 target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp)
+# etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
+target_sources(etalon PRIVATE verbs/montecarlo_command.cpp scenario/campaign_file.cpp)
+target_link_libraries(etalon PRIVATE etalon_campaign_mpi)

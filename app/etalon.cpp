@@ -7,6 +7,7 @@
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
 //   etalon crosscheck SCENARIO [--json FILE] [--csv DIR] [--duration S]     a scenario file's case
 //   etalon simulate   SCENARIO [--csv FILE] [--json FILE] [--duration S]    runtime closed loop
+//   etalon montecarlo CAMPAIGN [--runs N] [--seed S] [--threads T] [--json F] [--csv F] [--replay K] [--dry-run]
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/verbs/case_commands.hpp"
@@ -17,6 +18,7 @@
 #include "app/cli/cli_checks.hpp"
 #include "app/verbs/design_command.hpp"
 #include "app/cli/exit_status.hpp"
+#include "app/verbs/montecarlo_command.hpp"
 #include "app/cli/output_files.hpp"
 #include "app/scenario/scenario_envelope.hpp"
 #include "app/cli/terminal_text.hpp"
@@ -323,6 +325,7 @@ int main(int argc, char** argv) {
   crosscheck->add_option("scenario", crosscheck_scenario, "scenario file (docs/scenario.md)");
   etalon::app::add_simulate_command(app);  // etalon simulate SCENARIO: runtime closed loop
 
+  etalon::app::add_montecarlo_command(app);  // etalon montecarlo CAMPAIGN: dispersed runs
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
   etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)

@@ -51,3 +51,22 @@ add_library(etalon_design
 )
 etalon_stage_include_root(etalon_design runtime/design)
 target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)
+
+# Monte Carlo campaigns: dispersed runs of the simulation loops, reduced to per-run figures and a
+# summary with its confidence statement; the runs spread over threads with oneTBB. Built on flight,
+# simulation and design (the exact transient each run is measured against).
+add_library(etalon_campaign
+  campaign/random_stream.cpp      # per-parameter streams keyed by (seed, name, run)
+  campaign/dispersions.cpp        # what a campaign disperses, one run's draws
+  campaign/campaign.cpp           # the campaign, a run built from its draws
+  campaign/run_outcome.cpp        # one run flown and reduced to its figures
+  campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
+  campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement
+)
+etalon_stage_include_root(etalon_campaign runtime/campaign)
+target_link_libraries(etalon_campaign PUBLIC etalon_simulation etalon_design TBB::tbb PRIVATE Boost::headers)
+
+# The same campaign over MPI ranks (Open MPI's C API), rank 0 gathering.
+add_library(etalon_campaign_mpi campaign/distributed_campaign.cpp)
+etalon_stage_include_root(etalon_campaign_mpi runtime/campaign)
+target_link_libraries(etalon_campaign_mpi PUBLIC etalon_campaign PRIVATE MPI::MPI_CXX)

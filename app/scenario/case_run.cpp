@@ -10,8 +10,7 @@
 namespace etalon::app {
 
 double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program) {
-  const Eigen::Quaterniond nu = program.conjugate() * lambda;
-  return 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * 180 / 3.14159265358979323846;
+  return error_angle(lambda, program) * 180 / 3.14159265358979323846;
 }
 
 SimulatedCase simulate_case(const ScenarioCase& c) {

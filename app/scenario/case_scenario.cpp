@@ -233,9 +233,13 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
 }
 
 ScenarioCase load_case(const std::string& path, double duration_override) {
+  return load_case_json(path, read_json_file("scenario file", path), duration_override);
+}
+
+ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, double duration_override) {
   namespace e = envelope;
   ScenarioSpec s;
-  read_scenario_file(path, s);
+  read_scenario_json(path, j, s);
   const FileError err(path);
   for (const char* k : {"law", "gains", "inertia", "program", "duration"})
     if (!s.keys.count(k)) err.fail(std::string("key \"") + k + "\" is missing (a case needs law, gains, inertia, program, duration and a start)");

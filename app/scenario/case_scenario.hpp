@@ -46,6 +46,8 @@ struct ScenarioCase {
 // within the work budget of scenario_envelope.hpp (estimated here, before it runs); a sampled
 // run's output_interval a whole number of steps, its step within the onboard bound at the start.
 ScenarioCase load_case(const std::string& path, double duration_override = 0);
+// The same for the file's JSON already read (campaign_file.hpp: one case per law of a campaign).
+ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, double duration_override = 0);
 
 // One line describing the case.
 std::string describe(const ScenarioCase& c);

@@ -57,9 +57,12 @@ void check_coning_angle(const FileError& err, const std::string& key, const json
 }
 
 void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
+  read_scenario_json(path, read_json_file("scenario file", path), spec);
+}
+
+void read_scenario_json(const std::string& path, const json& j, ScenarioSpec& spec) {
   namespace e = envelope;
   const FileError err(path);
-  const json j = read_json_file("scenario file", path);
   if (!j.is_object()) err.fail("must hold a JSON object, got " + echo_json(j));
   for (const auto& [key, value] : j.items()) {
     spec.keys.insert(key);

@@ -75,6 +75,9 @@ bool parse_program(const std::string& name);
 // object, unknown key, wrong type or length, non-finite number, a value outside the envelope of
 // scenario_envelope.hpp.
 void read_scenario_file(const std::string& path, ScenarioSpec& spec);
+// The same for the file's JSON already read (a campaign file's case for one of its laws); `path`
+// names the file in messages and anchors relative paths.
+void read_scenario_json(const std::string& path, const nlohmann::json& j, ScenarioSpec& spec);
 
 // Refuses (err.bad_value on key) a coning angle θ = a t + b sin(w t) outside the envelope
 // (scenario_envelope.hpp): |a|, |w|, |a| + |b w| within max_rate, |b| within max_coning_amplitude.

@@ -98,27 +98,6 @@ json divergence_json(const ScenarioCase& c, const Divergence& d) {
   return j;
 }
 
-void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + p);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
-  for (std::size_t k = 0; k < run.samples.size(); ++k) {
-    const LoopSample& x = run.samples[k];
-    const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
-    std::fprintf(f, "%.17g", x.t);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-    std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
-    std::fputc('\n', f);
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
-}
-
 struct SimulateOptions {
   std::string scenario, csv, json_path;
   double duration = 0;
@@ -180,6 +159,27 @@ int run_simulate(const SimulateOptions& o) {
 }
 
 }  // namespace
+
+void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
+  std::FILE* f = std::fopen(p.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + p);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const LoopSample& x = run.samples[k];
+    const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
+    std::fprintf(f, "%.17g", x.t);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
+    std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+    std::fputc('\n', f);
+  }
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+}
 
 CLI::App* add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();

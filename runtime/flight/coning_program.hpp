@@ -21,6 +21,9 @@ class ConingProgram final : public ProgramMotion {
                 const ConingAngle& theta2);
   ProgramSample at(double t) const override;
 
+  const ConingAngle& theta1() const noexcept { return theta1_; }
+  const ConingAngle& theta2() const noexcept { return theta2_; }
+
  private:
   Eigen::Quaterniond lambda0_;
   ConingAngle theta1_;

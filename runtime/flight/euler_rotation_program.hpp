@@ -26,6 +26,9 @@ class EulerRotationProgram final : public ProgramMotion {
   const Eigen::Quaterniond& initial_attitude() const noexcept { return lambda0_; }
   // ω_Z° (constant).
   const Eigen::Vector3d& rate_z() const noexcept { return omega_z_; }
+  // λ*° and T as given.
+  const Eigen::Quaterniond& final_attitude() const noexcept { return final_; }
+  double duration() const noexcept { return duration_; }
 
  private:
   Eigen::Quaterniond final_;

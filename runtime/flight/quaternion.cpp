@@ -78,4 +78,9 @@ Eigen::Quaterniond coning_increment(const Eigen::Vector3d& omega_a, const Eigen:
   return rotation_increment(phi, 1.0);
 }
 
+double error_angle(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program) {
+  const Eigen::Quaterniond nu = program.conjugate() * lambda;
+  return 2 * std::atan2(nu.vec().norm(), std::abs(nu.w()));
+}
+
 }  // namespace etalon

@@ -43,6 +43,10 @@ Eigen::Quaterniond normalized_unit(const Eigen::Quaterniond& q, const char* name
 // of a run (OnboardController, the continuous and Simbody loops, the exact transient).
 Eigen::Quaterniond in_hemisphere_of(const Eigen::Quaterniond& q, const Eigen::Quaterniond& reference);
 
+// The attitude error angle φ ∈ [0, π] between λ and λ° (λ and −λ alike), by atan2 from
+// ν* = λ̄°∘λ = cos(φ/2) + e sin(φ/2) (accurate near 0, where acos is not). Radians.
+double error_angle(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program);
+
 // exp(ω dt / 2): the exact solution increment of 2 q̇ = q∘ω for ω held constant over dt,
 // q(t + dt) = q(t)∘rotation_increment(ω, dt). Unit by construction.
 Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& omega, double dt);

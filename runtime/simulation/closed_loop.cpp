@@ -73,6 +73,37 @@ struct ClosedLoop {
 
 }  // namespace
 
+namespace {
+
+using Stepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
+
+Stepper make_stepper(const IntegrationTolerances& tolerances) {
+  return Stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+      tolerances.abs_tol, tolerances.rel_tol)};
+}
+
+// The start both entry points take: λ(0) on λ°(0)'s hemisphere, as the onboard controller does
+// (onboard_controller.hpp), and the law's start states.
+State start_state(const LoopSetup& setup, const ProgramMotion& program, const BodyState& initial) {
+  const Eigen::Vector4d l0 =
+      to_vector4(in_hemisphere_of(initial.lambda.normalized(), program.at(0.0).lambda));
+  const LawStates z0 = setup.law.initial_states();
+  return {l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2],
+          z0[0], z0[1]};
+}
+
+LoopSample sample_at(const ClosedLoop& loop, const State& s, double t) {
+  const ClosedLoop::Evaluation e = loop.evaluate(s, t);
+  const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.law.torque,
+                          loop.setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]),
+                                               loop.setup.gains).x,
+                          std::abs(raw_attitude(s).norm() - 1.0)};
+  require_finite_sample(sample);
+  return sample;
+}
+
+}  // namespace
+
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                                              const ExternalTorque& disturbance,
                                              const BodyState& initial, double t_end,
@@ -85,32 +116,30 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   std::vector<double> times(count + 1);
   for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * output_interval;
 
-  // The run starts on λ°(0)'s hemisphere, as the onboard controller does (onboard_controller.hpp).
-  const Eigen::Vector4d l0 =
-      to_vector4(in_hemisphere_of(initial.lambda.normalized(), program.at(0.0).lambda));
-  const LawStates z0 = setup.law.initial_states();
-  State x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2],
-          z0[0], z0[1]};
+  State x = start_state(setup, program, initial);
   const ClosedLoop loop{setup, program, disturbance};
   std::vector<LoopSample> samples;
   samples.reserve(times.size());
-  auto observe = [&](const State& s, double t) {
-    const ClosedLoop::Evaluation e = loop.evaluate(s, t);
-    const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.law.torque,
-                            setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]), setup.gains).x,
-                            std::abs(raw_attitude(s).norm() - 1.0)};
-    require_finite_sample(sample);
-    samples.push_back(sample);
-  };
-  odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>> stepper{
-      odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
-          tolerances.abs_tol, tolerances.rel_tol)};
+  auto observe = [&](const State& s, double t) { samples.push_back(sample_at(loop, s, t)); };
+  Stepper stepper = make_stepper(tolerances);
   // The default checker aborts after 500 steps between outputs; tight tolerances over a long
   // output interval legitimately need more.
   odeint::integrate_times(boost::ref(stepper), loop, x, times.begin(), times.end(),
                           std::min(output_interval, 1e-3), observe,
                           odeint::max_step_checker(1000000));
   return samples;
+}
+
+void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
+                     const ExternalTorque& disturbance, const BodyState& initial, double t_end,
+                     const SampleObserver& observe, const IntegrationTolerances& tolerances) {
+  require_valid_run(initial, t_end, t_end, "t_end", tolerances);
+  require_stable_gains(setup.law, setup.gains);
+  State x = start_state(setup, program, initial);
+  const ClosedLoop loop{setup, program, disturbance};
+  Stepper stepper = make_stepper(tolerances);
+  auto each_step = [&](const State& s, double t) { observe(sample_at(loop, s, t)); };
+  odeint::integrate_adaptive(boost::ref(stepper), loop, x, 0.0, t_end, std::min(t_end, 1e-3), each_step);
 }
 
 }  // namespace etalon

@@ -25,4 +25,12 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              double output_interval,
                                              const IntegrationTolerances& tolerances = {});
 
+// The same loop over [0, t_end] with no output stops: `observe` is handed the sample at t = 0 and at
+// every step the error-controlled integrator accepts (the last one at t_end), so a caller reduces a
+// run to its figures (peaks, settling, |μ − μ_exact| at each step) for the cost of the integration
+// alone. The same checks and errors as simulate_closed_loop.
+void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
+                     const ExternalTorque& disturbance, const BodyState& initial, double t_end,
+                     const SampleObserver& observe, const IntegrationTolerances& tolerances = {});
+
 }  // namespace etalon

@@ -24,4 +24,10 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
                                          const BodyState& initial, double t_end, double dt,
                                          const IntegrationTolerances& tolerances = {});
 
+// The sampled loop, each control step's LoopSample handed to `observe` (nothing stored), the
+// controller given gyro(t_k, ω_X(t_k)) instead of the true rate (pass an empty RateSensor for the exact rate).
+void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                 const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                 const SampleObserver& observe, const IntegrationTolerances& tolerances = {});
+
 }  // namespace etalon

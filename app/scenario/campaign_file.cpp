@@ -1,0 +1,340 @@
+#include "app/scenario/campaign_file.hpp"
+
+#include "app/scenario/design_scenario.hpp"
+#include "app/scenario/input_files.hpp"
+#include "app/scenario/scenario_envelope.hpp"
+#include "app/scenario/scenario_fields.hpp"
+#include "runtime/flight/coning_program.hpp"
+#include "runtime/flight/euler_rotation_program.hpp"
+#include "runtime/flight/orbital_frame_program.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+namespace etalon::app {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kPi = 3.14159265358979323846;
+namespace ce = campaign_envelope;
+
+// The campaign's own top-level keys; everything else is the scenario's.
+const std::set<std::string> campaign_keys{"laws", "dispersions", "gyro", "criteria", "runs", "seed",
+                                          "confidence", "integration_tolerance"};
+
+Interval interval(const FileError& err, const std::string& key, const json& v, double lo, double hi, const char* unit) {
+  const auto a = err.numbers<2>(key, v);
+  for (double x : a)
+    if (!(x >= lo && x <= hi))
+      err.bad_value(key, v, "an interval [lo, hi] within [" + format_number(lo) + ", " + format_number(hi) + "]" +
+                                (*unit ? std::string(" ") + unit : std::string()));
+  if (!(a[0] <= a[1])) err.bad_value(key, v, "an interval [lo, hi] with lo <= hi (the bounds are reversed)");
+  return {a[0], a[1]};
+}
+
+// The program parameters a program object (or the legacy "coning" key) can have dispersed.
+std::vector<std::string> program_parameters(const json& j) {
+  std::string type;
+  if (j.contains("program") && j.at("program").is_object() && j.at("program").contains("type") &&
+      j.at("program").at("type").is_string())
+    type = j.at("program").at("type").get<std::string>();
+  else if (j.contains("program") && j.at("program") == "coning")
+    type = "coning";
+  if (type == "coning") {
+    std::vector<std::string> out;
+    for (const char* a : {"theta1", "theta2"})
+      for (const char* p : {"rate", "amplitude", "frequency"}) out.push_back(std::string(a) + "." + p);
+    return out;
+  }
+  if (type == "orbital") return {"eccentricity"};
+  if (type == "euler_rotation") return {"final_attitude.angle_deg", "T"};
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out.empty() ? "none" : out;
+}
+
+Dispersions read_dispersions(const FileError& err, const json& v, const json& file, bool& inertia_dispersed) {
+  namespace e = envelope;
+  Dispersions d;
+  err.object("dispersions", v, {"attitude", "rate", "inertia", "gains", "program"}, {});
+  if (v.contains("attitude")) {
+    const json& a = v.at("attitude");
+    if (a == "so3") {
+      d.attitude = AttitudeDispersion{AttitudeDispersion::Kind::so3, {}};
+    } else if (a.is_object()) {
+      err.object("dispersions.attitude", a, {"angle_deg"}, {"angle_deg"});
+      d.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle,
+                                      interval(err, "dispersions.attitude.angle_deg", a.at("angle_deg"), 0, 180, "deg")};
+    } else {
+      err.bad_value("dispersions.attitude", a, "\"so3\" or {\"angle_deg\": [lo, hi]}");
+    }
+  }
+  if (v.contains("rate")) {
+    const json& r = v.at("rate");
+    err.object("dispersions.rate", r, {"magnitude"}, {"magnitude"});
+    d.rate = RateDispersion{interval(err, "dispersions.rate.magnitude", r.at("magnitude"), 0, e::max_rate, "rad/s")};
+  }
+  if (v.contains("inertia")) {
+    const json& i = v.at("inertia");
+    err.object("dispersions.inertia", i, {"distribution", "relative", "sigma", "axes"}, {"distribution"});
+    InertiaDispersion id;
+    const std::string dist = err.text("dispersions.inertia.distribution", i.at("distribution"));
+    if (dist == "uniform") {
+      if (!i.contains("relative")) err.fail("key \"dispersions.inertia.relative\" is missing (the uniform distribution's [lo, hi])");
+      if (i.contains("sigma")) err.fail("key \"dispersions.inertia.sigma\" belongs to the normal distribution");
+      id.distribution = InertiaDispersion::Distribution::uniform;
+      id.relative = interval(err, "dispersions.inertia.relative", i.at("relative"), -ce::max_relative, ce::max_relative, "");
+    } else if (dist == "normal") {
+      if (!i.contains("sigma")) err.fail("key \"dispersions.inertia.sigma\" is missing (the normal distribution's relative sigma)");
+      if (i.contains("relative")) err.fail("key \"dispersions.inertia.relative\" belongs to the uniform distribution");
+      id.distribution = InertiaDispersion::Distribution::normal;
+      id.sigma = err.number_in("dispersions.inertia.sigma", i.at("sigma"), 0, 0.5, "");
+    } else {
+      err.bad_value("dispersions.inertia.distribution", i.at("distribution"), "\"uniform\" or \"normal\"");
+    }
+    if (i.contains("axes")) {
+      const json& a = i.at("axes");
+      if (a != "nominal" && a != "so3") err.bad_value("dispersions.inertia.axes", a, "\"nominal\" or \"so3\"");
+      id.rotate_axes = a == "so3";
+    }
+    d.inertia = id;
+    inertia_dispersed = true;
+  }
+  if (v.contains("gains")) {
+    const json& g = v.at("gains");
+    err.object("dispersions.gains", g, {"p0", "q0", "relative"}, {});
+    GainDispersion gd;
+    if (g.contains("p0")) gd.p0 = interval(err, "dispersions.gains.p0", g.at("p0"), 0, e::max_gain, "1/s");
+    if (g.contains("q0")) gd.q0 = interval(err, "dispersions.gains.q0", g.at("q0"), 0, e::max_gain, "1/s^2");
+    if (gd.p0 && !(gd.p0->lo > 0)) err.bad_value("dispersions.gains.p0", g.at("p0"), "an interval of positive gains");
+    if (gd.q0 && !(gd.q0->lo > 0)) err.bad_value("dispersions.gains.q0", g.at("q0"), "an interval of positive gains");
+    if (g.contains("relative")) gd.relative = err.number_in("dispersions.gains.relative", g.at("relative"), 0, ce::max_relative, "");
+    d.gains = gd;
+  }
+  if (v.contains("program")) {
+    const json& p = v.at("program");
+    if (!p.is_object()) err.bad_value("dispersions.program", p, "an object {parameter: [lo, hi], ...}");
+    const std::vector<std::string> known = program_parameters(file);
+    for (const auto& [name, range] : p.items()) {
+      const std::string key = "dispersions.program." + name;
+      bool ok = false;
+      for (const auto& k : known) ok = ok || k == name;
+      if (!ok) err.fail("unknown key \"" + terminal_text(key) + "\" (this program's parameters: " + joined(known) + ")");
+      double lo = -e::max_rate, hi = e::max_rate;
+      const char* unit = "rad/s";
+      if (name == "eccentricity") lo = 0, hi = 0.99, unit = "";
+      if (name == "final_attitude.angle_deg") lo = -360, hi = 360, unit = "deg";
+      if (name == "T") lo = e::min_program_time_s, hi = e::max_duration_s, unit = "s";
+      if (name.find("amplitude") != std::string::npos) lo = -e::max_coning_amplitude, hi = e::max_coning_amplitude, unit = "rad";
+      d.program.push_back({name, interval(err, key, range, lo, hi, unit)});
+    }
+  }
+  return d;
+}
+
+GyroModel read_gyro(const FileError& err, const json& v) {
+  err.object("gyro", v, {"noise_rad_s", "bias_rad_s"}, {});
+  GyroModel g;
+  if (v.contains("noise_rad_s")) g.noise_rad_s = err.number_in("gyro.noise_rad_s", v.at("noise_rad_s"), 0, ce::max_noise_rad_s, "rad/s");
+  if (v.contains("bias_rad_s")) g.bias_rad_s = interval(err, "gyro.bias_rad_s", v.at("bias_rad_s"), 0, ce::max_noise_rad_s, "rad/s");
+  return g;
+}
+
+ConvergenceCriteria read_criteria(const FileError& err, const json& v) {
+  err.object("criteria", v, {"final_error_deg", "final_rate_rad_s", "settle_deg"}, {});
+  ConvergenceCriteria c;
+  if (v.contains("final_error_deg")) c.final_error_deg = err.number_in("criteria.final_error_deg", v.at("final_error_deg"), 0, 180, "deg", true);
+  if (v.contains("final_rate_rad_s")) c.final_rate_error = err.number_in("criteria.final_rate_rad_s", v.at("final_rate_rad_s"), 0, envelope::max_rate, "rad/s", true);
+  if (v.contains("settle_deg")) c.settle_deg = err.number_in("criteria.settle_deg", v.at("settle_deg"), 0, 180, "deg", true);
+  return c;
+}
+
+std::array<double, 6> packed_inertia(const Eigen::Matrix3d& J) {
+  return {J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2)};
+}
+
+// The program (and its torque) of a run: the scenario's program object with the drawn parameters
+// written into it and read by the scenario reader, so a drawn value meets the same refusals as a
+// file's. Without program parameters and without a body-dependent torque, the nominal one.
+class ProgramModel {
+ public:
+  ProgramModel(std::string path, json base, const ScenarioCase& nominal)
+      : path_(std::move(path)), base_(std::move(base)), nominal_{nominal.program, nominal.torque, {}},
+        body_dependent_(nominal.spec.gravity_gradient) {}
+
+  Environment operator()(const std::vector<std::pair<std::string, double>>& parameters, const InertiaTensor& inertia) const {
+    if (parameters.empty() && !body_dependent_) return nominal_;
+    json j = base_;
+    const auto J = packed_inertia(inertia.matrix());
+    j["inertia"] = json::array({J[0], J[1], J[2], J[3], J[4], J[5]});
+    for (const auto& [name, value] : parameters) write(j, name, value);
+    ScenarioSpec s;
+    read_scenario_json(path_, j, s);
+    const DesignScenario d = build_scenario(s);
+    Environment env{d.program, d.disturbance, read_back(*d.program, parameters)};
+    if (!env.torque)
+      env.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+    return env;
+  }
+
+ private:
+  static void write(json& j, const std::string& name, double value) {
+    if (name.rfind("theta", 0) == 0) {
+      const int angle = name[5] == '1' ? 0 : 1;
+      const std::string field = name.substr(7);
+      const int index = field == "rate" ? 0 : field == "amplitude" ? 1 : 2;
+      if (j.at("program").is_object()) j["program"][angle == 0 ? "theta1" : "theta2"][static_cast<std::size_t>(index)] = value;
+      else j["coning"][static_cast<std::size_t>(3 * angle + index)] = value;
+    } else if (name == "eccentricity") {
+      j["program"]["eccentricity"] = value;
+    } else if (name == "T") {
+      j["program"]["T"] = value;
+    } else if (name == "final_attitude.angle_deg") {
+      const json& q = j["program"]["final_attitude"];
+      const Eigen::Vector3d v(q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+      const Eigen::Vector3d axis = v.norm() > 0 ? v.normalized() : Eigen::Vector3d::UnitZ();
+      const double h = value * kPi / 360;
+      j["program"]["final_attitude"] = json::array({std::cos(h), std::sin(h) * axis[0], std::sin(h) * axis[1], std::sin(h) * axis[2]});
+    }
+  }
+
+  // What the built program holds, for the dry run's check that a draw reached the run.
+  static std::vector<std::pair<std::string, double>> read_back(const ProgramMotion& program,
+                                                                const std::vector<std::pair<std::string, double>>& parameters) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const auto& [name, drawn] : parameters) {
+      double held = NAN;
+      if (const auto* c = dynamic_cast<const ConingProgram*>(&program); c && name.rfind("theta", 0) == 0) {
+        const ConingAngle& a = name[5] == '1' ? c->theta1() : c->theta2();
+        const std::string field = name.substr(7);
+        held = field == "rate" ? a.rate : field == "amplitude" ? a.amplitude : a.frequency;
+      } else if (const auto* o = dynamic_cast<const OrbitalFrameProgram*>(&program); o && name == "eccentricity") {
+        held = o->orbit().eccentricity();
+      } else if (const auto* r = dynamic_cast<const EulerRotationProgram*>(&program)) {
+        if (name == "T") held = r->duration();
+        if (name == "final_attitude.angle_deg") {
+          const Eigen::Quaterniond& f = r->final_attitude();
+          held = 2 * std::atan2(f.vec().norm(), f.w()) * 180 / kPi * (drawn < 0 ? -1 : 1);
+        }
+      }
+      out.emplace_back(name, held);
+    }
+    return out;
+  }
+
+  std::string path_;
+  json base_;
+  Environment nominal_;
+  bool body_dependent_;
+};
+
+}  // namespace
+
+CampaignFile load_campaign(const std::string& path) {
+  const FileError err(path);
+  const json file = read_json_file("campaign file", path);
+  if (!file.is_object()) err.fail("must hold a JSON object, got " + echo_json(file));
+  if (!file.contains("laws")) err.fail("key \"laws\" is missing (a campaign file lists the laws it compares)");
+  if (!file.contains("dispersions")) err.fail("key \"dispersions\" is missing (an object; {} for none)");
+  json scenario = file;
+  for (const auto& k : campaign_keys) scenario.erase(k);
+
+  CampaignFile out;
+  out.path = path;
+  out.inputs.push_back(path);
+  Campaign& c = out.campaign;
+  bool inertia_dispersed = false;
+  c.dispersions = read_dispersions(err, file.at("dispersions"), file, inertia_dispersed);
+  if (file.contains("gyro")) c.gyro = read_gyro(err, file.at("gyro"));
+  if (file.contains("criteria")) c.criteria = read_criteria(err, file.at("criteria"));
+  if (file.contains("runs")) {
+    const double r = err.number_in("runs", file.at("runs"), 1, static_cast<double>(ce::max_runs), "");
+    if (r != std::floor(r)) err.bad_value("runs", file.at("runs"), "a whole number of runs");
+    out.runs = static_cast<std::uint64_t>(r);
+  }
+  if (file.contains("seed")) {
+    const double s = err.number_in("seed", file.at("seed"), 0, ce::max_seed, "");
+    if (s != std::floor(s)) err.bad_value("seed", file.at("seed"), "a whole number");
+    c.seed = static_cast<std::uint64_t>(s);
+  }
+  if (file.contains("confidence")) out.confidence = err.number_in("confidence", file.at("confidence"), 0, 0.999999, "", true);
+  if (file.contains("integration_tolerance")) {
+    const double t = err.number_in("integration_tolerance", file.at("integration_tolerance"), 1e-14, 1e-3, "");
+    c.tolerances = {t, t};
+  }
+
+  const json& laws = file.at("laws");
+  if (!laws.is_array() || laws.empty()) err.bad_value("laws", laws, "a non-empty array of laws (an id, equation numbers, or {\"law\": ..., \"gains\": {...}})");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < laws.size(); ++i) {
+    const std::string key = "laws[" + std::to_string(i) + "]";
+    const json& entry = laws[i];
+    json one = scenario;
+    if (entry.is_string()) {
+      one["law"] = entry;
+    } else if (entry.is_object()) {
+      err.object(key, entry, {"law", "gains"}, {"law"});
+      one["law"] = entry.at("law");
+      if (entry.contains("gains")) one["gains"] = entry.at("gains");
+    } else {
+      err.bad_value(key, entry, "a law (an id or equation numbers) or {\"law\": ..., \"gains\": {...}}");
+    }
+    ScenarioCase sc = [&] {
+      try {
+        return load_case_json(path, one);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(e.what()) + " (for " + key + ")");
+      }
+    }();
+    if (!seen.insert(sc.setup.law.id()).second) err.bad_value(key, entry, "a law not listed before (each law once)");
+    if (!sc.spec.stream_csv.empty()) out.inputs.push_back(sc.spec.stream_csv);
+    c.laws.push_back({sc.setup.law, sc.setup.gains});
+    out.cases.push_back(std::move(sc));
+  }
+  const ScenarioCase& first = out.cases.front();
+  if (!c.dispersions.program.empty() && first.spec.stream_csv.size())
+    err.fail("key \"dispersions.program\": a tracking program has no parameters to disperse");
+  if (first.rate_hz == 0 && (c.gyro.noise_rad_s > 0 || c.gyro.bias_rad_s.hi > 0))
+    err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (c.dispersions.gains && (c.dispersions.gains->p0 || c.dispersions.gains->q0)) {
+    bool scalar = false;
+    for (const CampaignLaw& l : c.laws) scalar = scalar || l.law.gain_structure() == GainStructure::scalar;
+    if (!scalar) err.fail("key \"dispersions.gains\": p0, q0 disperse scalar gains, and no law of \"laws\" takes them");
+  }
+  c.duration = first.duration;
+  c.rate_hz = first.rate_hz;
+  const ProgramSample p0 = first.program->at(0.0);
+  const Eigen::Quaterniond nu = p0.lambda.conjugate() * first.initial.lambda;
+  c.nominal = NominalRun{nu, first.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), first.setup.inertia};
+  (void)inertia_dispersed;
+  c.environment = ProgramModel(path, scenario, first);
+  err.checked("dispersions", [&] { require_valid_campaign(c); return 0; });
+  return out;
+}
+
+std::string describe(const CampaignFile& f) {
+  const Campaign& c = f.campaign;
+  std::string laws;
+  for (const CampaignLaw& l : c.laws) laws += (laws.empty() ? "" : ", ") + std::string(l.law.equations());
+  std::string d;
+  const Dispersions& x = c.dispersions;
+  if (x.attitude) d += x.attitude->kind == AttitudeDispersion::Kind::so3 ? "attitude SO(3)-uniform" :
+      "attitude " + format_number(x.attitude->angle_deg.lo) + "-" + format_number(x.attitude->angle_deg.hi) + " deg";
+  if (x.rate) d += std::string(d.empty() ? "" : ", ") + "rate " + format_number(x.rate->magnitude.lo) + "-" + format_number(x.rate->magnitude.hi) + " rad/s";
+  if (x.inertia) d += std::string(d.empty() ? "" : ", ") + "inertia" + (x.inertia->rotate_axes ? " (axes SO(3))" : "");
+  if (x.gains) d += std::string(d.empty() ? "" : ", ") + "gains";
+  for (const auto& p : x.program) d += std::string(d.empty() ? "" : ", ") + "program." + p.name;
+  return "laws " + laws + "; " + (c.rate_hz > 0 ? "OnboardController at " + format_number(c.rate_hz) + " Hz" : std::string("continuous law")) +
+         ", " + format_number(c.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
+}
+
+}  // namespace etalon::app

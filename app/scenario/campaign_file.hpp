@@ -1,0 +1,41 @@
+#pragma once
+// A Monte Carlo campaign file (docs/campaign.md): a scenario file (docs/scenario.md, the same keys
+// and the same refusals) plus the campaign keys "laws", "dispersions", "gyro", "criteria", "runs",
+// "seed", "confidence", "integration_tolerance". Each law of "laws" gets the scenario's case
+// (load_case_json with its own "law" and "gains"), so every refusal names the file and the key;
+// the whole file is checked before any run.
+#include "app/scenario/case_scenario.hpp"
+#include "runtime/campaign/campaign.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace etalon::app {
+
+namespace campaign_envelope {
+inline constexpr std::uint64_t max_runs = 10'000'000;   // runs of one campaign (per law)
+inline constexpr double max_seed = 9007199254740992.0;  // 2^53: seeds a JSON number holds exactly
+inline constexpr int max_threads = 1024;
+inline constexpr double max_noise_rad_s = 1;            // gyro noise σ per sample
+inline constexpr double max_relative = 0.9;             // |δ| of an inertia or gain factor 1 + δ
+}  // namespace campaign_envelope
+
+struct CampaignFile {
+  std::string path;
+  Campaign campaign;
+  std::vector<ScenarioCase> cases;   // one per law of campaign.laws: the nominal case
+  std::uint64_t runs = 1000;         // "runs" (the command line's --runs overrides)
+  double confidence = 0.9;           // "confidence" of the reviewer's statement
+  std::vector<std::string> inputs;   // files the campaign reads (no output may be one)
+};
+
+// Reads and checks the file; std::invalid_argument naming the file and the key.
+CampaignFile load_campaign(const std::string& path);
+
+// The campaign's description on one line (laws, controller, dispersions).
+std::string describe(const CampaignFile& c);
+
+}  // namespace etalon::app

@@ -1,0 +1,103 @@
+#include "runtime/campaign/campaign.hpp"
+
+#include "generated/law_interface.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/reference_form.hpp"
+#include "runtime/flight/require.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace etalon {
+
+namespace {
+
+void require_interval(const Interval& i, const std::string& name, double lo_bound = -INFINITY) {
+  if (!(std::isfinite(i.lo) && std::isfinite(i.hi) && i.lo <= i.hi && i.lo >= lo_bound))
+    throw std::invalid_argument(name + " must be a finite interval [lo, hi] with lo <= hi" +
+                                (std::isfinite(lo_bound) ? " and lo >= " + format_number(lo_bound) : std::string()) +
+                                ", got [" + format_number(i.lo) + ", " + format_number(i.hi) + "]");
+}
+
+}  // namespace
+
+LawGains run_gains(const CampaignLaw& law, const RunDraw& draw) {
+  const LawGains& g = law.gains;
+  const auto& f = draw.gain_factors;
+  LawGains out = g;
+  switch (g.structure()) {
+    case GainStructure::scalar: {
+      const ScalarGains s = g.scalar();
+      out = LawGains(ScalarGains(draw.p0.value_or(s.p0()) * f[0], draw.q0.value_or(s.q0()) * f[1]));
+      break;
+    }
+    case GainStructure::matrix: {
+      const auto m = generated::MatrixGainInputs::from(g.packed());
+      Eigen::Vector3d p0, pv, q0, qv;
+      for (int i = 0; i < 3; ++i)
+        p0[i] = m.p0[i] * f[i], pv[i] = m.p_v[i] * f[3 + i], q0[i] = m.q0[i] * f[6 + i], qv[i] = m.q_v[i] * f[9 + i];
+      out = LawGains::matrix(p0, pv, q0, qv);
+      break;
+    }
+    case GainStructure::quaternion: {
+      const auto q = generated::QuaternionGainInputs::from(g.packed());
+      Eigen::Vector4d p, qq;
+      for (int i = 0; i < 4; ++i) p[i] = q.p[i] * f[i], qq[i] = q.q[i] * f[4 + i];
+      out = LawGains::quaternion(p, qq);
+      break;
+    }
+  }
+  require_stable_gains(law.law, out);
+  return out;
+}
+
+RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
+  const CampaignLaw& l = campaign.laws.at(law);
+  const InertiaTensor inertia(draw.inertia);
+  Environment env = campaign.environment(draw.program, inertia);
+  const ProgramSample p0 = env.program->at(0.0);
+  const Eigen::Quaterniond nu = draw.attitude_error.normalized();
+  const Eigen::Quaterniond lambda = (p0.lambda * nu).normalized();
+  const Eigen::Vector3d omega = rotate_by_conjugate(nu, p0.omega_z) + draw.rate_error;
+  return RunCase{LoopSetup{l.law, run_gains(l, draw), inertia}, std::move(env), BodyState{lambda, omega}};
+}
+
+void require_valid_campaign(const Campaign& c) {
+  if (c.laws.empty()) throw std::invalid_argument("a campaign needs at least one law, got none");
+  for (const CampaignLaw& l : c.laws)
+    if (l.gains.structure() != l.law.gain_structure())
+      throw std::invalid_argument(std::string("law ") + l.law.id() + " takes " + to_string(l.law.gain_structure()) +
+                                  " gains, got " + l.gains.describe());
+  if (!c.environment) throw std::invalid_argument("a campaign needs an environment model, got none");
+  require_positive(c.duration, "campaign duration");
+  if (!(std::isfinite(c.rate_hz) && c.rate_hz >= 0))
+    throw std::invalid_argument("campaign rate_hz must be finite and >= 0, got " + format_number(c.rate_hz));
+  require_positive(c.tolerances.abs_tol, "abs_tol");
+  require_positive(c.tolerances.rel_tol, "rel_tol");
+  require_positive(c.criteria.final_error_deg, "criteria final_error_deg");
+  require_positive(c.criteria.final_rate_error, "criteria final_rate_error");
+  require_positive(c.criteria.settle_deg, "criteria settle_deg");
+  if (!(std::isfinite(c.gyro.noise_rad_s) && c.gyro.noise_rad_s >= 0))
+    throw std::invalid_argument("gyro noise must be finite and >= 0 rad/s, got " + format_number(c.gyro.noise_rad_s));
+  require_interval(c.gyro.bias_rad_s, "gyro bias_rad_s", 0);
+  const Dispersions& d = c.dispersions;
+  if (d.attitude && d.attitude->kind == AttitudeDispersion::Kind::angle)
+    require_interval(d.attitude->angle_deg, "attitude angle_deg", 0);
+  if (d.rate) require_interval(d.rate->magnitude, "rate magnitude", 0);
+  if (d.inertia) {
+    if (d.inertia->distribution == InertiaDispersion::Distribution::uniform)
+      require_interval(d.inertia->relative, "inertia relative", -1);
+    else if (!(std::isfinite(d.inertia->sigma) && d.inertia->sigma >= 0))
+      throw std::invalid_argument("inertia sigma must be finite and >= 0, got " + format_number(d.inertia->sigma));
+  }
+  if (d.gains) {
+    if (d.gains->p0) require_interval(*d.gains->p0, "gains p0", 0);
+    if (d.gains->q0) require_interval(*d.gains->q0, "gains q0", 0);
+    if (!(std::isfinite(d.gains->relative) && d.gains->relative >= 0 && d.gains->relative < 1))
+      throw std::invalid_argument("gains relative must be in [0, 1), got " + format_number(d.gains->relative));
+  }
+  for (const ProgramDispersion& p : d.program) require_interval(p.range, "program " + p.name);
+}
+
+}  // namespace etalon

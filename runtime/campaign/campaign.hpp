@@ -1,0 +1,80 @@
+#pragma once
+// A Monte Carlo campaign: the laws it compares, the nominal body, start and program it disperses
+// around, the controller, the convergence criteria, the dispersions and the master seed. Every law
+// flies the same draws (run k of law A and of law B start from the same state, body and program),
+// so laws are compared run by run. A run is a pure function of (campaign, run index).
+#include "runtime/campaign/dispersions.hpp"
+#include "runtime/flight/external_torque.hpp"
+#include "runtime/flight/law.hpp"
+#include "runtime/flight/law_gains.hpp"
+#include "runtime/flight/program_motion.hpp"
+#include "runtime/simulation/simulation.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace etalon {
+
+struct CampaignLaw {
+  Law law;
+  LawGains gains;  // nominal; GainDispersion disperses them per run
+};
+
+// The program a run flies and the external torque M_X on the body (told to the law, as in the
+// scenario files), with the program parameters as the model read them back from what it built.
+struct Environment {
+  std::shared_ptr<const ProgramMotion> program;
+  ExternalTorque torque;  // never empty
+  std::vector<std::pair<std::string, double>> parameters;
+};
+// Builds the environment from the run's drawn program parameters (RunDraw::program: name, value)
+// and the run's body (a gravity-gradient torque depends on it). std::invalid_argument naming the
+// parameter for values it refuses (the run is then refused).
+using EnvironmentModel = std::function<Environment(
+    const std::vector<std::pair<std::string, double>>& parameters, const InertiaTensor& inertia)>;
+
+// Converged: no exception, and at the end φ ≤ final_error_deg and |Δω_X| ≤ final_rate_error.
+// Settling time: the first time after which φ stays ≤ settle_deg.
+struct ConvergenceCriteria {
+  double final_error_deg = 0.1;
+  double final_rate_error = 1e-3;  // rad/s
+  double settle_deg = 1.0;
+};
+
+struct Campaign {
+  std::vector<CampaignLaw> laws;
+  NominalRun nominal;               // attitude error, rate error, body
+  EnvironmentModel environment;     // program and torque (from the drawn program parameters)
+  double duration = 300;            // s
+  double rate_hz = 0;               // 0: continuous law; else the OnboardController at rate_hz
+  GyroModel gyro;                   // the sampled controller's gyro (noise, bias)
+  IntegrationTolerances tolerances{1e-10, 1e-10};  // continuous loop (fly_closed_loop)
+  ConvergenceCriteria criteria;
+  Dispersions dispersions;
+  std::uint64_t seed = 1;
+};
+
+// The runnable run: the law with its drawn gains, the drawn body (law and plant alike), the
+// environment, the start λ(0) = λ°(0)∘ν*(0), ω_X(0) = ν̄*∘ω_Z°(0)∘ν* + Δω_X(0).
+struct RunCase {
+  LoopSetup setup;
+  Environment environment;
+  BodyState initial;
+};
+
+// The gains law `law` flies in the run: the nominal ones, with the drawn p0, q0 (scalar laws) and
+// component factors. std::invalid_argument for gains the law refuses (unstable: require_stable_gains).
+LawGains run_gains(const CampaignLaw& law, const RunDraw& draw);
+
+// std::invalid_argument naming the value for anything the run's law, body or program refuses.
+RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
+
+// Checks a campaign before any run: at least one law, gains of each law's structure, the duration,
+// rate, tolerances, criteria and intervals finite and ordered; std::invalid_argument naming the value.
+void require_valid_campaign(const Campaign& campaign);
+
+}  // namespace etalon

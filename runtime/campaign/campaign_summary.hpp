@@ -1,0 +1,56 @@
+#pragma once
+// What a campaign's runs of one law say, and the statement a reviewer signs: "converged in at
+// least p of cases at confidence C", p the one-sided Clopper–Pearson lower bound on the converged
+// probability from the flown runs (order statistics: with no failure in N runs p = (1 − C)^(1/N)).
+#include "runtime/campaign/run_outcome.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace etalon {
+
+// Nearest-rank percentiles (the value of rank ⌈q n⌉ among the n sorted values) of one figure.
+struct Percentiles {
+  static constexpr std::array<double, 5> levels{50, 90, 99, 99.865, 100};
+  std::array<double, 5> values{};  // at `levels`; INFINITY where the rank falls on an infinite value
+  std::uint64_t count = 0;          // values it was taken over
+};
+Percentiles percentiles(std::vector<double> values);
+
+// One 10° bin of φ0: [lo_deg, lo_deg + 10).
+struct AngleBin {
+  double lo_deg = 0;
+  std::uint64_t runs = 0, refused = 0, failures = 0;  // failures: flown, not converged or failed
+};
+
+struct LawSummary {
+  std::uint64_t runs = 0, flown = 0, converged = 0, not_converged = 0, failed = 0, refused = 0;
+  double converged_fraction = 0;  // converged / flown (0 when nothing flew)
+  // Over the flown runs: settling_time (INFINITY for a run that never settled), peak_rate,
+  // peak_torque, max_mu_error, final_error_deg.
+  Percentiles settling_time, peak_rate, peak_torque, max_mu_error, final_error_deg;
+  // Up to 5 runs each: the not-converged or failed ones, then the slowest to settle; the largest
+  // peak torques; the largest deviations from the exact transient.
+  std::vector<std::uint64_t> worst_settling, worst_torque, worst_mu_error;
+  double confidence = 0.9;
+  double converged_lower_bound = 0;  // p of the statement
+  std::vector<AngleBin> phi0_bins;   // 18 bins of 10°, 0 … 180°
+};
+
+// confidence in (0, 1), else std::invalid_argument.
+LawSummary summarize(const std::vector<RunResult>& runs, double confidence);
+
+// The one-sided lower confidence bound on a success probability from `successes` in `trials`
+// (Clopper–Pearson: the (1 − C) quantile of Beta(successes, trials − successes + 1)).
+double success_lower_bound(std::uint64_t trials, std::uint64_t successes, double confidence);
+
+// The smallest N with (1 − C)^(1/N) ≥ p: runs without failure needed to state "≥ p at
+// confidence C" (1 705 for p = 0.99865, C = 0.9). p, C in (0, 1), else std::invalid_argument.
+std::uint64_t runs_needed(double p, double confidence);
+
+// "converged in >= 99.9865 % of cases at confidence 90 % (N flown runs, F failures)".
+std::string reviewer_statement(const LawSummary& s);
+
+}  // namespace etalon

@@ -1,0 +1,152 @@
+#include "runtime/campaign/distributed_campaign.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace etalon {
+
+namespace {
+
+// RunResult as bytes: the fixed fields, then the message's length and bytes. Doubles travel as
+// their bit patterns (exact, infinities included).
+class Writer {
+ public:
+  template <class T>
+  void put(const T& x) {
+    const auto* p = reinterpret_cast<const char*>(&x);
+    bytes_.insert(bytes_.end(), p, p + sizeof x);
+  }
+  void put(const RunResult& r) {
+    put(r.run), put(static_cast<std::uint8_t>(r.outcome));
+    for (double x : {r.phi0_deg, r.rate0, r.settling_time, r.peak_rate, r.peak_torque, r.max_mu_error,
+                     r.final_error_deg, r.final_rate, r.end_time})
+      put(x);
+    put(r.samples);
+    put(static_cast<std::uint64_t>(r.message.size()));
+    bytes_.insert(bytes_.end(), r.message.begin(), r.message.end());
+  }
+  const std::vector<char>& bytes() const noexcept { return bytes_; }
+
+ private:
+  std::vector<char> bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const char* p, const char* end) : p_(p), end_(end) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T x;
+    std::memcpy(&x, p_, sizeof x);
+    p_ += sizeof x;
+    return x;
+  }
+  RunResult result() {
+    RunResult r;
+    r.run = get<std::uint64_t>();
+    r.outcome = static_cast<RunOutcome>(get<std::uint8_t>());
+    for (double* x : {&r.phi0_deg, &r.rate0, &r.settling_time, &r.peak_rate, &r.peak_torque, &r.max_mu_error,
+                      &r.final_error_deg, &r.final_rate, &r.end_time})
+      *x = get<double>();
+    r.samples = get<std::uint64_t>();
+    const auto n = get<std::uint64_t>();
+    need(n);
+    r.message.assign(p_, p_ + n);
+    p_ += n;
+    return r;
+  }
+
+ private:
+  void need(std::uint64_t n) const {
+    if (static_cast<std::uint64_t>(end_ - p_) < n) throw std::runtime_error("a rank's gathered results are truncated");
+  }
+  const char* p_;
+  const char* end_;
+};
+
+}  // namespace
+
+bool launched_under_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+MpiSession::MpiSession() {
+  if (!launched_under_mpi()) return;
+  MPI_Init(nullptr, nullptr);
+  active_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  if (active_) MPI_Finalize();
+}
+
+bool MpiSession::any(bool flag) const {
+  if (!active_) return flag;
+  int in = flag ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+  return out != 0;
+}
+
+void MpiSession::abort(int code) const {
+  if (active_) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, int rank, int size) {
+  if (size < 1 || rank < 0 || rank >= size)
+    throw std::invalid_argument("rank " + std::to_string(rank) + " of " + std::to_string(size) + " is no rank");
+  std::vector<std::uint64_t> mine;
+  for (std::size_t i = static_cast<std::size_t>(rank); i < runs.size(); i += static_cast<std::size_t>(size))
+    mine.push_back(runs[i]);
+  return mine;
+}
+
+CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
+                                         int threads, const MpiSession& mpi) {
+  if (!mpi.active() || mpi.size() == 1) return run_campaign(campaign, runs, threads);
+  const auto start = std::chrono::steady_clock::now();
+  CampaignResults mine = run_campaign(campaign, runs_of_rank(runs, mpi.rank(), mpi.size()), threads);
+  Writer w;
+  for (const auto& law : mine.by_law)
+    for (const RunResult& r : law) w.put(r);
+  // Byte counts to rank 0, then the bytes (a campaign's results fit an int's count: ~100 B a run).
+  if (w.bytes().size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("rank " + std::to_string(mpi.rank()) + "'s results exceed one MPI message");
+  int count = static_cast<int>(w.bytes().size());
+  std::vector<int> counts(static_cast<std::size_t>(mpi.size())), offsets(counts.size());
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<char> all;
+  if (mpi.rank() == 0) {
+    long long total = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = static_cast<int>(total), total += counts[r];
+    if (total > std::numeric_limits<int>::max()) throw std::runtime_error("the gathered results exceed one MPI message");
+    all.resize(static_cast<std::size_t>(total));
+  }
+  MPI_Gatherv(w.bytes().data(), count, MPI_CHAR, all.data(), counts.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (mpi.rank() != 0) return mine;
+  CampaignResults out;
+  out.by_law.assign(campaign.laws.size(), std::vector<RunResult>(runs.size()));
+  for (int rank = 0; rank < mpi.size(); ++rank) {
+    Reader rd(all.data() + offsets[static_cast<std::size_t>(rank)],
+              all.data() + offsets[static_cast<std::size_t>(rank)] + counts[static_cast<std::size_t>(rank)]);
+    const std::size_t n = runs_of_rank(runs, rank, mpi.size()).size();
+    for (std::size_t law = 0; law < campaign.laws.size(); ++law)
+      for (std::size_t j = 0; j < n; ++j)
+        out.by_law[law][static_cast<std::size_t>(rank) + j * static_cast<std::size_t>(mpi.size())] = rd.result();
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace etalon

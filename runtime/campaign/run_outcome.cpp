@@ -1,0 +1,148 @@
+#include "runtime/campaign/run_outcome.hpp"
+
+#include "runtime/campaign/random_stream.hpp"
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/simulation/closed_loop.hpp"
+#include "runtime/simulation/onboard_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <stdexcept>
+
+namespace etalon {
+
+namespace {
+
+constexpr double kDeg = 180 / 3.14159265358979323846;
+
+// The figures along a run, from its samples in time order.
+class FigureObserver {
+ public:
+  FigureObserver(const RunCase& run, const LawTransient& exact, const ConvergenceCriteria& criteria)
+      : run_(run), exact_(exact), settle_(criteria.settle_deg) {}
+
+  void operator()(const LoopSample& s) {
+    const ProgramSample p = run_.environment.program->at(s.t);
+    const double phi = error_angle(s.lambda, p.lambda) * kDeg;
+    const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;
+    const double rate = (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm();
+    // φ crossed the threshold downwards between the previous sample and this one: the crossing,
+    // by linear interpolation of φ, is the settling time unless φ rises above it again.
+    if (phi > settle_) {
+      settled_ = false;
+    } else if (!settled_) {
+      settled_ = true;
+      settling_time_ = count_ == 0 || !(last_phi_ > settle_)
+                           ? s.t
+                           : last_t_ + (s.t - last_t_) * (last_phi_ - settle_) / (last_phi_ - phi);
+    }
+    peak_rate_ = std::max(peak_rate_, rate);
+    peak_torque_ = std::max(peak_torque_, s.torque.norm());
+    const double e = (s.mu - exact_.mu(s.t)).norm();
+    max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
+    last_t_ = s.t, last_phi_ = phi, last_rate_ = rate;
+    ++count_;
+  }
+
+  void into(RunResult& r) const {
+    r.settling_time = settled_ ? settling_time_ : INFINITY;
+    r.peak_rate = peak_rate_;
+    r.peak_torque = peak_torque_;
+    r.max_mu_error = max_mu_error_;
+    r.final_error_deg = last_phi_;
+    r.final_rate = last_rate_;
+    r.end_time = last_t_;
+    r.samples = count_;
+  }
+
+ private:
+  const RunCase& run_;
+  const LawTransient& exact_;
+  double settle_;
+  bool settled_ = false;
+  double settling_time_ = INFINITY;
+  double peak_rate_ = 0, peak_torque_ = 0, max_mu_error_ = 0;
+  double last_t_ = 0, last_phi_ = 0, last_rate_ = 0;
+  std::uint64_t count_ = 0;
+};
+
+// The gyro of the sampled controller: true rate + bias + σ n_k (GyroModel).
+class Gyro {
+ public:
+  Gyro(const Campaign& c, const RunDraw& d)
+      : noise_(c.gyro.noise_rad_s), bias_(d.gyro_bias), stream_(c.seed, "gyro.noise", d.run) {}
+  Eigen::Vector3d operator()(double, const Eigen::Vector3d& omega) {
+    Eigen::Vector3d m = omega + bias_;
+    if (noise_ > 0)
+      for (int i = 0; i < 3; ++i) m[i] += noise_ * stream_.normal();
+    return m;
+  }
+
+ private:
+  double noise_;
+  Eigen::Vector3d bias_;
+  RandomStream stream_;
+};
+
+}  // namespace
+
+const char* to_string(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::converged: return "converged";
+    case RunOutcome::not_converged: return "not_converged";
+    case RunOutcome::failed: return "failed";
+    case RunOutcome::refused: return "refused";
+  }
+  return "unknown";
+}
+
+RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw) { return Gyro(campaign, draw); }
+
+RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
+  RunResult r;
+  r.run = draw.run;
+  std::optional<RunCase> run;
+  std::optional<LawTransient> exact;
+  try {
+    run.emplace(build_run(campaign, law, draw));
+    const ProgramSample p0 = run->environment.program->at(0.0);
+    r.phi0_deg = error_angle(run->initial.lambda, p0.lambda) * kDeg;
+    const Eigen::Quaterniond nu = p0.lambda.conjugate() * run->initial.lambda;
+    r.rate0 = (run->initial.omega_x - rotate_by_conjugate(nu, p0.omega_z)).norm();
+    const Law& l = run->setup.law;
+    // The start the law must accept (a singular law refuses one within its margin of 180°).
+    exact.emplace(l, run->setup.gains,
+                  transient_start(l, run->setup.gains, run->initial.lambda, run->initial.omega_x, p0,
+                                  l.initial_states()));
+  } catch (const std::exception& e) {
+    r.outcome = RunOutcome::refused;
+    r.message = e.what();
+    return r;
+  }
+  FigureObserver figures(*run, *exact, campaign.criteria);
+  try {
+    const SampleObserver observe = std::ref(figures);
+    if (campaign.rate_hz > 0) {
+      fly_onboard(run->setup, *run->environment.program, run->environment.torque, run->initial,
+                  campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe);
+    } else {
+      fly_closed_loop(run->setup, *run->environment.program, run->environment.torque, run->initial,
+                      campaign.duration, observe, campaign.tolerances);
+    }
+    figures.into(r);
+    const ConvergenceCriteria& c = campaign.criteria;
+    r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error
+                    ? RunOutcome::converged
+                    : RunOutcome::not_converged;
+  } catch (const std::exception& e) {
+    figures.into(r);
+    r.outcome = RunOutcome::failed;
+    r.message = e.what();
+  }
+  return r;
+}
+
+}  // namespace etalon

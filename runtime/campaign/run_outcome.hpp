@@ -1,0 +1,49 @@
+#pragma once
+// One run of a campaign, reduced to the figures a reviewer reads. The continuous loop hands every
+// accepted integrator step (fly_closed_loop), the sampled loop every control step (fly_onboard);
+// the figures are taken there, never at forced output stops, and nothing of the run is stored.
+#include "runtime/campaign/campaign.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace etalon {
+
+enum class RunOutcome {
+  converged,      // flown to the end, final φ and |Δω_X| within the criteria
+  not_converged,  // flown to the end, outside the criteria
+  failed,         // an exception during the run (LoopDivergence, ControllerDivergence, a law's
+                  // refusal of a state it reached): counted with its message, the campaign goes on
+  refused,        // the run's inputs were refused before it flew (unstable drawn gains, a start a
+                  // singular law refuses, a body or program a model refuses): never flown
+};
+const char* to_string(RunOutcome outcome);
+
+struct RunResult {
+  std::uint64_t run = 0;
+  RunOutcome outcome = RunOutcome::refused;
+  std::string message;            // the refusal or exception; empty otherwise
+  double phi0_deg = 0;            // initial error angle φ(0), degrees in [0, 180]
+  double rate0 = 0;               // |Δω_X(0)|, rad/s
+  double settling_time = INFINITY;  // s; infinite when φ never stays under settle_deg
+  double peak_rate = 0;           // max |Δω_X|, rad/s (the body's rate relative to the program)
+  double peak_torque = 0;         // max |U_X|, N m
+  double max_mu_error = 0;        // max |μ − μ_exact| over the samples (continuous: the exactness
+                                  // claim; sampled: the offset the finite rate costs)
+  double final_error_deg = 0;     // φ at the end (or at the failure)
+  double final_rate = 0;          // |Δω_X| at the end
+  double end_time = 0;            // s: the duration, or the time of the failure
+  std::uint64_t samples = 0;      // accepted steps or control steps observed
+  bool flown() const noexcept { return outcome != RunOutcome::refused; }
+};
+
+// The gyro the sampled controller reads in run `draw`: true rate + the drawn bias + σ n_k with n_k
+// from the run's stream "gyro.noise" (GyroModel); a fresh one restarts the noise sequence.
+RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw);
+
+// The run of law `law` on `draw` (draw_run): built (build_run; a refusal gives
+// RunOutcome::refused), flown, reduced. Never throws for anything the run meets.
+RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
+
+}  // namespace etalon
