@@ -30,6 +30,7 @@ target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
 add_library(etalon_simulation
   simulation/rigid_body.cpp      # kinematics (5.1) and Euler's equations of the plant
   simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
+  simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
   # header only: simulation.hpp (what both loops share), loop_divergence.hpp (a run that left the
   # finite numbers), odeint.hpp (Boost.Odeint, warnings off)

@@ -1,6 +1,7 @@
 #pragma once
-// Sampled closed loop: an OnboardController at step dt measuring the true ω_X(t_k) exactly and
-// holding its torque over [t_k, t_k + dt), the body integrated between steps with Boost.Odeint.
+// Sampled closed loop: an OnboardController at step dt measuring ω_X(t_k) (exactly, or through a
+// gyro model) and holding its torque over [t_k, t_k + dt), the body integrated between steps by
+// propagate_plant (plant_step.hpp: one embedded 7(8) step per interval when it meets the tolerances).
 // Compared with simulate_closed_loop it isolates the cost of running the law at a finite rate.
 #include "runtime/flight/program_motion.hpp"
 #include "runtime/simulation/simulation.hpp"
@@ -23,5 +24,15 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
                                          const ExternalTorque& disturbance,
                                          const BodyState& initial, double t_end, double dt,
                                          const IntegrationTolerances& tolerances = {});
+
+// The sampled loop, each control step's LoopSample handed to `observe` (nothing stored), the
+// controller given gyro(t_k, ω_X(t_k)) instead of the true rate (pass an empty RateSensor for the
+// exact rate). The samples, checks and errors are simulate_onboard's, whose samples are these with
+// the exact rate; the sample's omega_x stays the body's true rate. A non-finite gyro output is
+// std::invalid_argument naming "gyro rate" and t (the caller's model); one beyond max_rate is the
+// controller's refusal of omega_x. What `observe` throws ends the run and propagates.
+void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                 const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                 const SampleObserver& observe, const IntegrationTolerances& tolerances = {});
 
 }  // namespace etalon

@@ -1,0 +1,78 @@
+#include "runtime/simulation/plant_step.hpp"
+
+#include "runtime/flight/require.hpp"
+#include "runtime/simulation/odeint.hpp"
+#include "runtime/simulation/rigid_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace etalon {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using Fehlberg78 = odeint::runge_kutta_fehlberg78<PlantState>;
+
+// Halvings of a failing interval before the rest of it goes to the controlled stepper.
+constexpr int max_depth = 12;
+
+// The body under the held control torque and the true M_X(t, λ, ω_X).
+struct Body {
+  const InertiaTensor& inertia;
+  const ExternalTorque& disturbance;
+  const Eigen::Vector3d& torque;
+
+  void operator()(const PlantState& x, PlantState& dxdt, double t) const {
+    require_finite_state(x, t);  // LoopDivergence (loop_divergence.hpp)
+    const Eigen::Quaterniond lambda(x[0], x[1], x[2], x[3]);
+    const Eigen::Vector3d omega(x[4], x[5], x[6]);
+    const Eigen::Vector3d M =
+        require_finite(disturbance(t, lambda.normalized(), omega), "external torque M");
+    const Eigen::Vector4d lambda_dot = attitude_rate(lambda, omega);            // (5.1)
+    const Eigen::Vector3d omega_dot = angular_acceleration(inertia, omega, torque, M);
+    for (int i = 0; i < 4; ++i) dxdt[i] = lambda_dot[i];
+    for (int i = 0; i < 3; ++i) dxdt[4 + i] = omega_dot[i];
+  }
+};
+
+bool within(const PlantState& err, const PlantState& from, const PlantState& to,
+            const IntegrationTolerances& tol) {
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    const double scale = tol.abs_tol + tol.rel_tol * std::max(std::abs(from[i]), std::abs(to[i]));
+    if (!(std::abs(err[i]) <= scale)) return false;  // NaN fails too
+  }
+  return true;
+}
+
+// [t0, t1] by one embedded step, or by its two halves when that step misses the tolerances.
+int step(Fehlberg78& stepper, const Body& body, PlantState& x, double t0, double t1,
+         const IntegrationTolerances& tol, int depth) {
+  if (depth > max_depth) {
+    odeint::controlled_runge_kutta<Fehlberg78> controlled{
+        odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+            tol.abs_tol, tol.rel_tol)};
+    odeint::integrate_adaptive(controlled, body, x, t0, t1, t1 - t0);
+    return 1;
+  }
+  PlantState trial = x, err;
+  stepper.do_step(body, trial, t0, t1 - t0, err);
+  if (within(err, x, trial, tol)) {
+    x = trial;
+    return 1;
+  }
+  const double mid = t0 + 0.5 * (t1 - t0);
+  return step(stepper, body, x, t0, mid, tol, depth + 1) +
+         step(stepper, body, x, mid, t1, tol, depth + 1);
+}
+
+}  // namespace
+
+int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
+                    const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
+                    const IntegrationTolerances& tolerances) {
+  Fehlberg78 stepper;
+  return step(stepper, Body{inertia, disturbance, torque}, x, t0, t1, tolerances, 0);
+}
+
+}  // namespace etalon

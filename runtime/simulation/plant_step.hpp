@@ -1,0 +1,30 @@
+#pragma once
+// The sampled loop's plant over one control interval: the body of sec. 2 (kinematics (5.1),
+// Euler's equations; rigid_body.hpp) under a control torque held over the interval and the true
+// M_X(t, λ, ω_X). Declared apart from the loop so its accuracy can be checked on its own.
+#include "runtime/flight/external_torque.hpp"
+#include "runtime/flight/inertia_tensor.hpp"
+#include "runtime/simulation/simulation.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+
+namespace etalon {
+
+using PlantState = std::array<double, 7>;  // λ0..λ3 (scalar first, not renormalized), ω_X
+
+// Advances x from t0 to t1 > t0 under the held `torque`. One embedded Runge-Kutta-Fehlberg 7(8)
+// step over the whole interval, kept (its 8th-order result) when the 7th-order error estimate is
+// within abs_tol + rel_tol·max(|x_i(t0)|, |x_i(t1)|) for every component; a failing step is
+// bisected, each half tried the same way, down to (t1 − t0)/2^12, below which that piece is left to
+// Odeint's error-controlled fehlberg78. Returns the number of embedded steps kept (1 when the
+// interval passed at once). The torque is constant over the interval, so the right-hand side is
+// smooth in it and one high-order step resolves it: there is nothing for a step-size controller
+// to restart. A state that leaves the finite numbers at any stage throws LoopDivergence naming it
+// and the stage's time; a non-finite M throws std::invalid_argument ("external torque M").
+int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
+                    const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
+                    const IntegrationTolerances& tolerances);
+
+}  // namespace etalon
