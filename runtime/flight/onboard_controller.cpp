@@ -106,6 +106,10 @@ LawOutput OnboardController::evaluate(const Eigen::Quaterniond& lambda,
 void OnboardController::require_states_in_range(const LawStates& y, double dt,
                                                 const char* where) const {
   if (law_.state_count() != 2) return;
+  const double phase = dt * (rho_ * std::sqrt(y[0]) + std::abs(y[1]));
+  // The usual call passes every test below (phase is NaN unless y[0] > 0 and y[1] are finite);
+  // the message is formed only for a step that fails, not at each of the five calls per update.
+  if (y[0] > 0 && y[0] <= max_s && phase <= max_state_phase) return;
   const std::string from = " " + std::string(where) + " (from s = " + format_number(states_[0]) +
                            ", omega0 = " + format_number(states_[1]) +
                            ", dt = " + format_number(dt) + ")";
@@ -117,7 +121,6 @@ void OnboardController::require_states_in_range(const LawStates& y, double dt,
     throw ControllerDivergence("s", y[0],
                                "= " + format_number(y[0]) + " exceeds " + format_number(max_s) +
                                    " (N = nu/s passed near 0)" + from);
-  const double phase = dt * (rho_ * std::sqrt(y[0]) + std::abs(y[1]));
   if (!(phase <= max_state_phase))
     throw ControllerDivergence(
         std::abs(y[1]) >= rho_ * std::sqrt(y[0]) ? "omega0" : "s",
@@ -172,20 +175,29 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
       lambda_start.coeffs() = -lambda_start.coeffs();  // −λ: the same attitude
     lambda_next = (lambda_start * increment).normalized();
     if (law_.state_count() > 0) {
-      // State rates at fraction f of the interval for the RK4 stage state y.
-      auto rate = [&](double f, const LawStates& y) -> LawStates {
+      // λ, rate and program at fraction f of the interval; the two midpoint stages share one.
+      struct Along {
+        Eigen::Quaterniond lambda;
+        Eigen::Vector3d omega;
+        ProgramSample program;
+      };
+      auto along = [&](double f, const Eigen::Quaterniond& lambda_f) -> Along {
+        return {lambda_f, (1 - f) * omega_a + f * omega_measured, interpolate(program_a, program, f)};
+      };
+      const Along start = along(0.0, lambda_start);
+      const Along mid = along(0.5, lambda_start * coning_increment(omega_a, omega_measured, dt, 0.5 * dt));
+      const Along end = along(1.0, lambda_start * increment);
+      // State rates along the interval for the RK4 stage state y.
+      auto rate = [&](const Along& a, const LawStates& y) -> LawStates {
         require_states_in_range(y, dt, "at an RK4 stage of the step");
-        const Eigen::Quaterniond lambda_f =
-            f == 0 ? lambda_start : lambda_start * coning_increment(omega_a, omega_measured, dt, f * dt);
-        return evaluate(lambda_f, (1 - f) * omega_a + f * omega_measured,
-                        interpolate(program_a, program, f), y, Eigen::Vector3d::Zero(),
+        return evaluate(a.lambda, a.omega, a.program, y, Eigen::Vector3d::Zero(),
                         "at an RK4 stage of the step")
             .state_rate;
       };
-      const LawStates k1 = rate(0.0, states_);
-      const LawStates k2 = rate(0.5, states_ + 0.5 * dt * k1);
-      const LawStates k3 = rate(0.5, states_ + 0.5 * dt * k2);
-      const LawStates k4 = rate(1.0, states_ + dt * k3);
+      const LawStates k1 = rate(start, states_);
+      const LawStates k2 = rate(mid, states_ + 0.5 * dt * k1);
+      const LawStates k3 = rate(mid, states_ + 0.5 * dt * k2);
+      const LawStates k4 = rate(end, states_ + dt * k3);
       next = states_ + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     if (!lambda_next.coeffs().allFinite())

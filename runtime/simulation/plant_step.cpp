@@ -13,6 +13,7 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 using Fehlberg78 = odeint::runge_kutta_fehlberg78<PlantState>;
+using Dopri5 = odeint::runge_kutta_dopri5<PlantState>;
 
 // Halvings of a failing interval before the rest of it goes to the controlled stepper.
 constexpr int max_depth = 12;
@@ -45,8 +46,9 @@ bool within(const PlantState& err, const PlantState& from, const PlantState& to,
   return true;
 }
 
-// [t0, t1] by one embedded step, or by its two halves when that step misses the tolerances.
-int step(Fehlberg78& stepper, const Body& body, PlantState& x, double t0, double t1,
+// [t0, t1] by one embedded step (the start derivative given: the FSAL stepper would reuse its
+// previous end's, taken under another torque), or by its two halves when it misses the tolerances.
+int step(Dopri5& stepper, const Body& body, PlantState& x, double t0, double t1,
          const IntegrationTolerances& tol, int depth) {
   if (depth > max_depth) {
     odeint::controlled_runge_kutta<Fehlberg78> controlled{
@@ -55,8 +57,9 @@ int step(Fehlberg78& stepper, const Body& body, PlantState& x, double t0, double
     odeint::integrate_adaptive(controlled, body, x, t0, t1, t1 - t0);
     return 1;
   }
-  PlantState trial = x, err;
-  stepper.do_step(body, trial, t0, t1 - t0, err);
+  PlantState trial, err, dxdt, dxdt_out;
+  body(x, dxdt, t0);
+  stepper.do_step(body, x, dxdt, t0, trial, dxdt_out, t1 - t0, err);
   if (within(err, x, trial, tol)) {
     x = trial;
     return 1;
@@ -71,7 +74,7 @@ int step(Fehlberg78& stepper, const Body& body, PlantState& x, double t0, double
 int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
                     const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
                     const IntegrationTolerances& tolerances) {
-  Fehlberg78 stepper;
+  Dopri5 stepper;
   return step(stepper, Body{inertia, disturbance, torque}, x, t0, t1, tolerances, 0);
 }
 

@@ -14,15 +14,20 @@ namespace etalon {
 
 using PlantState = std::array<double, 7>;  // λ0..λ3 (scalar first, not renormalized), ω_X
 
-// Advances x from t0 to t1 > t0 under the held `torque`. One embedded Runge-Kutta-Fehlberg 7(8)
-// step over the whole interval, kept (its 8th-order result) when the 7th-order error estimate is
-// within abs_tol + rel_tol·max(|x_i(t0)|, |x_i(t1)|) for every component; a failing step is
-// bisected, each half tried the same way, down to (t1 − t0)/2^12, below which that piece is left to
-// Odeint's error-controlled fehlberg78. Returns the number of embedded steps kept (1 when the
-// interval passed at once). The torque is constant over the interval, so the right-hand side is
-// smooth in it and one high-order step resolves it: there is nothing for a step-size controller
-// to restart. A state that leaves the finite numbers at any stage throws LoopDivergence naming it
-// and the stage's time; a non-finite M throws std::invalid_argument ("external torque M").
+// Advances x from t0 to t1 > t0 under the held `torque`. One embedded Dormand-Prince 5(4) step over
+// the whole interval, kept (its 5th-order result) when the 4th-order error estimate is within
+// abs_tol + rel_tol·max(|x_i(t0)|, |x_i(t1)|) for every component; a failing step is bisected, each
+// half tried the same way, down to (t1 − t0)/2^12, below which that piece is left to Odeint's
+// error-controlled fehlberg78 (the loop's integrator before). Returns the number of embedded steps
+// kept (1 when the interval passed at once).
+// Why one step: the torque is constant over the interval, so the right-hand side is smooth in it
+// and a step-size controller restarted at every control step (what the loop did) spends most of
+// its evaluations finding a step the interval's length already is. Why 5(4), not 7(8): 7 evaluations
+// of the body (and of the caller's M model) against 13, and at 100 Hz for |ω_X| up to a few rad/s
+// the estimate passes 1e-12 at once or after one or two bisections (tests/test_runtime_onboard_plant.cpp
+// measures the kept result against a 1e-13 controlled fehlberg78: ≤ 1e-9 per interval).
+// A state that leaves the finite numbers at any stage throws LoopDivergence naming it and the
+// stage's time; a non-finite M throws std::invalid_argument ("external torque M").
 int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
                     const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
                     const IntegrationTolerances& tolerances);
