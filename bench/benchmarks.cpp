@@ -6,6 +6,7 @@
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/law.hpp"
 #include "runtime/simulation/closed_loop.hpp"
+#include "runtime/simulation/onboard_loop.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 
@@ -288,6 +289,29 @@ std::vector<SimulatorFigures> benchmark_simulators(const std::vector<double>& ac
     out.push_back(f);
   }
   return out;
+}
+
+OnboardLoopFigures benchmark_onboard_loop(const StepHooks& hooks) {
+  const CrosscheckScenario sc = default_scenario();
+  const std::shared_ptr<const ProgramMotion> program = program_motion(sc);
+  const ProgramSample p0 = program->at(0.0);
+  const Eigen::Quaterniond nu0(Eigen::AngleAxisd(120.0 * M_PI / 180.0, sc.error_axis.normalized()));
+  const BodyState start{(p0.lambda * nu0).normalized(), p0.omega_z + sc.initial_rate_error};
+  const LoopSetup setup{Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25), InertiaTensor(sc.inertia)};
+  const ExternalTorque disturbance = sc.disturbance;
+  hooks.begin("onboard loop, 300 s at 100 Hz");
+  OnboardLoopFigures f;
+  f.ms_per_run = INFINITY;
+  for (int i = 0; i < 10; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<LoopSample> samples = simulate_onboard(setup, *program, disturbance, start, 300.0, 0.01);
+    f.ms_per_run = std::min(f.ms_per_run, 1e3 * seconds_since(t0));
+    f.steps = static_cast<long>(samples.size());
+  }
+  char detail[64];
+  std::snprintf(detail, sizeof detail, "%.2f ms per run", f.ms_per_run);
+  hooks.end(detail);
+  return f;
 }
 
 }  // namespace etalon::bench

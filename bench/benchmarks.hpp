@@ -45,4 +45,13 @@ struct SimulatorFigures {
 std::vector<SimulatorFigures> benchmark_simulators(const std::vector<double>& accuracies,
                                                    const StepHooks& hooks);
 
+struct OnboardLoopFigures {
+  double ms_per_run = 0;  // simulate_onboard, best of repeats
+  long steps = 0;         // control steps (samples) per run
+};
+
+// The sampled loop (simulate_onboard): (5.7)-(5.12), p0 = 1, q0 = 0.25, the crosscheck scenario's
+// program, disturbance and J, from 120 deg with its rate error, 300 s at 100 Hz.
+OnboardLoopFigures benchmark_onboard_loop(const StepHooks& hooks);
+
 }  // namespace etalon::bench

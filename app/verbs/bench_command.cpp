@@ -134,6 +134,15 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
     Progress progress("bench simulators", 2 * o.accuracies.size(), verbosity);
     report["simulator"] = simulators_report(bench::benchmark_simulators(o.accuracies, hooks_of(progress)));
   }
+  report["onboard_loop"] = json::object();
+  if (o.simulators) {
+    Progress progress("bench onboard loop", 1, verbosity);
+    const bench::OnboardLoopFigures f = bench::benchmark_onboard_loop(hooks_of(progress));
+    std::printf("onboard loop, 300 s at 100 Hz: ms per run %.2f (%ld control steps, %.3f us each), "
+                "(5.7)-(5.12) p0 = 1, q0 = 0.25 from 120 deg\n",
+                f.ms_per_run, f.steps, 1e3 * f.ms_per_run / static_cast<double>(f.steps));
+    report["onboard_loop"] = {{"ms_per_run", f.ms_per_run}, {"steps", f.steps}};
+  }
   report["proofs"] = json::object();
   if (o.proofs) {
     Progress progress("bench proofs", symbolic::law_catalogue().size(), verbosity);
