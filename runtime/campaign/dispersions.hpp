@@ -98,9 +98,9 @@ struct RunDraw {
 
 // The nominal start and body a campaign disperses around.
 struct NominalRun {
-  Eigen::Quaterniond attitude_error;
-  Eigen::Vector3d rate_error;
-  InertiaTensor inertia;
+  Eigen::Quaterniond attitude_error = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d rate_error = Eigen::Vector3d::Zero();
+  InertiaTensor inertia{Eigen::Matrix3d::Identity()};
 };
 
 // Run `run`'s draws. InertiaDispersion that finds no physical body in max_draws triples throws
