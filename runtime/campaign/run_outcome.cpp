@@ -127,7 +127,8 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     const SampleObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {
       fly_onboard(run->setup, *run->environment.program, run->environment.torque, run->initial,
-                  campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe);
+                  campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe,
+                  campaign.tolerances);
     } else {
       fly_closed_loop(run->setup, *run->environment.program, run->environment.torque, run->initial,
                       campaign.duration, observe, campaign.tolerances);
