@@ -26,24 +26,24 @@ class FigureObserver {
 
   void operator()(const LoopSample& s) {
     const ProgramSample p = run_.environment.program->at(s.t);
+    const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
+    const Eigen::Vector3d delta = s.omega_x - rotate_by_conjugate(nu, p.omega_z);  // Δω_X
     const double phi = error_angle(s.lambda, p.lambda) * kDeg;
-    const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;
-    const double rate = (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm();
-    // φ crossed the threshold downwards between the previous sample and this one: the crossing,
-    // by linear interpolation of φ, is the settling time unless φ rises above it again.
+    // φ̇ from 2 ν̇* = ν*∘Δω_X: with cos(φ/2) = |ν0|, φ̇ = sign(ν0) e·Δω_X, e = ν_v/|ν_v|.
+    const double v = nu.vec().norm();
+    const double phi_dot = v > 0 ? (nu.w() < 0 ? -1 : 1) * nu.vec().dot(delta) / v * kDeg : 0;
+    const double rate = delta.norm();
     if (phi > settle_) {
       settled_ = false;
     } else if (!settled_) {
       settled_ = true;
-      settling_time_ = count_ == 0 || !(last_phi_ > settle_)
-                           ? s.t
-                           : last_t_ + (s.t - last_t_) * (last_phi_ - settle_) / (last_phi_ - phi);
+      settling_time_ = count_ == 0 || !(last_phi_ > settle_) ? s.t : crossing(s.t, phi, phi_dot);
     }
     peak_rate_ = std::max(peak_rate_, rate);
     peak_torque_ = std::max(peak_torque_, s.torque.norm());
     const double e = (s.mu - exact_.mu(s.t)).norm();
     max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
-    last_t_ = s.t, last_phi_ = phi, last_rate_ = rate;
+    last_t_ = s.t, last_phi_ = phi, last_phi_dot_ = phi_dot, last_rate_ = rate;
     ++count_;
   }
 
@@ -59,13 +59,31 @@ class FigureObserver {
   }
 
  private:
+  // φ crossed settle_ downwards between the previous sample and this one (t, φ, φ̇): the crossing
+  // of the cubic Hermite interpolant of φ through both samples' values and rates (fourth order in
+  // the step, where a straight line through the values is second), by bisection.
+  double crossing(double t, double phi, double phi_dot) const {
+    const double t0 = last_t_, h = t - t0;
+    auto H = [&](double u) {  // u in [0, 1]
+      const double u2 = u * u, u3 = u2 * u;
+      return (2 * u3 - 3 * u2 + 1) * last_phi_ + (u3 - 2 * u2 + u) * h * last_phi_dot_ +
+             (-2 * u3 + 3 * u2) * phi + (u3 - u2) * h * phi_dot;
+    };
+    double lo = 0, hi = 1;  // H(lo) > settle_ >= H(hi)
+    for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (H(mid) > settle_ ? lo : hi) = mid;
+    }
+    return t0 + hi * h;
+  }
+
   const RunCase& run_;
   const LawTransient& exact_;
   double settle_;
   bool settled_ = false;
   double settling_time_ = INFINITY;
   double peak_rate_ = 0, peak_torque_ = 0, max_mu_error_ = 0;
-  double last_t_ = 0, last_phi_ = 0, last_rate_ = 0;
+  double last_t_ = 0, last_phi_ = 0, last_phi_dot_ = 0, last_rate_ = 0;
   std::uint64_t count_ = 0;
 };
 
