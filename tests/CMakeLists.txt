@@ -195,6 +195,10 @@ etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DI
            OUTPUT "sampled control at 100 Hz" JSON_CHECKS "controller/rate_hz=100.0|status=ok|duration_s=20.0|final_error_deg=number")
 # The onboard controller's examples: 0.01 deg after 100 s at 100 Hz, second order (>= 3x at 50 Hz),
 # the antipodal start at rest.
+# `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
+# any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
+add_test(NAME montecarlo_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_cli)
 add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
 # A sampled run whose controller diverges (ControllerDivergence) is an outcome, not an internal

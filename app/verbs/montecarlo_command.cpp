@@ -352,7 +352,14 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
   m->add_option("campaign", o->campaign, "campaign file (docs/campaign.md)");
   o->o_runs = m->add_option("--runs", o->runs, "runs per law instead of the file's")
                   ->check(CLI::Range(std::uint64_t{1}, ce::max_runs));
-  o->o_seed = m->add_option("--seed", o->seed, "master seed instead of the file's (an unsigned 64-bit integer)");
+  o->o_seed = m->add_option("--seed", o->seed, "master seed instead of the file's (an unsigned 64-bit integer)")
+                  ->check(CLI::Validator(
+                      [](std::string& text) -> std::string {
+                        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
+                                            (text.size() < 20 || (text.size() == 20 && text <= "18446744073709551615"));
+                        return digits ? "" : "must be an unsigned 64-bit integer, got '" + text + "'";
+                      },
+                      "UINT64"));
   o->o_threads = m->add_option("--threads", o->threads, "threads per process (default: the hardware's)")
                      ->check(CLI::Range(1, ce::max_threads));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");

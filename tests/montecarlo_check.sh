@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# `etalon montecarlo` end to end (the `montecarlo_cli` test):
+#  - the same --json summary, timing aside, for --threads 1, --threads 2 and `mpirun -np 2`;
+#  - each malformed campaign of tests/campaigns/bad_*.json exits 2 naming its key, writes nothing;
+#  - --plan, --dry-run (every draw reached its run, one CSV row per run and law), --replay K (the
+#    run's figures are the campaign's record of run K, its CSV has the scenario columns);
+#  - a run that throws is counted with its index and message, and the campaign goes on (exit 1).
+#   montecarlo_check.sh ETALON SOURCE_ROOT WORK_DIR
+set -euo pipefail
+etalon=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+small=$src/tests/campaigns/small.json
+
+# Reproducibility: threads and ranks.
+"$etalon" montecarlo "$small" --threads 1 --json "$work/t1.json" --csv "$work/t1.csv" >"$work/t1.log" || fail "threads 1: $(cat "$work/t1.log")"
+"$etalon" montecarlo "$small" --threads 2 --json "$work/t2.json" >"$work/t2.log" || fail "threads 2"
+command -v mpirun >/dev/null || fail "mpirun is missing (scripts/install-deps installs openmpi-bin)"
+if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+mpirun -np 2 --oversubscribe "$etalon" montecarlo "$small" --threads 1 --json "$work/m2.json" >"$work/m2.log" 2>&1 ||
+  fail "mpirun -np 2: $(cat "$work/m2.log")"
+python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+runs = {n: json.load(open(f"{w}/{n}.json")) for n in ("t1", "t2", "m2")}
+timing = {n: j.pop("timing") for n, j in runs.items()}
+assert timing["t1"]["threads"] == 1 and timing["t2"]["threads"] == 2, timing
+assert timing["m2"]["ranks"] == 2, timing["m2"]
+assert runs["t1"] == runs["t2"], "--threads 1 and --threads 2 differ"
+assert runs["t1"] == runs["m2"], "mpirun -np 2 differs from one process"
+laws = runs["t1"]["laws"]
+assert len(laws) == 2 and all(l["runs"] == 60 for l in laws), [l["runs"] for l in laws]
+print("threads 1, threads 2, 2 MPI ranks: the same summary;", ", ".join(f'{l["law"]} {l["converged"]}/{l["flown"]}' for l in laws))
+PY
+grep -q "x 2 ranks" "$work/m2.log" || fail "the MPI run did not report 2 ranks"
+[ "$(wc -l <"$work/t1.csv")" -eq 121 ] || fail "--csv: expected 1 + 60 x 2 rows"
+
+# Malformed campaigns: exit 2 naming the key, before any run, no output.
+check_bad() {  # check_bad FILE KEY
+  local status=0
+  "$etalon" montecarlo "$src/tests/campaigns/$1" --json "$work/bad.json" --csv "$work/bad.csv" >"$work/bad.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] || fail "$1: exit $status, expected 2"
+  grep -qF "\"$2\"" "$work/bad.log" || fail "$1: the refusal does not name key \"$2\": $(cat "$work/bad.log")"
+  grep -q "^runs:" "$work/bad.log" && fail "$1: runs were flown"
+  [ ! -e "$work/bad.json" ] && [ ! -e "$work/bad.csv" ] || fail "$1: an output was written"
+}
+check_bad bad_unknown_dispersion.json dispersions.attitud
+check_bad bad_reversed_bounds.json dispersions.rate.magnitude
+check_bad bad_negative_runs.json runs
+check_bad bad_unstable_gains.json gains
+check_bad bad_gyro_continuous.json gyro
+check_bad bad_program_parameter.json dispersions.program.eccentricity
+check_bad bad_inertia_relative.json dispersions.inertia.relative
+check_bad bad_no_laws.json laws
+check_bad bad_duplicate_law.json "laws[2]"
+for args in "--runs -3" "--runs 0" "--threads 0" "--seed -1" "--replay 60"; do
+  status=0
+  # shellcheck disable=SC2086
+  "$etalon" montecarlo "$small" $args >"$work/bad.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] || fail "montecarlo $args: exit $status, expected 2"
+done
+echo "malformed campaigns and options: exit 2 naming the key, nothing written"
+
+# --plan.
+"$etalon" montecarlo --plan 0.99865 0.9 | grep -q "^plan: 1705 runs" || fail "--plan 0.99865 0.9 is not 1705 runs"
+
+# --dry-run: the draws reach the built runs (body, start, gains, program parameters).
+for c in small coning_sampled; do
+  "$etalon" montecarlo "$src/tests/campaigns/$c.json" --dry-run --csv "$work/dry_$c.csv" --json "$work/dry_$c.json" >"$work/dry_$c.log" ||
+    fail "--dry-run $c: $(cat "$work/dry_$c.log")"
+  grep -q "NOT reach" "$work/dry_$c.log" && fail "--dry-run $c: a draw did not reach its run"
+done
+python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+small = json.load(open(f"{w}/dry_small.json"))["dispersions_reached"]
+coning = json.load(open(f"{w}/dry_coning_sampled.json"))["dispersions_reached"]
+for name in ("attitude", "rate", "inertia", "gains", "gains.p0", "gains.q0"):
+    assert small[name]["checked"] > 0 and small[name]["mismatched"] == 0, (name, small.get(name))
+for name in ("attitude", "program.theta1.rate", "program.theta2.amplitude"):
+    assert coning[name]["checked"] == 8 and coning[name]["mismatched"] == 0, (name, coning.get(name))
+rows = open(f"{w}/dry_small.csv").read().splitlines()
+assert len(rows) == 1 + 60 * 2, len(rows)
+print("dry run: every dispersed value reached its run (", ", ".join(sorted(small) + sorted(coning)), ")")
+PY
+
+# --replay K: its figures are the campaign's record of run K; its CSV the scenario columns.
+"$etalon" montecarlo "$small" --replay 17 --law "(2.22)+(2.23)" --json "$work/replay.json" --csv "$work/replay.csv" >"$work/replay.log" ||
+  fail "--replay 17: $(cat "$work/replay.log")"
+head -1 "$work/replay.csv" | grep -q "^t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3$" || fail "--replay CSV columns"
+[ "$(wc -l <"$work/replay.csv")" -eq 62 ] || fail "--replay CSV: expected 61 samples every 1 s over 60 s"
+python3 - "$work" <<'PY'
+import csv, json, sys
+w = sys.argv[1]
+r = json.load(open(f"{w}/replay.json"))
+row = next(x for x in csv.DictReader(open(f"{w}/t1.csv")) if x["law"] == "law_2_22_2_23" and x["run"] == "17")
+for k, c in (("phi0_deg", "phi0_deg"), ("peak_torque_n_m", "peak_torque"), ("max_mu_error", "max_mu_error"), ("settling_time_s", "settling_time")):
+    assert float(row[c]) == r[k], (k, row[c], r[k])
+print(f"replay 17: the campaign's figures (phi0 {r['phi0_deg']:.3f} deg, settling {r['settling_time_s']:.3f} s)")
+PY
+status=0
+"$etalon" montecarlo "$small" --replay 3 >"$work/bad.log" 2>&1 || status=$?
+[ "$status" -eq 2 ] && grep -q -- "--law" "$work/bad.log" || fail "--replay without --law on two laws must exit 2 naming --law"
+
+# A run that throws: counted with its index and message; the campaign goes on.
+status=0
+"$etalon" montecarlo "$src/examples/montecarlo-singular.json" --runs 300 --json "$work/singular.json" >"$work/singular.log" || status=$?
+[ "$status" -eq 1 ] || fail "singular campaign: exit $status, expected 1 (some runs did not converge)"
+python3 - "$work" <<'PY'
+import json, sys
+j = json.load(open(f"{sys.argv[1]}/singular.json"))
+theta = [l for l in j["laws"] if l["law"] in ("law_2_13", "law_2_14")]
+for l in theta:
+    assert l["runs"] == 300 and l["failed"] >= 1, (l["law"], l["failed"])
+    bad = l["not_converged_runs"][0]
+    assert "singular" in bad["message"] and isinstance(bad["run"], int), bad
+    assert sum(b["runs"] for b in l["phi0_bins"]) == 300
+print("singular campaign: failed runs counted with index and message,", ", ".join(f'{l["law"]}: run {l["not_converged_runs"][0]["run"]}' for l in theta))
+PY
+echo "montecarlo: all checks passed"
