@@ -69,6 +69,7 @@ void OnboardController::reset(const Eigen::Quaterniond& attitude, const Eigen::V
   previous_.has_rate = true;
   previous_.has_program = false;
   previous_.omega = rate;
+  previous_.has_state_rate = false;
   hemisphere_pending_ = true;
 }
 
@@ -194,7 +195,9 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
                         "at an RK4 stage of the step")
             .state_rate;
       };
-      const LawStates k1 = rate(start, states_);
+      const bool first_stage_known = previous_.has_state_rate && previous_.has_program && !hemisphere_pending_;
+      if (first_stage_known) require_states_in_range(states_, dt, "at an RK4 stage of the step");
+      const LawStates k1 = first_stage_known ? previous_.state_rate : rate(start, states_);
       const LawStates k2 = rate(mid, states_ + 0.5 * dt * k1);
       const LawStates k3 = rate(mid, states_ + 0.5 * dt * k2);
       const LawStates k4 = rate(end, states_ + dt * k3);
@@ -214,6 +217,8 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   previous_.has_program = true;
   previous_.omega = omega_measured;
   previous_.program = program;
+  previous_.has_state_rate = true;
+  previous_.state_rate = now.state_rate;
   hemisphere_pending_ = false;
   return now.torque;
 }

@@ -106,6 +106,10 @@ class OnboardController {
     bool has_rate = false;     // false only before the first sample after construction
     bool has_program = false;  // false before the first sample after construction or reset
     Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+    // (ṡ, ω̇0) the law gave at this sample: the next step's first RK4 stage is the same evaluation
+    // (the same λ, rate, program and states; M enters only the torque), so it is not repeated.
+    bool has_state_rate = false;
+    LawStates state_rate = LawStates::Zero();
     ProgramSample program{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
                           Eigen::Vector3d::Zero()};
   };

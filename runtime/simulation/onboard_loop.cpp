@@ -31,6 +31,7 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
   OnboardController controller(setup.law, setup.gains, setup.inertia, initial.lambda);
   const Eigen::Vector4d l0 = to_vector4(initial.lambda);
   PlantState x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2]};
+  PlantRate carried;  // ẋ at the end of one interval, the next one's first stage
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = static_cast<double>(k) * dt;
     require_finite_state(x, t);
@@ -64,7 +65,7 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
     require_finite_sample(sample);
     observe(sample);
     if (k == count) break;
-    propagate_plant(setup.inertia, disturbance, torque, x, t, static_cast<double>(k + 1) * dt, tolerances);
+    propagate_plant(setup.inertia, disturbance, torque, x, t, static_cast<double>(k + 1) * dt, tolerances, &carried);
   }
 }
 

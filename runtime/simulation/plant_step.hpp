@@ -28,8 +28,17 @@ using PlantState = std::array<double, 7>;  // λ0..λ3 (scalar first, not renorm
 // measures the kept result against a 1e-13 controlled fehlberg78: ≤ 1e-9 per interval).
 // A state that leaves the finite numbers at any stage throws LoopDivergence naming it and the
 // stage's time; a non-finite M throws std::invalid_argument ("external torque M").
+// `carried` (optional) passes ẋ from one interval's end to the next interval's start, so the
+// first stage is not evaluated again (Dormand–Prince is first-same-as-last): the caller keeps one
+// PlantRate per run and passes it to every interval in order; it is used only when its time is t0.
+struct PlantRate {
+  bool known = false;
+  double t = 0;
+  PlantState rate{};
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // the torque `rate` was taken under
+};
 int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
                     const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
-                    const IntegrationTolerances& tolerances);
+                    const IntegrationTolerances& tolerances, PlantRate* carried = nullptr);
 
 }  // namespace etalon
