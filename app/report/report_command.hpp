@@ -1,6 +1,6 @@
 #pragma once
-// etalon report DIR [--law ID]... [--scenario FILE|DIR]... [--duration S] [--witness-points N]
-//                   [--errata-json FILE]:
+// etalon report DIR [--law ID]... [--scenario FILE|DIR]... [--campaign FILE]... [--campaign-runs N]
+//                   [--duration S] [--witness-points N] [--errata-json FILE]:
 // one HTML page, DIR/index.html, for a reviewer: the proof table, the errata table, the
 // cross-check summary, the example scenarios' summary and, for each cross-check case and each
 // scenario, gnuplot's plots of the error angle φ(t) (log scale), the rate error, the torque and
@@ -8,10 +8,18 @@
 // page's path. DIR is built aside and replaces an earlier report whole (app/report/report_directory.hpp);
 // it must not hold an input. A scenario's figure, data files and anchor are named by a generated
 // id, scenario_<k>_<safe stem>; its file name appears, escaped, on the page only.
+// A Monte Carlo campaign file (--campaign, docs/campaign.md; app/scenario/campaign_file.hpp) is
+// flown for --campaign-runs runs per law (default the file's "runs") and gets a section: its
+// description, a summary row per law (as `etalon montecarlo` prints it, with the reviewer's
+// statement) and four figures, the laws overlaid: histograms of the settling time, the peak torque
+// |U_X| and max |μ − μ_exact| (log-spaced bins), and the converged fraction per 10° bin of φ0. Runs
+// that never settled (or deviations that are zero) are counted in the caption, not plotted. Its
+// ids are campaign_<k>_<safe stem>. Every file is loaded and checked before any work.
 #include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +31,8 @@ struct ReportOptions {
   double duration = 0;             // simulated seconds per case and scenario; 0: their own (300 s)
   int witness_points = 16;
   std::vector<std::string> scenarios;   // scenario files or directories of them, run and plotted
+  std::vector<std::string> campaigns;   // Monte Carlo campaign files, flown and summarized
+  std::uint64_t campaign_runs = 0;      // runs per law of every campaign; 0: each file's "runs"
   std::string errata_json;         // the errata rows from `etalon errata --json FILE` (not recomputed)
 };
 
