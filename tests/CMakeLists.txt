@@ -391,12 +391,14 @@ if(benchmark_FOUND)
   etalon_cli(bench_bad_accuracy 2 ARGS bench --accuracy -1 OUTPUT "--accuracy: Value -1 not in range")
 endif()
 # `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
-# from cli_errata's JSON (not recomputed), with one example scenario; without gnuplot it says so
-# (exit 69); a bad errata file or scenario path is named at once.
+# from cli_errata's JSON (not recomputed), with one example scenario and one Monte Carlo campaign
+# (50 runs); without gnuplot it says so (exit 69); a bad errata file, scenario path or campaign file
+# is named at once, before DIR is written.
 set_tests_properties(cli_errata PROPERTIES FIXTURES_SETUP errata_json)
 add_test(NAME report_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_render.sh $<TARGET_FILE:etalon>
                                     ${CMAKE_CURRENT_BINARY_DIR}/report_render ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json
-                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json)
+                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json
+                                    ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json)
 set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP_RETURN_CODE 77)
 add_test(NAME report_without_gnuplot
          COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
@@ -407,14 +409,26 @@ etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_
   OUTPUT "--scenario '/nonexistent.json': no such file or directory")
 etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")
+etalon_cli(report_malformed_campaign 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign
+  --campaign ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/campaign_bad_runs.json
+  OUTPUT "campaign_bad_runs.json': key .runs. must be in \\[1, 1e\\+07\\], got 0"
+  ABSENT ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign)
+etalon_cli(report_campaign_runs_range 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign
+  --campaign ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json --campaign-runs 0
+  OUTPUT "--campaign-runs: Value 0 not in range 1 to 10000000" ABSENT ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign)
+etalon_cli(report_campaign_runs_alone 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign --campaign-runs 5
+  OUTPUT "--campaign-runs requires --campaign" ABSENT ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign)
 
 # --- The report's safety and the scenario fuzz test ---
-# `etalon report` with hostile scenario names (a newline and gnuplot's `system`, quotes, $(...),
-# backquotes): no command run, the name escaped on the page only; two same-stem files in two
-# folders: two figures, distinct ids; DIR replaced whole, never an input, left intact by a failed run.
+# `etalon report` with hostile scenario and campaign names (a newline and gnuplot's `system`, quotes,
+# $(...), backquotes): no command run, the name escaped on the page only; two same-stem files in two
+# folders: two figures, distinct ids; two campaigns (50 runs): their tables and figures; DIR replaced
+# whole, never an input, left intact by a failed run or a malformed campaign.
 add_test(NAME report_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_safety.sh $<TARGET_FILE:etalon>
                                     ${CMAKE_CURRENT_BINARY_DIR}/report_safety ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json
-                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json)
+                                    ${PROJECT_SOURCE_DIR}/examples/slew_170.json ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json
+                                    ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/campaign_bad_runs.json)
 set_tests_properties(report_safety PROPERTIES FIXTURES_REQUIRED errata_json)
 # Mutated scenario files through simulate, crosscheck and design (tests/fuzz/run_fuzz.sh).
 add_subdirectory(fuzz)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # `etalon report` as a reviewer sees it: the page rendered by headless Chromium, every image loaded
 # and every table with its rows. Skipped (exit 77) where Chromium is not installed.
-#   report_render.sh ETALON WORK_DIR ERRATA_JSON SCENARIO
+#   report_render.sh ETALON WORK_DIR ERRATA_JSON SCENARIO CAMPAIGN
 set -u
-etalon=$1 work=$2 errata=$3 scenario=$4
+etalon=$1 work=$2 errata=$3 scenario=$4 campaign=$5
 browser=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$browser" ]; then
   echo "report_render: SKIPPED: Chromium is not installed (Debian package chromium; scripts/install-deps installs it)"
@@ -11,7 +11,7 @@ if [ -z "$browser" ]; then
 fi
 rm -rf "$work"
 "$etalon" report "$work" --law "(5.7)-(5.12)" --duration 20 --witness-points 2 --errata-json "$errata" \
-  --scenario "$scenario" ||
+  --scenario "$scenario" --campaign "$campaign" --campaign-runs 50 ||
   { echo "report_render: etalon report failed"; exit 1; }
 # A page beside the report reads it in a frame once it (and its images) have loaded.
 cat > "$work/check.html" <<'HTML'
@@ -38,10 +38,11 @@ if [[ ! $line =~ ^IMAGES\ ([0-9]+)/([0-9]+)\ TABLES ]]; then
 fi
 loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
 # (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof;
-# the scenario one plot and one row.
-[ "$total" -eq 4 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 4 of 4"; fail=1; }
+# the scenario one plot and one row; the campaign four plots and a row per law (four laws).
+[ "$total" -eq 8 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 8 of 8"; fail=1; }
 grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
 grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
 grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table does not have its 1 row"; fail=1; }
+grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
 exit $fail

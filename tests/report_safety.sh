@@ -8,24 +8,33 @@
 #   3. DIR an input, or holding one, or a directory that is not a report: exit 2, nothing touched;
 #   4. a re-run that fails after the work (a gnuplot that fails, first on PATH) and a re-run refused
 #      (a malformed scenario): the old DIR byte for byte, no temporary left beside it;
-#   5. a re-run that succeeds replaces DIR whole (the old run's extra figure gone).
-#   report_safety.sh ETALON WORK_DIR ERRATA_JSON SCENARIO BAD_SCENARIO
+#   5. a re-run that succeeds replaces DIR whole (the old run's extra figure gone);
+#   6. Monte Carlo campaigns (--campaign, 50 runs): a plain one and one whose file name is as hostile
+#      as the scenario's: each its section, its summary table and its four figures (files that
+#      exist, named on the page), the hostile name escaped on the page only, nothing run; DIR
+#      holding a campaign: exit 2; a malformed campaign: exit 2 naming the file and the key, nothing
+#      written (no new DIR, an old one byte for byte).
+#   report_safety.sh ETALON WORK_DIR ERRATA_JSON SCENARIO BAD_SCENARIO CAMPAIGN BAD_CAMPAIGN
 set -u
-etalon=$1 work=$2 errata=$3 scenario=$4 bad=$5
+etalon=$1 work=$2 errata=$3 scenario=$4 bad=$5 campaign=$6 bad_campaign=$7
 fail=0
 no() { echo "report_safety: FAIL: $*"; fail=1; }
 rm -rf "$work"
-mkdir -p "$work/in/a" "$work/in/b" "$work/in/h" "$work/cwd" "$work/fakebin" || exit 1
+mkdir -p "$work/in/a" "$work/in/b" "$work/in/c" "$work/in/h" "$work/cwd" "$work/fakebin" || exit 1
 cp "$scenario" "$work/in/a/slew.json" && cp "$scenario" "$work/in/b/slew.json" || exit 1
 evil=$'evil\nsystem "touch MARKER"\n'"'\$(touch MARKER2)\`touch MARKER3\`\\\\\".json"
 cp "$scenario" "$work/in/h/$evil" || exit 1
+evil_campaign=$'camp\nsystem "touch MARKER"\n'"'\$(touch MARKER2)\`touch MARKER3\`\\\\\".json"
+cp "$campaign" "$work/in/c/regular.json" && cp "$campaign" "$work/in/h/$evil_campaign" || exit 1
+campaigns=(--campaign "$work/in/c/regular.json" --campaign "$work/in/h/$evil_campaign" --campaign-runs 50)
 fast=(--law "(5.7)-(5.12)" --duration 5 --witness-points 2 --errata-json "$errata")
 report() { (cd "$work/cwd" && "$etalon" report "$@") >"$work/last.log" 2>&1; }
 markers() { find "$work" -name 'MARKER*' | head -3; }
 temporaries() { find "$work" -maxdepth 1 -name '.rep.*' | head -3; }
 
-# 1 and 2: hostile name, two same-stem files.
-report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json" --scenario "$work/in/b" --scenario "$work/in/h/$evil"
+# 1, 2 and 6: hostile names, two same-stem files, two campaigns.
+report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json" --scenario "$work/in/b" --scenario "$work/in/h/$evil" \
+  "${campaigns[@]}"
 rc=$?
 [ "$rc" -eq 0 ] || no "the report exited $rc, expected 0: $(tail -3 "$work/last.log")"
 [ -z "$(markers)" ] || no "gnuplot ran an injected command: $(markers)"
@@ -43,6 +52,20 @@ grep -qE '^[[:space:]]*(system|!|shell|load|call)' "$script" && no "the gnuplot 
 if grep -o "'[^']*'" "$script" | LC_ALL=C grep -vqP "^'([A-Za-z0-9 _.,:+()/|*=^{}%\\[\\]-]|[\\x80-\\xff])*'\$"; then
   no "a literal of the gnuplot script is not generated text"
 fi
+grep -qF 'camp\nsystem &quot;touch MARKER&quot;\n&#39;$(touch MARKER2)`touch MARKER3`\\&quot;.json' "$page" ||
+  no "the page does not show the hostile campaign file name escaped"
+# 6: each campaign its section, its table (one row per law, each with its statement) and four figures.
+[ "$(grep -c '<table id="campaign_[12]_[A-Za-z0-9_-]*_laws">' "$page")" -eq 2 ] || no "not 2 campaign tables on the page"
+[ "$(grep -c '<td>converged in &gt;= ' "$page")" -eq 8 ] || no "not 8 campaign rows with a statement (4 laws x 2)"
+[ "$(ls "$work/rep/plots" | grep -c '^campaign_')" -eq 8 ] || no "not 8 campaign figures: $(ls "$work/rep/plots")"
+for q in settling torque mu_error phi0; do
+  for id in campaign_1_regular "$(ls "$work/rep/plots" | sed -n "s/^\(campaign_2_[A-Za-z0-9_-]*\)_$q\.svg\$/\1/p")"; do
+    [ -s "$work/rep/plots/${id}_$q.svg" ] || no "no campaign figure plots/${id}_$q.svg"
+    [ -s "$work/rep/data/${id}_$q.dat" ] || no "no campaign data data/${id}_$q.dat"
+    grep -qF "<img src=\"plots/${id}_$q.svg\"" "$page" || no "the page does not show plots/${id}_$q.svg"
+  done
+done
+grep -q 'Never settled, not plotted: law_' "$page" || no "no caption counts the runs that never settled"
 rows=$(grep -c '<tr><td><a href="#scenario_' "$page")
 [ "$rows" -eq 3 ] || no "$rows scenario rows, expected 3"
 for id in scenario_1_slew scenario_2_slew; do
@@ -80,6 +103,9 @@ report "$work/other" "${fast[@]}"
 rc=$?
 [ "$rc" -eq 2 ] && grep -q "holds 'notes.txt'" "$work/last.log" || no "DIR another directory: exit $rc, $(cat "$work/last.log")"
 [ "$(cat "$work/other/notes.txt")" = keep ] || no "the other directory was touched"
+report "$work/in/c" "${fast[@]}" --campaign "$work/in/c/regular.json" --campaign-runs 2
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "is or contains the input" "$work/last.log" || no "DIR holding a campaign: exit $rc, $(cat "$work/last.log")"
 diff -r "$work/in" "$work/in.copy" >/dev/null || no "an input was changed"
 
 # 4: failed re-runs leave the old report as it was.
@@ -96,14 +122,24 @@ rc=$?
 [ "$rc" -eq 2 ] || no "a malformed scenario: exit $rc, expected 2"
 diff -r "$work/rep" "$work/rep.copy" >/dev/null || no "the refused run changed the old report"
 [ -z "$(temporaries)" ] || no "the refused run left $(temporaries)"
+report "$work/rep" "${fast[@]}" --campaign "$work/in/c/regular.json" --campaign "$bad_campaign" --campaign-runs 2
+rc=$?
+[ "$rc" -eq 2 ] && grep -qF "$(basename "$bad_campaign")': key \"runs\"" "$work/last.log" ||
+  no "a malformed campaign: exit $rc, expected 2 naming the file and the key: $(cat "$work/last.log")"
+diff -r "$work/rep" "$work/rep.copy" >/dev/null || no "the malformed campaign changed the old report"
+report "$work/fresh" "${fast[@]}" --campaign "$bad_campaign"
+rc=$?
+[ "$rc" -eq 2 ] && [ ! -e "$work/fresh" ] || no "a malformed campaign into a new DIR: exit $rc, $work/fresh written"
+[ -z "$(temporaries)" ] || no "the malformed campaign left $(temporaries)"
 
 # 5: a successful re-run replaces DIR whole.
 report "$work/rep" "${fast[@]}" --scenario "$work/in/b/slew.json"
 rc=$?
 [ "$rc" -eq 0 ] || no "the re-run exited $rc: $(tail -3 "$work/last.log")"
 [ "$(ls "$work/rep/plots" | grep -c '^scenario_')" -eq 1 ] || no "the re-run kept old figures: $(ls "$work/rep/plots")"
+[ "$(ls "$work/rep/plots" | grep -c '^campaign_')" -eq 0 ] || no "the re-run kept old campaign figures: $(ls "$work/rep/plots")"
 [ "$(grep -c '<tr><td><a href="#scenario_' "$work/rep/index.html")" -eq 1 ] || no "the re-run's page has not 1 scenario row"
 [ -z "$(temporaries)" ] || no "the re-run left $(temporaries)"
 [ -z "$(markers)" ] || no "a command was run: $(markers)"
-[ "$fail" -eq 0 ] && echo "report_safety: hostile name, same stems, DIR checks, failed and refused re-runs, replacement: ok"
+[ "$fail" -eq 0 ] && echo "report_safety: hostile names, same stems, campaigns, DIR checks, failed and refused re-runs, replacement: ok"
 exit $fail
