@@ -11,7 +11,8 @@
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/verbs/case_commands.hpp"
-//   etalon report     DIR [--law ID]... [--duration S] [--errata-json FILE]  HTML page with plots
+//   etalon report     DIR [--law ID]... [--scenario F|DIR]... [--campaign F]... [--campaign-runs N]
+//                     [--duration S] [--errata-json FILE]                   HTML page with plots
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
 #include "app/verbs/bench_command.hpp"

@@ -415,7 +415,7 @@ std::string campaign_plot(const std::string& data, const std::string& svg, const
   std::ostringstream s;
   s << "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\n"
     << "set output " << gnuplot_file(svg) << "\n"
-    << "set title " << gp(title) << " noenhanced\nset grid\nset key noenhanced\n"
+    << "set title " << gp(title) << " noenhanced\nset grid\nset key below noenhanced\n"
     << "set xlabel " << gp(xlabel) << "\nset ylabel " << gp(ylabel) << "\n" << settings << "plot ";
   for (std::size_t k = 0; k < laws.size(); ++k)
     s << (k ? ", " : "") << gnuplot_file(data) << " using 1:" << k + 2 << " with " << style << " lw 1.5 dt "
@@ -457,7 +457,7 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
                  "e.g. examples)");
   CLI::Option* campaign =
       r->add_option("--campaign", o.campaigns,
-                    "also fly a Monte Carlo campaign file (docs/campaign.md) and summarize and plot its runs "
+                    "also fly a Monte Carlo campaign file (as etalon montecarlo reads it) and summarize and plot its runs "
                     "(repeatable; e.g. examples/montecarlo-regular.json)");
   r->add_option("--campaign-runs", o.campaign_runs, "runs per law of every --campaign instead of the file's \"runs\"")
       ->check(CLI::Range(std::uint64_t{1}, campaign_envelope::max_runs))
@@ -592,7 +592,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       script += campaign_plot(base + "_mu_error.dat", "plots/" + c.id + "_mu_error.svg",
                               c.id + ": max deviation from the exact transient", "max |μ − μ_{exact}| (log scale)", "runs",
                               legends, counts + "set logscale x\nset format x '10^{%L}'\n", "steps");
-      script += campaign_plot(base + "_phi0.dat", "plots/" + c.id + "_phi0.svg", c.id + ": converged fraction by φ_0",
+      script += campaign_plot(base + "_phi0.dat", "plots/" + c.id + "_phi0.svg", c.id + ": converged fraction by initial error angle",
                               "φ_0, deg (10 deg bins)", "converged fraction of the flown runs", legends,
                               "set xrange [0:180]\nset yrange [0:1.05]\nset xtics 0,30,180\n", "linespoints pt 7 ps 0.6");
       progress.end(c.passed() ? "every flown run converged" : "NOT every flown run converged");
@@ -688,7 +688,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     }
   }
   if (!campaigns.empty()) {
-    h << "<h2>Monte Carlo campaigns</h2>\n<p>Each campaign file flown as <code>etalon montecarlo CAMPAIGN --runs N</code> "
+    h << "<h2>Monte Carlo campaigns</h2>\n<p>Each campaign file is flown as <code>etalon montecarlo CAMPAIGN --runs N</code> "
          "flies it: every law the same dispersed runs, judged by the file's criteria. Percentiles are nearest-rank over "
          "the flown runs; a run that never settled has an infinite settling time (&infin;). The statement is the "
          "one-sided Clopper&ndash;Pearson lower bound on the converged probability at the file's confidence "

@@ -8,13 +8,15 @@
 // page's path. DIR is built aside and replaces an earlier report whole (app/report/report_directory.hpp);
 // it must not hold an input. A scenario's figure, data files and anchor are named by a generated
 // id, scenario_<k>_<safe stem>; its file name appears, escaped, on the page only.
-// A Monte Carlo campaign file (--campaign, docs/campaign.md; app/scenario/campaign_file.hpp) is
-// flown for --campaign-runs runs per law (default the file's "runs") and gets a section: its
+// A Monte Carlo campaign file (--campaign, as `etalon montecarlo` reads it:
+// app/scenario/campaign_file.hpp) is flown for --campaign-runs runs per law (default the file's
+// "runs"; its own duration) and gets a section: its
 // description, a summary row per law (as `etalon montecarlo` prints it, with the reviewer's
 // statement) and four figures, the laws overlaid: histograms of the settling time, the peak torque
 // |U_X| and max |μ − μ_exact| (log-spaced bins), and the converged fraction per 10° bin of φ0. Runs
 // that never settled (or deviations that are zero) are counted in the caption, not plotted. Its
-// ids are campaign_<k>_<safe stem>. Every file is loaded and checked before any work.
+// ids are campaign_<k>_<safe stem>. Every file is loaded and checked before any work. Exit 1 if a
+// proof, a case or a scenario fails, or a campaign's flown run does not converge (as montecarlo).
 #include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
