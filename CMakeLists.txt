@@ -45,7 +45,9 @@ add_subdirectory(symbolic)    # GiNaC: derive, prove, emit generated/
 # From here on only: the computer algebra of symbolic/ is not what the sanitizers are for, and with
 # its flags unchanged its objects are the Release build's (ccache), not a second compilation.
 if(ETALON_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1 (after the build type's -O3: the last wins): the instrumented objects compile in about half
+  # the time, and -O1 is the optimization AddressSanitizer's documentation suggests.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it

@@ -15,6 +15,8 @@
 #include "symbolic/law.hpp"
 #include "verify/crosscheck.hpp"
 
+#include "app/scenario/input_files.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -270,14 +272,25 @@ std::string plot_script(const std::vector<std::pair<std::string, std::string>>& 
   return s.str();
 }
 
-// The scenario files named by --scenario: a file, or every *.json of a directory (sorted).
+// A campaign file (a top-level "laws"), which a directory's scenarios leave to --campaign.
+bool campaign_file(const std::string& path) {
+  try {
+    const nlohmann::json j = read_json_file("scenario file", path);
+    return j.is_object() && j.contains("laws");
+  } catch (const std::invalid_argument&) {
+    return false;  // the scenario reader names its fault
+  }
+}
+
+// The scenario files named by --scenario: a file, or every *.json of a directory (sorted) but
+// its campaign files.
 std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
   std::vector<std::string> files;
   for (const std::string& a : args) {
     if (fs::is_directory(a)) {
       std::vector<std::string> in_dir;
       for (const auto& e : fs::directory_iterator(a))
-        if (e.path().extension() == ".json") in_dir.push_back(e.path().string());
+        if (e.path().extension() == ".json" && !campaign_file(e.path().string())) in_dir.push_back(e.path().string());
       if (in_dir.empty()) throw std::invalid_argument("--scenario '" + a + "': the directory has no .json file");
       std::sort(in_dir.begin(), in_dir.end());
       files.insert(files.end(), in_dir.begin(), in_dir.end());
@@ -694,7 +707,8 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
          "one-sided Clopper&ndash;Pearson lower bound on the converged probability at the file's confidence "
          "(with no failure in N runs, p = (1 &minus; C)<sup>1/N</sup>).</p>\n";
     for (const CampaignRun& c : campaigns) {
-      ok = ok && c.passed();
+      // A campaign's failures are its finding (the singular laws' region near 180°), shown on the
+      // page; they do not make the report fail.
       h << "<h3 id=\"" << html(c.id) << "\">" << html(printable(c.path)) << "</h3>\n<p>" << html(printable(describe(c.file)))
         << "; " << c.file.runs << " runs per law, seed " << c.file.campaign.seed << ", "
         << number("%.2f", c.results.wall_s) << " s wall.</p>\n<table id=\"" << html(c.id + "_laws")

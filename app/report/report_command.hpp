@@ -16,7 +16,9 @@
 // |U_X| and max |μ − μ_exact| (log-spaced bins), and the converged fraction per 10° bin of φ0. Runs
 // that never settled (or deviations that are zero) are counted in the caption, not plotted. Its
 // ids are campaign_<k>_<safe stem>. Every file is loaded and checked before any work. Exit 1 if a
-// proof, a case or a scenario fails, or a campaign's flown run does not converge (as montecarlo).
+// proof, a case or a scenario fails; a campaign's runs that do not converge are its finding (the
+// singular laws near 180°), shown on the page, not a failure of the report. A directory given to
+// --scenario contributes its scenario files, not its campaign files (a top-level "laws").
 #include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
