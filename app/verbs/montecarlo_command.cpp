@@ -307,7 +307,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   bool all = true;
   for (std::size_t l = 0; l < c.laws.size(); ++l) {
     const LawSummary s = summarize(r.by_law[l], f.confidence);
-    all = all && s.converged == s.flown;
+    all = all && s.converged == s.runs;  // refused runs did not converge either
     std::printf("%-16s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12.3e\n", c.laws[l].law.id(), c.laws[l].law.equations(),
                 static_cast<unsigned long long>(s.flown), static_cast<unsigned long long>(s.converged), s.converged_fraction,
                 static_cast<unsigned long long>(s.refused), s.settling_time.values[0], s.settling_time.values[4],

@@ -8,8 +8,8 @@
 // samples (docs/scenario.md columns) to --csv; --dry-run draws the runs without flying them, writes
 // the drawn inputs to --csv and checks that each drawn value reached the built run. --plan prints the
 // runs without failure needed to state "converged in >= P of cases at confidence C".
-// Exit status: 0 every flown run converged (dry run: every draw reached its run), 1 some did not
-// (the summary names them), 2 bad input (before any run), 70 internal error.
+// Exit status: 0 every run converged (dry run: every draw reached its run), 1 some did not or were
+// refused (the summary names them), 2 bad input (before any run), 70 internal error.
 #include <CLI/CLI.hpp>
 
 namespace etalon::app {

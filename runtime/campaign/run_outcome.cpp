@@ -2,7 +2,9 @@
 
 #include "runtime/campaign/random_stream.hpp"
 #include "runtime/design/exact_transient.hpp"
+#include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/quaternion.hpp"
+#include "runtime/flight/require.hpp"
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
 
@@ -135,6 +137,16 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     exact.emplace(l, run->setup.gains,
                   transient_start(l, run->setup.gains, run->initial.lambda, run->initial.omega_x, p0,
                                   l.initial_states()));
+    // The sampled controller's step bound at this run's start (onboard_controller.hpp): a start
+    // it would refuse at its first update is refused here, not flown.
+    if (campaign.rate_hz > 0) {
+      const OnboardController probe(l, run->setup.gains, run->setup.inertia, run->initial.lambda);
+      const double dt = 1 / campaign.rate_hz, bound = probe.dt_bound(run->initial.omega_x, p0.omega_z);
+      if (!(dt <= bound))
+        throw std::invalid_argument("dt = " + format_number(dt) + " s exceeds the onboard step bound " + format_number(bound) +
+                                    " s at this run's start (|omega_x(0)| = " + format_number(run->initial.omega_x.norm()) +
+                                    " rad/s): the controller needs at least " + format_number(std::ceil(1 / bound)) + " Hz");
+    }
   } catch (const std::exception& e) {
     r.outcome = RunOutcome::refused;
     r.message = e.what();
