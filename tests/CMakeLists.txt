@@ -197,8 +197,15 @@ etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DI
 # the antipodal start at rest.
 # `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
 # any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
-add_test(NAME montecarlo_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
-         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_cli)
+# Under the sanitizers the MPI part is left to the Release suite: LeakSanitizer reports Open MPI's
+# own allocations (its plug-ins are unloaded before the report, so no suppression can name them).
+if(ETALON_SANITIZE)
+  set(montecarlo_mpi no-mpi)
+else()
+  set(montecarlo_mpi mpi)
+endif()
+add_test(NAME cli_montecarlo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo ${montecarlo_mpi})
 add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
 # A sampled run whose controller diverges (ControllerDivergence) is an outcome, not an internal

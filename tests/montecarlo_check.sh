@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# `etalon montecarlo` end to end (the `montecarlo_cli` test):
+# `etalon montecarlo` end to end (the `cli_montecarlo` test):
 #  - the same --json summary, timing aside, for --threads 1, --threads 2 and `mpirun -np 2`;
 #  - each malformed campaign of tests/campaigns/bad_*.json exits 2 naming its key, writes nothing;
 #  - --plan, --dry-run (every draw reached its run, one CSV row per run and law), --replay K (the
 #    run's figures are the campaign's record of run K, its CSV has the scenario columns);
 #  - a run that throws is counted with its index and message, and the campaign goes on (exit 1).
-#   montecarlo_check.sh ETALON SOURCE_ROOT WORK_DIR
+#   montecarlo_check.sh ETALON SOURCE_ROOT WORK_DIR [mpi|no-mpi]
+# no-mpi (the sanitized suite) leaves out the mpirun run, saying so.
 set -euo pipefail
-etalon=$1 src=$2 work=$3
+etalon=$1 src=$2 work=$3 mpi=${4:-mpi}
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 small=$src/tests/campaigns/small.json
@@ -15,24 +16,29 @@ small=$src/tests/campaigns/small.json
 # Reproducibility: threads and ranks.
 "$etalon" montecarlo "$small" --threads 1 --json "$work/t1.json" --csv "$work/t1.csv" >"$work/t1.log" || fail "threads 1: $(cat "$work/t1.log")"
 "$etalon" montecarlo "$small" --threads 2 --json "$work/t2.json" >"$work/t2.log" || fail "threads 2"
-command -v mpirun >/dev/null || fail "mpirun is missing (scripts/install-deps installs openmpi-bin)"
-if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
-mpirun -np 2 --oversubscribe "$etalon" montecarlo "$small" --threads 1 --json "$work/m2.json" >"$work/m2.log" 2>&1 ||
-  fail "mpirun -np 2: $(cat "$work/m2.log")"
-python3 - "$work" <<'PY'
+if [ "$mpi" = mpi ]; then
+  command -v mpirun >/dev/null || fail "mpirun is missing (scripts/install-deps installs openmpi-bin)"
+  if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+  mpirun -np 2 --oversubscribe "$etalon" montecarlo "$small" --threads 1 --json "$work/m2.json" >"$work/m2.log" 2>&1 ||
+    fail "mpirun -np 2: $(cat "$work/m2.log")"
+  grep -q "x 2 ranks" "$work/m2.log" || fail "the MPI run did not report 2 ranks"
+else
+  echo "MPI ranks: not run here (no-mpi: the sanitized suite; the Release suite runs them)"
+fi
+python3 - "$work" "$mpi" <<'PY'
 import json, sys
-w = sys.argv[1]
-runs = {n: json.load(open(f"{w}/{n}.json")) for n in ("t1", "t2", "m2")}
+w, mpi = sys.argv[1], sys.argv[2] == "mpi"
+runs = {n: json.load(open(f"{w}/{n}.json")) for n in ("t1", "t2") + (("m2",) if mpi else ())}
 timing = {n: j.pop("timing") for n, j in runs.items()}
 assert timing["t1"]["threads"] == 1 and timing["t2"]["threads"] == 2, timing
-assert timing["m2"]["ranks"] == 2, timing["m2"]
 assert runs["t1"] == runs["t2"], "--threads 1 and --threads 2 differ"
-assert runs["t1"] == runs["m2"], "mpirun -np 2 differs from one process"
+if mpi:
+    assert timing["m2"]["ranks"] == 2, timing["m2"]
+    assert runs["t1"] == runs["m2"], "mpirun -np 2 differs from one process"
 laws = runs["t1"]["laws"]
 assert len(laws) == 2 and all(l["runs"] == 60 for l in laws), [l["runs"] for l in laws]
-print("threads 1, threads 2, 2 MPI ranks: the same summary;", ", ".join(f'{l["law"]} {l["converged"]}/{l["flown"]}' for l in laws))
+print("threads 1, threads 2" + (", 2 MPI ranks" if mpi else "") + ": the same summary;", ", ".join(f'{l["law"]} {l["converged"]}/{l["flown"]}' for l in laws))
 PY
-grep -q "x 2 ranks" "$work/m2.log" || fail "the MPI run did not report 2 ranks"
 [ "$(wc -l <"$work/t1.csv")" -eq 121 ] || fail "--csv: expected 1 + 60 x 2 rows"
 
 # Malformed campaigns: exit 2 naming the key, before any run, no output.

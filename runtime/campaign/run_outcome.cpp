@@ -30,9 +30,9 @@ class FigureObserver {
     const ProgramSample p = run_.environment.program->at(s.t);
     const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
     const Eigen::Vector3d delta = s.omega_x - rotate_by_conjugate(nu, p.omega_z);  // Δω_X
-    const double phi = error_angle(s.lambda, p.lambda) * kDeg;
-    // φ̇ from 2 ν̇* = ν*∘Δω_X: with cos(φ/2) = |ν0|, φ̇ = sign(ν0) e·Δω_X, e = ν_v/|ν_v|.
     const double v = nu.vec().norm();
+    const double phi = 2 * std::atan2(v, std::abs(nu.w())) * kDeg;  // error_angle(λ, λ°) from ν*
+    // φ̇ from 2 ν̇* = ν*∘Δω_X: with cos(φ/2) = |ν0|, φ̇ = sign(ν0) e·Δω_X, e = ν_v/|ν_v|.
     const double phi_dot = v > 0 ? (nu.w() < 0 ? -1 : 1) * nu.vec().dot(delta) / v * kDeg : 0;
     const double rate = delta.norm();
     if (phi > settle_) {
