@@ -90,6 +90,37 @@ BOOST_AUTO_TEST_CASE(one_held_torque_interval_is_within_1e_9_of_a_tight_integrat
   BOOST_TEST(worst <= 1e-9);
 }
 
+BOOST_AUTO_TEST_CASE(the_carried_first_stage_is_the_evaluated_one) {
+  // Consecutive intervals under a torque that changes at every one: ẋ carried from each
+  // interval's end (shifted by J⁻¹ ΔU) gives the same states as evaluating it afresh, and both stay
+  // within 1e-9 of the tight integration of the whole run, at the loop's and at the campaigns'
+  // tolerances (which bisect some intervals: the carry across a bisection is exercised too).
+  const double dt = 0.01;
+  const InertiaTensor J(test::scenario_inertia());
+  const ExternalTorque M = test::scenario_disturbance(J);
+  for (const IntegrationTolerances tol : {IntegrationTolerances{}, IntegrationTolerances{1e-14, 1e-14}}) {
+    PlantState fresh{1, 0, 0, 0, 2.0, -1.5, 1.0}, carried = fresh, reference = fresh;
+    PlantRate rate;
+    int pieces = 0;
+    double gap = 0, drift = 0;
+    for (int k = 0; k < 300; ++k) {
+      const double t0 = k * dt, t1 = (k + 1) * dt;
+      const Eigen::Vector3d U = 3.0 * Eigen::Vector3d(std::sin(0.9 * k), std::cos(1.7 * k), std::sin(0.4 * k));
+      reference = reference_step(J, M, U, reference, t0, t1);
+      propagate_plant(J, M, U, fresh, t0, t1, tol);
+      pieces += propagate_plant(J, M, U, carried, t0, t1, tol, &rate);
+      BOOST_TEST(rate.known);
+      BOOST_TEST(rate.t == t1);
+      gap = std::max(gap, state_gap(fresh, carried));
+      drift = std::max(drift, state_gap(carried, reference));
+    }
+    BOOST_TEST_MESSAGE("carried vs fresh first stage: " << gap << ", vs the tight run " << drift << ", " << pieces << " pieces");
+    BOOST_TEST(gap <= 1e-13);
+    BOOST_TEST(drift <= 1e-9);
+    if (tol.abs_tol < 1e-13) BOOST_TEST(pieces > 300);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_missed_tolerance_is_met_by_bisecting) {
   // 8 rad/s over 0.05 s with a loose abs tolerance is one step; at 1e-14 the interval is split,
   // and the result is still the tight integration's.

@@ -317,8 +317,12 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
       std::string line;
       for (const AngleBin& b : s.phi0_bins)
         if (b.runs > b.refused)
-          line += " " + format_number(b.lo_deg) + "-" + format_number(b.lo_deg + 10) + ":" +
-                  format_number(100.0 * static_cast<double>(b.failures) / static_cast<double>(b.runs - b.refused)) + "%";
+        {
+          char cell[64];
+          std::snprintf(cell, sizeof cell, " %g-%g:%.3g%%", b.lo_deg, b.lo_deg + 10,
+                        100.0 * static_cast<double>(b.failures) / static_cast<double>(b.runs - b.refused));
+          line += cell;
+        }
       std::printf("  failure rate by phi0 bin (deg):%s\n", line.c_str());
     }
     json lj = summary_json(s);
