@@ -17,6 +17,7 @@ namespace etalon::app {
 
 namespace campaign_envelope {
 inline constexpr std::uint64_t max_runs = 10'000'000;   // runs of one campaign (per law)
+inline constexpr std::uint64_t max_flown = 10'000'000;  // runs × laws: each result is kept (~150 B)
 inline constexpr double max_seed = 9007199254740992.0;  // 2^53: seeds a JSON number holds exactly
 inline constexpr int max_threads = 1024;
 inline constexpr double max_noise_rad_s = 1;            // gyro noise σ per sample

@@ -107,6 +107,11 @@ void write_runs_csv(const std::string& path, const Campaign& c, const CampaignRe
 void apply_options(const MontecarloOptions& o, CampaignFile& f) {
   if (o.o_runs->count()) f.runs = o.runs;
   if (o.o_seed->count()) f.campaign.seed = o.seed;
+  const std::uint64_t flown = f.runs * f.campaign.laws.size();
+  if (flown > ce::max_flown)
+    throw std::invalid_argument(std::string(o.o_runs->count() ? "option --runs " : "key \"runs\" ") + std::to_string(f.runs) +
+                                " x " + std::to_string(f.campaign.laws.size()) + " laws = " + std::to_string(flown) +
+                                " runs exceed the envelope's " + std::to_string(ce::max_flown) + " (every result is kept for the summary)");
   if (o.o_replay->count() && o.replay >= f.runs)
     throw std::invalid_argument("option --replay " + std::to_string(o.replay) + " is no run of this campaign (runs 0 to " +
                                 std::to_string(f.runs - 1) + ")");
