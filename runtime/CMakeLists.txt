@@ -29,6 +29,8 @@ target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
 # Simulation: the plant and the closed loops around it (Boost.Odeint). Built on flight only.
 add_library(etalon_simulation
   simulation/rigid_body.cpp      # kinematics (5.1) and Euler's equations of the plant
+  simulation/actuator.cpp        # torque limits (box, norm) and rate limits of the actuators
+  simulation/gyro_sensor.cpp     # gyro errors: noise, bias, bias random walk, scale factor
   simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller

@@ -103,7 +103,7 @@ BOOST_AUTO_TEST_CASE(adding_a_dispersion_leaves_the_other_draws_unchanged) {
   more.inertia = InertiaDispersion{InertiaDispersion::Distribution::uniform, {-0.2, 0.2}, 0, true};
   more.gains = GainDispersion{Interval{0.5, 2}, std::nullopt, 0.1};
   for (std::uint64_t run = 0; run < 50; ++run) {
-    const RunDraw a = draw_run(5, run, one, {}, nominal), b = draw_run(5, run, more, {}, nominal);
+    const RunDraw a = draw_run(5, run, one, nominal), b = draw_run(5, run, more, nominal);
     BOOST_TEST(a.attitude_error.coeffs() == b.attitude_error.coeffs());
     BOOST_TEST(b.rate_error.norm() <= 1.0);
   }
@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(dispersed_bodies_are_physical_and_within_their_interval) {
   d.inertia = InertiaDispersion{InertiaDispersion::Distribution::uniform, {-0.5, 0.5}, 0, true};
   const Eigen::Vector3d I0 = J.principal_moments();
   for (std::uint64_t run = 0; run < 2000; ++run) {
-    const RunDraw x = draw_run(3, run, d, {}, nominal);
+    const RunDraw x = draw_run(3, run, d, nominal);
     const InertiaTensor drawn(x.inertia);  // symmetric positive definite, triangle inequalities
     const Eigen::Vector3d I = drawn.principal_moments();
     BOOST_TEST(I[2] <= I[0] + I[1] + 1e-9 * I[2]);
@@ -158,7 +158,7 @@ BOOST_AUTO_TEST_CASE(a_run_reduced_on_accepted_steps_agrees_with_a_dense_run) {
   c.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle, {120, 150}};
   c.dispersions.rate = RateDispersion{{0.2, 0.5}};
   for (std::uint64_t run = 0; run < 3; ++run) {
-    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.gyro, c.nominal);
+    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.nominal);
     const RunResult r = fly_run(c, 0, d);
     BOOST_TEST(outcome(r) == "converged");
     BOOST_TEST(r.max_mu_error < 1e-6);

@@ -24,7 +24,7 @@ constexpr double kPi = 3.14159265358979323846;
 namespace ce = campaign_envelope;
 
 // The campaign's own top-level keys; everything else is the scenario's.
-const std::set<std::string> campaign_keys{"laws", "dispersions", "gyro", "criteria", "runs", "seed",
+const std::set<std::string> campaign_keys{"laws", "dispersions", "criteria", "runs", "seed",
                                           "confidence", "integration_tolerance"};
 
 Interval interval(const FileError& err, const std::string& key, const json& v, double lo, double hi, const char* unit) {
@@ -65,7 +65,12 @@ std::string joined(const std::vector<std::string>& v) {
 Dispersions read_dispersions(const FileError& err, const json& v, const json& file, bool& inertia_dispersed) {
   namespace e = envelope;
   Dispersions d;
-  err.object("dispersions", v, {"attitude", "rate", "inertia", "gains", "program"}, {});
+  err.object("dispersions", v, {"attitude", "rate", "inertia", "gains", "program", "gyro_bias"}, {});
+  if (v.contains("gyro_bias")) {
+    const json& g = v.at("gyro_bias");
+    err.object("dispersions.gyro_bias", g, {"magnitude"}, {"magnitude"});
+    d.gyro_bias = GyroBiasDispersion{interval(err, "dispersions.gyro_bias.magnitude", g.at("magnitude"), 0, envelope::max_gyro_error, "rad/s")};
+  }
   if (v.contains("attitude")) {
     const json& a = v.at("attitude");
     if (a == "so3") {
@@ -139,14 +144,6 @@ Dispersions read_dispersions(const FileError& err, const json& v, const json& fi
     }
   }
   return d;
-}
-
-GyroModel read_gyro(const FileError& err, const json& v) {
-  err.object("gyro", v, {"noise_rad_s", "bias_rad_s"}, {});
-  GyroModel g;
-  if (v.contains("noise_rad_s")) g.noise_rad_s = err.number_in("gyro.noise_rad_s", v.at("noise_rad_s"), 0, ce::max_noise_rad_s, "rad/s");
-  if (v.contains("bias_rad_s")) g.bias_rad_s = interval(err, "gyro.bias_rad_s", v.at("bias_rad_s"), 0, ce::max_noise_rad_s, "rad/s");
-  return g;
 }
 
 ConvergenceCriteria read_criteria(const FileError& err, const json& v) {
@@ -254,7 +251,6 @@ CampaignFile load_campaign(const std::string& path) {
   Campaign& c = out.campaign;
   bool inertia_dispersed = false;
   c.dispersions = read_dispersions(err, file.at("dispersions"), file, inertia_dispersed);
-  if (file.contains("gyro")) c.gyro = read_gyro(err, file.at("gyro"));
   if (file.contains("criteria")) c.criteria = read_criteria(err, file.at("criteria"));
   if (file.contains("runs")) {
     const double r = err.number_in("runs", file.at("runs"), 1, static_cast<double>(ce::max_runs), "");
@@ -303,8 +299,13 @@ CampaignFile load_campaign(const std::string& path) {
   const ScenarioCase& first = out.cases.front();
   if (!c.dispersions.program.empty() && first.spec.stream_csv.size())
     err.fail("key \"dispersions.program\": a tracking program has no parameters to disperse");
-  if (first.rate_hz == 0 && (c.gyro.noise_rad_s > 0 || c.gyro.bias_rad_s.hi > 0))
-    err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (first.rate_hz == 0 && c.dispersions.gyro_bias)
+    err.fail("key \"dispersions.gyro_bias\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  // The scenario's plant: its gyro, actuators, unmodelled torque, and the law's own model of J.
+  c.gyro = first.gyro;
+  c.actuator = first.setup.plant.actuator;
+  c.unmodelled = first.setup.plant.unmodelled;
+  if (first.setup.plant.inertia) c.model_inertia = first.setup.inertia;
   if (c.dispersions.gains && (c.dispersions.gains->p0 || c.dispersions.gains->q0)) {
     bool scalar = false;
     for (const CampaignLaw& l : c.laws) scalar = scalar || l.law.gain_structure() == GainStructure::scalar;
@@ -314,7 +315,7 @@ CampaignFile load_campaign(const std::string& path) {
   c.rate_hz = first.rate_hz;
   const ProgramSample p0 = first.program->at(0.0);
   const Eigen::Quaterniond nu = p0.lambda.conjugate() * first.initial.lambda;
-  c.nominal = NominalRun{nu, first.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), first.setup.inertia};
+  c.nominal = NominalRun{nu, first.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), first.setup.plant_inertia()};
   (void)inertia_dispersed;
   c.environment = ProgramModel(path, scenario, first);
   err.checked("dispersions", [&] { require_valid_campaign(c); return 0; });
@@ -333,6 +334,7 @@ std::string describe(const CampaignFile& f) {
   if (x.inertia) d += std::string(d.empty() ? "" : ", ") + "inertia" + (x.inertia->rotate_axes ? " (axes SO(3))" : "");
   if (x.gains) d += std::string(d.empty() ? "" : ", ") + "gains";
   for (const auto& p : x.program) d += std::string(d.empty() ? "" : ", ") + "program." + p.name;
+  if (x.gyro_bias) d += std::string(d.empty() ? "" : ", ") + "gyro bias";
   return "laws " + laws + "; " + (c.rate_hz > 0 ? "OnboardController at " + format_number(c.rate_hz) + " Hz" : std::string("continuous law")) +
          ", " + format_number(c.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
 }

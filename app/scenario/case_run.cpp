@@ -4,7 +4,10 @@
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
 
+#include "runtime/simulation/gyro_sensor.hpp"
+
 #include <algorithm>
+#include <memory>
 #include <cmath>
 
 namespace etalon::app {
@@ -19,7 +22,13 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
   std::size_t stride = 1;
   if (c.rate_hz > 0) {
     const double dt = 1 / c.rate_hz;
-    samples = simulate_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt);
+    RateSensor gyro;
+    if (c.gyro.any()) {
+      auto sensor = std::make_shared<GyroSensor>(c.gyro, c.gyro_seed);
+      gyro = [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
+    }
+    fly_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt, gyro,
+                [&samples](const LoopSample& s) { samples.push_back(s); });
     stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
   } else {
     samples = simulate_closed_loop(c.setup, *c.program, c.torque, c.initial, c.duration, c.output_interval);
@@ -35,6 +44,7 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
     const double e = (s.mu - mu).norm();
     if (!(e <= r.max_mu_error)) r.max_mu_error = std::isnan(e) ? INFINITY : e, r.max_mu_error_time = s.t;
     r.max_torque = std::max(r.max_torque, s.torque.norm());
+    if (k > 0) r.saturated_time += 0.5 * (s.t - samples[k - 1].t) * ((samples[k - 1].saturated ? 1 : 0) + (s.saturated ? 1 : 0));
     if (k % stride == 0) r.samples.push_back(s), r.exact_mu.push_back(mu);
   }
   const LoopSample& last = samples.back();

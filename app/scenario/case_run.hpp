@@ -21,6 +21,8 @@ struct SimulatedCase {
   double final_error_deg = 0;              // φ at the end
   double end_time = 0;                     // s, the run's last sample
   std::size_t run_samples = 0;             // samples of the whole run (controller steps or outputs)
+  double saturated_time = 0;               // s the actuators delivered less than commanded (each
+                                           // interval between samples by the mean of their flags)
   bool passed(double tolerance) const { return max_mu_error <= tolerance; }
 };
 

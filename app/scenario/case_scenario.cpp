@@ -224,6 +224,39 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
         err.number_in(key, value, envelope::min_output_interval_s, envelope::max_duration_s, "s");
   } else if (key == "mu_tolerance") {
     spec.mu_tolerance = err.number_in(key, value, 0, envelope::max_mu_tolerance, "", true);
+  } else if (key == "actuator") {
+    err.object(key, value, {"limit", "max_torque", "max_rate"}, {"limit", "max_torque"});
+    const std::string limit = err.text("actuator.limit", value.at("limit"));
+    if (limit != "box" && limit != "norm") err.bad_value("actuator.limit", value.at("limit"), "\"box\" (each axis) or \"norm\" (|U_X|)");
+    spec.actuator.kind = limit == "box" ? ActuatorLimits::Kind::box : ActuatorLimits::Kind::norm;
+    spec.actuator.max_torque = err.number_in("actuator.max_torque", value.at("max_torque"), 0, envelope::max_torque, "N m", true);
+    if (value.contains("max_rate"))
+      spec.actuator.max_rate = err.number_in("actuator.max_rate", value.at("max_rate"), 0, envelope::max_torque_rate, "N m/s", true);
+  } else if (key == "gyro") {
+    err.object(key, value, {"noise_rad_s", "bias_rad_s", "bias_walk_rad_s_per_sqrt_s", "scale_factor", "seed"}, {});
+    GyroErrors& g = spec.gyro;
+    if (value.contains("noise_rad_s")) g.noise_rad_s = err.number_in("gyro.noise_rad_s", value.at("noise_rad_s"), 0, envelope::max_gyro_error, "rad/s");
+    if (value.contains("bias_rad_s")) g.bias = err.bounded_vector("gyro.bias_rad_s", value.at("bias_rad_s"), envelope::max_gyro_error, "rad/s");
+    if (value.contains("bias_walk_rad_s_per_sqrt_s"))
+      g.bias_walk = err.number_in("gyro.bias_walk_rad_s_per_sqrt_s", value.at("bias_walk_rad_s_per_sqrt_s"), 0, envelope::max_gyro_error, "rad/s/sqrt(s)");
+    if (value.contains("scale_factor")) {
+      g.scale_factor = err.bounded_vector("gyro.scale_factor", value.at("scale_factor"), envelope::max_scale_factor_error, "");
+    }
+    if (value.contains("seed")) {
+      const double seed = err.number_in("gyro.seed", value.at("seed"), 0, 9007199254740992.0, "");
+      if (seed != std::floor(seed)) err.bad_value("gyro.seed", value.at("seed"), "a whole number");
+      spec.gyro_seed = static_cast<std::uint64_t>(seed);
+    }
+  } else if (key == "model") {
+    err.object(key, value, {"inertia", "unmodelled_disturbance"}, {});
+    if (value.contains("inertia"))
+      spec.model_inertia = err.bounded<6>("model.inertia", value.at("inertia"), envelope::max_moment,
+                                          "an array [J11, J22, J33, J12, J13, J23]", "kg m^2");
+    if (value.contains("unmodelled_disturbance")) {
+      const json& u = value.at("unmodelled_disturbance");
+      err.object("model.unmodelled_disturbance", u, {"constant"}, {"constant"});
+      spec.unmodelled = err.bounded_vector("model.unmodelled_disturbance.constant", u.at("constant"), envelope::max_torque, "N m");
+    }
   } else if (key == "description") {
     spec.description = err.text(key, value);
   } else {
@@ -269,7 +302,20 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     err.fail(std::string("key \"gains\": law ") + s.law.id() + " " + s.law.equations() + " takes " +
              to_string(s.law.gain_structure()) + " gains, got " + gains.describe());
   checked(err, "gains", [&] { require_stable_gains(s.law, gains); return 0; });
-  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial, 0, 1, 0, 1e-7, ""};
+  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial, 0, 1, 0, 1e-7, "",
+                 s.gyro, s.gyro_seed};
+  if (s.model_inertia) {  // the law's model; the file's "inertia" stays the plant's
+    const auto& J = *s.model_inertia;
+    Eigen::Matrix3d m;
+    m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+    const InertiaTensor model = checked(err, "model.inertia", [&] { return InertiaTensor(m); });
+    if (const std::string problem = inertia_problem(model); !problem.empty()) err.bad_key("model.inertia", problem);
+    c.setup.plant.inertia = d.inertia;
+    c.setup.inertia = model;
+  }
+  if (!s.unmodelled.isZero(0))
+    c.setup.plant.unmodelled = [M = s.unmodelled](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return M; };
+  c.setup.plant.actuator = s.actuator;
   if (!c.torque)  // "none": the loops and Simbody take a model that gives 0
     c.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
   c.duration = duration_override > 0 ? duration_override : s.duration;
@@ -279,6 +325,10 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     err.fail("key \"output_interval\" must be at most the duration " + fmt(c.duration) + " s, got " + fmt(c.output_interval));
   c.rate_hz = s.rate_hz;
   c.mu_tolerance = s.mu_tolerance;
+  if (c.rate_hz == 0 && s.keys.count("gyro"))
+    err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (c.rate_hz == 0 && s.actuator.limits_rate())
+    err.fail("key \"actuator.max_rate\" acts between control steps: it needs the sampled controller (\"controller\": {\"rate_hz\": N})");
   if (c.rate_hz > 0) {  // the rows are every k-th control step
     const double steps = c.output_interval * c.rate_hz, k = std::round(steps);
     if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))

@@ -16,7 +16,7 @@ namespace etalon::app {
 
 // The case keys, for the unknown-key message.
 inline constexpr const char* case_keys_known =
-    "description, gains, initial, controller, duration, output_interval, mu_tolerance";
+    "description, gains, initial, controller, duration, output_interval, mu_tolerance, actuator, gyro, model";
 
 // Reads `key` if it is a case key or the object/string form of "program" or "disturbance" (true),
 // else leaves it to the design keys (false). Program objects are built here (a tracking stream is
@@ -27,7 +27,7 @@ bool read_case_key(const FileError& err, const std::string& key, const nlohmann:
 struct ScenarioCase {
   std::string path;            // the scenario file
   ScenarioSpec spec;
-  LoopSetup setup;             // law, gains, inertia
+  LoopSetup setup;             // law, gains, the law's inertia; setup.plant: where the plant differs
   std::shared_ptr<const ProgramMotion> program;
   ExternalTorque torque;       // M_X applied to the body and told to the law (empty: none)
   BodyState initial;
@@ -36,6 +36,11 @@ struct ScenarioCase {
   double rate_hz = 0;          // 0: continuous law
   double mu_tolerance = 1e-7;
   std::string regime;          // crosscheck label: the scalar regime, "matrix", "quaternion"
+  GyroErrors gyro;             // the sampled controller's gyro ("gyro"; none: the exact rate)
+  std::uint64_t gyro_seed = 1;
+  // True when the file gives "actuator" or "model": the plant is not the law's model.
+  bool plant_differs() const { return setup.plant.actuator.limits_torque() || setup.plant.actuator.limits_rate() ||
+                                      setup.plant.inertia.has_value() || static_cast<bool>(setup.plant.unmodelled); }
 };
 // The inputs of its run, which no output may be: `path` and spec.stream_csv (if a tracking program).
 

@@ -28,8 +28,11 @@
 #include "runtime/flight/body_state.hpp"
 #include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/orbital_frame_program.hpp"
+#include "runtime/simulation/actuator.hpp"
+#include "runtime/simulation/gyro_sensor.hpp"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <set>
@@ -64,6 +67,12 @@ struct ScenarioSpec {
   std::string description;                              // "description"
   std::string stream_csv;                               // a tracking program's CSV (an input)
   double program_frequency = 0;                         // rad/s: a coning program's largest |w|
+  // Where the plant differs from the law's model (case_scenario.cpp; simulate and the campaigns).
+  ActuatorLimits actuator;                              // "actuator"
+  GyroErrors gyro;                                      // "gyro" (sampled controller)
+  std::uint64_t gyro_seed = 1;                          // "gyro.seed"
+  std::optional<std::array<double, 6>> model_inertia;   // "model.inertia": the law's J
+  Eigen::Vector3d unmodelled = Eigen::Vector3d::Zero(); // "model.unmodelled_disturbance"
 };
 
 // "rest" → false, "coning" → true.

@@ -26,6 +26,9 @@ inline constexpr double min_moment = 1e-6;          // kg m²: principal moments
 inline constexpr double max_moment = 1e9;           // kg m²
 inline constexpr double max_gain = 1e6;             // |each gain component| (1/s, 1/s²), laws and programs
 inline constexpr double max_torque = 1e9;           // N m: |each disturbance component|
+inline constexpr double max_torque_rate = 1e12;     // N m/s: actuator.max_rate
+inline constexpr double max_gyro_error = 1;         // rad/s (or per sqrt(s)): gyro noise, bias, bias walk
+inline constexpr double max_scale_factor_error = 0.5;  // |relative| gyro scale-factor error
 inline constexpr double max_coning_amplitude = 10;  // rad: |b| of θ = a t + b sin(w t)
 inline constexpr double min_orbit_parameter_m = 1;  // m
 inline constexpr double max_orbit_parameter_m = 1e13;

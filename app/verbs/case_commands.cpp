@@ -139,8 +139,12 @@ int run_simulate(const SimulateOptions& o) {
   const char* status = ok ? "ok" : "tolerance_exceeded";
   if (!csv.empty()) write_simulated_csv(run, csv);
   std::printf("simulate: %s, %.0f s, final error %.3e deg, max |U_X| %.4g N m, max |mu - mu_exact| %.3e "
-              "(tolerance %.1e): %s\n",
-              law.id(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance, status);
+              "(tolerance %.1e)%s: %s\n",
+              law.id(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance,
+              c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
+                  ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
+                  : "",
+              status);
   if (!json_file.empty())
     write_json_file(json_file, {{"scenario", o.scenario},
                                 {"law", law.id()},
@@ -152,6 +156,7 @@ int run_simulate(const SimulateOptions& o) {
                                 {"max_torque", run.max_torque},
                                 {"max_mu_error", run.max_mu_error},
                                 {"max_mu_error_time", run.max_mu_error_time},
+                                {"saturated_s", run.saturated_time},
                                 {"mu_tolerance", c.mu_tolerance},
                                 {"status", status}});
   out.commit();
@@ -218,6 +223,8 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
                 c.rate_hz);
+  if (c.plant_differs() || c.gyro.any())
+    std::printf("crosscheck: the Simbody loop closes the law's own model; \"actuator\", \"gyro\" and \"model\" are for simulate and the campaigns\n");
   std::printf("scenario: %s\n          %s\n", terminal_text(scenario, kEchoPathChars).c_str(), describe(c).c_str());
   std::optional<Divergence> diverged;
   CrosscheckResult r;

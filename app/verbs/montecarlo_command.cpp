@@ -65,6 +65,7 @@ json summary_json(const LawSummary& s) {
           {"settling_time_s", percentiles_json(s.settling_time)}, {"peak_rate_rad_s", percentiles_json(s.peak_rate)},
           {"peak_torque_n_m", percentiles_json(s.peak_torque)}, {"max_mu_error", percentiles_json(s.max_mu_error)},
           {"final_error_deg", percentiles_json(s.final_error_deg)},
+          {"saturated_runs", s.saturated}, {"saturated_time_s", percentiles_json(s.saturated_time)},
           {"worst_runs", {{"settling_time", s.worst_settling}, {"peak_torque", s.worst_torque}, {"max_mu_error", s.worst_mu_error}}},
           {"phi0_bins", bins}};
 }
@@ -92,13 +93,13 @@ void write_runs_csv(const std::string& path, const Campaign& c, const CampaignRe
   if (!f) throw std::runtime_error("cannot write " + path);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
   std::fputs("law,run,outcome,phi0_deg,rate0,settling_time,peak_rate,peak_torque,max_mu_error,final_error_deg,"
-             "final_rate,end_time,samples,message\n", f);
+             "final_rate,end_time,samples,saturated_time,message\n", f);
   for (std::size_t l = 0; l < c.laws.size(); ++l)
     for (const RunResult& x : r.by_law[l])
-      std::fprintf(f, "%s,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%s\n", c.laws[l].law.id(),
+      std::fprintf(f, "%s,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%s\n", c.laws[l].law.id(),
                    static_cast<unsigned long long>(x.run), to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time,
                    x.peak_rate, x.peak_torque, x.max_mu_error, x.final_error_deg, x.final_rate, x.end_time,
-                   static_cast<unsigned long long>(x.samples), csv_text(x.message).c_str());
+                   static_cast<unsigned long long>(x.samples), x.saturated_time, csv_text(x.message).c_str());
   const bool failed = std::ferror(f) != 0;
   if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + path);
 }
@@ -176,7 +177,8 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
                                 {"phi0_deg", figures.phi0_deg}, {"rate0", figures.rate0},
                                 {"settling_time_s", finite_or_null(figures.settling_time)}, {"peak_rate_rad_s", figures.peak_rate},
                                 {"peak_torque_n_m", figures.peak_torque}, {"max_mu_error", figures.max_mu_error},
-                                {"final_error_deg", figures.final_error_deg}, {"samples", run.samples.size()}});
+                                {"final_error_deg", figures.final_error_deg}, {"saturated_time_s", figures.saturated_time},
+                                {"samples", run.samples.size()}});
   out.commit();
   return figures.outcome == RunOutcome::converged ? kOk : kCheckFailed;
 }
@@ -318,6 +320,10 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
                 static_cast<unsigned long long>(s.refused), s.settling_time.values[0], s.settling_time.values[4],
                 s.peak_torque.values[2], s.max_mu_error.values[4]);
     std::printf("  %s\n", reviewer_statement(s).c_str());
+    if (c.actuator.limits_torque() || c.actuator.limits_rate())
+      std::printf("  actuators saturated in %llu of %llu flown runs, for %.4g s at p50, %.4g s at most\n",
+                  static_cast<unsigned long long>(s.saturated), static_cast<unsigned long long>(s.flown),
+                  s.saturated_time.values[0], s.saturated_time.values[4]);
     if (c.laws[l].law.singular_at_180() || s.flown != s.converged) {
       std::string line;
       for (const AngleBin& b : s.phi0_bins)

@@ -60,7 +60,11 @@ RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
   const Eigen::Quaterniond nu = draw.attitude_error.normalized();
   const Eigen::Quaterniond lambda = (p0.lambda * nu).normalized();
   const Eigen::Vector3d omega = rotate_by_conjugate(nu, p0.omega_z) + draw.rate_error;
-  return RunCase{LoopSetup{l.law, run_gains(l, draw), inertia}, std::move(env), BodyState{lambda, omega}};
+  LoopSetup setup{l.law, run_gains(l, draw), campaign.model_inertia.value_or(inertia)};
+  if (campaign.model_inertia) setup.plant.inertia = inertia;
+  setup.plant.unmodelled = campaign.unmodelled;
+  setup.plant.actuator = campaign.actuator;
+  return RunCase{std::move(setup), std::move(env), BodyState{lambda, omega}};
 }
 
 void require_valid_campaign(const Campaign& c) {
@@ -78,9 +82,12 @@ void require_valid_campaign(const Campaign& c) {
   require_positive(c.criteria.final_error_deg, "criteria final_error_deg");
   require_positive(c.criteria.final_rate_error, "criteria final_rate_error");
   require_positive(c.criteria.settle_deg, "criteria settle_deg");
-  if (!(std::isfinite(c.gyro.noise_rad_s) && c.gyro.noise_rad_s >= 0))
-    throw std::invalid_argument("gyro noise must be finite and >= 0 rad/s, got " + format_number(c.gyro.noise_rad_s));
-  require_interval(c.gyro.bias_rad_s, "gyro bias_rad_s", 0);
+  require_valid(c.gyro);
+  require_valid(c.actuator);
+  if (c.rate_hz == 0 && (c.gyro.any() || c.dispersions.gyro_bias))
+    throw std::invalid_argument("a gyro model needs the sampled controller (rate_hz > 0); the continuous law measures the exact rate");
+  if (c.rate_hz == 0 && c.actuator.limits_rate())
+    throw std::invalid_argument("actuator max_rate acts between control steps: it needs the sampled controller");
   const Dispersions& d = c.dispersions;
   if (d.attitude && d.attitude->kind == AttitudeDispersion::Kind::angle)
     require_interval(d.attitude->angle_deg, "attitude angle_deg", 0);
@@ -98,6 +105,7 @@ void require_valid_campaign(const Campaign& c) {
       throw std::invalid_argument("gains relative must be in [0, 1), got " + format_number(d.gains->relative));
   }
   for (const ProgramDispersion& p : d.program) require_interval(p.range, "program " + p.name);
+  if (d.gyro_bias) require_interval(d.gyro_bias->magnitude, "gyro_bias magnitude", 0);
 }
 
 }  // namespace etalon

@@ -8,6 +8,7 @@
 #include "runtime/flight/law.hpp"
 #include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/program_motion.hpp"
+#include "runtime/simulation/gyro_sensor.hpp"
 #include "runtime/simulation/simulation.hpp"
 
 #include <cstdint>
@@ -51,14 +52,21 @@ struct Campaign {
   EnvironmentModel environment;     // program and torque (from the drawn program parameters)
   double duration = 300;            // s
   double rate_hz = 0;               // 0: continuous law; else the OnboardController at rate_hz
-  GyroModel gyro;                   // the sampled controller's gyro (noise, bias)
+  GyroErrors gyro;                  // the sampled controller's gyro (gyro_sensor.hpp), its noise
+                                    // from the run's stream "gyro.noise"
+  // The law's model where it differs from the plant (LoopSetup::plant): the inertia tensor the law
+  // is given (empty: the run's own, dispersed or not), a torque it is not told of, the actuators.
+  std::optional<InertiaTensor> model_inertia;
+  ExternalTorque unmodelled;
+  ActuatorLimits actuator;
   IntegrationTolerances tolerances{1e-10, 1e-10};  // continuous loop (fly_closed_loop)
   ConvergenceCriteria criteria;
   Dispersions dispersions;
   std::uint64_t seed = 1;
 };
 
-// The runnable run: the law with its drawn gains, the drawn body (law and plant alike), the
+// The runnable run: the law with its drawn gains, the drawn body (the plant's; the law's too unless
+// the campaign gives the law its own model_inertia), the
 // environment, the start λ(0) = λ°(0)∘ν*(0), ω_X(0) = ν̄*∘ω_Z°(0)∘ν* + Δω_X(0).
 struct RunCase {
   LoopSetup setup;

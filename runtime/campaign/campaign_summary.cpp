@@ -77,7 +77,7 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
   s.confidence = confidence;
   s.phi0_bins.resize(18);
   for (std::size_t b = 0; b < s.phi0_bins.size(); ++b) s.phi0_bins[b].lo_deg = 10.0 * static_cast<double>(b);
-  std::vector<double> settling, rate, torque, mu, final_error;
+  std::vector<double> settling, rate, torque, mu, final_error, saturated;
   for (const RunResult& r : runs) {
     ++s.runs;
     AngleBin& bin = s.phi0_bins[std::min<std::size_t>(17, static_cast<std::size_t>(std::max(0.0, r.phi0_deg) / 10))];
@@ -94,6 +94,8 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
     torque.push_back(r.peak_torque);
     mu.push_back(r.max_mu_error);
     final_error.push_back(r.final_error_deg);
+    saturated.push_back(r.saturated_time);
+    s.saturated += r.saturated_time > 0;
   }
   s.converged_fraction = s.flown ? static_cast<double>(s.converged) / static_cast<double>(s.flown) : 0;
   s.settling_time = percentiles(std::move(settling));
@@ -101,6 +103,7 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
   s.peak_torque = percentiles(std::move(torque));
   s.max_mu_error = percentiles(std::move(mu));
   s.final_error_deg = percentiles(std::move(final_error));
+  s.saturated_time = percentiles(std::move(saturated));
   s.worst_settling = worst(runs, [](const RunResult& r) {
     return r.outcome == RunOutcome::converged ? r.settling_time : INFINITY;
   });

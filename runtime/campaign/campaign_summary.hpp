@@ -30,7 +30,8 @@ struct LawSummary {
   double converged_fraction = 0;  // converged / flown (0 when nothing flew)
   // Over the flown runs: settling_time (INFINITY for a run that never settled), peak_rate,
   // peak_torque, max_mu_error, final_error_deg.
-  Percentiles settling_time, peak_rate, peak_torque, max_mu_error, final_error_deg;
+  Percentiles settling_time, peak_rate, peak_torque, max_mu_error, final_error_deg, saturated_time;
+  std::uint64_t saturated = 0;  // flown runs whose actuators saturated at some time
   // Up to 5 runs each: the not-converged or failed ones, then the slowest to settle; the largest
   // peak torques; the largest deviations from the exact transient.
   std::vector<std::uint64_t> worst_settling, worst_torque, worst_mu_error;

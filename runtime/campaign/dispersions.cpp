@@ -42,7 +42,7 @@ Eigen::Matrix3d dispersed_inertia(RandomStream& stream, const InertiaDispersion&
 }  // namespace
 
 RunDraw draw_run(std::uint64_t seed, std::uint64_t run, const Dispersions& dispersions,
-                 const GyroModel& gyro, const NominalRun& nominal) {
+                 const NominalRun& nominal) {
   RunDraw d;
   d.run = run;
   d.attitude_error = nominal.attitude_error;
@@ -78,9 +78,9 @@ RunDraw draw_run(std::uint64_t seed, std::uint64_t run, const Dispersions& dispe
   }
   for (const ProgramDispersion& p : dispersions.program)
     d.program.emplace_back(p.name, RandomStream(seed, "program." + p.name, run).uniform(p.range.lo, p.range.hi));
-  if (gyro.bias_rad_s.hi > 0) {
+  if (const auto& g = dispersions.gyro_bias) {
     RandomStream s(seed, "gyro.bias", run);
-    const double m = s.uniform(gyro.bias_rad_s.lo, gyro.bias_rad_s.hi);
+    const double m = s.uniform(g->magnitude.lo, g->magnitude.hi);
     d.gyro_bias = m * s.unit_vector();
   }
   return d;

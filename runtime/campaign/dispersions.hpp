@@ -68,12 +68,10 @@ struct ProgramDispersion {
   Interval range;
 };
 
-// The gyro the sampled controller reads: ω_X + b + σ n_k, n_k standard normal per axis and per
-// control step (stream "gyro.noise"), b a constant bias of magnitude uniform in bias_rad_s and
-// uniform direction, drawn per run (stream "gyro.bias"). σ in rad/s per sample.
-struct GyroModel {
-  double noise_rad_s = 0;
-  Interval bias_rad_s;
+// The gyro's constant bias per run (the sampled controller; gyro_sensor.hpp gives the rest of the
+// gyro's errors): magnitude uniform in [lo, hi] rad/s, direction uniform. Stream "gyro.bias".
+struct GyroBiasDispersion {
+  Interval magnitude;
 };
 
 struct Dispersions {
@@ -82,6 +80,7 @@ struct Dispersions {
   std::optional<InertiaDispersion> inertia;
   std::optional<GainDispersion> gains;
   std::vector<ProgramDispersion> program;
+  std::optional<GyroBiasDispersion> gyro_bias;
 };
 
 // The drawn inputs of one run; the nominal value where nothing is dispersed.
@@ -93,7 +92,7 @@ struct RunDraw {
   std::optional<double> p0, q0;                                         // scalar-gain laws
   std::array<double, generated::max_gains> gain_factors{};              // 1 + δ per packed component
   std::vector<std::pair<std::string, double>> program;                  // the program model's parameters
-  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();                  // rad/s
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();                  // rad/s, added to the gyro's own
 };
 
 // The nominal start and body a campaign disperses around.
@@ -106,6 +105,6 @@ struct NominalRun {
 // Run `run`'s draws. InertiaDispersion that finds no physical body in max_draws triples throws
 // std::invalid_argument naming the run (the run is then refused).
 RunDraw draw_run(std::uint64_t seed, std::uint64_t run, const Dispersions& dispersions,
-                 const GyroModel& gyro, const NominalRun& nominal);
+                 const NominalRun& nominal);
 
 }  // namespace etalon

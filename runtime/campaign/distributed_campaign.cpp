@@ -25,7 +25,7 @@ class Writer {
   void put(const RunResult& r) {
     put(r.run), put(static_cast<std::uint8_t>(r.outcome));
     for (double x : {r.phi0_deg, r.rate0, r.settling_time, r.peak_rate, r.peak_torque, r.max_mu_error,
-                     r.final_error_deg, r.final_rate, r.end_time})
+                     r.final_error_deg, r.final_rate, r.end_time, r.saturated_time})
       put(x);
     put(r.samples);
     put(static_cast<std::uint64_t>(r.message.size()));
@@ -53,7 +53,7 @@ class Reader {
     r.run = get<std::uint64_t>();
     r.outcome = static_cast<RunOutcome>(get<std::uint8_t>());
     for (double* x : {&r.phi0_deg, &r.rate0, &r.settling_time, &r.peak_rate, &r.peak_torque, &r.max_mu_error,
-                      &r.final_error_deg, &r.final_rate, &r.end_time})
+                      &r.final_error_deg, &r.final_rate, &r.end_time, &r.saturated_time})
       *x = get<double>();
     r.samples = get<std::uint64_t>();
     const auto n = get<std::uint64_t>();

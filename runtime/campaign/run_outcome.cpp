@@ -1,6 +1,7 @@
 #include "runtime/campaign/run_outcome.hpp"
 
 #include "runtime/campaign/random_stream.hpp"
+#include "runtime/simulation/gyro_sensor.hpp"
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/quaternion.hpp"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -41,6 +43,9 @@ class FigureObserver {
       settled_ = true;
       settling_time_ = count_ == 0 || !(last_phi_ > settle_) ? s.t : crossing(s.t, phi, phi_dot);
     }
+    // Saturated time: each interval between two samples counts by the mean of their flags.
+    if (count_ > 0) saturated_time_ += 0.5 * (s.t - last_t_) * ((last_saturated_ ? 1 : 0) + (s.saturated ? 1 : 0));
+    last_saturated_ = s.saturated;
     peak_rate_ = std::max(peak_rate_, rate);
     peak_torque_ = std::max(peak_torque_, s.torque.norm());
     const double e = (s.mu - exact_.mu(s.t)).norm();
@@ -58,6 +63,7 @@ class FigureObserver {
     r.final_rate = last_rate_;
     r.end_time = last_t_;
     r.samples = count_;
+    r.saturated_time = saturated_time_;
   }
 
  private:
@@ -85,26 +91,9 @@ class FigureObserver {
   bool settled_ = false;
   double settling_time_ = INFINITY;
   double peak_rate_ = 0, peak_torque_ = 0, max_mu_error_ = 0;
-  double last_t_ = 0, last_phi_ = 0, last_phi_dot_ = 0, last_rate_ = 0;
+  double last_t_ = 0, last_phi_ = 0, last_phi_dot_ = 0, last_rate_ = 0, saturated_time_ = 0;
+  bool last_saturated_ = false;
   std::uint64_t count_ = 0;
-};
-
-// The gyro of the sampled controller: true rate + bias + σ n_k (GyroModel).
-class Gyro {
- public:
-  Gyro(const Campaign& c, const RunDraw& d)
-      : noise_(c.gyro.noise_rad_s), bias_(d.gyro_bias), stream_(c.seed, "gyro.noise", d.run) {}
-  Eigen::Vector3d operator()(double, const Eigen::Vector3d& omega) {
-    Eigen::Vector3d m = omega + bias_;
-    if (noise_ > 0)
-      for (int i = 0; i < 3; ++i) m[i] += noise_ * stream_.normal();
-    return m;
-  }
-
- private:
-  double noise_;
-  Eigen::Vector3d bias_;
-  RandomStream stream_;
 };
 
 }  // namespace
@@ -119,7 +108,13 @@ const char* to_string(RunOutcome outcome) {
   return "unknown";
 }
 
-RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw) { return Gyro(campaign, draw); }
+RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw) {
+  GyroErrors e = campaign.gyro;
+  e.bias += draw.gyro_bias;
+  auto stream = std::make_shared<RandomStream>(campaign.seed, "gyro.noise", draw.run);
+  auto sensor = std::make_shared<GyroSensor>(e, [stream] { return stream->normal(); });
+  return [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
+}
 
 RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
   RunResult r;

@@ -35,11 +35,12 @@ struct RunResult {
   double final_rate = 0;          // |Δω_X| at the end
   double end_time = 0;            // s: the duration, or the time of the failure
   std::uint64_t samples = 0;      // accepted steps or control steps observed
+  double saturated_time = 0;      // s the actuators delivered less than commanded (0: never)
   bool flown() const noexcept { return outcome != RunOutcome::refused; }
 };
 
-// The gyro the sampled controller reads in run `draw`: true rate + the drawn bias + σ n_k with n_k
-// from the run's stream "gyro.noise" (GyroModel); a fresh one restarts the noise sequence.
+// The gyro the sampled controller reads in run `draw`: the campaign's GyroErrors with the drawn
+// bias added, its normals from the run's stream "gyro.noise"; a fresh one restarts the sequence.
 RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw);
 
 // The run of law `law` on `draw` (draw_run): built (build_run; a refusal gives

@@ -33,8 +33,11 @@ struct ClosedLoop {
   struct Evaluation {
     Eigen::Quaterniond lambda;
     ProgramSample program;
-    Eigen::Vector3d M;
+    Eigen::Vector3d M;         // told to the law
     LawOutput law;
+    Eigen::Vector3d delivered;  // the actuators' share of law.torque (actuator.hpp)
+    bool saturated;
+    Eigen::Vector3d M_plant;    // M plus the torque the law is not told of
   };
 
   // LoopDivergence for a state that left the finite numbers, or at which the law cannot form a
@@ -46,9 +49,13 @@ struct ClosedLoop {
     const ProgramSample p = program.at(t);
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
     try {
-      return {lambda, p, M,
-              setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia,
-                                 M)};
+      Evaluation e{lambda, p, M,
+                   setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia, M),
+                   Eigen::Vector3d::Zero(), false, M};
+      e.delivered = setup.plant.actuator.limit(e.law.torque, e.saturated);
+      if (setup.plant.unmodelled)
+        e.M_plant += require_finite(setup.plant.unmodelled(t, lambda, omega), "unmodelled torque");
+      return e;
     } catch (const std::invalid_argument&) {
       throw;
     } catch (const std::runtime_error& e) {
@@ -63,7 +70,7 @@ struct ClosedLoop {
     const Evaluation e = evaluate(x, t);
     const Eigen::Vector4d lambda_dot = attitude_rate(raw_attitude(x), rate(x));
     const Eigen::Vector3d omega_dot =
-        angular_acceleration(setup.inertia, rate(x), e.law.torque, e.M);
+        angular_acceleration(setup.plant_inertia(), rate(x), e.delivered, e.M_plant);
     for (int i = 0; i < 4; ++i) dxdt[i] = lambda_dot[i];
     for (int i = 0; i < 3; ++i) dxdt[4 + i] = omega_dot[i];
     dxdt[7] = e.law.state_rate[0];   // zero for a law without states
@@ -92,12 +99,19 @@ State start_state(const LoopSetup& setup, const ProgramMotion& program, const Bo
           z0[0], z0[1]};
 }
 
+// A rate-of-change limit acts between control steps: the continuous law has none.
+void require_continuous_actuator(const ActuatorLimits& a) {
+  if (a.limits_rate())
+    throw std::invalid_argument("actuator max_rate (" + format_number(a.max_rate) +
+                                " N m/s) acts between control steps: it needs the sampled controller");
+}
+
 LoopSample sample_at(const ClosedLoop& loop, const State& s, double t) {
   const ClosedLoop::Evaluation e = loop.evaluate(s, t);
-  const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.law.torque,
+  const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.delivered,
                           loop.setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]),
                                                loop.setup.gains).x,
-                          std::abs(raw_attitude(s).norm() - 1.0)};
+                          std::abs(raw_attitude(s).norm() - 1.0), e.saturated};
   require_finite_sample(sample);
   return sample;
 }
@@ -109,7 +123,8 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              const BodyState& initial, double t_end,
                                              double output_interval,
                                              const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, output_interval, "output_interval", tolerances);
+  require_valid_run(initial, t_end, output_interval, "output_interval", tolerances, setup.plant);
+  require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
@@ -133,7 +148,8 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
 void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                      const ExternalTorque& disturbance, const BodyState& initial, double t_end,
                      const SampleObserver& observe, const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, t_end, "t_end", tolerances);
+  require_valid_run(initial, t_end, t_end, "t_end", tolerances, setup.plant);
+  require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
   State x = start_state(setup, program, initial);
   const ClosedLoop loop{setup, program, disturbance};

@@ -25,13 +25,21 @@ std::size_t last_step(double t_end, double dt) {
 void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                  const SampleObserver& observe, const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, dt, "dt", tolerances);
+  require_valid_run(initial, t_end, dt, "dt", tolerances, setup.plant);
 
   const std::size_t count = last_step(t_end, dt);
   OnboardController controller(setup.law, setup.gains, setup.inertia, initial.lambda);
   const Eigen::Vector4d l0 = to_vector4(initial.lambda);
   PlantState x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2]};
   PlantRate carried;  // ẋ at the end of one interval, the next one's first stage
+  Eigen::Vector3d held = Eigen::Vector3d::Zero();  // the delivered torque of the last step
+  // The torque on the body: M (told to the controller) plus what it is not told of.
+  const ExternalTorque plant_torque =
+      setup.plant.unmodelled
+          ? ExternalTorque([&](double t, const Eigen::Quaterniond& l, const Eigen::Vector3d& w) {
+              return (disturbance(t, l, w) + require_finite(setup.plant.unmodelled(t, l, w), "unmodelled torque")).eval();
+            })
+          : disturbance;
   for (std::size_t k = 0; k <= count; ++k) {
     const double t = static_cast<double>(k) * dt;
     require_finite_state(x, t);
@@ -55,17 +63,22 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
         throw std::invalid_argument("gyro rate " + format_vector(measured) + " at t = " +
                                     format_number(t) + " s is not finite");
     }
-    const Eigen::Vector3d torque = controller.update(dt, measured, program_now, M);
+    const Eigen::Vector3d command = controller.update(dt, measured, program_now, M);
+    bool saturated = false;
+    const Eigen::Vector3d torque = k == 0 ? setup.plant.actuator.limit(command, saturated)
+                                          : setup.plant.actuator.limit(command, held, dt, saturated);
+    held = torque;
     const LawStates& states = controller.states();
     // The body's λ on the controller's hemisphere (the same attitude), so μ is the law's variable.
     const Eigen::Quaterniond body = in_hemisphere_of(lambda, controller.lambda());
     const LoopSample sample{t, body, omega, states[0], states[1], torque,
                             setup.law.error(body, omega, program_now, states, setup.gains).x,
-                            std::abs(raw_norm - 1.0)};
+                            std::abs(raw_norm - 1.0), saturated};
     require_finite_sample(sample);
     observe(sample);
     if (k == count) break;
-    propagate_plant(setup.inertia, disturbance, torque, x, t, static_cast<double>(k + 1) * dt, tolerances, &carried);
+    propagate_plant(setup.plant_inertia(), plant_torque, torque, x, t, static_cast<double>(k + 1) * dt, tolerances,
+                    &carried);
   }
 }
 

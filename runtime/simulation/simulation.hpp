@@ -10,6 +10,7 @@
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
 #include "runtime/flight/scalar_gains.hpp"
+#include "runtime/simulation/actuator.hpp"
 #include "runtime/simulation/loop_divergence.hpp"
 
 #include <Eigen/Core>
@@ -19,14 +20,26 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace etalon {
 
+// Where the plant differs from what the law is told: its own inertia tensor, a torque on the body
+// the law does not compensate, the actuators' limits. The default is the law's own model.
+struct PlantTruth {
+  std::optional<InertiaTensor> inertia;  // the plant's J; empty: the law's
+  ExternalTorque unmodelled;             // added to M_X on the body only; empty: none
+  ActuatorLimits actuator;
+};
+
 struct LoopSetup {
   Law law;
   LawGains gains;
-  InertiaTensor inertia;  // the body's; the law is given the same J
+  InertiaTensor inertia;  // the law's J (and the plant's unless plant.inertia is set)
+  PlantTruth plant{};
+
+  const InertiaTensor& plant_inertia() const noexcept { return plant.inertia ? *plant.inertia : inertia; }
 };
 
 // Error-controlled integration (Boost.Odeint), per state component: abs_tol + rel_tol·|x|.
@@ -37,7 +50,9 @@ struct IntegrationTolerances {
 
 // The checks both simulators make on their arguments; `step_name` names the output or control step.
 inline void require_valid_run(const BodyState& initial, double t_end, double step,
-                              const char* step_name, const IntegrationTolerances& tolerances) {
+                              const char* step_name, const IntegrationTolerances& tolerances,
+                              const PlantTruth& plant = {}) {
+  require_valid(plant.actuator);
   require_unit(initial.lambda, "initial lambda");
   require_finite(initial.omega_x, "initial omega_x");
   require_positive(t_end, "t_end");
@@ -52,9 +67,10 @@ struct LoopSample {
   Eigen::Vector3d omega_x;    // body rate
   double s;                   // controller state s (regular laws; 0 otherwise)
   double omega0;              // controller state ω0 (regular laws; 0 otherwise)
-  Eigen::Vector3d torque;     // U_X applied at t
+  Eigen::Vector3d torque;     // U_X applied at t: the delivered torque (actuator.hpp)
   Eigen::Vector4d mu;         // simulated variable of the law's form: Law::error(...).x (μ = N − 1 …)
   double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
+  bool saturated = false;     // the actuators delivered less than the law commanded
 };
 
 // What a loop hands its caller at each sample it forms (the fly_* functions): the continuous loop at

@@ -1,0 +1,52 @@
+#include "runtime/simulation/actuator.hpp"
+
+#include "runtime/flight/require.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace etalon {
+
+Eigen::Vector3d ActuatorLimits::limit(const Eigen::Vector3d& command, bool& saturated) const {
+  saturated = false;
+  switch (kind) {
+    case Kind::none:
+      return command;
+    case Kind::box: {
+      Eigen::Vector3d u = command;
+      for (int i = 0; i < 3; ++i) u[i] = std::clamp(u[i], -max_torque, max_torque);
+      saturated = u != command;
+      return u;
+    }
+    case Kind::norm: {
+      const double n = command.norm();
+      if (n <= max_torque) return command;
+      saturated = true;
+      return command * (max_torque / n);  // the direction kept
+    }
+  }
+  return command;
+}
+
+Eigen::Vector3d ActuatorLimits::limit(const Eigen::Vector3d& command, const Eigen::Vector3d& previous,
+                                      double dt, bool& saturated) const {
+  Eigen::Vector3d u = limit(command, saturated);
+  if (!limits_rate()) return u;
+  const double step = max_rate * dt;
+  for (int i = 0; i < 3; ++i) {
+    const double v = std::clamp(u[i], previous[i] - step, previous[i] + step);
+    saturated = saturated || v != u[i];
+    u[i] = v;
+  }
+  return u;
+}
+
+void require_valid(const ActuatorLimits& a) {
+  if (a.kind != ActuatorLimits::Kind::none && !(a.max_torque > 0 && std::isfinite(a.max_torque)))
+    throw std::invalid_argument("actuator max_torque must be finite and > 0 N m, got " + format_number(a.max_torque));
+  if (!(a.max_rate > 0))
+    throw std::invalid_argument("actuator max_rate must be > 0 N m/s, got " + format_number(a.max_rate));
+}
+
+}  // namespace etalon
