@@ -66,6 +66,8 @@ etalon_test(test_runtime_transient SOURCES test_runtime_transient.cpp LIBS etalo
 etalon_test(test_runtime_law_kernel SOURCES test_runtime_law_kernel.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_closed_loop SOURCES test_runtime_closed_loop.cpp LIBS etalon_simulation etalon_design)
 etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_simulation)
+# Attitude fixes, the gyro-bias estimate and the external-estimate mode of the onboard controller.
+etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
 # The plant step against a 1e-13 integration; fly_onboard: observer, gyro model.
 etalon_test(test_runtime_onboard_plant SOURCES test_runtime_onboard_plant.cpp LIBS etalon_simulation)

@@ -68,7 +68,9 @@ void OnboardController::reset(const Eigen::Quaterniond& attitude, const Eigen::V
   states_ = law_.initial_states();
   previous_.has_rate = true;
   previous_.has_program = false;
-  previous_.omega = rate;
+  previous_.omega = bias_enabled_ ? Eigen::Vector3d(rate - bias_) : rate;
+  fix_clock_running_ = false;
+  since_fix_ = 0;
   previous_.has_state_rate = false;
   hemisphere_pending_ = true;
 }
@@ -132,12 +134,29 @@ void OnboardController::require_states_in_range(const LawStates& y, double dt,
 }
 
 Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omega_measured,
-                                          const ProgramSample& program_in,
-                                          const Eigen::Vector3d& M) {
+                                          const ProgramSample& program, const Eigen::Vector3d& M) {
+  return step(dt, omega_measured, program, M, nullptr);
+}
+
+Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omega_measured,
+                                          const ProgramSample& program, const Eigen::Vector3d& M,
+                                          const Eigen::Quaterniond& attitude_estimate) {
+  return step(dt, omega_measured, program, M, &attitude_estimate);
+}
+
+Eigen::Vector3d OnboardController::step(double dt, const Eigen::Vector3d& omega_caller,
+                                        const ProgramSample& program_in, const Eigen::Vector3d& M,
+                                        const Eigen::Quaterniond* estimate_in) {
   require_positive(dt, "dt");
-  require_rate(omega_measured, "omega_x");
+  require_rate(omega_caller, "omega_x");
   require_finite(M, "M");
   const ProgramSample program = checked_program(program_in);
+  const Eigen::Quaterniond estimate =
+      estimate_in ? normalized_unit(*estimate_in, "attitude estimate") : Eigen::Quaterniond::Identity();
+  // The rate the step uses: the gyro's, less the bias estimate when it is enabled (without it the
+  // caller's value itself, so the default numerics are those of the gyro-only controller).
+  const Eigen::Vector3d omega_measured =
+      bias_enabled_ ? Eigen::Vector3d(omega_caller - bias_) : omega_caller;
   // The interval turns at the larger of the two samples' rates.
   Eigen::Vector3d omega_x = omega_measured, omega_z = program.omega_z;
   if (previous_.has_rate && previous_.omega.norm() > omega_x.norm()) omega_x = previous_.omega;
@@ -166,8 +185,9 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   Eigen::Quaterniond lambda_start = lambda_;
   Eigen::Quaterniond lambda_next = lambda_;
   LawStates next = states_;
+  const bool advances = previous_.has_rate;
   if (!previous_.has_rate) {
-    lambda_next = in_hemisphere_of(lambda_, program.lambda);
+    lambda_next = in_hemisphere_of(estimate_in ? estimate : lambda_, program.lambda);
   } else {
     const Eigen::Vector3d& omega_a = previous_.omega;
     const ProgramSample& program_a = previous_.has_program ? previous_.program : program;
@@ -207,6 +227,8 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
       throw ControllerDivergence("lambda", lambda_next.w(),
                                  "after the step would be " +
                                      format_vector(to_vector4(lambda_next)));
+    // External estimate: λ(t) is the caller's, on the propagated λ's hemisphere.
+    if (estimate_in) lambda_next = in_hemisphere_of(estimate, lambda_next);
   }
   // Checked before any state changes, so a rejected step leaves the controller as it was.
   require_states_in_range(next, dt, "after the step");
@@ -220,7 +242,59 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   previous_.has_state_rate = true;
   previous_.state_rate = now.state_rate;
   hemisphere_pending_ = false;
+  if (advances) since_fix_ += dt;
   return now.torque;
+}
+
+namespace {
+
+// The rotation vector δθ of a unit quaternion δ with δ0 ≥ 0: δ = exp(δθ/2), |δθ| ≤ π.
+Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& delta) {
+  const double n = delta.vec().norm();
+  if (n == 0) return Eigen::Vector3d::Zero();
+  return (2 * std::atan2(n, delta.w()) / n) * delta.vec();
+}
+
+}  // namespace
+
+void OnboardController::apply_attitude_fix(const Eigen::Quaterniond& measured_attitude,
+                                           double gain) {
+  const Eigen::Quaterniond measured = normalized_unit(measured_attitude, "attitude fix");
+  if (!(gain > 0 && gain <= 1))
+    throw std::invalid_argument("attitude fix gain must be in (0, 1], got " + format_number(gain));
+  const Eigen::Quaterniond target = in_hemisphere_of(measured, lambda_);
+  const Eigen::Vector3d dtheta = rotation_vector(lambda_.conjugate() * target);
+  Eigen::Vector3d bias = bias_;
+  if (bias_enabled_ && fix_clock_running_ && since_fix_ > 0) {
+    bias = bias_ - (bias_gain_ / since_fix_) * dtheta;
+    if (!(bias.allFinite() && bias.norm() <= bias_limit_))
+      throw std::invalid_argument(
+          "attitude fix " + format_vector(to_vector4(measured)) + " would make the bias estimate " +
+          format_vector(bias) + " rad/s (|b| <= " + format_number(bias_limit_) +
+          "): innovation " + format_vector(dtheta) + " rad over " + format_number(since_fix_) +
+          " s since the last fix");
+  }
+  // Checked above, committed below: a refused fix changes nothing.
+  lambda_ = gain == 1 ? target : Eigen::Quaterniond((lambda_ * rotation_increment(gain * dtheta, 1.0)).normalized());
+  if (bias_enabled_) {
+    if (previous_.has_rate) previous_.omega += bias_ - bias;  // the previous sample, re-corrected
+    bias_ = bias;
+  }
+  previous_.has_state_rate = false;  // the cached first stage was at the old λ
+  fix_clock_running_ = true;
+  since_fix_ = 0;
+}
+
+void OnboardController::enable_bias_estimate(double gain, double limit) {
+  if (!(gain > 0 && gain <= 1))
+    throw std::invalid_argument("bias estimate gain must be in (0, 1], got " + format_number(gain));
+  if (!(limit > 0 && limit <= max_rate && limit >= bias_.norm()))
+    throw std::invalid_argument("bias estimate limit must be in (0, " + format_number(max_rate) +
+                                "] rad/s and >= |bias| = " + format_number(bias_.norm()) +
+                                ", got " + format_number(limit));
+  bias_enabled_ = true;
+  bias_gain_ = gain;
+  bias_limit_ = limit;
 }
 
 }  // namespace etalon

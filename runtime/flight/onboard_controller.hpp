@@ -38,6 +38,25 @@
 // the start states. Internal divergence is ControllerDivergence (controller_divergence.hpp),
 // naming s, omega0 or the states. Either way the step is rejected as a whole: λ, the states and the
 // previous sample stay as they were, and reset(attitude, rate) restarts the controller.
+//
+// Attitude measurements (optional; unused, update() is exactly the gyro-only propagation above).
+// The controller knows λ by integrating the gyro, so a constant gyro bias b walks the body off the
+// program at about |b| (tests/test_runtime_onboard_plant.cpp). Three additions fold measurements in
+// without restarting s, ω0 (reset() does restart them):
+//  - apply_attitude_fix: a measured attitude at the current sample, λ ← λ∘exp(k δθ/2);
+//  - update(..., attitude_estimate): the caller's own estimator gives λ at each sample;
+//  - enable_bias_estimate: a gyro-bias estimate b̂ from the fixes, subtracted from every measured
+//    rate before it is used (propagation, states and torque), the integral term of the explicit
+//    complementary filter of Mahony, Hamel & Pflimlin (IEEE TAC 53(5), 2008), sampled at the fixes.
+// Effect on N = ν/s (N* = ν*/s): λ changes and s, ω0 do not, so ν (ν*) and with it N jump at the
+// fix by the correction, |Δν| ≤ |k δθ|/2. That is acceptable and bounded: the reference form is
+// autonomous in (N, its rate), so it restarts its transient from the new ν with the old s, ω0 as
+// from any other initial condition with the same states, and it stays in the law's domain since
+// s > 0 is untouched (N = ν/s stays finite; the sign of λ is kept, see below). The jump is the
+// attitude error the fix reveals, which the law then removes; with fixes at 1 Hz and a small bias
+// it is a few arcseconds. Each of the three leaves the hemisphere of λ unchanged: a measured or
+// estimated attitude is taken as q or −q, whichever is in the hemisphere of the controller's λ, so
+// the sign of ν never flips mid-run.
 #include "runtime/flight/controller_divergence.hpp"
 #include "runtime/flight/inertia_tensor.hpp"
 #include "runtime/flight/law.hpp"
@@ -55,6 +74,7 @@ class OnboardController {
   static constexpr double max_state_phase = 1.0;  // 2 max_step_phase: states that follow the rates pass
   static constexpr double max_s = 1e8;
   static constexpr double max_rate = 1e50;  // rad/s: |ω_X|, |ω_Z°| beyond it are no body's
+  static constexpr double default_bias_limit = 0.1;  // rad/s: |b̂| beyond it is no gyro's bias
 
   // λ = lambda0 (unit within unit_quaternion_tolerance, then normalized; else
   // std::invalid_argument), states law.initial_states() (sec. 5: s(0) = 1, ω0(0) = 0); the first
@@ -80,7 +100,61 @@ class OnboardController {
   // there and chooses the hemisphere again (the program over that one interval is held at the
   // update's sample: the controller has none at the reset instant). std::invalid_argument for a
   // non-unit attitude or a non-finite or out-of-range rate; then nothing changes.
+  // The bias estimate (if enabled) is kept: it is the gyro's, not the controller's; `rate` is
+  // corrected by it like every measured rate, and the fix-to-fix clock of the bias estimate stops
+  // (the next fix corrects λ only and starts it again).
   void reset(const Eigen::Quaterniond& attitude, const Eigen::Vector3d& rate);
+
+  // An attitude measurement at the current sample (after the update at t, before the next one),
+  // folded into λ without restarting s, ω0: with δ = λ̄∘q (q the measurement, normalized as in the
+  // constructor, taken in λ's hemisphere so δ0 ≥ 0) and δθ = 2 atan2(|δ_v|, δ0) δ_v/|δ_v| the
+  // rotation vector from λ to q in body axes (λ∘exp(δθ/2) = q),
+  //   λ ← λ∘exp(k δθ/2),   k = gain ∈ (0, 1]   (k = 1: λ = q exactly, the measurement taken).
+  // With the bias estimate enabled and a previous fix Δt_fix > 0 ago (the sum of the dt of the
+  // updates since; no previous fix since enable/reset, or Δt_fix = 0: no bias step)
+  //   b̂ ← b̂ − k_b δθ/Δt_fix
+  // (δθ the innovation before the gain is applied), and the previous gyro sample is re-corrected
+  // with the new b̂. The states s, ω0 are kept (N jumps with ν, see above); the law's first RK4
+  // stage cached from the last update is dropped (it was at the old λ). Reported like update's
+  // errors, std::invalid_argument naming the value, and then nothing changes: a non-unit or
+  // non-finite measurement ("attitude fix"), a gain outside (0, 1] ("attitude fix gain"), a fix
+  // whose bias step would leave b̂ non-finite or beyond the limit given to enable_bias_estimate
+  // ("bias estimate": an outlier, or a Δt_fix too short for its δθ).
+  void apply_attitude_fix(const Eigen::Quaterniond& measured_attitude, double gain);
+
+  // External-estimate mode, one sample: as update(dt, omega_measured, program, M), but λ(t) is the
+  // caller's estimate (normalized as in the constructor; taken in the hemisphere of the λ the
+  // controller propagated to t, or at the run's first sample in that of λ°, so the sign never
+  // flips) instead of the gyro propagation. s, ω0 are kept and advanced as in update, by RK4 along
+  // the gyro-propagated path from λ(t − dt) (the previous estimate) over the interval; the torque
+  // and the next step's first stage are formed from the estimate. A caller calling this at every
+  // sample gets the torque of its estimator's attitude; calls of both forms may be mixed.
+  // std::invalid_argument ("attitude estimate") for a non-unit or non-finite estimate, and what
+  // update throws; a rejected update changes nothing.
+  Eigen::Vector3d update(double dt, const Eigen::Vector3d& omega_measured,
+                         const ProgramSample& program, const Eigen::Vector3d& M,
+                         const Eigen::Quaterniond& attitude_estimate);
+
+  // The gyro-bias estimate b̂ (rad/s, body axes; zero until enabled and then until the second fix):
+  // from the next update on every measured rate is used as ω_X = ω_measured − b̂. The filter is the
+  // bias (integral) term ḃ = −k_I ω_mes of Mahony, Hamel & Pflimlin's explicit complementary filter
+  // with ω_mes ≈ δθ (vex(P_a(R̂ᵀR)) = sin|δθ| δθ/|δθ|, δθ for a small error) sampled once per fix:
+  // b̂ ← b̂ − k_b δθ/Δt_fix, k_b = gain dimensionless (Mahony's k_I = k_b/Δt_fix², its k_P ≈ k/Δt_fix
+  // being the fix gain's jump). With a constant bias and fixes every T, the error e = δθ before a fix
+  // and u = (b − b̂)T obey e' = (1 − k)e − u, u' = u + k_b e: poles z² − (2 − k)z + 1 − k + k_b = 0,
+  // stable for 0 < k_b < k ≤ 1; k = 1, k_b = 0.25 gives the double pole 1/2 (the error halves per
+  // fix), the choice of tests/test_runtime_onboard_fixes.cpp. The estimate is independent of the
+  // torque (the controller's error follows b − b̂ alone). |b̂| ≤ limit always (a fix that would pass
+  // it is refused, see apply_attitude_fix). gain ∈ (0, 1], limit ∈ (0, max_rate] finite, and
+  // limit ≥ |b̂| (the estimate so far is kept across calls; it starts from zero), else
+  // std::invalid_argument and nothing changes.
+  void enable_bias_estimate(double gain, double limit = default_bias_limit);
+  bool bias_estimate_enabled() const noexcept { return bias_enabled_; }
+  const Eigen::Vector3d& bias() const noexcept { return bias_; }
+  double bias_gain() const noexcept { return bias_gain_; }
+  double bias_limit() const noexcept { return bias_limit_; }
+  // Δt_fix so far: the sum of the dt of the updates since the last fix (0 before any).
+  double time_since_fix() const noexcept { return since_fix_; }
 
   // The largest accepted dt for these rates: max_step_phase / (ρ + |ω_X| + |ω_Z°|). update applies
   // it with the larger of the two samples' |ω_X| (and |ω_Z°|) that bound the interval.
@@ -96,7 +170,8 @@ class OnboardController {
   // The regular laws' states s and ω0 (states()[0], states()[1]).
   double s() const noexcept { return states_[0]; }
   double omega0() const noexcept { return states_[1]; }
-  // The gyro sample the next update interpolates from (zero before the first sample).
+  // The gyro sample the next update interpolates from (zero before the first sample), corrected
+  // by the bias estimate when it is enabled.
   const Eigen::Vector3d& previous_rate() const noexcept { return previous_.omega; }
   // True until the first update after construction or reset has chosen the hemisphere.
   bool hemisphere_pending() const noexcept { return hemisphere_pending_; }
@@ -117,6 +192,9 @@ class OnboardController {
                      const ProgramSample& program, const LawStates& states,
                      const Eigen::Vector3d& M, const char* where) const;
   void require_states_in_range(const LawStates& y, double dt, const char* where) const;
+  Eigen::Vector3d step(double dt, const Eigen::Vector3d& omega_measured,
+                       const ProgramSample& program, const Eigen::Vector3d& M,
+                       const Eigen::Quaterniond* estimate);
 
   Law law_;
   LawGains gains_;
@@ -126,6 +204,13 @@ class OnboardController {
   LawStates states_;
   Sample previous_;
   bool hemisphere_pending_ = true;
+  // Bias estimate and the fix-to-fix clock.
+  bool bias_enabled_ = false;
+  double bias_gain_ = 0;
+  double bias_limit_ = 0;
+  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
+  bool fix_clock_running_ = false;
+  double since_fix_ = 0;
 };
 
 }  // namespace etalon
