@@ -49,12 +49,13 @@
 //    rate before it is used (propagation, states and torque), the integral term of the explicit
 //    complementary filter of Mahony, Hamel & Pflimlin (IEEE TAC 53(5), 2008), sampled at the fixes.
 // Effect on N = ν/s (N* = ν*/s): λ changes and s, ω0 do not, so ν (ν*) and with it N jump at the
-// fix by the correction, |Δν| ≤ |k δθ|/2. That is acceptable and bounded: the reference form is
-// autonomous in (N, its rate), so it restarts its transient from the new ν with the old s, ω0 as
-// from any other initial condition with the same states, and it stays in the law's domain since
-// s > 0 is untouched (N = ν/s stays finite; the sign of λ is kept, see below). The jump is the
-// attitude error the fix reveals, which the law then removes; with fixes at 1 Hz and a small bias
-// it is a few arcseconds. Each of the three leaves the hemisphere of λ unchanged: a measured or
+// fix by the correction, |Δν| ≤ |k δθ|/2 (|Δμ| ≤ |k δθ|/(2s), μ = N − 1). That is acceptable and
+// bounded: the reference form (μ'' + p0 μ' + q0 μ = 0 or its matrix/quaternion form) is linear and
+// time-invariant, so after the fix it restarts its transient from the new ν with the old s, ω0 (μ,
+// μ' formed from them) as from any initial condition, within the same stable envelope; and it stays
+// in the law's domain since s > 0 is untouched (ṡ = −ω0 s/2 keeps it positive, N stays finite;
+// the sign of λ is kept, see below). The jump is the attitude error the fix reveals, which the law
+// then removes; with fixes at 1 Hz and a bias estimated it is a few arcseconds. Each of the three leaves the hemisphere of λ unchanged: a measured or
 // estimated attitude is taken as q or −q, whichever is in the hemisphere of the controller's λ, so
 // the sign of ν never flips mid-run.
 #include "runtime/flight/controller_divergence.hpp"
