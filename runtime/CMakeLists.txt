@@ -31,6 +31,7 @@ add_library(etalon_simulation
   simulation/rigid_body.cpp      # kinematics (5.1) and Euler's equations of the plant
   simulation/actuator.cpp        # torque limits (box, norm) and rate limits of the actuators
   simulation/gyro_sensor.cpp     # gyro errors: noise, bias, bias random walk, scale factor
+  simulation/attitude_sensor.cpp # attitude measurements with noise, the controller's fixes
   simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller

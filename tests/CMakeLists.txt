@@ -197,6 +197,16 @@ etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DI
            OUTPUT "sampled control at 100 Hz" JSON_CHECKS "controller/rate_hz=100.0|status=ok|duration_s=20.0|final_error_deg=number")
 # The onboard controller's examples: 0.01 deg after 100 s at 100 Hz, second order (>= 3x at 50 Hz),
 # the antipodal start at rest.
+# The plant as flight has it (docs/scenario.md, "The plant"): the saturated slew converges and says
+# for how long it saturated; the gains `etalon design --max-torque 0.999` gives for that limit never
+# saturate and follow the exact transient within 1e-7; a 1e-3 rad/s gyro bias with 1 Hz attitude
+# fixes and the bias estimate ends within 0.01 deg (17 deg without them).
+etalon_cli(simulate_saturated_slew 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/saturated-slew.json
+           OUTPUT "saturated [0-9.]+ s: ok" JSON_CHECKS "status=ok|saturated_s=number")
+etalon_cli(simulate_saturated_slew_designed 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/saturated-slew-designed.json
+           OUTPUT "max \\|mu - mu_exact\\| [0-9.e-]+ \\(tolerance 1.0e-07\\), saturated 0 s: ok" JSON_CHECKS "status=ok|saturated_s=0.0")
+etalon_cli(simulate_gyro_bias_with_fixes 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/gyro-bias-with-fixes.json
+           OUTPUT "final error [0-9.]+e-0[3-9] deg" JSON_CHECKS "status=ok|final_error_deg=number")
 # `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
 # any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
 # Under the sanitizers the MPI part is left to the Release suite: LeakSanitizer reports Open MPI's
@@ -297,6 +307,19 @@ etalon_hostile(tracking_dev_zero ${hostile}/tracking_dev_zero.json "key \"progra
 etalon_hostile(axis_zero ${hostile}/axis_zero.json "key \"axis\" must be non-zero for the error angle 170 deg")
 etalon_hostile(angle_1e308 ${hostile}/angle_1e308.json "key \"angle_deg\" must be in \\[-360, 360\\] deg, got 1e\\+308")
 etalon_hostile(onboard_step_bound ${hostile}/onboard_step_bound.json "key \"controller.rate_hz\" \\(1 Hz, dt = 1 s\\) exceeds the onboard step bound")
+# The plant's keys (actuator, gyro, model, attitude_sensor): each malformed value refused naming it.
+etalon_hostile(actuator_limit_circle ${hostile}/actuator_limit_circle.json "key \"actuator.limit\" must be \"box\" \\(each axis\\) or \"norm\"")
+etalon_hostile(actuator_torque_zero ${hostile}/actuator_torque_zero.json "key \"actuator.max_torque\" must be in \\(0, 1e\\+09. N m, got 0")
+etalon_hostile(actuator_rate_continuous ${hostile}/actuator_rate_continuous.json "key \"actuator.max_rate\" acts between control steps: it needs the sampled controller")
+etalon_hostile(gyro_noise_negative ${hostile}/gyro_noise_negative.json "key \"gyro.noise_rad_s\" must be in \\[0, 1\\] rad/s, got -1")
+etalon_hostile(gyro_scale_factor_2 ${hostile}/gyro_scale_factor_2.json "key \"gyro.scale_factor\" must be a vector .x, y, z. of magnitude at most 0.5, got .2, 0, 0.")
+etalon_hostile(gyro_continuous ${hostile}/gyro_continuous.json "key \"gyro\" is for the sampled controller")
+etalon_hostile(model_inertia_not_pd ${hostile}/model_inertia_not_pd.json "key \"model.inertia\": inertia tensor J must be positive definite")
+etalon_hostile(model_unknown_key ${hostile}/model_unknown_key.json "unknown key \"model.inertia_tensor\" \\(known: inertia, unmodelled_disturbance\\)")
+etalon_hostile(unmodelled_1e300 ${hostile}/unmodelled_1e300.json "key \"model.unmodelled_disturbance.constant\" must be a vector .x, y, z. of magnitude at most 1e\\+09 N m")
+etalon_hostile(attitude_sensor_rate_3 ${hostile}/attitude_sensor_rate_3.json "key \"attitude_sensor.rate_hz\" \\(3 Hz\\) must divide the controller's rate 100 Hz")
+etalon_hostile(attitude_sensor_bias_gain_1 ${hostile}/attitude_sensor_bias_gain_1.json "key \"attitude_sensor.bias_gain\" \\(1\\) must be below the fix gain 1")
+etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.json "key \"attitude_sensor\" feeds the sampled controller's fixes")
 etalon_hostile(directory ${hostile} "${in_file}hostile': is a directory, not a file")
 etalon_hostile(deep_duration ${hostile_out}/deep_duration.json "${in_file}deep_duration.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 77\\)")
 etalon_hostile(deep_top ${hostile_out}/deep_top.json "${in_file}deep_top.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 65\\)")

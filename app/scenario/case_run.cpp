@@ -4,6 +4,7 @@
 #include "runtime/simulation/closed_loop.hpp"
 #include "runtime/simulation/onboard_loop.hpp"
 
+#include "runtime/simulation/attitude_sensor.hpp"
 #include "runtime/simulation/gyro_sensor.hpp"
 
 #include <algorithm>
@@ -27,8 +28,14 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
       auto sensor = std::make_shared<GyroSensor>(c.gyro, c.gyro_seed);
       gyro = [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
     }
+    AttitudeFixes fixes;
+    if (c.fix_every > 0) {
+      auto sensor = std::make_shared<AttitudeSensor>(c.fix_noise_rad, c.fix_seed);
+      fixes = AttitudeFixes{c.fix_every, [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); },
+                            c.fix_gain, c.fix_bias_gain};
+    }
     fly_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt, gyro,
-                [&samples](const LoopSample& s) { samples.push_back(s); });
+                [&samples](const LoopSample& s) { samples.push_back(s); }, {}, fixes);
     stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
   } else {
     samples = simulate_closed_loop(c.setup, *c.program, c.torque, c.initial, c.duration, c.output_interval);

@@ -247,6 +247,17 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
       if (seed != std::floor(seed)) err.bad_value("gyro.seed", value.at("seed"), "a whole number");
       spec.gyro_seed = static_cast<std::uint64_t>(seed);
     }
+  } else if (key == "attitude_sensor") {
+    err.object(key, value, {"rate_hz", "noise_rad", "fix_gain", "bias_gain", "seed"}, {"rate_hz"});
+    spec.fix_rate_hz = err.number_in("attitude_sensor.rate_hz", value.at("rate_hz"), 0, envelope::max_rate_hz, "Hz", true);
+    if (value.contains("noise_rad")) spec.fix_noise_rad = err.number_in("attitude_sensor.noise_rad", value.at("noise_rad"), 0, 0.1, "rad");
+    if (value.contains("fix_gain")) spec.fix_gain = err.number_in("attitude_sensor.fix_gain", value.at("fix_gain"), 0, 1, "", true);
+    if (value.contains("bias_gain")) spec.fix_bias_gain = err.number_in("attitude_sensor.bias_gain", value.at("bias_gain"), 0, 1, "");
+    if (value.contains("seed")) {
+      const double seed = err.number_in("attitude_sensor.seed", value.at("seed"), 0, 9007199254740992.0, "");
+      if (seed != std::floor(seed)) err.bad_value("attitude_sensor.seed", value.at("seed"), "a whole number");
+      spec.fix_seed = static_cast<std::uint64_t>(seed);
+    }
   } else if (key == "model") {
     err.object(key, value, {"inertia", "unmodelled_disturbance"}, {});
     if (value.contains("inertia"))
@@ -327,6 +338,19 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   c.mu_tolerance = s.mu_tolerance;
   if (c.rate_hz == 0 && s.keys.count("gyro"))
     err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (s.keys.count("attitude_sensor")) {
+    if (c.rate_hz == 0)
+      err.fail("key \"attitude_sensor\" feeds the sampled controller's fixes (\"controller\": {\"rate_hz\": N})");
+    const double steps = c.rate_hz / s.fix_rate_hz, k = std::round(steps);
+    if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))
+      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must divide the controller's rate " + fmt(c.rate_hz) +
+                                                 " Hz: a fix every whole number of control steps, got " + fmt(steps));
+    if (s.fix_bias_gain >= s.fix_gain)
+      err.bad_key("attitude_sensor.bias_gain", "(" + fmt(s.fix_bias_gain) + ") must be below the fix gain " + fmt(s.fix_gain) +
+                                                   " (0 < bias_gain < fix_gain <= 1 keeps the fix-to-fix error stable)");
+    c.fix_every = static_cast<std::size_t>(k);
+    c.fix_noise_rad = s.fix_noise_rad, c.fix_gain = s.fix_gain, c.fix_bias_gain = s.fix_bias_gain, c.fix_seed = s.fix_seed;
+  }
   if (c.rate_hz == 0 && s.actuator.limits_rate())
     err.fail("key \"actuator.max_rate\" acts between control steps: it needs the sampled controller (\"controller\": {\"rate_hz\": N})");
   if (c.rate_hz > 0) {  // the rows are every k-th control step

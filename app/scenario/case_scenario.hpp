@@ -16,7 +16,8 @@ namespace etalon::app {
 
 // The case keys, for the unknown-key message.
 inline constexpr const char* case_keys_known =
-    "description, gains, initial, controller, duration, output_interval, mu_tolerance, actuator, gyro, model";
+    "description, gains, initial, controller, duration, output_interval, mu_tolerance, actuator, gyro, model, "
+    "attitude_sensor";
 
 // Reads `key` if it is a case key or the object/string form of "program" or "disturbance" (true),
 // else leaves it to the design keys (false). Program objects are built here (a tracking stream is
@@ -38,6 +39,11 @@ struct ScenarioCase {
   std::string regime;          // crosscheck label: the scalar regime, "matrix", "quaternion"
   GyroErrors gyro;             // the sampled controller's gyro ("gyro"; none: the exact rate)
   std::uint64_t gyro_seed = 1;
+  // "attitude_sensor": fixes every fix_every control steps (0: none), their noise, the fix gain,
+  // the bias-estimate gain (0: no estimate), the sensor's seed.
+  std::size_t fix_every = 0;
+  double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
+  std::uint64_t fix_seed = 2;
   // True when the file gives "actuator" or "model": the plant is not the law's model.
   bool plant_differs() const { return setup.plant.actuator.limits_torque() || setup.plant.actuator.limits_rate() ||
                                       setup.plant.inertia.has_value() || static_cast<bool>(setup.plant.unmodelled); }

@@ -73,6 +73,9 @@ struct ScenarioSpec {
   std::uint64_t gyro_seed = 1;                          // "gyro.seed"
   std::optional<std::array<double, 6>> model_inertia;   // "model.inertia": the law's J
   Eigen::Vector3d unmodelled = Eigen::Vector3d::Zero(); // "model.unmodelled_disturbance"
+  double fix_rate_hz = 0;                               // "attitude_sensor.rate_hz": 0 = none
+  double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
+  std::uint64_t fix_seed = 2;
 };
 
 // "rest" → false, "coning" → true.

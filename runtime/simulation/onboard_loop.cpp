@@ -24,11 +24,14 @@ std::size_t last_step(double t_end, double dt) {
 
 void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
-                 const SampleObserver& observe, const IntegrationTolerances& tolerances) {
+                 const SampleObserver& observe, const IntegrationTolerances& tolerances,
+                 const AttitudeFixes& fixes) {
   require_valid_run(initial, t_end, dt, "dt", tolerances, setup.plant);
+  if (fixes.every > 0 && !fixes.measure) throw std::invalid_argument("attitude fixes need a measurement model, got none");
 
   const std::size_t count = last_step(t_end, dt);
   OnboardController controller(setup.law, setup.gains, setup.inertia, initial.lambda);
+  if (fixes.every > 0 && fixes.bias_gain > 0) controller.enable_bias_estimate(fixes.bias_gain);
   const Eigen::Vector4d l0 = to_vector4(initial.lambda);
   PlantState x{l0[0], l0[1], l0[2], l0[3], initial.omega_x[0], initial.omega_x[1], initial.omega_x[2]};
   PlantRate carried;  // ẋ at the end of one interval, the next one's first stage
@@ -76,6 +79,8 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
                             std::abs(raw_norm - 1.0), saturated};
     require_finite_sample(sample);
     observe(sample);
+    if (fixes.every > 0 && k % fixes.every == 0 && k > 0)  // after the update at t_k: the next step starts from it
+      controller.apply_attitude_fix(fixes.measure(t, lambda), fixes.fix_gain);
     if (k == count) break;
     propagate_plant(setup.plant_inertia(), plant_torque, torque, x, t, static_cast<double>(k + 1) * dt, tolerances,
                     &carried);

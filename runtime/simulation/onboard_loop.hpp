@@ -31,8 +31,11 @@ std::vector<LoopSample> simulate_onboard(const LoopSetup& setup, const ProgramMo
 // the exact rate; the sample's omega_x stays the body's true rate. A non-finite gyro output is
 // std::invalid_argument naming "gyro rate" and t (the caller's model); one beyond max_rate is the
 // controller's refusal of omega_x. What `observe` throws ends the run and propagates.
+// `fixes` (optional): attitude measurements folded into the controller (simulation.hpp); a
+// measurement it refuses (an outlier) is the caller's model's fault, std::invalid_argument.
 void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
-                 const SampleObserver& observe, const IntegrationTolerances& tolerances = {});
+                 const SampleObserver& observe, const IntegrationTolerances& tolerances = {},
+                 const AttitudeFixes& fixes = {});
 
 }  // namespace etalon

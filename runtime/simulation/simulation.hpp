@@ -82,6 +82,17 @@ using SampleObserver = std::function<void(const LoopSample&)>;
 // noise). Called once per control step, in time order.
 using RateSensor = std::function<Eigen::Vector3d(double t, const Eigen::Vector3d& omega_x)>;
 
+// Attitude fixes the sampled controller folds in without restarting s, ω0
+// (OnboardController::apply_attitude_fix): every `every` control steps (after the step's update) a
+// measurement of the body's attitude, measure(t, λ_true), with fix gain `fix_gain`; with
+// bias_gain > 0 the controller also estimates the gyro bias from them (enable_bias_estimate).
+struct AttitudeFixes {
+  std::size_t every = 0;  // 0: none
+  std::function<Eigen::Quaterniond(double t, const Eigen::Quaterniond& truth)> measure;
+  double fix_gain = 1;
+  double bias_gain = 0;
+};
+
 // LoopDivergence (loop_divergence.hpp) for a part of a sample or state whose entries' squares do
 // not sum to a finite double; the value named is its first non-finite entry, else its largest.
 template <class V>
