@@ -123,4 +123,28 @@ for l in theta:
     assert sum(b["runs"] for b in l["phi0_bins"]) == 300
 print("singular campaign: failed runs counted with index and message,", ", ".join(f'{l["law"]}: run {l["not_converged_runs"][0]["run"]}' for l in theta))
 PY
+# The plant as flight has it: attitude fixes with the gyro-bias estimate make every dispersed bias
+# converge (none does without them); a 10 % inertia model error still converges, off its reference form.
+"$etalon" montecarlo "$src/tests/campaigns/fixes_sampled.json" --json "$work/fixes.json" >"$work/fixes.log" ||
+  fail "fixes campaign: $(cat "$work/fixes.log")"
+python3 - "$src/tests/campaigns/fixes_sampled.json" "$work/nofixes.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); del j["attitude_sensor"]; json.dump(j, open(sys.argv[2], "w"))
+PY
+status=0
+"$etalon" montecarlo "$work/nofixes.json" --json "$work/nofixes_out.json" >"$work/nofixes.log" || status=$?
+[ "$status" -eq 1 ] || fail "the same campaign without attitude fixes: exit $status, expected 1 (the bias walks it off)"
+"$etalon" montecarlo "$src/examples/montecarlo-model-error.json" --runs 50 --json "$work/model.json" >"$work/model.log" ||
+  fail "model-error campaign: $(cat "$work/model.log")"
+python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+fixes, nofixes, model = (json.load(open(f"{w}/{n}.json")) for n in ("fixes", "nofixes_out", "model"))
+assert fixes["laws"][0]["converged"] == 6 and nofixes["laws"][0]["converged"] == 0
+for l in model["laws"]:
+    assert l["converged"] == 50, l["law"]
+    assert l["max_mu_error"]["values"][4] > 1e-4, (l["law"], "a model error must show as a deviation")
+print("fixes: 6/6 converged (0/6 without);", "model error 10 %: 50/50 per law, deviation up to",
+      max(l["max_mu_error"]["values"][4] for l in model["laws"]))
+PY
 echo "montecarlo: all checks passed"

@@ -306,6 +306,8 @@ CampaignFile load_campaign(const std::string& path) {
   c.actuator = first.setup.plant.actuator;
   c.unmodelled = first.setup.plant.unmodelled;
   if (first.setup.plant.inertia) c.model_inertia = first.setup.inertia;
+  c.fix_every = first.fix_every;
+  c.fix_noise_rad = first.fix_noise_rad, c.fix_gain = first.fix_gain, c.fix_bias_gain = first.fix_bias_gain;
   if (c.dispersions.gains && (c.dispersions.gains->p0 || c.dispersions.gains->q0)) {
     bool scalar = false;
     for (const CampaignLaw& l : c.laws) scalar = scalar || l.law.gain_structure() == GainStructure::scalar;

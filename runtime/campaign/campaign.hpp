@@ -59,6 +59,10 @@ struct Campaign {
   std::optional<InertiaTensor> model_inertia;
   ExternalTorque unmodelled;
   ActuatorLimits actuator;
+  // Attitude fixes of the sampled controller (AttitudeFixes, simulation.hpp): every `fix_every`
+  // control steps (0: none), noise per axis (rad) from the run's stream "attitude_sensor.noise".
+  std::size_t fix_every = 0;
+  double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
   IntegrationTolerances tolerances{1e-10, 1e-10};  // continuous loop (fly_closed_loop)
   ConvergenceCriteria criteria;
   Dispersions dispersions;

@@ -1,6 +1,7 @@
 #include "runtime/campaign/run_outcome.hpp"
 
 #include "runtime/campaign/random_stream.hpp"
+#include "runtime/simulation/attitude_sensor.hpp"
 #include "runtime/simulation/gyro_sensor.hpp"
 #include "runtime/design/exact_transient.hpp"
 #include "runtime/flight/onboard_controller.hpp"
@@ -151,9 +152,17 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
   try {
     const SampleObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {
+      AttitudeFixes fixes;
+      if (campaign.fix_every > 0) {
+        auto stream = std::make_shared<RandomStream>(campaign.seed, "attitude_sensor.noise", draw.run);
+        auto sensor = std::make_shared<AttitudeSensor>(campaign.fix_noise_rad, [stream] { return stream->normal(); });
+        fixes = AttitudeFixes{campaign.fix_every,
+                              [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); },
+                              campaign.fix_gain, campaign.fix_bias_gain};
+      }
       fly_onboard(run->setup, *run->environment.program, run->environment.torque, run->initial,
                   campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe,
-                  campaign.tolerances);
+                  campaign.tolerances, fixes);
     } else {
       fly_closed_loop(run->setup, *run->environment.program, run->environment.torque, run->initial,
                       campaign.duration, observe, campaign.tolerances);
