@@ -66,6 +66,7 @@ add_library(etalon_campaign
   campaign/run_outcome.cpp        # one run flown and reduced to its figures
   campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
   campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement
+  campaign/controller_rate.cpp    # the controller rate a case needs for a deviation tolerance
 )
 etalon_stage_include_root(etalon_campaign runtime/campaign)
 target_link_libraries(etalon_campaign PUBLIC etalon_simulation etalon_design TBB::tbb PRIVATE Boost::headers)

@@ -207,6 +207,10 @@ etalon_cli(simulate_saturated_slew_designed 0 ARGS simulate ${PROJECT_SOURCE_DIR
            OUTPUT "max \\|mu - mu_exact\\| [0-9.e-]+ \\(tolerance 1.0e-07\\), saturated 0 s: ok" JSON_CHECKS "status=ok|saturated_s=0.0")
 etalon_cli(simulate_gyro_bias_with_fixes 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/gyro-bias-with-fixes.json
            OUTPUT "final error [0-9.]+e-0[3-9] deg" JSON_CHECKS "status=ok|final_error_deg=number")
+# `etalon design --controller-for-mu-error`: the rate it finds is the lowest at which `simulate`
+# stays within the tolerance (tests/controller_rate_check.sh).
+add_test(NAME cli_design_controller_rate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/controller_rate_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR}/examples/tumble-179.99deg-100hz.json ${CMAKE_CURRENT_BINARY_DIR}/cli_design_controller_rate)
 # `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
 # any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
 # Under the sanitizers the MPI part is left to the Release suite: LeakSanitizer reports Open MPI's

@@ -3,7 +3,10 @@
 #include "app/verbs/quaternion_design.hpp"
 #include "app/verbs/roots_command.hpp"
 
+#include "app/scenario/case_scenario.hpp"
 #include "app/scenario/design_scenario.hpp"
+#include "runtime/campaign/controller_rate.hpp"
+#include "runtime/simulation/gyro_sensor.hpp"
 #include "app/cli/output_files.hpp"
 #include "app/scenario/scenario_envelope.hpp"
 #include "app/cli/terminal_text.hpp"
@@ -39,6 +42,9 @@ struct DesignOptions {
   double angle_deg = 0;
   std::vector<double> axis, rate_error, coning, inertia, disturbance;
   std::string z1, z2;   // quaternion roots (quaternion_design.hpp)
+  double rate_for = 0;  // --controller-for-mu-error: the controller rate for this deviation
+  std::vector<double> rate_range{1, 1e4};
+  CLI::Option *o_rate_for = nullptr, *o_rate_range = nullptr;
   CLI::Option *o_z1 = nullptr, *o_z2 = nullptr, *o_json = nullptr;
 
   CLI::Option *o_zeta, *o_wn, *o_settling, *o_overshoot, *o_band, *o_zeta_range, *o_zeta_points,
@@ -50,6 +56,11 @@ struct DesignOptions {
 };
 
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument(what); }
+
+// No rate within --rate-range meets the tolerance (exit 4, as an unattainable specification).
+struct UnattainableRate : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 Eigen::Vector3d vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -362,6 +373,46 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
   return 0;
 }
 
+// --controller-for-mu-error TOL --scenario FILE: the lowest whole controller rate at which the
+// case's OnboardController loop (its gyro and plant) keeps max |mu - mu_exact| <= TOL, measured by
+// simulation (runtime/campaign/controller_rate.hpp).
+int run_rate_design(const DesignOptions& o, const std::string& json_file) {
+  if (o.scenario_file.empty()) bad("--controller-for-mu-error needs --scenario FILE (a whole case: its law, gains, body, program, start, duration)");
+  reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel, o.o_max_torque,
+             o.o_law, o.o_angle, o.o_axis, o.o_rate_error, o.o_program, o.o_z1, o.o_z2},
+         "--controller-for-mu-error");
+  if (!(o.rate_for > 0 && o.rate_for <= envelope::max_mu_tolerance))
+    bad("--controller-for-mu-error must be in (0, " + fmt(envelope::max_mu_tolerance) + "], got " + fmt(o.rate_for));
+  if (o.rate_range.size() != 2 || !(o.rate_range[0] >= 1 && o.rate_range[0] <= o.rate_range[1] && o.rate_range[1] <= envelope::max_rate_hz))
+    bad("--rate-range LO,HI must satisfy 1 <= LO <= HI <= " + fmt(envelope::max_rate_hz) + " Hz");
+  const ScenarioCase c = load_case(o.scenario_file);
+  if (c.fix_every > 0) bad("--controller-for-mu-error measures the gyro-propagated controller: the scenario's \"attitude_sensor\" is not used by it; remove it");
+  RateSensor gyro;
+  if (c.gyro.any()) {
+    auto sensor = std::make_shared<GyroSensor>(c.gyro, c.gyro_seed);
+    gyro = [sensor](double t, const Eigen::Vector3d& w) { return (*sensor)(t, w); };
+  }
+  RateFound r;
+  try {
+    r = required_controller_rate(c.setup, *c.program, c.torque, c.initial, c.duration,
+                                 RateSearch{o.rate_for, o.rate_range[0], o.rate_range[1]}, gyro);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    if (what.rfind("no controller rate", 0) == 0) throw UnattainableRate(what);
+    throw;
+  }
+  std::printf("design:    controller rate for max |mu - mu_exact| <= %s over %s s (%s), by simulation\n",
+              fmt(o.rate_for).c_str(), fmt(c.duration).c_str(), c.setup.law.id());
+  std::printf("rate:      %s Hz: max |mu - mu_exact| %.3e; at %s Hz %.3e (%d simulations)\n", fmt(r.rate_hz).c_str(), r.deviation,
+              fmt(r.rate_hz - 1).c_str(), r.deviation_below, r.runs);
+  if (!json_file.empty())
+    write_json_file(json_file, {{"mode", "controller rate"}, {"scenario", o.scenario_file}, {"law", c.setup.law.id()},
+                                {"tolerance", o.rate_for}, {"rate_hz", r.rate_hz}, {"max_mu_error", r.deviation},
+                                {"max_mu_error_below", std::isfinite(r.deviation_below) ? nlohmann::json(r.deviation_below) : nlohmann::json(nullptr)},
+                                {"simulations", r.runs}});
+  return 0;
+}
+
 int run_and_report(const DesignOptions& o) {
   OutputFiles out;   // --json: checked before any work, written after it
   std::string json_file;
@@ -369,7 +420,9 @@ int run_and_report(const DesignOptions& o) {
     if (o.has(o.o_json)) json_file = out.add("--json", o.json_path);
     if (!o.scenario_file.empty()) out.input("scenario file (--scenario)", o.scenario_file);
     int status = 0;
-    if (o.has(o.o_z1) || o.has(o.o_z2)) {   // quaternion gains from two roots
+    if (o.has(o.o_rate_for)) {   // the controller rate a scenario's sampled law needs
+      status = run_rate_design(o, json_file);
+    } else if (o.has(o.o_z1) || o.has(o.o_z2)) {   // quaternion gains from two roots
       if (!o.has(o.o_z1) || !o.has(o.o_z2)) bad("--z1 and --z2 go together");
       reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel,
                  o.o_max_torque, o.o_law, o.o_angle, o.o_axis, o.o_rate_error, o.o_program},
@@ -395,6 +448,9 @@ int run_and_report(const DesignOptions& o) {
         std::fprintf(stderr, "etalon design: %s\n", w.what());
       }
     }
+    return kDesignUnattainable;
+  } catch (const UnattainableRate& e) {
+    std::fprintf(stderr, "etalon design: unattainable: %s\n", e.what());
     return kDesignUnattainable;
   } catch (const UnstableRequest& e) {
     std::fprintf(stderr, "etalon design: %s\n", e.what());
@@ -428,6 +484,12 @@ CLI::App* add_design_command(CLI::App& app) {
   o->o_max_rate = d->add_option("--max-rate", o->max_rate, "bound on the peak |rate error|, rad/s");
   o->o_max_accel = d->add_option("--max-accel", o->max_accel, "bound on the peak |eps_X|, rad/s^2");
   o->o_max_torque = d->add_option("--max-torque", o->max_torque, "bound on the peak |U_X|, N m");
+  o->o_rate_for = d->add_option("--controller-for-mu-error", o->rate_for,
+                                "TOL: the lowest controller rate (Hz) whose sampled loop keeps max |mu - mu_exact| <= TOL "
+                                "on --scenario's case, by simulation");
+  o->o_rate_range = d->add_option("--rate-range", o->rate_range, "LO,HI: the rates searched, Hz (default 1,10000)")
+                        ->delimiter(',')
+                        ->expected(2);
   o->o_zeta_range = d->add_option("--zeta-range", o->zeta_range, "LO,HI: search zeta in [LO, HI]")
                         ->delimiter(',')
                         ->expected(2);
