@@ -11,7 +11,7 @@
 //   etalon roots      --p P0,P1,P2,P3 --q Q0,Q1,Q2,Q3 [--json FILE]    quaternion roots, stability
 //   etalon design     (--zeta Z --wn W | --settling T ... | --max-* ...)  gains from specifications
 #include "app/verbs/case_commands.hpp"
-//   etalon report     DIR [--law ID]... [--scenario F|DIR]... [--campaign F]... [--campaign-runs N]
+//   etalon report     DIR [--law ID]... [--scenario F|DIR]... [--campaign F]... [--campaign-runs N] [--sweeps]
 //                     [--duration S] [--errata-json FILE]                   HTML page with plots
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
@@ -330,6 +330,7 @@ int main(int argc, char** argv) {
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
   etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
+  report_options.source_root = root;          // --sweeps: the examples of this source tree
   CLI::App* report = etalon::app::add_report_command(app, report_options);
 #ifdef ETALON_HAVE_BENCH
   etalon::app::BenchOptions bench_options;  // etalon bench: figures and ratios (bench/)

@@ -23,12 +23,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 namespace etalon::app {
 namespace {
@@ -454,6 +456,227 @@ std::string per_law(const CampaignRun& c, Count count) {
   return out;
 }
 
+
+// --- --sweeps: the loop as flight has it ---------------------------------------------------------
+
+// One run of a sweep: the factor's value (its label generated, "%g"), the run or why there is none.
+struct SweepPoint {
+  std::string label;
+  std::optional<SimulatedCase> run;
+  std::string failure;   // the divergence or the exception; empty when `run` is set
+};
+
+struct Sweep {
+  std::string id;       // "sweep_<factor>": the data file, the figure
+  std::string factor;   // generated, the table's and the axis' text (gnuplot-safe)
+  std::string factor_html;
+  std::vector<SweepPoint> points;
+};
+
+struct SweepsRun {
+  std::string base_path, saturated_path, designed_path;   // under the source root (HTML only, escaped)
+  ScenarioCase base, saturated, designed;
+  std::vector<Sweep> sweeps;
+  SweepPoint saturated_run, designed_run;
+  double cpu_s = 0;
+};
+
+// The runtime loop on `c`: a divergence, an exception or a non-finite deviation is the point's
+// failure, never the report's.
+SweepPoint fly_point(const ScenarioCase& c, const std::string& label) {
+  SweepPoint p{label, std::nullopt, ""};
+  try {
+    SimulatedCase r = simulate_case(c);
+    if (!std::isfinite(r.max_mu_error) || !std::isfinite(r.final_error_deg))
+      p.failure = "diverged: non-finite state at t = " + number("%g", r.max_mu_error_time) + " s";
+    else
+      p.run = std::move(r);
+  } catch (const ControllerDivergence& d) {
+    p.failure = std::string("diverged: ") + d.what();
+  } catch (const std::exception& e) {
+    p.failure = std::string("threw: ") + e.what();
+  }
+  return p;
+}
+
+// index, label, max |μ − μ_exact| (NaN where the run failed or the deviation is zero).
+void write_sweep(const Sweep& s, const fs::path& path) {
+  std::ofstream out(path);
+  out << "# index value max_mu_error  (" << s.id << ")\n";
+  for (std::size_t k = 0; k < s.points.size(); ++k) {
+    const SweepPoint& p = s.points[k];
+    const bool plotted = p.run && p.run->max_mu_error > 0;
+    out << k << ' ' << p.label << ' ' << (plotted ? number("%.10e", p.run->max_mu_error) : std::string("NaN")) << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+std::string sweep_plot(const Sweep& s) {
+  std::ostringstream g;
+  g << "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\n"
+    << "set output " << gnuplot_file("plots/" + s.id + ".svg") << "\n"
+    << "set title " << gp("tumble from 179.99 deg: max |μ − μ_{exact}| against the " + s.factor) << " noenhanced\n"
+    << "set grid\nset key off\nset xlabel " << gp(s.factor) << " noenhanced\n"
+    << "set ylabel 'max |μ − μ_{exact}| (log scale)'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set offsets 0.3, 0.3, 0, 0\n"
+    << "plot " << gnuplot_file("data/" + s.id + ".dat") << " using 1:3:xticlabels(2) with linespoints lw 1.5 pt 7\n"
+    << "unset output\n";
+  return g.str();
+}
+
+// t, φ (deg; NaN at zero, off the log axis) of a run's samples against its program.
+void write_phi(const SimulatedCase& r, const ProgramMotion& program, const std::string& id, const fs::path& path) {
+  std::ofstream out(path);
+  out << "# t phi_deg  (" << id << ")\n";
+  for (const LoopSample& s : r.samples) {
+    const double phi = error_deg(s.lambda, program.at(s.t).lambda);
+    out << number("%.6f", s.t) << ' ' << (phi > 0 ? number("%.10e", phi) : std::string("NaN")) << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+// The section's runs, data files and gnuplot script (appended to `script`).
+void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosity verbosity) {
+  const std::clock_t start = std::clock();
+  const ScenarioCase& b = s.base;
+  auto with = [&](auto change) {
+    ScenarioCase c = b;
+    change(c);
+    return c;
+  };
+  std::vector<std::pair<Sweep, std::vector<ScenarioCase>>> plan;
+  {
+    Sweep w{"sweep_rate", "controller rate, Hz", "controller rate, Hz", {}};
+    std::vector<ScenarioCase> cases;
+    for (double hz : {25.0, 50.0, 100.0, 200.0, 400.0}) {
+      w.points.push_back({number("%g", hz), std::nullopt, ""});
+      cases.push_back(with([&](ScenarioCase& c) { c.rate_hz = hz, c.output_interval = 1; }));
+    }
+    plan.emplace_back(w, cases);
+  }
+  const Eigen::Vector3d skew = Eigen::Vector3d(1, -2, 3).normalized();   // the bias' fixed axis
+  for (const bool bias : {false, true}) {
+    Sweep w{bias ? "sweep_gyro_bias" : "sweep_gyro_noise",
+            bias ? "gyro bias |b|, rad/s" : "gyro white noise σ per sample, rad/s",
+            bias ? "gyro bias |b|, rad/s" : "gyro white noise &sigma; per sample, rad/s", {}};
+    std::vector<ScenarioCase> cases;
+    for (double x : {0.0, 1e-5, 1e-4, 1e-3}) {
+      w.points.push_back({number("%g", x), std::nullopt, ""});
+      cases.push_back(with([&](ScenarioCase& c) {
+        if (bias) c.gyro.bias = x * skew;
+        else c.gyro.noise_rad_s = x;
+      }));
+    }
+    plan.emplace_back(w, cases);
+  }
+  {
+    Sweep w{"sweep_inertia", "plant inertia error δ, %", "plant inertia error &delta;, %", {}};
+    std::vector<ScenarioCase> cases;
+    for (double pct : {0.0, 2.0, 5.0, 10.0, 20.0}) {
+      w.points.push_back({number("%g", pct), std::nullopt, ""});
+      // The plant's principal moments scaled by (1 + δ), its principal axes kept: V diag((1 + δ) I) Vᵀ
+      // = (1 + δ) J; the law keeps J (setup.inertia) as its model.
+      cases.push_back(with([&](ScenarioCase& c) { c.setup.plant.inertia = InertiaTensor((1 + pct / 100) * b.setup.inertia.matrix()); }));
+    }
+    plan.emplace_back(w, cases);
+  }
+  std::size_t total = 2;
+  for (const auto& [w, cases] : plan) total += cases.size();
+  Progress progress("report sweeps", total, verbosity);
+  for (auto& [w, cases] : plan) {
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      progress.begin(w.id + " " + w.points[k].label);
+      w.points[k] = fly_point(cases[k], w.points[k].label);
+      progress.end(w.points[k].run ? number("max |mu - mu_exact| %.3e", w.points[k].run->max_mu_error) : w.points[k].failure);
+    }
+    write_sweep(w, dir / ("data/" + w.id + ".dat"));
+    script += sweep_plot(w);
+    s.sweeps.push_back(std::move(w));
+  }
+  // The saturated slew and its designed twin, each its own file's duration (continuous law).
+  std::string plots;
+  for (auto [point, c, name, legend] :
+       {std::make_tuple(&s.saturated_run, &s.saturated, "saturated", "critical gains p0 = 1, q0 = 0.25 (saturated)"),
+        std::make_tuple(&s.designed_run, &s.designed, "designed", "designed gains p0 = 0.491, q0 = 0.0603 (never saturated)")}) {
+    progress.begin(std::string("sweep_slew ") + name);
+    *point = fly_point(*c, name);
+    progress.end(point->run ? number("saturated %.1f s", point->run->saturated_time) : point->failure);
+    if (!point->run) continue;
+    const std::string data = std::string("data/sweep_slew_") + name + ".dat";
+    write_phi(*point->run, *c->program, std::string("sweep_slew ") + name, dir / data);
+    plots += (plots.empty() ? "plot " : ", ") + gnuplot_file(data) + " using 1:2 with lines lw 1.5 title " + gp(legend);
+  }
+  script += "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\nset output " +
+            gnuplot_file("plots/sweep_slew.svg") + "\nset title " +
+            gp("170 deg slew, |U_X| at most 1 N m: error angle φ(t)") + " noenhanced\nset grid\nset key top right noenhanced\n"
+            "set xlabel 't, s'\nset ylabel 'φ, deg (log scale)'\nset logscale y\nset format y '10^{%L}'\n" +
+            (plots.empty() ? std::string("set label 1 'both runs failed: see the table' at graph 0.3, 0.5\n"
+                                         "plot [0:1] [1:10] 1/0 notitle\n")
+                           : plots + "\n") +
+            "unset output\n";
+  s.cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
+// The section's HTML.
+std::string sweeps_html(const SweepsRun& s) {
+  std::ostringstream h;
+  const Law& law = s.base.setup.law;
+  h << "<h2 id=\"flight\">The loop as flight has it</h2>\n<p>How far the plant's imperfections move the closed loop "
+       "from its reference form: <code>" << html(printable(s.base_path)) << "</code> (" << html(law.id()) << " "
+    << html(law.equations()) << ", a 179.99&deg; error and a 1 rad/s tumble) flown by the runtime loop (the "
+       "OnboardController, as <code>etalon simulate</code>) with one imperfection at a time, every other as the file "
+       "has it (100 Hz, an exact gyro, the plant the law's model), and judged by max |&mu; &minus; &mu;<sub>exact</sub>| "
+       "over every control step against the exact transient of the law's reference form. Each run flies the file's "
+    << number("%g", s.base.duration) << " s (output every 1 s, a whole number of steps at every rate). The gyro's errors "
+       "are drawn with the file's seed (" << s.base.gyro_seed << "); the bias lies along the fixed axis (1, &minus;2, 3)/&radic;14. "
+       "The plant's inertia is (1 + &delta;) J, its principal moments scaled by (1 + &delta;) about the same axes, while the "
+       "law keeps J. A run that diverged or threw is a row saying so and no point of its figure. The section took "
+    << number("%.2f", s.cpu_s) << " s of CPU.</p>\n<table id=\"sweeps_table\"><thead><tr><th>factor</th><th>value</th>"
+       "<th>max |&mu; &minus; &mu;<sub>exact</sub>|</th><th>at t, s</th><th>final error, deg</th><th>max |U<sub>X</sub>|, "
+       "N m</th></tr></thead><tbody>\n";
+  for (const Sweep& w : s.sweeps)
+    for (const SweepPoint& p : w.points) {
+      h << "<tr><td>" << w.factor_html << "</td><td>" << html(p.label) << "</td>";
+      if (p.run)
+        h << "<td>" << number("%.3e", p.run->max_mu_error) << "</td><td>" << number("%.2f", p.run->max_mu_error_time)
+          << "</td><td>" << number("%.3e", p.run->final_error_deg) << "</td><td>" << number("%.4g", p.run->max_torque) << "</td>";
+      else
+        h << "<td colspan=\"4\" class=\"bad\">" << html(printable(p.failure)) << "</td>";
+      h << "</tr>\n";
+    }
+  h << "</tbody></table>\n";
+  for (const Sweep& w : s.sweeps) {
+    std::size_t failed = 0;
+    for (const SweepPoint& p : w.points) failed += p.run ? 0 : 1;
+    h << "<figure id=\"" << html(w.id) << "\"><img src=\"" << html(url("plots/" + w.id + ".svg", true)) << "\" alt=\""
+      << html(w.id) << "\"><figcaption>Max |&mu; &minus; &mu;<sub>exact</sub>| against the " << w.factor_html
+      << (failed ? ", " + std::to_string(failed) + " failed runs not plotted (see the table)" : std::string()) << ".</figcaption></figure>\n";
+  }
+  auto saturated = [](const SweepPoint& p) {
+    return p.run ? number("%.1f s", p.run->saturated_time) + " of " + number("%g s", p.run->end_time) : html(printable(p.failure));
+  };
+  h << "<h3 id=\"sweep_slew_runs\">Saturated and unsaturated: the same start</h3>\n<p><code>" << html(printable(s.saturated_path))
+    << "</code> and <code>" << html(printable(s.designed_path)) << "</code>: the same 170&deg; rest-to-rest slew on actuators "
+       "limited to |U<sub>X</sub>| &le; 1 N m, the continuous law, each its file's duration.</p>\n"
+       "<table id=\"sweeps_slew\"><thead><tr><th>file</th><th>gains</th><th>saturated time</th>"
+       "<th>max |&mu; &minus; &mu;<sub>exact</sub>|</th><th>final error, deg</th><th>max |U<sub>X</sub>|, N m</th></tr></thead><tbody>\n";
+  for (const auto& [path, c, p] : {std::make_tuple(&s.saturated_path, &s.saturated, &s.saturated_run),
+                                   std::make_tuple(&s.designed_path, &s.designed, &s.designed_run)}) {
+    h << "<tr><td>" << html(printable(*path)) << "</td><td>" << html(printable(c->setup.gains.describe())) << "</td>";
+    if (p->run)
+      h << "<td>" << number("%.1f s", p->run->saturated_time) << "</td><td>" << number("%.3e", p->run->max_mu_error)
+        << "</td><td>" << number("%.3e", p->run->final_error_deg) << "</td><td>" << number("%.4g", p->run->max_torque) << "</td>";
+    else
+      h << "<td colspan=\"4\" class=\"bad\">" << html(printable(p->failure)) << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</tbody></table>\n<figure id=\"sweep_slew\"><img src=\"" << html(url("plots/sweep_slew.svg", true))
+    << "\" alt=\"sweep_slew\"><figcaption>Error angle &phi;(t), log scale, of both runs: the critical gains saturated for "
+    << saturated(s.saturated_run) << ", the designed gains for " << saturated(s.designed_run)
+    << " (a failed run is not plotted).</figcaption></figure>\n";
+  return h.str();
+}
+
 }  // namespace
 
 CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
@@ -475,6 +698,10 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   r->add_option("--campaign-runs", o.campaign_runs, "runs per law of every --campaign instead of the file's \"runs\"")
       ->check(CLI::Range(std::uint64_t{1}, campaign_envelope::max_runs))
       ->needs(campaign);
+  r->add_flag("--sweeps", o.sweeps,
+              "also the section \"The loop as flight has it\": examples/tumble-179.99deg-100hz.json of the source tree "
+              "swept over controller rate, gyro noise and bias, inertia error, and the saturated slew beside its designed "
+              "twin (about 10 s)");
   r->add_option("--errata-json", o.errata_json, "errata rows from `etalon errata --json FILE` instead of recomputing");
   return r;
 }
@@ -499,6 +726,21 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     CampaignFile& file = campaigns.back().file;
     if (o.campaign_runs > 0) file.runs = o.campaign_runs;
     inputs.insert(inputs.end(), file.inputs.begin(), file.inputs.end());
+  }
+  std::optional<SweepsRun> sweeps;
+  if (o.sweeps) {   // the source tree's examples, loaded and checked now: a missing one is exit 2
+    const fs::path examples = fs::path(o.source_root) / "examples";
+    const std::string paths[] = {(examples / "tumble-179.99deg-100hz.json").string(),
+                                 (examples / "saturated-slew.json").string(),
+                                 (examples / "saturated-slew-designed.json").string()};
+    for (const std::string& f : paths) {
+      if (!fs::is_regular_file(f))
+        throw std::invalid_argument("--sweeps: '" + f + "' is not a file (the source tree's examples)");
+      inputs.push_back(f);
+    }
+    sweeps.emplace(SweepsRun{paths[0], paths[1], paths[2], load_case(paths[0]), load_case(paths[1]),
+                             load_case(paths[2]), {}, {}, {}, 0});
+    sweeps->base.output_interval = 1;
   }
   std::vector<symbolic::ErrataRow> errata_rows;
   if (!o.errata_json.empty()) {
@@ -611,6 +853,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       progress.end(c.passed() ? "every flown run converged" : "NOT every flown run converged");
     }
   }
+  if (sweeps) run_sweeps(*sweeps, dir, script, verbosity);   // a finding: never the report's failure
   {
     std::ofstream f(dir / "plots.gp");
     if (!(f << script)) throw std::runtime_error("cannot write '" + (dir / "plots.gp").string() + "'");
@@ -758,6 +1001,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       }
     }
   }
+  if (sweeps) h << sweeps_html(*sweeps);
   h << "</body></html>\n";
   {
     std::ofstream f(dir / "index.html");
@@ -765,8 +1009,9 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   }
   out.publish();
   const std::string page = (final_dir / "index.html").string();
-  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios, %zu campaigns%s\n",
+  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios, %zu campaigns%s%s\n",
               proof_rows.size(), errata_rows.size(), results.size(), examples.size(), campaigns.size(),
+              sweeps ? number(", sweeps (%.2f s CPU)", sweeps->cpu_s).c_str() : "",
               ok ? "" : " (SOMETHING FAILED: see the page)");
   std::printf("report: %s\n", page.c_str());
   return ok ? kOk : kCheckFailed;

@@ -1,6 +1,6 @@
 #pragma once
 // etalon report DIR [--law ID]... [--scenario FILE|DIR]... [--campaign FILE]... [--campaign-runs N]
-//                   [--duration S] [--witness-points N] [--errata-json FILE]:
+//                   [--sweeps] [--duration S] [--witness-points N] [--errata-json FILE]:
 // one HTML page, DIR/index.html, for a reviewer: the proof table, the errata table, the
 // cross-check summary, the example scenarios' summary and, for each cross-check case and each
 // scenario, gnuplot's plots of the error angle φ(t) (log scale), the rate error, the torque and
@@ -19,6 +19,14 @@
 // proof, a case or a scenario fails; a campaign's runs that do not converge are its finding (the
 // singular laws near 180°), shown on the page, not a failure of the report. A directory given to
 // --scenario contributes its scenario files, not its campaign files (a top-level "laws").
+// --sweeps adds "The loop as flight has it": examples/tumble-179.99deg-100hz.json of the source tree
+// (ReportOptions::source_root) flown by the runtime loop with one imperfection varied at a time —
+// the controller rate (25–400 Hz), the gyro's white noise σ and constant bias (0–1e-3 rad/s), the
+// plant's inertia against the law's model (+0–20 %) — each a figure of max |μ − μ_exact| (log scale)
+// against the factor and a table row per run, each the file's 100 s; and examples/saturated-slew.json beside
+// examples/saturated-slew-designed.json, their φ(t) in one figure, the saturated time in its
+// caption. A run that diverges or throws is a row saying so (not plotted), never the report's end;
+// the section is a finding, never a failure of the report. Ids and files are sweep_<factor>.
 #include "app/cli/progress.hpp"
 
 #include <CLI/CLI.hpp>
@@ -38,6 +46,8 @@ struct ReportOptions {
   std::vector<std::string> campaigns;   // Monte Carlo campaign files, flown and summarized
   std::uint64_t campaign_runs = 0;      // runs per law of every campaign; 0: each file's "runs"
   std::string errata_json;         // the errata rows from `etalon errata --json FILE` (not recomputed)
+  bool sweeps = false;             // the section of imperfection sweeps (examples/ of source_root)
+  std::string source_root = ".";   // the source tree (etalon.cpp: ETALON_SOURCE_DIR)
 };
 
 CLI::App* add_report_command(CLI::App& app, ReportOptions& options);
