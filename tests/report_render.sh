@@ -11,7 +11,7 @@ if [ -z "$browser" ]; then
 fi
 rm -rf "$work"
 "$etalon" report "$work" --law "(5.7)-(5.12)" --duration 20 --witness-points 2 --errata-json "$errata" \
-  --scenario "$scenario" --campaign "$campaign" --campaign-runs 50 ||
+  --scenario "$scenario" --campaign "$campaign" --campaign-runs 50 --sweeps ||
   { echo "report_render: etalon report failed"; exit 1; }
 # A page beside the report reads it in a frame once it (and its images) have loaded.
 cat > "$work/check.html" <<'HTML'
@@ -38,11 +38,21 @@ if [[ ! $line =~ ^IMAGES\ ([0-9]+)/([0-9]+)\ TABLES ]]; then
 fi
 loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
 # (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof;
-# the scenario one plot and one row; the campaign four plots and a row per law (four laws).
-[ "$total" -eq 8 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 8 of 8"; fail=1; }
+# the scenario one plot and one row; the campaign four plots and a row per law (four laws); --sweeps
+# five plots (four sweeps, the slews), a row per run of the sweeps (5 + 4 + 4 + 5) and two slew rows.
+[ "$total" -eq 13 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 13 of 13"; fail=1; }
 grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
 grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
 grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table does not have its 1 row"; fail=1; }
 grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
+grep -q ' sweeps_table=18\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 18 rows"; fail=1; }
+grep -q ' sweeps_slew=2\b' <<<"$line" || { echo "report_render: the slew table does not have its 2 rows"; fail=1; }
+# --sweeps: the section, and its five figures written and named by the page.
+grep -q '<h2 id="flight">The loop as flight has it</h2>' "$work/index.html" ||
+  { echo "report_render: no section \"The loop as flight has it\""; fail=1; }
+for f in sweep_rate sweep_gyro_noise sweep_gyro_bias sweep_inertia sweep_slew; do
+  [ -s "$work/plots/$f.svg" ] || { echo "report_render: plots/$f.svg is missing"; fail=1; }
+  grep -q "<img src=\"plots/$f.svg\"" "$work/index.html" || { echo "report_render: the page does not show plots/$f.svg"; fail=1; }
+done
 exit $fail

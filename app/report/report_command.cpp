@@ -515,7 +515,7 @@ std::string sweep_plot(const Sweep& s) {
   std::ostringstream g;
   g << "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\n"
     << "set output " << gnuplot_file("plots/" + s.id + ".svg") << "\n"
-    << "set title " << gp("tumble from 179.99 deg: max |μ − μ_{exact}| against the " + s.factor) << " noenhanced\n"
+    << "set title " << gp("tumble from 179.99 deg: max |μ − μ_exact| against the " + s.factor) << " noenhanced\n"
     << "set grid\nset key off\nset xlabel " << gp(s.factor) << " noenhanced\n"
     << "set ylabel 'max |μ − μ_{exact}| (log scale)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set offsets 0.3, 0.3, 0, 0\n"
@@ -596,8 +596,8 @@ void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosit
   // The saturated slew and its designed twin, each its own file's duration (continuous law).
   std::string plots;
   for (auto [point, c, name, legend] :
-       {std::make_tuple(&s.saturated_run, &s.saturated, "saturated", "critical gains p0 = 1, q0 = 0.25 (saturated)"),
-        std::make_tuple(&s.designed_run, &s.designed, "designed", "designed gains p0 = 0.491, q0 = 0.0603 (never saturated)")}) {
+       {std::make_tuple(&s.saturated_run, &s.saturated, "saturated", "saturated-slew (critical gains)"),
+        std::make_tuple(&s.designed_run, &s.designed, "designed", "saturated-slew-designed (designed gains)")}) {
     progress.begin(std::string("sweep_slew ") + name);
     *point = fly_point(*c, name);
     progress.end(point->run ? number("saturated %.1f s", point->run->saturated_time) : point->failure);
@@ -701,7 +701,7 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   r->add_flag("--sweeps", o.sweeps,
               "also the section \"The loop as flight has it\": examples/tumble-179.99deg-100hz.json of the source tree "
               "swept over controller rate, gyro noise and bias, inertia error, and the saturated slew beside its designed "
-              "twin (about 10 s)");
+              "twin (well under a second of CPU)");
   r->add_option("--errata-json", o.errata_json, "errata rows from `etalon errata --json FILE` instead of recomputing");
   return r;
 }
