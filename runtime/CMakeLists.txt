@@ -52,6 +52,7 @@ add_library(etalon_design
   design/gain_design.cpp           # p0, q0 from zeta/omega_n, settling time and overshoot (exact transient)
   design/transient_peaks.cpp       # peak rate error, |eps_X|, |U_X| along the exact transient
   design/limit_design.cpp          # fastest settling within peak limits
+  design/torque_bounded_gains.cpp  # quaternion gains of chosen roots, slowed to a torque limit
 )
 etalon_stage_include_root(etalon_design runtime/design)
 target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)

@@ -211,6 +211,9 @@ etalon_cli(simulate_gyro_bias_with_fixes 0 ARGS simulate ${PROJECT_SOURCE_DIR}/e
 # stays within the tolerance (tests/controller_rate_check.sh).
 add_test(NAME cli_design_controller_rate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/controller_rate_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR}/examples/tumble-179.99deg-100hz.json ${CMAKE_CURRENT_BINARY_DIR}/cli_design_controller_rate)
+# `etalon design --z1 --z2 --max-torque`: the slowed quaternion gains peak at the limit in simulate.
+add_test(NAME cli_design_quaternion_torque COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quaternion_torque_check.sh
+         $<TARGET_FILE:etalon> ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/quaternion-slew-170.json ${CMAKE_CURRENT_BINARY_DIR}/cli_design_quaternion_torque)
 # `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
 # any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
 # Under the sanitizers the MPI part is left to the Release suite: LeakSanitizer reports Open MPI's

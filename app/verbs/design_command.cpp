@@ -6,6 +6,8 @@
 #include "app/scenario/case_scenario.hpp"
 #include "app/scenario/design_scenario.hpp"
 #include "runtime/campaign/controller_rate.hpp"
+#include "runtime/design/modal_design.hpp"
+#include "runtime/design/torque_bounded_gains.hpp"
 #include "runtime/simulation/gyro_sensor.hpp"
 #include "app/cli/output_files.hpp"
 #include "app/scenario/scenario_envelope.hpp"
@@ -413,6 +415,40 @@ int run_rate_design(const DesignOptions& o, const std::string& json_file) {
   return 0;
 }
 
+// --z1 --z2 --max-torque U --scenario FILE: the roots' quaternion gains slowed in time until the
+// exact transient's peak |U_X| on the scenario is within U (runtime/design/torque_bounded_gains.hpp).
+int run_quaternion_torque_design(const DesignOptions& o, const std::string& json_file) {
+  if (o.scenario_file.empty())
+    bad("--z1/--z2 with --max-torque need --scenario FILE whose law takes quaternion gains ((2.17), (2.22)+(2.23))");
+  reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel, o.o_law, o.o_angle,
+             o.o_axis, o.o_rate_error, o.o_program},
+         "--z1/--z2 with --max-torque");
+  if (!(o.max_torque > 0 && o.max_torque <= envelope::max_torque))
+    bad("--max-torque must be in (0, " + fmt(envelope::max_torque) + "] N m, got " + fmt(o.max_torque));
+  ScenarioSpec spec;
+  read_scenario_file(o.scenario_file, spec);
+  const FileError err(o.scenario_file);
+  if (spec.law.gain_structure() != GainStructure::quaternion)
+    err.bad_key("law", std::string("is ") + spec.law.id() + " " + spec.law.equations() + ", which takes " +
+                           to_string(spec.law.gain_structure()) + " gains: --z1/--z2 give quaternion gains ((2.17), (2.22)+(2.23))");
+  const DesignScenario scenario = err.checked("program", [&] { return build_scenario(spec); });
+  const QuaternionGainPair roots = gains_from_roots(parse_quaternion(o.z1, "--z1"), parse_quaternion(o.z2, "--z2"));
+  const ScaledQuaternionGains g = torque_bounded_quaternion_gains(roots.p, roots.q, scenario, o.max_torque);
+  std::printf("design:    quaternion gains of the roots --z1, --z2 within |U_X| <= %s N m on %s (%s)\n", fmt(o.max_torque).c_str(),
+              terminal_text(o.scenario_file, kEchoPathChars).c_str(), spec.law.id());
+  std::printf("scale:     c = %.10g (roots x c: p -> c p, q -> c^2 q; %d transients searched)\n", g.scale, g.evaluations);
+  std::printf("gains:     p = [%.10g, %.10g, %.10g, %.10g], q = [%.10g, %.10g, %.10g, %.10g]\n", g.p[0], g.p[1], g.p[2], g.p[3],
+              g.q[0], g.q[1], g.q[2], g.q[3]);
+  std::printf("predicted: peak |U_X| %.6g N m at t = %.6g s, peak rate error %.6g rad/s (exact transient over [0, %.6g] s)\n",
+              g.peaks.torque.value, g.peaks.torque.t, g.peaks.rate.value, g.peaks.horizon);
+  if (!json_file.empty())
+    write_json_file(json_file, {{"mode", "quaternion roots within a torque limit"}, {"scale", g.scale},
+                                {"p", {g.p[0], g.p[1], g.p[2], g.p[3]}}, {"q", {g.q[0], g.q[1], g.q[2], g.q[3]}},
+                                {"max_torque", o.max_torque}, {"peak_torque", g.peaks.torque.value},
+                                {"peak_torque_time", g.peaks.torque.t}, {"peak_rate", g.peaks.rate.value}});
+  return 0;
+}
+
 int run_and_report(const DesignOptions& o) {
   OutputFiles out;   // --json: checked before any work, written after it
   std::string json_file;
@@ -422,6 +458,9 @@ int run_and_report(const DesignOptions& o) {
     int status = 0;
     if (o.has(o.o_rate_for)) {   // the controller rate a scenario's sampled law needs
       status = run_rate_design(o, json_file);
+    } else if ((o.has(o.o_z1) || o.has(o.o_z2)) && o.has(o.o_max_torque)) {   // roots slowed to a torque limit
+      if (!o.has(o.o_z1) || !o.has(o.o_z2)) bad("--z1 and --z2 go together");
+      status = run_quaternion_torque_design(o, json_file);
     } else if (o.has(o.o_z1) || o.has(o.o_z2)) {   // quaternion gains from two roots
       if (!o.has(o.o_z1) || !o.has(o.o_z2)) bad("--z1 and --z2 go together");
       reject(o, {o.o_zeta, o.o_wn, o.o_settling, o.o_overshoot, o.o_band, o.o_max_rate, o.o_max_accel,

@@ -1,5 +1,9 @@
 #include "runtime/design/transient_peaks.hpp"
 
+#include "runtime/flight/reference_form.hpp"
+
+#include <Eigen/Eigenvalues>
+
 #include "runtime/design/gain_design.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
@@ -96,15 +100,34 @@ TransientState reconstruct_state(const Law& law, double t, const ProgramSample& 
 
 namespace {
 
-ScalarTransient transient_of(const ScalarGains& gains, const DesignScenario& scenario) {
-  const TransientStart start = transient_start(scenario.law, gains, scenario.initial.lambda,
-                                               scenario.initial.omega_x, scenario.program->at(0));
-  return ScalarTransient(gains, start.mu, start.mu_dot);
+LawTransient transient_of(const LawGains& gains, const DesignScenario& scenario) {
+  return LawTransient(scenario.law, gains,
+                      transient_start(scenario.law, gains, scenario.initial.lambda, scenario.initial.omega_x,
+                                      scenario.program->at(0)));
+}
+
+// Slowest decay rate and largest rate of the reference form x' = A x for these gains.
+Rates rates(const Law& law, const LawGains& g) {
+  if (g.structure() == GainStructure::scalar) return rates(g.scalar());
+  const Eigen::MatrixXd A = reference_form_system(law, g);
+  const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  double slow = INFINITY, fast = 0;
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    slow = std::min(slow, -eigenvalues[i].real());
+    fast = std::max(fast, std::abs(eigenvalues[i]));
+  }
+  if (!(slow > 0))
+    throw std::invalid_argument("the reference form's slowest eigenvalue has real part " + format_number(-slow) +
+                                " >= 0: no transient to search");
+  return {slow, fast};
 }
 
 }  // namespace
 
 ExactTrajectory::ExactTrajectory(const ScalarGains& gains, const DesignScenario& scenario)
+    : ExactTrajectory(LawGains(gains), scenario) {}
+
+ExactTrajectory::ExactTrajectory(const LawGains& gains, const DesignScenario& scenario)
     : gains_(gains),
       scenario_(validated(scenario)),
       transient_(transient_of(gains, scenario_)) {}
@@ -127,6 +150,11 @@ Figures ExactTrajectory::figures(double t) const {
 
 TransientPeaks transient_peaks(const ScalarGains& gains, const DesignScenario& scenario,
                                const PeakOptions& options) {
+  return transient_peaks(LawGains(gains), scenario, options);
+}
+
+TransientPeaks transient_peaks(const LawGains& gains, const DesignScenario& scenario,
+                               const PeakOptions& options) {
   require_positive(options.decay_exponent, "decay_exponent");
   require_finite(options.min_horizon, "min_horizon");
   require_positive(options.points_per_radian, "points_per_radian");
@@ -137,7 +165,7 @@ TransientPeaks transient_peaks(const ScalarGains& gains, const DesignScenario& s
                                 format_number(options.candidate_fraction));
 
   const ExactTrajectory trajectory(gains, scenario);
-  const Rates r = rates(gains);
+  const Rates r = rates(scenario.law, gains);
   TransientPeaks out;
   out.horizon = std::max(options.decay_exponent / r.slow, options.min_horizon);
   const double program_rate = std::isfinite(options.max_step) ? 1.0 / options.max_step : 0.0;

@@ -26,6 +26,7 @@
 #include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/inertia_tensor.hpp"
 #include "runtime/flight/program_motion.hpp"
+#include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
@@ -71,6 +72,8 @@ TransientState reconstruct_state(const Law& law, double t, const ProgramSample& 
 class ExactTrajectory {
  public:
   ExactTrajectory(const ScalarGains& gains, const DesignScenario& scenario);
+  // Any gains of the regular law (scalar or quaternion): the exact transient by LawTransient.
+  ExactTrajectory(const LawGains& gains, const DesignScenario& scenario);
 
   TransientState state(double t) const;
   struct Figures {
@@ -80,12 +83,12 @@ class ExactTrajectory {
     double body_rate;  // |ω_X|
   };
   Figures figures(double t) const;
-  const ScalarGains& gains() const noexcept { return gains_; }
+  const LawGains& gains() const noexcept { return gains_; }
 
  private:
-  ScalarGains gains_;
+  LawGains gains_;
   DesignScenario scenario_;
-  ScalarTransient transient_;
+  LawTransient transient_;
 };
 
 struct PeakOptions {
@@ -113,6 +116,11 @@ struct TransientPeaks {
 };
 
 TransientPeaks transient_peaks(const ScalarGains& gains, const DesignScenario& scenario,
+                               const PeakOptions& options = {});
+// The same for any gains of the regular law (quaternion gains of (2.17), (2.22)+(2.23) too): the
+// horizon from the slowest decay rate of the reference form's eigenvalues (reference_form.hpp),
+// the grid from the largest |eigenvalue|.
+TransientPeaks transient_peaks(const LawGains& gains, const DesignScenario& scenario,
                                const PeakOptions& options = {});
 
 }  // namespace etalon
