@@ -72,6 +72,7 @@ etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_
 # The plant step against a 1e-13 integration; fly_onboard: observer, gyro model.
 etalon_test(test_runtime_onboard_plant SOURCES test_runtime_onboard_plant.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_onboard_flight SOURCES test_runtime_onboard_flight.cpp LIBS etalon_simulation)
+etalon_test(test_runtime_onboard_mid SOURCES test_runtime_onboard_mid.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_onboard_fuzz SOURCES test_runtime_onboard_fuzz.cpp LIBS etalon_flight)
 etalon_test(test_verify_simbody_hemisphere SOURCES test_verify_simbody_hemisphere.cpp LIBS etalon_verify etalon_simulation)
 # Gains from specifications (sec. 3): damping/settling/overshoot, exact peaks, limit design.
@@ -220,6 +221,10 @@ add_test(NAME cli_montecarlo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo ${montecarlo_mpi})
 add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
+# The held-interval torque on a coning program (examples/coning-sampled.json at 100 Hz, the same at
+# 50 and 25 Hz): second order ("mid_interval"), where the torque formed at the sample is first order.
+add_test(NAME coning_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coning_order_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/coning_order)
 # A sampled run whose controller diverges (ControllerDivergence) is an outcome, not an internal
 # error: status "diverged" naming the state, exit 1, no CSV.
 etalon_cli(simulate_diverging_controller 1 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/diverging_eigenaxis_tumble.json
@@ -320,6 +325,9 @@ etalon_hostile(unmodelled_1e300 ${hostile}/unmodelled_1e300.json "key \"model.un
 etalon_hostile(attitude_sensor_rate_3 ${hostile}/attitude_sensor_rate_3.json "key \"attitude_sensor.rate_hz\" \\(3 Hz\\) must divide the controller's rate 100 Hz")
 etalon_hostile(attitude_sensor_bias_gain_1 ${hostile}/attitude_sensor_bias_gain_1.json "key \"attitude_sensor.bias_gain\" \\(1\\) must be below the fix gain 1")
 etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.json "key \"attitude_sensor\" feeds the sampled controller's fixes")
+# "controller.torque": "sample" or "mid_interval", anything else refused naming it.
+etalon_hostile(controller_torque_bad ${hostile}/controller_torque_bad.json "key \"controller.torque\" must be \"sample\" \(the torque formed at each sample\) or \"mid_interval\" .*got \"midpoint\"")
+etalon_hostile(controller_torque_number ${hostile}/controller_torque_number.json "key \"controller.torque\" must be \"sample\" .*got 1")
 etalon_hostile(directory ${hostile} "${in_file}hostile': is a directory, not a file")
 etalon_hostile(deep_duration ${hostile_out}/deep_duration.json "${in_file}deep_duration.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 77\\)")
 etalon_hostile(deep_top ${hostile_out}/deep_top.json "${in_file}deep_top.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 65\\)")

@@ -301,6 +301,8 @@ CampaignFile load_campaign(const std::string& path) {
     err.fail("key \"dispersions.program\": a tracking program has no parameters to disperse");
   if (first.rate_hz == 0 && c.dispersions.gyro_bias)
     err.fail("key \"dispersions.gyro_bias\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (first.setup.torque_form != SampledTorque::at_sample)
+    err.fail("key \"controller.torque\" \"mid_interval\" is for etalon simulate; a campaign's sampled runs hold the torque formed at each sample");
   // The scenario's plant: its gyro, actuators, unmodelled torque, and the law's own model of J.
   c.gyro = first.gyro;
   c.actuator = first.setup.plant.actuator;

@@ -212,10 +212,17 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
     if (value == "continuous") {
       spec.rate_hz = 0;
     } else if (value.is_object()) {
-      err.object(key, value, {"rate_hz"}, {"rate_hz"});
+      err.object(key, value, {"rate_hz", "torque"}, {"rate_hz"});
       spec.rate_hz = err.number_in("controller.rate_hz", value.at("rate_hz"), 0, envelope::max_rate_hz, "Hz", true);
+      if (value.contains("torque")) {
+        const json& form = value.at("torque");
+        if (!(form.is_string() && (form == "sample" || form == "mid_interval")))
+          err.bad_value("controller.torque", form,
+                        "\"sample\" (the torque formed at each sample) or \"mid_interval\" (formed at the predicted middle of the held interval)");
+        spec.torque_form = form == "mid_interval" ? SampledTorque::mid_interval : SampledTorque::at_sample;
+      }
     } else {
-      err.bad_value(key, value, "\"continuous\" or {\"rate_hz\": N}");
+      err.bad_value(key, value, "\"continuous\" or {\"rate_hz\": N, \"torque\": \"sample\" | \"mid_interval\"}");
     }
   } else if (key == "duration") {
     spec.duration = err.number_in(key, value, 0, envelope::max_duration_s, "s", true);
@@ -327,6 +334,7 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   if (!s.unmodelled.isZero(0))
     c.setup.plant.unmodelled = [M = s.unmodelled](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return M; };
   c.setup.plant.actuator = s.actuator;
+  c.setup.torque_form = s.torque_form;
   if (!c.torque)  // "none": the loops and Simbody take a model that gives 0
     c.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
   c.duration = duration_override > 0 ? duration_override : s.duration;
@@ -401,7 +409,9 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
 
 std::string describe(const ScenarioCase& c) {
   std::string out = describe(c.spec) + ", " + c.setup.gains.describe() + ", " +
-                    (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" : std::string("continuous control")) +
+                    (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" +
+                                         (c.setup.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")
+                                   : std::string("continuous control")) +
                     ", " + fmt(c.duration) + " s";
   if (!c.spec.description.empty()) out = terminal_text(c.spec.description, kDescriptionChars) + "\n          " + out;
   return out;

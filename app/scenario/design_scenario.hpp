@@ -30,6 +30,7 @@
 #include "runtime/flight/orbital_frame_program.hpp"
 #include "runtime/simulation/actuator.hpp"
 #include "runtime/simulation/gyro_sensor.hpp"
+#include "runtime/simulation/simulation.hpp"
 
 #include <array>
 #include <cstdint>
@@ -61,6 +62,7 @@ struct ScenarioSpec {
   std::optional<BodyState> initial;                     // "initial": {"attitude", "rate"}
   std::optional<LawGains> gains;                        // "gains"
   double rate_hz = 0;                                   // "controller": 0 = continuous
+  SampledTorque torque_form = SampledTorque::at_sample;  // "controller.torque": "sample" | "mid_interval"
   double duration = 0;                                  // "duration", s
   double output_interval = 1;                           // "output_interval", s
   double mu_tolerance = 1e-7;                           // "mu_tolerance"

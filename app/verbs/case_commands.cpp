@@ -28,6 +28,8 @@ namespace {
 using nlohmann::json;
 
 json controller_json(const ScenarioCase& c) {
+  if (c.rate_hz > 0 && c.setup.torque_form == SampledTorque::mid_interval)  // the default form is not echoed
+    return json{{"rate_hz", c.rate_hz}, {"torque", "mid_interval"}};
   return c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}} : json("continuous");
 }
 

@@ -38,6 +38,11 @@ ProgramSample checked_program(const ProgramSample& p) {
           require_finite(p.eps_z, "program eps_z")};
 }
 
+ProgramSample checked_program_mid(const ProgramSample& p) {
+  return {normalized_unit(p.lambda, "program_mid lambda"), require_rate(p.omega_z, "program_mid omega_z"),
+          require_finite(p.eps_z, "program_mid eps_z")};
+}
+
 }  // namespace
 
 OnboardController::OnboardController(const Law& law, const LawGains& gains,
@@ -144,13 +149,25 @@ Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omeg
   return step(dt, omega_measured, program, M, &attitude_estimate);
 }
 
+Eigen::Vector3d OnboardController::update(double dt, const Eigen::Vector3d& omega_measured,
+                                          const ProgramSample& program, const ProgramSample& program_mid,
+                                          const Eigen::Vector3d& M) {
+  return step(dt, omega_measured, program, M, nullptr, &program_mid);
+}
+
 Eigen::Vector3d OnboardController::step(double dt, const Eigen::Vector3d& omega_caller,
                                         const ProgramSample& program_in, const Eigen::Vector3d& M,
-                                        const Eigen::Quaterniond* estimate_in) {
+                                        const Eigen::Quaterniond* estimate_in,
+                                        const ProgramSample* program_mid_in) {
   require_positive(dt, "dt");
   require_rate(omega_caller, "omega_x");
   require_finite(M, "M");
   const ProgramSample program = checked_program(program_in);
+  const ProgramSample program_mid = program_mid_in ? checked_program_mid(*program_mid_in) : program;
+  if (program_mid_in && !(program.lambda.dot(program_mid.lambda) > 0))
+    throw std::invalid_argument(
+        "program_mid lambda at t + dt/2 must be continuous with the program at t, got dot product " +
+        format_number(program.lambda.dot(program_mid.lambda)));
   const Eigen::Quaterniond estimate =
       estimate_in ? normalized_unit(*estimate_in, "attitude estimate") : Eigen::Quaterniond::Identity();
   // The rate the step uses: the gyro's, less the bias estimate when it is enabled (without it the
@@ -233,6 +250,16 @@ Eigen::Vector3d OnboardController::step(double dt, const Eigen::Vector3d& omega_
   // Checked before any state changes, so a rejected step leaves the controller as it was.
   require_states_in_range(next, dt, "after the step");
   const LawOutput now = evaluate(lambda_next, omega_measured, program, next, M, "at the sample");
+  Eigen::Vector3d torque = now.torque;
+  if (program_mid_in) {  // the held-interval torque at the predicted t + dt/2 (see the header)
+    const double h = 0.5 * dt;
+    const LawStates states_mid = next + h * now.state_rate;
+    require_states_in_range(states_mid, dt, "at the mid-interval prediction");
+    torque = evaluate((lambda_next * rotation_increment(omega_measured, h)).normalized(),
+                      omega_measured + h * now.eps_x, program_mid, states_mid, M,
+                      "at the mid-interval prediction")
+                 .torque;
+  }
   lambda_ = lambda_next;
   states_ = next;
   previous_.has_rate = true;
@@ -243,7 +270,7 @@ Eigen::Vector3d OnboardController::step(double dt, const Eigen::Vector3d& omega_
   previous_.state_rate = now.state_rate;
   hemisphere_pending_ = false;
   if (advances) since_fix_ += dt;
-  return now.torque;
+  return torque;
 }
 
 namespace {

@@ -136,6 +136,28 @@ class OnboardController {
                          const ProgramSample& program, const Eigen::Vector3d& M,
                          const Eigen::Quaterniond& attitude_estimate);
 
+  // Held-interval torque (opt-in; update above is unchanged): as update(dt, omega_measured,
+  // program, M) — the same checks, propagation of λ, s, ω0 and errors — but the torque returned is
+  // formed at the predicted middle of the interval [t, t + dt) it is held over, from
+  // program_mid = (λ°, ω_Z°, ε_Z°) at t + dt/2 (the program is known ahead):
+  //   λ_mid = λ(t)∘rotation_increment(ω_X, dt/2),   ω_mid = ω_X + (dt/2) ε_X,
+  //   (s, ω0)_mid = (s, ω0)(t) + (dt/2)(ṡ, ω̇0),     U_X = law(λ_mid, ω_mid, program_mid, (s, ω0)_mid, M),
+  // ε_X, ṡ, ω̇0 the law's own at t ((2.9): J ω̇ + ω × Jω = U + M gives ω̇ = ε_X under its torque).
+  // Why. A torque held over the interval from the sample t (update) differs from the continuous
+  // law's U(τ) by (τ − t) U̇ + O(dt²), whose mean over the interval, (dt/2) U̇, is a first-order
+  // offset wherever U̇ ≠ 0 in the steady state (a moving program: coning); the predicted mid-interval
+  // state is the continuous one's to O(dt²), so the held torque is the interval's mean of U(τ) to
+  // O(dt²) (midpoint rule) and the offset is second order (examples/coning-sampled.json,
+  // tests/coning_order_check.sh). M is the one at t (a disturbance that varies over the interval
+  // keeps its own first-order term). The controller's own λ, s, ω0 and the next step's first RK4
+  // stage are update's: only the returned torque differs. std::invalid_argument naming
+  // "program_mid" for a non-unit or non-finite program_mid, or one not in the hemisphere of the
+  // program at t (dot product ≤ 0); ControllerDivergence if the predicted states leave their range.
+  // A rejected update changes nothing.
+  Eigen::Vector3d update(double dt, const Eigen::Vector3d& omega_measured,
+                         const ProgramSample& program, const ProgramSample& program_mid,
+                         const Eigen::Vector3d& M);
+
   // The gyro-bias estimate b̂ (rad/s, body axes; zero until enabled and then until the second fix):
   // from the next update on every measured rate is used as ω_X = ω_measured − b̂. The filter is the
   // bias (integral) term ḃ = −k_I ω_mes of Mahony, Hamel & Pflimlin's explicit complementary filter
@@ -195,7 +217,7 @@ class OnboardController {
   void require_states_in_range(const LawStates& y, double dt, const char* where) const;
   Eigen::Vector3d step(double dt, const Eigen::Vector3d& omega_measured,
                        const ProgramSample& program, const Eigen::Vector3d& M,
-                       const Eigen::Quaterniond* estimate);
+                       const Eigen::Quaterniond* estimate, const ProgramSample* program_mid = nullptr);
 
   Law law_;
   LawGains gains_;

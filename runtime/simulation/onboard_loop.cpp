@@ -66,7 +66,10 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
         throw std::invalid_argument("gyro rate " + format_vector(measured) + " at t = " +
                                     format_number(t) + " s is not finite");
     }
-    const Eigen::Vector3d command = controller.update(dt, measured, program_now, M);
+    const Eigen::Vector3d command =
+        setup.torque_form == SampledTorque::mid_interval
+            ? controller.update(dt, measured, program_now, program.at(t + 0.5 * dt), M)
+            : controller.update(dt, measured, program_now, M);
     bool saturated = false;
     const Eigen::Vector3d torque = k == 0 ? setup.plant.actuator.limit(command, saturated)
                                           : setup.plant.actuator.limit(command, held, dt, saturated);

@@ -13,7 +13,8 @@ namespace etalon {
 // One sample per control step t_k = k·dt, k = 0 … ⌊t_end/dt⌋ (relative 1e-9 slack): the controller
 // is updated with ω_X(t_k), λ°(t_k) and M_X(t_k) and its torque held over [t_k, t_k + dt). λ, ω_X are
 // the body's (λ given on the controller's hemisphere, the same attitude), s, ω0 the controller's at
-// t_k after the update, torque the one held from t_k, μ the law's error variable (Law::error) at the
+// t_k after the update (with setup.torque_form = mid_interval the controller also gets λ°, ω_Z°, ε_Z°
+// at t_k + dt/2 and returns the held-interval torque, onboard_controller.hpp), torque the one held from t_k, μ the law's error variable (Law::error) at the
 // body's λ and the controller's states. The controller starts with the body's true λ(0) and chooses
 // the hemisphere of λ°(0) (onboard_controller.hpp).
 // Throws std::invalid_argument for a non-unit λ(0), non-finite ω_X(0), non-positive t_end, dt or

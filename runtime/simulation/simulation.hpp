@@ -33,11 +33,18 @@ struct PlantTruth {
   ActuatorLimits actuator;
 };
 
+// The torque the sampled loop (onboard_loop.hpp) holds over [t_k, t_k + dt): the one formed at the
+// sample t_k (OnboardController::update, the default), or the one formed at the predicted middle of
+// the interval from the program at t_k + dt/2 (the held-interval overload: second order also on a
+// moving program). The continuous loop ignores it.
+enum class SampledTorque { at_sample, mid_interval };
+
 struct LoopSetup {
   Law law;
   LawGains gains;
   InertiaTensor inertia;  // the law's J (and the plant's unless plant.inertia is set)
   PlantTruth plant{};
+  SampledTorque torque_form = SampledTorque::at_sample;
 
   const InertiaTensor& plant_inertia() const noexcept { return plant.inertia ? *plant.inertia : inertia; }
 };
