@@ -326,7 +326,7 @@ etalon_hostile(attitude_sensor_rate_3 ${hostile}/attitude_sensor_rate_3.json "ke
 etalon_hostile(attitude_sensor_bias_gain_1 ${hostile}/attitude_sensor_bias_gain_1.json "key \"attitude_sensor.bias_gain\" \\(1\\) must be below the fix gain 1")
 etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.json "key \"attitude_sensor\" feeds the sampled controller's fixes")
 # "controller.torque": "sample" or "mid_interval", anything else refused naming it.
-etalon_hostile(controller_torque_bad ${hostile}/controller_torque_bad.json "key \"controller.torque\" must be \"sample\" \(the torque formed at each sample\) or \"mid_interval\" .*got \"midpoint\"")
+etalon_hostile(controller_torque_bad ${hostile}/controller_torque_bad.json "key \"controller.torque\" must be \"sample\" \\(the torque formed at each sample\\) or \"mid_interval\" .*got \"midpoint\"")
 etalon_hostile(controller_torque_number ${hostile}/controller_torque_number.json "key \"controller.torque\" must be \"sample\" .*got 1")
 etalon_hostile(directory ${hostile} "${in_file}hostile': is a directory, not a file")
 etalon_hostile(deep_duration ${hostile_out}/deep_duration.json "${in_file}deep_duration.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 77\\)")
