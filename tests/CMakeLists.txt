@@ -335,9 +335,9 @@ etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.
 # "controller.torque": "sample" or "mid_interval", anything else refused naming it.
 etalon_hostile(controller_torque_bad ${hostile}/controller_torque_bad.json "key \"controller.torque\" must be \"sample\" \\(the torque formed at each sample\\) or \"mid_interval\" .*got \"midpoint\"")
 etalon_hostile(controller_torque_number ${hostile}/controller_torque_number.json "key \"controller.torque\" must be \"sample\" .*got 1")
-# The campaigns hold the torque formed at the sample: "mid_interval" there is refused, not ignored.
-etalon_cli(montecarlo_mid_interval_refused 2 ARGS montecarlo ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/campaign_mid_interval.json
-           OUTPUT "key \"controller.torque\" \"mid_interval\" is for etalon simulate")
+# A campaign flies the file's held-torque form: "mid_interval" on a dispersed coning program.
+etalon_cli(montecarlo_mid_interval 0 ARGS montecarlo ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/mid_interval_coning.json
+           OUTPUT "mid-interval torque" JSON_CHECKS "laws/0/converged=6|laws/0/runs=6")
 etalon_hostile(directory ${hostile} "${in_file}hostile': is a directory, not a file")
 etalon_hostile(deep_duration ${hostile_out}/deep_duration.json "${in_file}deep_duration.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 77\\)")
 etalon_hostile(deep_top ${hostile_out}/deep_top.json "${in_file}deep_top.json': nests arrays and objects deeper than 64 levels \\(at line 1, column 65\\)")

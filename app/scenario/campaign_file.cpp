@@ -301,8 +301,7 @@ CampaignFile load_campaign(const std::string& path) {
     err.fail("key \"dispersions.program\": a tracking program has no parameters to disperse");
   if (first.rate_hz == 0 && c.dispersions.gyro_bias)
     err.fail("key \"dispersions.gyro_bias\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
-  if (first.setup.torque_form != SampledTorque::at_sample)
-    err.fail("key \"controller.torque\" \"mid_interval\" is for etalon simulate; a campaign's sampled runs hold the torque formed at each sample");
+  c.torque_form = first.setup.torque_form;
   // The scenario's plant: its gyro, actuators, unmodelled torque, and the law's own model of J.
   c.gyro = first.gyro;
   c.actuator = first.setup.plant.actuator;
@@ -339,7 +338,9 @@ std::string describe(const CampaignFile& f) {
   if (x.gains) d += std::string(d.empty() ? "" : ", ") + "gains";
   for (const auto& p : x.program) d += std::string(d.empty() ? "" : ", ") + "program." + p.name;
   if (x.gyro_bias) d += std::string(d.empty() ? "" : ", ") + "gyro bias";
-  return "laws " + laws + "; " + (c.rate_hz > 0 ? "OnboardController at " + format_number(c.rate_hz) + " Hz" : std::string("continuous law")) +
+  return "laws " + laws + "; " + (c.rate_hz > 0 ? "OnboardController at " + format_number(c.rate_hz) + " Hz" +
+                                           (c.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")
+                                     : std::string("continuous law")) +
          ", " + format_number(c.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
 }
 

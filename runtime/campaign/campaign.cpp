@@ -64,6 +64,7 @@ RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
   if (campaign.model_inertia) setup.plant.inertia = inertia;
   setup.plant.unmodelled = campaign.unmodelled;
   setup.plant.actuator = campaign.actuator;
+  setup.torque_form = campaign.torque_form;
   return RunCase{std::move(setup), std::move(env), BodyState{lambda, omega}};
 }
 

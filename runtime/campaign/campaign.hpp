@@ -52,6 +52,7 @@ struct Campaign {
   EnvironmentModel environment;     // program and torque (from the drawn program parameters)
   double duration = 300;            // s
   double rate_hz = 0;               // 0: continuous law; else the OnboardController at rate_hz
+  SampledTorque torque_form = SampledTorque::at_sample;  // the held torque's form (simulation.hpp)
   GyroErrors gyro;                  // the sampled controller's gyro (gyro_sensor.hpp), its noise
                                     // from the run's stream "gyro.noise"
   // The law's model where it differs from the plant (LoopSetup::plant): the inertia tensor the law
