@@ -20,6 +20,7 @@ add_library(etalon_flight
   flight/law.cpp                 # a law of the generated catalogue: lookup, checked evaluation, error variable
   flight/reference_form.cpp      # the law's reference form as x' = A x, its stability (matrix, quaternion gains)
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
+  flight/baseline_law.cpp        # classical baselines: quaternion PD, hysteretic, MRP with shadow sets
   # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates),
   # hermite_interpolation.hpp (the stream's and the two-point problems' interpolants)
 )
