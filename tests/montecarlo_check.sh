@@ -76,9 +76,15 @@ for c in small coning_sampled; do
     fail "--dry-run $c: $(cat "$work/dry_$c.log")"
   grep -q "NOT reach" "$work/dry_$c.log" && fail "--dry-run $c: a draw did not reach its run"
 done
+# With "model" the drawn body is the plant's and the law keeps its own tensor: both checked.
+"$etalon" montecarlo "$src/examples/montecarlo-model-error.json" --runs 20 --dry-run --json "$work/dry_model.json" >"$work/dry_model.log" ||
+  fail "--dry-run model error: $(cat "$work/dry_model.log")"
 python3 - "$work" <<'PY'
 import json, sys
 w = sys.argv[1]
+model = json.load(open(f"{w}/dry_model.json"))["dispersions_reached"]
+for name in ("inertia", "model.inertia"):
+    assert model[name]["checked"] == 80 and model[name]["mismatched"] == 0, (name, model.get(name))
 small = json.load(open(f"{w}/dry_small.json"))["dispersions_reached"]
 coning = json.load(open(f"{w}/dry_coning_sampled.json"))["dispersions_reached"]
 for name in ("attitude", "rate", "inertia", "gains", "gains.p0", "gains.q0"):

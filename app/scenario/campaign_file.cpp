@@ -62,15 +62,18 @@ std::string joined(const std::vector<std::string>& v) {
   return out.empty() ? "none" : out;
 }
 
-Dispersions read_dispersions(const FileError& err, const json& v, const json& file, bool& inertia_dispersed) {
+// {"magnitude": [lo, hi]} at `key`, within [0, max] `unit`.
+Interval magnitude(const FileError& err, const std::string& key, const json& v, double max, const char* unit) {
+  err.object(key, v, {"magnitude"}, {"magnitude"});
+  return interval(err, key + ".magnitude", v.at("magnitude"), 0, max, unit);
+}
+
+Dispersions read_dispersions(const FileError& err, const json& v, const json& file) {
   namespace e = envelope;
   Dispersions d;
   err.object("dispersions", v, {"attitude", "rate", "inertia", "gains", "program", "gyro_bias"}, {});
-  if (v.contains("gyro_bias")) {
-    const json& g = v.at("gyro_bias");
-    err.object("dispersions.gyro_bias", g, {"magnitude"}, {"magnitude"});
-    d.gyro_bias = GyroBiasDispersion{interval(err, "dispersions.gyro_bias.magnitude", g.at("magnitude"), 0, envelope::max_gyro_error, "rad/s")};
-  }
+  if (v.contains("gyro_bias"))
+    d.gyro_bias = GyroBiasDispersion{magnitude(err, "dispersions.gyro_bias", v.at("gyro_bias"), envelope::max_gyro_error, "rad/s")};
   if (v.contains("attitude")) {
     const json& a = v.at("attitude");
     if (a == "so3") {
@@ -83,11 +86,7 @@ Dispersions read_dispersions(const FileError& err, const json& v, const json& fi
       err.bad_value("dispersions.attitude", a, "\"so3\" or {\"angle_deg\": [lo, hi]}");
     }
   }
-  if (v.contains("rate")) {
-    const json& r = v.at("rate");
-    err.object("dispersions.rate", r, {"magnitude"}, {"magnitude"});
-    d.rate = RateDispersion{interval(err, "dispersions.rate.magnitude", r.at("magnitude"), 0, e::max_rate, "rad/s")};
-  }
+  if (v.contains("rate")) d.rate = RateDispersion{magnitude(err, "dispersions.rate", v.at("rate"), e::max_rate, "rad/s")};
   if (v.contains("inertia")) {
     const json& i = v.at("inertia");
     err.object("dispersions.inertia", i, {"distribution", "relative", "sigma", "axes"}, {"distribution"});
@@ -112,7 +111,6 @@ Dispersions read_dispersions(const FileError& err, const json& v, const json& fi
       id.rotate_axes = a == "so3";
     }
     d.inertia = id;
-    inertia_dispersed = true;
   }
   if (v.contains("gains")) {
     const json& g = v.at("gains");
@@ -249,8 +247,7 @@ CampaignFile load_campaign(const std::string& path) {
   out.path = path;
   out.inputs.push_back(path);
   Campaign& c = out.campaign;
-  bool inertia_dispersed = false;
-  c.dispersions = read_dispersions(err, file.at("dispersions"), file, inertia_dispersed);
+  c.dispersions = read_dispersions(err, file.at("dispersions"), file);
   if (file.contains("criteria")) c.criteria = read_criteria(err, file.at("criteria"));
   if (file.contains("runs")) {
     const double r = err.number_in("runs", file.at("runs"), 1, static_cast<double>(ce::max_runs), "");
@@ -319,7 +316,6 @@ CampaignFile load_campaign(const std::string& path) {
   const ProgramSample p0 = first.program->at(0.0);
   const Eigen::Quaterniond nu = p0.lambda.conjugate() * first.initial.lambda;
   c.nominal = NominalRun{nu, first.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), first.setup.plant_inertia()};
-  (void)inertia_dispersed;
   c.environment = ProgramModel(path, scenario, first);
   err.checked("dispersions", [&] { require_valid_campaign(c); return 0; });
   return out;

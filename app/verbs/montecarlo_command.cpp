@@ -223,11 +223,24 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
           check("attitude", error_angle(x.attitude_error, Eigen::Quaterniond::Identity()), error_angle(nu, Eigen::Quaterniond::Identity()));
         if (c.dispersions.rate)
           check("rate", 0, (rc->initial.omega_x - rotate_by_conjugate(nu, p0.omega_z) - x.rate_error).norm());
-        if (c.dispersions.inertia) check("inertia", 0, (rc->setup.inertia.matrix() - x.inertia).norm() / x.inertia.norm());
+        // The drawn body is the plant's; a campaign with "model" gives the law its own tensor.
+        if (c.dispersions.inertia)
+          check("inertia", 0, (rc->setup.plant_inertia().matrix() - x.inertia).norm() / x.inertia.norm());
+        if (c.model_inertia)
+          check("model.inertia", 0, (rc->setup.inertia.matrix() - c.model_inertia->matrix()).norm() / c.model_inertia->matrix().norm());
         if (c.dispersions.gains) {
-          const LawGains expected = run_gains(c.laws[law], x);
+          // Each packed component of the nominal gains (p0, q0 replaced by their draws) times its
+          // factor, against what the law was given.
+          const LawGains& nominal = c.laws[law].gains;
+          const bool scalar = nominal.structure() == GainStructure::scalar;
           double diff = 0;
-          for (int i = 0; i < expected.size(); ++i) diff = std::max(diff, std::abs(expected.packed()[i] - rc->setup.gains.packed()[i]));
+          for (int i = 0; i < nominal.size(); ++i) {
+            double base = nominal.packed()[i];
+            if (scalar && i == 0 && x.p0) base = *x.p0;
+            if (scalar && i == 1 && x.q0) base = *x.q0;
+            const double expected = base * x.gain_factors[static_cast<std::size_t>(i)];
+            diff = std::max(diff, std::abs(expected - rc->setup.gains.packed()[i]) / std::max(1.0, std::abs(expected)));
+          }
           check("gains", 0, diff);
           if (c.laws[law].gains.structure() == GainStructure::scalar) {
             if (x.p0) check("gains.p0", *x.p0 * x.gain_factors[0], rc->setup.gains.scalar().p0());

@@ -22,6 +22,10 @@ bool physical(const Eigen::Vector3d& I) {
 Eigen::Matrix3d dispersed_inertia(RandomStream& stream, const InertiaDispersion& d,
                                   const InertiaTensor& nominal, std::uint64_t run) {
   const Eigen::Vector3d I0 = nominal.principal_moments();
+  // The nominal principal axes, the eigenvectors in the order of principal_moments() (ascending).
+  const Eigen::Matrix3d nominal_axes =
+      d.rotate_axes ? Eigen::Matrix3d::Identity()
+                    : Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(nominal.matrix()).eigenvectors();
   for (int attempt = 0; attempt < InertiaDispersion::max_draws; ++attempt) {
     Eigen::Vector3d I;
     for (int i = 0; i < 3; ++i)
@@ -29,9 +33,7 @@ Eigen::Matrix3d dispersed_inertia(RandomStream& stream, const InertiaDispersion&
                                ? stream.uniform(d.relative.lo, d.relative.hi)
                                : d.sigma * stream.normal()));
     if (!physical(I)) continue;
-    const Eigen::Matrix3d axes = d.rotate_axes
-                                     ? stream.rotation().toRotationMatrix()
-                                     : Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(nominal.matrix()).eigenvectors();
+    const Eigen::Matrix3d axes = d.rotate_axes ? stream.rotation().toRotationMatrix() : nominal_axes;
     const Eigen::Matrix3d J = axes * I.asDiagonal() * axes.transpose();
     return 0.5 * (J + J.transpose());  // symmetric to the last bit
   }
