@@ -36,6 +36,7 @@ add_library(etalon_simulation
   simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
+  simulation/baseline_loop.cpp   # the classical baselines flown on the same plant
   # header only: simulation.hpp (what both loops share), loop_divergence.hpp (a run that left the
   # finite numbers), odeint.hpp (Boost.Odeint, warnings off)
 )
@@ -54,6 +55,8 @@ add_library(etalon_design
   design/transient_peaks.cpp       # peak rate error, |eps_X|, |U_X| along the exact transient
   design/limit_design.cpp          # fastest settling within peak limits
   design/torque_bounded_gains.cpp  # quaternion gains of chosen roots, slowed to a torque limit
+  design/small_angle_prediction.cpp  # a classical baseline's linearized transient
+  design/settling_time.cpp         # settling time of a predicted error angle, phi of a reference-form variable
 )
 etalon_stage_include_root(etalon_design runtime/design)
 target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)

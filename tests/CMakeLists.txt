@@ -71,6 +71,7 @@ etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LI
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
 etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_baseline_law SOURCES test_runtime_baseline_law.cpp LIBS etalon_simulation)
+etalon_test(test_runtime_baseline_loop SOURCES test_runtime_baseline_loop.cpp LIBS etalon_simulation etalon_design)
 # The plant step against a 1e-13 integration; fly_onboard: observer, gyro model.
 etalon_test(test_runtime_onboard_plant SOURCES test_runtime_onboard_plant.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_onboard_flight SOURCES test_runtime_onboard_flight.cpp LIBS etalon_simulation)

@@ -21,12 +21,28 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 
 namespace etalon {
 
 enum class BaselineKind { quaternion_pd, hysteretic_quaternion_pd, mrp_pd };
 const char* to_string(BaselineKind kind);  // "quaternion_pd", …: the name after "baseline:"
+// The kind named `name` ("quaternion_pd", "hysteretic_quaternion_pd", "mrp_pd"); empty otherwise.
+std::optional<BaselineKind> baseline_kind(const std::string& name);
+// The three names, for messages.
+inline constexpr const char* baseline_names = "quaternion_pd, hysteretic_quaternion_pd, mrp_pd";
+
+// A baseline and its specification: the kind, ζ and ω_n of the small-angle linearization, and the
+// hysteresis width δ (hysteretic_quaternion_pd only).
+struct BaselineSpec {
+  BaselineKind kind = BaselineKind::quaternion_pd;
+  double zeta = 1;
+  double omega_n = 0.5;
+  double hysteresis = 0.2;
+  // "baseline:quaternion_pd", …: how every output names it.
+  std::string name() const { return std::string("baseline:") + to_string(kind); }
+};
 
 class BaselineLaw {
  public:
@@ -34,12 +50,21 @@ class BaselineLaw {
   // std::invalid_argument naming the value.
   BaselineLaw(BaselineKind kind, double zeta, double omega_n, const InertiaTensor& inertia,
               double hysteresis = 0.2);
+  BaselineLaw(const BaselineSpec& spec, const InertiaTensor& inertia)
+      : BaselineLaw(spec.kind, spec.zeta, spec.omega_n, inertia, spec.hysteresis) {}
 
   // U_X at the body state and the program sample (unit quaternions within the library's
   // tolerance, finite rates, M): std::invalid_argument naming the input otherwise. The hysteretic
   // law updates its sign state h; a refused call changes nothing.
   Eigen::Vector3d torque(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                          const ProgramSample& program, const Eigen::Vector3d& M);
+  // The same torque with the hysteretic state h held as it is (no switch, nothing changes): what an
+  // integrator's right-hand side evaluates within a step, the switch being decided between steps
+  // by commit(). The memoryless laws choose their sign from the state as torque() does.
+  Eigen::Vector3d torque_held(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                              const ProgramSample& program, const Eigen::Vector3d& M) const;
+  // Applies the hysteretic switch (and records the sign) at an accepted state; the checks of torque().
+  void commit(const Eigen::Quaterniond& lambda, const ProgramSample& program);
 
   BaselineKind kind() const noexcept { return kind_; }
   // The sign the last torque used: s (quaternion laws) or +1/−1 for σ / its shadow set (MRP).
@@ -57,6 +82,12 @@ class BaselineLaw {
   double position_gain_, rate_gain_, hysteresis_;
   int h_ = 1;
   int last_sign_ = 1;
+
+  // The torque at the state with the hysteretic state h (switched first when `switch_h`); the sign
+  // used and the new h come back through `sign` and `h`.
+  Eigen::Vector3d evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                           const ProgramSample& program, const Eigen::Vector3d& M, bool switch_h, int& h,
+                           int& sign) const;
 };
 
 }  // namespace etalon

@@ -78,6 +78,7 @@ struct LoopSample {
   Eigen::Vector4d mu;         // simulated variable of the law's form: Law::error(...).x (μ = N − 1 …)
   double norm_drift;          // | |λ| − 1 | of the integrator state before normalizing
   bool saturated = false;     // the actuators delivered less than the law commanded
+  int sign = 0;               // a baseline's switching sign (baseline_loop.hpp); 0 for the paper's laws
 };
 
 // What a loop hands its caller at each sample it forms (the fly_* functions): the continuous loop at

@@ -1,0 +1,207 @@
+#define BOOST_TEST_MODULE runtime_baseline_loop
+// The classical baselines flown by runtime/simulation/baseline_loop.hpp, checked against what is
+// independent of the loop: the small-angle linearization (runtime/design/small_angle_prediction.hpp)
+// in the limit where it is exact, the sampled loop against the continuous one, the reference-form
+// angle of the paper's laws against the attitude, and the classic behaviours: which way each law
+// turns from ν0 slightly below 0 (the hysteretic law unwinds within its band, the memoryless ones do
+// not), and the switch chattering that attitude noise near 180° causes in the memoryless law only.
+#include "runtime/design/exact_transient.hpp"
+#include "runtime/design/settling_time.hpp"
+#include "runtime/design/small_angle_prediction.hpp"
+#include "runtime/flight/law.hpp"
+#include "runtime/flight/quaternion.hpp"
+#include "runtime/simulation/attitude_sensor.hpp"
+#include "runtime/simulation/baseline_loop.hpp"
+#include "runtime/simulation/gyro_sensor.hpp"
+#include "tests/test_runtime_support.hpp"
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+using namespace etalon;
+using etalon::test::require_throw_naming;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180 / kPi;
+const InertiaTensor kJ((Eigen::Matrix3d() << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7).finished());
+const RestProgram kRest(Eigen::Quaterniond::Identity());
+const ExternalTorque kNone = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
+  return Eigen::Vector3d::Zero().eval();
+};
+const Eigen::Vector3d kAxis = Eigen::Vector3d(1, 2, -1).normalized();
+
+Eigen::Quaterniond about_axis(double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kPi / 180, kAxis)); }
+
+std::vector<LoopSample> fly(BaselineKind kind, const BodyState& start, double t_end, double dt,
+                            const AttitudeMeasurement& attitude = {}, const RateSensor& gyro = {}) {
+  std::vector<LoopSample> out;
+  fly_baseline(BaselineSetup{BaselineSpec{kind, 0.8, 0.5, 0.2}, kJ}, kRest, kNone, start, t_end, dt, gyro, attitude,
+               [&out](const LoopSample& s) { out.push_back(s); });
+  return out;
+}
+
+double phi_deg(const LoopSample& s) { return error_angle(s.lambda, Eigen::Quaterniond::Identity()) * kDeg; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(at_small_angles_each_baseline_follows_its_linearization) {
+  // 0.5° and 0.002 rad/s: the linearization's neglected terms are O(φ³), so the flown angle stays
+  // within 1e-4 of the start angle's scale of the prediction.
+  const Eigen::Vector3d rate(0.002, -0.001, 0.0015);
+  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+    const BodyState start{about_axis(0.5), rate};
+    const auto samples = fly(kind, start, 30, 0);
+    const SmallAnglePrediction lin = SmallAnglePrediction::at_start(0.8, 0.5, start.lambda, 1, rate);
+    double worst = 0;
+    for (const LoopSample& s : samples) worst = std::max(worst, std::abs(phi_deg(s) - lin.phi_deg(s.t)));
+    BOOST_TEST_MESSAGE(to_string(kind) << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " steps");
+    BOOST_TEST(worst < 1e-4 * 0.5);
+    BOOST_TEST(phi_deg(samples.back()) < 1e-3);
+    BOOST_TEST(samples.back().t == 30.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(at_170_deg_the_linearization_is_too_fast) {
+  // sin(φ/2) < φ/2: the position feedback is weaker than linearized, so the body settles later.
+  const BodyState start{about_axis(170), Eigen::Vector3d::Zero()};
+  const auto samples = fly(BaselineKind::quaternion_pd, start, 60, 0);
+  const SmallAnglePrediction lin = SmallAnglePrediction::at_start(0.8, 0.5, start.lambda, 1, Eigen::Vector3d::Zero());
+  const double predicted = settling_time([&](double t) { return lin.phi_deg(t); }, 1.0, 60, 0.01);
+  double actual = 0;
+  for (const LoopSample& s : samples)
+    if (phi_deg(s) > 1.0) actual = s.t;
+  BOOST_TEST_MESSAGE("settling to 1 deg: predicted " << predicted << " s, flown " << actual << " s");
+  BOOST_TEST(actual > predicted);
+}
+
+BOOST_AUTO_TEST_CASE(the_sampled_loop_converges_to_the_continuous_one_at_first_order) {
+  // The held torque lags the continuous law by dt/2 on average, so the sampled angle differs from
+  // the continuous one by O(dt): halving dt halves the largest difference along a 120° slew.
+  const BodyState start{about_axis(120), Eigen::Vector3d(0.05, -0.02, 0.03)};
+  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+    const auto cont = fly(kind, start, 20, 0);
+    auto deviation = [&](double dt) {
+      const auto samp = fly(kind, start, 20, dt);
+      double worst = 0;
+      std::size_t j = 0;
+      for (const LoopSample& s : cont) {
+        while (j + 1 < samp.size() && samp[j + 1].t <= s.t + 1e-12) ++j;
+        if (std::abs(samp[j].t - s.t) < 1e-9) worst = std::max(worst, std::abs(phi_deg(s) - phi_deg(samp[j])));
+      }
+      return worst;
+    };
+    const double coarse = deviation(2e-3), fine = deviation(1e-3);
+    BOOST_TEST_MESSAGE(to_string(kind) << ": continuous vs 500 Hz / 1 kHz max |dphi| " << coarse << " / " << fine << " deg");
+    BOOST_TEST(fine < 0.02);
+    BOOST_TEST(coarse / fine > 1.8);
+    BOOST_TEST(coarse / fine < 2.2);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(from_nu0_just_below_zero_only_the_hysteretic_law_unwinds) {
+  // λ(0) with ν0 = −0.05 at rest: 174.3° the short way, 185.7° the long way. The memoryless laws
+  // take sign(ν0) and turn the short way (φ never above φ0); the hysteretic law keeps h = +1
+  // (h ν0 = −0.05 > −δ = −0.2) and turns the long way, through 180°. Which way is read from the
+  // integrated (continuous) quaternion: it ends at ν* = −1 the short way, +1 the long way.
+  const double nu0 = -0.05;
+  const Eigen::Quaterniond start(nu0, std::sqrt(1 - nu0 * nu0) * kAxis[0], std::sqrt(1 - nu0 * nu0) * kAxis[1],
+                                 std::sqrt(1 - nu0 * nu0) * kAxis[2]);
+  const double phi0 = 2 * std::acos(std::abs(nu0)) * kDeg;
+  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+    const auto samples = fly(kind, BodyState{start, Eigen::Vector3d::Zero()}, 80, 0);
+    double peak = 0;
+    for (const LoopSample& s : samples) peak = std::max(peak, phi_deg(s));
+    const double end_nu0 = samples.back().mu[0];
+    BOOST_TEST_MESSAGE(to_string(kind) << ": phi0 " << phi0 << " deg, peak phi " << peak << ", final nu0 " << end_nu0);
+    BOOST_TEST(phi_deg(samples.back()) < 0.01);
+    if (kind == BaselineKind::hysteretic_quaternion_pd) {
+      BOOST_TEST(end_nu0 > 0.999);
+      BOOST_TEST(peak > 179.99);
+    } else {
+      BOOST_TEST(end_nu0 < -0.999);
+      BOOST_TEST(peak <= phi0 + 1e-9);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(attitude_noise_at_179_5_deg_chatters_only_the_memoryless_switch) {
+  // The loop at 100 Hz, the attitude measured with 0.02 rad per axis (AttitudeSensor): ν0 starts at
+  // 0.0044 and its measurement scatters by about 0.01. Gyro noise alone (1e-3 rad/s) leaves ν0's
+  // measurement exact and switches nothing.
+  const BodyState start{about_axis(179.5), Eigen::Vector3d::Zero()};
+  auto switches = [](const std::vector<LoopSample>& samples) {
+    int n = 0;
+    for (std::size_t k = 1; k < samples.size() && samples[k].t <= 1.0; ++k) n += samples[k].sign != samples[k - 1].sign;
+    return n;
+  };
+  auto noisy = [] {
+    auto sensor = std::make_shared<AttitudeSensor>(0.02, 7);
+    return AttitudeMeasurement([sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); });
+  };
+  const int memoryless = switches(fly(BaselineKind::quaternion_pd, start, 2, 0.01, noisy()));
+  const int hysteretic = switches(fly(BaselineKind::hysteretic_quaternion_pd, start, 2, 0.01, noisy()));
+  GyroErrors errors;
+  errors.noise_rad_s = 1e-3;
+  auto gyro = std::make_shared<GyroSensor>(errors, 3);
+  const int gyro_only = switches(fly(BaselineKind::quaternion_pd, start, 2, 0.01, {},
+                                     [gyro](double t, const Eigen::Vector3d& w) { return (*gyro)(t, w); }));
+  BOOST_TEST_MESSAGE("sign switches in the first second: memoryless " << memoryless << ", hysteretic " << hysteretic
+                                                                      << ", memoryless with gyro noise only " << gyro_only);
+  BOOST_TEST(memoryless > 1);
+  BOOST_TEST(hysteretic <= 1);
+  BOOST_TEST(gyro_only == 0);
+}
+
+BOOST_AUTO_TEST_CASE(the_reference_form_angle_is_the_attitude_angle_of_every_error_variable) {
+  // error_angle_deg(variable, μ) at the start of each law's exact transient against φ(0) itself.
+  const Eigen::Quaterniond l0 = about_axis(130);
+  const Eigen::Vector3d w0(0.01, 0.02, -0.03);
+  const ProgramSample p0 = kRest.at(0);
+  for (const char* id : {"(2.1)+(2.5)", "(2.2)+(2.6)", "(2.3)+(2.5)", "(2.4)+(2.6)", "(2.11)", "(2.13)", "(5.1)-(5.6)", "(5.7)-(5.12)"}) {
+    const Law law = Law::find(id);
+    const LawGains gains = law.gain_structure() == GainStructure::scalar
+                               ? LawGains(ScalarGains(1.0, 0.25))
+                               : LawGains::matrix(Eigen::Vector3d::Constant(1), Eigen::Vector3d::Zero(),
+                                                  Eigen::Vector3d::Constant(0.25), Eigen::Vector3d::Zero());
+    const LawTransient exact(law, gains, transient_start(law, gains, l0, w0, p0, law.initial_states()));
+    BOOST_TEST(std::abs(error_angle_deg(law.error_variable(), exact.mu(0)) - 130) < 1e-9, id);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(settling_time_finds_the_last_crossing) {
+  // φ = 10 e^{−t} crosses 1° once, at ln 10; an oscillating φ crosses last at its last peak's descent.
+  BOOST_TEST(std::abs(settling_time([](double t) { return 10 * std::exp(-t); }, 1.0, 20, 0.01) - std::log(10.0)) < 1e-8);
+  const double t = settling_time([](double s) { return 10 * std::exp(-0.2 * s) * std::abs(std::cos(s)); }, 1.0, 30, 0.01);
+  BOOST_TEST(10 * std::exp(-0.2 * t) * std::abs(std::cos(t)) == 1.0, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(t > 10);
+  require_throw_naming<std::invalid_argument>([] { settling_time([](double) { return 0.0; }, 1, 0, 0.1); }, {"horizon"});
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_are_refused_naming_them) {
+  const BodyState start{about_axis(30), Eigen::Vector3d::Zero()};
+  require_throw_naming<std::invalid_argument>([&] { fly(BaselineKind::quaternion_pd, start, 1, -0.01); }, {"dt"});
+  require_throw_naming<std::invalid_argument>([&] { fly(BaselineKind::quaternion_pd, start, 0, 0); }, {"t_end"});
+  require_throw_naming<std::invalid_argument>(
+      [&] { fly(BaselineKind::quaternion_pd, BodyState{Eigen::Quaterniond(1, 1, 0, 0), Eigen::Vector3d::Zero()}, 1, 0); },
+      {"lambda"});
+  require_throw_naming<std::invalid_argument>(
+      [&] {
+        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::hysteretic_quaternion_pd, 1, 0.5, 1.5}, kJ}, kRest, kNone,
+                     start, 1, 0, {}, {}, [](const LoopSample&) {});
+      },
+      {"hysteresis", "1.5"});
+  require_throw_naming<std::invalid_argument>(
+      [&] {
+        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::mrp_pd, 1, -2}, kJ}, kRest, kNone, start, 1, 0.01, {}, {},
+                     [](const LoopSample&) {});
+      },
+      {"omega_n"});
+  BOOST_CHECK_THROW(SmallAnglePrediction(1, 0.5, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::Zero()), std::invalid_argument);
+}
