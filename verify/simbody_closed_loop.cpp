@@ -35,9 +35,15 @@ void require(bool ok, const std::string& what) {
 // Every check names the bad value (runtime/require.hpp).
 void validate(const ClosedLoopConfig& c) {
   require(c.program != nullptr, "no program motion");
-  require(c.law.has_value(), "no law");
+  require(c.law.has_value() != static_cast<bool>(c.control), c.control ? "both a law and a control" : "no law");
   require_unit(c.lambda0, "closed loop lambda0");
   require_finite(c.omega_x0, "closed loop omega_x0");
+  require_positive(c.mass, "closed loop mass");
+  require_positive(c.duration, "closed loop duration");
+  require_positive(c.output_interval, "closed loop output_interval");
+  require(require_positive(c.accuracy, "closed loop accuracy") < 1,
+          "accuracy must be < 1, got " + format_number(c.accuracy));
+  if (c.control) return;
   if (c.law->state_count() == 2) {
     require_positive(c.s0, "closed loop s0");
     require_finite(c.omega00, "closed loop omega00");
@@ -46,11 +52,6 @@ void validate(const ClosedLoopConfig& c) {
     throw std::invalid_argument(std::string("closed loop: law ") + c.law->id() + " takes " +
                                 to_string(c.law->gain_structure()) + " gains, got " + c.gains.describe());
   require_stable_gains(*c.law, c.gains);
-  require_positive(c.mass, "closed loop mass");
-  require_positive(c.duration, "closed loop duration");
-  require_positive(c.output_interval, "closed loop output_interval");
-  require(require_positive(c.accuracy, "closed loop accuracy") < 1,
-          "accuracy must be < 1, got " + format_number(c.accuracy));
 }
 
 // The Simbody model. Force elements hold a reference to it; it outlives every integration.
@@ -60,6 +61,8 @@ class Model {
 
   ClosedLoopSample sample(const SimTK::State& state) const;  // state realized to Velocity
   LawOutput law(const SimTK::State& state) const;
+  LawOutput evaluate(double t, const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                     const ProgramSample& program, const LawStates& z, const Eigen::Vector3d& M) const;
   Eigen::Vector3d disturbance(const SimTK::State& state) const;
   SimTK::State initial_state();
 
@@ -85,7 +88,7 @@ class ControlForce final : public SimTK::Force::Custom::Implementation {
   void realizeTopology(SimTK::State& state) const override {
     SimTK::Vector z0(2);
     // A law without states keeps both at zero (their rates are zero).
-    const bool regular = model_.config.law->state_count() == 2;
+    const bool regular = model_.config.law && model_.config.law->state_count() == 2;
     z0[0] = regular ? model_.config.s0 : 0.0;
     z0[1] = regular ? model_.config.omega00 : 0.0;
     model_.z_first = model_.forces.allocateZ(state, z0);
@@ -146,7 +149,8 @@ SimTK::State Model::initial_state() {
   SimTK::State state = system.getDefaultState();
   // The run starts on λ°(0)'s hemisphere, as the onboard controller and the runtime loops do.
   sf::set_attitude_and_rate(body, state,
-                            in_hemisphere_of(config.lambda0.normalized(), config.program->at(0.0).lambda),
+                            config.control ? config.lambda0.normalized()
+                                           : in_hemisphere_of(config.lambda0.normalized(), config.program->at(0.0).lambda),
                             config.omega_x0);
   return state;
 }
@@ -163,8 +167,17 @@ LawOutput Model::law(const SimTK::State& state) const {
   const Eigen::Vector3d omega_x = sf::body_rate_in_body_axes(body, state);
   const Eigen::Vector3d M =
       config.disturbance ? config.disturbance(t, lambda, omega_x) : Eigen::Vector3d::Zero();
-  return config.law->evaluate(lambda, omega_x, config.program->at(t), states(state), config.gains,
-                              inertia, M);
+  return evaluate(t, lambda, omega_x, config.program->at(t), states(state), M);
+}
+
+LawOutput Model::evaluate(double t, const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                          const ProgramSample& program, const LawStates& z, const Eigen::Vector3d& M) const {
+  if (!config.control) return config.law->evaluate(lambda, omega_x, program, z, config.gains, inertia, M);
+  LawOutput out;
+  out.torque = config.control(t, lambda, omega_x, program, M);
+  out.eps_x = inertia.inverse() * (out.torque + M - omega_x.cross(inertia.matrix() * omega_x));
+  out.state_rate.setZero();
+  return out;
 }
 
 ClosedLoopSample Model::sample(const SimTK::State& state) const {
@@ -176,8 +189,7 @@ ClosedLoopSample Model::sample(const SimTK::State& state) const {
   out.omega0 = omega0(state);
   out.program = config.program->at(out.t);
   out.disturbance = disturbance(state);
-  out.law = config.law->evaluate(out.lambda, out.omega_x, out.program, states(state), config.gains,
-                                 inertia, out.disturbance);
+  out.law = evaluate(out.t, out.lambda, out.omega_x, out.program, states(state), out.disturbance);
   if (state.getSystemStage() >= SimTK::Stage::Acceleration) {
     out.omega_x_dot = sf::body_acceleration_in_body_axes(body, state);
     const SimTK::Vector& zdot = forces.getZDot(state);

@@ -29,8 +29,19 @@ namespace etalon {
 enum class SimbodyIntegrator { runge_kutta_merson, runge_kutta_feldberg, cpodes };
 const char* to_string(SimbodyIntegrator integrator);
 
+// A torque law closed on Simbody in place of a law of the catalogue: U_X at (t, λ, ω_X, the
+// program sample, M_X).
+using ControlLaw = std::function<Eigen::Vector3d(double t, const Eigen::Quaterniond& lambda,
+                                                 const Eigen::Vector3d& omega_x, const ProgramSample& program,
+                                                 const Eigen::Vector3d& M)>;
+
 struct ClosedLoopConfig {
-  std::optional<Law> law;                                  // required: any law of the catalogue
+  std::optional<Law> law;                                  // required unless `control`: any law of the catalogue
+  // Instead of `law`: a classical baseline (runtime/flight/baseline_law.hpp) or any torque law, with
+  // no controller states (s = ω0 = 0; LawOutput::eps_x is then Euler's equations' ω̇_X). Memory it
+  // keeps (a hysteretic switch) is the caller's, committed from the observer between accepted
+  // steps. λ(0) keeps the caller's sign (a law of the catalogue starts on λ°(0)'s hemisphere).
+  ControlLaw control;
   LawGains gains = ScalarGains{1.0, 0.25};                 // of the law's structure
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // J, body axes, about the mass centre
   double mass = 1.0;                                       // irrelevant to the rotation; > 0

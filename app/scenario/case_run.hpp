@@ -23,15 +23,48 @@ struct SimulatedCase {
   std::size_t run_samples = 0;             // samples of the whole run (controller steps or outputs)
   double saturated_time = 0;               // s the actuators delivered less than commanded (each
                                            // interval between samples by the mean of their flags)
-  bool passed(double tolerance) const { return max_mu_error <= tolerance; }
+  // A baseline's run (ScenarioCase::baseline) has no exact transient (exact_mu empty, max_mu_error 0):
+  // its φ(t) is set beside the small-angle prediction (small_angle_prediction.hpp) instead.
+  bool baseline = false;
+  std::vector<double> phi_deg, predicted_phi_deg;  // at samples[k].t (baselines)
+  double max_phi_deviation_deg = 0;        // max |φ − φ_lin| over every sample (baselines)
+  double settling_time = 0;                // the last downward crossing of settle_deg, linear between
+                                           // samples (baselines); the end time if φ ends above it
+  double predicted_settling_time = 0;      // the same for φ_lin (to 1e-9 s)
+  int sign_switches = 0;                   // changes of the law's sign over the run (baselines)
+  bool passed(double tolerance) const { return baseline || max_mu_error <= tolerance; }
 };
 
-// The runtime loop on the case. A sampled controller that meets a state outside its range throws
+// The angle a baseline's settling time is counted to in simulate and crosscheck (degrees).
+inline constexpr double baseline_settle_deg = 1.0;
+
+// The runtime loop on the case (a baseline: fly_baseline at the case's rate, or continuous). A sampled controller that meets a state outside its range throws
 // etalon::ControllerDivergence (runtime/flight/controller_divergence.hpp): a run outcome.
 SimulatedCase simulate_case(const ScenarioCase& c);
 
 // The continuous law on Simbody (verify/crosscheck.hpp), the case's rows every output_interval.
 CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c);
+
+// A baseline closed on Simbody (verify/simbody_closed_loop.hpp, its `control`), set beside the same
+// baseline in the runtime loop (a second implementation of the same closed loop: they must agree)
+// and beside its small-angle prediction (which it need not: a figure, not a check).
+struct BaselineCrosscheck {
+  struct Row {
+    double t, phi_simbody_deg, phi_runtime_deg, phi_lin_deg;
+    Eigen::Vector4d q;   // λ from Simbody
+    Eigen::Vector3d w, u;
+  };
+  std::vector<Row> rows;             // every output_interval
+  double max_runtime_deviation_deg = 0;  // max |φ_Simbody − φ_runtime| at the rows (the check)
+  double max_phi_deviation_deg = 0;      // max |φ_Simbody − φ_lin| at the rows (the figure)
+  double tolerance_deg = 0;
+  long steps = 0;
+  double wall_s = 0;
+  bool passed() const { return max_runtime_deviation_deg <= tolerance_deg; }
+};
+// The agreement asked of Simbody and the runtime loop on a baseline's φ, degrees.
+inline constexpr double baseline_crosscheck_tolerance_deg = 1e-5;
+BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c);
 
 // The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike), by atan2
 // from ν* = λ̄°∘λ = cos(φ/2) + e sin(φ/2) (accurate near 0, where acos is not).

@@ -203,7 +203,16 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
       err.bad_value(key, value, "\"none\", \"gravity_gradient\", {\"constant\": [M1, M2, M3]} or [M1, M2, M3]");
     }
   } else if (key == "gains") {
-    spec.gains = read_gains(err, value);
+    if (value.is_object() && (value.contains("zeta") || value.contains("omega_n"))) {
+      err.object(key, value, {"zeta", "omega_n", "hysteresis"}, {"zeta", "omega_n"});
+      ScenarioSpec::Damping d;
+      d.zeta = err.number_in("gains.zeta", value.at("zeta"), 0, envelope::max_damping_ratio, "", true);
+      d.omega_n = err.number_in("gains.omega_n", value.at("omega_n"), 0, envelope::max_natural_frequency, "rad/s", true);
+      if (value.contains("hysteresis")) d.hysteresis = err.number_in("gains.hysteresis", value.at("hysteresis"), 0, 0.99, "");
+      spec.damping = d;
+    } else {
+      spec.gains = read_gains(err, value);
+    }
   } else if (key == "initial") {
     err.object(key, value, {"attitude", "rate"}, {"attitude", "rate"});
     spec.initial = BodyState{err.attitude("initial.attitude", value.at("attitude")),
@@ -283,6 +292,45 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
   return true;
 }
 
+namespace {
+
+// "gains" as ζ, ω_n (ScenarioSpec::Damping): a baseline's own specification, or a paper law's gains of
+// its structure with the same linear specification. A baseline takes no other form of gains.
+void resolve_gains(const FileError& err, ScenarioSpec& s) {
+  if (s.baseline) {
+    if (!s.damping)
+      err.bad_key("gains", "of " + s.law_name() + " must be {\"zeta\", \"omega_n\"[, \"hysteresis\"]}: a baseline is specified by the "
+                           "damping ratio and natural frequency of its small-angle linearization");
+    s.baseline->zeta = s.damping->zeta;
+    s.baseline->omega_n = s.damping->omega_n;
+    if (s.damping->hysteresis) {
+      if (s.baseline->kind != BaselineKind::hysteretic_quaternion_pd)
+        err.bad_key("gains.hysteresis", "is the width of baseline:hysteretic_quaternion_pd's switch; " + s.law_name() + " has none");
+      s.baseline->hysteresis = *s.damping->hysteresis;
+    }
+    s.gains = LawGains(ScalarGains(2 * s.damping->zeta * s.damping->omega_n, s.damping->omega_n * s.damping->omega_n));
+    return;
+  }
+  if (!s.damping) return;
+  if (s.damping->hysteresis)
+    err.bad_key("gains.hysteresis", "is the width of baseline:hysteretic_quaternion_pd's switch; law " + std::string(s.law.id()) + " has none");
+  const double p0 = 2 * s.damping->zeta * s.damping->omega_n, q0 = s.damping->omega_n * s.damping->omega_n;
+  if (!(p0 <= envelope::max_gain))
+    err.bad_key("gains", "2 zeta omega_n = " + fmt(p0) + " exceeds the gain envelope " + fmt(envelope::max_gain));
+  s.gains = checked(err, "gains", [&] {
+    switch (s.law.gain_structure()) {
+      case GainStructure::scalar: return LawGains(ScalarGains(p0, q0));
+      case GainStructure::matrix:
+        return LawGains::matrix(Eigen::Vector3d::Constant(p0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(q0),
+                                Eigen::Vector3d::Zero());
+      case GainStructure::quaternion: break;
+    }
+    return LawGains::quaternion(Eigen::Vector4d(p0, 0, 0, 0), Eigen::Vector4d(q0, 0, 0, 0));
+  });
+}
+
+}  // namespace
+
 ScenarioCase load_case(const std::string& path, double duration_override) {
   return load_case_json(path, read_json_file("scenario file", path), duration_override);
 }
@@ -314,6 +362,7 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   }
   if (!s.program_motion && s.coning)
     s.program_frequency = std::max(std::abs(s.coning_parameters[2]), std::abs(s.coning_parameters[5]));
+  resolve_gains(err, s);
   const DesignScenario d = checked(err, "program", [&] { return build_scenario(s); });
   const LawGains gains = *s.gains;
   if (gains.structure() != s.law.gain_structure())
@@ -322,6 +371,13 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   checked(err, "gains", [&] { require_stable_gains(s.law, gains); return 0; });
   ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial, 0, 1, 0, 1e-7, "",
                  s.gyro, s.gyro_seed};
+  c.baseline = s.baseline;
+  if (c.baseline) {
+    checked(err, "gains", [&] { return BaselineLaw(*c.baseline, d.inertia).position_gain(); });
+    if (s.torque_form == SampledTorque::mid_interval)
+      err.bad_key("controller.torque", "\"mid_interval\" is the OnboardController's predicted torque; " + c.law_name() +
+                                           " holds the torque formed at each sample");
+  }
   if (s.model_inertia) {  // the law's model; the file's "inertia" stays the plant's
     const auto& J = *s.model_inertia;
     Eigen::Matrix3d m;
@@ -356,6 +412,12 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     if (s.fix_bias_gain >= s.fix_gain)
       err.bad_key("attitude_sensor.bias_gain", "(" + fmt(s.fix_bias_gain) + ") must be below the fix gain " + fmt(s.fix_gain) +
                                                    " (0 < bias_gain < fix_gain <= 1 keeps the fix-to-fix error stable)");
+    if (c.baseline && k != 1)
+      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must be the controller's rate " + fmt(c.rate_hz) +
+                                                 " Hz for " + c.law_name() + ", which reads its attitude at every control step");
+    if (c.baseline && (s.fix_bias_gain > 0 || s.fix_gain != 1))
+      err.bad_key("attitude_sensor", "fix_gain and bias_gain are the OnboardController's; " + c.law_name() +
+                                         " takes the measured attitude as it is");
     c.fix_every = static_cast<std::size_t>(k);
     c.fix_noise_rad = s.fix_noise_rad, c.fix_gain = s.fix_gain, c.fix_bias_gain = s.fix_bias_gain, c.fix_seed = s.fix_seed;
   }
@@ -374,8 +436,9 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
       err.fail("key \"program.csv\": the stream covers [" + fmt(stream->start_time()) + ", " + fmt(stream->end_time()) +
                "] s, not the run's [0, " + fmt(needed) + "] s" +
                (c.rate_hz > 0 ? " (duration plus one control step)" : ""));
-  c.regime = gains.structure() == GainStructure::scalar ? to_string(gains.scalar().regime())
-                                                         : to_string(gains.structure());
+  c.regime = c.baseline ? "baseline"
+             : gains.structure() == GainStructure::scalar ? to_string(gains.scalar().regime())
+                                                          : to_string(gains.structure());
   // The law must accept the start (a singular law refuses one within its margin of 180 deg).
   const std::string start_key = s.initial ? "initial" : "angle_deg";
   checked(err, start_key, [&] {
@@ -408,7 +471,11 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
 }
 
 std::string describe(const ScenarioCase& c) {
-  std::string out = describe(c.spec) + ", " + c.setup.gains.describe() + ", " +
+  const std::string gains =
+      c.baseline ? "zeta " + fmt(c.baseline->zeta) + ", omega_n " + fmt(c.baseline->omega_n) + " rad/s" +
+                       (c.baseline->kind == BaselineKind::hysteretic_quaternion_pd ? ", hysteresis " + fmt(c.baseline->hysteresis) : "")
+                 : c.setup.gains.describe();
+  std::string out = describe(c.spec) + ", " + gains + ", " +
                     (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" +
                                          (c.setup.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")
                                    : std::string("continuous control")) +

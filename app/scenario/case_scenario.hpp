@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace etalon::app {
@@ -44,6 +45,12 @@ struct ScenarioCase {
   std::size_t fix_every = 0;
   double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
   std::uint64_t fix_seed = 2;
+  // A classical baseline ("law": "baseline:…") flies instead of setup.law (baseline_loop.hpp); setup
+  // then holds (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n², the same linear specification, which the
+  // checks before the run (work budget, step bound) use and nothing flies.
+  std::optional<BaselineSpec> baseline{};
+  std::string law_name() const { return spec.law_name(); }
+  std::string law_equations() const { return spec.law_equations(); }
   // True when the file gives "actuator" or "model": the plant is not the law's model.
   bool plant_differs() const { return setup.plant.actuator.limits_torque() || setup.plant.actuator.limits_rate() ||
                                       setup.plant.inertia.has_value() || static_cast<bool>(setup.plant.unmodelled); }

@@ -69,8 +69,15 @@ void read_scenario_json(const std::string& path, const json& j, ScenarioSpec& sp
     // The keys of a whole case, and the object forms of "program" and "disturbance".
     if (read_case_key(err, key, value, spec)) continue;
     if (key == "law") {
+      const std::string name = err.text(key, value);
+      if (name.rfind("baseline:", 0) == 0) {
+        const auto kind = baseline_kind(name.substr(9));
+        if (!kind) err.bad_value(key, value, std::string("a baseline of ") + baseline_names + " after \"baseline:\"");
+        spec.baseline = BaselineSpec{*kind};
+        continue;
+      }
       try {
-        spec.law = Law::find(err.text(key, value));
+        spec.law = Law::find(name);
       } catch (const std::invalid_argument&) {
         err.bad_value(key, value, "a law of the catalogue, by id or equation numbers");
       }
@@ -170,14 +177,16 @@ PeakOptions peak_options(const ScenarioSpec& spec) {
 std::string describe(const ScenarioSpec& s) {
   const auto& J = s.inertia;
   const auto& c = s.coning_parameters;
-  std::string out = std::string("law ") + s.law.id() + " " + s.law.equations() + ", error " + fmt(s.angle_deg) + " deg about (" +
+  const std::string law = s.baseline ? s.law_name() + " (classical, not in the paper)"
+                                     : std::string(s.law.id()) + " " + s.law.equations();
+  std::string out = "law " + law + ", error " + fmt(s.angle_deg) + " deg about (" +
                     fmt(s.axis[0]) + ", " + fmt(s.axis[1]) + ", " + fmt(s.axis[2]) +
                     "), rate error (" + fmt(s.rate_error[0]) + ", " + fmt(s.rate_error[1]) + ", " +
                     fmt(s.rate_error[2]) + ") rad/s, program ";
   if (s.initial) {
     const Eigen::Quaterniond& l = s.initial->lambda;
     const Eigen::Vector3d& w = s.initial->omega_x;
-    out = std::string("law ") + s.law.id() + " " + s.law.equations() + ", start lambda (" + fmt(l.w()) + ", " +
+    out = "law " + law + ", start lambda (" + fmt(l.w()) + ", " +
           fmt(l.x()) + ", " + fmt(l.y()) + ", " + fmt(l.z()) + "), omega_X (" + fmt(w[0]) + ", " + fmt(w[1]) +
           ", " + fmt(w[2]) + ") rad/s, program ";
   }

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "runtime/flight/baseline_law.hpp"
 #include "runtime/flight/body_state.hpp"
 #include "runtime/flight/law_gains.hpp"
 #include "runtime/flight/orbital_frame_program.hpp"
@@ -60,7 +61,22 @@ struct ScenarioSpec {
   std::shared_ptr<const OrbitalFrameProgram> orbit;     // of an orbital program
   bool gravity_gradient = false;                        // "disturbance": "gravity_gradient"
   std::optional<BodyState> initial;                     // "initial": {"attitude", "rate"}
-  std::optional<LawGains> gains;                        // "gains"
+  std::optional<LawGains> gains;                        // "gains" (the law's structure, or from `damping`)
+  // "gains": {"zeta", "omega_n"[, "hysteresis"]}: the specification of the small-angle linearization,
+  // which a baseline takes as it is and a paper law as p0 = 2ζω_n, q0 = ω_n² (P0, Q0 = those times E;
+  // p = (2ζω_n, 0), q = (ω_n², 0)) (resolve_gains, case_scenario.cpp).
+  struct Damping {
+    double zeta = 1, omega_n = 1;
+    std::optional<double> hysteresis;
+  };
+  std::optional<Damping> damping;
+  // "law": "baseline:quaternion_pd" | "baseline:hysteretic_quaternion_pd" | "baseline:mrp_pd": a
+  // classical baseline (runtime/flight/baseline_law.hpp) instead of a law of the catalogue; `law`
+  // then only sets the start's rate-error sense (Δω_X, body axes, as (5.7)-(5.12)).
+  std::optional<BaselineSpec> baseline;
+  // The law's name in every output: the catalogue id, or "baseline:…".
+  std::string law_name() const { return baseline ? baseline->name() : std::string(law.id()); }
+  std::string law_equations() const { return baseline ? std::string("baseline") : std::string(law.equations()); }
   double rate_hz = 0;                                   // "controller": 0 = continuous
   SampledTorque torque_form = SampledTorque::at_sample;  // "controller.torque": "sample" | "mid_interval"
   double duration = 0;                                  // "duration", s

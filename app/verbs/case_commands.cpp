@@ -93,9 +93,10 @@ std::optional<std::string> first_non_finite(const CrosscheckResult& r) {
 }
 
 json divergence_json(const ScenarioCase& c, const Divergence& d) {
-  json j = {{"scenario", c.path}, {"law", c.setup.law.id()}, {"equations", c.setup.law.equations()},
+  json j = {{"scenario", c.path}, {"law", c.law_name()}, {"equations", c.law_equations()},
             {"controller", controller_json(c)}, {"status", "diverged"}, {"diverged_state", d.state},
             {"message", d.message}};
+  if (c.baseline) j["baseline"] = true;
   if (d.value && std::isfinite(*d.value)) j["diverged_value"] = *d.value;
   return j;
 }
@@ -113,7 +114,7 @@ int run_simulate(const SimulateOptions& o) {
   const std::string csv = o.o_csv->count() ? out.add("--csv", o.csv) : "";
   const std::string json_file = o.o_json->count() ? out.add("--json", o.json_path) : "";
   std::printf("scenario: %s\n          %s\n", terminal_text(o.scenario, kEchoPathChars).c_str(), describe(c).c_str());
-  const Law& law = c.setup.law;
+  const std::string law = c.law_name();
   SimulatedCase run;
   std::optional<Divergence> diverged;
   try {
@@ -129,7 +130,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   if (diverged) {   // the summary says so; no CSV is written
     std::fprintf(stderr, "simulate: %s\n", terminal_text(diverged->message, 400).c_str());
-    std::printf("simulate: %s: diverged (%s", law.id(), diverged->state.c_str());
+    std::printf("simulate: %s: diverged (%s", law.c_str(), diverged->state.c_str());
     if (diverged->value && std::isfinite(*diverged->value)) std::printf(" = %.6g", *diverged->value);
     std::printf(")\n");
     if (!csv.empty()) out.discard(o.csv);
@@ -137,20 +138,56 @@ int run_simulate(const SimulateOptions& o) {
     out.commit();
     return kCheckFailed;
   }
+  if (c.baseline) {
+    if (!csv.empty()) write_baseline_csv(run, csv);
+    std::printf("simulate: %s (classical baseline, not in the paper, not proved), %.0f s, final error %.3e deg, "
+                "max |U_X| %.4g N m, settling to %g deg %.4g s (linearized prediction %.4g s), "
+                "max |phi - phi_lin| %.3g deg, %d sign switches%s: ok\n",
+                law.c_str(), run.end_time, run.final_error_deg, run.max_torque, baseline_settle_deg, run.settling_time,
+                run.predicted_settling_time, run.max_phi_deviation_deg, run.sign_switches,
+                c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
+                    ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
+                    : "");
+    if (!json_file.empty())
+      write_json_file(json_file, {{"scenario", o.scenario},
+                                  {"law", law},
+                                  {"equations", c.law_equations()},
+                                  {"baseline", true},
+                                  {"prediction", "small-angle linearization (not an exact transient)"},
+                                  {"zeta", c.baseline->zeta},
+                                  {"omega_n", c.baseline->omega_n},
+                                  {"hysteresis", c.baseline->kind == BaselineKind::hysteretic_quaternion_pd
+                                                     ? json(c.baseline->hysteresis)
+                                                     : json(nullptr)},
+                                  {"controller", controller_json(c)},
+                                  {"duration_s", run.end_time},
+                                  {"samples", run.run_samples},
+                                  {"final_error_deg", run.final_error_deg},
+                                  {"max_torque", run.max_torque},
+                                  {"settle_deg", baseline_settle_deg},
+                                  {"settling_time_s", run.settling_time},
+                                  {"predicted_settling_time_s", run.predicted_settling_time},
+                                  {"max_phi_deviation_deg", run.max_phi_deviation_deg},
+                                  {"sign_switches", run.sign_switches},
+                                  {"saturated_s", run.saturated_time},
+                                  {"status", "ok"}});
+    out.commit();
+    return kOk;
+  }
   const bool ok = run.passed(c.mu_tolerance);
   const char* status = ok ? "ok" : "tolerance_exceeded";
   if (!csv.empty()) write_simulated_csv(run, csv);
   std::printf("simulate: %s, %.0f s, final error %.3e deg, max |U_X| %.4g N m, max |mu - mu_exact| %.3e "
               "(tolerance %.1e)%s: %s\n",
-              law.id(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance,
+              law.c_str(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance,
               c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
                   ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
                   : "",
               status);
   if (!json_file.empty())
     write_json_file(json_file, {{"scenario", o.scenario},
-                                {"law", law.id()},
-                                {"equations", law.equations()},
+                                {"law", law},
+                                {"equations", c.law_equations()},
                                 {"controller", controller_json(c)},
                                 {"duration_s", run.end_time},
                                 {"samples", run.run_samples},
@@ -188,6 +225,27 @@ void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
   if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
 }
 
+void write_baseline_csv(const SimulatedCase& run, const std::string& p) {
+  std::FILE* f = std::fopen(p.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + p);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
+  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,nu0,nu1,nu2,nu3,sign,phi_deg,phi_lin_deg,u1,u2,u3\n", f);
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const LoopSample& x = run.samples[k];
+    const Eigen::Vector4d q = to_vector4(x.lambda);
+    std::fprintf(f, "%.17g", x.t);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+    std::fprintf(f, ",%d,%.17g,%.17g", x.sign, run.phi_deg[k], run.predicted_phi_deg[k]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+    std::fputc('\n', f);
+  }
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+}
+
 CLI::App* add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* s = app.add_subcommand("simulate", "run a scenario file's case in the runtime closed loop");
@@ -211,16 +269,79 @@ CLI::App* add_simulate_command(CLI::App& app) {
   return s;
 }
 
+namespace {
+
+void write_baseline_crosscheck_csv(const BaselineCrosscheck& r, const std::string& p) {
+  std::FILE* f = std::fopen(p.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + p);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,phi_simbody_deg,phi_runtime_deg,phi_lin_deg,u1,u2,u3\n", f);
+  for (const BaselineCrosscheck::Row& x : r.rows) {
+    std::fprintf(f, "%.17g", x.t);
+    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.q[i]);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.w[i]);
+    std::fprintf(f, ",%.17g,%.17g,%.17g", x.phi_simbody_deg, x.phi_runtime_deg, x.phi_lin_deg);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.u[i]);
+    std::fputc('\n', f);
+  }
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+}
+
+// A baseline on Simbody: checked against the runtime loop, set beside its linearized prediction.
+int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const std::string& json_file, const std::string& csv,
+                        const std::string& csv_path) {
+  BaselineCrosscheck r;
+  try {
+    r = refused_with_key(c, [&] { return crosscheck_baseline_on_simbody(c); });
+  } catch (const std::runtime_error& d) {
+    std::printf("crosscheck: %s: diverged (%s)\n", c.law_name().c_str(), d.what());
+    if (!csv.empty()) out.discard(csv_path);
+    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, Divergence{"loop", d.what(), std::nullopt}));
+    out.commit();
+    return kCheckFailed;
+  }
+  std::printf("%-30s %-10s %-22s %-20s %-8s %s\n", "law", "error_deg", "max|phi_sb-phi_rt|_deg", "max|phi-phi_lin|_deg",
+              "steps", "wall_s");
+  std::printf("%-30s %-10.1f %-22.3e %-20.3g %-8ld %.2f %s\n", c.law_name().c_str(), r.rows.front().phi_simbody_deg,
+              r.max_runtime_deviation_deg, r.max_phi_deviation_deg, r.steps, r.wall_s,
+              r.passed() ? "" : "EXCEEDS TOLERANCE");
+  if (!csv.empty()) write_baseline_crosscheck_csv(r, csv);
+  if (!json_file.empty())
+    write_json_file(json_file, {{"scenario", c.path},
+                                {"cases", json::array({{{"law", c.law_name()}, {"equations", c.law_equations()},
+                                                        {"baseline", true},
+                                                        {"reference_form", nullptr},
+                                                        {"compared_with", "the runtime loop (check) and the small-angle "
+                                                                          "linearization (figure, not an exact transient)"},
+                                                        {"initial_error_deg", r.rows.front().phi_simbody_deg},
+                                                        {"max_runtime_deviation_deg", r.max_runtime_deviation_deg},
+                                                        {"max_phi_deviation_deg", r.max_phi_deviation_deg},
+                                                        {"duration_s", c.duration}, {"wall_s", r.wall_s},
+                                                        {"steps", r.steps}, {"tolerance_deg", r.tolerance_deg},
+                                                        {"status", r.passed() ? "ok" : "tolerance_exceeded"}}})}});
+  out.commit();
+  std::printf("crosscheck: %s (classical baseline, not proved: Simbody against the runtime loop within %.1e deg; "
+              "the linearized prediction is a figure)\n",
+              r.passed() ? "within tolerance" : "FAILED", r.tolerance_deg);
+  return r.passed() ? kOk : kCheckFailed;
+}
+
+}  // namespace
+
 int crosscheck_case(const std::string& scenario, const std::string& json_path, bool has_json,
                     const std::string& csv_dir, bool has_csv, double duration) {
   const ScenarioCase c = load_case(scenario, duration);
   OutputFiles out;
   declare_inputs(out, c);
   const std::string json_file = has_json ? out.add("--json", json_path) : "";
-  std::string csv;
+  std::string csv, csv_path;
   if (has_csv) {
     out.directory("--csv", csv_dir);
-    csv = out.add("--csv", csv_dir + "/" + c.setup.law.id() + "_" + c.regime + ".csv");
+    // "baseline_quaternion_pd.csv" for a baseline (no ':' in a file name).
+    csv_path = csv_dir + "/" + (c.baseline ? "baseline_" + std::string(to_string(c.baseline->kind))
+                                           : std::string(c.setup.law.id()) + "_" + c.regime) + ".csv";
+    csv = out.add("--csv", csv_path);
   }
   if (c.rate_hz > 0)
     std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
@@ -228,6 +349,7 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
   if (c.plant_differs() || c.gyro.any())
     std::printf("crosscheck: the Simbody loop closes the law's own model; \"actuator\", \"gyro\" and \"model\" are for simulate and the campaigns\n");
   std::printf("scenario: %s\n          %s\n", terminal_text(scenario, kEchoPathChars).c_str(), describe(c).c_str());
+  if (c.baseline) return crosscheck_baseline(c, out, json_file, csv, csv_path);
   std::optional<Divergence> diverged;
   CrosscheckResult r;
   try {
@@ -239,7 +361,7 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
   }
   if (diverged) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.setup.law.id(), diverged->state.c_str());
-    if (!csv.empty()) out.discard(csv_dir + "/" + c.setup.law.id() + "_" + c.regime + ".csv");
+    if (!csv.empty()) out.discard(csv_path);
     if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
     out.commit();
     return kCheckFailed;

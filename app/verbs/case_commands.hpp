@@ -10,7 +10,10 @@
 // before the run and the outputs written as a set after it (output_files.hpp), so a refused or
 // failed run leaves no output file. Exit status: 0 within "mu_tolerance", 1 not or diverged (a
 // loop that met a state outside its range or did not stay finite: "status": "diverged", no CSV),
-// 2 bad input, 70 internal error.
+// 2 bad input, 70 internal error. A classical baseline ("law": "baseline:…") has no exact transient:
+// its run is set beside its small-angle prediction, labelled so, and exits 0 when it flies to the
+// end (1 diverged); its crosscheck compares Simbody with the runtime loop (the second implementation)
+// and with the prediction.
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -21,6 +24,9 @@ struct SimulatedCase;
 // The samples of a run as CSV (the columns of docs/scenario.md: t, q0..q3, w1..w3, s, om0,
 // mu0..mu3, ref0..ref3, u1..u3); std::runtime_error if it cannot be written.
 void write_simulated_csv(const SimulatedCase& run, const std::string& path);
+// A baseline's run as CSV: t, q0..q3, w1..w3, nu0..nu3 (ν* on the integrated sign), sign, phi_deg,
+// phi_lin_deg (the small-angle prediction), u1..u3.
+void write_baseline_csv(const SimulatedCase& run, const std::string& path);
 
 // Adds `simulate`; its callback runs the case and throws CLI::RuntimeError(status) (as `design`).
 CLI::App* add_simulate_command(CLI::App& app);
