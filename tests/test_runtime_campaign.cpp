@@ -72,6 +72,22 @@ BOOST_AUTO_TEST_CASE(streams_are_keyed_by_seed_name_and_run_alone) {
   BOOST_TEST(firsts.size() == 5u);
 }
 
+BOOST_AUTO_TEST_CASE(a_degenerate_interval_draws_its_one_value_and_advances_the_stream) {
+  // [170, 170]: a fixed angle about a drawn axis (Boost's distribution would never return).
+  RandomStream a(7, "attitude", 3), b(7, "attitude", 3);
+  BOOST_TEST(a.uniform(170, 170) == 170.0);
+  b.uniform(0, 1);
+  BOOST_TEST(a.uniform(0, 1) == b.uniform(0, 1));
+  Dispersions d;
+  d.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle, Interval{170, 170}};
+  const NominalRun nominal{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
+                           InertiaTensor(Eigen::Vector3d(3, 4, 5).asDiagonal().toDenseMatrix())};
+  for (std::uint64_t run = 0; run < 20; ++run) {
+    const RunDraw x = draw_run(11, run, d, nominal);
+    BOOST_TEST(std::abs(2 * std::acos(std::min(1.0, std::abs(x.attitude_error.w()))) * 180 / 3.14159265358979323846 - 170) < 1e-9);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(so3_draws_follow_the_haar_law_of_the_angle) {
   // Haar measure on SO(3): the rotation angle φ has CDF (φ − sin φ)/π on [0, π]; both quaternion
   // signs equally likely. KS statistic against it, 20 000 draws: critical value 1.63/√N at 1 %.

@@ -288,9 +288,9 @@ CampaignFile load_campaign(const std::string& path) {
         throw std::invalid_argument(std::string(e.what()) + " (for " + key + ")");
       }
     }();
-    if (!seen.insert(sc.setup.law.id()).second) err.bad_value(key, entry, "a law not listed before (each law once)");
+    if (!seen.insert(sc.law_name()).second) err.bad_value(key, entry, "a law not listed before (each law once)");
     if (!sc.spec.stream_csv.empty()) out.inputs.push_back(sc.spec.stream_csv);
-    c.laws.push_back({sc.setup.law, sc.setup.gains});
+    c.laws.push_back({sc.setup.law, sc.setup.gains, sc.baseline});
     out.cases.push_back(std::move(sc));
   }
   const ScenarioCase& first = out.cases.front();
@@ -308,7 +308,7 @@ CampaignFile load_campaign(const std::string& path) {
   c.fix_noise_rad = first.fix_noise_rad, c.fix_gain = first.fix_gain, c.fix_bias_gain = first.fix_bias_gain;
   if (c.dispersions.gains && (c.dispersions.gains->p0 || c.dispersions.gains->q0)) {
     bool scalar = false;
-    for (const CampaignLaw& l : c.laws) scalar = scalar || l.law.gain_structure() == GainStructure::scalar;
+    for (const CampaignLaw& l : c.laws) scalar = scalar || (!l.baseline && l.law.gain_structure() == GainStructure::scalar);
     if (!scalar) err.fail("key \"dispersions.gains\": p0, q0 disperse scalar gains, and no law of \"laws\" takes them");
   }
   c.duration = first.duration;
@@ -324,7 +324,7 @@ CampaignFile load_campaign(const std::string& path) {
 std::string describe(const CampaignFile& f) {
   const Campaign& c = f.campaign;
   std::string laws;
-  for (const CampaignLaw& l : c.laws) laws += (laws.empty() ? "" : ", ") + std::string(l.law.equations());
+  for (const CampaignLaw& l : c.laws) laws += (laws.empty() ? "" : ", ") + (l.baseline ? l.name() : l.equations());
   std::string d;
   const Dispersions& x = c.dispersions;
   if (x.attitude) d += x.attitude->kind == AttitudeDispersion::Kind::so3 ? "attitude SO(3)-uniform" :

@@ -29,16 +29,13 @@ RateSensor case_gyro(const ScenarioCase& c) {
   return [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
 }
 
+}  // namespace
+
 // A baseline flown on the case, φ(t) against its small-angle prediction.
-SimulatedCase simulate_baseline(const ScenarioCase& c) {
+SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gyro, const AttitudeMeasurement& attitude) {
   const BaselineSpec& spec = *c.baseline;
   BaselineSetup setup{spec, c.setup.inertia, c.setup.plant};
   const double dt = c.rate_hz > 0 ? 1 / c.rate_hz : 0;
-  AttitudeMeasurement attitude;
-  if (c.fix_every > 0) {
-    auto sensor = std::make_shared<AttitudeSensor>(c.fix_noise_rad, c.fix_seed);
-    attitude = [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); };
-  }
   SimulatedCase r;
   r.baseline = true;
   std::optional<SmallAnglePrediction> lin;
@@ -48,7 +45,7 @@ SimulatedCase simulate_baseline(const ScenarioCase& c) {
   const Eigen::Quaterniond nu0 = p0.lambda.conjugate() * c.initial.lambda;
   const Eigen::Vector3d rate0 = c.initial.omega_x - rotate_by_conjugate(nu0, p0.omega_z);
   std::optional<LoopSample> previous;
-  fly_baseline(setup, *c.program, c.torque, c.initial, c.duration, dt, case_gyro(c), attitude, [&](const LoopSample& s) {
+  fly_baseline(setup, *c.program, c.torque, c.initial, c.duration, dt, gyro, attitude, [&](const LoopSample& s) {
     if (!lin) lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu0, s.sign, rate0);
     const double phi = error_deg(s.lambda, c.program->at(s.t).lambda), predicted = lin->phi_deg(s.t);
     r.max_phi_deviation_deg = std::max(r.max_phi_deviation_deg, std::abs(phi - predicted));
@@ -84,10 +81,15 @@ SimulatedCase simulate_baseline(const ScenarioCase& c) {
   return r;
 }
 
-}  // namespace
-
 SimulatedCase simulate_case(const ScenarioCase& c) {
-  if (c.baseline) return simulate_baseline(c);
+  if (c.baseline) {
+    AttitudeMeasurement attitude;
+    if (c.fix_every > 0) {
+      auto sensor = std::make_shared<AttitudeSensor>(c.fix_noise_rad, c.fix_seed);
+      attitude = [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); };
+    }
+    return simulate_baseline_case(c, case_gyro(c), attitude);
+  }
   const Law& law = c.setup.law;
   std::vector<LoopSample> samples;
   std::size_t stride = 1;
@@ -156,12 +158,13 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
     if (!at_output) return;
     const double phi = error_deg(x.lambda, x.program.lambda);
     // The runtime loop's sample at the same time (its steps end on every multiple of
-    // baseline_max_step_s); none: the row is Simbody's alone.
+    // baseline_piece_s and at the end); none: the row is Simbody's alone.
     while (j + 1 < runtime.size() && runtime[j + 1].t <= x.t + 1e-9) ++j;
     double phi_rt = NAN;
     if (std::abs(runtime[j].t - x.t) <= 1e-9 * std::max(1.0, x.t)) {
       phi_rt = error_deg(runtime[j].lambda, x.program.lambda);
       r.max_runtime_deviation_deg = std::max(r.max_runtime_deviation_deg, std::abs(phi - phi_rt));
+      ++r.rows_compared;
     }
     const double predicted = lin->phi_deg(x.t);
     r.max_phi_deviation_deg = std::max(r.max_phi_deviation_deg, std::abs(phi - predicted));

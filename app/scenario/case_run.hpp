@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace etalon::app {
@@ -41,6 +42,10 @@ inline constexpr double baseline_settle_deg = 1.0;
 // The runtime loop on the case (a baseline: fly_baseline at the case's rate, or continuous). A sampled controller that meets a state outside its range throws
 // etalon::ControllerDivergence (runtime/flight/controller_divergence.hpp): a run outcome.
 SimulatedCase simulate_case(const ScenarioCase& c);
+// A baseline case (c.baseline) flown with the given gyro and attitude sensor (a campaign run's own
+// streams; simulate_case builds them from the file's seeds).
+SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gyro,
+                                     const std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)>& attitude);
 
 // The continuous law on Simbody (verify/crosscheck.hpp), the case's rows every output_interval.
 CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c);
@@ -56,6 +61,7 @@ struct BaselineCrosscheck {
   };
   std::vector<Row> rows;             // every output_interval
   double max_runtime_deviation_deg = 0;  // max |φ_Simbody − φ_runtime| at the rows (the check)
+  std::size_t rows_compared = 0;         // rows on the runtime loop's piece ends (baseline_loop.hpp)
   double max_phi_deviation_deg = 0;      // max |φ_Simbody − φ_lin| at the rows (the figure)
   double tolerance_deg = 0;
   long steps = 0;

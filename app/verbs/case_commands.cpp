@@ -316,14 +316,15 @@ int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const std::stri
                                                                           "linearization (figure, not an exact transient)"},
                                                         {"initial_error_deg", r.rows.front().phi_simbody_deg},
                                                         {"max_runtime_deviation_deg", r.max_runtime_deviation_deg},
+                                                        {"rows_compared", r.rows_compared},
                                                         {"max_phi_deviation_deg", r.max_phi_deviation_deg},
                                                         {"duration_s", c.duration}, {"wall_s", r.wall_s},
                                                         {"steps", r.steps}, {"tolerance_deg", r.tolerance_deg},
                                                         {"status", r.passed() ? "ok" : "tolerance_exceeded"}}})}});
   out.commit();
-  std::printf("crosscheck: %s (classical baseline, not proved: Simbody against the runtime loop within %.1e deg; "
-              "the linearized prediction is a figure)\n",
-              r.passed() ? "within tolerance" : "FAILED", r.tolerance_deg);
+  std::printf("crosscheck: %s (classical baseline, not proved: Simbody against the runtime loop within %.1e deg at "
+              "%zu rows; the linearized prediction is a figure)\n",
+              r.passed() ? "within tolerance" : "FAILED", r.tolerance_deg, r.rows_compared);
   return r.passed() ? kOk : kCheckFailed;
 }
 

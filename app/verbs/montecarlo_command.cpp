@@ -65,6 +65,9 @@ json summary_json(const LawSummary& s) {
           {"settling_time_s", percentiles_json(s.settling_time)}, {"peak_rate_rad_s", percentiles_json(s.peak_rate)},
           {"peak_torque_n_m", percentiles_json(s.peak_torque)}, {"max_mu_error", percentiles_json(s.max_mu_error)},
           {"final_error_deg", percentiles_json(s.final_error_deg)},
+          {"predicted_settling_time_s", percentiles_json(s.predicted_settling_time)},
+          {"max_phi_deviation_deg", percentiles_json(s.max_phi_deviation_deg)},
+          {"sign_switches", percentiles_json(s.sign_switches)},
           {"saturated_runs", s.saturated}, {"saturated_time_s", percentiles_json(s.saturated_time)},
           {"worst_runs", {{"settling_time", s.worst_settling}, {"peak_torque", s.worst_torque}, {"max_mu_error", s.worst_mu_error}}},
           {"phi0_bins", bins}};
@@ -92,14 +95,22 @@ void write_runs_csv(const std::string& path, const Campaign& c, const CampaignRe
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + path);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  std::fputs("law,run,outcome,phi0_deg,rate0,settling_time,peak_rate,peak_torque,max_mu_error,final_error_deg,"
-             "final_rate,end_time,samples,saturated_time,message\n", f);
+  // max_mu_error is empty for a baseline (no exact transient); "baseline" is 1 for one.
+  std::fputs("law,baseline,run,outcome,phi0_deg,rate0,settling_time,predicted_settling_time,peak_rate,peak_torque,"
+             "max_mu_error,max_phi_deviation_deg,final_error_deg,final_rate,end_time,samples,saturated_time,sign_switches,"
+             "message\n", f);
   for (std::size_t l = 0; l < c.laws.size(); ++l)
-    for (const RunResult& x : r.by_law[l])
-      std::fprintf(f, "%s,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%s\n", c.laws[l].law.id(),
-                   static_cast<unsigned long long>(x.run), to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time,
-                   x.peak_rate, x.peak_torque, x.max_mu_error, x.final_error_deg, x.final_rate, x.end_time,
-                   static_cast<unsigned long long>(x.samples), x.saturated_time, csv_text(x.message).c_str());
+    for (const RunResult& x : r.by_law[l]) {
+      const bool baseline = c.laws[l].baseline.has_value();
+      char mu[32] = "";
+      if (!baseline) std::snprintf(mu, sizeof mu, "%.17g", x.max_mu_error);
+      std::fprintf(f, "%s,%d,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%llu,%s\n",
+                   c.laws[l].name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
+                   to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate,
+                   x.peak_torque, mu, x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
+                   static_cast<unsigned long long>(x.samples), x.saturated_time,
+                   static_cast<unsigned long long>(x.sign_switches), csv_text(x.message).c_str());
+    }
   const bool failed = std::ferror(f) != 0;
   if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + path);
 }
@@ -121,13 +132,13 @@ void apply_options(const MontecarloOptions& o, CampaignFile& f) {
 std::size_t replay_law(const MontecarloOptions& o, const CampaignFile& f) {
   const auto& laws = f.campaign.laws;
   std::string ids;
-  for (const CampaignLaw& l : laws) ids += (ids.empty() ? "" : ", ") + std::string(l.law.id());
+  for (const CampaignLaw& l : laws) ids += (ids.empty() ? "" : ", ") + l.name();
   if (!o.o_law->count()) {
     if (laws.size() == 1) return 0;
     throw std::invalid_argument("option --replay needs --law: the campaign flies " + ids);
   }
   for (std::size_t i = 0; i < laws.size(); ++i)
-    if (o.law == laws[i].law.id() || o.law == laws[i].law.equations()) return i;
+    if (o.law == laws[i].name() || (!laws[i].baseline && o.law == laws[i].law.equations())) return i;
   throw std::invalid_argument("option --law '" + terminal_text(o.law) + "' is no law of the campaign (" + ids + ")");
 }
 
@@ -139,10 +150,16 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
   const std::size_t law = replay_law(o, f);
   const DrawOrRefusal d = draw_or_refuse(c, o.replay);
   const RunResult figures = d.draw ? fly_run(c, law, *d.draw) : RunResult{o.replay, RunOutcome::refused, d.refusal};
-  std::printf("replay: run %llu of %s: %s", static_cast<unsigned long long>(o.replay), c.laws[law].law.id(), to_string(figures.outcome));
-  if (figures.flown())
-    std::printf(", phi0 %.4g deg, settling %.4g s, peak |U_X| %.4g N m, max |mu - mu_exact| %.3e, final error %.3e deg",
-                figures.phi0_deg, figures.settling_time, figures.peak_torque, figures.max_mu_error, figures.final_error_deg);
+  const bool baseline = c.laws[law].baseline.has_value();
+  std::printf("replay: run %llu of %s%s: %s", static_cast<unsigned long long>(o.replay), c.laws[law].name().c_str(),
+              baseline ? " (classical baseline, not proved)" : "", to_string(figures.outcome));
+  if (figures.flown()) {
+    std::printf(", phi0 %.4g deg, settling %.4g s (predicted %.4g s%s), peak |U_X| %.4g N m", figures.phi0_deg,
+                figures.settling_time, figures.predicted_settling_time, baseline ? ", linearized" : ", exact",
+                figures.peak_torque);
+    if (!baseline) std::printf(", max |mu - mu_exact| %.3e", figures.max_mu_error);
+    std::printf(", final error %.3e deg", figures.final_error_deg);
+  }
   std::printf("%s%s\n", figures.message.empty() ? "" : ": ", terminal_text(figures.message, 400).c_str());
   SimulatedCase run;
   bool have_samples = false;
@@ -151,7 +168,17 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
     const ScenarioCase& sc = f.cases[law];
     std::vector<LoopSample> samples;
     std::size_t stride = 1;
-    if (c.rate_hz > 0) {
+    if (baseline) {
+      // The run's nominal case with the drawn body, start and program: simulate_case's baseline path.
+      ScenarioCase one = sc;
+      one.setup = rc.setup;
+      one.program = rc.environment.program;
+      one.torque = rc.environment.torque;
+      one.initial = rc.initial;
+      run = simulate_baseline_case(one, c.rate_hz > 0 ? campaign_gyro(c, *d.draw) : RateSensor(),
+                                   campaign_attitude(c, *d.draw));
+      have_samples = true;
+    } else if (c.rate_hz > 0) {
       const double dt = 1 / c.rate_hz;
       stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(sc.output_interval / dt)));
       std::size_t k = 0;
@@ -161,22 +188,30 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
       samples = simulate_closed_loop(rc.setup, *rc.environment.program, rc.environment.torque, rc.initial, c.duration,
                                      sc.output_interval, c.tolerances);
     }
-    const Law& l = rc.setup.law;
-    const LawTransient exact(l, rc.setup.gains, transient_start(l, rc.setup.gains, rc.initial.lambda, rc.initial.omega_x,
-                                                                 rc.environment.program->at(0), l.initial_states()));
-    for (const LoopSample& s : samples) run.samples.push_back(s), run.exact_mu.push_back(exact.mu(s.t));
-    have_samples = true;
+    if (!baseline) {
+      const Law& l = rc.setup.law;
+      const LawTransient exact(l, rc.setup.gains, transient_start(l, rc.setup.gains, rc.initial.lambda, rc.initial.omega_x,
+                                                                   rc.environment.program->at(0), l.initial_states()));
+      for (const LoopSample& s : samples) run.samples.push_back(s), run.exact_mu.push_back(exact.mu(s.t));
+      have_samples = true;
+    }
   }
   if (!csv.empty()) {
-    if (have_samples) write_simulated_csv(run, csv);
+    if (have_samples && baseline) write_baseline_csv(run, csv);
+    else if (have_samples) write_simulated_csv(run, csv);
     else out.discard(o.csv);
   }
   if (!json_file.empty())
-    write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"run", o.replay}, {"law", c.laws[law].law.id()},
+    write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"run", o.replay}, {"law", c.laws[law].name()},
+                                {"baseline", baseline},
+                                {"predicted_settling_time_s", finite_or_null(figures.predicted_settling_time)},
+                                {"prediction", baseline ? "small-angle linearization (not an exact transient)" : "exact transient"},
+                                {"max_phi_deviation_deg", figures.max_phi_deviation_deg},
                                 {"outcome", to_string(figures.outcome)}, {"message", figures.message},
                                 {"phi0_deg", figures.phi0_deg}, {"rate0", figures.rate0},
                                 {"settling_time_s", finite_or_null(figures.settling_time)}, {"peak_rate_rad_s", figures.peak_rate},
-                                {"peak_torque_n_m", figures.peak_torque}, {"max_mu_error", figures.max_mu_error},
+                                {"peak_torque_n_m", figures.peak_torque},
+                                {"max_mu_error", baseline ? json(nullptr) : json(figures.max_mu_error)},
                                 {"final_error_deg", figures.final_error_deg}, {"saturated_time_s", figures.saturated_time},
                                 {"samples", run.samples.size()}});
   out.commit();
@@ -257,7 +292,7 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
         std::string gains;
         if (rc) for (int i = 0; i < rc->setup.gains.size(); ++i) gains += (i ? " " : "") + format_number(rc->setup.gains.packed()[i]);
         std::fprintf(file, "%s,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g",
-                     c.laws[law].law.id(), static_cast<unsigned long long>(k), error_angle(nu, Eigen::Quaterniond::Identity()) * 180 / 3.14159265358979323846,
+                     c.laws[law].name().c_str(), static_cast<unsigned long long>(k), error_angle(nu, Eigen::Quaterniond::Identity()) * 180 / 3.14159265358979323846,
                      nu.w(), nu.x(), nu.y(), nu.z(), x.rate_error[0], x.rate_error[1], x.rate_error[2], J(0, 0), J(1, 1), J(2, 2),
                      J(0, 1), J(0, 2), J(1, 2), csv_text(gains).c_str(), x.gyro_bias[0], x.gyro_bias[1], x.gyro_bias[2]);
         for (std::size_t i = 0; i < c.dispersions.program.size(); ++i)
@@ -321,23 +356,32 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   const double flown_runs = static_cast<double>(f.runs * c.laws.size());
   std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s\n", static_cast<unsigned long long>(f.runs),
               static_cast<unsigned long long>(c.seed), threads, threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s");
-  std::printf("%-16s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
-              "refused", "settle_p50", "settle_max", "torque_p99", "mu_err_max");
+  std::printf("%-33s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
+              "refused", "settle_p50", "predict_p50", "torque_p99", "mu_err_max");
   json laws = json::array();
   bool all = true;
   for (std::size_t l = 0; l < c.laws.size(); ++l) {
     const LawSummary s = summarize(r.by_law[l], f.confidence);
     all = all && s.converged == s.runs;  // refused runs did not converge either
-    std::printf("%-16s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12.3e\n", c.laws[l].law.id(), c.laws[l].law.equations(),
-                static_cast<unsigned long long>(s.flown), static_cast<unsigned long long>(s.converged), s.converged_fraction,
-                static_cast<unsigned long long>(s.refused), s.settling_time.values[0], s.settling_time.values[4],
-                s.peak_torque.values[2], s.max_mu_error.values[4]);
+    const bool baseline = c.laws[l].baseline.has_value();
+    char mu[32] = "-";  // a baseline has no exact transient
+    if (!baseline) std::snprintf(mu, sizeof mu, "%.3e", s.max_mu_error.values[4]);
+    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12s\n", c.laws[l].name().c_str(),
+                c.laws[l].equations().c_str(), static_cast<unsigned long long>(s.flown),
+                static_cast<unsigned long long>(s.converged), s.converged_fraction,
+                static_cast<unsigned long long>(s.refused), s.settling_time.values[0],
+                s.predicted_settling_time.values[0], s.peak_torque.values[2], mu);
+    if (baseline)
+      std::printf("  classical baseline, not proved: predicted by its small-angle linearization (max |phi - phi_lin| "
+                  "%.3g deg at p50, %.3g at most); sign switches %.0f at p50, %.0f at most\n",
+                  s.max_phi_deviation_deg.values[0], s.max_phi_deviation_deg.values[4], s.sign_switches.values[0],
+                  s.sign_switches.values[4]);
     std::printf("  %s\n", reviewer_statement(s).c_str());
     if (c.actuator.limits_torque() || c.actuator.limits_rate())
       std::printf("  actuators saturated in %llu of %llu flown runs, for %.4g s at p50, %.4g s at most\n",
                   static_cast<unsigned long long>(s.saturated), static_cast<unsigned long long>(s.flown),
                   s.saturated_time.values[0], s.saturated_time.values[4]);
-    if (c.laws[l].law.singular_at_180() || s.flown != s.converged) {
+    if ((!baseline && c.laws[l].law.singular_at_180()) || s.flown != s.converged) {
       std::string line;
       for (const AngleBin& b : s.phi0_bins)
         if (b.runs > b.refused)
@@ -350,9 +394,18 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
       std::printf("  failure rate by phi0 bin (deg):%s\n", line.c_str());
     }
     json lj = summary_json(s);
-    lj["law"] = c.laws[l].law.id();
-    lj["equations"] = c.laws[l].law.equations();
-    lj["gains"] = c.laws[l].gains.describe();
+    lj["law"] = c.laws[l].name();
+    lj["equations"] = c.laws[l].equations();
+    lj["baseline"] = baseline;
+    lj["prediction"] = baseline ? "small-angle linearization (not an exact transient)" : "exact transient";
+    if (baseline) {
+      const BaselineSpec& b = *c.laws[l].baseline;
+      lj["gains"] = {{"zeta", b.zeta}, {"omega_n", b.omega_n}};
+      if (b.kind == BaselineKind::hysteretic_quaternion_pd) lj["gains"]["hysteresis"] = b.hysteresis;
+      lj["max_mu_error"] = nullptr;
+    } else {
+      lj["gains"] = c.laws[l].gains.describe();
+    }
     lj["not_converged_runs"] = failures_json(r.by_law[l]);
     laws.push_back(lj);
   }

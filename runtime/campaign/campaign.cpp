@@ -24,6 +24,7 @@ void require_interval(const Interval& i, const std::string& name, double lo_boun
 
 LawGains run_gains(const CampaignLaw& law, const RunDraw& draw) {
   const LawGains& g = law.gains;
+  if (law.baseline) return g;  // not dispersed (require_valid_campaign)
   const auto& f = draw.gain_factors;
   LawGains out = g;
   switch (g.structure()) {
@@ -65,15 +66,29 @@ RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
   setup.plant.unmodelled = campaign.unmodelled;
   setup.plant.actuator = campaign.actuator;
   setup.torque_form = campaign.torque_form;
-  return RunCase{std::move(setup), std::move(env), BodyState{lambda, omega}};
+  return RunCase{std::move(setup), std::move(env), BodyState{lambda, omega}, l.baseline};
 }
 
 void require_valid_campaign(const Campaign& c) {
   if (c.laws.empty()) throw std::invalid_argument("a campaign needs at least one law, got none");
-  for (const CampaignLaw& l : c.laws)
+  for (const CampaignLaw& l : c.laws) {
+    if (l.baseline) {
+      BaselineLaw(*l.baseline, InertiaTensor(Eigen::Matrix3d::Identity()));  // its checks of ζ, ω_n, δ
+      if (c.dispersions.gains)
+        throw std::invalid_argument("gain dispersions apply to the paper's laws; " + l.name() +
+                                    " is specified by zeta, omega_n, not dispersed");
+      if (c.torque_form == SampledTorque::mid_interval)
+        throw std::invalid_argument("the mid-interval torque is the OnboardController's; " + l.name() +
+                                    " holds the torque formed at each sample");
+      if (c.fix_every > 1)
+        throw std::invalid_argument(l.name() + " reads its attitude at every control step: attitude fixes every " +
+                                    std::to_string(c.fix_every) + " steps are the OnboardController's");
+      continue;
+    }
     if (l.gains.structure() != l.law.gain_structure())
       throw std::invalid_argument(std::string("law ") + l.law.id() + " takes " + to_string(l.law.gain_structure()) +
                                   " gains, got " + l.gains.describe());
+  }
   if (!c.environment) throw std::invalid_argument("a campaign needs an environment model, got none");
   require_positive(c.duration, "campaign duration");
   if (!(std::isfinite(c.rate_hz) && c.rate_hz >= 0))

@@ -4,6 +4,7 @@
 // flies the same draws (run k of law A and of law B start from the same state, body and program),
 // so laws are compared run by run. A run is a pure function of (campaign, run index).
 #include "runtime/campaign/dispersions.hpp"
+#include "runtime/flight/baseline_law.hpp"
 #include "runtime/flight/external_torque.hpp"
 #include "runtime/flight/law.hpp"
 #include "runtime/flight/law_gains.hpp"
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +25,12 @@ namespace etalon {
 struct CampaignLaw {
   Law law;
   LawGains gains;  // nominal; GainDispersion disperses them per run
+  // A classical baseline flies instead (baseline_loop.hpp); `law` and `gains` are then
+  // (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n², its linear specification, used by no run.
+  std::optional<BaselineSpec> baseline{};
+  // The name in every output: the catalogue id, or "baseline:…".
+  std::string name() const { return baseline ? baseline->name() : std::string(law.id()); }
+  std::string equations() const { return baseline ? std::string("baseline") : std::string(law.equations()); }
 };
 
 // The program a run flies and the external torque M_X on the body (told to the law, as in the
@@ -77,6 +85,7 @@ struct RunCase {
   LoopSetup setup;
   Environment environment;
   BodyState initial;
+  std::optional<BaselineSpec> baseline{};  // the campaign law's baseline, if it is one
 };
 
 // The gains law `law` flies in the run: the nominal ones, with the drawn p0, q0 (scalar laws) and
@@ -86,7 +95,8 @@ LawGains run_gains(const CampaignLaw& law, const RunDraw& draw);
 // std::invalid_argument naming the value for anything the run's law, body or program refuses.
 RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
 
-// Checks a campaign before any run: at least one law, gains of each law's structure, the duration,
+// Checks a campaign before any run: at least one law, gains of each law's structure (a baseline:
+// its ζ, ω_n, hysteresis; no gain dispersion, no mid-interval torque, attitude at every step), the duration,
 // rate, tolerances, criteria and intervals finite and ordered; std::invalid_argument naming the value.
 void require_valid_campaign(const Campaign& campaign);
 

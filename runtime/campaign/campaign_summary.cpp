@@ -77,7 +77,7 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
   s.confidence = confidence;
   s.phi0_bins.resize(18);
   for (std::size_t b = 0; b < s.phi0_bins.size(); ++b) s.phi0_bins[b].lo_deg = 10.0 * static_cast<double>(b);
-  std::vector<double> settling, rate, torque, mu, final_error, saturated;
+  std::vector<double> settling, rate, torque, mu, final_error, saturated, predicted, deviation, switches;
   for (const RunResult& r : runs) {
     ++s.runs;
     AngleBin& bin = s.phi0_bins[std::min<std::size_t>(17, static_cast<std::size_t>(std::max(0.0, r.phi0_deg) / 10))];
@@ -95,6 +95,9 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
     mu.push_back(r.max_mu_error);
     final_error.push_back(r.final_error_deg);
     saturated.push_back(r.saturated_time);
+    predicted.push_back(r.predicted_settling_time);
+    deviation.push_back(r.max_phi_deviation_deg);
+    switches.push_back(static_cast<double>(r.sign_switches));
     s.saturated += r.saturated_time > 0;
   }
   s.converged_fraction = s.flown ? static_cast<double>(s.converged) / static_cast<double>(s.flown) : 0;
@@ -104,6 +107,9 @@ LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
   s.max_mu_error = percentiles(std::move(mu));
   s.final_error_deg = percentiles(std::move(final_error));
   s.saturated_time = percentiles(std::move(saturated));
+  s.predicted_settling_time = percentiles(std::move(predicted));
+  s.max_phi_deviation_deg = percentiles(std::move(deviation));
+  s.sign_switches = percentiles(std::move(switches));
   s.worst_settling = worst(runs, [](const RunResult& r) {
     return r.outcome == RunOutcome::converged ? r.settling_time : INFINITY;
   });

@@ -31,6 +31,9 @@ struct LawSummary {
   // Over the flown runs: settling_time (INFINITY for a run that never settled), peak_rate,
   // peak_torque, max_mu_error, final_error_deg.
   Percentiles settling_time, peak_rate, peak_torque, max_mu_error, final_error_deg, saturated_time;
+  // The law's own prediction of its settling (RunResult::predicted_settling_time) and the deviation
+  // of the flown φ from the predicted one; the sign switches of a baseline.
+  Percentiles predicted_settling_time, max_phi_deviation_deg, sign_switches;
   std::uint64_t saturated = 0;  // flown runs whose actuators saturated at some time
   // Up to 5 runs each: the not-converged or failed ones, then the slowest to settle; the largest
   // peak torques; the largest deviations from the exact transient.

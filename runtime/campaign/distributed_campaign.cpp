@@ -25,9 +25,11 @@ class Writer {
   void put(const RunResult& r) {
     put(r.run), put(static_cast<std::uint8_t>(r.outcome));
     for (double x : {r.phi0_deg, r.rate0, r.settling_time, r.peak_rate, r.peak_torque, r.max_mu_error,
-                     r.final_error_deg, r.final_rate, r.end_time, r.saturated_time})
+                     r.final_error_deg, r.final_rate, r.end_time, r.saturated_time, r.predicted_settling_time,
+                     r.max_phi_deviation_deg})
       put(x);
     put(r.samples);
+    put(r.sign_switches);
     put(static_cast<std::uint64_t>(r.message.size()));
     bytes_.insert(bytes_.end(), r.message.begin(), r.message.end());
   }
@@ -53,9 +55,11 @@ class Reader {
     r.run = get<std::uint64_t>();
     r.outcome = static_cast<RunOutcome>(get<std::uint8_t>());
     for (double* x : {&r.phi0_deg, &r.rate0, &r.settling_time, &r.peak_rate, &r.peak_torque, &r.max_mu_error,
-                      &r.final_error_deg, &r.final_rate, &r.end_time, &r.saturated_time})
+                      &r.final_error_deg, &r.final_rate, &r.end_time, &r.saturated_time, &r.predicted_settling_time,
+                      &r.max_phi_deviation_deg})
       *x = get<double>();
     r.samples = get<std::uint64_t>();
+    r.sign_switches = get<std::uint64_t>();
     const auto n = get<std::uint64_t>();
     need(n);
     r.message.assign(p_, p_ + n);

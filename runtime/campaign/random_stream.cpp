@@ -32,6 +32,12 @@ RandomStream::RandomStream(std::uint64_t master_seed, std::string_view parameter
 }
 
 double RandomStream::uniform(double lo, double hi) {
+  // A degenerate interval is its one value: Boost's distribution draws until x < hi, which never
+  // happens for lo == hi. One word is still taken, so the stream advances as for any interval.
+  if (!(lo < hi)) {
+    engine_();
+    return lo;
+  }
   return boost::random::uniform_real_distribution<double>(lo, hi)(engine_);
 }
 

@@ -19,7 +19,7 @@ class RandomStream {
  public:
   RandomStream(std::uint64_t master_seed, std::string_view parameter, std::uint64_t run);
 
-  double uniform(double lo, double hi);   // uniform on [lo, hi)
+  double uniform(double lo, double hi);   // uniform on [lo, hi); lo itself when hi <= lo
   double normal();                        // standard normal
   Eigen::Vector3d unit_vector();          // uniform on the unit sphere S²
   // Uniform on SO(3) (the Haar measure) as a unit quaternion, both signs equally likely: four

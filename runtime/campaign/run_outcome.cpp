@@ -4,6 +4,9 @@
 #include "runtime/simulation/attitude_sensor.hpp"
 #include "runtime/simulation/gyro_sensor.hpp"
 #include "runtime/design/exact_transient.hpp"
+#include "runtime/design/settling_time.hpp"
+#include "runtime/design/small_angle_prediction.hpp"
+#include "runtime/simulation/baseline_loop.hpp"
 #include "runtime/flight/onboard_controller.hpp"
 #include "runtime/flight/quaternion.hpp"
 #include "runtime/flight/require.hpp"
@@ -13,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -26,8 +30,11 @@ constexpr double kDeg = 180 / 3.14159265358979323846;
 // The figures along a run, from its samples in time order.
 class FigureObserver {
  public:
-  FigureObserver(const RunCase& run, const LawTransient& exact, const ConvergenceCriteria& criteria)
-      : run_(run), exact_(exact), settle_(criteria.settle_deg) {}
+  // `exact`: the paper law's exact transient (|μ − μ_exact|), null for a baseline; `predicted`: the
+  // φ(t), degrees, the law predicts for itself.
+  FigureObserver(const RunCase& run, const LawTransient* exact, std::function<double(double)> predicted,
+                 const ConvergenceCriteria& criteria)
+      : run_(run), exact_(exact), predicted_(std::move(predicted)), settle_(criteria.settle_deg) {}
 
   void operator()(const LoopSample& s) {
     const ProgramSample p = run_.environment.program->at(s.t);
@@ -49,8 +56,23 @@ class FigureObserver {
     last_saturated_ = s.saturated;
     peak_rate_ = std::max(peak_rate_, rate);
     peak_torque_ = std::max(peak_torque_, s.torque.norm());
-    const double e = (s.mu - exact_.mu(s.t)).norm();
-    max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
+    if (exact_) {
+      const double e = (s.mu - exact_->mu(s.t)).norm();
+      max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
+    }
+    const double predicted = predicted_(s.t);
+    const double deviation = std::abs(phi - predicted);
+    max_phi_deviation_ = std::isnan(deviation) ? INFINITY : std::max(max_phi_deviation_, deviation);
+    // The predicted settling: the last downward crossing of the predicted φ, refined on the
+    // prediction itself by bisection (a crossing and return within one step is not seen).
+    if (predicted > settle_) {
+      predicted_settled_ = false;
+    } else if (!predicted_settled_) {
+      predicted_settled_ = true;
+      predicted_settling_ = count_ == 0 || !(last_predicted_ > settle_) ? s.t : predicted_crossing(last_t_, s.t);
+    }
+    if (count_ > 0 && s.sign != last_sign_) ++sign_switches_;
+    last_sign_ = s.sign, last_predicted_ = predicted;
     last_t_ = s.t, last_phi_ = phi, last_phi_dot_ = phi_dot, last_rate_ = rate;
     ++count_;
   }
@@ -65,6 +87,9 @@ class FigureObserver {
     r.end_time = last_t_;
     r.samples = count_;
     r.saturated_time = saturated_time_;
+    r.predicted_settling_time = predicted_settled_ ? predicted_settling_ : INFINITY;
+    r.max_phi_deviation_deg = max_phi_deviation_;
+    r.sign_switches = sign_switches_;
   }
 
  private:
@@ -86,9 +111,22 @@ class FigureObserver {
     return t0 + hi * h;
   }
 
+  double predicted_crossing(double lo, double hi) const {  // predicted_(lo) > settle_ >= predicted_(hi)
+    for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (predicted_(mid) > settle_ ? lo : hi) = mid;
+    }
+    return hi;
+  }
+
   const RunCase& run_;
-  const LawTransient& exact_;
+  const LawTransient* exact_;
+  std::function<double(double)> predicted_;
   double settle_;
+  bool predicted_settled_ = false;
+  double predicted_settling_ = INFINITY, last_predicted_ = 0, max_phi_deviation_ = 0;
+  int last_sign_ = 0;
+  std::uint64_t sign_switches_ = 0;
   bool settled_ = false;
   double settling_time_ = INFINITY;
   double peak_rate_ = 0, peak_torque_ = 0, max_mu_error_ = 0;
@@ -117,6 +155,53 @@ RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw) {
   return [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
 }
 
+std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_attitude(const Campaign& campaign,
+                                                                                      const RunDraw& draw) {
+  if (campaign.fix_every == 0) return {};
+  auto stream = std::make_shared<RandomStream>(campaign.seed, "attitude_sensor.noise", draw.run);
+  auto sensor = std::make_shared<AttitudeSensor>(campaign.fix_noise_rad, [stream] { return stream->normal(); });
+  return [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); };
+}
+
+namespace {
+
+void into_outcome(const Campaign& campaign, RunResult& r) {
+  const ConvergenceCriteria& c = campaign.criteria;
+  r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error ? RunOutcome::converged
+                                                                                          : RunOutcome::not_converged;
+}
+
+// A baseline's run: fly_baseline at the campaign's rate (continuous or sampled, the same gyro and
+// attitude-sensor streams as the paper's laws), against its small-angle prediction.
+RunResult fly_baseline_run(const Campaign& campaign, const RunCase& run, const RunDraw& draw, RunResult& r) {
+  const BaselineSpec& spec = *run.baseline;
+  const ProgramSample p0 = run.environment.program->at(0.0);
+  const Eigen::Quaterniond nu = p0.lambda.conjugate() * run.initial.lambda;
+  const Eigen::Vector3d rate0 = run.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z);
+  // The sign the law takes at the start (the branch its linearization starts on).
+  BaselineLaw probe(spec, run.setup.inertia);
+  probe.commit(run.initial.lambda, p0);
+  const SmallAnglePrediction lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu, probe.last_sign(), rate0);
+  FigureObserver figures(run, nullptr, [&lin](double t) { return lin.phi_deg(t); }, campaign.criteria);
+  try {
+    const AttitudeMeasurement attitude = campaign_attitude(campaign, draw);
+    const double dt = campaign.rate_hz > 0 ? 1 / campaign.rate_hz : 0;
+    fly_baseline(BaselineSetup{spec, run.setup.inertia, run.setup.plant}, *run.environment.program,
+                 run.environment.torque, run.initial, campaign.duration, dt,
+                 campaign.rate_hz > 0 ? campaign_gyro(campaign, draw) : RateSensor(), attitude, std::ref(figures),
+                 campaign.tolerances);
+    figures.into(r);
+    into_outcome(campaign, r);
+  } catch (const std::exception& e) {
+    figures.into(r);
+    r.outcome = RunOutcome::failed;
+    r.message = e.what();
+  }
+  return r;
+}
+
+}  // namespace
+
 RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
   RunResult r;
   r.run = draw.run;
@@ -129,13 +214,23 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     const Eigen::Quaterniond nu = p0.lambda.conjugate() * run->initial.lambda;
     r.rate0 = (run->initial.omega_x - rotate_by_conjugate(nu, p0.omega_z)).norm();
     const Law& l = run->setup.law;
-    // The start the law must accept (a singular law refuses one within its margin of 180°).
-    exact.emplace(l, run->setup.gains,
-                  transient_start(l, run->setup.gains, run->initial.lambda, run->initial.omega_x, p0,
-                                  l.initial_states()));
+    if (run->baseline) {
+      if (campaign.rate_hz > 0) {  // the same step bound as the paper's laws, of the same linear specification
+        const OnboardController probe(l, run->setup.gains, run->setup.inertia, run->initial.lambda);
+        const double dt = 1 / campaign.rate_hz, bound = probe.dt_bound(run->initial.omega_x, p0.omega_z);
+        if (!(dt <= bound))
+          throw std::invalid_argument("dt = " + format_number(dt) + " s exceeds the step bound " + format_number(bound) +
+                                      " s at this run's start");
+      }
+    } else {
+      // The start the law must accept (a singular law refuses one within its margin of 180°).
+      exact.emplace(l, run->setup.gains,
+                    transient_start(l, run->setup.gains, run->initial.lambda, run->initial.omega_x, p0,
+                                    l.initial_states()));
+    }
     // The sampled controller's step bound at this run's start (onboard_controller.hpp): a start
     // it would refuse at its first update is refused here, not flown.
-    if (campaign.rate_hz > 0) {
+    if (!run->baseline && campaign.rate_hz > 0) {
       const OnboardController probe(l, run->setup.gains, run->setup.inertia, run->initial.lambda);
       const double dt = 1 / campaign.rate_hz, bound = probe.dt_bound(run->initial.omega_x, p0.omega_z);
       if (!(dt <= bound))
@@ -148,18 +243,16 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     r.message = e.what();
     return r;
   }
-  FigureObserver figures(*run, *exact, campaign.criteria);
+  if (run->baseline) return fly_baseline_run(campaign, *run, draw, r);
+  const ErrorVariable variable = run->setup.law.error_variable();
+  FigureObserver figures(*run, &*exact, [&](double t) { return error_angle_deg(variable, exact->mu(t)); },
+                         campaign.criteria);
   try {
     const SampleObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {
       AttitudeFixes fixes;
-      if (campaign.fix_every > 0) {
-        auto stream = std::make_shared<RandomStream>(campaign.seed, "attitude_sensor.noise", draw.run);
-        auto sensor = std::make_shared<AttitudeSensor>(campaign.fix_noise_rad, [stream] { return stream->normal(); });
-        fixes = AttitudeFixes{campaign.fix_every,
-                              [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); },
-                              campaign.fix_gain, campaign.fix_bias_gain};
-      }
+      if (campaign.fix_every > 0)
+        fixes = AttitudeFixes{campaign.fix_every, campaign_attitude(campaign, draw), campaign.fix_gain, campaign.fix_bias_gain};
       fly_onboard(run->setup, *run->environment.program, run->environment.torque, run->initial,
                   campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe,
                   campaign.tolerances, fixes);
@@ -168,10 +261,7 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
                       campaign.duration, observe, campaign.tolerances);
     }
     figures.into(r);
-    const ConvergenceCriteria& c = campaign.criteria;
-    r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error
-                    ? RunOutcome::converged
-                    : RunOutcome::not_converged;
+    into_outcome(campaign, r);
   } catch (const std::exception& e) {
     figures.into(r);
     r.outcome = RunOutcome::failed;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace etalon {
@@ -30,18 +31,30 @@ struct RunResult {
   double peak_rate = 0;           // max |Δω_X|, rad/s (the body's rate relative to the program)
   double peak_torque = 0;         // max |U_X|, N m
   double max_mu_error = 0;        // max |μ − μ_exact| over the samples (continuous: the exactness
-                                  // claim; sampled: the offset the finite rate costs)
+                                  // claim; sampled: the offset the finite rate costs); 0 for a
+                                  // baseline, which has no exact transient (max_phi_deviation_deg)
   double final_error_deg = 0;     // φ at the end (or at the failure)
   double final_rate = 0;          // |Δω_X| at the end
   double end_time = 0;            // s: the duration, or the time of the failure
   std::uint64_t samples = 0;      // accepted steps or control steps observed
   double saturated_time = 0;      // s the actuators delivered less than commanded (0: never)
+  // The settling time the law predicts for itself (the same criterion on the predicted φ(t)): of the
+  // exact transient for the paper's laws (exact_transient.hpp, φ by error_angle_deg), of the
+  // small-angle linearization for a baseline (small_angle_prediction.hpp, approximate). INFINITY if
+  // the predicted φ is still above settle_deg at the end.
+  double predicted_settling_time = INFINITY;
+  double max_phi_deviation_deg = 0;  // max |φ − φ_predicted| over the samples, degrees
+  std::uint64_t sign_switches = 0;   // changes of a baseline's sign (LoopSample::sign); 0 for the paper's laws
   bool flown() const noexcept { return outcome != RunOutcome::refused; }
 };
 
 // The gyro the sampled controller reads in run `draw`: the campaign's GyroErrors with the drawn
 // bias added, its normals from the run's stream "gyro.noise"; a fresh one restarts the sequence.
 RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw);
+// The attitude sensor of run `draw` (campaign.fix_noise_rad, normals from the run's stream
+// "attitude_sensor.noise"); empty when the campaign has none.
+std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_attitude(const Campaign& campaign,
+                                                                                      const RunDraw& draw);
 
 // The run of law `law` on `draw` (draw_run): built (build_run; a refusal gives
 // RunOutcome::refused), flown, reduced. Never throws for anything the run meets.

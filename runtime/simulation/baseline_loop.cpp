@@ -105,11 +105,12 @@ void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, cons
     Stepper stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
         tolerances.abs_tol, tolerances.rel_tol)};
     emit(x, 0.0);
-    // Pieces of at most baseline_max_step_s, each integrated adaptively, h committed after every step.
-    const auto pieces = static_cast<std::size_t>(std::ceil(t_end / baseline_max_step_s * (1 - 1e-12)));
+    // Pieces of baseline_piece_s, each integrated adaptively, h committed after every step.
+    const double piece = baseline_piece_s(setup.spec.kind);
+    const auto pieces = static_cast<std::size_t>(std::ceil(t_end / piece * (1 - 1e-12)));
     double t = 0, h = std::min(t_end, 1e-3);
     for (std::size_t k = 1; k <= pieces; ++k) {
-      const double t1 = k == pieces ? t_end : static_cast<double>(k) * baseline_max_step_s;
+      const double t1 = k == pieces ? t_end : static_cast<double>(k) * piece;
       odeint::integrate_adaptive(boost::ref(stepper), loop, x, t, t1, std::min(h, t1 - t),
                                  [&](const State& s, double ts) { if (ts > t) emit(s, ts); });
       t = t1;

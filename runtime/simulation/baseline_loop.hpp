@@ -2,9 +2,11 @@
 // The classical baselines (runtime/flight/baseline_law.hpp) flown on the plant the paper's laws fly
 // on, so the two are compared on the same body, start, program and torque M_X:
 //   continuous (dt = 0): λ, ω_X integrated by the same controlled Runge–Kutta–Fehlberg 7(8) as
-//     closed_loop.hpp, the torque at every right-hand-side evaluation; the hysteretic state h is
-//     held within an integrator step and switched between steps (BaselineLaw::commit), the steps
-//     being at most max_step_s long so a switch is decided within that time of the crossing;
+//     closed_loop.hpp, the torque at every right-hand-side evaluation, in pieces that end on every
+//     multiple of baseline_piece_s(kind); the hysteretic state h is held within an integrator step
+//     and switched between steps (BaselineLaw::commit), so for the hysteretic law the pieces are
+//     baseline_max_step_s long and a switch is decided within that time of the crossing (the
+//     memoryless laws switch inside the right-hand side; their pieces only set where steps end);
 //   sampled (dt > 0): the law at t_k = k dt from the measured rate (a RateSensor) and the measured
 //     attitude (truth, or an attitude sensor's measurement every step), the torque held over the
 //     interval through the actuators, the plant advanced by plant_step.hpp.
@@ -30,8 +32,12 @@ struct BaselineSetup {
 // The attitude a sampled baseline is given at t for the body's true λ (truth when empty).
 using AttitudeMeasurement = std::function<Eigen::Quaterniond(double t, const Eigen::Quaterniond& truth)>;
 
-// The continuous loop's longest integrator step (s): the delay of a hysteretic switch.
+// The continuous loop's longest integrator step for the hysteretic law (s): the delay of its switch.
 inline constexpr double baseline_max_step_s = 0.01;
+// The continuous loop's pieces (s): its samples include every multiple of this.
+inline constexpr double baseline_piece_s(BaselineKind kind) {
+  return kind == BaselineKind::hysteretic_quaternion_pd ? baseline_max_step_s : 0.5;
+}
 
 // Flies the baseline over [0, t_end]: `observe` gets the sample at t = 0 and every accepted step
 // (continuous) or every control step (sampled). The checks and errors of the loops
