@@ -229,6 +229,10 @@ else()
 endif()
 add_test(NAME cli_montecarlo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo ${montecarlo_mpi})
+# The classical baselines through simulate, crosscheck and montecarlo: chattering, unwinding,
+# Simbody against the runtime loop, every output marking them.
+add_test(NAME cli_baselines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baselines_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_baselines)
 add_test(NAME onboard_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/onboard_examples_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/onboard_examples)
 # The held-interval torque on a coning program (examples/coning-sampled.json at 100 Hz, the same at
@@ -335,6 +339,18 @@ etalon_hostile(unmodelled_1e300 ${hostile}/unmodelled_1e300.json "key \"model.un
 etalon_hostile(attitude_sensor_rate_3 ${hostile}/attitude_sensor_rate_3.json "key \"attitude_sensor.rate_hz\" \\(3 Hz\\) must divide the controller's rate 100 Hz")
 etalon_hostile(attitude_sensor_bias_gain_1 ${hostile}/attitude_sensor_bias_gain_1.json "key \"attitude_sensor.bias_gain\" \\(1\\) must be below the fix gain 1")
 etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.json "key \"attitude_sensor\" feeds the sampled controller's fixes")
+# Classical baselines ("law": "baseline:…"): refused names, gains of the wrong form, what only the
+# OnboardController has.
+etalon_hostile(baseline_unknown ${hostile}/baseline_unknown.json "key \"law\" must be a baseline of quaternion_pd, hysteretic_quaternion_pd, mrp_pd after \"baseline:\", got \"baseline:pd\"")
+etalon_hostile(baseline_scalar_gains ${hostile}/baseline_scalar_gains.json "key \"gains\" of baseline:quaternion_pd must be .\"zeta\", \"omega_n\"")
+etalon_hostile(baseline_hysteresis_on_pd ${hostile}/baseline_hysteresis_on_pd.json "key \"gains.hysteresis\" is the width of baseline:hysteretic_quaternion_pd's switch; baseline:quaternion_pd has none")
+etalon_hostile(baseline_zeta_zero ${hostile}/baseline_zeta_zero.json "key \"gains.zeta\" must be in \\(0, 100., got 0")
+etalon_hostile(baseline_hysteresis_1 ${hostile}/baseline_hysteresis_1.json "key \"gains.hysteresis\" must be in .0, 0.99., got 1")
+etalon_hostile(hysteresis_on_paper_law ${hostile}/hysteresis_on_paper_law.json "key \"gains.hysteresis\" is the width of baseline:hysteretic_quaternion_pd's switch; law law_5_7_5_12 has none")
+etalon_hostile(baseline_mid_interval ${hostile}/baseline_mid_interval.json "key \"controller.torque\" \"mid_interval\" is the OnboardController's predicted torque")
+etalon_hostile(baseline_attitude_sensor_rate ${hostile}/baseline_attitude_sensor_rate.json "key \"attitude_sensor.rate_hz\" \\(50 Hz\\) must be the controller's rate 100 Hz for baseline:quaternion_pd")
+etalon_hostile(baseline_attitude_sensor_fix_gain ${hostile}/baseline_attitude_sensor_fix_gain.json "key \"attitude_sensor\" fix_gain and bias_gain are the OnboardController's")
+etalon_hostile(omega_n_1e4 ${hostile}/omega_n_1e4.json "key \"gains.omega_n\" must be in \\(0, 1000. rad/s, got 10000")
 # "controller.torque": "sample" or "mid_interval", anything else refused naming it.
 etalon_hostile(controller_torque_bad ${hostile}/controller_torque_bad.json "key \"controller.torque\" must be \"sample\" \\(the torque formed at each sample\\) or \"mid_interval\" .*got \"midpoint\"")
 etalon_hostile(controller_torque_number ${hostile}/controller_torque_number.json "key \"controller.torque\" must be \"sample\" .*got 1")

@@ -3,7 +3,9 @@
 #include "app/cli/exit_status.hpp"
 #include "app/scenario/campaign_file.hpp"
 #include "app/scenario/case_run.hpp"
+#include "app/report/campaign_comparison.hpp"
 #include "app/report/gnuplot.hpp"
+#include "app/report/page_text.hpp"
 #include "app/report/report_directory.hpp"
 #include "runtime/campaign/campaign_runner.hpp"
 #include "runtime/campaign/campaign_summary.hpp"
@@ -36,21 +38,6 @@ namespace etalon::app {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // A caller's string (a path, a description) as visible text: valid UTF-8 kept, a control character
 // or an invalid byte written as \n, \t, \r or \xNN (`keep_lines`: newlines and tabs kept).
@@ -126,12 +113,6 @@ std::string url(const std::string& s, bool path = false) {
     }
   }
   return out;
-}
-
-std::string number(const char* format, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, x);
-  return b;
 }
 
 // Generated text in the gnuplot script (app/report/gnuplot.hpp refuses anything else).
@@ -339,6 +320,7 @@ struct CampaignRun {
   CampaignFile file;
   CampaignResults results;
   std::vector<LawSummary> summaries;
+  std::vector<NominalFlight> nominal{};  // every law from the nominal start (campaign_comparison.hpp)
   bool passed() const {
     for (const LawSummary& s : summaries)
       if (s.converged != s.flown) return false;
@@ -346,8 +328,8 @@ struct CampaignRun {
   }
 };
 
-// The legend of a campaign's law (catalogue text: generated).
-std::string law_legend(const CampaignLaw& l) { return std::string(l.law.id()) + " " + l.law.equations(); }
+// The legend of a campaign's law (catalogue text or a baseline's name: generated).
+std::string law_legend(const CampaignLaw& l) { return campaign_law_legend(l); }
 
 // A histogram of each law's values over common bins: `bins` equal bins between the smallest and
 // the largest value of all laws (log-spaced when `log`: every value positive). No value at all:
@@ -451,7 +433,7 @@ template <class Count>
 std::string per_law(const CampaignRun& c, Count count) {
   std::string out;
   for (std::size_t l = 0; l < c.summaries.size(); ++l)
-    out += (l ? ", " : "") + html(c.file.campaign.laws[l].law.id()) + " " + std::to_string(count(l)) + " of " +
+    out += (l ? ", " : "") + html(c.file.campaign.laws[l].name()) + " " + std::to_string(count(l)) + " of " +
            std::to_string(c.summaries[l].flown);
   return out;
 }
@@ -850,6 +832,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       script += campaign_plot(base + "_phi0.dat", "plots/" + c.id + "_phi0.svg", c.id + ": converged fraction by initial error angle",
                               "φ_0, deg (10 deg bins)", "converged fraction of the flown runs", legends,
                               "set xrange [0:180]\nset yrange [0:1.05]\nset xtics 0,30,180\n", "linespoints pt 7 ps 0.6");
+      c.nominal = fly_nominal(c.file, c.id, dir, script);
       progress.end(c.passed() ? "every flown run converged" : "NOT every flown run converged");
     }
   }
@@ -961,16 +944,19 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
            "max</th><th>statement</th></tr></thead><tbody>\n";
       for (std::size_t l = 0; l < c.summaries.size(); ++l) {
         const LawSummary& s = c.summaries[l];
-        const Law& law = c.file.campaign.laws[l].law;
-        h << "<tr><td>" << html(law.id()) << "</td><td>" << html(law.equations()) << "</td><td>" << s.runs
+        const CampaignLaw& law = c.file.campaign.laws[l];
+        h << "<tr><td>" << html(law.name()) << "</td><td>" << html(law.baseline ? "baseline (not proved)" : law.equations())
+          << "</td><td>" << s.runs
           << "</td><td>" << s.flown << "</td><td" << (s.converged == s.flown ? ">" : " class=\"bad\">") << s.converged
           << "</td><td>" << number("%.6f", s.converged_fraction) << "</td><td>" << s.refused << "</td><td>"
           << percentile(s.settling_time, 0, "%.4g") << "</td><td>" << percentile(s.settling_time, 2, "%.4g")
           << "</td><td>" << percentile(s.settling_time, 4, "%.4g") << "</td><td>" << percentile(s.peak_torque, 2, "%.4g")
-          << "</td><td>" << percentile(s.max_mu_error, 4, "%.3e") << "</td><td>" << html(reviewer_statement(s))
-          << "</td></tr>\n";
+          << "</td><td>" << (law.baseline ? std::string("&ndash; (no exact transient)") : percentile(s.max_mu_error, 4, "%.3e"))
+          << "</td><td>" << html(reviewer_statement(s)) << "</td></tr>\n";
       }
       h << "</tbody></table>\n";
+      h << "<p>Side by side: what each law predicts of its own transient, and what it flew.</p>\n"
+        << comparison_html(c.file, c.summaries, c.nominal, c.id);
       const auto& by_law = c.results.by_law;
       auto runs_where = [&](auto pred) {
         return [&, pred](std::size_t l) {
