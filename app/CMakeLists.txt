@@ -12,6 +12,8 @@ target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon design: scalar gains from specifications (sec. 3).
 target_sources(etalon PRIVATE verbs/design_command.cpp scenario/design_scenario.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
+# etalon errata --latex/--markdown: the errata as documents.
+target_sources(etalon PRIVATE verbs/errata_document.cpp)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.

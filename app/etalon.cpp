@@ -1,7 +1,7 @@
 // etalon: derive, prove and generate Chelnokov's reference-form attitude laws, and cross-check the
 // generated code on Simbody.
 //   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
-//   etalon errata     [--json FILE]                                   printed formulas vs derivation
+//   etalon errata     [--json FILE] [--latex FILE] [--markdown FILE] [--check]  printed formulas vs derivation
 //   etalon program-equations [--json FILE]                            sec. 4 formulas vs (4.1)
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
@@ -18,6 +18,7 @@
 #include "app/verbs/bench_command.hpp"
 #include "app/cli/cli_checks.hpp"
 #include "app/verbs/design_command.hpp"
+#include "app/verbs/errata_document.hpp"
 #include "app/cli/exit_status.hpp"
 #include "app/verbs/montecarlo_command.hpp"
 #include "app/cli/output_files.hpp"
@@ -60,9 +61,8 @@ struct JsonOutput {
   JsonOutput(const CLI::Option* option, const std::string& path) {
     if (option->count()) temporary = files.add("--json", path);
   }
-  void write(const json& j) {
-    if (temporary.empty()) return;
-    app::write_json_file(temporary, j);
+  void write(const json& j) {   // commits the set: the JSON and any other output declared in it
+    if (!temporary.empty()) app::write_json_file(temporary, j);
     files.commit();
   }
 };
@@ -142,12 +142,17 @@ int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
   return ok ? 0 : 1;
 }
 
-int run_errata(JsonOutput& json_out) {
+int run_errata(JsonOutput& json_out, const app::ErrataDocuments& docs) {
+  if (docs.check && docs.latex.empty() && docs.markdown.empty())
+    throw std::invalid_argument("errata --check: name the documents to check (--latex FILE, --markdown FILE)");
+  const std::vector<app::ErrataDocument> documents = app::declare_errata_documents(docs, json_out.files);
   // The paper's errata for secs. 1, 2 and 5: one row per numbered formula and print.
+  const std::vector<symbolic::ErrataRow> errata_rows = symbolic::errata_table();
+  if (docs.check) return app::check_errata_documents(docs, errata_rows);
   json table = json::array();
   bool lemmas_hold = true;
   std::printf("%-8s %-19s %-14s %s\n", "formula", "status", "source", "part / difference / reading");
-  for (const symbolic::ErrataRow& r : symbolic::errata_table()) {
+  for (const symbolic::ErrataRow& r : errata_rows) {
     if (r.source == "lemma" && r.status != "agrees") lemmas_hold = false;
     std::printf("%-8s %-19s %-14s %s\n", r.equation.c_str(), r.status.c_str(), r.source.c_str(),
                 r.part.c_str());
@@ -177,6 +182,7 @@ int run_errata(JsonOutput& json_out) {
     std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
     identities.push_back({{"identity", what}, {"holds", holds}});
   }
+  app::write_errata_documents(documents, errata_rows);
   json_out.write({{"table", table}, {"identities", identities}});
   // An erratum is a finding; a failing lemma or identity is a failure.
   return square.proved && m_agrees && lemmas_hold ? 0 : 1;
@@ -305,6 +311,10 @@ int main(int argc, char** argv) {
 
   auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
   auto* errata_json = errata->add_option("--json", json_path, "write the report as JSON");
+  app::ErrataDocuments errata_docs;
+  errata->add_option("--latex", errata_docs.latex, "write the table as a standalone LaTeX document");
+  errata->add_option("--markdown", errata_docs.markdown, "write the table as Markdown (GitHub math)");
+  errata->add_flag("--check", errata_docs.check, "only compare the named documents; exit 1 naming each stale one");
 
   auto* program_equations =
       app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");
@@ -353,7 +363,7 @@ int main(int argc, char** argv) {
     }
     if (*errata) {
       JsonOutput out(errata_json, json_path);
-      return run_errata(out);
+      return run_errata(out, errata_docs);
     }
     if (*program_equations) {
       JsonOutput out(program_equations_json, json_path);

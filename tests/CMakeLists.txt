@@ -18,6 +18,14 @@ etalon_test(test_symbolic_vector_laws SOURCES test_symbolic_vector_laws.cpp LIBS
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
+# The committed errata documents (docs/errata.tex, docs/errata.md) are what `etalon errata` writes
+# now; the LaTeX one compiles with pdflatex (skipped, visibly, where texlive is absent).
+add_test(NAME cli_errata_documents_fresh
+         COMMAND etalon errata --check --latex ${PROJECT_SOURCE_DIR}/docs/errata.tex
+                 --markdown ${PROJECT_SOURCE_DIR}/docs/errata.md)
+add_test(NAME cli_errata_pdflatex COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errata_pdflatex.sh $<TARGET_FILE:etalon>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/errata_pdflatex)
+set_tests_properties(cli_errata_pdflatex PROPERTIES SKIP_RETURN_CODE 77)
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)

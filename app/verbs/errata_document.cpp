@@ -1,0 +1,172 @@
+#include "app/verbs/errata_document.hpp"
+
+#include "app/cli/exit_status.hpp"
+#include "app/cli/output_files.hpp"
+#include "symbolic/latex_form.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace etalon::app {
+namespace {
+
+using symbolic::ErrataRow;
+
+std::string tex_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '\\': out += "\\textbackslash{}"; break;
+      case '{': case '}': case '$': case '&': case '#': case '_': case '%': out += '\\', out += c; break;
+      case '^': out += "\\^{}"; break;
+      case '~': out += "\\~{}"; break;
+      case '<': out += "$<$"; break;
+      case '>': out += "$>$"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string markdown_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|' || c == '*' || c == '_' || c == '\\' || c == '`' || c == '<' || c == '>' || c == '[' ||
+        c == ']' || c == '$')
+      out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// Inline math that may break after its operators: no \left( \right) groups.
+std::string breakable(std::string tex) {
+  for (const std::string from : {"\\left(", "\\right)"}) {
+    const std::string to = from == "\\left(" ? "(" : ")";
+    for (std::size_t at = tex.find(from); at != std::string::npos; at = tex.find(from, at))
+      tex.replace(at, from.size(), to);
+  }
+  return tex;
+}
+
+enum class Format { latex, markdown };
+
+std::string prose(const std::string& s, Format f) {
+  std::string out;
+  for (const symbolic::ProsePiece& p : symbolic::prose_pieces(s))
+    out += p.math ? "$" + p.text + "$" : (f == Format::latex ? tex_text(p.text) : markdown_text(p.text));
+  return out;
+}
+
+// The difference cell: each component as a formula (collected when too long), else the text.
+std::string difference(const ErrataRow& r, Format f) {
+  if (r.difference.empty()) return "";
+  const auto parts = symbolic::latex_difference(r.difference, symbolic::error_frame_of(r.source));
+  if (!parts) return prose(r.difference, f);
+  std::string out;
+  const bool collected = symbolic::too_long_to_read(*parts);
+  for (const symbolic::LatexComponent& c : *parts) {
+    if (!out.empty()) out += f == Format::latex ? "\\newline " : "<br>";
+    const std::string label = c.label.empty() ? "" : "[" + c.label + "]\\;";
+    out += "$" + label + breakable(c.readable) + "$";
+  }
+  if (collected)
+    out += f == Format::latex ? "\\newline {\\footnotesize (on the unit spheres, by rate terms)}"
+                              : "<br>(on the unit spheres, by rate terms)";
+  return out;
+}
+
+std::string correction(const ErrataRow& r, Format f) {
+  return r.corrected.empty() ? "" : prose(r.corrected, f) + " (agrees)";
+}
+
+std::string part_of(const ErrataRow& r, Format f) {
+  return prose(r.source, f) + (r.part.empty() ? "" : (f == Format::latex ? "\\newline " : "<br>") + prose(r.part, f));
+}
+
+}  // namespace
+
+std::string errata_latex(const std::vector<ErrataRow>& rows) {
+  std::ostringstream t;
+  t << "% The errata of Chelnokov (2002), part 2, as `etalon errata --latex` writes them; not edited by hand.\n"
+       "\\documentclass[10pt]{article}\n"
+       "\\usepackage[a4paper,landscape,margin=1.5cm]{geometry}\n"
+       "\\usepackage{amsmath,amssymb,longtable,array}\n"
+       "\\newcolumntype{P}[1]{>{\\raggedright\\arraybackslash}p{#1}}\n"
+       "\\begin{document}\n"
+       "\\section*{Errata: each numbered formula against the derivation}\n"
+       "Every numbered formula of secs.~1, 2, 4 and 5 of part~2, checked by computer algebra (GiNaC) "
+       "against the control derived from its reference form, or the identity or lemma it states. "
+       "A difference is \\emph{printed $-$ derived}; $n$, $d$ are the error coordinates "
+       "($\\nu$, $\\delta\\omega_\\xi$ or $\\nu^*$, $\\Delta\\omega_X$).\n\n"
+       "{\\small\n\\begin{longtable}{P{1.3cm}P{1.6cm}P{3.2cm}P{9.4cm}P{3.4cm}P{4.2cm}}\n"
+       "Equation & Status & Source, part & Printed $-$ derived & Correct form & Reading \\\\ \\hline\n"
+       "\\endhead\n";
+  for (const ErrataRow& r : rows)
+    t << tex_text(r.equation) << " & " << (r.status == "agrees" ? tex_text(r.status) : "\\textbf{" + tex_text(r.status) + "}")
+      << " & " << part_of(r, Format::latex) << " & " << difference(r, Format::latex) << " & "
+      << correction(r, Format::latex) << " & " << prose(r.reading, Format::latex) << " \\\\ \\hline\n";
+  t << "\\end{longtable}\n}\n\\end{document}\n";
+  return t.str();
+}
+
+std::string errata_markdown(const std::vector<ErrataRow>& rows) {
+  std::ostringstream t;
+  t << "<!-- The errata as `etalon errata --markdown` writes them; not edited by hand. -->\n"
+       "# Errata: each numbered formula against the derivation\n\n"
+       "Every numbered formula of secs. 1, 2, 4 and 5 of part 2, checked by computer algebra (GiNaC) "
+       "against the control derived from its reference form, or the identity or lemma it states. "
+       "A difference is *printed − derived*; $n$, $d$ are the error coordinates "
+       "($\\nu$, $\\delta\\omega_\\xi$ or $\\nu^{*}$, $\\Delta\\omega_X$). The same table as LaTeX: "
+       "[errata.tex](errata.tex).\n\n"
+       "| Equation | Status | Source, part | Printed − derived | Correct form | Reading |\n"
+       "|---|---|---|---|---|---|\n";
+  for (const ErrataRow& r : rows)
+    t << "| " << markdown_text(r.equation) << " | " << (r.status == "agrees" ? r.status : "**" + r.status + "**")
+      << " | " << part_of(r, Format::markdown) << " | " << difference(r, Format::markdown) << " | "
+      << correction(r, Format::markdown) << " | " << prose(r.reading, Format::markdown) << " |\n";
+  return t.str();
+}
+
+namespace {
+std::string document_text(const std::string& kind, const std::vector<ErrataRow>& rows) {
+  return kind == "--latex" ? errata_latex(rows) : errata_markdown(rows);
+}
+}  // namespace
+
+std::vector<ErrataDocument> declare_errata_documents(const ErrataDocuments& docs, OutputFiles& out) {
+  std::vector<ErrataDocument> declared;
+  if (docs.check) return declared;
+  if (!docs.latex.empty()) declared.push_back({"--latex", docs.latex, out.add("--latex", docs.latex)});
+  if (!docs.markdown.empty()) declared.push_back({"--markdown", docs.markdown, out.add("--markdown", docs.markdown)});
+  return declared;
+}
+
+void write_errata_documents(const std::vector<ErrataDocument>& declared, const std::vector<ErrataRow>& rows) {
+  for (const ErrataDocument& d : declared) {
+    std::ofstream o(d.temporary, std::ios::binary);
+    o << document_text(d.option, rows);
+    if (!o.flush()) throw std::runtime_error("cannot write " + d.path);
+  }
+}
+
+int check_errata_documents(const ErrataDocuments& docs, const std::vector<ErrataRow>& rows) {
+  int status = kOk;
+  for (const auto& [option, path] : {std::make_pair(std::string("--latex"), docs.latex),
+                                     std::make_pair(std::string("--markdown"), docs.markdown)}) {
+    if (path.empty()) continue;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream have;
+    have << in.rdbuf();
+    if (!in || have.str() != document_text(option, rows)) {
+      std::fprintf(stderr, "errata --check: %s is stale (run `etalon errata %s FILE`)\n", path.c_str(), option.c_str());
+      status = kCheckFailed;
+    } else {
+      std::printf("errata --check: %s is up to date\n", path.c_str());
+    }
+  }
+  return status;
+}
+
+}  // namespace etalon::app
