@@ -14,6 +14,8 @@ target_sources(etalon PRIVATE verbs/design_command.cpp scenario/design_scenario.
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon errata --latex/--markdown: the errata as documents.
 target_sources(etalon PRIVATE verbs/errata_document.cpp)
+# etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
+target_sources(etalon PRIVATE verbs/trace_command.cpp verbs/traceability.cpp)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.

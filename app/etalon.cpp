@@ -13,12 +13,14 @@
 #include "app/verbs/case_commands.hpp"
 //   etalon report     DIR [--law ID]... [--scenario F|DIR]... [--campaign F]... [--campaign-runs N] [--sweeps]
 //                     [--duration S] [--errata-json FILE]                   HTML page with plots
+//   etalon trace      [--json FILE] [--markdown FILE] [--check] [--root DIR]  equation -> code, kernel, tests
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
 #include "app/verbs/bench_command.hpp"
 #include "app/cli/cli_checks.hpp"
 #include "app/verbs/design_command.hpp"
 #include "app/verbs/errata_document.hpp"
+#include "app/verbs/trace_command.hpp"
 #include "app/cli/exit_status.hpp"
 #include "app/verbs/montecarlo_command.hpp"
 #include "app/cli/output_files.hpp"
@@ -342,6 +344,9 @@ int main(int argc, char** argv) {
   etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
   report_options.source_root = root;          // --sweeps: the examples of this source tree
   CLI::App* report = etalon::app::add_report_command(app, report_options);
+  etalon::app::TraceOptions trace_options;   // etalon trace: the traceability matrix
+  trace_options.root = root;
+  CLI::App* trace = etalon::app::add_trace_command(app, trace_options);
 #ifdef ETALON_HAVE_BENCH
   etalon::app::BenchOptions bench_options;  // etalon bench: figures and ratios (bench/)
   CLI::App* bench = etalon::app::add_bench_command(app, bench_options);
@@ -377,6 +382,7 @@ int main(int argc, char** argv) {
                                           crosscheck_csv->count() > 0, duration);
     }
     if (*report) return etalon::app::run_report(report_options, verbosity);
+    if (*trace) return etalon::app::run_trace(trace_options);
 #ifdef ETALON_HAVE_BENCH
     if (*bench) return etalon::app::run_bench(bench_options, verbosity);
 #endif

@@ -26,6 +26,8 @@ add_test(NAME cli_errata_documents_fresh
 add_test(NAME cli_errata_pdflatex COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/errata_pdflatex.sh $<TARGET_FILE:etalon>
                                           ${CMAKE_CURRENT_BINARY_DIR}/errata_pdflatex)
 set_tests_properties(cli_errata_pdflatex PROPERTIES SKIP_RETURN_CODE 77)
+# The traceability matrix: the committed docs/traceability.md is what `etalon trace` writes now.
+add_test(NAME cli_traceability_fresh COMMAND etalon trace --check --markdown ${PROJECT_SOURCE_DIR}/docs/traceability.md)
 
 # The etalon command end to end: exit status, output and JSON (etalon_cli_check.cmake).
 function(etalon_cli name expect_rc)
@@ -60,6 +62,11 @@ etalon_cli(verify_bad_witness_points 2 ARGS verify --witness-points 0 OUTPUT "--
 # of (2.15), (2.16), the last term of (2.13)), not-self-contained rows, and the lemmas.
 etalon_cli(errata 0 ARGS errata OUTPUT "corrected: \\(2.15\\), with -omega0 delta omega_xi \\(agrees\\)"
   JSON_CHECKS "table/?/equation=(1.16)|table/?/equation=(2.28)|table/?/equation=(5.16)|table/?/status=not self-contained|table/?/corrected=(2.15), with -omega0 delta omega_xi|table/?/corrected=(2.16), with -omega0 Delta omega_X|table/?/corrected=mu*'' + mu*' o p* + mu* o q* = 0 (operand order of (1.4))")
+# etalon trace: a row for each section's first and last equation, every row implemented somewhere,
+# the kernels counted; it exits 1 itself when a law's equation has no test or a file is missing.
+etalon_cli(trace 0 ARGS trace OUTPUT "trace: [0-9]+ equations, [0-9]+ with no test"
+  JSON_CHECKS "rows/?/equation=(1.1)|rows/?/equation=(1.16)|rows/?/equation=(2.1)|rows/?/equation=(2.28)|rows/?/equation=(4.1)|rows/?/equation=(4.5)|rows/?/equation=(5.1)|rows/?/equation=(5.16)|rows/*/implemented/0/line=number|rows/?/kernels/0/operations=number|rows/?/status=differs|rows/?/runtime/0/entry=Law::find(\"law_5_7_5_12\")")
+etalon_cli(trace_bad_root 2 ARGS trace --root /nonexistent OUTPUT "--root '/nonexistent' has no symbolic/ and tests/")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
   OUTPUT "every case within tolerance"
