@@ -34,7 +34,8 @@ if(benchmark_FOUND)
   set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_HAVE_BENCH=1)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
-target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp)
+target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp
+                              report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
 # etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
 target_sources(etalon PRIVATE verbs/montecarlo_command.cpp scenario/campaign_file.cpp)
 target_link_libraries(etalon PRIVATE etalon_campaign_mpi)

@@ -331,12 +331,13 @@ std::vector<ProsePiece> prose_pieces(const std::string& prose) {
   static const std::string greek_names =
       "alpha|beta|gamma|delta|Delta|epsilon|eps|theta|Theta|lambda|Lambda|mu|nu|xi|rho|sigma|phi|psi|omega|Omega";
   static const std::regex token(
-      "((?:\\b(?:delta|Delta) )?\\b(?:" + greek_names + R"()(?:\d+|_[A-Za-z0-9]+)?\*?'*(?:\^-?\d+)?)" +
-      R"(|(?:\b(?:delta|Delta) )[A-Z](?:_[A-Za-z0-9]+)?)" +     // δU_ξ
-      R"(|\b[A-Za-z](?:_[A-Za-z0-9]+)?(?:\*'*|'+))" +             // p*, s', mu*''
-      R"(|\b[A-Z]_[A-Za-z0-9]+)" +                               // E_X
-      R"(|\b[a-z]\^-?\d+)" +                                       // r^-2
-      R"(|\b[A-Z]\(\w+\*?\)))" +                                    // C(v*)
+      "((?:\\b(?:delta|Delta) )?\\b(?:" + greek_names +
+      R"()(?:\d+|_[A-Za-z0-9]+)?\*?(?:_[A-Za-z0-9]+)?'*(?:\^-?\d+|\^\*)?)" +   // omega*_Z, lambda_0^*
+      R"(|(?:\b(?:delta|Delta) )[A-Z](?:_[A-Za-z0-9]+)?)" +                      // δU_ξ
+      R"(|\b[A-Za-z]\d?(?:_[A-Za-z0-9]+)?(?:\*'*|'+))" +                          // p*, P0*, s', z''
+      R"(|\b[A-Z]_[A-Za-z0-9]+)" +                                                // E_X
+      R"(|\b[a-z]\^-?\d+)" +                                                      // r^-2
+      R"(|\b[A-Za-z]\(\w+\*?\)))" +                                               // C(v*), K(p_v*)
       R"((?![A-Za-z0-9(]))");
   auto symbol_tex = [](const std::string& base) {
     if (base == "eps" || base == "epsilon") return std::string("\\varepsilon");
@@ -357,7 +358,7 @@ std::vector<ProsePiece> prose_pieces(const std::string& prose) {
     if (caret != std::string::npos) power = t.substr(caret + 1), t = t.substr(0, caret);
     std::string primes, star;
     while (!t.empty() && t.back() == '\'') primes += "\\prime", t.pop_back();
-    if (!t.empty() && t.back() == '*') star = "*", t.pop_back();
+    if (t.find('*') != std::string::npos) star = "*", t.erase(std::remove(t.begin(), t.end(), '*'), t.end());
     std::string base = t, sub;
     const auto u = t.find('_');
     if (u != std::string::npos) base = t.substr(0, u), sub = t.substr(u + 1);

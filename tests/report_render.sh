@@ -24,7 +24,20 @@ document.getElementById('f').addEventListener('load', () => {
   const imgs = Array.from(d.images);
   const loaded = imgs.filter(i => i.complete && i.naturalWidth > 0).length;
   const tables = Array.from(d.querySelectorAll('table')).map(t => t.id + '=' + t.tBodies[0].rows.length);
-  document.getElementById('out').textContent = 'IMAGES ' + loaded + '/' + imgs.length + ' TABLES ' + tables.join(' ');
+  // The errata's formula columns typeset: KaTeX nodes, and no GiNaC syntax (* or ^) left in the
+  // text a reader sees (KaTeX's MathML copy, which keeps the TeX source, left out).
+  const cells = Array.from(d.querySelectorAll('#errata td.difference, #errata td.correction, #errata td.reading'));
+  const katex = d.querySelectorAll('#errata .katex').length;
+  const untypeset = d.querySelectorAll('#errata .math:not(:has(.katex))').length;
+  const raw = cells.filter(c => {
+    const copy = c.cloneNode(true);
+    copy.querySelectorAll('.katex-mathml, details').forEach(n => n.remove());
+    return /[*^]/.test(copy.textContent);
+  }).map(c => c.parentNode.cells[0].textContent);
+  const rows_2_13 = Array.from(d.querySelectorAll('#errata tbody tr')).filter(r => r.cells[0].textContent === '(2.13)');
+  document.getElementById('out').textContent = 'IMAGES ' + loaded + '/' + imgs.length + ' TABLES ' + tables.join(' ') +
+    ' KATEX ' + katex + ' UNTYPESET ' + untypeset + ' RAW ' + raw.length + ' [' + raw.join(',') + ']' +
+    ' ROW_2_13_KATEX ' + rows_2_13.reduce((n, r) => n + r.cells[4].querySelectorAll('.katex').length, 0);
 });
 </script></body></html>
 HTML
@@ -47,6 +60,18 @@ grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table 
 grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
 grep -q ' sweeps_table=18\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 18 rows"; fail=1; }
+# The mathematics typeset by KaTeX (copied into the report): the errata's formulas are KaTeX nodes,
+# every .math element rendered, no raw * or ^ in the formula columns, the (2.13) row a formula;
+# the traceability matrix has its rows.
+[[ $line =~ \ KATEX\ ([0-9]+)\ UNTYPESET\ ([0-9]+)\ RAW\ ([0-9]+)\ \[([^]]*)\]\ ROW_2_13_KATEX\ (-?[0-9]+) ]] ||
+  { echo "report_render: no KaTeX figures in the check"; exit 1; }
+[ "${BASH_REMATCH[1]}" -gt 0 ] || { echo "report_render: no KaTeX node in the errata table"; fail=1; }
+[ "${BASH_REMATCH[2]}" -eq 0 ] || { echo "report_render: ${BASH_REMATCH[2]} formulas not typeset"; fail=1; }
+[ "${BASH_REMATCH[3]}" -eq 0 ] || { echo "report_render: raw * or ^ in the errata rows ${BASH_REMATCH[4]}"; fail=1; }
+[ "${BASH_REMATCH[5]}" -gt 0 ] || { echo "report_render: the (2.13) row has no typeset formula"; fail=1; }
+[ -s "$work/katex/katex.min.js" ] && [ -s "$work/katex/katex.min.css" ] && ls "$work"/katex/fonts/*.woff2 >/dev/null 2>&1 ||
+  { echo "report_render: KaTeX is not copied into the report"; fail=1; }
+grep -Eq ' traceability=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the traceability table has no rows"; fail=1; }
 grep -q ' sweeps_slew=2\b' <<<"$line" || { echo "report_render: the slew table does not have its 2 rows"; fail=1; }
 # --sweeps: the section, and its five figures written and named by the page.
 grep -q '<h2 id="flight">The loop as flight has it</h2>' "$work/index.html" ||

@@ -12,6 +12,7 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/errata_table.hpp"
+#include "app/report/math_render.hpp"
 #include "symbolic/law.hpp"
 #include "verify/crosscheck.hpp"
 
@@ -768,6 +769,11 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     progress.end(std::to_string(errata_rows.size()) + " rows");
   }
   const std::vector<ProofRow> proof_rows = proofs(o.laws, o.witness_points, verbosity);
+  // The mathematics typeset offline (math_render.hpp) and the traceability matrix of the source tree.
+  const bool have_katex = copy_katex(dir);
+  std::vector<EquationTrace> trace_rows;
+  if (fs::is_directory(fs::path(o.source_root) / "symbolic") && fs::is_directory(fs::path(o.source_root) / "tests"))
+    trace_rows = trace_matrix(o.source_root, errata_rows);
 
   std::vector<CrosscheckResult> results;
   std::string script;
@@ -863,10 +869,10 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   bool ok = true;
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-    << "<title>etalon report</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1100px}"
+    << "<title>etalon report</title>\n" << katex_head(have_katex) << "<style>body{font-family:sans-serif;margin:2em;max-width:1100px}"
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
        "font-size:90%}#errata td:nth-child(-n+3){white-space:nowrap}"
-       "#errata td:last-child{overflow-wrap:anywhere}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}"
+       "#errata td:last-child{overflow-wrap:anywhere}.note{font-size:80%;color:#555}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}"
        "</style></head><body>\n<h1>etalon report</h1>\n"
     << "<p>Chelnokov (2002), part 2: every law proved by computer algebra, its generated kernel "
        "closed around Simbody's rigid body and compared with the exact transient of its reference "
@@ -881,18 +887,12 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       << "</td><td" << (p.proved ? ">proved" : " class=\"bad\">NOT proved") << "</td></tr>\n";
   }
   h << "</tbody></table>\n<h2>Errata</h2>\n<p>Each numbered formula of secs. 1, 2, 5 against the "
-       "derivation (an erratum is a finding, not a failure).</p>\n<table id=\"errata\"><thead><tr>"
-       "<th>formula</th><th>status</th><th>source</th><th>part</th><th>difference / correction / "
-       "reading</th></tr></thead><tbody>\n";
-  for (const symbolic::ErrataRow& r : errata_rows) {
-    std::string note = r.difference;
-    if (!r.corrected.empty()) note += (note.empty() ? "" : "; ") + std::string("corrected: ") + r.corrected;
-    if (!r.reading.empty()) note += (note.empty() ? "" : "; ") + std::string("reading: ") + r.reading;
-    h << "<tr><td>" << html(r.equation) << "</td><td" << (r.status == "agrees" ? ">" : " class=\"bad\">")
-      << html(r.status) << "</td><td>" << html(r.source) << "</td><td>" << html(r.part) << "</td><td>"
-      << html(note) << "</td></tr>\n";
-  }
-  h << "</tbody></table>\n<h2>Cross-check on Simbody</h2>\n<p>" << results.size() << " cases, "
+       "derivation (an erratum is a finding, not a failure).</p>\n" << errata_table_html(errata_rows);
+  if (!trace_rows.empty())
+    h << "<h2 id=\"traceability_matrix\">Traceability</h2>\n<p>Each numbered equation to the code implementing it, "
+         "its errata status, its generated kernel, its runtime entry and the tests citing it (etalon trace).</p>\n"
+      << traceability_html(trace_rows);
+  h << "<h2>Cross-check on Simbody</h2>\n<p>" << results.size() << " cases, "
     << number("%.0f", scenario.duration) << " s each, tolerance " << number("%.1e", scenario.mu_tolerance)
     << " on max |&mu;<sub>sim</sub> &minus; &mu;<sub>exact</sub>|.</p>\n<table id=\"crosscheck\"><thead>"
        "<tr><th>law</th><th>equations</th><th>regime</th><th>initial error, deg</th><th>max |&mu;<sub>sim"
@@ -1002,7 +1002,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     }
   }
   if (sweeps) h << sweeps_html(*sweeps);
-  h << "</body></html>\n";
+  h << katex_render_script(have_katex) << "</body></html>\n";
   {
     std::ofstream f(dir / "index.html");
     if (!(f << h.str())) throw std::runtime_error("cannot write '" + (dir / "index.html").string() + "'");

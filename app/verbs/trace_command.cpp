@@ -32,7 +32,7 @@ int run_trace(const TraceOptions& o) {
     if (!o.json.empty()) json_temp = out.add("--json", o.json);
     if (!o.markdown.empty()) markdown_temp = out.add("--markdown", o.markdown);
   }
-  const std::vector<TraceRow> rows = trace_matrix(o.root, symbolic::errata_table());
+  const std::vector<EquationTrace> rows = trace_matrix(o.root, symbolic::errata_table());
   const nlohmann::json j = trace_json(rows);
   const std::string markdown = trace_markdown(rows);
   if (o.check) {
@@ -55,7 +55,7 @@ int run_trace(const TraceOptions& o) {
   }
   std::size_t untested = 0;
   std::printf("%-8s %-19s %-5s %-7s %s\n", "equation", "status", "tests", "kernels", "implemented");
-  for (const TraceRow& r : rows) {
+  for (const EquationTrace& r : rows) {
     untested += r.tests.empty();
     const std::string where = r.implemented.empty() ? "-" : r.implemented[0].file + ":" + std::to_string(r.implemented[0].line);
     std::printf("%-8s %-19s %-5zu %-7zu %s\n", r.equation.c_str(), r.status.c_str(), r.tests.size(), r.kernels.size(),

@@ -134,7 +134,7 @@ std::vector<std::string> traced_equations(const std::string& root) {
   return out;
 }
 
-std::vector<TraceRow> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata) {
+std::vector<EquationTrace> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata) {
   // The laws: the equations each covers, its file, its generated kernel.
   std::set<std::string> law_ids;
   std::map<std::string, std::vector<const symbolic::Law*>> laws_of;   // equation -> laws
@@ -176,9 +176,9 @@ std::vector<TraceRow> trace_matrix(const std::string& root, const std::vector<sy
   const std::string runtime_law = "runtime/flight/law.hpp";
   const int find_line = line_of(root, runtime_law, "static Law find(");
 
-  std::vector<TraceRow> rows;
+  std::vector<EquationTrace> rows;
   for (const std::string& eq : traced_equations(root)) {
-    TraceRow row{eq, {}, "no errata row", {}, {}, {}, {}};
+    EquationTrace row{eq, {}, "no errata row", {}, {}, {}, {}};
     for (const symbolic::Law* law : laws_of[eq]) {
       // __FILE__ as the build wrote it (absolute, or relative to the build tree under ccache).
       const std::string source = fs::path(symbolic::law_source_file(*law)).generic_string();
@@ -224,12 +224,12 @@ std::vector<TraceRow> trace_matrix(const std::string& root, const std::vector<sy
   return rows;
 }
 
-std::vector<std::string> trace_problems(const std::string& root, const std::vector<TraceRow>& rows) {
+std::vector<std::string> trace_problems(const std::string& root, const std::vector<EquationTrace>& rows) {
   std::vector<std::string> out;
   for (const std::string& eq : traced_equations(root))
-    if (std::none_of(rows.begin(), rows.end(), [&](const TraceRow& r) { return r.equation == eq; }))
+    if (std::none_of(rows.begin(), rows.end(), [&](const EquationTrace& r) { return r.equation == eq; }))
       out.push_back(eq + " has no row");
-  for (const TraceRow& r : rows) {
+  for (const EquationTrace& r : rows) {
     bool of_law = false;
     for (const SourceLine& s : r.implemented) {
       if (!fs::is_regular_file(fs::path(root) / s.file)) out.push_back(r.equation + ": " + s.file + " does not exist");
@@ -240,7 +240,7 @@ std::vector<std::string> trace_problems(const std::string& root, const std::vect
   return out;
 }
 
-nlohmann::json trace_json(const std::vector<TraceRow>& rows) {
+nlohmann::json trace_json(const std::vector<EquationTrace>& rows) {
   using nlohmann::json;
   auto lines = [](const std::vector<SourceLine>& v) {
     json a = json::array();
@@ -252,7 +252,7 @@ nlohmann::json trace_json(const std::vector<TraceRow>& rows) {
     return a;
   };
   json out = json::array(), untested = json::array();
-  for (const TraceRow& r : rows) {
+  for (const EquationTrace& r : rows) {
     json kernels = json::array();
     for (const auto& [file, ops] : r.kernels) kernels.push_back({{"file", file}, {"operations", ops}});
     out.push_back({{"equation", r.equation}, {"implemented", lines(r.implemented)}, {"status", r.status},
@@ -263,7 +263,7 @@ nlohmann::json trace_json(const std::vector<TraceRow>& rows) {
   return {{"rows", out}, {"untested", untested}};
 }
 
-std::string trace_markdown(const std::vector<TraceRow>& rows) {
+std::string trace_markdown(const std::vector<EquationTrace>& rows) {
   auto where = [](const std::vector<SourceLine>& v) {
     std::vector<std::string> out;
     for (const SourceLine& s : v)
@@ -273,7 +273,7 @@ std::string trace_markdown(const std::vector<TraceRow>& rows) {
   };
   std::ostringstream t;
   std::vector<std::string> untested;
-  for (const TraceRow& r : rows)
+  for (const EquationTrace& r : rows)
     if (r.tests.empty()) untested.push_back(r.equation);
   t << "<!-- The traceability matrix as `etalon trace --markdown` writes it; not edited by hand. -->\n"
        "# Traceability: each numbered equation to its code, its check and its tests\n\n"
@@ -285,7 +285,7 @@ std::string trace_markdown(const std::vector<TraceRow>& rows) {
     << rows.size() << " equations, " << untested.size() << " with no test"
     << (untested.empty() ? "" : ": " + joined(untested, ", ")) << ".\n\n"
        "| Equation | Implemented | Status | Kernel (operations) | Runtime | Tests |\n|---|---|---|---|---|---|\n";
-  for (const TraceRow& r : rows) {
+  for (const EquationTrace& r : rows) {
     std::vector<std::string> kernels, tests;
     for (const auto& [file, ops] : r.kernels) kernels.push_back("[" + file + "](../" + file + ") (" + std::to_string(ops) + ")");
     for (const std::string& f : r.tests) tests.push_back("[" + fs::path(f).filename().string() + "](../" + f + ")");

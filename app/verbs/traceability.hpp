@@ -25,7 +25,7 @@ struct SourceLine {
   std::string what;   // a law id, a function, or "" for a comment
 };
 
-struct TraceRow {
+struct EquationTrace {
   std::string equation;
   std::vector<SourceLine> implemented;
   std::string status;                      // "agrees", "differs", "not self-contained", "not checked"
@@ -38,14 +38,14 @@ struct TraceRow {
 // The equations of the matrix, in numeric order ((3.x): those cited under runtime/design/).
 std::vector<std::string> traced_equations(const std::string& root);
 
-std::vector<TraceRow> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata);
+std::vector<EquationTrace> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata);
 
 // What the matrix must hold: a row for every traced equation, every implementing file existing,
 // and a test for every equation of a law; one message per failure.
-std::vector<std::string> trace_problems(const std::string& root, const std::vector<TraceRow>& rows);
+std::vector<std::string> trace_problems(const std::string& root, const std::vector<EquationTrace>& rows);
 
-nlohmann::json trace_json(const std::vector<TraceRow>& rows);
-std::string trace_markdown(const std::vector<TraceRow>& rows);
+nlohmann::json trace_json(const std::vector<EquationTrace>& rows);
+std::string trace_markdown(const std::vector<EquationTrace>& rows);
 
 // The equations in `text`: each "(s.n)", and every one of a range "(s.a)-(s.b)" (also with – or —).
 std::vector<std::string> cited_equations(const std::string& text);

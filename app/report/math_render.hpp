@@ -1,0 +1,34 @@
+#pragma once
+// The report's mathematics: the errata table with every formula as LaTeX (symbolic/latex_form.hpp)
+// typeset in the browser by KaTeX, copied from Debian's libjs-katex into the report so the page
+// works offline; a difference too long to read shown reduced and collected, the full one behind a
+// <details> toggle; and the traceability matrix (app/verbs/traceability.hpp). The TeX is written as
+// the text of <span class="math"> elements (HTML-escaped), which one script hands to katex.render;
+// without KaTeX the page shows the TeX source and says so.
+#include "app/verbs/traceability.hpp"
+#include "symbolic/errata_table.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace etalon::app {
+
+// Where libjs-katex installs KaTeX.
+inline const char* const kKatexDir = "/usr/share/javascript/katex";
+
+// Copies katex.min.js, katex.min.css and its fonts into dir/katex; false (nothing copied) when
+// libjs-katex is not installed.
+bool copy_katex(const std::filesystem::path& dir, const std::filesystem::path& from = kKatexDir);
+
+// The <head> lines (stylesheet, script) when KaTeX was copied.
+std::string katex_head(bool have_katex);
+// The script at the end of <body> typesetting every .math element (or the note that it is not).
+std::string katex_render_script(bool have_katex);
+
+// The errata table: formula, status, source, part, printed − derived, correct form, reading.
+std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows);
+// The traceability matrix as a table (id "traceability").
+std::string traceability_html(const std::vector<EquationTrace>& rows);
+
+}  // namespace etalon::app
