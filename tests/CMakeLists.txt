@@ -15,6 +15,8 @@ etalon_test(test_symbolic_codegen SOURCES test_symbolic_codegen.cpp LIBS etalon_
 etalon_test(test_symbolic_catalogue SOURCES test_symbolic_catalogue.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_catalogue_rules SOURCES test_symbolic_catalogue_rules.cpp LIBS etalon_symbolic)
 etalon_test(test_symbolic_vector_laws SOURCES test_symbolic_vector_laws.cpp LIBS etalon_symbolic)
+# The errata's formulas as LaTeX with the paper's symbols.
+etalon_test(test_symbolic_latex_form SOURCES test_symbolic_latex_form.cpp LIBS etalon_symbolic)
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})
@@ -66,6 +68,7 @@ etalon_cli(errata 0 ARGS errata OUTPUT "corrected: \\(2.15\\), with -omega0 delt
 # the kernels counted; it exits 1 itself when a law's equation has no test or a file is missing.
 etalon_cli(trace 0 ARGS trace OUTPUT "trace: [0-9]+ equations, [0-9]+ with no test"
   JSON_CHECKS "rows/?/equation=(1.1)|rows/?/equation=(1.16)|rows/?/equation=(2.1)|rows/?/equation=(2.28)|rows/?/equation=(4.1)|rows/?/equation=(4.5)|rows/?/equation=(5.1)|rows/?/equation=(5.16)|rows/*/implemented/0/line=number|rows/?/kernels/0/operations=number|rows/?/status=differs|rows/?/runtime/0/entry=Law::find(\"law_5_7_5_12\")")
+etalon_cli(errata_check_without_documents 2 ARGS errata --check OUTPUT "errata --check: name the documents to check")
 etalon_cli(trace_bad_root 2 ARGS trace --root /nonexistent OUTPUT "--root '/nonexistent' has no symbolic/ and tests/")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
 etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
