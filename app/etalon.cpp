@@ -186,6 +186,7 @@ int run_errata(JsonOutput& json_out, const app::ErrataDocuments& docs) {
   }
   app::write_errata_documents(documents, errata_rows);
   json_out.write({{"table", table}, {"identities", identities}});
+  for (const app::ErrataDocument& d : documents) std::printf("errata: wrote %s\n", d.path.c_str());
   // An erratum is a finding; a failing lemma or identity is a failure.
   return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
@@ -316,7 +317,8 @@ int main(int argc, char** argv) {
   app::ErrataDocuments errata_docs;
   errata->add_option("--latex", errata_docs.latex, "write the table as a standalone LaTeX document");
   errata->add_option("--markdown", errata_docs.markdown, "write the table as Markdown (GitHub math)");
-  errata->add_flag("--check", errata_docs.check, "only compare the named documents; exit 1 naming each stale one");
+  errata->add_flag("--check", errata_docs.check, "only compare the named documents; exit 1 naming each stale one")
+      ->excludes(errata_json);
 
   auto* program_equations =
       app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");

@@ -58,7 +58,7 @@ fs::path checked_report_dir(const std::string& dir, const std::vector<std::strin
       if (std::find(std::begin(report_entries), std::end(report_entries), entry) == std::end(report_entries))
         throw std::invalid_argument(named + " holds '" + entry +
                                     "', which is not an etalon report's (index.html, plots, data, plots.gp, "
-                                    "gnuplot.log; the report replaces the directory whole): choose a new or "
+                                    "gnuplot.log, katex; the report replaces the directory whole): choose a new or "
                                     "empty directory");
     }
     if (ec) throw std::invalid_argument(named + " cannot be read: " + ec.message());

@@ -10,7 +10,8 @@ namespace etalon::app {
 
 // The files an etalon report directory holds (top level); an existing DIR is replaced only if it is
 // empty or holds nothing else.
-inline constexpr const char* report_entries[] = {"index.html", "plots", "data", "plots.gp", "gnuplot.log"};
+inline constexpr const char* report_entries[] = {"index.html", "plots", "data", "plots.gp", "gnuplot.log",
+                                                 "katex"};   // KaTeX, copied (math_render.hpp)
 
 // DIR made absolute and normalized, checked before any work: not the root, not an existing
 // non-directory, an existing directory only if it is empty or an earlier report (report_entries
