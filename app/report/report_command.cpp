@@ -4,6 +4,7 @@
 #include "app/scenario/campaign_file.hpp"
 #include "app/scenario/case_run.hpp"
 #include "app/report/gnuplot.hpp"
+#include "app/report/math_render.hpp"
 #include "app/report/report_directory.hpp"
 #include "runtime/campaign/campaign_runner.hpp"
 #include "runtime/campaign/campaign_summary.hpp"
@@ -12,7 +13,6 @@
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/errata_table.hpp"
-#include "app/report/math_render.hpp"
 #include "symbolic/law.hpp"
 #include "verify/crosscheck.hpp"
 
