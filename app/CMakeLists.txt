@@ -12,6 +12,10 @@ target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon design: scalar gains from specifications (sec. 3).
 target_sources(etalon PRIVATE verbs/design_command.cpp scenario/design_scenario.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
+# etalon errata --latex/--markdown: the errata as documents.
+target_sources(etalon PRIVATE verbs/errata_document.cpp)
+# etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
+target_sources(etalon PRIVATE verbs/trace_command.cpp verbs/traceability.cpp)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
@@ -31,7 +35,8 @@ if(benchmark_FOUND)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
 target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp
-                              report/page_text.cpp report/campaign_comparison.cpp)
+                              report/page_text.cpp report/campaign_comparison.cpp
+                              report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
 # etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
 target_sources(etalon PRIVATE verbs/montecarlo_command.cpp scenario/campaign_file.cpp)
 target_link_libraries(etalon PRIVATE etalon_campaign_mpi)

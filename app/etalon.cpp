@@ -1,7 +1,7 @@
 // etalon: derive, prove and generate Chelnokov's reference-form attitude laws, and cross-check the
 // generated code on Simbody.
 //   etalon verify     [--law ID] [--witness-points N] [--json FILE]   proofs + derivation/errata
-//   etalon errata     [--json FILE]                                   printed formulas vs derivation
+//   etalon errata     [--json FILE] [--latex FILE] [--markdown FILE] [--check]  printed formulas vs derivation
 //   etalon program-equations [--json FILE]                            sec. 4 formulas vs (4.1)
 //   etalon generate   [--check] [--root DIR]                          write / check generated/
 //   etalon crosscheck [--law ID]... [--json FILE] [--csv DIR] [--duration S]  Simbody vs exact transient
@@ -13,11 +13,14 @@
 #include "app/verbs/case_commands.hpp"
 //   etalon report     DIR [--law ID]... [--scenario F|DIR]... [--campaign F]... [--campaign-runs N] [--sweeps]
 //                     [--duration S] [--errata-json FILE]                   HTML page with plots
+//   etalon trace      [--json FILE] [--markdown FILE] [--check] [--root DIR]  equation -> code, kernel, tests
 //   etalon bench      [--json FILE] [--min-time S] [--accuracy A]...  benchmarks (bench/)
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
 #include "app/verbs/bench_command.hpp"
 #include "app/cli/cli_checks.hpp"
 #include "app/verbs/design_command.hpp"
+#include "app/verbs/errata_document.hpp"
+#include "app/verbs/trace_command.hpp"
 #include "app/cli/exit_status.hpp"
 #include "app/verbs/montecarlo_command.hpp"
 #include "app/cli/output_files.hpp"
@@ -60,9 +63,8 @@ struct JsonOutput {
   JsonOutput(const CLI::Option* option, const std::string& path) {
     if (option->count()) temporary = files.add("--json", path);
   }
-  void write(const json& j) {
-    if (temporary.empty()) return;
-    app::write_json_file(temporary, j);
+  void write(const json& j) {   // commits the set: the JSON and any other output declared in it
+    if (!temporary.empty()) app::write_json_file(temporary, j);
     files.commit();
   }
 };
@@ -142,12 +144,17 @@ int run_verify(const std::string& law, int witness_points, JsonOutput& json_out,
   return ok ? 0 : 1;
 }
 
-int run_errata(JsonOutput& json_out) {
+int run_errata(JsonOutput& json_out, const app::ErrataDocuments& docs) {
+  if (docs.check && docs.latex.empty() && docs.markdown.empty())
+    throw std::invalid_argument("errata --check: name the documents to check (--latex FILE, --markdown FILE)");
+  const std::vector<app::ErrataDocument> documents = app::declare_errata_documents(docs, json_out.files);
   // The paper's errata for secs. 1, 2 and 5: one row per numbered formula and print.
+  const std::vector<symbolic::ErrataRow> errata_rows = symbolic::errata_table();
+  if (docs.check) return app::check_errata_documents(docs, errata_rows);
   json table = json::array();
   bool lemmas_hold = true;
   std::printf("%-8s %-19s %-14s %s\n", "formula", "status", "source", "part / difference / reading");
-  for (const symbolic::ErrataRow& r : symbolic::errata_table()) {
+  for (const symbolic::ErrataRow& r : errata_rows) {
     if (r.source == "lemma" && r.status != "agrees") lemmas_hold = false;
     std::printf("%-8s %-19s %-14s %s\n", r.equation.c_str(), r.status.c_str(), r.source.c_str(),
                 r.part.c_str());
@@ -177,7 +184,9 @@ int run_errata(JsonOutput& json_out) {
     std::printf("%-8s %s\n", holds ? "holds" : "FAILS", what.c_str());
     identities.push_back({{"identity", what}, {"holds", holds}});
   }
+  app::write_errata_documents(documents, errata_rows);
   json_out.write({{"table", table}, {"identities", identities}});
+  for (const app::ErrataDocument& d : documents) std::printf("errata: wrote %s\n", d.path.c_str());
   // An erratum is a finding; a failing lemma or identity is a failure.
   return square.proved && m_agrees && lemmas_hold ? 0 : 1;
 }
@@ -305,6 +314,11 @@ int main(int argc, char** argv) {
 
   auto* errata = app.add_subcommand("errata", "compare the printed formulas with the derivation");
   auto* errata_json = errata->add_option("--json", json_path, "write the report as JSON");
+  app::ErrataDocuments errata_docs;
+  errata->add_option("--latex", errata_docs.latex, "write the table as a standalone LaTeX document");
+  errata->add_option("--markdown", errata_docs.markdown, "write the table as Markdown (GitHub math)");
+  errata->add_flag("--check", errata_docs.check, "only compare the named documents; exit 1 naming each stale one")
+      ->excludes(errata_json);
 
   auto* program_equations =
       app.add_subcommand("program-equations", "check the program-motion formulas of sec. 4 against (4.1)");
@@ -332,6 +346,9 @@ int main(int argc, char** argv) {
   etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
   report_options.source_root = root;          // --sweeps: the examples of this source tree
   CLI::App* report = etalon::app::add_report_command(app, report_options);
+  etalon::app::TraceOptions trace_options;   // etalon trace: the traceability matrix
+  trace_options.root = root;
+  CLI::App* trace = etalon::app::add_trace_command(app, trace_options);
 #ifdef ETALON_HAVE_BENCH
   etalon::app::BenchOptions bench_options;  // etalon bench: figures and ratios (bench/)
   CLI::App* bench = etalon::app::add_bench_command(app, bench_options);
@@ -353,7 +370,7 @@ int main(int argc, char** argv) {
     }
     if (*errata) {
       JsonOutput out(errata_json, json_path);
-      return run_errata(out);
+      return run_errata(out, errata_docs);
     }
     if (*program_equations) {
       JsonOutput out(program_equations_json, json_path);
@@ -367,6 +384,7 @@ int main(int argc, char** argv) {
                                           crosscheck_csv->count() > 0, duration);
     }
     if (*report) return etalon::app::run_report(report_options, verbosity);
+    if (*trace) return etalon::app::run_trace(trace_options);
 #ifdef ETALON_HAVE_BENCH
     if (*bench) return etalon::app::run_bench(bench_options, verbosity);
 #endif
