@@ -53,13 +53,14 @@ loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
 # (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof;
 # the scenario one plot and one row; the campaign four plots and a row per law (four laws); --sweeps
 # five plots (four sweeps, the slews), a row per run of the sweeps (5 + 4 + 4 + 5) and two slew rows.
-[ "$total" -eq 13 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 13 of 13"; fail=1; }
+[ "$total" -eq 14 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 14 of 14 (the campaign's five: settling, torque, mu_error, phi0, nominal)"; fail=1; }
 grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
 grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
 grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table does not have its 1 row"; fail=1; }
 grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
 grep -q ' sweeps_table=18\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 18 rows"; fail=1; }
+grep -q ' campaign_1_montecarlo-regular_comparison=4\b' <<<"$line" || { echo "report_render: the side-by-side table does not have its 4 laws"; fail=1; }
 # The mathematics typeset by KaTeX (copied into the report): the errata's formulas are KaTeX nodes,
 # every .math element rendered, no raw * or ^ in the formula columns, the (2.13) row a formula;
 # the traceability matrix has its rows.

@@ -57,7 +57,7 @@ grep -qF 'camp\nsystem &quot;touch MARKER&quot;\n&#39;$(touch MARKER2)`touch MAR
 # 6: each campaign its section, its table (one row per law, each with its statement) and four figures.
 [ "$(grep -c '<table id="campaign_[12]_[A-Za-z0-9_-]*_laws">' "$page")" -eq 2 ] || no "not 2 campaign tables on the page"
 [ "$(grep -c '<td>converged in &gt;= ' "$page")" -eq 8 ] || no "not 8 campaign rows with a statement (4 laws x 2)"
-[ "$(ls "$work/rep/plots" | grep -c '^campaign_')" -eq 8 ] || no "not 8 campaign figures: $(ls "$work/rep/plots")"
+[ "$(ls "$work/rep/plots" | grep -c '^campaign_')" -eq 10 ] || no "not 10 campaign figures (5 per campaign): $(ls "$work/rep/plots")"
 for q in settling torque mu_error phi0; do
   for id in campaign_1_regular "$(ls "$work/rep/plots" | sed -n "s/^\(campaign_2_[A-Za-z0-9_-]*\)_$q\.svg\$/\1/p")"; do
     [ -s "$work/rep/plots/${id}_$q.svg" ] || no "no campaign figure plots/${id}_$q.svg"
