@@ -1,7 +1,7 @@
 // Evaluation time of the generated law kernels, with their operation counts as counters.
 // Target for (5.7)-(5.12): at most 220 operations (a careful hand-written kernel ~200).
 //   build/bench/bench_kernels   (each kernel of generated/catalogue.hpp, called through its pointer)
-#include "generated/catalogue.hpp"
+#include "etalon/generated/catalogue.hpp"
 
 #include <benchmark/benchmark.h>
 

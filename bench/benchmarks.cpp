@@ -2,11 +2,11 @@
 
 #include "bench/handwritten_laws.hpp"
 #include "bench_naive/naive_kernels.hpp"
-#include "generated/catalogue.hpp"
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/generated/catalogue.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 

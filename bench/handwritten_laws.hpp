@@ -12,7 +12,7 @@
 // their controls through C(v), S(Θ) of Part 1, not printed in Part 2: their twins solve the
 // reference form (1.1)/(1.2) for δu_ξ or Δu_X instead (ÿ = A u + b from the error kinematics
 // 2ν̇ = δω_ξ∘ν, 2ν̇* = ν*∘Δω_X, u = A⁻¹(…) with a 3×3 Eigen inverse), then apply (2.5)/(2.6).
-#include "generated/law_interface.hpp"
+#include "etalon/generated/law_interface.hpp"
 
 #include <vector>
 

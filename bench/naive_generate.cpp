@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       "// Written at build time by bench/naive_generate.cpp: GiNaC's C output of each law's\n"
       "// flattened outputs, no simplification. Benchmarks only; never flight code.\n";
   std::ostringstream h, table;
-  h << banner << "#pragma once\n\n#include \"generated/law_interface.hpp\"\n\n"
+  h << banner << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n\n"
     << "namespace etalon::bench::naive {\n\n";
   for (const Law* law : laws) {
     const LawShape shape = law->shape();

@@ -1,31 +1,46 @@
-# The installable package: `cmake --install` puts the flight library, its headers and the generated
-# headers under <prefix>, with etalonConfig.cmake and its version file, so another project can
-#   find_package(etalon)  and  target_link_libraries(app PRIVATE etalon::runtime)
-# etalon::runtime is the flight library (etalon_flight) alone: simulation and design stay in the
-# project. Headers keep the project's include lines ("runtime/flight/law.hpp",
-# "generated/catalogue.hpp") under one root, <prefix>/include/etalon.
+# The installable package. `cmake --install` puts under <prefix>:
+#   lib/       the flight, simulation and design libraries (static, or shared with BUILD_SHARED_LIBS)
+#   include/etalon/runtime/{flight,simulation,design}/, include/etalon/generated/: their headers,
+#              spelled as inside the project: #include <etalon/runtime/flight/law.hpp>
+#   include/etalon/runtime/flight/flight.hpp: the main header (the conventions, every flight header)
+#   lib/cmake/etalon/: etalonConfig.cmake, its version file and the exported targets, so
+#     find_package(etalon 0.1 COMPONENTS flight simulation design) gives etalon::flight (etalon::runtime
+#     is its alias), etalon::simulation, etalon::design and the header-only etalon::generated;
+#   lib/pkgconfig/etalon-{flight,simulation,design}.pc, for Make and Meson;
+#   bin/etalon, the command.
+# `cmake --build build --target package` makes the Debian packages of it (CPack): etalon (the
+# command) and etalon-dev (libraries, headers, CMake and pkg-config files).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(etalon_include_root ${CMAKE_INSTALL_INCLUDEDIR}/etalon)
 set(etalon_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/etalon)
+set(etalon_libraries etalon_flight etalon_simulation etalon_design)
 
 # The same names inside the build, for a project that adds etalon as a subdirectory.
+add_library(etalon::flight ALIAS etalon_flight)
 add_library(etalon::runtime ALIAS etalon_flight)
+add_library(etalon::simulation ALIAS etalon_simulation)
+add_library(etalon::design ALIAS etalon_design)
 add_library(etalon::generated ALIAS etalon_generated)
-set_target_properties(etalon_flight PROPERTIES EXPORT_NAME runtime)
-set_target_properties(etalon_generated PROPERTIES EXPORT_NAME generated)
+foreach(component flight simulation design generated)
+  set_target_properties(etalon_${component} PROPERTIES EXPORT_NAME ${component})
+endforeach()
+if(BUILD_SHARED_LIBS)
+  set_target_properties(${etalon_libraries} PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+endif()
 
-install(TARGETS etalon_flight etalon_generated EXPORT etalonTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        INCLUDES DESTINATION ${etalon_include_root})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/flight/ DESTINATION ${etalon_include_root}/runtime/flight
-        FILES_MATCHING PATTERN "*.hpp")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/generated/ DESTINATION ${etalon_include_root}/generated
-        FILES_MATCHING PATTERN "*.hpp")
-install(EXPORT etalonTargets NAMESPACE etalon:: DESTINATION ${etalon_cmake_dir})
+install(TARGETS ${etalon_libraries} etalon_generated EXPORT etalonTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT dev
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(dir runtime/flight runtime/simulation runtime/design generated)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/etalon/${dir}
+          COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(EXPORT etalonTargets NAMESPACE etalon:: DESTINATION ${etalon_cmake_dir} COMPONENT dev)
+install(TARGETS etalon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT command)
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/etalonConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/etalonConfig.cmake
@@ -33,4 +48,43 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/etalonConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/etalonConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/etalonConfig.cmake ${PROJECT_BINARY_DIR}/etalonConfigVersion.cmake
-        DESTINATION ${etalon_cmake_dir})
+        DESTINATION ${etalon_cmake_dir} COMPONENT dev)
+
+# One pkg-config file per library, relocatable (prefix from the file's own place).
+set(pc_requires_flight "eigen3")
+set(pc_requires_simulation "etalon-flight")
+set(pc_requires_design "etalon-flight")
+set(pc_summary_flight "etalon flight library: the generated laws, the onboard controller (Eigen only)")
+set(pc_summary_simulation "etalon simulation library: the plant and closed loops (Boost.Odeint)")
+set(pc_summary_design "etalon design library: exact transients, quaternion gains, gain design (sec. 3)")
+foreach(component flight simulation design)
+  set(PC_NAME etalon-${component})
+  set(PC_LIBRARY etalon_${component})
+  set(PC_REQUIRES ${pc_requires_${component}})
+  set(PC_DESCRIPTION ${pc_summary_${component}})
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/etalon.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/etalon-${component}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/etalon-${component}.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+endforeach()
+
+# Debian packages (CPack): the command and the development files, with Debian's dependencies.
+set(CPACK_PACKAGE_NAME etalon)
+set(CPACK_PACKAGE_VENDOR "etalon")
+set(CPACK_PACKAGE_CONTACT "etalon maintainers <etalon@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Chelnokov's reference-form attitude control laws: proved, generated, flown")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL command dev)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_COMMAND_PACKAGE_NAME etalon)
+set(CPACK_DEBIAN_COMMAND_PACKAGE_SHLIBDEPS ON)   # the command's shared libraries (GiNaC, Simbody, ...)
+set(CPACK_DEBIAN_COMMAND_PACKAGE_RECOMMENDS "gnuplot-nox, openmpi-bin")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME etalon-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libboost-dev (>= 1.74)")
+set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "etalon, pkg-config")
+set(CPACK_COMPONENT_COMMAND_DESCRIPTION "the etalon command: derive, prove, generate, fly, cross-check, report")
+set(CPACK_COMPONENT_DEV_DESCRIPTION "etalon's flight, simulation and design libraries, headers, CMake and pkg-config files")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)

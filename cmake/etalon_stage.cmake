@@ -1,7 +1,8 @@
 # The pipeline's layering, enforced by the build: every target compiles against its own include root
 # in the build tree, ${CMAKE_BINARY_DIR}/include/<target>/, which holds symbolic links to exactly the
-# source directories the target may see (`#include "runtime/flight/x.hpp"` resolves only through a
-# root that links runtime/flight). A target sees its own root plus the roots of what it links
+# source directories the target may see (`#include "etalon/runtime/flight/x.hpp"` resolves only through a
+# root that links runtime/flight there; the stages a user links, runtime/ and generated/, are spelled
+# under the etalon/ prefix, as installed). A target sees its own root plus the roots of what it links
 # (PUBLIC/INTERFACE roots propagate through target_link_libraries). Quoted includes also search the
 # including file's own directory, so a relative "../x" include would bypass this; the `layering`
 # test (tests/layering_check.sh) forbids those, and the system headers (GiNaC, Simbody) that
@@ -40,13 +41,23 @@ function(etalon_stage_include_root target)
     message(FATAL_ERROR "etalon_stage_include_root(${target}): no directory given")
   endif()
 
+  # The stages a user links are spelled under the project's prefix, as installed:
+  # #include "etalon/runtime/flight/law.hpp", "etalon/generated/catalogue.hpp".
+  set(spelled_dirs "")
+  foreach(dir IN LISTS dirs)
+    if(dir MATCHES "^(runtime|generated)(/|$)")
+      list(APPEND spelled_dirs "etalon/${dir}")
+    else()
+      list(APPEND spelled_dirs "${dir}")
+    endif()
+  endforeach()
   set(root "${CMAKE_BINARY_DIR}/include/${target}")
   # Links a previous configure made (the list changed since: a stale link would widen the view).
   set(manifest "${CMAKE_BINARY_DIR}/CMakeFiles/etalon_include_roots/${target}.links")
   if(EXISTS "${manifest}")
     file(STRINGS "${manifest}" previous)
     foreach(dir IN LISTS previous)
-      if(NOT dir IN_LIST dirs AND IS_SYMLINK "${root}/${dir}")
+      if(NOT dir IN_LIST spelled_dirs AND IS_SYMLINK "${root}/${dir}")
         file(REMOVE "${root}/${dir}")  # removes the link, never what it points to
       endif()
     endforeach()
@@ -60,7 +71,11 @@ function(etalon_stage_include_root target)
     if(NOT IS_DIRECTORY "${source}")
       message(FATAL_ERROR "etalon_stage_include_root(${target}): no directory ${source}")
     endif()
-    set(link "${root}/${dir}")
+    if(dir MATCHES "^(runtime|generated)(/|$)")
+      set(link "${root}/etalon/${dir}")
+    else()
+      set(link "${root}/${dir}")
+    endif()
     get_filename_component(parent "${link}" DIRECTORY)
     file(MAKE_DIRECTORY "${parent}")
     if(IS_SYMLINK "${link}")
@@ -75,7 +90,7 @@ function(etalon_stage_include_root target)
       file(CREATE_LINK "${source}" "${link}" SYMBOLIC)
     endif()
   endforeach()
-  string(REPLACE ";" "\n" lines "${dirs}")
+  string(REPLACE ";" "\n" lines "${spelled_dirs}")
   file(WRITE "${manifest}" "${lines}\n")
 
   # Build tree only: an installed package has its own include root (cmake/etalon_package.cmake).

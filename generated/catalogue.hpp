@@ -2,19 +2,19 @@
 // from the law catalogue (symbolic/laws/): every generated kernel, ordered by equation numbers.
 #pragma once
 
-#include "generated/law_interface.hpp"
-#include "generated/law_2_1_2_5.hpp"
-#include "generated/law_2_2_2_6.hpp"
-#include "generated/law_2_3_2_5.hpp"
-#include "generated/law_2_4_2_6.hpp"
-#include "generated/law_2_11.hpp"
-#include "generated/law_2_12.hpp"
-#include "generated/law_2_13.hpp"
-#include "generated/law_2_14.hpp"
-#include "generated/law_2_17.hpp"
-#include "generated/law_2_22_2_23.hpp"
-#include "generated/law_5_1_5_6.hpp"
-#include "generated/law_5_7_5_12.hpp"
+#include "etalon/generated/law_interface.hpp"
+#include "etalon/generated/law_2_1_2_5.hpp"
+#include "etalon/generated/law_2_2_2_6.hpp"
+#include "etalon/generated/law_2_3_2_5.hpp"
+#include "etalon/generated/law_2_4_2_6.hpp"
+#include "etalon/generated/law_2_11.hpp"
+#include "etalon/generated/law_2_12.hpp"
+#include "etalon/generated/law_2_13.hpp"
+#include "etalon/generated/law_2_14.hpp"
+#include "etalon/generated/law_2_17.hpp"
+#include "etalon/generated/law_2_22_2_23.hpp"
+#include "etalon/generated/law_5_1_5_6.hpp"
+#include "etalon/generated/law_5_7_5_12.hpp"
 
 namespace etalon::generated {
 

@@ -5,7 +5,7 @@
 // Operations: law 182, error variable 132 (each +, -, *, /, unary minus and function call counts one).
 #pragma once
 
-#include "generated/law_interface.hpp"
+#include "etalon/generated/law_interface.hpp"
 
 namespace etalon::generated {
 

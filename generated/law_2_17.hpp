@@ -5,7 +5,7 @@
 // Operations: law 250, error variable 181 (each +, -, *, /, unary minus and function call counts one).
 #pragma once
 
-#include "generated/law_interface.hpp"
+#include "etalon/generated/law_interface.hpp"
 
 namespace etalon::generated {
 

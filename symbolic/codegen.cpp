@@ -408,7 +408,7 @@ GeneratedFile generate_law(const Law& law) {
      << form.number() << " by `etalon verify`.\n"
      << "// Operations: law " << law_ops << ", error variable " << error_ops
      << " (each +, -, *, /, unary minus and function call counts one).\n"
-     << "#pragma once\n\n#include \"generated/law_interface.hpp\"\n\nnamespace etalon::generated {\n\n"
+     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n\nnamespace etalon::generated {\n\n"
      << "constexpr int " << id << "_operations = " << law_ops << ";\n"
      << "constexpr int " << id << "_error_operations = " << error_ops << ";\n\n"
      << "// The law: ε_X, U_X and the state rates. No allocation, no branches.\n"
@@ -516,7 +516,7 @@ GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
     const LawShape s = l.shape();
     const KernelStruct* st = state_inputs(s.states());
     const std::string id = l.id();
-    includes << "#include \"" << kernels[i].path << "\"\n";
+    includes << "#include \"etalon/" << kernels[i].path << "\"\n";
     entries << "    {\"" << id << "\", \"" << l.equations() << "\",\n     \"" << l.title() << "\",\n     \""
             << l.reference_form().number() << "\", ErrorVariable::" << to_string(s.variable)
             << ", GainStructure::" << to_string(s.gains) << ", " << gain_inputs(s.gains).size() << ", "
@@ -528,7 +528,7 @@ GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
   f.path = "generated/" + name + ".hpp";
   std::ostringstream os;
   os << kBanner << "// from the law catalogue (symbolic/laws/): every generated kernel, ordered by equation numbers.\n"
-     << "#pragma once\n\n#include \"generated/law_interface.hpp\"\n"
+     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n"
      << includes.str() << "\nnamespace etalon::generated {\n\n"
      << "inline constexpr LawEntry " << name << "[] = {\n"
      << entries.str() << "};\n\n}  // namespace etalon::generated\n";

@@ -182,11 +182,12 @@ etalon_test(test_probe_law_symbolic SOURCES test_probe_law_symbolic.cpp probe_la
 add_executable(probe_generate probe_law/generate_probe.cpp probe_law/law_99_1.cpp)
 target_link_libraries(probe_generate PRIVATE etalon_symbolic)
 set(probe_root ${CMAKE_CURRENT_BINARY_DIR}/probe_generated)
-add_custom_command(OUTPUT ${probe_root}/generated/law_99_1.hpp ${probe_root}/generated/probe_catalogue.hpp
-                   COMMAND probe_generate ${probe_root} DEPENDS probe_generate
+# Written under etalon/generated/, the spelling the kernels include each other by.
+add_custom_command(OUTPUT ${probe_root}/etalon/generated/law_99_1.hpp ${probe_root}/etalon/generated/probe_catalogue.hpp
+                   COMMAND probe_generate ${probe_root}/etalon DEPENDS probe_generate
                    COMMENT "Generating the probe law's kernel (law_99_1)")
 etalon_test(test_probe_law_runtime
-            SOURCES test_probe_law_runtime.cpp ${probe_root}/generated/probe_catalogue.hpp
+            SOURCES test_probe_law_runtime.cpp ${probe_root}/etalon/generated/probe_catalogue.hpp
             LIBS etalon_flight etalon_simulation etalon_design etalon_verify)
 target_include_directories(test_probe_law_runtime PRIVATE ${probe_root})
 # `etalon crosscheck --law`: one law's cases, by id or equations (repeatable), the initial error in
@@ -441,18 +442,21 @@ add_test(NAME cli_hostile_non_utf8_path
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_non_utf8_path.sh $<TARGET_FILE:etalon> ${examples} ${hostile_out}/non_utf8)
 set_tests_properties(cli_hostile_non_utf8_path PROPERTIES FIXTURES_REQUIRED hostile_inputs)
 
-# The installed package (cmake/etalon_package.cmake) from another project: install into a scratch
-# prefix, find_package(etalon) + etalon::runtime in tests/consumer, build and run it.
+# The installed package (cmake/etalon_package.cmake) from another project (tests/consumer: the
+# README's example): against `cmake --install`, against the extracted .deb (CPack), and with plain
+# g++ and pkg-config.
 add_test(NAME package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_consumer "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
-set_tests_properties(package_consumer PROPERTIES PASS_REGULAR_EXPRESSION "U_X = -M_X on the program")
+set_tests_properties(package_consumer PROPERTIES
+  PASS_REGULAR_EXPRESSION "pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. ")
 # Each generated header compiles alone against an include root holding generated/ only (the
 # etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
 add_test(NAME generated_standalone
          COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGENERATED=${PROJECT_SOURCE_DIR}/generated
-                 -DROOT=${CMAKE_BINARY_DIR}/include/etalon_generated
+                 -DROOT=${CMAKE_BINARY_DIR}/include/etalon_generated -DPREFIX=etalon/
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generated_standalone
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone.cmake)
 set(standalone_fixture ${CMAKE_CURRENT_SOURCE_DIR}/generated_standalone_fixture)

@@ -1,7 +1,12 @@
-# The installed package from outside: install this build into a scratch prefix, configure
-# tests/consumer against it with CMAKE_PREFIX_PATH only, build it and run it.
+# The installed package from outside, three ways, each from the installed files only:
+#   1. `cmake --install` into a scratch prefix; tests/consumer configured with CMAKE_PREFIX_PATH
+#      (find_package(etalon COMPONENTS flight simulation design)), built, run;
+#   2. the Debian packages CPack makes (`cpack -G DEB`), extracted with dpkg-deb into a scratch root,
+#      the same consumer built against root/usr; the packages' control files checked;
+#   3. the same consumer.cpp built with plain g++ and `pkg-config --cflags --libs etalon-flight
+#      etalon-simulation etalon-design` from the extracted package.
 #   cmake -DBUILD=<etalon build dir> -DSOURCE=<tests/consumer> -DWORK=<scratch dir>
-#         -DGENERATOR=<generator> -P consumer_check.cmake
+#         -DGENERATOR=<generator> -DCXX=<compiler> -P consumer_check.cmake
 file(REMOVE_RECURSE "${WORK}")
 set(prefix "${WORK}/prefix")
 function(step what)
@@ -11,19 +16,48 @@ function(step what)
   endif()
   set(out "${out}" PARENT_SCOPE)
 endfunction()
+function(consumer what root)
+  step("${what}: configure" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${WORK}/build_${what}" -G "${GENERATOR}"
+       -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${root}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+  step("${what}: build" ${CMAKE_COMMAND} --build "${WORK}/build_${what}")
+  step("${what}: run" "${WORK}/build_${what}/consumer")
+  message("${what}: ${out}")
+endfunction()
+
 step("install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
-file(GLOB_RECURSE config "${prefix}/*/etalonConfig.cmake")
-file(GLOB_RECURSE version "${prefix}/*/etalonConfigVersion.cmake")
-foreach(f include/etalon/runtime/flight/law.hpp include/etalon/generated/catalogue.hpp)
+foreach(f include/etalon/runtime/flight/flight.hpp include/etalon/runtime/design/modal_design.hpp
+          include/etalon/runtime/simulation/rigid_body.hpp include/etalon/generated/catalogue.hpp bin/etalon)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "consumer: the install has no ${f}")
   endif()
 endforeach()
-if(NOT config OR NOT version)
-  message(FATAL_ERROR "consumer: the install has no etalonConfig.cmake / etalonConfigVersion.cmake")
+consumer(install "${prefix}")
+
+step("package" ${CMAKE_COMMAND} -E chdir "${BUILD}" cpack -G DEB -B "${WORK}/deb")
+file(GLOB debs "${WORK}/deb/*.deb")
+list(LENGTH debs n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "consumer: cpack made ${n} packages, expected etalon and etalon-dev: ${debs}")
 endif()
-step("configure" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${WORK}/build" -G "${GENERATOR}"
-     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
-step("build" ${CMAKE_COMMAND} --build "${WORK}/build")
-step("run" "${WORK}/build/consumer")
-message("${out}")
+set(root "${WORK}/root")
+foreach(deb IN LISTS debs)
+  step("dpkg-deb -x ${deb}" dpkg-deb -x "${deb}" "${root}")
+  step("dpkg-deb -f ${deb}" dpkg-deb -f "${deb}" Package Depends)
+  message("${deb}:\n${out}")
+  if(out MATCHES "Package: etalon-dev" AND NOT out MATCHES "libeigen3-dev")
+    message(FATAL_ERROR "consumer: etalon-dev does not depend on libeigen3-dev:\n${out}")
+  endif()
+  if(out MATCHES "Package: etalon\n" AND NOT out MATCHES "libginac")
+    message(FATAL_ERROR "consumer: the etalon package does not depend on GiNaC's library:\n${out}")
+  endif()
+endforeach()
+consumer(deb "${root}/usr")
+
+set(ENV{PKG_CONFIG_PATH} "${root}/usr/lib/pkgconfig")
+step("pkg-config" pkg-config --cflags --libs etalon-flight etalon-simulation etalon-design)
+string(STRIP "${out}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+step("g++ with pkg-config" "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
+     "${SOURCE}/consumer.cpp" -o "${WORK}/consumer_pkgconfig" ${flags})
+step("pkg-config consumer: run" "${WORK}/consumer_pkgconfig")
+message("pkg-config: ${out}")

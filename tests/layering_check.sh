@@ -15,6 +15,8 @@
 #   runtime/design/:      no runtime/simulation/;   runtime/simulation/: no runtime/design/;
 #   symbolic/:            no runtime/, generated/, verify/, app/;
 #   everywhere:           no include path with a ".." component.
+# "etalon/runtime/..." and "etalon/generated/..." (the prefixed spelling) are read as runtime/...,
+# generated/....
 set -u
 if [ $# -lt 1 ] || [ ! -d "$1" ]; then
   echo "usage: layering_check.sh ROOT [EXCLUDE...] (ROOT must be a directory, got '${1:-}')" >&2
@@ -73,6 +75,8 @@ report=$(sources |
         if (end == 0) { spelled = line; bad("unterminated include"); next }
         path = substr(rest, 1, end - 1)
         spelled = delim path close_delim
+        # The stages a user links are spelled under the project's prefix (cmake/etalon_stage.cmake).
+        if (path ~ /^etalon\/(runtime|generated)\//) path = substr(path, 8)
 
         if (path ~ /(^|\/)\.\.(\/|$)/) bad("relative include with \"..\"")
         if (under_runtime || under_generated) {
@@ -83,7 +87,7 @@ report=$(sources |
             bad("a later stage or symbolic/ in " (under_runtime ? "runtime/" : "generated/"))
         }
         if (under_generated && !(path in is_std) && !(delim == "\"" && path ~ /^generated\//))
-          bad("generated/ includes only standard C++ headers and \"generated/...\"")
+          bad("generated/ includes only standard C++ headers and \"etalon/generated/...\"")
         if (under_flight) {
           if (path ~ /^runtime\/(simulation|design)\//) bad("runtime/flight/ includes " path)
           if (path ~ /^boost\//) bad("Boost" (path ~ /^boost\/numeric\/odeint/ ? ".Odeint" : "") \

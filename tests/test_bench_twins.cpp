@@ -5,7 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "bench/handwritten_laws.hpp"
-#include "generated/catalogue.hpp"
+#include "etalon/generated/catalogue.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -6,7 +6,7 @@
 #define BOOST_TEST_MODULE generated_kernels
 #include <boost/test/unit_test.hpp>
 
-#include "generated/catalogue.hpp"
+#include "etalon/generated/catalogue.hpp"
 #include "symbolic/derivation.hpp"
 
 #include <Eigen/Dense>

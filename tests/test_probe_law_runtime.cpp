@@ -4,11 +4,11 @@
 #define BOOST_TEST_MODULE probe_law_runtime
 #include <boost/test/unit_test.hpp>
 
-#include "generated/probe_catalogue.hpp"
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/simulation/closed_loop.hpp"
+#include "etalon/generated/probe_catalogue.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
 #include "verify/crosscheck.hpp"
 #include "tests/test_runtime_singular_support.hpp"
 

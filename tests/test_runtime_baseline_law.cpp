@@ -4,10 +4,10 @@
 // 180° a small measurement noise makes the memoryless quaternion PD switch sign again and again,
 // which the hysteretic law does not (Mayhew, Sanfelice, Teel 2011). The loop is held-torque at 100 Hz
 // with the plant of runtime/simulation/plant_step.hpp.
-#include "runtime/flight/baseline_law.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <boost/test/unit_test.hpp>

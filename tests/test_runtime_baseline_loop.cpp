@@ -5,14 +5,14 @@
 // angle of the paper's laws against the attitude, and the classic behaviours: which way each law
 // turns from ν0 slightly below 0 (the hysteretic law unwinds within its band, the memoryless ones do
 // not), and the switch chattering that attitude noise near 180° causes in the memoryless law only.
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/settling_time.hpp"
-#include "runtime/design/small_angle_prediction.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/attitude_sensor.hpp"
-#include "runtime/simulation/baseline_loop.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/settling_time.hpp"
+#include "etalon/runtime/design/small_angle_prediction.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/attitude_sensor.hpp"
+#include "etalon/runtime/simulation/baseline_loop.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <boost/test/unit_test.hpp>

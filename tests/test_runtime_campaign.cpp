@@ -3,13 +3,13 @@
 // claim (SO(3) by the Haar law of the angle, Kolmogorov–Smirnov), the independence of the streams,
 // the physical bodies, the order statistics against the binomial tail computed here, the figures of
 // a run against a dense run of the same loop, and the results' independence of the thread count.
-#include "runtime/campaign/campaign_runner.hpp"
-#include "runtime/campaign/campaign_summary.hpp"
-#include "runtime/campaign/distributed_campaign.hpp"
-#include "runtime/campaign/random_stream.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/campaign/campaign_runner.hpp"
+#include "etalon/runtime/campaign/campaign_summary.hpp"
+#include "etalon/runtime/campaign/distributed_campaign.hpp"
+#include "etalon/runtime/campaign/random_stream.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <boost/test/unit_test.hpp>

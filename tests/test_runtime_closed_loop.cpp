@@ -1,8 +1,8 @@
 #define BOOST_TEST_MODULE runtime_closed_loop
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/modal_design.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/modal_design.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

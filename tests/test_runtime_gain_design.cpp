@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_gain_design
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/gain_design.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/gain_design.hpp"
+#include "etalon/runtime/flight/require.hpp"
 #include "tests/test_runtime_support.hpp"
 #include "tests/test_runtime_transient_peaks_support.hpp"
 

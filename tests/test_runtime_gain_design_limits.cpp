@@ -1,5 +1,5 @@
 #define BOOST_TEST_MODULE runtime_gain_design_limits
-#include "runtime/design/limit_design.hpp"
+#include "etalon/runtime/design/limit_design.hpp"
 #include "tests/test_runtime_support.hpp"
 #include "tests/test_runtime_transient_peaks_support.hpp"
 

@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_gains_inertia
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_law_kernel
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

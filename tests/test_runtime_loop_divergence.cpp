@@ -2,9 +2,9 @@
 // A simulated loop that leaves the finite numbers raises LoopDivergence naming the state and the
 // time (runtime/simulation/loop_divergence.hpp), never a sample that is not finite, in both the
 // continuous and the sampled loop, for every law.
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/loop_divergence.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/loop_divergence.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

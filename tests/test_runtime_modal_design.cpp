@@ -1,8 +1,8 @@
 #define BOOST_TEST_MODULE runtime_modal_design
 // Gains from chosen roots / eigenvalues, checked by recomputing the roots with (3.10)-(3.13) and the
 // eigenvalues with Eigen's EigenSolver.
-#include "runtime/design/modal_design.hpp"
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/modal_design.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 #include "tests/test_runtime_quaternion_gains_support.hpp"
 #include "tests/test_runtime_support.hpp"
 

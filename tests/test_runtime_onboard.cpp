@@ -1,8 +1,8 @@
 #define BOOST_TEST_MODULE runtime_onboard
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_singular_support.hpp"
 #include "tests/test_runtime_support.hpp"

@@ -4,11 +4,11 @@
 // Mahony, Hamel & Pflimlin's explicit complementary filter, sampled at the fixes), and the
 // external-estimate mode. Law (5.7)-(5.12), p0 = 1, q0 = 0.25, 100 Hz, the body integrated by
 // propagate_plant. Figures print with --log_level=message.
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
-#include "runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -3,13 +3,13 @@
 // antipodal start at rest, the program at rest, gains p0 = 1, q0 = 0.25, 100 s), its order, its
 // hemisphere choice, its dt bound, its error types and reset, the inertia and quaternion checks.
 // Figures print with --log_level=message.
-#include "runtime/flight/controller_divergence.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/controller_divergence.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -4,9 +4,9 @@
 // OnboardController::update, for every law of the catalogue: no torque that is not finite is ever
 // returned (it is an exception instead), and an update that throws leaves the controller exactly as
 // it was (its observables bit for bit, and the next update equal to that of a copy taken before).
-#include "runtime/flight/controller_divergence.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/controller_divergence.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

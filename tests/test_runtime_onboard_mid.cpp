@@ -4,11 +4,11 @@
 // makes the sampled loop's offset second order on a moving (coning) program where the torque formed
 // at the sample is first order, and a bad program_mid is refused naming it and changes nothing.
 // Figures print with --log_level=message.
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

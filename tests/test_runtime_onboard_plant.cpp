@@ -2,12 +2,12 @@
 // The sampled loop's plant step (plant_step.hpp) against an independent tight integration, and
 // fly_onboard (onboard_loop.hpp): its samples are simulate_onboard's, its gyro is what the
 // controller sees, a non-finite gyro output is the caller's error.
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/odeint.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
-#include "runtime/simulation/plant_step.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

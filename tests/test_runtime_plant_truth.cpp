@@ -4,13 +4,13 @@
 // (sample moments over many readings), and the loops under them: a torque limit is what the plant
 // gets, a plant tensor equal to the law's changes nothing, an unequal one moves the run off its
 // exact transient.
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/actuator.hpp"
-#include "runtime/simulation/attitude_sensor.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/actuator.hpp"
+#include "etalon/runtime/simulation/attitude_sensor.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

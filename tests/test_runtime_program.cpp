@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_program
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <cmath>

@@ -1,17 +1,17 @@
 #define BOOST_TEST_MODULE runtime_program_motions
 // The program motions of sec. 4 against (4.1) integrated independently (Boost.Odeint), their
 // boundary conditions, and closed forms checked against second implementations.
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/euler_rotation_program.hpp"
-#include "runtime/flight/gravity_gradient.hpp"
-#include "runtime/flight/kepler_orbit.hpp"
-#include "runtime/flight/orbital_frame_program.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_program.hpp"
-#include "runtime/flight/tracking_program.hpp"
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/odeint.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/euler_rotation_program.hpp"
+#include "etalon/runtime/flight/gravity_gradient.hpp"
+#include "etalon/runtime/flight/kepler_orbit.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_program.hpp"
+#include "etalon/runtime/flight/tracking_program.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <array>

@@ -1,5 +1,5 @@
 #define BOOST_TEST_MODULE runtime_quaternion
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <cmath>

@@ -2,11 +2,11 @@
 // for (1.3) μ̈ + p∘μ̇ + q∘μ = 0 and (1.4) μ̈ + μ̇∘p + μ∘q = 0 alike: the two 8×8 forms have one
 // spectrum (reference_form.hpp), shown here from products built independently of the library.
 #define BOOST_TEST_MODULE runtime_quaternion_gains_refused
-#include "runtime/design/stability.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/design/stability.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include "test_runtime_support.hpp"
 

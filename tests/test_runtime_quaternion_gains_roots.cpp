@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE runtime_quaternion_gains_roots
 // Roots of (3.9) by (3.10)-(3.13): the residual of (3.9) itself, the eigenvalues of the 8×8 form of
 // (1.11), the printed formulas read literally in the canonical axes, and every degenerate case.
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 #include "tests/test_runtime_quaternion_gains_support.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -2,7 +2,7 @@
 // Independent references for the quaternion-gain suites: the 8×8 first-order form of (1.11) built
 // from Eigen's own quaternion product (m(x) column j = x∘e_j, not the typed (1.13)), its matrix
 // exponential and eigenvalues, and random gains.
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>

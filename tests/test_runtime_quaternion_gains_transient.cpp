@@ -1,8 +1,8 @@
 #define BOOST_TEST_MODULE runtime_quaternion_gains_transient
 // The exact transient with quaternion gains — (3.8) and the one-root form for merged roots — against
 // the matrix exponential of the 8×8 first-order form of (1.11), built from Eigen's quaternion product.
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/quaternion_transient.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/quaternion_transient.hpp"
 #include "tests/test_runtime_quaternion_gains_support.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -1,12 +1,12 @@
 #pragma once
 // The demanding scenario shared by the closed-loop and onboard suites: 170° initial error with a
 // rate error, non-diagonal J, a state- and time-dependent disturbance, a coning program.
-#include "runtime/flight/body_state.hpp"
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 
 #include <cmath>
 

@@ -7,10 +7,10 @@
 //     returns a non-finite torque; from 150° it converges in the continuous closed loop;
 //   - a regular law (N, N*) evaluates at 179.99°, at 180° and beyond, and converges from 179.99°
 //     and from ν0 < 0 (200°) to N (N*) = +1: the final ν0 is +1, not −1 (the long way round).
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_stability
 // The three stability tests of sec. 3.2 against the eigenvalues of the 8×8 first-order form of (1.11).
-#include "runtime/design/stability.hpp"
+#include "etalon/runtime/design/stability.hpp"
 #include "tests/test_runtime_quaternion_gains_support.hpp"
 #include "tests/test_runtime_support.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
 // Shared helpers of the runtime test suites.
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <boost/test/unit_test.hpp>
 

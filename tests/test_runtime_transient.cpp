@@ -1,11 +1,11 @@
 #define BOOST_TEST_MODULE runtime_transient
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/odeint.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
 #include "tests/test_runtime_support.hpp"
 
 #include <utility>

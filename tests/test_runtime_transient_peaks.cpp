@@ -1,6 +1,6 @@
 #define BOOST_TEST_MODULE runtime_transient_peaks
-#include "runtime/design/transient_peaks.hpp"
-#include "runtime/flight/law.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/flight/law.hpp"
 #include "tests/test_runtime_support.hpp"
 #include "tests/test_runtime_transient_peaks_support.hpp"
 

@@ -2,9 +2,9 @@
 // Shared by the gain-design suites: the demanding scenario of test_runtime_scenario.hpp as a
 // DesignScenario, and peaks measured on a simulated closed loop (independent of the exact
 // reconstruction in transient_peaks.cpp).
-#include "runtime/design/transient_peaks.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 #include "tests/test_runtime_scenario.hpp"
 #include "tests/test_runtime_support.hpp"
 

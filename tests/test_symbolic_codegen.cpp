@@ -38,7 +38,7 @@ BOOST_AUTO_TEST_CASE(generation_is_deterministic_and_counts_what_it_prints) {
     BOOST_TEST(a.text.find("DO NOT EDIT") != std::string::npos);
     // The only header: the generated argument structs (standard headers only, none at all here).
     BOOST_TEST(a.text.find("#include") == a.text.rfind("#include"));
-    BOOST_TEST(a.text.find("#include \"generated/law_interface.hpp\"") != std::string::npos);
+    BOOST_TEST(a.text.find("#include \"etalon/generated/law_interface.hpp\"") != std::string::npos);
     BOOST_TEST_MESSAGE(l->id() << ": " << a.operations << " operations");
   }
 }

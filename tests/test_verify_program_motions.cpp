@@ -4,12 +4,12 @@
 #define BOOST_TEST_MODULE verify_program_motions
 #include <boost/test/unit_test.hpp>
 
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/euler_rotation_program.hpp"
-#include "runtime/flight/gravity_gradient.hpp"
-#include "runtime/flight/orbital_frame_program.hpp"
-#include "runtime/flight/reference_program.hpp"
-#include "runtime/flight/tracking_program.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/euler_rotation_program.hpp"
+#include "etalon/runtime/flight/gravity_gradient.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/flight/reference_program.hpp"
+#include "etalon/runtime/flight/tracking_program.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <memory>

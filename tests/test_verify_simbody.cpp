@@ -12,10 +12,10 @@
 #include <fstream>
 #include <string>
 
-#include "runtime/design/quaternion_roots.hpp"
-#include "runtime/design/stability.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/stability.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_frames.hpp"
 

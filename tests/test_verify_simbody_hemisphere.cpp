@@ -5,8 +5,8 @@
 #define BOOST_TEST_MODULE verify_simbody_hemisphere
 #include <boost/test/unit_test.hpp>
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 

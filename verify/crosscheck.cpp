@@ -1,9 +1,9 @@
 #include "verify/crosscheck.hpp"
 
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/modal_design.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/modal_design.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <cmath>

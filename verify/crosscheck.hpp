@@ -4,12 +4,12 @@
 // the simulated variable of its reference form (μ = N − 1, μ* = N* − 1, y or z; Law::error) with the
 // exact transient (LawTransient: (3.2)/(3.4)/(3.6) or (3.8)) whose constants (3.7) come from the
 // same initial state.
-#include "runtime/flight/body_state.hpp"
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 #include "verify/disturbance.hpp"
 #include "verify/simbody_closed_loop.hpp"
 

@@ -2,7 +2,7 @@
 // A smooth external torque M_X(t, λ, ω_X) for the Simbody cross-check: Simbody applies it to the
 // body as a separate force, and the law is told the same M (an ExternalTorque,
 // runtime/flight/external_torque.hpp) so that (5.6)/(5.12) compensate it.
-#include "runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

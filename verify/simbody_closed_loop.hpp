@@ -10,11 +10,11 @@
 //     advances body and controller together under one error control;
 //   - the disturbance M_X(t, λ, ω_X), which the control is told so it compensates it.
 // Simbody types stay inside the .cpp; see simbody_frames.hpp for the frame conventions.
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -3,8 +3,8 @@
 #include "app/report/gnuplot.hpp"
 #include "app/report/page_text.hpp"
 #include "app/scenario/case_run.hpp"
-#include "runtime/campaign/run_outcome.hpp"
-#include "runtime/design/settling_time.hpp"
+#include "etalon/runtime/campaign/run_outcome.hpp"
+#include "etalon/runtime/design/settling_time.hpp"
 
 #include <cmath>
 #include <fstream>

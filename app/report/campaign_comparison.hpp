@@ -5,7 +5,7 @@
 // baselines (runtime/flight/baseline_law.hpp) it is the small-angle linearization, which is all
 // their designers have. Every baseline is labelled as one and never called proved.
 #include "app/scenario/campaign_file.hpp"
-#include "runtime/campaign/campaign_summary.hpp"
+#include "etalon/runtime/campaign/campaign_summary.hpp"
 
 #include <filesystem>
 #include <string>

@@ -4,11 +4,11 @@
 #include "app/scenario/input_files.hpp"
 #include "app/scenario/scenario_envelope.hpp"
 #include "app/scenario/scenario_fields.hpp"
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/euler_rotation_program.hpp"
-#include "runtime/flight/orbital_frame_program.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/euler_rotation_program.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <map>

@@ -5,7 +5,7 @@
 // (load_case_json with its own "law" and "gains"), so every refusal names the file and the key;
 // the whole file is checked before any run.
 #include "app/scenario/case_scenario.hpp"
-#include "runtime/campaign/campaign.hpp"
+#include "etalon/runtime/campaign/campaign.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,14 +1,14 @@
 #include "app/scenario/case_run.hpp"
 
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/design/settling_time.hpp"
-#include "runtime/design/small_angle_prediction.hpp"
-#include "runtime/simulation/baseline_loop.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/settling_time.hpp"
+#include "etalon/runtime/design/small_angle_prediction.hpp"
+#include "etalon/runtime/simulation/baseline_loop.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 
-#include "runtime/simulation/attitude_sensor.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/attitude_sensor.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
 
 #include <algorithm>
 #include <memory>

@@ -5,7 +5,7 @@
 // anything runs; every failure is std::invalid_argument naming the file and the field.
 #include "app/scenario/design_scenario.hpp"
 #include "app/scenario/scenario_fields.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <nlohmann/json.hpp>
 

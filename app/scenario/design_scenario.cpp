@@ -6,10 +6,10 @@
 #include "app/scenario/scenario_fields.hpp"
 #include "app/cli/terminal_text.hpp"
 
-#include "runtime/flight/coning_program.hpp"
-#include "runtime/flight/gravity_gradient.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/gravity_gradient.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <nlohmann/json.hpp>
 

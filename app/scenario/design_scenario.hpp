@@ -20,18 +20,18 @@
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
 #include "app/scenario/scenario_fields.hpp"
-#include "runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "runtime/flight/baseline_law.hpp"
-#include "runtime/flight/body_state.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/orbital_frame_program.hpp"
-#include "runtime/simulation/actuator.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/simulation/actuator.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,8 +1,8 @@
 #include "app/scenario/scenario_envelope.hpp"
 
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -4,10 +4,10 @@
 // work a run may ask for, estimated before it starts. Scenario files (case_scenario.cpp,
 // design_scenario.cpp) and the command-line options of simulate, crosscheck and design check
 // against them; a value outside is refused (exit 2) naming the file or option, the key and the bound.
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 #include <cstddef>
 #include <functional>

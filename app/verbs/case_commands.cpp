@@ -6,8 +6,8 @@
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
 #include "app/cli/terminal_text.hpp"
-#include "runtime/flight/controller_divergence.hpp"
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/controller_divergence.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "verify/crosscheck.hpp"
 
 #include <nlohmann/json.hpp>

@@ -5,16 +5,16 @@
 
 #include "app/scenario/case_scenario.hpp"
 #include "app/scenario/design_scenario.hpp"
-#include "runtime/campaign/controller_rate.hpp"
-#include "runtime/design/modal_design.hpp"
-#include "runtime/design/torque_bounded_gains.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/campaign/controller_rate.hpp"
+#include "etalon/runtime/design/modal_design.hpp"
+#include "etalon/runtime/design/torque_bounded_gains.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "app/cli/output_files.hpp"
 #include "app/scenario/scenario_envelope.hpp"
 #include "app/cli/terminal_text.hpp"
-#include "runtime/design/limit_design.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/flight/tracking_program.hpp"
+#include "etalon/runtime/design/limit_design.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/flight/tracking_program.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -6,12 +6,12 @@
 #include "app/scenario/campaign_file.hpp"
 #include "app/scenario/case_run.hpp"
 #include "app/verbs/case_commands.hpp"
-#include "runtime/campaign/campaign_summary.hpp"
-#include "runtime/campaign/distributed_campaign.hpp"
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/simulation/closed_loop.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/campaign/campaign_summary.hpp"
+#include "etalon/runtime/campaign/distributed_campaign.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 
 #include <nlohmann/json.hpp>
 

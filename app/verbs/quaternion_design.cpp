@@ -2,9 +2,9 @@
 
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
-#include "runtime/design/modal_design.hpp"
-#include "runtime/design/quaternion_roots.hpp"
-#include "runtime/design/stability.hpp"
+#include "etalon/runtime/design/modal_design.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/stability.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>

@@ -3,9 +3,9 @@
 #include "app/cli/output_files.hpp"
 #include "app/cli/terminal_text.hpp"
 
-#include "runtime/design/quaternion_roots.hpp"
-#include "runtime/design/stability.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/stability.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
-#include "runtime/campaign/campaign.hpp"
+#include "etalon/runtime/campaign/campaign.hpp"
 
-#include "generated/law_interface.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/generated/law_interface.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,14 +3,14 @@
 // around, the controller, the convergence criteria, the dispersions and the master seed. Every law
 // flies the same draws (run k of law A and of law B start from the same state, body and program),
 // so laws are compared run by run. A run is a pure function of (campaign, run index).
-#include "runtime/campaign/dispersions.hpp"
-#include "runtime/flight/baseline_law.hpp"
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/simulation/gyro_sensor.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/campaign/dispersions.hpp"
+#include "etalon/runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <cstdint>
 #include <functional>

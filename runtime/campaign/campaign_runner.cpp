@@ -1,4 +1,4 @@
-#include "runtime/campaign/campaign_runner.hpp"
+#include "etalon/runtime/campaign/campaign_runner.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -2,7 +2,7 @@
 // The runs of a campaign spread over threads (oneTBB): each run index is drawn once (draw_run) and
 // flown by every law (fly_run); results are stored by index, so they are the same whatever the
 // thread count, and the same as any other process's for the same indices (distributed_campaign.hpp).
-#include "runtime/campaign/run_outcome.hpp"
+#include "etalon/runtime/campaign/run_outcome.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,6 @@
-#include "runtime/campaign/campaign_summary.hpp"
+#include "etalon/runtime/campaign/campaign_summary.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
 

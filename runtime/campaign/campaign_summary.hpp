@@ -2,7 +2,7 @@
 // What a campaign's runs of one law say, and the statement a reviewer signs: "converged in at
 // least p of cases at confidence C", p the one-sided Clopper–Pearson lower bound on the converged
 // probability from the flown runs (order statistics: with no failure in N runs p = (1 − C)^(1/N)).
-#include "runtime/campaign/run_outcome.hpp"
+#include "etalon/runtime/campaign/run_outcome.hpp"
 
 #include <array>
 #include <cstdint>

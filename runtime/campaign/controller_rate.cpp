@@ -1,8 +1,8 @@
-#include "runtime/campaign/controller_rate.hpp"
+#include "etalon/runtime/campaign/controller_rate.hpp"
 
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 // bisection on the rate. The deviation falls with the rate (second order in dt at rest); the
 // bisection assumes it falls monotonically between the bounds, and the result is checked at the
 // rate found and one below it.
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 namespace etalon {
 

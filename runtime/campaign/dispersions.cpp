@@ -1,7 +1,7 @@
-#include "runtime/campaign/dispersions.hpp"
+#include "etalon/runtime/campaign/dispersions.hpp"
 
-#include "runtime/campaign/random_stream.hpp"
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/campaign/random_stream.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 
 #include <Eigen/Eigenvalues>
 

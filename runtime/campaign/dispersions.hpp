@@ -2,8 +2,8 @@
 // What a Monte Carlo campaign disperses, and the draws of one run. Every parameter draws from its
 // own RandomStream keyed by (master seed, parameter name, run index) (random_stream.hpp); the
 // stream names are the `stream` strings below, which the dry run prints beside the values.
-#include "generated/law_interface.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
+#include "etalon/generated/law_interface.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

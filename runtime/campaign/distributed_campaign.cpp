@@ -1,4 +1,4 @@
-#include "runtime/campaign/distributed_campaign.hpp"
+#include "etalon/runtime/campaign/distributed_campaign.hpp"
 
 #include <mpi.h>
 

@@ -4,7 +4,7 @@
 // rank 0 gathers every rank's results into the run list's order. Since a run is a pure function of
 // (campaign, run index), the gathered results equal a single process's, whatever n and the thread
 // counts. Linked as etalon_campaign_mpi, beside etalon_campaign (which needs no MPI).
-#include "runtime/campaign/campaign_runner.hpp"
+#include "etalon/runtime/campaign/campaign_runner.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "runtime/campaign/random_stream.hpp"
+#include "etalon/runtime/campaign/random_stream.hpp"
 
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_on_sphere.hpp>

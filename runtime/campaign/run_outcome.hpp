@@ -2,7 +2,7 @@
 // One run of a campaign, reduced to the figures a reviewer reads. The continuous loop hands every
 // accepted integrator step (fly_closed_loop), the sampled loop every control step (fly_onboard);
 // the figures are taken there, never at forced output stops, and nothing of the run is stored.
-#include "runtime/campaign/campaign.hpp"
+#include "etalon/runtime/campaign/campaign.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,8 +1,8 @@
-#include "runtime/design/exact_transient.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 

@@ -2,11 +2,11 @@
 // Exact transient of the scalar-gain algorithms, sec. 3.1: every component of μ = N − 1 (δ) or
 // μ* = N* − 1 (Δ) obeys μ̈ + p μ̇ + q μ = 0, solved by (3.2), (3.4), (3.6) with constants from (3.7).
 // Matrix gains (1.1), (1.2): the 6×6 first-order system of (y, ẏ) solved by its matrix exponential.
-#include "runtime/design/quaternion_transient.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/design/quaternion_transient.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
-#include "runtime/design/gain_design.hpp"
+#include "etalon/runtime/design/gain_design.hpp"
 
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/math/tools/toms748_solve.hpp>
 

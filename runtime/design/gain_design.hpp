@@ -14,7 +14,7 @@
 // transient (ScalarTransient), not from envelope approximations such as T_s ≈ 4/(ζ ω_n): the
 // overshoot exp(−πζ/√(1−ζ²)) is the exact value of −a at its first extremum t = π/ω_d, and T_s is
 // the root of |a(t)| = band bracketed between consecutive exact extrema t_k = kπ/ω_d (TOMS 748).
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,6 +1,6 @@
-#include "runtime/design/limit_design.hpp"
+#include "etalon/runtime/design/limit_design.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>

@@ -20,8 +20,8 @@
 // range, the fastest designs at `zeta_points` equally spaced ζ are compared and the best one's
 // neighbourhood refined by Brent's method (boost::math::tools::brent_find_minima, at most 12
 // iterations) on the settling time.
-#include "runtime/design/gain_design.hpp"
-#include "runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/design/gain_design.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
 
 #include <limits>
 #include <stdexcept>

@@ -1,7 +1,7 @@
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <cmath>

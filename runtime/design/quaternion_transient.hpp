@@ -3,7 +3,7 @@
 // the general solution (3.8) μ = e^{z1 t}∘c1 + e^{z2 t}∘c2 with
 // c1 = (z2 − z1)⁻¹∘[z2∘μ(0) − μ̇(0)], c2 = −(z2 − z1)⁻¹∘[z1∘μ(0) − μ̇(0)].
 // Repeated (or nearly merged) roots: the one-root form of the .cpp, valid for any root z.
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
-#include "runtime/design/settling_time.hpp"
+#include "etalon/runtime/design/settling_time.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // a grid and refined by bisection. Used to set a law's predicted settling beside the one it flew:
 // for the paper's laws φ(t) of their exact transient (exact_transient.hpp; exact), for a classical
 // baseline that of its small-angle linearization (small_angle_prediction.hpp; approximate).
-#include "generated/law_interface.hpp"
+#include "etalon/generated/law_interface.hpp"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
-#include "runtime/design/small_angle_prediction.hpp"
+#include "etalon/runtime/design/small_angle_prediction.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 

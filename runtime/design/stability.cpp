@@ -1,6 +1,6 @@
-#include "runtime/design/stability.hpp"
+#include "etalon/runtime/design/stability.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 // Why the quartic: s²E + s m(p) + m(q) = m(x(s)) with the quaternion x(s) = s² + s p + q, and
 // m(x)ᵀ m(x) = ‖x‖ E, so det = ‖x(s)‖² with

@@ -2,7 +2,7 @@
 // Asymptotic stability of μ = μ̇ = 0 for (1.7) with quaternion gains p, q (sec. 3.2), three ways:
 // the roots (z10 < 0 and z20 < 0), the printed Routh–Hurwitz conditions for the quartic whose square
 // is the characteristic polynomial of (1.11), and the sufficient condition (3.15).
-#include "runtime/design/quaternion_roots.hpp"
+#include "etalon/runtime/design/quaternion_roots.hpp"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
-#include "runtime/design/torque_bounded_gains.hpp"
+#include "etalon/runtime/design/torque_bounded_gains.hpp"
 
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 // z1, z2 scaled in time by c ∈ (0, 1] — both roots multiplied by c, so p → c p and q → c² q and
 // the transient (3.8) runs 1/c times slower with the same shape — with the largest c whose exact
 // transient keeps the peak |U_X| ≤ max_torque on the scenario (transient_peaks along it).
-#include "runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>
 

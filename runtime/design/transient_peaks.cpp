@@ -1,12 +1,12 @@
-#include "runtime/design/transient_peaks.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
 
-#include "runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
 
 #include <Eigen/Eigenvalues>
 
-#include "runtime/design/gain_design.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/design/gain_design.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/math/tools/minima.hpp>
 

@@ -20,14 +20,14 @@
 // inside candidate_fraction, so no maximum is dropped; the refined value is exact to rounding
 // (~1e-13 relative). Features narrower than the step (not produced by these smooth laws) would be
 // missed.
-#include "runtime/design/exact_transient.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/body_state.hpp"
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

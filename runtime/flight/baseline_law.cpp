@@ -1,7 +1,7 @@
-#include "runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/baseline_law.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -15,8 +15,8 @@
 // Gains from ζ, ω_n of the small-angle linearization (q_v ≈ θ/2, σ ≈ θ/4: θ̈ + 2ζω_n θ̇ + ω_n² θ = 0):
 // k = 2ω_n², c = 2ζω_n; K = 4ω_n², P = 2ζω_n. The prediction holds while the angle stays small;
 // at large angles sin(φ/2) (tan(φ/4)) replaces φ/2 (φ/4) and the response slows.
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -3,7 +3,7 @@
 //   λ°(t) = λ°(0)∘exp(i3 θ1(t)/2)∘exp(i1 θ2(t)/2),  θj(t) = a_j t + b_j sin(w_j t).
 // A spin θ1 about Z3 followed by a nutation θ2 about the turned Z1: ω_Z° changes both direction and
 // magnitude, and ε_Z° ≠ 0 whenever some b_j w_j ≠ 0 or a1 a2 ≠ 0.
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 namespace etalon {
 

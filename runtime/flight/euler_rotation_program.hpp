@@ -7,7 +7,7 @@
 //   φ* = |ω°| T;                                                                   (4.3)
 // ω_Z° = ω*_Z° = λ̄*°∘ω*_ξ°∘λ*° constant, ε_Z° = 0. The paper gives ω*° in Z or in ξ axes; both
 // readings are kept, each evaluated by its own form of (4.2)-(4.3).
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 namespace etalon {
 

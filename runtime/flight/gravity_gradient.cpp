@@ -1,6 +1,6 @@
-#include "runtime/flight/gravity_gradient.hpp"
+#include "etalon/runtime/flight/gravity_gradient.hpp"
 
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 
 namespace etalon {
 

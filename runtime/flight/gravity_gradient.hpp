@@ -5,8 +5,8 @@
 // torque is even in e, so the sign convention of the vertical does not enter. One model for every
 // user: it is an ExternalTorque (external_torque.hpp) that the runtime plant, the Simbody plant and
 // the law's compensated M_X all evaluate.
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
-#include "runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -1,6 +1,6 @@
-#include "runtime/flight/kepler_orbit.hpp"
+#include "etalon/runtime/flight/kepler_orbit.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <stdexcept>

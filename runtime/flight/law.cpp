@@ -1,8 +1,8 @@
-#include "runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law.hpp"
 
-#include "generated/catalogue.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/generated/catalogue.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <limits>

@@ -2,10 +2,10 @@
 // A law of the generated catalogue, as flight code uses it: looked up once (by id or equation
 // numbers), then evaluated through its generated kernel with checked inputs. Its formulas live only
 // in generated/; this front end converts, validates and checks the outputs.
-#include "generated/law_interface.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/generated/law_interface.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
-#include "runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
 
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <stdexcept>
 

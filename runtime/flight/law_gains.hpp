@@ -2,8 +2,8 @@
 // The gains of a law, of any structure the catalogue has (generated/law_interface.hpp): scalar
 // p0, q0; matrix P0 = diag(p0) + K(p_v), Q0 = diag(q0) + K(q_v); quaternion p, q. A value type
 // that holds them packed in the generated structs' order, ready for the uniform kernel signature.
-#include "generated/law_interface.hpp"
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/generated/law_interface.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
 #include <Eigen/Core>
 

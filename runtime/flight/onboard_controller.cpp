@@ -1,8 +1,8 @@
-#include "runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -58,11 +58,11 @@
 // then removes; with fixes at 1 Hz and a bias estimated it is a few arcseconds. Each of the three leaves the hemisphere of λ unchanged: a measured or
 // estimated attitude is taken as q or −q, whichever is in the hemisphere of the controller's λ, so
 // the sign of ν never flips mid-run.
-#include "runtime/flight/controller_divergence.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/controller_divergence.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
-#include "runtime/flight/orbital_frame_program.hpp"
+#include "etalon/runtime/flight/orbital_frame_program.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 

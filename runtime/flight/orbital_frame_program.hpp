@@ -6,8 +6,8 @@
 //   ω_Z° = c r⁻² i2,  ε_Z° = −2 (e c²/p) r⁻³ sin ϑ i2,
 // with ϑ̇ = c r⁻² (the paper's "φ_rr = c r⁻²" lost the overdot) and r = p/(1 + e cos ϑ) from
 // KeplerOrbit. λ°(t0) fixes the orbit plane and the radius direction at t0 in ξ.
-#include "runtime/flight/kepler_orbit.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/kepler_orbit.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 namespace etalon {
 

@@ -1,7 +1,7 @@
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 namespace etalon {
 

@@ -1,6 +1,6 @@
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
 #include <stdexcept>

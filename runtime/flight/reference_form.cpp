@@ -1,6 +1,6 @@
-#include "runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -7,8 +7,8 @@
 //   (1.3) μ = N − 1:      μ̈ = −m(p) μ̇ − m(q) μ    (p∘μ̇, q∘μ)           (quaternion gains)
 //   (1.4) μ = N* − 1:     μ̈ = −n(p) μ̇ − n(q) μ    (μ̇∘p, μ∘q)
 // with P0 = diag(p0), K(v) y = v × y; scalar gains are P = p0 E, Q = q0 E in any form.
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
 
 #include <Eigen/Core>
 

@@ -20,8 +20,8 @@
 //
 // Outside [t0, t0 + T] the program turns at its boundary rate: λ°(t) = λ°_b∘exp(ω_b (t − t_b)/2)
 // (plane Euler rotation, ε_Z° = 0; rest when ω_b = 0). ε_Z° is continuous at t0 and t0 + T.
-#include "runtime/flight/hermite_interpolation.hpp"
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/hermite_interpolation.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 namespace etalon {
 

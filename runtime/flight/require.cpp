@@ -1,4 +1,4 @@
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <charconv>
 #include <cmath>

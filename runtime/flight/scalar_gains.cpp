@@ -1,6 +1,6 @@
-#include "runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <cmath>

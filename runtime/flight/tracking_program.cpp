@@ -1,8 +1,8 @@
-#include "runtime/flight/tracking_program.hpp"
+#include "etalon/runtime/flight/tracking_program.hpp"
 
-#include "runtime/flight/hermite_interpolation.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/hermite_interpolation.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <cmath>

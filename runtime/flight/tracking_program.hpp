@@ -15,7 +15,7 @@
 // gap means the samples contradict each other (wrong rate, a skipped sample, a sign flip) and the
 // constructor refuses the stream naming the sample. At t_k+1 the program restarts from λ°_k+1, so
 // λ° jumps by at most `tolerance` at a sample.
-#include "runtime/flight/program_motion.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
 
 #include <stdexcept>
 #include <string>

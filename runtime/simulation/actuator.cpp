@@ -1,6 +1,6 @@
-#include "runtime/simulation/actuator.hpp"
+#include "etalon/runtime/simulation/actuator.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <algorithm>
 #include <stdexcept>

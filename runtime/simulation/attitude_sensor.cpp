@@ -1,7 +1,7 @@
-#include "runtime/simulation/attitude_sensor.hpp"
+#include "etalon/runtime/simulation/attitude_sensor.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/random/normal_distribution.hpp>
 

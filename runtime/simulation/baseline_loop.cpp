@@ -1,10 +1,10 @@
-#include "runtime/simulation/baseline_loop.hpp"
+#include "etalon/runtime/simulation/baseline_loop.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/odeint.hpp"
-#include "runtime/simulation/plant_step.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 
 #include <algorithm>
 #include <array>

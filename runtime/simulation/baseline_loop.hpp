@@ -14,9 +14,9 @@
 // the caller's sign: the hysteretic law's h starts at +1 against it, which is what makes it unwind
 // from ν0 ∈ [−δ, 0). LoopSample::mu is the error quaternion ν* = λ̄°∘λ (scalar first) on the body's
 // integrated sign, LoopSample::sign the sign the law used, s = ω0 = 0.
-#include "runtime/flight/baseline_law.hpp"
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <functional>
 

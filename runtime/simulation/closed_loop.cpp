@@ -1,10 +1,10 @@
-#include "runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/closed_loop.hpp"
 
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/reference_form.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/odeint.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/reference_form.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 
 #include <algorithm>
 #include <array>

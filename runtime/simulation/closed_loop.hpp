@@ -3,8 +3,8 @@
 // controller states s, ω0 integrated together with Boost.Odeint, the torque from Law::evaluate at
 // every right-hand-side evaluation. With exact compensation of M_X the simulated μ must follow the
 // exact transient (exact_transient.hpp) up to the integration error.
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <vector>
 

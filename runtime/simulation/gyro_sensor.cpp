@@ -1,6 +1,6 @@
-#include "runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
 
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <boost/random/normal_distribution.hpp>
 

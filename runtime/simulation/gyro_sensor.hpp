@@ -5,7 +5,7 @@
 // q √(t_k − t_{k−1}) m_k, q in rad/s per √s), σ the white noise in rad/s PER SAMPLE (the standard
 // deviation of each axis at each reading, whatever the rate; a density d in rad/s/√Hz at rate f
 // is σ = d √f), n_k, m_k standard normal per axis.
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
 

@@ -11,7 +11,7 @@
 //    (OnboardController::max_rate).
 // The message names the state, its value and the time; state(), value() and time() carry them
 // (e.g. for a command-line status "diverged"). Nothing of the run is returned.
-#include "runtime/flight/require.hpp"
+#include "etalon/runtime/flight/require.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,9 +1,9 @@
-#include "runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 
-#include "runtime/flight/onboard_controller.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
 
 #include <algorithm>
 #include <cmath>

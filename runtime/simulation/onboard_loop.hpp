@@ -3,8 +3,8 @@
 // gyro model) and holding its torque over [t_k, t_k + dt), the body integrated between steps by
 // propagate_plant (plant_step.hpp: one embedded 5(4) step per interval when it meets the tolerances).
 // Compared with simulate_closed_loop it isolates the cost of running the law at a finite rate.
-#include "runtime/flight/program_motion.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <vector>
 

@@ -1,8 +1,8 @@
-#include "runtime/simulation/plant_step.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
 
-#include "runtime/flight/require.hpp"
-#include "runtime/simulation/odeint.hpp"
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/odeint.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 
 #include <algorithm>
 #include <cmath>

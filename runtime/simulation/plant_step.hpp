@@ -2,9 +2,9 @@
 // The sampled loop's plant over one control interval: the body of sec. 2 (kinematics (5.1),
 // Euler's equations; rigid_body.hpp) under a control torque held over the interval and the true
 // M_X(t, λ, ω_X). Declared apart from the loop so its accuracy can be checked on its own.
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/simulation/simulation.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
 

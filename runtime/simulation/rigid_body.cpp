@@ -1,6 +1,6 @@
-#include "runtime/simulation/rigid_body.hpp"
+#include "etalon/runtime/simulation/rigid_body.hpp"
 
-#include "runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 
 namespace etalon {
 

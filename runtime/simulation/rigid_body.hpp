@@ -1,7 +1,7 @@
 #pragma once
 // The controlled rigid body of sec. 2, the plant the simulators integrate:
 // kinematics (5.1) 2 λ̇ = λ∘ω_X and Euler's equations J ω̇_X + ω_X × J ω_X = U_X + M_X.
-#include "runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -2,16 +2,16 @@
 // What the two simulators (closed_loop.hpp: continuous law; onboard_loop.hpp: sampled
 // OnboardController) share: the setup, the argument checks and the output sample. The true external
 // torque (ExternalTorque) and the start (BodyState) are flight types, included from runtime/flight/.
-#include "runtime/flight/body_state.hpp"
-#include "runtime/flight/external_torque.hpp"
-#include "runtime/flight/inertia_tensor.hpp"
-#include "runtime/flight/law.hpp"
-#include "runtime/flight/law_gains.hpp"
-#include "runtime/flight/quaternion.hpp"
-#include "runtime/flight/require.hpp"
-#include "runtime/flight/scalar_gains.hpp"
-#include "runtime/simulation/actuator.hpp"
-#include "runtime/simulation/loop_divergence.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/external_torque.hpp"
+#include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/law_gains.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/flight/scalar_gains.hpp"
+#include "etalon/runtime/simulation/actuator.hpp"
+#include "etalon/runtime/simulation/loop_divergence.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,9 +1,11 @@
 # A project outside etalon that uses the installed package (tests/consumer_check.cmake builds it
-# against a scratch install prefix): find_package + etalon::runtime, nothing else.
+# against a scratch install prefix and against the extracted .deb): find_package with the three
+# components, nothing else.
 cmake_minimum_required(VERSION 3.18)
 project(etalon_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-find_package(etalon 0.1 REQUIRED)
+find_package(etalon 0.1 REQUIRED COMPONENTS flight simulation design)
 add_executable(consumer consumer.cpp)
-target_link_libraries(consumer PRIVATE etalon::runtime)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
+target_link_libraries(consumer PRIVATE etalon::flight etalon::simulation etalon::design)
