@@ -75,7 +75,7 @@ report=$(sources |
         if (end == 0) { spelled = line; bad("unterminated include"); next }
         path = substr(rest, 1, end - 1)
         spelled = delim path close_delim
-        # The stages a user links are spelled under the project's prefix (cmake/etalon_stage.cmake).
+        # The stages a user links are spelled under the etalon/ prefix (cmake/etalon_stage.cmake).
         if (path ~ /^etalon\/(runtime|generated)\//) path = substr(path, 8)
 
         if (path ~ /(^|\/)\.\.(\/|$)/) bad("relative include with \"..\"")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The onboard controller's two examples through `etalon simulate --json` (issue-independent
-# acceptance figures, README "The onboard controller"), each at about 2.4x of the figure measured
+# acceptance figures, docs/flying.md "The onboard controller"), each at about 2.4x of the figure measured
 # and cited there: the 179.99° tumble at 100 Hz ends within 3e-4° of the program (measured
 # 1.257e-4°) with status ok, at 50 Hz within 1.2e-3° (5.033e-4°), and the ratio of the two is the
 # second order's 4 (measured 4.004, asked in [3.8, 4.2]); the antipodal start at rest (λ = −λ°)

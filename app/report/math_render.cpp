@@ -1,5 +1,6 @@
 #include "app/report/math_render.hpp"
 
+#include "app/report/page_text.hpp"
 #include "symbolic/latex_form.hpp"
 
 #include <set>
@@ -11,20 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escaped(const std::string& s) { return html(s); }
 
 // TeX as the text of an element: escaped, so it is data for katex.render, never markup.
 std::string math(const std::string& tex) { return "<span class=\"math\">" + escaped(tex) + "</span>"; }

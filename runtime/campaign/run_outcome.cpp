@@ -165,10 +165,23 @@ std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_at
 
 namespace {
 
-void into_outcome(const Campaign& campaign, RunResult& r) {
-  const ConvergenceCriteria& c = campaign.criteria;
-  r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error ? RunOutcome::converged
-                                                                                          : RunOutcome::not_converged;
+// Flies the run (`fly` hands `figures` every sample), reduces it into `r` and judges it by the
+// criteria; an exception during the run makes it failed, with its message and the figures so far.
+template <class Fly>
+RunResult flown(const Campaign& campaign, const FigureObserver& figures, RunResult& r, Fly&& fly) {
+  try {
+    fly();
+    figures.into(r);
+    const ConvergenceCriteria& c = campaign.criteria;
+    r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error
+                    ? RunOutcome::converged
+                    : RunOutcome::not_converged;
+  } catch (const std::exception& e) {
+    figures.into(r);
+    r.outcome = RunOutcome::failed;
+    r.message = e.what();
+  }
+  return r;
 }
 
 // A baseline's run: fly_baseline at the campaign's rate (continuous or sampled, the same gyro and
@@ -183,21 +196,13 @@ RunResult fly_baseline_run(const Campaign& campaign, const RunCase& run, const R
   probe.commit(run.initial.lambda, p0);
   const SmallAnglePrediction lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu, probe.last_sign(), rate0);
   FigureObserver figures(run, nullptr, [&lin](double t) { return lin.phi_deg(t); }, campaign.criteria);
-  try {
-    const AttitudeMeasurement attitude = campaign_attitude(campaign, draw);
+  return flown(campaign, figures, r, [&] {
     const double dt = campaign.rate_hz > 0 ? 1 / campaign.rate_hz : 0;
     fly_baseline(BaselineSetup{spec, run.setup.inertia, run.setup.plant}, *run.environment.program,
                  run.environment.torque, run.initial, campaign.duration, dt,
-                 campaign.rate_hz > 0 ? campaign_gyro(campaign, draw) : RateSensor(), attitude, std::ref(figures),
-                 campaign.tolerances);
-    figures.into(r);
-    into_outcome(campaign, r);
-  } catch (const std::exception& e) {
-    figures.into(r);
-    r.outcome = RunOutcome::failed;
-    r.message = e.what();
-  }
-  return r;
+                 campaign.rate_hz > 0 ? campaign_gyro(campaign, draw) : RateSensor(), campaign_attitude(campaign, draw),
+                 std::ref(figures), campaign.tolerances);
+  });
 }
 
 }  // namespace
@@ -247,7 +252,7 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
   const ErrorVariable variable = run->setup.law.error_variable();
   FigureObserver figures(*run, &*exact, [&](double t) { return error_angle_deg(variable, exact->mu(t)); },
                          campaign.criteria);
-  try {
+  return flown(campaign, figures, r, [&] {
     const SampleObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {
       AttitudeFixes fixes;
@@ -260,14 +265,7 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
       fly_closed_loop(run->setup, *run->environment.program, run->environment.torque, run->initial,
                       campaign.duration, observe, campaign.tolerances);
     }
-    figures.into(r);
-    into_outcome(campaign, r);
-  } catch (const std::exception& e) {
-    figures.into(r);
-    r.outcome = RunOutcome::failed;
-    r.message = e.what();
-  }
-  return r;
+  });
 }
 
 }  // namespace etalon
