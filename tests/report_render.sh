@@ -37,7 +37,11 @@ document.getElementById('f').addEventListener('load', () => {
   const rows_2_13 = Array.from(d.querySelectorAll('#errata tbody tr')).filter(r => r.cells[0].textContent === '(2.13)');
   document.getElementById('out').textContent = 'IMAGES ' + loaded + '/' + imgs.length + ' TABLES ' + tables.join(' ') +
     ' KATEX ' + katex + ' UNTYPESET ' + untypeset + ' RAW ' + raw.length + ' [' + raw.join(',') + ']' +
-    ' ROW_2_13_KATEX ' + rows_2_13.reduce((n, r) => n + r.cells[4].querySelectorAll('.katex').length, 0);
+    ' ROW_2_13_KATEX ' + rows_2_13.reduce((n, r) => n + r.cells[4].querySelectorAll('.katex').length, 0) +
+    ' LAW_SECTIONS ' + d.querySelectorAll('section[id^="law_section_"]').length +
+    ' LAW_LINKS ' + d.querySelectorAll('section[id^="law_section_"] a').length +
+    ' CONTENTS ' + Array.from(d.querySelectorAll('#contents a')).filter(a => d.getElementById(a.hash.slice(1))).length +
+    '/' + d.querySelectorAll('#contents a').length;
 });
 </script></body></html>
 HTML
@@ -53,13 +57,19 @@ loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
 # (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof;
 # the scenario one plot and one row; the campaign four plots and a row per law (four laws); --sweeps
 # five plots (four sweeps, the slews), a row per run of the sweeps (5 + 4 + 4 + 5) and two slew rows.
-[ "$total" -eq 14 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 14 of 14 (the campaign's five: settling, torque, mu_error, phi0, nominal)"; fail=1; }
+[ "$total" -eq 17 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 17 of 17 (three cross-check figures, each also in its law's section; the campaign's five: settling, torque, mu_error, phi0, nominal; ...)"; fail=1; }
 grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
 grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
 grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table does not have its 1 row"; fail=1; }
 grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
 grep -q ' sweeps_table=18\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 18 rows"; fail=1; }
+# The page's contents link to sections that exist; one section per proved law, linking its prints
+# and its cross-check figures.
+[[ $line =~ CONTENTS\ ([0-9]+)/([0-9]+) ]] && [ "${BASH_REMATCH[1]}" -eq "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -ge 6 ] ||
+  { echo "report_render: a contents link points at no section"; fail=1; }
+grep -q ' LAW_SECTIONS 1 ' <<<"$line" || { echo "report_render: not one section per law"; fail=1; }
+[[ $line =~ LAW_LINKS\ ([0-9]+) ]] && [ "${BASH_REMATCH[1]}" -ge 4 ] || { echo "report_render: the law's section links fewer than its three cross-checks and a print"; fail=1; }
 grep -q ' campaign_1_montecarlo-regular_comparison=4\b' <<<"$line" || { echo "report_render: the side-by-side table does not have its 4 laws"; fail=1; }
 # The mathematics typeset by KaTeX (copied into the report): the errata's formulas are KaTeX nodes,
 # every .math element rendered, no raw * or ^ in the formula columns, the (2.13) row a formula;

@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -855,12 +856,22 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     << "<title>etalon report</title>\n" << katex_head(have_katex) << "<style>body{font-family:sans-serif;margin:2em;max-width:1100px}"
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
        "font-size:90%}#errata td:nth-child(-n+3){white-space:nowrap}"
-       "#errata td:last-child{overflow-wrap:anywhere}.note{font-size:80%;color:#555}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}"
+       "#errata td:last-child{overflow-wrap:anywhere}.note{font-size:80%;color:#555}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}img.thumb{max-width:32%;margin-right:1%}"
        "</style></head><body>\n<h1>etalon report</h1>\n"
     << "<p>Chelnokov (2002), part 2: every law proved by computer algebra, its generated kernel "
        "closed around Simbody's rigid body and compared with the exact transient of its reference "
        "form.</p>\n";
-  h << "<h2>Proofs</h2>\n<table id=\"proofs\"><thead><tr><th>law</th><th>equations</th>"
+  // Contents: every section of the page, then one section per law joining its proof, its prints
+  // (the errata rows of its equations) and its cross-check figures.
+  h << "<nav id=\"contents\"><h2>Contents</h2><ol><li><a href=\"#proofs_section\">Proofs</a></li>"
+       "<li><a href=\"#laws\">Laws, one by one</a></li><li><a href=\"#errata_section\">Errata</a></li>";
+  if (!trace_rows.empty()) h << "<li><a href=\"#traceability_matrix\">Traceability</a></li>";
+  h << "<li><a href=\"#crosscheck_section\">Cross-check on Simbody</a></li>";
+  if (!examples.empty()) h << "<li><a href=\"#examples_section\">Example scenarios</a></li>";
+  if (!campaigns.empty()) h << "<li><a href=\"#campaigns_section\">Monte Carlo campaigns</a></li>";
+  if (sweeps) h << "<li><a href=\"#flight\">The loop as flight has it</a></li>";
+  h << "</ol></nav>\n";
+  h << "<h2 id=\"proofs_section\">Proofs</h2>\n<table id=\"proofs\"><thead><tr><th>law</th><th>equations</th>"
        "<th>reference form</th><th>seconds</th><th>witness points (zero residual)</th><th>verdict</th>"
        "</tr></thead><tbody>\n";
   for (const ProofRow& p : proof_rows) {
@@ -869,13 +880,39 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       << "</td><td>" << number("%.2f", p.seconds) << "</td><td>" << p.agreeing << "/" << p.witness_points
       << "</td><td" << (p.proved ? ">proved" : " class=\"bad\">NOT proved") << "</td></tr>\n";
   }
-  h << "</tbody></table>\n<h2>Errata</h2>\n<p>Each numbered formula of secs. 1, 2, 5 against the "
+  h << "</tbody></table>\n<h2 id=\"laws\">Laws, one by one</h2>\n";
+  for (const ProofRow& p : proof_rows) {
+    h << "<section id=\"" << html("law_section_" + p.id) << "\"><h3>" << html(p.id + " " + p.equations) << "</h3>\n<p>Proof: "
+      << (p.proved ? "proved" : "<span class=\"bad\">NOT proved</span>") << ", reference form " << html(p.form) << ", "
+      << p.agreeing << "/" << p.witness_points << " witness points, " << number("%.2f", p.seconds) << " s. Prints:";
+    const std::vector<std::string> own = cited_equations(p.equations);
+    std::set<std::string> linked;
+    for (const symbolic::ErrataRow& r : errata_rows) {
+      const bool mine = r.source == p.id || std::find(own.begin(), own.end(), r.equation) != own.end();
+      if (!mine || !linked.insert(r.equation + r.status).second) continue;
+      h << " <a href=\"#" << html("errata_" + r.equation) << "\">" << html(r.equation) << "</a> "
+        << (r.status == "agrees" ? html(r.status) : "<span class=\"bad\">" + html(r.status) + "</span>") << ";";
+    }
+    h << " Cross-check:";
+    for (const CrosscheckResult& r : results)
+      if (r.law == p.id)
+        h << " <a href=\"#" << html(safe_id("", r.law + "_" + r.regime)) << "\">" << html(r.regime) << "</a> "
+          << number("%.1e", r.max_mu_error) << (r.passed() ? "" : " <span class=\"bad\">EXCEEDS</span>") << ";";
+    h << "</p>\n";
+    for (const CrosscheckResult& r : results)
+      if (r.law == p.id) {
+        const std::string name = safe_id("", r.law + "_" + r.regime);
+        h << "<img class=\"thumb\" src=\"" << html(url("plots/" + name + ".svg", true)) << "\" alt=\"" << html(name) << "\">";
+      }
+    h << "</section>\n";
+  }
+  h << "<h2 id=\"errata_section\">Errata</h2>\n<p>Each numbered formula of secs. 1, 2, 5 against the "
        "derivation (an erratum is a finding, not a failure).</p>\n" << errata_table_html(errata_rows);
   if (!trace_rows.empty())
     h << "<h2 id=\"traceability_matrix\">Traceability</h2>\n<p>Each numbered equation to the code implementing it, "
          "its errata status, its generated kernel, its runtime entry and the tests citing it (etalon trace).</p>\n"
       << traceability_html(trace_rows);
-  h << "<h2>Cross-check on Simbody</h2>\n<p>" << results.size() << " cases, "
+  h << "<h2 id=\"crosscheck_section\">Cross-check on Simbody</h2>\n<p>" << results.size() << " cases, "
     << number("%.0f", scenario.duration) << " s each, tolerance " << number("%.1e", scenario.mu_tolerance)
     << " on max |&mu;<sub>sim</sub> &minus; &mu;<sub>exact</sub>|.</p>\n<table id=\"crosscheck\"><thead>"
        "<tr><th>law</th><th>equations</th><th>regime</th><th>initial error, deg</th><th>max |&mu;<sub>sim"
@@ -895,7 +932,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       << ": error angle, rate error, torque, deviation from the exact transient\">\n";
   }
   if (!examples.empty()) {
-    h << "<h2>Example scenarios</h2>\n<p>Each scenario file run by the runtime closed loop (as <code>etalon "
+    h << "<h2 id=\"examples_section\">Example scenarios</h2>\n<p>Each scenario file run by the runtime closed loop (as <code>etalon "
          "simulate</code>: the continuous law, or the OnboardController at the file's rate) and on Simbody (as "
          "<code>etalon crosscheck SCENARIO</code>: the continuous law), both against the exact transient of "
          "the law's reference form, judged by the file's <code>mu_tolerance</code>.</p>\n<table id=\"examples\">"
@@ -927,7 +964,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     }
   }
   if (!campaigns.empty()) {
-    h << "<h2>Monte Carlo campaigns</h2>\n<p>Each campaign file is flown as <code>etalon montecarlo CAMPAIGN --runs N</code> "
+    h << "<h2 id=\"campaigns_section\">Monte Carlo campaigns</h2>\n<p>Each campaign file is flown as <code>etalon montecarlo CAMPAIGN --runs N</code> "
          "flies it: every law the same dispersed runs, judged by the file's criteria. Percentiles are nearest-rank over "
          "the flown runs; a run that never settled has an infinite settling time (&infin;). The statement is the "
          "one-sided Clopper&ndash;Pearson lower bound on the converged probability at the file's confidence "
