@@ -67,6 +67,16 @@ std::string katex_render_script(bool have_katex) {
          " katex.render(e.textContent, e, {throwOnError: false}); });</script>\n";
 }
 
+std::string reference_form_html(const std::vector<symbolic::ErrataRow>& rows, const std::string& form) {
+  for (const symbolic::ErrataRow& r : rows) {
+    if (r.equation != form || r.source != "sec. 1" || r.reading.empty()) continue;
+    const std::string prefix = "overdots restored: ";  // the form itself follows
+    const std::string text = r.reading.rfind(prefix, 0) == 0 ? r.reading.substr(prefix.size()) : r.reading;
+    return escaped(form) + " " + prose(text);
+  }
+  return escaped(form);
+}
+
 std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows) {
   std::ostringstream h;
   h << "<table id=\"errata\"><thead><tr><th>formula</th><th>status</th><th>source</th><th>part</th>"

@@ -876,7 +876,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
        "</tr></thead><tbody>\n";
   for (const ProofRow& p : proof_rows) {
     ok = ok && p.proved;
-    h << "<tr><td>" << html(p.id) << "</td><td>" << html(p.equations) << "</td><td>" << html(p.form)
+    h << "<tr><td>" << html(p.id) << "</td><td>" << html(p.equations) << "</td><td>" << reference_form_html(errata_rows, p.form)
       << "</td><td>" << number("%.2f", p.seconds) << "</td><td>" << p.agreeing << "/" << p.witness_points
       << "</td><td" << (p.proved ? ">proved" : " class=\"bad\">NOT proved") << "</td></tr>\n";
   }
