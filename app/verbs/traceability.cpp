@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -22,6 +21,68 @@ std::pair<int, int> number_of(const std::string& equation) {
 }
 
 std::string equation(int section, int n) { return "(" + std::to_string(section) + "." + std::to_string(n) + ")"; }
+
+// The scanners below are written out rather than std::regex: GCC 12 warns inside <regex> at -O1
+// (the sanitized build), and the patterns are three.
+bool digit(char c) { return c >= '0' && c <= '9'; }
+
+// An equation number "(s.n)" at t[i] (one digit, a dot, one or two digits): its length, 0 if none.
+std::size_t equation_at(const std::string& t, std::size_t i, int& s, int& n) {
+  if (i + 5 > t.size() || t[i] != '(' || !digit(t[i + 1]) || t[i + 2] != '.' || !digit(t[i + 3])) return 0;
+  std::size_t j = i + 4;
+  n = t[i + 3] - '0';
+  if (digit(t[j])) n = 10 * n + (t[j++] - '0');
+  if (j >= t.size() || t[j] != ')') return 0;
+  s = t[i + 1] - '0';
+  return j + 1 - i;
+}
+
+// A dash between the two ends of a range at t[i]: "-", "–" or "—" (UTF-8); its length, 0 if none.
+std::size_t dash_at(const std::string& t, std::size_t i) {
+  if (i < t.size() && t[i] == '-') return 1;
+  if (t.compare(i, 3, "\xE2\x80\x93") == 0 || t.compare(i, 3, "\xE2\x80\x94") == 0) return 3;
+  return 0;
+}
+
+std::size_t spaces_from(const std::string& t, std::size_t i) {
+  while (i < t.size() && (t[i] == ' ' || t[i] == '\t' || t[i] == '\r' || t[i] == '\n' || t[i] == '\f' || t[i] == '\v')) ++i;
+  return i;
+}
+
+// Every "(s.n)" of t, left to right, not overlapping.
+std::vector<std::string> named_equations(const std::string& t) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < t.size();) {
+    int s = 0, n = 0;
+    if (const std::size_t len = equation_at(t, i, s, n)) {
+      out.push_back(t.substr(i, len));
+      i += len;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+// Every "law_<n>[_<n>...]" of t.
+std::vector<std::string> law_names(const std::string& t) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < t.size();) {
+    std::size_t j = i + 3;
+    if (t.compare(i, 3, "law") == 0)
+      while (j + 1 < t.size() && t[j] == '_' && digit(t[j + 1])) {
+        j += 2;
+        while (j < t.size() && digit(t[j])) ++j;
+      }
+    if (t.compare(i, 3, "law") == 0 && j > i + 3) {
+      out.push_back(t.substr(i, j - i));
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
 
 // The source files under root/dir (sorted: the matrix must not depend on the directory order).
 std::vector<fs::path> sources(const std::string& root, const std::string& dir) {
@@ -43,7 +104,6 @@ struct Citation {
 };
 
 std::vector<Citation> citations(const fs::path& file, const std::set<std::string>& law_ids) {
-  static const std::regex law_id(R"(law(_\d+)+)");
   std::vector<Citation> out;
   std::ifstream in(file);
   std::string text;
@@ -51,12 +111,11 @@ std::vector<Citation> citations(const fs::path& file, const std::set<std::string
     Citation c{n, {}, {}, {}};
     if (text.find('(') != std::string::npos) {
       c.equations = cited_equations(text);
-      static const std::regex one(R"(\(\d\.\d{1,2}\))");
-      for (std::sregex_iterator it(text.begin(), text.end(), one), end; it != end; ++it) c.named.push_back(it->str());
+      c.named = named_equations(text);
     }
     if (text.find("law_") != std::string::npos)
-      for (std::sregex_iterator it(text.begin(), text.end(), law_id), end; it != end; ++it)
-        if (law_ids.count(it->str())) c.laws.push_back(it->str());
+      for (const std::string& id : law_names(text))
+        if (law_ids.count(id)) c.laws.push_back(id);
     if (!c.equations.empty() || !c.laws.empty()) out.push_back(c);
   }
   return out;
@@ -106,15 +165,27 @@ std::string joined(const std::vector<std::string>& v, const std::string& sep) {
 
 std::vector<std::string> cited_equations(const std::string& text) {
   // "(5.7)-(5.12)": a range in one section; "–" and "—" as UTF-8.
-  static const std::regex cite(R"(\((\d)\.(\d{1,2})\)(?:\s*(?:-|\xE2\x80\x93|\xE2\x80\x94)\s*\((\d)\.(\d{1,2})\))?)");
   std::vector<std::string> out;
-  for (std::sregex_iterator it(text.begin(), text.end(), cite), end; it != end; ++it) {
-    const int s = std::stoi((*it)[1]), a = std::stoi((*it)[2]);
+  for (std::size_t i = 0; i < text.size();) {
+    int s = 0, a = 0;
+    const std::size_t len = equation_at(text, i, s, a);
+    if (!len) {
+      ++i;
+      continue;
+    }
+    i += len;
+    int s2 = 0, b2 = 0;
+    const std::size_t d = spaces_from(text, i), dash = dash_at(text, d);
+    const std::size_t e = dash ? spaces_from(text, d + dash) : 0;
+    const std::size_t len2 = dash ? equation_at(text, e, s2, b2) : 0;
     int b = a;
-    if ((*it)[3].matched && std::stoi((*it)[3]) == s && std::stoi((*it)[4]) >= a && std::stoi((*it)[4]) - a <= 30)
-      b = std::stoi((*it)[4]);
-    else if ((*it)[3].matched)
-      out.push_back(equation(std::stoi((*it)[3]), std::stoi((*it)[4])));
+    if (len2) {
+      i = e + len2;
+      if (s2 == s && b2 >= a && b2 - a <= 30)
+        b = b2;
+      else
+        out.push_back(equation(s2, b2));
+    }
     for (int n = a; n <= b; ++n) out.push_back(equation(s, n));
   }
   return out;
