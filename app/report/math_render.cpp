@@ -67,6 +67,21 @@ std::string katex_render_script(bool have_katex) {
          " katex.render(e.textContent, e, {throwOnError: false}); });</script>\n";
 }
 
+std::string errata_anchor(const std::string& equation) {
+  std::string out = "errata";
+  bool gap = true;  // each run of digits follows one "_"
+  for (char c : equation) {
+    if (c >= '0' && c <= '9') {
+      if (gap) out += '_';
+      out += c;
+      gap = false;
+    } else {
+      gap = true;
+    }
+  }
+  return out;
+}
+
 std::string reference_form_html(const std::vector<symbolic::ErrataRow>& rows, const std::string& form) {
   for (const symbolic::ErrataRow& r : rows) {
     if (r.equation != form || r.source != "sec. 1" || r.reading.empty()) continue;
@@ -81,9 +96,9 @@ std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows) {
   std::ostringstream h;
   h << "<table id=\"errata\"><thead><tr><th>formula</th><th>status</th><th>source</th><th>part</th>"
        "<th>printed &minus; derived</th><th>correct form</th><th>reading</th></tr></thead><tbody>\n";
-  std::set<std::string> anchored;   // the first row of each equation is its anchor (#errata_(2.13))
+  std::set<std::string> anchored;   // the first row of each equation is its anchor (#errata_2_13)
   for (const symbolic::ErrataRow& r : rows)
-    h << "<tr" << (anchored.insert(r.equation).second ? " id=\"errata_" + escaped(r.equation) + "\"" : "") << "><td>" << escaped(r.equation) << "</td><td"
+    h << "<tr" << (anchored.insert(r.equation).second ? " id=\"" + errata_anchor(r.equation) + "\"" : "") << "><td>" << escaped(r.equation) << "</td><td"
       << (r.status == "agrees" ? ">" : " class=\"bad\">") << escaped(r.status) << "</td><td>" << escaped(r.source)
       << "</td><td>" << prose(r.part) << "</td><td class=\"difference\">" << difference(r)
       << "</td><td class=\"correction\">" << (r.corrected.empty() ? "" : prose(r.corrected) + " (agrees)")

@@ -28,6 +28,8 @@ std::string katex_render_script(bool have_katex);
 
 // The errata table: formula, status, source, part, printed − derived, correct form, reading.
 std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows);
+// The id of an equation's first errata row: "(2.13)" -> "errata_2_13" (letters, digits, _ only).
+std::string errata_anchor(const std::string& equation);
 // The reference form `form` ("(1.4)") as a formula: the reading of its errata row (sec. 1, the
 // overdots the transcription lost restored), typeset; the label alone when there is none.
 std::string reference_form_html(const std::vector<symbolic::ErrataRow>& rows, const std::string& form);

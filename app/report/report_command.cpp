@@ -890,7 +890,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
     for (const symbolic::ErrataRow& r : errata_rows) {
       const bool mine = r.source == p.id || std::find(own.begin(), own.end(), r.equation) != own.end();
       if (!mine || !linked.insert(r.equation + r.status).second) continue;
-      h << " <a href=\"#" << html("errata_" + r.equation) << "\">" << html(r.equation) << "</a> "
+      h << " <a href=\"#" << errata_anchor(r.equation) << "\">" << html(r.equation) << "</a> "
         << (r.status == "agrees" ? html(r.status) : "<span class=\"bad\">" + html(r.status) + "</span>") << ";";
     }
     h << " Cross-check:";
