@@ -35,7 +35,7 @@ if(benchmark_FOUND)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
 target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp
-                              report/page_text.cpp report/campaign_comparison.cpp
+                              report/page_text.cpp report/campaign_comparison.cpp report/baseline_examples.cpp
                               report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
 # etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
 target_sources(etalon PRIVATE verbs/montecarlo_command.cpp scenario/campaign_file.cpp)

@@ -499,6 +499,11 @@ set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP
 add_test(NAME report_without_gnuplot
          COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
 set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
+# A baseline scenario in --scenario: flown beside its linearization and on Simbody against the
+# runtime loop, in its own table (not among the paper's examples).
+etalon_cli(report_baseline_scenario 0 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_baseline --law "(5.7)-(5.12)"
+           --witness-points 2 --duration 5 --scenario ${PROJECT_SOURCE_DIR}/examples/baselines-chatter-179.5.json
+           OUTPUT "0 example scenarios \\(and 1 of baselines\\)")
 etalon_cli(report_bad_errata_json 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --errata-json /nonexistent.json
   OUTPUT "--errata-json '/nonexistent.json' cannot be read")
 etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --scenario /nonexistent.json

@@ -3,6 +3,7 @@
 #include "app/cli/exit_status.hpp"
 #include "app/scenario/campaign_file.hpp"
 #include "app/scenario/case_run.hpp"
+#include "app/report/baseline_examples.hpp"
 #include "app/report/campaign_comparison.hpp"
 #include "app/report/gnuplot.hpp"
 #include "app/report/math_render.hpp"
@@ -696,10 +697,15 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   if (o.duration > 0) scenario.duration = o.duration;
   scenario.cases = cases_of(scenario, o.laws);   // an unknown law: std::invalid_argument naming it
   std::vector<ExampleRun> examples;
+  std::vector<BaselineExample> baseline_examples;   // "law": "baseline:…" (baseline_examples.hpp)
   std::vector<std::string> inputs = o.scenarios;   // DIR is replaced whole: none of them in it
   for (const std::string& f : scenario_files(o.scenarios)) {   // a malformed file: named, exit 2
-    examples.push_back({f, safe_id("scenario_" + std::to_string(examples.size() + 1) + "_", fs::path(f).stem().string()),
-                        load_case(f, o.duration), std::nullopt, "", {}});
+    ScenarioCase c = load_case(f, o.duration);
+    if (c.baseline)
+      baseline_examples.push_back({f, std::move(c), std::nullopt, std::nullopt, ""});
+    else
+      examples.push_back({f, safe_id("scenario_" + std::to_string(examples.size() + 1) + "_", fs::path(f).stem().string()),
+                          std::move(c), std::nullopt, "", {}});
     inputs.push_back(f);
     if (const std::string csv = tracking_csv(f); !csv.empty()) inputs.push_back(csv);
   }
@@ -775,6 +781,14 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
                                 number("%.0f", r.initial_error_deg) + " deg",
                             c.law.inertial_error() ? "δω_X" : "Δω_X");
       progress.end(number("max |mu - mu_exact| %.3e", r.max_mu_error));
+    }
+  }
+  if (!baseline_examples.empty()) {
+    Progress progress("report baseline examples", baseline_examples.size(), verbosity);
+    for (BaselineExample& e : baseline_examples) {
+      progress.begin(e.c.law_name());
+      fly_baseline_example(e);
+      progress.end(e.passed() ? "ok" : "FAILED");
     }
   }
   if (!examples.empty()) {
@@ -867,7 +881,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
        "<li><a href=\"#laws\">Laws, one by one</a></li><li><a href=\"#errata_section\">Errata</a></li>";
   if (!trace_rows.empty()) h << "<li><a href=\"#traceability_matrix\">Traceability</a></li>";
   h << "<li><a href=\"#crosscheck_section\">Cross-check on Simbody</a></li>";
-  if (!examples.empty()) h << "<li><a href=\"#examples_section\">Example scenarios</a></li>";
+  if (!examples.empty() || !baseline_examples.empty()) h << "<li><a href=\"#examples_section\">Example scenarios</a></li>";
   if (!campaigns.empty()) h << "<li><a href=\"#campaigns_section\">Monte Carlo campaigns</a></li>";
   if (sweeps) h << "<li><a href=\"#flight\">The loop as flight has it</a></li>";
   h << "</ol></nav>\n";
@@ -963,6 +977,15 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
         << ": error angle, rate error, torque, deviation from the exact transient\">\n";
     }
   }
+  if (!baseline_examples.empty()) {
+    if (examples.empty()) h << "<h2 id=\"examples_section\">Example scenarios</h2>\n";
+    std::vector<std::string> shown;
+    for (BaselineExample& e : baseline_examples) {
+      ok = ok && e.passed();
+      shown.push_back(printable(e.path));
+    }
+    h << baseline_examples_html(baseline_examples, shown);
+  }
   if (!campaigns.empty()) {
     h << "<h2 id=\"campaigns_section\">Monte Carlo campaigns</h2>\n<p>Each campaign file is flown as <code>etalon montecarlo CAMPAIGN --runs N</code> "
          "flies it: every law the same dispersed runs, judged by the file's criteria. Percentiles are nearest-rank over "
@@ -1032,8 +1055,10 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
   }
   out.publish();
   const std::string page = (final_dir / "index.html").string();
-  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios, %zu campaigns%s%s\n",
-              proof_rows.size(), errata_rows.size(), results.size(), examples.size(), campaigns.size(),
+  std::printf("report: %zu proofs, %zu errata rows, %zu cross-check cases, %zu example scenarios%s, %zu campaigns%s%s\n",
+              proof_rows.size(), errata_rows.size(), results.size(), examples.size(),
+              baseline_examples.empty() ? "" : (" (and " + std::to_string(baseline_examples.size()) + " of baselines)").c_str(),
+              campaigns.size(),
               sweeps ? number(", sweeps (%.2f s CPU)", sweeps->cpu_s).c_str() : "",
               ok ? "" : " (SOMETHING FAILED: see the page)");
   std::printf("report: %s\n", page.c_str());
