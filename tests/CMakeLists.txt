@@ -499,6 +499,14 @@ set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP
 add_test(NAME report_without_gnuplot
          COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
 set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
+# design takes the paper's laws only: a baseline scenario is refused naming the key, whatever the mode.
+set(baseline_chatter ${PROJECT_SOURCE_DIR}/examples/baselines-chatter-179.5.json)
+etalon_cli(design_baseline_scalar 2 ARGS design --zeta 1 --wn 0.5 --scenario ${baseline_chatter}
+           OUTPUT "key \"law\" is baseline:quaternion_pd, a classical baseline: design gives the paper's laws' gains")
+etalon_cli(design_baseline_controller_rate 2 ARGS design --controller-for-mu-error 1e-3 --scenario ${baseline_chatter}
+           OUTPUT "key \"law\" is baseline:quaternion_pd, a classical baseline: --controller-for-mu-error")
+etalon_cli(design_baseline_quaternion 2 ARGS design --z1 -0.4,0.1,0,0 --z2 -0.7,0,0.2,0 --max-torque 1 --scenario ${baseline_chatter}
+           OUTPUT "key \"law\" is baseline:quaternion_pd, a classical baseline: --z1/--z2")
 # A baseline scenario in --scenario: flown beside its linearization and on Simbody against the
 # runtime loop, in its own table (not among the paper's examples).
 etalon_cli(report_baseline_scenario 0 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_baseline --law "(5.7)-(5.12)"

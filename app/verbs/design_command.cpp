@@ -93,7 +93,9 @@ ScenarioSpec scenario_from(const DesignOptions& o) {
       return [name = o.has(opt) ? opt->get_name() : std::string(key)](const std::string& what) { bad(name + " " + what); };
     return [&err, k = std::string(key)](const std::string& what) { err.bad_key(k, what); };
   };
-  if (o.has(o.o_law)) spec.law = Law::find(o.law);
+  if (o.has(o.o_law)) spec.law = Law::find(o.law), spec.baseline.reset();
+  if (spec.baseline)  // its gains are its ζ, ω_n: nothing to design from the paper's transients
+    err.bad_key("law", "is " + spec.law_name() + ", a classical baseline: design gives the paper's laws' gains");
   if (spec.law.gain_structure() != GainStructure::scalar)
     source(o.o_law, "law")(std::string("is ") + spec.law.id() + " " + spec.law.equations() + ", which takes " +
                            to_string(spec.law.gain_structure()) +
@@ -388,6 +390,8 @@ int run_rate_design(const DesignOptions& o, const std::string& json_file) {
   if (o.rate_range.size() != 2 || !(o.rate_range[0] >= 1 && o.rate_range[0] <= o.rate_range[1] && o.rate_range[1] <= envelope::max_rate_hz))
     bad("--rate-range LO,HI must satisfy 1 <= LO <= HI <= " + fmt(envelope::max_rate_hz) + " Hz");
   const ScenarioCase c = load_case(o.scenario_file);
+  if (c.baseline)
+    FileError(o.scenario_file).bad_key("law", "is " + c.law_name() + ", a classical baseline: --controller-for-mu-error measures the OnboardController");
   if (c.fix_every > 0) bad("--controller-for-mu-error measures the gyro-propagated controller: the scenario's \"attitude_sensor\" is not used by it; remove it");
   RateSensor gyro;
   if (c.gyro.any()) {
@@ -428,6 +432,8 @@ int run_quaternion_torque_design(const DesignOptions& o, const std::string& json
   ScenarioSpec spec;
   read_scenario_file(o.scenario_file, spec);
   const FileError err(o.scenario_file);
+  if (spec.baseline)
+    err.bad_key("law", "is " + spec.law_name() + ", a classical baseline: --z1/--z2 give the paper's quaternion gains");
   if (spec.law.gain_structure() != GainStructure::quaternion)
     err.bad_key("law", std::string("is ") + spec.law.id() + " " + spec.law.equations() + ", which takes " +
                            to_string(spec.law.gain_structure()) + " gains: --z1/--z2 give quaternion gains ((2.17), (2.22)+(2.23))");
