@@ -31,6 +31,15 @@ foreach(f include/etalon/runtime/flight/flight.hpp include/etalon/runtime/design
     message(FATAL_ERROR "consumer: the install has no ${f}")
   endif()
 endforeach()
+# The conventions travel with the package: the installed main header states them, with the
+# unit-quaternion tolerance and what a caller's integrator must do.
+file(READ "${prefix}/include/etalon/runtime/flight/flight.hpp" main_header)
+foreach(needle "Conventions" "scalar first" "2λ̇ = λ∘ω_X" "unit_quaternion_tolerance = 1e-9" "normalize λ after each step")
+  string(FIND "${main_header}" "${needle}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "consumer: the installed flight.hpp does not state \"${needle}\"")
+  endif()
+endforeach()
 consumer(install "${prefix}")
 
 step("package" ${CMAKE_COMMAND} -E chdir "${BUILD}" cpack -G DEB -B "${WORK}/deb")
