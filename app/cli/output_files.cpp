@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -140,6 +141,15 @@ void OutputFiles::commit() {
     if (ec) throw std::runtime_error("cannot rename " + quoted(e.temporary) + " to " + quoted(e.path) + ": " + ec.message());
   }
   committed_ = true;
+}
+
+void write_text_file(const std::string& path, const std::function<void(std::FILE*)>& write) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
+  write(f);
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + path);
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {

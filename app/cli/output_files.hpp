@@ -10,6 +10,8 @@
 // refused or failed run leaves no output, not even a part of the set.
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,5 +53,8 @@ class OutputFiles {
 // `j` as the JSON file `path` (2-space indent, a newline at the end; bytes of strings that are not
 // UTF-8 replaced by U+FFFD); std::runtime_error if it cannot be written.
 void write_json_file(const std::string& path, const nlohmann::json& j);
+// Writes `path` (an output's temporary) through `write`; std::runtime_error naming the file if it
+// cannot be opened, written or closed.
+void write_text_file(const std::string& path, const std::function<void(std::FILE*)>& write);
 
 }  // namespace etalon::app

@@ -331,8 +331,6 @@ struct CampaignRun {
   }
 };
 
-// The legend of a campaign's law (catalogue text or a baseline's name: generated).
-std::string law_legend(const CampaignLaw& l) { return campaign_law_legend(l); }
 
 // A histogram of each law's values over common bins: `bins` equal bins between the smallest and
 // the largest value of all laws (log-spaced when `log`: every value positive). No value at all:
@@ -827,7 +825,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       std::vector<std::vector<double>> settling, torque, deviation;
       for (std::size_t l = 0; l < campaign.laws.size(); ++l) {
         c.summaries.push_back(summarize(c.results.by_law[l], c.file.confidence));
-        legends.push_back(law_legend(campaign.laws[l]));
+        legends.push_back(campaign_law_legend(campaign.laws[l]));  // generated text
         settling.emplace_back(), torque.emplace_back(), deviation.emplace_back();
         for (const RunResult& r : c.results.by_law[l]) {
           if (!r.flown()) continue;

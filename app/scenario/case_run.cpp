@@ -38,16 +38,12 @@ SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gy
   const double dt = c.rate_hz > 0 ? 1 / c.rate_hz : 0;
   SimulatedCase r;
   r.baseline = true;
-  std::optional<SmallAnglePrediction> lin;
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.program->at(0), c.initial);
   double next_output = 0, settled_at = 0, last_phi = 0;
   int last_sign = 0;
-  const ProgramSample p0 = c.program->at(0);
-  const Eigen::Quaterniond nu0 = p0.lambda.conjugate() * c.initial.lambda;
-  const Eigen::Vector3d rate0 = c.initial.omega_x - rotate_by_conjugate(nu0, p0.omega_z);
   std::optional<LoopSample> previous;
   fly_baseline(setup, *c.program, c.torque, c.initial, c.duration, dt, gyro, attitude, [&](const LoopSample& s) {
-    if (!lin) lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu0, s.sign, rate0);
-    const double phi = error_deg(s.lambda, c.program->at(s.t).lambda), predicted = lin->phi_deg(s.t);
+    const double phi = error_deg(s.lambda, c.program->at(s.t).lambda), predicted = lin.phi_deg(s.t);
     r.max_phi_deviation_deg = std::max(r.max_phi_deviation_deg, std::abs(phi - predicted));
     r.max_torque = std::max(r.max_torque, s.torque.norm());
     // Settling: the last downward crossing of the threshold, linear between the two samples.
@@ -72,7 +68,7 @@ SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gy
     previous = s;
   });
   r.predicted_settling_time =
-      settling_time([&](double t) { return lin->phi_deg(t); }, baseline_settle_deg, c.duration,
+      settling_time([&](double t) { return lin.phi_deg(t); }, baseline_settle_deg, c.duration,
                     std::min(0.01, 0.05 / (spec.omega_n * (spec.zeta + std::sqrt(spec.zeta * spec.zeta + 1)))));
   r.final_error_deg = error_deg(previous->lambda, c.program->at(previous->t).lambda);
   r.end_time = previous->t;
@@ -147,14 +143,10 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
   config.output_interval = c.output_interval;
   BaselineCrosscheck r;
   r.tolerance_deg = baseline_crosscheck_tolerance_deg;
-  std::optional<SmallAnglePrediction> lin;
-  const ProgramSample p0 = c.program->at(0);
-  const Eigen::Quaterniond nu0 = p0.lambda.conjugate() * c.initial.lambda;
-  const Eigen::Vector3d rate0 = c.initial.omega_x - rotate_by_conjugate(nu0, p0.omega_z);
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.program->at(0), c.initial);
   std::size_t j = 0;
   const ClosedLoopStats stats = run_closed_loop(config, [&](const ClosedLoopSample& x, bool at_output) {
     law->commit(x.lambda, x.program);  // the hysteretic switch, between accepted steps
-    if (!lin) lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu0, law->last_sign(), rate0);
     if (!at_output) return;
     const double phi = error_deg(x.lambda, x.program.lambda);
     // The runtime loop's sample at the same time (its steps end on every multiple of
@@ -166,7 +158,7 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
       r.max_runtime_deviation_deg = std::max(r.max_runtime_deviation_deg, std::abs(phi - phi_rt));
       ++r.rows_compared;
     }
-    const double predicted = lin->phi_deg(x.t);
+    const double predicted = lin.phi_deg(x.t);
     r.max_phi_deviation_deg = std::max(r.max_phi_deviation_deg, std::abs(phi - predicted));
     r.rows.push_back({x.t, phi, phi_rt, predicted, to_vector4(x.lambda), x.omega_x, x.law.torque});
   });

@@ -205,45 +205,39 @@ int run_simulate(const SimulateOptions& o) {
 }  // namespace
 
 void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + p);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
-  for (std::size_t k = 0; k < run.samples.size(); ++k) {
-    const LoopSample& x = run.samples[k];
-    const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
-    std::fprintf(f, "%.17g", x.t);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-    std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
-    std::fputc('\n', f);
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+  write_text_file(p, [&](std::FILE* f) {
+    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+      const LoopSample& x = run.samples[k];
+      const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
+      std::fprintf(f, "%.17g", x.t);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
+      std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+      std::fputc('\n', f);
+    }
+  });
 }
 
 void write_baseline_csv(const SimulatedCase& run, const std::string& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + p);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
-  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,nu0,nu1,nu2,nu3,sign,phi_deg,phi_lin_deg,u1,u2,u3\n", f);
-  for (std::size_t k = 0; k < run.samples.size(); ++k) {
-    const LoopSample& x = run.samples[k];
-    const Eigen::Vector4d q = to_vector4(x.lambda);
-    std::fprintf(f, "%.17g", x.t);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-    std::fprintf(f, ",%d,%.17g,%.17g", x.sign, run.phi_deg[k], run.predicted_phi_deg[k]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
-    std::fputc('\n', f);
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+  write_text_file(p, [&](std::FILE* f) {
+    // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
+    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,nu0,nu1,nu2,nu3,sign,phi_deg,phi_lin_deg,u1,u2,u3\n", f);
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+      const LoopSample& x = run.samples[k];
+      const Eigen::Vector4d q = to_vector4(x.lambda);
+      std::fprintf(f, "%.17g", x.t);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
+      std::fprintf(f, ",%d,%.17g,%.17g", x.sign, run.phi_deg[k], run.predicted_phi_deg[k]);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+      std::fputc('\n', f);
+    }
+  });
 }
 
 CLI::App* add_simulate_command(CLI::App& app) {
@@ -272,20 +266,17 @@ CLI::App* add_simulate_command(CLI::App& app) {
 namespace {
 
 void write_baseline_crosscheck_csv(const BaselineCrosscheck& r, const std::string& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + p);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  std::fputs("t,q0,q1,q2,q3,w1,w2,w3,phi_simbody_deg,phi_runtime_deg,phi_lin_deg,u1,u2,u3\n", f);
-  for (const BaselineCrosscheck::Row& x : r.rows) {
-    std::fprintf(f, "%.17g", x.t);
-    for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.q[i]);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.w[i]);
-    std::fprintf(f, ",%.17g,%.17g,%.17g", x.phi_simbody_deg, x.phi_runtime_deg, x.phi_lin_deg);
-    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.u[i]);
-    std::fputc('\n', f);
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + p);
+  write_text_file(p, [&](std::FILE* f) {
+    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,phi_simbody_deg,phi_runtime_deg,phi_lin_deg,u1,u2,u3\n", f);
+    for (const BaselineCrosscheck::Row& x : r.rows) {
+      std::fprintf(f, "%.17g", x.t);
+      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.q[i]);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.w[i]);
+      std::fprintf(f, ",%.17g,%.17g,%.17g", x.phi_simbody_deg, x.phi_runtime_deg, x.phi_lin_deg);
+      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.u[i]);
+      std::fputc('\n', f);
+    }
+  });
 }
 
 // A baseline on Simbody: checked against the runtime loop, set beside its linearized prediction.

@@ -92,27 +92,24 @@ std::string csv_text(const std::string& s) {
 }
 
 void write_runs_csv(const std::string& path, const Campaign& c, const CampaignResults& r) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, &std::fclose);
-  // max_mu_error is empty for a baseline (no exact transient); "baseline" is 1 for one.
-  std::fputs("law,baseline,run,outcome,phi0_deg,rate0,settling_time,predicted_settling_time,peak_rate,peak_torque,"
-             "max_mu_error,max_phi_deviation_deg,final_error_deg,final_rate,end_time,samples,saturated_time,sign_switches,"
-             "message\n", f);
-  for (std::size_t l = 0; l < c.laws.size(); ++l)
-    for (const RunResult& x : r.by_law[l]) {
-      const bool baseline = c.laws[l].baseline.has_value();
-      char mu[32] = "";
-      if (!baseline) std::snprintf(mu, sizeof mu, "%.17g", x.max_mu_error);
-      std::fprintf(f, "%s,%d,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%llu,%s\n",
-                   c.laws[l].name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
-                   to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate,
-                   x.peak_torque, mu, x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
-                   static_cast<unsigned long long>(x.samples), x.saturated_time,
-                   static_cast<unsigned long long>(x.sign_switches), csv_text(x.message).c_str());
-    }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw std::runtime_error("error writing " + path);
+  write_text_file(path, [&](std::FILE* f) {
+    // max_mu_error is empty for a baseline (no exact transient); "baseline" is 1 for one.
+    std::fputs("law,baseline,run,outcome,phi0_deg,rate0,settling_time,predicted_settling_time,peak_rate,peak_torque,"
+               "max_mu_error,max_phi_deviation_deg,final_error_deg,final_rate,end_time,samples,saturated_time,sign_switches,"
+               "message\n", f);
+    for (std::size_t l = 0; l < c.laws.size(); ++l)
+      for (const RunResult& x : r.by_law[l]) {
+        const bool baseline = c.laws[l].baseline.has_value();
+        char mu[32] = "";
+        if (!baseline) std::snprintf(mu, sizeof mu, "%.17g", x.max_mu_error);
+        std::fprintf(f, "%s,%d,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%llu,%s\n",
+                     c.laws[l].name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
+                     to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate,
+                     x.peak_torque, mu, x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
+                     static_cast<unsigned long long>(x.samples), x.saturated_time,
+                     static_cast<unsigned long long>(x.sign_switches), csv_text(x.message).c_str());
+      }
+  });
 }
 
 // The campaign's options: the file's, then the command line's.

@@ -30,11 +30,15 @@ constexpr double kDeg = 180 / 3.14159265358979323846;
 // The figures along a run, from its samples in time order.
 class FigureObserver {
  public:
-  // `exact`: the paper law's exact transient (|μ − μ_exact|), null for a baseline; `predicted`: the
-  // φ(t), degrees, the law predicts for itself.
-  FigureObserver(const RunCase& run, const LawTransient* exact, std::function<double(double)> predicted,
+  // A paper law against its exact transient: |μ − μ_exact|, and the φ(t) it predicts from μ_exact
+  // (one evaluation of the transient per sample serves both).
+  FigureObserver(const RunCase& run, const LawTransient& exact, ErrorVariable variable,
                  const ConvergenceCriteria& criteria)
-      : run_(run), exact_(exact), predicted_(std::move(predicted)), settle_(criteria.settle_deg) {}
+      : run_(run), exact_(&exact), variable_(variable), settle_(criteria.settle_deg),
+        predicted_([&exact, variable](double t) { return error_angle_deg(variable, exact.mu(t)); }) {}
+  // A baseline against its small-angle linearization.
+  FigureObserver(const RunCase& run, const SmallAnglePrediction& lin, const ConvergenceCriteria& criteria)
+      : run_(run), settle_(criteria.settle_deg), predicted_([&lin](double t) { return lin.phi_deg(t); }) {}
 
   void operator()(const LoopSample& s) {
     const ProgramSample p = run_.environment.program->at(s.t);
@@ -56,11 +60,15 @@ class FigureObserver {
     last_saturated_ = s.saturated;
     peak_rate_ = std::max(peak_rate_, rate);
     peak_torque_ = std::max(peak_torque_, s.torque.norm());
+    double predicted = 0;
     if (exact_) {
-      const double e = (s.mu - exact_->mu(s.t)).norm();
+      const Eigen::Vector4d mu_exact = exact_->mu(s.t);
+      const double e = (s.mu - mu_exact).norm();
       max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
+      predicted = error_angle_deg(variable_, mu_exact);
+    } else {
+      predicted = predicted_(s.t);
     }
-    const double predicted = predicted_(s.t);
     const double deviation = std::abs(phi - predicted);
     max_phi_deviation_ = std::isnan(deviation) ? INFINITY : std::max(max_phi_deviation_, deviation);
     // The predicted settling: the last downward crossing of the predicted φ, refined on the
@@ -120,9 +128,10 @@ class FigureObserver {
   }
 
   const RunCase& run_;
-  const LawTransient* exact_;
-  std::function<double(double)> predicted_;
+  const LawTransient* exact_ = nullptr;  // null for a baseline
+  ErrorVariable variable_{};
   double settle_;
+  std::function<double(double)> predicted_;  // φ_predicted(t), degrees (the crossing's bisection)
   bool predicted_settled_ = false;
   double predicted_settling_ = INFINITY, last_predicted_ = 0, max_phi_deviation_ = 0;
   int last_sign_ = 0;
@@ -188,14 +197,8 @@ RunResult flown(const Campaign& campaign, const FigureObserver& figures, RunResu
 // attitude-sensor streams as the paper's laws), against its small-angle prediction.
 RunResult fly_baseline_run(const Campaign& campaign, const RunCase& run, const RunDraw& draw, RunResult& r) {
   const BaselineSpec& spec = *run.baseline;
-  const ProgramSample p0 = run.environment.program->at(0.0);
-  const Eigen::Quaterniond nu = p0.lambda.conjugate() * run.initial.lambda;
-  const Eigen::Vector3d rate0 = run.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z);
-  // The sign the law takes at the start (the branch its linearization starts on).
-  BaselineLaw probe(spec, run.setup.inertia);
-  probe.commit(run.initial.lambda, p0);
-  const SmallAnglePrediction lin = SmallAnglePrediction::at_start(spec.zeta, spec.omega_n, nu, probe.last_sign(), rate0);
-  FigureObserver figures(run, nullptr, [&lin](double t) { return lin.phi_deg(t); }, campaign.criteria);
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, run.environment.program->at(0.0), run.initial);
+  FigureObserver figures(run, lin, campaign.criteria);
   return flown(campaign, figures, r, [&] {
     const double dt = campaign.rate_hz > 0 ? 1 / campaign.rate_hz : 0;
     fly_baseline(BaselineSetup{spec, run.setup.inertia, run.setup.plant}, *run.environment.program,
@@ -219,23 +222,14 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     const Eigen::Quaterniond nu = p0.lambda.conjugate() * run->initial.lambda;
     r.rate0 = (run->initial.omega_x - rotate_by_conjugate(nu, p0.omega_z)).norm();
     const Law& l = run->setup.law;
-    if (run->baseline) {
-      if (campaign.rate_hz > 0) {  // the same step bound as the paper's laws, of the same linear specification
-        const OnboardController probe(l, run->setup.gains, run->setup.inertia, run->initial.lambda);
-        const double dt = 1 / campaign.rate_hz, bound = probe.dt_bound(run->initial.omega_x, p0.omega_z);
-        if (!(dt <= bound))
-          throw std::invalid_argument("dt = " + format_number(dt) + " s exceeds the step bound " + format_number(bound) +
-                                      " s at this run's start");
-      }
-    } else {
-      // The start the law must accept (a singular law refuses one within its margin of 180°).
+    if (!run->baseline)  // the start the law must accept (a singular law refuses one within its margin of 180°)
       exact.emplace(l, run->setup.gains,
                     transient_start(l, run->setup.gains, run->initial.lambda, run->initial.omega_x, p0,
                                     l.initial_states()));
-    }
     // The sampled controller's step bound at this run's start (onboard_controller.hpp): a start
-    // it would refuse at its first update is refused here, not flown.
-    if (!run->baseline && campaign.rate_hz > 0) {
+    // it would refuse at its first update is refused here, not flown. A baseline is held to the same
+    // bound: its setup carries (5.7)-(5.12) with its own linear specification (campaign.hpp).
+    if (campaign.rate_hz > 0) {
       const OnboardController probe(l, run->setup.gains, run->setup.inertia, run->initial.lambda);
       const double dt = 1 / campaign.rate_hz, bound = probe.dt_bound(run->initial.omega_x, p0.omega_z);
       if (!(dt <= bound))
@@ -249,9 +243,7 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     return r;
   }
   if (run->baseline) return fly_baseline_run(campaign, *run, draw, r);
-  const ErrorVariable variable = run->setup.law.error_variable();
-  FigureObserver figures(*run, &*exact, [&](double t) { return error_angle_deg(variable, exact->mu(t)); },
-                         campaign.criteria);
+  FigureObserver figures(*run, *exact, run->setup.law.error_variable(), campaign.criteria);
   return flown(campaign, figures, r, [&] {
     const SampleObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {

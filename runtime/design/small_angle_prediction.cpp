@@ -1,5 +1,6 @@
 #include "etalon/runtime/design/small_angle_prediction.hpp"
 
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
 
 #include <cmath>
@@ -22,6 +23,16 @@ SmallAnglePrediction SmallAnglePrediction::at_start(double zeta, double omega_n,
   const Eigen::Vector3d theta = v > 0 ? (2 * std::atan2(v, s * nu.w()) / v * s * nu.vec()).eval()
                                       : Eigen::Vector3d::Zero().eval();
   return SmallAnglePrediction(zeta, omega_n, theta, rate_error);
+}
+
+SmallAnglePrediction SmallAnglePrediction::of_baseline(const BaselineSpec& spec, const ProgramSample& p0,
+                                                      const BodyState& initial) {
+  const Eigen::Quaterniond nu = p0.lambda.conjugate() * initial.lambda;  // ν* = λ̄°∘λ
+  // The sign does not depend on J: any tensor serves the probe.
+  BaselineLaw probe(spec, InertiaTensor(Eigen::Matrix3d::Identity()));
+  probe.commit(initial.lambda, p0);
+  return at_start(spec.zeta, spec.omega_n, nu, probe.last_sign(),
+                  initial.omega_x - rotate_by_conjugate(nu, p0.omega_z));  // Δω_X
 }
 
 double SmallAnglePrediction::decay_rate() const noexcept {

@@ -7,6 +7,10 @@
 // feedback is sin(φ/2) (tan(φ/4)) instead of φ/2 (φ/4), so the body turns more slowly than
 // predicted. The paper's laws need no such prediction: their reference form is their exact
 // transient (exact_transient.hpp).
+#include "etalon/runtime/flight/baseline_law.hpp"
+#include "etalon/runtime/flight/body_state.hpp"
+#include "etalon/runtime/flight/program_motion.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -21,6 +25,9 @@ class SmallAnglePrediction {
   // the sign the law takes at the start (BaselineLaw::last_sign after its first torque).
   static SmallAnglePrediction at_start(double zeta, double omega_n, const Eigen::Quaterniond& nu, int sign,
                                        const Eigen::Vector3d& rate_error);
+  // The prediction of baseline `spec` flown from `initial` on the program whose sample at t = 0 is
+  // `p0`: ν*, Δω_X of the start and the sign the law itself takes there (BaselineLaw::commit).
+  static SmallAnglePrediction of_baseline(const BaselineSpec& spec, const ProgramSample& p0, const BodyState& initial);
 
   Eigen::Vector3d theta(double t) const;
   // |θ(t)|, degrees: the predicted error angle (above 180° on a branch the long way round).
