@@ -165,7 +165,8 @@ int run_errata(JsonOutput& json_out, const app::ErrataDocuments& docs) {
     if (!r.reading.empty()) std::printf("%-43s reading: %s\n", "", r.reading.c_str());
     table.push_back({{"equation", r.equation}, {"part", r.part}, {"source", r.source},
                      {"status", r.status}, {"difference", r.difference}, {"corrected", r.corrected},
-                     {"reading", r.reading}, {"checked", r.checked}});
+                     {"reading", r.reading}, {"checked", r.checked}, {"printed", r.printed},
+                     {"derived", r.derived}, {"corrected_form", r.corrected_form}});
   }
   // Sec. 3 identities the transient formulas rest on, checked by expansion.
   json identities = json::array();

@@ -20,6 +20,14 @@ struct ErrataEntry {
                             // for a print that is not self-contained, the symbols it lacks
   std::string reading;      // how the transcription was read (Print::reading, Law::readings)
   std::string corrects;     // a corrected formula: the label of the print it corrects
+  // The formulas themselves, as GiNaC text "[name] expr; [name] expr", each component labelled by
+  // its symbol (delta_eps_0, s_dot, …; latex_form.hpp renders them):
+  std::string printed;      // the quantity as printed: its step, or the print, in the law's other
+                            // steps' quantities (ν*, the rate error, …), its own equation's steps
+                            // substituted
+  std::string derived;      // the derivation's form of it: the control u of (L3) (δu_ξ or Δu_X, from
+                            // which (2.5)/(2.6) give the stabilizing acceleration) or ṡ, ω̇0, in
+                            // error coordinates n, d; empty for ε_X, which (2.7)/(2.8) give as printed
 };
 
 // The law's quantities, then each of its other prints (Law::prints) as quantity "stabilizing" (a

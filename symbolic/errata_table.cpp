@@ -91,6 +91,8 @@ std::vector<ErrataRow> errata_table() {
       }
       ErrataRow& r = own[e.equation];
       r.part += (r.part.empty() ? "" : ", ") + e.quantity;
+      r.printed += (r.printed.empty() || e.printed.empty() ? "" : "; ") + e.printed;
+      r.derived += (r.derived.empty() || e.derived.empty() ? "" : "; ") + e.derived;
       if (!e.agrees) {
         r.status = "differs";
         r.difference += (r.difference.empty() ? "" : "; ") + e.quantity + ": " + e.difference;
@@ -99,9 +101,9 @@ std::vector<ErrataRow> errata_table() {
     }
     for (const std::string& eq : order) rows.push_back(own[eq]);
     // Its other prints; a corrected formula that agrees is folded into the row it corrects.
-    std::map<std::string, std::string> corrections;
+    std::map<std::string, const ErrataEntry*> corrections;
     for (const ErrataEntry& e : entries)
-      if (e.other_print && !e.corrects.empty() && e.agrees) corrections[e.corrects] = e.equation;
+      if (e.other_print && !e.corrects.empty() && e.agrees) corrections[e.corrects] = &e;
     for (const ErrataEntry& e : entries) {
       if (!e.other_print || (!e.corrects.empty() && e.agrees)) continue;
       const std::string eq = leading_equation(e.equation);
@@ -109,8 +111,10 @@ std::vector<ErrataRow> errata_table() {
       if (part.rfind(", ", 0) == 0) part = part.substr(2);
       ErrataRow r{eq, part, law->id(), e.status, e.difference, "", e.reading,
                   "against the derivation from " + form + " (law " + law->equations() + ")"};
+      r.printed = e.printed;
+      r.derived = e.derived;
       const auto c = corrections.find(e.equation);
-      if (c != corrections.end()) r.corrected = c->second;
+      if (c != corrections.end()) r.corrected = c->second->equation, r.corrected_form = c->second->printed;
       rows.push_back(r);
     }
   }
@@ -125,14 +129,16 @@ std::vector<ErrataRow> errata_table() {
     std::string ids;
     for (const auto& id : laws_of_form[form]) ids += (ids.empty() ? "" : ", ") + id;
     const bool ok = !laws_of_form[form].empty() && form_agrees[form];
-    rows.push_back({form, "", "sec. 1", ok ? "agrees" : "differs", ok ? "" : "a law derived from it differs",
-                    "", reading, "the control derived from it reproduces the printed laws " + ids});
+    rows.push_back({form, form == "(1.2)" ? "z written y" : "", "sec. 1", ok ? "agrees" : "differs",
+                    ok ? "" : "a law derived from it differs", "", reading,
+                    "the control derived from it reproduces the printed laws " + ids, reference_form_text(form)});
   }
   // The equivalent forms of sec. 1.
   for (const FormCheck& c : section1_form_checks()) {
     const FormCheckResult r = check_form(c);
     rows.push_back({r.equation, "", "sec. 1", r.agrees ? "agrees" : "differs", r.difference,
-                    r.correction_agrees ? r.correction : "", r.reading, "identity with " + r.claim});
+                    r.correction_agrees ? r.correction : "", r.reading, "identity with " + r.claim,
+                    r.printed, "", r.correction_agrees ? r.corrected_form : ""});
   }
   // The lemmas behind (2.5)-(2.9) and the regular laws' (2.21), (2.28).
   const ControlledBody delta({ErrorVariable::N, GainStructure::scalar});

@@ -21,6 +21,11 @@ struct ErrataRow {
   std::string corrected;   // for differs: the corrected formula that agrees, if there is one
   std::string reading;     // how the transcription was read ("" if as printed)
   std::string checked;     // against what it was checked
+  // The formulas, as GiNaC text "[name] expr; …" (ErrataEntry::printed, ::derived); empty where the
+  // row states an identity or lemma rather than a formula of its own (sec. 4, the lemmas):
+  std::string printed = {};         // the formula as printed (its left-hand side for a form of sec. 1)
+  std::string derived = {};         // the derivation's form of it: u of (L3) and ṡ, ω̇0, in n, d
+  std::string corrected_form = {};  // the corrected formula (`corrected`), as printed is written
 };
 
 // Every row, ordered by equation number (section, then formula), then source.

@@ -6,6 +6,7 @@
 #include <ginac/parser.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -54,7 +55,7 @@ bool rate_symbol(const std::string& name) {
 bool plain_formula(const std::string& text) {
   static const std::regex allowed(R"([A-Za-z0-9_+\-*/^() .]*)");
   static const std::regex big_power(R"(\^\(?-?\d{3,})");
-  return text.size() <= 20000 && std::regex_match(text, allowed) && !std::regex_search(text, big_power) &&
+  return text.size() <= kLongestFormulaText && std::regex_match(text, allowed) && !std::regex_search(text, big_power) &&
          text.find_first_not_of(" ") != std::string::npos;
 }
 
@@ -113,9 +114,25 @@ std::string joined(const std::vector<std::string>& v) {
 
 // A product (or one factor): its numeric coefficient first, the factors with negative integer
 // exponents under a fraction bar, each side in the order of its text.
-std::string print_product(const std::vector<ex>& factors, ErrorFrame frame) {
+std::string print_product(const std::vector<ex>& given, ErrorFrame frame) {
   GiNaC::numeric coefficient = 1;
   std::vector<std::string> numer, denom;
+  // Each sum (or integer power of one) written with its first term (in text order) positive: the
+  // sign GiNaC's hash order gave it changes from run to run, the document must not.
+  std::vector<ex> factors;
+  for (const ex& f : given) {
+    const bool powered = GiNaC::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::integer);
+    const ex base = powered ? f.op(0) : f;
+    if (!GiNaC::is_a<GiNaC::add>(base) || print(base, frame).rfind("-", 0) != 0) {
+      factors.push_back(f);
+      continue;
+    }
+    ex negated = 0;
+    for (const ex& t : base) negated += -t;
+    const bool odd = !powered || GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_odd();
+    if (odd) coefficient = -coefficient;
+    factors.push_back(powered ? GiNaC::pow(negated, f.op(1)) : negated);
+  }
   for (const ex& f : factors) {
     if (GiNaC::is_a<GiNaC::numeric>(f)) {
       coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
@@ -255,9 +272,14 @@ std::string tex_name(const std::string& name, ErrorFrame frame) {
       {std::regex(R"(mu_dot([0-3]))"), "\\dot{\\mu}_{$1}"},
       {std::regex(R"(mu_ddot([0-3]))"), "\\ddot{\\mu}_{$1}"},
       {std::regex(R"(mu([0-3]))"), "\\mu_{$1}"},
+      {std::regex(R"(y_dot([1-3]))"), "\\dot{y}_{$1}"},
+      {std::regex(R"(y_ddot([1-3]))"), "\\ddot{y}_{$1}"},
+      {std::regex(R"(y([1-3]))"), "y_{$1}"},
   };
   if (name == "s") return "s";
   if (name == "omega0") return "\\omega_{0}";
+  if (name == "s_dot") return "\\dot{s}";
+  if (name == "omega0_dot") return "\\dot{\\omega}_{0}";
   std::smatch m;
   // Error coordinates (error_coordinates.hpp): n, d by the law's frame.
   static const std::regex n_re(R"(n([0-3]))"), d_re(R"(d([1-3]))");
@@ -270,8 +292,11 @@ std::string tex_name(const std::string& name, ErrorFrame frame) {
   static const std::regex step_vec(R"((delta|Delta)_(omega|u|eps)(_xi)?_([0-2]))");
   if (std::regex_match(name, m, step_vec)) {
     const std::string letter = m.str(2) == "eps" ? "\\varepsilon" : m.str(2) == "omega" ? "\\omega" : "u";
-    return "\\" + m.str(1) + letter + "_{" + (m.str(3).empty() ? "X" : "\\xi") + index_plus(m.str(4), 1) + "}";
+    return "\\" + m.str(1) + (letter == "u" ? " u" : letter) + "_{" + (m.str(3).empty() ? "X" : "\\xi") +
+           index_plus(m.str(4), 1) + "}";
   }
+  static const std::regex two_nu_v(R"(two_nu_v_([0-2]))");
+  if (std::regex_match(name, m, two_nu_v)) return "(2\\nu^{*}_{v})_{" + index_plus(m.str(1), 1) + "}";
   static const std::regex eps_x(R"(eps_x_([0-2]))");
   if (std::regex_match(name, m, eps_x)) return "\\varepsilon_{X" + index_plus(m.str(1), 1) + "}";
   for (const auto& [re, tex] : fixed)
@@ -282,10 +307,11 @@ std::string tex_name(const std::string& name, ErrorFrame frame) {
 
 std::string latex_form(const ex& e, ErrorFrame frame) { return print(e, frame); }
 
-std::optional<std::vector<LatexComponent>> latex_difference(const std::string& text, ErrorFrame frame) {
-  // "[i] expr; [j] expr" or one expression.
+std::optional<std::vector<LatexComponent>> latex_components(const std::string& text, ErrorFrame frame,
+                                                            std::size_t readable_above) {
+  // "[i] expr; [j] expr", "[name] expr; …" or one expression.
   std::vector<std::pair<std::string, std::string>> parts;
-  static const std::regex component(R"(\s*\[(\d)\]\s*([^;]*))");
+  static const std::regex component(R"(\s*\[([A-Za-z0-9_]{1,40})\]\s*([^;]*))");
   if (text.find('[') != std::string::npos) {
     std::size_t at = 0;
     while (at <= text.size()) {
@@ -312,8 +338,10 @@ std::optional<std::vector<LatexComponent>> latex_difference(const std::string& t
     } catch (const std::exception&) {
       return std::nullopt;
     }
-    LatexComponent c{label, latex_form(e, frame), ""};
-    c.readable = c.full.size() > 160 ? collected(on_spheres(e, reader.get_syms()), frame) : c.full;
+    const bool numbered = label.find_first_not_of("0123456789") == std::string::npos;
+    LatexComponent c{label, latex_form(e, frame), "",
+                     label.empty() ? "" : numbered ? "[" + label + "]\\;" : tex_name(label, frame) + " = "};
+    c.readable = c.full.size() > readable_above ? collected(on_spheres(e, reader.get_syms()), frame) : c.full;
     out.push_back(c);
   }
   return out;
@@ -336,14 +364,25 @@ std::vector<ProsePiece> prose_pieces(const std::string& prose) {
       R"(|(?:\b(?:delta|Delta) )[A-Z](?:_[A-Za-z0-9]+)?)" +                      // δU_ξ
       R"(|\b[A-Za-z]\d?(?:_[A-Za-z0-9]+)?(?:\*'*|'+))" +                          // p*, P0*, s', z''
       R"(|\b[A-Z]_[A-Za-z0-9]+)" +                                                // E_X
+      R"(|\b[a-z]_dot)" +                                                         // s_dot
       R"(|\b[a-z]\^-?\d+)" +                                                      // r^-2
       R"(|\b[A-Za-z]\(\w+\*?\)))" +                                               // C(v*), K(p_v*)
       R"((?![A-Za-z0-9(]))");
   auto symbol_tex = [](const std::string& base) {
     if (base == "eps" || base == "epsilon") return std::string("\\varepsilon");
+    const std::size_t digit = base.find_first_of("0123456789");   // omega0 -> \omega_{0}
+    if (digit != std::string::npos && digit > 0 && greek().count(base.substr(0, digit)) &&
+        base.find_first_not_of("0123456789", digit) == std::string::npos)
+      return "\\" + base.substr(0, digit) + "_{" + base.substr(digit) + "}";
     return greek().count(base) ? "\\" + base : base;
   };
-  auto tex_token = [&](std::string t) {
+  std::function<std::string(std::string)> tex_token = [&](std::string t) -> std::string {
+    const std::string dot = "_dot";   // omega0_dot -> \dot{\omega}_{0}
+    if (t.size() > dot.size() && t.compare(t.size() - dot.size(), dot.size(), dot) == 0) {
+      const std::string inner = tex_token(t.substr(0, t.size() - dot.size()));
+      const std::size_t sub = inner.find("_{");
+      return sub == std::string::npos ? "\\dot{" + inner + "}" : "\\dot{" + inner.substr(0, sub) + "}" + inner.substr(sub);
+    }
     std::string prefix;
     if (t.rfind("delta ", 0) == 0 || t.rfind("Delta ", 0) == 0) prefix = "\\" + t.substr(0, 5), t = t.substr(6);
     const auto paren = t.find('(');

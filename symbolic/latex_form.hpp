@@ -24,17 +24,30 @@ std::string tex_name(const std::string& name, ErrorFrame frame = ErrorFrame::unk
 // `e` as LaTeX (math mode body) with tex_name() for every symbol.
 std::string latex_form(const ex& e, ErrorFrame frame = ErrorFrame::unknown);
 
-// One component of a difference: its label ("1" for "[1] …", "" for a scalar) and its LaTeX.
+// A difference's component longer than this (in TeX) is also shown collected; a printed formula is
+// (and the derivation's form) shown as written up to kPrintedReadableAbove.
+inline constexpr std::size_t kReadableAbove = 160;
+inline constexpr std::size_t kPrintedReadableAbove = 1200;
+
+// One component of a formula: its label ("1" for "[1] …", a symbol's name for "[delta_eps_0] …",
+// "" for a scalar) and its LaTeX.
 struct LatexComponent {
   std::string label;
-  std::string full;       // the difference as written
+  std::string full;       // the formula as written
   std::string readable;   // on the unit spheres, collected by rate terms; == full when that is short
+  std::string lead;       // what precedes it: "[1]\;", "\delta\varepsilon_{X1} = " or ""
 };
 
-// A difference as `etalon errata` writes it ("expr" or "[0] expr; [1] expr; …"), parsed back and
-// rendered; nullopt when it is not such a text (e.g. "lacks C(v)", or too long to parse).
-std::optional<std::vector<LatexComponent>> latex_difference(const std::string& text,
-                                                            ErrorFrame frame = ErrorFrame::unknown);
+// A formula as `etalon errata` writes it ("expr", "[0] expr; [1] expr; …" or
+// "[delta_eps_0] expr; …" with the components' symbols), parsed back and rendered; nullopt when it
+// is not such a text (e.g. "lacks C(v)", or too long to parse).
+// `readable_above`: the length of a component's TeX above which readable is computed.
+std::optional<std::vector<LatexComponent>> latex_components(const std::string& text,
+                                                            ErrorFrame frame = ErrorFrame::unknown,
+                                                            std::size_t readable_above = kReadableAbove);
+
+// The longest formula text latex_components reads (a longer one is reported, not typeset).
+inline constexpr std::size_t kLongestFormulaText = 20000;
 
 // Whether a rendered difference is too long to read in full (then readable is shown first).
 bool too_long_to_read(const std::vector<LatexComponent>& components);

@@ -3,7 +3,9 @@
 #include "symbolic/characteristic_polynomial.hpp"
 #include "symbolic/reference_form.hpp"
 
+#include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace etalon::symbolic {
 namespace {
@@ -69,6 +71,24 @@ Quat times(const GiNaC::matrix& m, const Quat& y) {
     r[static_cast<int>(i)] = acc;
   }
   return r;
+}
+
+std::string reference_form_text(const std::string& form) {
+  const std::map<std::string, ErrorVariable> variables{{"(1.1)", ErrorVariable::nu_v},
+                                                       {"(1.2)", ErrorVariable::nu_star_v},
+                                                       {"(1.3)", ErrorVariable::N},
+                                                       {"(1.4)", ErrorVariable::N_star}};
+  const auto it = variables.find(form);
+  if (it == variables.end()) throw std::invalid_argument("reference_form_text: '" + form + "' is not (1.1)-(1.4)");
+  const FormSymbols f;
+  const FormGains gains{f.P0, f.p_v, f.Q0, f.q_v, f.p, f.q};
+  const bool quaternion = form == "(1.3)" || form == "(1.4)";
+  const std::vector<ex> side =
+      quaternion ? ReferenceForm(it->second).residual(components(f.mu), components(f.mu_dot), components(f.mu_ddot), gains)
+                 : ReferenceForm(it->second).residual(components(f.y), components(f.y_dot), components(f.y_ddot), gains);
+  std::ostringstream os;
+  for (std::size_t i = 0; i < side.size(); ++i) os << (i ? "; " : "") << "[" << i << "] " << side[i];
+  return os.str();
 }
 
 std::vector<FormCheck> section1_form_checks() {
@@ -186,6 +206,14 @@ FormCheckResult check_form(const FormCheck& check) {
   };
   r.agrees = difference(check.printed, &r.difference);
   if (check.corrected) r.correction_agrees = difference(check.corrected, nullptr);
+  auto components = [&](const FormSide& side) {
+    std::ostringstream os;
+    const std::vector<ex> v = side(f);
+    for (std::size_t i = 0; i < v.size(); ++i) os << (i ? "; " : "") << "[" << i << "] " << v[i];
+    return os.str();
+  };
+  r.printed = components(check.printed);
+  if (check.corrected) r.corrected_form = components(check.corrected);
   return r;
 }
 

@@ -47,7 +47,14 @@ struct FormCheckResult {
   bool agrees = false;              // printed ≡ anchor
   bool correction_agrees = false;   // corrected ≡ anchor (false without a correction)
   std::string difference;           // printed − anchor, expanded, per component (empty if it agrees)
+  std::string printed = {};         // the printed left-hand side, "[0] expr; [1] expr; …"
+  std::string corrected_form = {};  // the corrected one (empty without a correction)
 };
+
+// The left-hand side of the reference form "(1.1)"-"(1.4)" with general gains (matrix gains
+// diag(P0) ± K(p_v), quaternion gains p, q; (1.2)'s z written y), as "[0] expr; [1] expr; …";
+// std::invalid_argument naming any other.
+std::string reference_form_text(const std::string& form);
 
 // Every check of sec. 1 in equation order ((1.1)-(1.4) themselves are the anchors).
 std::vector<FormCheck> section1_form_checks();

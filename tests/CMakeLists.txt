@@ -17,6 +17,8 @@ etalon_test(test_symbolic_catalogue_rules SOURCES test_symbolic_catalogue_rules.
 etalon_test(test_symbolic_vector_laws SOURCES test_symbolic_vector_laws.cpp LIBS etalon_symbolic)
 # The errata's formulas as LaTeX with the paper's symbols.
 etalon_test(test_symbolic_latex_form SOURCES test_symbolic_latex_form.cpp LIBS etalon_symbolic)
+# The errata's printed, derived and corrected formulas against the paper's, written out by hand.
+etalon_test(test_symbolic_errata_forms SOURCES test_symbolic_errata_forms.cpp LIBS etalon_symbolic)
 etalon_test(test_generated_kernels SOURCES test_generated_kernels.cpp LIBS etalon_symbolic etalon_generated Eigen3::Eigen)
 # The committed generated/ is what the generator produces now.
 add_test(NAME generated_is_fresh COMMAND etalon generate --check --root ${PROJECT_SOURCE_DIR})

@@ -26,7 +26,7 @@ document.getElementById('f').addEventListener('load', () => {
   const tables = Array.from(d.querySelectorAll('table')).map(t => t.id + '=' + t.tBodies[0].rows.length);
   // The errata's formula columns typeset: KaTeX nodes, and no GiNaC syntax (* or ^) left in the
   // text a reader sees (KaTeX's MathML copy, which keeps the TeX source, left out).
-  const cells = Array.from(d.querySelectorAll('#errata td.difference, #errata td.correction, #errata td.reading'));
+  const cells = Array.from(d.querySelectorAll('#errata td.printed, #errata td.derived, #errata td.difference, #errata td.correction, #errata td.reading'));
   const katex = d.querySelectorAll('#errata .katex').length;
   const untypeset = d.querySelectorAll('#errata .math:not(:has(.katex))').length;
   const raw = cells.filter(c => {
@@ -37,7 +37,10 @@ document.getElementById('f').addEventListener('load', () => {
   const rows_2_13 = Array.from(d.querySelectorAll('#errata tbody tr')).filter(r => r.cells[0].textContent === '(2.13)');
   document.getElementById('out').textContent = 'IMAGES ' + loaded + '/' + imgs.length + ' TABLES ' + tables.join(' ') +
     ' KATEX ' + katex + ' UNTYPESET ' + untypeset + ' RAW ' + raw.length + ' [' + raw.join(',') + ']' +
-    ' ROW_2_13_KATEX ' + rows_2_13.reduce((n, r) => n + r.cells[4].querySelectorAll('.katex').length, 0) +
+    ' ROW_2_13_KATEX ' + rows_2_13.reduce((n, r) => n + Math.min(r.cells[4].querySelectorAll('.katex').length,
+                                                            r.cells[6].querySelectorAll('.katex').length), 0) +
+    ' DERIVED ' + Array.from(d.querySelectorAll('#errata td.derived')).filter(c => c.querySelector('.katex')).length +
+    ' PRINTED ' + Array.from(d.querySelectorAll('#errata td.printed')).filter(c => c.querySelector('.katex')).length +
     ' LAW_SECTIONS ' + d.querySelectorAll('section[id^="law_section_"]').length +
     ' LAW_LINKS ' + d.querySelectorAll('section[id^="law_section_"] a').length +
     ' CONTENTS ' + Array.from(d.querySelectorAll('#contents a')).filter(a => d.getElementById(a.hash.slice(1))).length +
@@ -79,7 +82,10 @@ grep -q ' campaign_1_montecarlo-regular_comparison=4\b' <<<"$line" || { echo "re
 [ "${BASH_REMATCH[1]}" -gt 0 ] || { echo "report_render: no KaTeX node in the errata table"; fail=1; }
 [ "${BASH_REMATCH[2]}" -eq 0 ] || { echo "report_render: ${BASH_REMATCH[2]} formulas not typeset"; fail=1; }
 [ "${BASH_REMATCH[3]}" -eq 0 ] || { echo "report_render: raw * or ^ in the errata rows ${BASH_REMATCH[4]}"; fail=1; }
-[ "${BASH_REMATCH[5]}" -gt 0 ] || { echo "report_render: the (2.13) row has no typeset formula"; fail=1; }
+[ "${BASH_REMATCH[5]}" -gt 0 ] || { echo "report_render: the (2.13) row has no typeset printed form and difference"; fail=1; }
+# Every law row has its printed form and the derivation's form typeset (the errata has 12 laws).
+[[ $line =~ \ DERIVED\ ([0-9]+)\ PRINTED\ ([0-9]+) ]] && [ "${BASH_REMATCH[1]}" -ge 12 ] && [ "${BASH_REMATCH[2]}" -ge 40 ] ||
+  { echo "report_render: too few typeset derived ($line) or printed forms"; fail=1; }
 [ -s "$work/katex/katex.min.js" ] && [ -s "$work/katex/katex.min.css" ] && ls "$work"/katex/fonts/*.woff2 >/dev/null 2>&1 ||
   { echo "report_render: KaTeX is not copied into the report"; fail=1; }
 grep -Eq ' traceability=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the traceability table has no rows"; fail=1; }

@@ -17,6 +17,8 @@ BOOST_AUTO_TEST_CASE(project_names_are_the_papers_symbols) {
   BOOST_TEST(tex_name("omega0") == "\\omega_{0}");
   BOOST_TEST(tex_name("delta_omega_0") == "\\delta\\omega_{X1}");      // a step's components 0..2 are 1..3
   BOOST_TEST(tex_name("delta_omega_xi_2") == "\\delta\\omega_{\\xi3}");
+  BOOST_TEST(tex_name("delta_u_xi_0") == "\\delta u_{\\xi1}");   // not the undefined \deltau
+  BOOST_TEST(tex_name("Delta_u_2") == "\\Delta u_{X3}");
   BOOST_TEST(tex_name("q0") == "q_{0}");
   BOOST_TEST(tex_name("mu_dot2") == "\\dot{\\mu}_{2}");
   // The error coordinates by the law's frame (error_coordinates.hpp).
@@ -31,7 +33,7 @@ BOOST_AUTO_TEST_CASE(project_names_are_the_papers_symbols) {
 }
 
 BOOST_AUTO_TEST_CASE(a_difference_reads_as_a_formula) {
-  const auto parts = latex_difference("[0] 0; [1] omega0*d1; [2] omega0*d2; [3] omega0*d3", ErrorFrame::Delta);
+  const auto parts = latex_components("[0] 0; [1] omega0*d1; [2] omega0*d2; [3] omega0*d3", ErrorFrame::Delta);
   BOOST_TEST_REQUIRE(parts.has_value());
   BOOST_TEST_REQUIRE(parts->size() == 4u);
   BOOST_TEST((*parts)[0].full == "0");
@@ -39,7 +41,7 @@ BOOST_AUTO_TEST_CASE(a_difference_reads_as_a_formula) {
   BOOST_TEST((*parts)[1].full == "{\\Delta\\omega_{X1}} {\\omega_{0}}");
   BOOST_TEST(!too_long_to_read(*parts));
   // A three-vector's [0]..[2] are the paper's components 1..3.
-  const auto v = latex_difference("[0] q0; [1] -1/2*q0; [2] q0^(-2)");
+  const auto v = latex_components("[0] q0; [1] -1/2*q0; [2] q0^(-2)");
   BOOST_TEST_REQUIRE(v.has_value());
   BOOST_TEST((*v)[0].label == "1");
   BOOST_TEST((*v)[1].full == "-\\frac{1}{2} {q_{0}}");
@@ -47,16 +49,16 @@ BOOST_AUTO_TEST_CASE(a_difference_reads_as_a_formula) {
 }
 
 BOOST_AUTO_TEST_CASE(what_is_not_a_formula_is_refused) {
-  BOOST_TEST(!latex_difference("lacks C(v)").has_value());   // a function call
-  BOOST_TEST(!latex_difference("x\\input{y}").has_value());
-  BOOST_TEST(!latex_difference("2^(123456789)").has_value());  // no huge number computed
-  BOOST_TEST(!latex_difference("[1] x; garbage").has_value());
-  BOOST_TEST(!latex_difference("").has_value());
+  BOOST_TEST(!latex_components("lacks C(v)").has_value());   // a function call
+  BOOST_TEST(!latex_components("x\\input{y}").has_value());
+  BOOST_TEST(!latex_components("2^(123456789)").has_value());  // no huge number computed
+  BOOST_TEST(!latex_components("[1] x; garbage").has_value());
+  BOOST_TEST(!latex_components("").has_value());
 }
 
 BOOST_AUTO_TEST_CASE(the_order_of_terms_is_the_texts_not_ginacs) {
   // The same polynomial built in two orders prints the same.
-  BOOST_TEST(latex_difference("b*a+c-2*a*d")->at(0).full == latex_difference("-2*d*a+c+a*b")->at(0).full);
+  BOOST_TEST(latex_components("b*a+c-2*a*d")->at(0).full == latex_components("-2*d*a+c+a*b")->at(0).full);
 }
 
 BOOST_AUTO_TEST_CASE(a_long_difference_is_collected_and_equal_on_the_spheres) {
@@ -65,7 +67,7 @@ BOOST_AUTO_TEST_CASE(a_long_difference_is_collected_and_equal_on_the_spheres) {
   const std::string text =
       "[1] 2*lambda0*omega0*d2*lambda3+2*omega0*lambda1*d3*lambda3-2*omega0*lambda3^2*d1-2*lambda0*omega0*d3*lambda2"
       "+omega0*d1-2*omega0*lambda2^2*d1+2*omega0*d2*lambda1*lambda2";
-  const auto parts = latex_difference(text, ErrorFrame::delta);
+  const auto parts = latex_components(text, ErrorFrame::delta);
   BOOST_TEST_REQUIRE(parts.has_value());
   BOOST_TEST(too_long_to_read(*parts));
   const std::string& r = (*parts)[0].readable;

@@ -25,18 +25,27 @@ std::string prose(const std::string& s) {
 
 std::string components(const std::vector<symbolic::LatexComponent>& parts, bool readable) {
   std::string out;
-  for (const symbolic::LatexComponent& c : parts)
-    out += "<div>" + math((c.label.empty() ? "" : "[" + c.label + "]\\;") + (readable ? c.readable : c.full)) + "</div>";
+  for (const symbolic::LatexComponent& c : parts) out += "<div>" + math(c.lead + (readable ? c.readable : c.full)) + "</div>";
   return out;
 }
 
-std::string difference(const symbolic::ErrataRow& r) {
-  if (r.difference.empty()) return "";
-  const auto parts = symbolic::latex_difference(r.difference, symbolic::error_frame_of(r.source));
-  if (!parts) return prose(r.difference);
+// A formula cell: each component typeset; one too long to read reduced on the unit spheres and
+// collected, in full behind a toggle; text that is no formula (e.g. "lacks C(v)") as prose.
+std::string formula_cell(const std::string& text, const std::string& source,
+                         std::size_t readable_above = symbolic::kReadableAbove) {
+  if (text.empty()) return "";
+  const auto parts = symbolic::latex_components(text, symbolic::error_frame_of(source), readable_above);
+  if (!parts && text.size() > symbolic::kLongestFormulaText)
+    return "<div class=\"note\">by components, too long to typeset: see <code>etalon errata --json</code></div>";
+  if (!parts) return prose(text);
   if (!symbolic::too_long_to_read(*parts)) return components(*parts, false);
   return components(*parts, true) + "<div class=\"note\">on the unit spheres, collected by rate terms</div>"
          "<details><summary>in full</summary>" + components(*parts, false) + "</details>";
+}
+
+std::string correction_cell(const symbolic::ErrataRow& r) {
+  if (r.corrected.empty()) return "";
+  return formula_cell(r.corrected_form, r.source, symbolic::kPrintedReadableAbove) + "<div>" + prose(r.corrected) + " (agrees)</div>";
 }
 
 std::string source_line(const SourceLine& s) {
@@ -95,13 +104,16 @@ std::string reference_form_html(const std::vector<symbolic::ErrataRow>& rows, co
 std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows) {
   std::ostringstream h;
   h << "<table id=\"errata\"><thead><tr><th>formula</th><th>status</th><th>source</th><th>part</th>"
-       "<th>printed &minus; derived</th><th>correct form</th><th>reading</th></tr></thead><tbody>\n";
+       "<th>as printed</th><th>the derivation's form</th><th>printed &minus; derived</th><th>correct form</th>"
+       "<th>reading</th></tr></thead><tbody>\n";
   std::set<std::string> anchored;   // the first row of each equation is its anchor (#errata_2_13)
   for (const symbolic::ErrataRow& r : rows)
     h << "<tr" << (anchored.insert(r.equation).second ? " id=\"" + errata_anchor(r.equation) + "\"" : "") << "><td>" << escaped(r.equation) << "</td><td"
       << (r.status == "agrees" ? ">" : " class=\"bad\">") << escaped(r.status) << "</td><td>" << escaped(r.source)
-      << "</td><td>" << prose(r.part) << "</td><td class=\"difference\">" << difference(r)
-      << "</td><td class=\"correction\">" << (r.corrected.empty() ? "" : prose(r.corrected) + " (agrees)")
+      << "</td><td>" << prose(r.part) << "</td><td class=\"printed\">" << formula_cell(r.printed, r.source, symbolic::kPrintedReadableAbove)
+      << "</td><td class=\"derived\">" << formula_cell(r.derived, r.source, symbolic::kPrintedReadableAbove)
+      << "</td><td class=\"difference\">" << formula_cell(r.difference, r.source)
+      << "</td><td class=\"correction\">" << correction_cell(r)
       << "</td><td class=\"reading\">" << prose(r.reading) << "</td></tr>\n";
   h << "</tbody></table>\n";
   return h.str();

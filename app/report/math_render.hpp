@@ -26,7 +26,8 @@ std::string katex_head(bool have_katex);
 // The script at the end of <body> typesetting every .math element (or the note that it is not).
 std::string katex_render_script(bool have_katex);
 
-// The errata table: formula, status, source, part, printed − derived, correct form, reading.
+// The errata table: formula, status, source, part, the formula as printed, the derivation's form
+// of it, printed − derived, the correct form (the corrected formula, typeset), the reading.
 std::string errata_table_html(const std::vector<symbolic::ErrataRow>& rows);
 // The id of an equation's first errata row: "(2.13)" -> "errata_2_13" (letters, digits, _ only).
 std::string errata_anchor(const std::string& equation);

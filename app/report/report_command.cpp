@@ -167,7 +167,8 @@ std::vector<symbolic::ErrataRow> errata(const std::string& json_path) {
     for (const auto& [field, target] : std::vector<std::pair<const char*, std::string*>>{
              {"equation", &row.equation}, {"part", &row.part}, {"source", &row.source},
              {"status", &row.status}, {"difference", &row.difference}, {"corrected", &row.corrected},
-             {"reading", &row.reading}, {"checked", &row.checked}}) {
+             {"reading", &row.reading}, {"checked", &row.checked}, {"printed", &row.printed},
+             {"derived", &row.derived}, {"corrected_form", &row.corrected_form}}) {
       if (!r.contains(field) || !r[field].is_string())
         throw std::invalid_argument("--errata-json '" + json_path + "': a row's \"" + field +
                                     "\" is missing or not a string");

@@ -59,17 +59,20 @@ std::string prose(const std::string& s, Format f) {
   return out;
 }
 
-// The difference cell: each component as a formula (collected when too long), else the text.
-std::string difference(const ErrataRow& r, Format f) {
-  if (r.difference.empty()) return "";
-  const auto parts = symbolic::latex_difference(r.difference, symbolic::error_frame_of(r.source));
-  if (!parts) return prose(r.difference, f);
+// A formula cell: each component as a formula (collected when too long), else the text.
+std::string formula(const std::string& text, const std::string& source, Format f,
+                    std::size_t readable_above = symbolic::kReadableAbove) {
+  if (text.empty()) return "";
+  const auto parts = symbolic::latex_components(text, symbolic::error_frame_of(source), readable_above);
+  if (!parts && text.size() > symbolic::kLongestFormulaText)
+    return std::string(f == Format::latex ? "\\emph{" : "*") + "by components, too long to typeset: see etalon errata --json" +
+           (f == Format::latex ? "}" : "*");
+  if (!parts) return prose(text, f);
   std::string out;
   const bool collected = symbolic::too_long_to_read(*parts);
   for (const symbolic::LatexComponent& c : *parts) {
     if (!out.empty()) out += f == Format::latex ? "\\newline " : "<br>";
-    const std::string label = c.label.empty() ? "" : "[" + c.label + "]\\;";
-    out += "$" + label + breakable(c.readable) + "$";
+    out += "$" + c.lead + breakable(c.readable) + "$";
   }
   if (collected)
     out += f == Format::latex ? "\\newline {\\footnotesize (on the unit spheres, by rate terms)}"
@@ -77,8 +80,14 @@ std::string difference(const ErrataRow& r, Format f) {
   return out;
 }
 
+// The correct form: the corrected formula (and its label) where one was found, "as printed" for a
+// formula that agrees.
 std::string correction(const ErrataRow& r, Format f) {
-  return r.corrected.empty() ? "" : prose(r.corrected, f) + " (agrees)";
+  if (r.status == "agrees") return r.printed.empty() ? "" : f == Format::latex ? "\\emph{as printed}" : "*as printed*";
+  if (r.corrected.empty()) return "";
+  const std::string label = prose(r.corrected, f) + " (agrees)";
+  if (r.corrected_form.empty()) return label;
+  return formula(r.corrected_form, r.source, f, symbolic::kPrintedReadableAbove) + (f == Format::latex ? "\\newline " : "<br>") + label;
 }
 
 std::string part_of(const ErrataRow& r, Format f) {
@@ -91,22 +100,26 @@ std::string errata_latex(const std::vector<ErrataRow>& rows) {
   std::ostringstream t;
   t << "% The errata of Chelnokov (2002), part 2, as `etalon errata --latex` writes them; not edited by hand.\n"
        "\\documentclass[10pt]{article}\n"
-       "\\usepackage[a4paper,landscape,margin=1.5cm]{geometry}\n"
+       "\\usepackage[a4paper,landscape,margin=1cm]{geometry}\n"
        "\\usepackage{amsmath,amssymb,longtable,array}\n"
        "\\newcolumntype{P}[1]{>{\\raggedright\\arraybackslash}p{#1}}\n"
        "\\begin{document}\n"
        "\\section*{Errata: each numbered formula against the derivation}\n"
        "Every numbered formula of secs.~1, 2, 4 and 5 of part~2, checked by computer algebra (GiNaC) "
        "against the control derived from its reference form, or the identity or lemma it states. "
+       "The printed form is the formula as printed (a law's step in the law's other quantities: "
+       "$\\nu^*$, the rate error, $\\omega_X$, the gains; a form of sec.~1 its left-hand side). "
        "A difference is \\emph{printed $-$ derived}; $n$, $d$ are the error coordinates "
        "($\\nu$, $\\delta\\omega_\\xi$ or $\\nu^*$, $\\Delta\\omega_X$).\n\n"
-       "{\\small\n\\begin{longtable}{P{1.3cm}P{1.6cm}P{3.2cm}P{9.4cm}P{3.4cm}P{4.2cm}}\n"
-       "Equation & Status & Source, part & Printed $-$ derived & Correct form & Reading \\\\ \\hline\n"
+       "{\\footnotesize\\setlength{\\tabcolsep}{3pt}\n"
+       "\\begin{longtable}{P{1.3cm}P{1.7cm}P{2.6cm}P{6.5cm}P{4.6cm}P{6.2cm}P{3.2cm}}\n"
+       "Equation & Status & Source, part & Printed form & Correct form & Printed $-$ derived & Reading \\\\ \\hline\n"
        "\\endhead\n";
   for (const ErrataRow& r : rows)
     t << tex_text(r.equation) << " & " << (r.status == "agrees" ? tex_text(r.status) : "\\textbf{" + tex_text(r.status) + "}")
-      << " & " << part_of(r, Format::latex) << " & " << difference(r, Format::latex) << " & "
-      << correction(r, Format::latex) << " & " << prose(r.reading, Format::latex) << " \\\\ \\hline\n";
+      << " & " << part_of(r, Format::latex) << " & " << formula(r.printed, r.source, Format::latex, symbolic::kPrintedReadableAbove) << " & "
+      << correction(r, Format::latex) << " & " << formula(r.difference, r.source, Format::latex) << " & "
+      << prose(r.reading, Format::latex) << " \\\\ \\hline\n";
   t << "\\end{longtable}\n}\n\\end{document}\n";
   return t.str();
 }
@@ -117,15 +130,18 @@ std::string errata_markdown(const std::vector<ErrataRow>& rows) {
        "# Errata: each numbered formula against the derivation\n\n"
        "Every numbered formula of secs. 1, 2, 4 and 5 of part 2, checked by computer algebra (GiNaC) "
        "against the control derived from its reference form, or the identity or lemma it states. "
+       "The printed form is the formula as printed (a law's step in the law's other quantities: "
+       "$\\nu^{*}$, the rate error, $\\omega_X$, the gains; a form of sec. 1 its left-hand side). "
        "A difference is *printed − derived*; $n$, $d$ are the error coordinates "
        "($\\nu$, $\\delta\\omega_\\xi$ or $\\nu^{*}$, $\\Delta\\omega_X$). The same table as LaTeX: "
        "[errata.tex](errata.tex).\n\n"
-       "| Equation | Status | Source, part | Printed − derived | Correct form | Reading |\n"
-       "|---|---|---|---|---|---|\n";
+       "| Equation | Status | Source, part | Printed form | Correct form | Printed − derived | Reading |\n"
+       "|---|---|---|---|---|---|---|\n";
   for (const ErrataRow& r : rows)
     t << "| " << markdown_text(r.equation) << " | " << (r.status == "agrees" ? r.status : "**" + r.status + "**")
-      << " | " << part_of(r, Format::markdown) << " | " << difference(r, Format::markdown) << " | "
-      << correction(r, Format::markdown) << " | " << prose(r.reading, Format::markdown) << " |\n";
+      << " | " << part_of(r, Format::markdown) << " | " << formula(r.printed, r.source, Format::markdown, symbolic::kPrintedReadableAbove) << " | "
+      << correction(r, Format::markdown) << " | " << formula(r.difference, r.source, Format::markdown) << " | "
+      << prose(r.reading, Format::markdown) << " |\n";
   return t.str();
 }
 

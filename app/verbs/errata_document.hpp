@@ -1,8 +1,9 @@
 #pragma once
 // `etalon errata --latex FILE --markdown FILE [--check]`: the errata table as a document a reviewer
-// can cite — one table, one row per formula: equation, status, source and part, printed − derived
-// (rendered by symbolic/latex_form.hpp; a long difference reduced on the unit spheres and collected
-// by its rate terms), the corrected formula that agrees, the reading of the transcription. The
+// can cite — one table, one row per formula: equation, status, source and part, the formula as
+// printed, the correct form (the corrected formula that agrees, or "as printed"), printed − derived
+// (each rendered by symbolic/latex_form.hpp; a long one reduced on the unit spheres and collected
+// by its rate terms), the reading of the transcription. The
 // LaTeX file is standalone (article, longtable, amsmath: Debian's texlive-latex-base); the Markdown
 // file uses GitHub's $…$ math. --check compares the named files with what would be written and
 // names each stale one (exit 1), as `generate --check` does for generated/.
