@@ -21,8 +21,9 @@ std::string labelled(const std::vector<std::pair<std::string, ex>>& parts) {
 }
 
 // The law's named quantities (LawOutputs: ν*, the rate errors, the control, the stabilizing
-// acceleration, ε_X, ṡ, ω̇0) that a printed form keeps as symbols, except those of the equation
-// `except` (the form's own): its helper steps are substituted.
+// acceleration, ε_X, ṡ, ω̇0; ν and δω_ξ also where a print defines them) that a printed form keeps
+// as symbols, except those of the equation `except` (the form's own): its helper steps are
+// substituted.
 GiNaC::lst named_quantities(const LawOutputs& out, const Program& prog, const std::string& except = "") {
   std::vector<ex> named;
   for (const ex& e : {out.nu_star.w, out.nu_star.v[0], out.nu_star.v[1], out.nu_star.v[2]}) named.push_back(e);
@@ -35,7 +36,9 @@ GiNaC::lst named_quantities(const LawOutputs& out, const Program& prog, const st
       for (int i = 0; i < 3; ++i) named.push_back((**v)[i]);
   GiNaC::lst keep;
   for (const Step& s : prog.steps())
-    if (s.equation != except)
+    if (s.equation != except && (s.name == "nu" || s.name == "delta_omega_xi"))
+      for (const auto& l : s.lhs) keep.append(l);
+    else if (s.equation != except)
       for (const auto& l : s.lhs)
         for (const ex& n : named)
           if (n.is_equal(l)) keep.append(l);
@@ -114,16 +117,16 @@ std::vector<ErrataEntry> compare_with_derivation(const Law& law,
   const std::vector<ex> own_steps{out.stabilizing[0], out.stabilizing[1], out.stabilizing[2]};
   // four_d: a 4-D print, its difference in error coordinates; else in the printed quantities ν*,
   // the rate error (cheaper for the δ laws, whose error coordinates keep λ).
-  const GiNaC::lst law_symbols = named_quantities(out, prog);
   auto compare_print = [&](ErrataEntry e, const std::vector<ex>& print, const std::vector<ex>& derived,
                            const std::vector<ex>& own, bool four_d) {
     // Printed and derived forms labelled as the law's own quantities: ω̇0 first for a 4-D print.
     std::vector<std::pair<std::string, ex>> as_printed, as_derived;
+    const GiNaC::lst named = named_quantities(out, prog);   // with the steps the print defined
     for (std::size_t i = 0; i < print.size(); ++i) {
       const bool scalar = print.size() != 3 && i == 0;
       const std::size_t k = print.size() == 3 ? i : i - 1;
       as_printed.emplace_back(scalar ? name_of(out.state_rates.at(1)) : name_of(out.stabilizing[k]),
-                              prog.flatten_except(print[i], law_symbols));
+                              prog.flatten_except(print[i], named));
       if (scalar) as_derived.emplace_back(state_names.at(1), d.state_rates.at(1));
       else as_derived.push_back(derived_u.at(k));
     }

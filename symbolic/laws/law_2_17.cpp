@@ -10,6 +10,16 @@
 namespace etalon::symbolic {
 namespace {
 
+// ν = λ∘λ̄° and δω_ξ = λ∘δω_X∘λ̄, the quantities (2.15) is printed in, as steps of `prog` (defined
+// by the first print that needs them, so its printed form reads in them).
+std::pair<Quat, Vec3> inertial_error(const ControlledBody& b, Program& prog, const Vec3& rate_error) {
+  for (const Step& s : prog.steps())
+    if (s.name == "nu") return {Quat{s.lhs[0], {{s.lhs[1], s.lhs[2], s.lhs[3]}}}, prog.vec("delta_omega_xi")};
+  const Quat nu = prog.define("nu", "(2.15)", b.lambda * conj(b.lambda_p));
+  const Vec3 r_xi = prog.define("delta_omega_xi", "(2.15)", (b.lambda * Quat::from_vector(rate_error) * conj(b.lambda)).v);
+  return {nu, r_xi};
+}
+
 class Law_2_17 final : public Law {
  public:
   std::string equations() const override { return "(2.17)"; }
@@ -58,10 +68,9 @@ class Law_2_17 final : public Law {
     // (2.15) δU_ξ = −2q∘(1 − N⁻¹) − p∘δΩ_ξ + ½(|δω|² − ω0²), with or without the −ω0 δω_ξ that
     // d(δΩ_ξ)/dt = δU_ξ (MATH.md §3) gives; then the 4-D (2.5) δE_X = Λ⁻¹∘δU_ξ∘Λ − ω_X × δω_X.
     auto control_2_15 = [half](bool with_omega0_term) {
-      return [half, with_omega0_term](const ControlledBody& b, Program&, const LawOutputs& o) {
+      return [half, with_omega0_term](const ControlledBody& b, Program& prog, const LawOutputs& o) {
         const Vec3& r = o.rate_error;
-        const Quat nu = b.lambda * conj(b.lambda_p);
-        const Vec3 r_xi = (b.lambda * Quat::from_vector(r) * conj(b.lambda)).v;
+        const auto [nu, r_xi] = inertial_error(b, prog, r);
         Quat u = ex(-2) * (b.q * (Quat::from_scalar(1) - b.s * conj(nu))) - b.p * Quat{b.omega0, r_xi} +
                  Quat::from_scalar(half * (dot(r, r) - b.omega0 * b.omega0));
         if (with_omega0_term) u = u - Quat::from_vector(b.omega0 * r_xi);
