@@ -453,7 +453,7 @@ add_test(NAME package_consumer
                  -DCXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
 set_tests_properties(package_consumer PROPERTIES
-  PASS_REGULAR_EXPRESSION "pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. ")
+  PASS_REGULAR_EXPRESSION "pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
 # Each generated header compiles alone against an include root holding generated/ only (the
 # etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
 add_test(NAME generated_standalone

@@ -1,10 +1,11 @@
 # The installed package from outside, three ways, each from the installed files only:
 #   1. `cmake --install` into a scratch prefix; tests/consumer configured with CMAKE_PREFIX_PATH
-#      (find_package(etalon COMPONENTS flight simulation design)), built, run;
+#      (find_package(etalon COMPONENTS flight simulation design campaign)), built, run;
 #   2. the Debian packages CPack makes (`cpack -G DEB`), extracted with dpkg-deb into a scratch root,
 #      the same consumer built against root/usr; the packages' control files checked;
 #   3. the same consumer.cpp built with plain g++ and `pkg-config --cflags --libs etalon-flight
-#      etalon-simulation etalon-design` from the extracted package.
+#      etalon-simulation etalon-design` from the extracted package, campaign_consumer.cpp with
+#      `pkg-config … etalon-campaign`.
 #   cmake -DBUILD=<etalon build dir> -DSOURCE=<tests/consumer> -DWORK=<scratch dir>
 #         -DGENERATOR=<generator> -DCXX=<compiler> -P consumer_check.cmake
 file(REMOVE_RECURSE "${WORK}")
@@ -22,10 +23,13 @@ function(consumer what root)
   step("${what}: build" ${CMAKE_COMMAND} --build "${WORK}/build_${what}")
   step("${what}: run" "${WORK}/build_${what}/consumer")
   message("${what}: ${out}")
+  step("${what}: run the campaign" "${WORK}/build_${what}/campaign_consumer")
+  message("${what}: ${out}")
 endfunction()
 
 step("install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
 foreach(f include/etalon/runtime/flight/flight.hpp include/etalon/runtime/design/modal_design.hpp
+          include/etalon/runtime/campaign/campaign_runner.hpp
           include/etalon/runtime/simulation/rigid_body.hpp include/etalon/generated/catalogue.hpp bin/etalon)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "consumer: the install has no ${f}")
@@ -53,8 +57,8 @@ foreach(deb IN LISTS debs)
   step("dpkg-deb -x ${deb}" dpkg-deb -x "${deb}" "${root}")
   step("dpkg-deb -f ${deb}" dpkg-deb -f "${deb}" Package Depends)
   message("${deb}:\n${out}")
-  if(out MATCHES "Package: etalon-dev" AND NOT out MATCHES "libeigen3-dev")
-    message(FATAL_ERROR "consumer: etalon-dev does not depend on libeigen3-dev:\n${out}")
+  if(out MATCHES "Package: etalon-dev" AND NOT (out MATCHES "libeigen3-dev" AND out MATCHES "libtbb-dev"))
+    message(FATAL_ERROR "consumer: etalon-dev does not depend on libeigen3-dev and libtbb-dev:\n${out}")
   endif()
   if(out MATCHES "Package: etalon\n" AND NOT out MATCHES "libginac")
     message(FATAL_ERROR "consumer: the etalon package does not depend on GiNaC's library:\n${out}")
@@ -69,4 +73,12 @@ separate_arguments(flags UNIX_COMMAND "${flags}")
 step("g++ with pkg-config" "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
      "${SOURCE}/consumer.cpp" -o "${WORK}/consumer_pkgconfig" ${flags})
 step("pkg-config consumer: run" "${WORK}/consumer_pkgconfig")
-message("pkg-config: ${out}")
+set(flight_line "${out}")
+step("pkg-config" pkg-config --cflags --libs etalon-campaign)
+string(STRIP "${out}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+step("g++ with pkg-config, the campaign" "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+     -Werror "${SOURCE}/campaign_consumer.cpp" -o "${WORK}/campaign_consumer_pkgconfig" ${flags})
+step("pkg-config campaign consumer: run" "${WORK}/campaign_consumer_pkgconfig")
+string(STRIP "${flight_line}" flight_line)
+message("pkg-config: ${flight_line} | ${out}")
