@@ -9,8 +9,7 @@
 #include "etalon/runtime/flight/require.hpp"
 #include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "etalon/runtime/simulation/plant_step.hpp"
-#include "tests/test_runtime_scenario.hpp"
-#include "tests/test_runtime_support.hpp"
+#include "tests/test_runtime_onboard_support.hpp"
 
 #include <cmath>
 #include <limits>
@@ -19,14 +18,12 @@
 
 using namespace etalon;
 using etalon::test::require_throw_naming;
+using namespace etalon::test::onboard;
 
 namespace {
 
-const ScalarGains kGains(1.0, 0.25);
-const double kDeg = M_PI / 180.0;
 const double kArcsec = kDeg / 3600.0;
 const double kDt = 0.01;  // 100 Hz
-const Eigen::Quaterniond kProgramAttitude(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized()));
 // 1e-3 rad/s about a skew axis.
 const Eigen::Vector3d kBias = 1e-3 * Eigen::Vector3d(1, -2, 0.7).normalized();
 const double kRateNoise = 1e-4;      // rad/s per axis per sample
@@ -35,12 +32,6 @@ const double kFixGain = 1.0;
 const double kBiasGain = 0.25;
 
 Law law() { return Law::find("(5.7)-(5.12)"); }
-
-ExternalTorque no_torque() {
-  return [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) -> Eigen::Vector3d {
-    return Eigen::Vector3d::Zero();
-  };
-}
 
 Eigen::Quaterniond attitude(const PlantState& x) {
   return Eigen::Quaterniond(x[0], x[1], x[2], x[3]).normalized();
@@ -113,25 +104,6 @@ Run fly(const Options& o) {
   r.bias = c.bias();
   return r;
 }
-
-// Bit-for-bit equality of everything a refused call must leave alone.
-struct Snapshot {
-  Eigen::Vector4d lambda;
-  LawStates states;
-  Eigen::Vector3d previous_rate, bias;
-  bool pending, enabled;
-  double since_fix, bias_gain, bias_limit;
-  explicit Snapshot(const OnboardController& c)
-      : lambda(c.lambda().coeffs()), states(c.states()), previous_rate(c.previous_rate()), bias(c.bias()),
-        pending(c.hemisphere_pending()), enabled(c.bias_estimate_enabled()), since_fix(c.time_since_fix()),
-        bias_gain(c.bias_gain()), bias_limit(c.bias_limit()) {}
-  bool operator==(const Snapshot& o) const {
-    return (lambda.array() == o.lambda.array()).all() && (states.array() == o.states.array()).all() &&
-           (previous_rate.array() == o.previous_rate.array()).all() && (bias.array() == o.bias.array()).all() &&
-           pending == o.pending && enabled == o.enabled && since_fix == o.since_fix &&
-           bias_gain == o.bias_gain && bias_limit == o.bias_limit;
-  }
-};
 
 // A controller some way into a run from an error of 30°, the bias estimate on and one fix taken.
 OnboardController running_controller() {

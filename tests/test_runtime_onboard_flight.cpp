@@ -10,21 +10,17 @@
 #include "etalon/runtime/simulation/closed_loop.hpp"
 #include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "etalon/runtime/simulation/rigid_body.hpp"
-#include "tests/test_runtime_scenario.hpp"
-#include "tests/test_runtime_support.hpp"
+#include "tests/test_runtime_onboard_support.hpp"
 
 #include <cmath>
 #include <vector>
 
 using namespace etalon;
 using etalon::test::require_throw_naming;
+using namespace etalon::test::onboard;
 
 namespace {
 
-const ScalarGains kGains(1.0, 0.25);
-const double kDeg = M_PI / 180.0;
-const Eigen::Quaterniond kProgramAttitude(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized()));
-const Eigen::Vector3d kErrorAxis = Eigen::Vector3d(1, -2, 0.5).normalized();
 const Eigen::Vector3d kTumbleAxis = Eigen::Vector3d(0.3, 1, -0.5).normalized();
 
 std::vector<Law> regular_laws() {
@@ -32,13 +28,9 @@ std::vector<Law> regular_laws() {
                          "with the regular error variable N or N*");
 }
 
-LawGains gains_of(const Law& law) { return test::gains_for(law, kGains); }
-
 // ν* = λ̄°∘λ is the rotation by phi about kErrorAxis (phi in degrees, any value: > 180 gives ν0 < 0).
 BodyState start(double phi_deg, const Eigen::Vector3d& omega_x) {
-  const double half = 0.5 * phi_deg * kDeg;
-  const Eigen::Quaterniond error = make_quaternion(std::cos(half), std::sin(half) * kErrorAxis);
-  return {kProgramAttitude * error, omega_x};
+  return {kProgramAttitude * error_rotation(phi_deg), omega_x};
 }
 
 double error_deg(const Eigen::Quaterniond& lambda) {
@@ -56,8 +48,7 @@ struct Run {
 Run onboard_run(const Law& law, const BodyState& s0, double dt, double t_end = 100.0) {
   const InertiaTensor J(test::scenario_inertia());
   const RestProgram rest(kProgramAttitude);
-  const auto samples = simulate_onboard({law, gains_of(law), J}, rest, ExternalTorque(
-      [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); }),
+  const auto samples = simulate_onboard({law, gains_of(law), J}, rest, no_torque(),
       s0, t_end, dt, {1e-12, 1e-12});
   Run r;
   for (const LoopSample& x : samples) {
@@ -70,26 +61,6 @@ Run onboard_run(const Law& law, const BodyState& s0, double dt, double t_end = 1
   return r;
 }
 
-ExternalTorque no_torque() {
-  return [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) -> Eigen::Vector3d {
-    return Eigen::Vector3d::Zero();
-  };
-}
-
-// Bit-for-bit equality of everything a rejected update must leave alone.
-struct Snapshot {
-  Eigen::Vector4d lambda;
-  LawStates states;
-  Eigen::Vector3d previous_rate;
-  bool pending;
-  explicit Snapshot(const OnboardController& c)
-      : lambda(c.lambda().coeffs()), states(c.states()), previous_rate(c.previous_rate()),
-        pending(c.hemisphere_pending()) {}
-  bool operator==(const Snapshot& o) const {
-    return (lambda.array() == o.lambda.array()).all() && (states.array() == o.states.array()).all() &&
-           (previous_rate.array() == o.previous_rate.array()).all() && pending == o.pending;
-  }
-};
 
 }  // namespace
 

@@ -9,8 +9,7 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
 #include "etalon/runtime/simulation/onboard_loop.hpp"
-#include "tests/test_runtime_scenario.hpp"
-#include "tests/test_runtime_support.hpp"
+#include "tests/test_runtime_onboard_support.hpp"
 
 #include <cmath>
 #include <limits>
@@ -20,31 +19,15 @@
 
 using namespace etalon;
 using etalon::test::require_throw_naming;
+using namespace etalon::test::onboard;
 
 namespace {
 
-const ScalarGains kGains(1.0, 0.25);
-const double kDeg = M_PI / 180.0;
-const Eigen::Quaterniond kProgramAttitude(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized()));
-const Eigen::Vector3d kErrorAxis = Eigen::Vector3d(1, -2, 0.5).normalized();
-
-Law law_5_7() {
-  for (const Law& law : Law::catalogue())
-    if (std::string(law.id()) == "law_5_7_5_12") return law;
-  throw std::logic_error("the catalogue has no law_5_7_5_12");
-}
-LawGains gains_of(const Law& law) { return test::gains_for(law, kGains); }
-
-ExternalTorque no_torque() {
-  return [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) -> Eigen::Vector3d {
-    return Eigen::Vector3d::Zero();
-  };
-}
+Law law_5_7() { return Law::find("(5.7)-(5.12)"); }
 
 // λ(0) = λ°(0)∘exp(axis φ/2), ω_X(0) = the program's rate in body axes (no rate error).
 BodyState start(const ProgramMotion& program, double phi_deg) {
-  const double half = 0.5 * phi_deg * kDeg;
-  const Eigen::Quaterniond error = make_quaternion(std::cos(half), std::sin(half) * kErrorAxis);
+  const Eigen::Quaterniond error = error_rotation(phi_deg);
   const ProgramSample p0 = program.at(0.0);
   return {p0.lambda * error, rotate_by_conjugate(error, p0.omega_z)};
 }
@@ -58,19 +41,6 @@ double final_error_deg(const Law& law, const ProgramMotion& program, const BodyS
   return test::error_angle(samples.back().lambda, program.at(samples.back().t).lambda) / kDeg;
 }
 
-struct Snapshot {
-  Eigen::Vector4d lambda;
-  LawStates states;
-  Eigen::Vector3d previous_rate;
-  bool pending;
-  explicit Snapshot(const OnboardController& c)
-      : lambda(c.lambda().coeffs()), states(c.states()), previous_rate(c.previous_rate()),
-        pending(c.hemisphere_pending()) {}
-  bool operator==(const Snapshot& o) const {
-    return (lambda.array() == o.lambda.array()).all() && (states.array() == o.states.array()).all() &&
-           (previous_rate.array() == o.previous_rate.array()).all() && pending == o.pending;
-  }
-};
 
 }  // namespace
 

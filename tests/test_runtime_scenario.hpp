@@ -12,6 +12,10 @@
 
 namespace etalon::test {
 
+// The program's attitude λ°(0) and the axis of the body's initial error.
+inline const Eigen::Quaterniond kScenarioAttitude(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized()));
+inline const Eigen::Vector3d kScenarioErrorAxis = Eigen::Vector3d(1, -2, 0.5).normalized();
+
 inline Eigen::Matrix3d scenario_inertia() {
   Eigen::Matrix3d J;
   J << 12.0, 0.8, -0.5,
@@ -21,8 +25,7 @@ inline Eigen::Matrix3d scenario_inertia() {
 }
 
 inline ConingProgram scenario_program() {
-  return ConingProgram(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized())),
-                       ConingAngle{0.3, 0.2, 1.3}, ConingAngle{0.05, 0.4, 0.9});
+  return ConingProgram(kScenarioAttitude, ConingAngle{0.3, 0.2, 1.3}, ConingAngle{0.05, 0.4, 0.9});
 }
 
 // Gravity-gradient-like 3n² r × J r with r = λ̄∘i3∘λ (depends on λ), a damping term (depends on ω)
@@ -45,7 +48,7 @@ inline double scenario_angle_deg(const Law& law) { return law.singular_at_180() 
 inline BodyState scenario_start(const ProgramMotion& program, double angle_deg = 170.0) {
   const ProgramSample p0 = program.at(0.0);
   const double angle = angle_deg * M_PI / 180.0;
-  const Eigen::Quaterniond error(Eigen::AngleAxisd(angle, Eigen::Vector3d(1, -2, 0.5).normalized()));
+  const Eigen::Quaterniond error(Eigen::AngleAxisd(angle, kScenarioErrorAxis));
   const Eigen::Quaterniond lambda0 = p0.lambda * error;  // ν* = λ̄°∘λ = error
   const Eigen::Vector3d program_rate_in_x = (error.conjugate() * pure(p0.omega_z) * error).vec();
   return {lambda0, program_rate_in_x + Eigen::Vector3d(0.12, -0.2, 0.15)};
