@@ -21,7 +21,7 @@ std::string labelled(const std::vector<std::pair<std::string, ex>>& parts) {
 }
 
 // The law's named quantities (LawOutputs: ν*, the rate errors, the control, the stabilizing
-// acceleration, ε_X, ṡ, ω̇0; ν and δω_ξ also where a print defines them) that a printed form keeps
+// acceleration, ε_X, ṡ, ω̇0; ν, δω_ξ and Δω_X also where a print defines them) that a printed form keeps
 // as symbols, except those of the equation `except` (the form's own): its helper steps are
 // substituted.
 GiNaC::lst named_quantities(const LawOutputs& out, const Program& prog, const std::string& except = "") {
@@ -36,7 +36,7 @@ GiNaC::lst named_quantities(const LawOutputs& out, const Program& prog, const st
       for (int i = 0; i < 3; ++i) named.push_back((**v)[i]);
   GiNaC::lst keep;
   for (const Step& s : prog.steps())
-    if (s.equation != except && (s.name == "nu" || s.name == "delta_omega_xi"))
+    if (s.equation != except && (s.name == "nu" || s.name == "delta_omega_xi" || s.name == "Delta_omega"))
       for (const auto& l : s.lhs) keep.append(l);
     else if (s.equation != except)
       for (const auto& l : s.lhs)

@@ -144,6 +144,20 @@ BOOST_AUTO_TEST_CASE(the_erratum_of_2_16_is_its_missing_omega0_term) {
     const std::string label = "Delta_eps_" + std::to_string(i);
     BOOST_TEST(same(corrected.at(label) - printed.at(label), -n("omega0") * n("Delta_omega_" + std::to_string(i))));
   }
+  // (2.13)'s first line as printed has −ω_X × Δω_X where the corrected one has −ω_X × δω_X.
+  const ErrataRow& first = row(rows, "(2.13)", "law_2_13", "left of the = (omega_X x Delta");
+  BOOST_TEST(first.status == "differs");
+  const auto first_printed = read_components(first.printed, n), first_corrected = read_components(first.corrected_form, n);
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    auto w = [&](int m) { return n("omega" + std::to_string(m + 1)); };
+    auto cross_i = [&](const std::string& stem) {
+      return w(j) * n(stem + std::to_string(k)) - w(k) * n(stem + std::to_string(j));
+    };
+    const std::string label = "delta_eps_" + std::to_string(i);
+    BOOST_TEST(same(first_printed.at(label) - first_corrected.at(label),
+                    -cross_i("Delta_omega_") + cross_i("delta_omega_")));
+  }
   // Sec. 1 rows carry the printed left-hand side; an agreeing law row has its derived form.
   BOOST_TEST(!row(rows, "(1.8)", "sec. 1").printed.empty());
   BOOST_TEST(!row(rows, "(1.8)", "sec. 1").corrected_form.empty());

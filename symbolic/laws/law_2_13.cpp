@@ -48,8 +48,10 @@ class Law_2_13 final : public Law {
 
   std::vector<Print> prints() const override {
     return {{"(2.13), left of the = (omega_X x Delta omega_X as printed)", {},
-             [](const ControlledBody& b, Program&, const LawOutputs& o) {
-               const Vec3 Delta = b.omega_x - rotate_by_conjugate(o.nu_star, b.omega_z);
+             [](const ControlledBody& b, Program& prog, const LawOutputs& o) {
+               // Δω_X = ω_X − ν̄*∘ω_Z°∘ν*, a step so that the printed form reads in it
+               const Vec3 Delta = prog.define("Delta_omega", "(2.13)",
+                                              b.omega_x - rotate_by_conjugate(o.nu_star, b.omega_z));
                return first_line(b, o.nu_star, o.rate_error, Delta, -1);
              }},
             {"(2.13), left of the =, with delta omega_X in the last term", {},
