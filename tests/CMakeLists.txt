@@ -516,6 +516,11 @@ etalon_cli(report_baseline_scenario 0 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/re
            OUTPUT "0 example scenarios \\(and 1 of baselines\\)")
 etalon_cli(report_bad_errata_json 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --errata-json /nonexistent.json
   OUTPUT "--errata-json '/nonexistent.json' cannot be read")
+# An errata file of an older etalon (no "printed" formula) is refused naming the key, before any work.
+etalon_cli(report_errata_json_without_printed 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
+  --errata-json ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/errata_without_printed.json
+  OUTPUT "errata_without_printed.json': a row's \"printed\" is missing or not a string"
+  ABSENT ${CMAKE_CURRENT_BINARY_DIR}/report_bad)
 etalon_cli(report_bad_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad --scenario /nonexistent.json
   OUTPUT "--scenario '/nonexistent.json': no such file or directory")
 etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad
