@@ -90,6 +90,9 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_si
 etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
 etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS etalon_simulation)
+# The realism layer against independent oracles: angular momentum, the clipped single-axis ODE with
+# its switches located, the box and rate limits step by step, an inertia error to first order.
+etalon_test(test_runtime_realism_oracles SOURCES test_runtime_realism_oracles.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_baseline_law SOURCES test_runtime_baseline_law.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_baseline_loop SOURCES test_runtime_baseline_loop.cpp LIBS etalon_simulation etalon_design)
 # The plant step against a 1e-13 integration; fly_onboard: observer, gyro model.
