@@ -33,7 +33,8 @@ add_library(etalon_simulation
   simulation/actuator.cpp        # torque limits (box, norm) and rate limits of the actuators
   simulation/gyro_sensor.cpp     # gyro errors: noise, bias, bias random walk, scale factor
   simulation/attitude_sensor.cpp # attitude measurements with noise, the controller's fixes
-  simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint)
+  simulation/closed_loop.cpp     # continuous closed-loop simulation (Odeint), limits' switches as events
+  simulation/dense_figure.cpp    # a run's extrema and crossings on the loops' continuous extension
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
   simulation/baseline_loop.cpp   # the classical baselines flown on the same plant
@@ -68,6 +69,7 @@ add_library(etalon_campaign
   campaign/random_stream.cpp      # per-parameter streams keyed by (seed, name, run)
   campaign/dispersions.cpp        # what a campaign disperses, one run's draws
   campaign/campaign.cpp           # the campaign, a run built from its draws
+  campaign/run_figures.cpp        # a run's figures from its continuous solution
   campaign/run_outcome.cpp        # one run flown and reduced to its figures
   campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
   campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement

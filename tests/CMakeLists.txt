@@ -562,6 +562,9 @@ etalon_cli(design_tracking_horizon 2 ARGS design --scenario ${PROJECT_SOURCE_DIR
 # loops that leave the finite numbers raise LoopDivergence.
 etalon_test(test_runtime_quaternion_gains_refused SOURCES test_runtime_quaternion_gains_refused.cpp LIBS etalon_design)
 etalon_test(test_runtime_loop_divergence SOURCES test_runtime_loop_divergence.cpp LIBS etalon_simulation)
+# A run's figures from its continuous solution: the exact transient's peaks and settling, the
+# saturated set from the commanded torque, the same at two output intervals.
+etalon_test(test_runtime_dense_figures SOURCES test_runtime_dense_figures.cpp LIBS etalon_campaign etalon_design etalon_simulation)
 
 # The sanitized suite (ETALON_SANITIZE=ON, scripts/quickstart test): the runtime, verify and CLI
 # tests under AddressSanitizer + UndefinedBehaviorSanitizer, by the CTest label `sanitize`; the

@@ -74,12 +74,13 @@ BOOST_AUTO_TEST_CASE(a_torque_beyond_the_squarable_range_is_a_divergence_not_a_s
       require_divergence([&](const LoopSetup& s) { return simulate_onboard(s, kRest, M, kStart, 1.0, 0.01); },
                          setup, {"torque"}, 0.0, 0.0, "sampled, M = 1e308");
       // A disturbance that turns huge later: the samples before it are fine, the first after is not
-      // (sampled: M jumps within a held step, uncompensated, and the body's rate runs away in it).
+      // (continuous: the end of the first accepted step past 2.5 s, whatever the output interval;
+      // sampled: M jumps within a held step, uncompensated, and the body's rate runs away in it).
       const ExternalTorque late = [](double t, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
         return Eigen::Vector3d(t > 2.5 ? 1e200 : 0.0, 0, 0);
       };
       require_divergence([&](const LoopSetup& s) { return simulate_closed_loop(s, kRest, late, kStart, 10.0, 1.0); },
-                         setup, {"torque"}, 3.0, 3.0, "continuous, M = 1e200 from t = 2.5 s");
+                         setup, {"torque"}, 2.5, 3.0, "continuous, M = 1e200 from t = 2.5 s");
       require_divergence([&](const LoopSetup& s) { return simulate_onboard(s, kRest, late, kStart, 10.0, 0.01); },
                          setup, {"torque", "omega_x"}, 2.5, 2.52, "sampled, M = 1e200 from t = 2.5 s");
     }

@@ -1,5 +1,6 @@
 #include "app/scenario/case_run.hpp"
 
+#include "etalon/runtime/campaign/run_figures.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/design/settling_time.hpp"
 #include "etalon/runtime/design/small_angle_prediction.hpp"
@@ -87,40 +88,46 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
     return simulate_baseline_case(c, case_gyro(c), attitude);
   }
   const Law& law = c.setup.law;
-  std::vector<LoopSample> samples;
-  std::size_t stride = 1;
+  const LawTransient exact(law, c.setup.gains,
+                           transient_start(law, c.setup.gains, c.initial.lambda, c.initial.omega_x,
+                                           c.program->at(0), law.initial_states()));
+  // The figures from the run's continuous solution (run_figures.hpp), the rows every output_interval.
+  RunFigures figures(*c.program, exact, law.error_variable(), baseline_settle_deg);
+  SimulatedCase r;
+  auto row = [&](const LoopSample& s) { r.samples.push_back(s), r.exact_mu.push_back(exact.mu(s.t)); };
   if (c.rate_hz > 0) {
     const double dt = 1 / c.rate_hz;
-    const RateSensor gyro = case_gyro(c);
     AttitudeFixes fixes;
     if (c.fix_every > 0) {
       auto sensor = std::make_shared<AttitudeSensor>(c.fix_noise_rad, c.fix_seed);
       fixes = AttitudeFixes{c.fix_every, [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); },
                             c.fix_gain, c.fix_bias_gain};
     }
-    fly_onboard(c.setup, *c.program, c.torque, c.initial, c.duration, dt, gyro,
-                [&samples](const LoopSample& s) { samples.push_back(s); }, {}, fixes);
-    stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
+    const auto stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
+    fly_onboard_intervals(c.setup, *c.program, c.torque, c.initial, c.duration, dt, case_gyro(c), std::ref(figures), {},
+                          fixes, [&](const LoopSample& s) {
+                            if (r.run_samples++ % stride == 0) row(s);
+                          });
   } else {
-    samples = simulate_closed_loop(c.setup, *c.program, c.torque, c.initial, c.duration, c.output_interval);
+    // Output times on the extension of the step that holds them: the solution does not depend on them.
+    const auto count = static_cast<std::size_t>(std::floor(c.duration / c.output_interval * (1 + 1e-9)));
+    std::size_t k = 1;
+    fly_closed_loop_intervals(c.setup, *c.program, c.torque, c.initial, c.duration, [&](const LoopInterval& piece) {
+      figures(piece);
+      if (r.samples.empty()) row(piece.start());
+      for (; k <= count; ++k) {
+        const double tk = std::min(static_cast<double>(k) * c.output_interval, c.duration);
+        if (tk > piece.end().t) break;
+        row(tk == piece.end().t ? piece.end() : piece.at(tk));
+      }
+    });
+    r.run_samples = figures.intervals() + 1;
   }
-  const LawTransient exact(law, c.setup.gains,
-                           transient_start(law, c.setup.gains, c.initial.lambda, c.initial.omega_x,
-                                           c.program->at(0), law.initial_states()));
-  SimulatedCase r;
-  r.run_samples = samples.size();
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const LoopSample& s = samples[k];
-    const Eigen::Vector4d mu = exact.mu(s.t);
-    const double e = (s.mu - mu).norm();
-    if (!(e <= r.max_mu_error)) r.max_mu_error = std::isnan(e) ? INFINITY : e, r.max_mu_error_time = s.t;
-    r.max_torque = std::max(r.max_torque, s.torque.norm());
-    if (k > 0) r.saturated_time += 0.5 * (s.t - samples[k - 1].t) * ((samples[k - 1].saturated ? 1 : 0) + (s.saturated ? 1 : 0));
-    if (k % stride == 0) r.samples.push_back(s), r.exact_mu.push_back(mu);
-  }
-  const LoopSample& last = samples.back();
-  r.final_error_deg = error_deg(last.lambda, c.program->at(last.t).lambda);
-  r.end_time = last.t;
+  r.max_mu_error = figures.max_mu_error, r.max_mu_error_time = figures.max_mu_error_time;
+  r.max_torque = figures.peak_torque;
+  r.saturated_time = figures.saturated_time;
+  r.final_error_deg = figures.final_phi_deg;
+  r.end_time = figures.end_time;
   return r;
 }
 

@@ -17,13 +17,15 @@ namespace etalon::app {
 struct SimulatedCase {
   std::vector<LoopSample> samples;
   std::vector<Eigen::Vector4d> exact_mu;   // the exact transient at samples[k].t
-  double max_mu_error = 0, max_mu_error_time = 0;   // over every sample of the run, not only those kept
-  double max_torque = 0;                   // max |U_X|, N m, over every sample
+  // The figures from the run's continuous solution (run_figures.hpp), not from the rows kept.
+  double max_mu_error = 0, max_mu_error_time = 0;   // max |μ − μ_exact| and where
+  double max_torque = 0;                   // max |U_X|, N m
   double final_error_deg = 0;              // φ at the end
   double end_time = 0;                     // s, the run's last sample
-  std::size_t run_samples = 0;             // samples of the whole run (controller steps or outputs)
-  double saturated_time = 0;               // s the actuators delivered less than commanded (each
-                                           // interval between samples by the mean of their flags)
+  std::size_t run_samples = 0;             // samples of the whole run: controller steps, or the
+                                           // integrator's accepted steps and located switches, + 1
+  double saturated_time = 0;               // s the actuators delivered less than commanded: the
+                                           // measure of the saturated branch (switches located)
   // A baseline's run (ScenarioCase::baseline) has no exact transient (exact_mu empty, max_mu_error 0):
   // its φ(t) is set beside the small-angle prediction (small_angle_prediction.hpp) instead.
   bool baseline = false;

@@ -1,6 +1,7 @@
 #include "etalon/runtime/campaign/run_outcome.hpp"
 
 #include "etalon/runtime/campaign/random_stream.hpp"
+#include "etalon/runtime/campaign/run_figures.hpp"
 #include "etalon/runtime/simulation/attitude_sensor.hpp"
 #include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
@@ -27,15 +28,9 @@ namespace {
 
 constexpr double kDeg = 180 / 3.14159265358979323846;
 
-// The figures along a run, from its samples in time order.
+// The figures along a baseline's run, from its samples in time order (a paper law's: RunFigures).
 class FigureObserver {
  public:
-  // A paper law against its exact transient: |μ − μ_exact|, and the φ(t) it predicts from μ_exact
-  // (one evaluation of the transient per sample serves both).
-  FigureObserver(const RunCase& run, const LawTransient& exact, ErrorVariable variable,
-                 const ConvergenceCriteria& criteria)
-      : run_(run), exact_(&exact), variable_(variable), settle_(criteria.settle_deg),
-        predicted_([&exact, variable](double t) { return error_angle_deg(variable, exact.mu(t)); }) {}
   // A baseline against its small-angle linearization.
   FigureObserver(const RunCase& run, const SmallAnglePrediction& lin, const ConvergenceCriteria& criteria)
       : run_(run), settle_(criteria.settle_deg), predicted_([&lin](double t) { return lin.phi_deg(t); }) {}
@@ -60,15 +55,7 @@ class FigureObserver {
     last_saturated_ = s.saturated;
     peak_rate_ = std::max(peak_rate_, rate);
     peak_torque_ = std::max(peak_torque_, s.torque.norm());
-    double predicted = 0;
-    if (exact_) {
-      const Eigen::Vector4d mu_exact = exact_->mu(s.t);
-      const double e = (s.mu - mu_exact).norm();
-      max_mu_error_ = std::isnan(e) ? INFINITY : std::max(max_mu_error_, e);
-      predicted = error_angle_deg(variable_, mu_exact);
-    } else {
-      predicted = predicted_(s.t);
-    }
+    const double predicted = predicted_(s.t);
     const double deviation = std::abs(phi - predicted);
     max_phi_deviation_ = std::isnan(deviation) ? INFINITY : std::max(max_phi_deviation_, deviation);
     // The predicted settling: the last downward crossing of the predicted φ, refined on the
@@ -89,7 +76,7 @@ class FigureObserver {
     r.settling_time = settled_ ? settling_time_ : INFINITY;
     r.peak_rate = peak_rate_;
     r.peak_torque = peak_torque_;
-    r.max_mu_error = max_mu_error_;
+    r.max_mu_error = 0;  // a baseline has no exact transient
     r.final_error_deg = last_phi_;
     r.final_rate = last_rate_;
     r.end_time = last_t_;
@@ -128,8 +115,6 @@ class FigureObserver {
   }
 
   const RunCase& run_;
-  const LawTransient* exact_ = nullptr;  // null for a baseline
-  ErrorVariable variable_{};
   double settle_;
   std::function<double(double)> predicted_;  // φ_predicted(t), degrees (the crossing's bisection)
   bool predicted_settled_ = false;
@@ -138,7 +123,7 @@ class FigureObserver {
   std::uint64_t sign_switches_ = 0;
   bool settled_ = false;
   double settling_time_ = INFINITY;
-  double peak_rate_ = 0, peak_torque_ = 0, max_mu_error_ = 0;
+  double peak_rate_ = 0, peak_torque_ = 0;
   double last_t_ = 0, last_phi_ = 0, last_phi_dot_ = 0, last_rate_ = 0, saturated_time_ = 0;
   bool last_saturated_ = false;
   std::uint64_t count_ = 0;
@@ -243,21 +228,43 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     return r;
   }
   if (run->baseline) return fly_baseline_run(campaign, *run, draw, r);
-  FigureObserver figures(*run, *exact, run->setup.law.error_variable(), campaign.criteria);
-  return flown(campaign, figures, r, [&] {
-    const SampleObserver observe = std::ref(figures);
+  RunFigures figures(*run->environment.program, *exact, run->setup.law.error_variable(), campaign.criteria.settle_deg);
+  auto into = [&] {
+    r.settling_time = figures.settling_time();
+    r.peak_rate = figures.peak_rate;
+    r.peak_torque = figures.peak_torque;
+    r.max_mu_error = figures.max_mu_error;
+    r.final_error_deg = figures.final_phi_deg;
+    r.final_rate = figures.final_rate;
+    r.end_time = figures.end_time;
+    r.samples = figures.intervals() + (figures.empty() ? 0 : 1);
+    r.saturated_time = figures.saturated_time;
+    r.predicted_settling_time = figures.predicted_settling_time();
+    r.max_phi_deviation_deg = figures.max_phi_deviation_deg;
+  };
+  try {
+    const IntervalObserver observe = std::ref(figures);
     if (campaign.rate_hz > 0) {
       AttitudeFixes fixes;
       if (campaign.fix_every > 0)
         fixes = AttitudeFixes{campaign.fix_every, campaign_attitude(campaign, draw), campaign.fix_gain, campaign.fix_bias_gain};
-      fly_onboard(run->setup, *run->environment.program, run->environment.torque, run->initial,
-                  campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe,
-                  campaign.tolerances, fixes);
+      fly_onboard_intervals(run->setup, *run->environment.program, run->environment.torque, run->initial,
+                            campaign.duration, 1 / campaign.rate_hz, campaign_gyro(campaign, draw), observe,
+                            campaign.tolerances, fixes);
     } else {
-      fly_closed_loop(run->setup, *run->environment.program, run->environment.torque, run->initial,
-                      campaign.duration, observe, campaign.tolerances);
+      fly_closed_loop_intervals(run->setup, *run->environment.program, run->environment.torque, run->initial,
+                                campaign.duration, observe, campaign.tolerances);
     }
-  });
+    into();
+    const ConvergenceCriteria& c = campaign.criteria;
+    r.outcome = r.final_error_deg <= c.final_error_deg && r.final_rate <= c.final_rate_error ? RunOutcome::converged
+                                                                                            : RunOutcome::not_converged;
+  } catch (const std::exception& e) {
+    into();
+    r.outcome = RunOutcome::failed;
+    r.message = e.what();
+  }
+  return r;
 }
 
 }  // namespace etalon

@@ -29,6 +29,33 @@ Eigen::Vector3d ActuatorLimits::limit(const Eigen::Vector3d& command, bool& satu
   return command;
 }
 
+ActuatorBranch ActuatorLimits::branch_of(const Eigen::Vector3d& command) const {
+  ActuatorBranch b;
+  if (kind == Kind::box) {
+    for (int i = 0; i < 3; ++i)
+      b.clip[static_cast<std::size_t>(i)] = command[i] > max_torque ? 1 : command[i] < -max_torque ? -1 : 0;
+  } else if (kind == Kind::norm) {
+    b.scaled = command.norm() > max_torque;
+  }
+  return b;
+}
+
+Eigen::Vector3d ActuatorLimits::on_branch(const Eigen::Vector3d& command, const ActuatorBranch& b) const {
+  Eigen::Vector3d u = command;
+  if (kind == Kind::box) {
+    for (int i = 0; i < 3; ++i)
+      if (const int c = b.clip[static_cast<std::size_t>(i)]; c != 0) u[i] = c * max_torque;
+  } else if (kind == Kind::norm && b.scaled) {
+    const double n = command.norm();
+    u = n > 0 ? Eigen::Vector3d(command * (max_torque / n)) : Eigen::Vector3d::Zero();
+  }
+  return u;
+}
+
+double ActuatorLimits::switching(const Eigen::Vector3d& command, int surface) const {
+  return (kind == Kind::box ? std::abs(command[surface]) : command.norm()) - max_torque;
+}
+
 Eigen::Vector3d ActuatorLimits::limit(const Eigen::Vector3d& command, const Eigen::Vector3d& previous,
                                       double dt, bool& saturated) const {
   Eigen::Vector3d u = limit(command, saturated);

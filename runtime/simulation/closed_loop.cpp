@@ -3,8 +3,11 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/odeint.hpp"
 #include "etalon/runtime/simulation/rigid_body.hpp"
+
+#include <boost/math/tools/roots.hpp>
 
 #include <algorithm>
 #include <array>
@@ -24,18 +27,21 @@ Eigen::Quaterniond raw_attitude(const State& x) { return {x[0], x[1], x[2], x[3]
 Eigen::Vector3d rate(const State& x) { return {x[4], x[5], x[6]}; }
 
 // The law is evaluated at the normalized attitude: the exact flow keeps |λ| = 1, the integrator's
-// drift is rounding-level (reported per sample as norm_drift), not a physical state.
+// drift is rounding-level (reported per sample as norm_drift), not a physical state. The actuators
+// deliver the law's torque on one branch of their limits at a time (actuator.hpp): the right-hand
+// side is smooth on a branch, and the loop changes branch only at a located switch.
 struct ClosedLoop {
   const LoopSetup& setup;
   const ProgramMotion& program;
   const ExternalTorque& disturbance;
+  ActuatorBranch branch{};
 
   struct Evaluation {
     Eigen::Quaterniond lambda;
     ProgramSample program;
     Eigen::Vector3d M;         // told to the law
     LawOutput law;
-    Eigen::Vector3d delivered;  // the actuators' share of law.torque (actuator.hpp)
+    Eigen::Vector3d delivered;  // the actuators' share of law.torque on the branch
     bool saturated;
     Eigen::Vector3d M_plant;    // M plus the torque the law is not told of
   };
@@ -51,8 +57,8 @@ struct ClosedLoop {
     try {
       Evaluation e{lambda, p, M,
                    setup.law.evaluate(lambda, omega, p, LawStates(x[7], x[8]), setup.gains, setup.inertia, M),
-                   Eigen::Vector3d::Zero(), false, M};
-      e.delivered = setup.plant.actuator.limit(e.law.torque, e.saturated);
+                   Eigen::Vector3d::Zero(), branch.saturated(), M};
+      e.delivered = setup.plant.actuator.on_branch(e.law.torque, branch);
       if (setup.plant.unmodelled)
         e.M_plant += require_finite(setup.plant.unmodelled(t, lambda, omega), "unmodelled torque");
       return e;
@@ -78,11 +84,8 @@ struct ClosedLoop {
   }
 };
 
-}  // namespace
-
-namespace {
-
-using Stepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
+using Fehlberg78 = odeint::runge_kutta_fehlberg78<State>;
+using Stepper = odeint::controlled_runge_kutta<Fehlberg78>;
 
 Stepper make_stepper(const IntegrationTolerances& tolerances) {
   return Stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
@@ -116,6 +119,141 @@ LoopSample sample_at(const ClosedLoop& loop, const State& s, double t) {
   return sample;
 }
 
+// One accepted piece [t0, t1] on the loop's branch; the extension is one fehlberg78 step from t0.
+class ClosedLoopInterval final : public LoopInterval {
+ public:
+  ClosedLoopInterval(const ClosedLoop& loop, const State& x0, double t0, const LoopSample& start, const State& x1,
+                     double t1)
+      : loop_(loop), x0_(x0), x1_(x1), t0_(t0), t1_(t1), start_(start), end_(sample_at(loop, x1, t1)) {}
+
+  const LoopSample& start() const override { return start_; }
+  const LoopSample& end() const override { return end_; }
+  bool saturated() const override { return loop_.branch.saturated(); }
+  State state_at(double t) const {
+    if (t <= t0_) return x0_;
+    if (t >= t1_) return x1_;
+    State x;
+    Fehlberg78 rk;
+    rk.do_step(loop_, x0_, t0_, x, t - t0_);
+    return x;
+  }
+  LoopSample at(double t) const override {
+    return t == t1_ ? end_ : t == t0_ ? start_ : sample_at(loop_, state_at(t), t);
+  }
+  LoopSample along(bool from_end, double h) const override {
+    const State& x = from_end ? x1_ : x0_;
+    const double t = from_end ? t1_ : t0_;
+    State dxdt, probe;
+    loop_(x, dxdt, t);
+    for (std::size_t i = 0; i < x.size(); ++i) probe[i] = x[i] + h * dxdt[i];
+    return sample_at(loop_, probe, t + h);
+  }
+
+ private:
+  const ClosedLoop& loop_;
+  State x0_, x1_;
+  double t0_, t1_;
+  LoopSample start_, end_;
+};
+
+// Whether switching function value g agrees with the branch on `surface` (0 agrees with both).
+bool agrees(const ActuatorBranch& b, const ActuatorLimits& a, int surface, double g) {
+  const bool on = a.kind == ActuatorLimits::Kind::box ? b.clip[static_cast<std::size_t>(surface)] != 0 : b.scaled;
+  return g == 0 || on == (g > 0);
+}
+
+// The loop integrated over [0, t_end] as a hybrid system: error-controlled fehlberg78 steps on one
+// branch of the actuator limits; after each accepted step the switching functions at its end are
+// compared with the branch, and at a disagreement the earliest switch is located on the step's
+// extension (TOMS 748 to the time's last bits), the step cut there and the branch changed. Every
+// piece goes to `on_interval`, the first sample to `on_start`.
+template <class OnStart, class OnInterval>
+void integrate_hybrid(ClosedLoop& loop, State x, double t_end, const IntegrationTolerances& tolerances,
+                      OnStart&& on_start, OnInterval&& on_interval) {
+  const ActuatorLimits& actuator = loop.setup.plant.actuator;
+  const int surfaces = actuator.surfaces();
+  auto command = [&](const State& s, double t) { return loop.evaluate(s, t).law.torque; };
+  double t = 0;
+  if (surfaces > 0) loop.branch = actuator.branch_of(command(x, t));
+  LoopSample start = sample_at(loop, x, t);
+  on_start(start);
+  Stepper stepper = make_stepper(tolerances);
+  double dt = std::min(t_end, 1e-3);
+  std::size_t rejected = 0;
+  while (t < t_end) {
+    const State x0 = x;
+    const double t0 = t;
+    if (t + dt > t_end || t_end - (t + dt) < 1e-12 * t_end) dt = t_end - t;
+    const bool last = dt == t_end - t;
+    odeint::controlled_step_result tried;
+    try {
+      tried = stepper.try_step(loop, x, t, dt);
+    } catch (const LoopDivergence& e) {
+      // A trial stage beyond the finite numbers is the step overshooting a divergence (stages are
+      // not in time order): shorter steps, until the divergence is the solution's own.
+      x = x0, t = t0;
+      if (dt > 1e-10 * std::max(1.0, std::abs(t))) {
+        dt *= 0.25;
+        continue;
+      }
+      // The shortest step cannot be taken: the divergence is at its end (a stage's own time can lie
+      // before it).
+      const std::string m = e.what(), at = ": " + e.state() + " ";
+      const std::size_t k = m.find(at);
+      throw LoopDivergence(e.state(), e.value(), t0 + dt, k == std::string::npos ? m : m.substr(k + at.size()));
+    }
+    if (tried == odeint::fail) {
+      if (++rejected > 10000 || !(t + dt > t))
+        throw LoopDivergence("step", dt, t, "= " + format_number(dt) + " s: the integrator cannot meet its tolerance");
+      continue;
+    }
+    rejected = 0;
+    ActuatorBranch next = loop.branch;
+    bool cut = false;
+    if (surfaces > 0) {
+      const Eigen::Vector3d u1 = command(x, t);
+      double first = t;
+      int surface = -1;
+      Fehlberg78 rk;
+      for (int j = 0; j < surfaces; ++j) {
+        if (agrees(loop.branch, actuator, j, actuator.switching(u1, j))) continue;
+        auto g = [&](double tau) {
+          if (tau == t) return actuator.switching(u1, j);
+          State xs;
+          rk.do_step(loop, x0, t0, xs, tau - t0);
+          return actuator.switching(command(xs, tau), j);
+        };
+        const double g0 = actuator.switching(command(x0, t0), j), g1 = g(t);
+        if (!(g0 * g1 < 0)) continue;  // the start on the surface: no earlier root to find
+        std::uintmax_t iterations = 100;
+        const auto r = boost::math::tools::toms748_solve(g, t0, t, g0, g1,
+                                                         boost::math::tools::eps_tolerance<double>(52), iterations);
+        if (r.second < first) first = r.second, surface = j;
+      }
+      if (surface >= 0 && first > t0) {
+        if (first < t) {
+          rk.do_step(loop, x0, t0, x, first - t0);
+          t = first;
+          cut = true;
+        }
+        const Eigen::Vector3d u = command(x, t);
+        if (actuator.kind == ActuatorLimits::Kind::box) {
+          int& c = next.clip[static_cast<std::size_t>(surface)];
+          c = c != 0 ? 0 : (u[surface] > 0 ? 1 : -1);
+        } else {
+          next.scaled = !next.scaled;
+        }
+      }
+    }
+    if (last && !cut) t = t_end;  // t0 + (t_end − t0) can miss t_end by a rounding
+    const ActuatorBranch piece_branch = loop.branch;
+    const ClosedLoopInterval piece(loop, x0, t0, start, x, t);
+    on_interval(piece);
+    loop.branch = next;
+    start = next == piece_branch ? piece.end() : sample_at(loop, x, t);
+  }
+}
+
 }  // namespace
 
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
@@ -128,21 +266,33 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   require_stable_gains(setup.law, setup.gains);
 
   const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
-  std::vector<double> times(count + 1);
-  for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * output_interval;
-
-  State x = start_state(setup, program, initial);
-  const ClosedLoop loop{setup, program, disturbance};
   std::vector<LoopSample> samples;
-  samples.reserve(times.size());
-  auto observe = [&](const State& s, double t) { samples.push_back(sample_at(loop, s, t)); };
-  Stepper stepper = make_stepper(tolerances);
-  // The default checker aborts after 500 steps between outputs; tight tolerances over a long
-  // output interval legitimately need more.
-  odeint::integrate_times(boost::ref(stepper), loop, x, times.begin(), times.end(),
-                          std::min(output_interval, 1e-3), observe,
-                          odeint::max_step_checker(1000000));
+  samples.reserve(count + 1);
+  std::size_t k = 1;  // the next output time k·output_interval
+  // The output times lie on the run's own solution: evaluated on the extension of the piece that
+  // holds them, so the solution does not depend on output_interval.
+  fly_closed_loop_intervals(setup, program, disturbance, initial, t_end,
+                            [&](const LoopInterval& piece) {
+                              if (samples.empty()) samples.push_back(piece.start());
+                              for (; k <= count; ++k) {
+                                const double tk = std::min(static_cast<double>(k) * output_interval, t_end);
+                                if (tk > piece.end().t) break;
+                                samples.push_back(tk == piece.end().t ? piece.end() : piece.at(tk));
+                                samples.back().t = static_cast<double>(k) * output_interval;
+                              }
+                            },
+                            tolerances);
   return samples;
+}
+
+void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& program,
+                               const ExternalTorque& disturbance, const BodyState& initial, double t_end,
+                               const IntervalObserver& observe, const IntegrationTolerances& tolerances) {
+  require_valid_run(initial, t_end, t_end, "t_end", tolerances, setup.plant);
+  require_continuous_actuator(setup.plant.actuator);
+  require_stable_gains(setup.law, setup.gains);
+  ClosedLoop loop{setup, program, disturbance};
+  integrate_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, [](const LoopSample&) {}, observe);
 }
 
 void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
@@ -151,11 +301,9 @@ void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
   require_valid_run(initial, t_end, t_end, "t_end", tolerances, setup.plant);
   require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
-  State x = start_state(setup, program, initial);
-  const ClosedLoop loop{setup, program, disturbance};
-  Stepper stepper = make_stepper(tolerances);
-  auto each_step = [&](const State& s, double t) { observe(sample_at(loop, s, t)); };
-  odeint::integrate_adaptive(boost::ref(stepper), loop, x, 0.0, t_end, std::min(t_end, 1e-3), each_step);
+  ClosedLoop loop{setup, program, disturbance};
+  integrate_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, observe,
+                   [&](const LoopInterval& piece) { observe(piece.end()); });
 }
 
 }  // namespace etalon

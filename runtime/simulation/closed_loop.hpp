@@ -4,6 +4,7 @@
 // every right-hand-side evaluation. With exact compensation of M_X the simulated μ must follow the
 // exact transient (exact_transient.hpp) up to the integration error.
 #include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <vector>
@@ -25,6 +26,14 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              double output_interval,
                                              const IntegrationTolerances& tolerances = {});
 
+// Samples at t = k·output_interval on the run's own solution: the integrator's steps do not depend on
+// output_interval, and each output time is evaluated on the continuous extension of the step that
+// holds it (loop_interval.hpp), so two output intervals give the same trajectory at common times.
+// A norm or box torque limit (PlantTruth::actuator) makes the loop a hybrid system: each switch of
+// the limit, on and off, is located as an event of the integration (a root of its switching
+// function on the step's extension) and the integration restarted on the new branch, so the
+// trajectory is the true solution to the tolerance, not one smoothed across the switches.
+//
 // The same loop over [0, t_end] with no output stops: `observe` is handed the sample at t = 0 and at
 // every step the error-controlled integrator accepts (the last one at t_end), so a caller reduces a
 // run to its figures (peaks, settling, |μ − μ_exact| at each step) for the cost of the integration
@@ -32,5 +41,12 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
 void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                      const ExternalTorque& disturbance, const BodyState& initial, double t_end,
                      const SampleObserver& observe, const IntegrationTolerances& tolerances = {});
+
+// The same run handed as its intervals (loop_interval.hpp): each accepted step, cut at every switch
+// of an actuator limit, with its continuous extension, so a caller takes a figure (a peak, a
+// crossing, the saturated time) from the solution itself (dense_figure.hpp).
+void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& program,
+                               const ExternalTorque& disturbance, const BodyState& initial, double t_end,
+                               const IntervalObserver& observe, const IntegrationTolerances& tolerances = {});
 
 }  // namespace etalon

@@ -4,6 +4,7 @@
 // propagate_plant (plant_step.hpp: one embedded 5(4) step per interval when it meets the tolerances).
 // Compared with simulate_closed_loop it isolates the cost of running the law at a finite rate.
 #include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <vector>
@@ -38,5 +39,14 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                  const SampleObserver& observe, const IntegrationTolerances& tolerances = {},
                  const AttitudeFixes& fixes = {});
+
+// The same run handed as its control intervals (loop_interval.hpp): [t_k, t_k+1] under the torque
+// and controller states held from the update at t_k, with the body's continuous extension under
+// that torque, so a caller takes figures from the body's solution between the control steps.
+// `samples` (optional) is handed fly_onboard's samples as well, each before its interval.
+void fly_onboard_intervals(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                           const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                           const IntervalObserver& observe, const IntegrationTolerances& tolerances = {},
+                           const AttitudeFixes& fixes = {}, const SampleObserver& samples = {});
 
 }  // namespace etalon
