@@ -365,7 +365,8 @@ etalon_hostile(attitude_sensor_bias_gain_1 ${hostile}/attitude_sensor_bias_gain_
 etalon_hostile(attitude_sensor_continuous ${hostile}/attitude_sensor_continuous.json "key \"attitude_sensor\" feeds the sampled controller's fixes")
 # Classical baselines ("law": "baseline:…"): refused names, gains of the wrong form, what only the
 # OnboardController has.
-etalon_hostile(baseline_unknown ${hostile}/baseline_unknown.json "key \"law\" must be a baseline of quaternion_pd, hysteretic_quaternion_pd, mrp_pd after \"baseline:\", got \"baseline:pd\"")
+etalon_hostile(baseline_unknown ${hostile}/baseline_unknown.json "key \"law\" must be a baseline of quaternion_pd, hysteretic_quaternion_pd, mrp_pd_j_scaled, basilisk_mrp_pd after \"baseline:\", got \"baseline:pd\"")
+etalon_hostile(baseline_mrp_pd_renamed ${hostile}/baseline_mrp_pd_renamed.json "key \"law\" must be a baseline of quaternion_pd, hysteretic_quaternion_pd, mrp_pd_j_scaled, basilisk_mrp_pd after \"baseline:\", got \"baseline:mrp_pd\"")
 etalon_hostile(baseline_scalar_gains ${hostile}/baseline_scalar_gains.json "key \"gains\" of baseline:quaternion_pd must be .\"zeta\", \"omega_n\"")
 etalon_hostile(baseline_hysteresis_on_pd ${hostile}/baseline_hysteresis_on_pd.json "key \"gains.hysteresis\" is the width of baseline:hysteretic_quaternion_pd's switch; baseline:quaternion_pd has none")
 etalon_hostile(baseline_zeta_zero ${hostile}/baseline_zeta_zero.json "key \"gains.zeta\" must be in \\(0, 100., got 0")

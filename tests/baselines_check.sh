@@ -6,7 +6,7 @@
 #  - unwinding: from nu0 = -0.05 at rest the memoryless law ends on nu* = -1 (the short way), the
 #    hysteretic one on nu* = +1 (the long way, its band keeps h = +1), read from simulate's CSV;
 #  - crosscheck: each baseline on Simbody agrees with the runtime loop (exit 0, "baseline": true);
-#  - a campaign of the paper's law and the three baselines marks every baseline in its JSON and CSV,
+#  - a campaign of the paper's law and the four baselines marks every baseline in its JSON and CSV,
 #    gives the same summary on 1 and 2 threads, and leaves max_mu_error empty for the baselines.
 #   baselines_check.sh ETALON SOURCE_ROOT WORK_DIR
 set -euo pipefail
@@ -30,11 +30,11 @@ d = json.load(open(sys.argv[1]))
 a = [1, 2, -1]; n = math.sqrt(6); s = math.sqrt(1 - 0.05 ** 2)
 d["initial"] = {"attitude": [-0.05] + [s * x / n for x in a], "rate": [0, 0, 0]}
 d["gains"] = {"zeta": 1, "omega_n": 0.5}; d["duration"] = 80; d.pop("mu_tolerance")
-for kind in ("quaternion_pd", "hysteretic_quaternion_pd", "mrp_pd"):
+for kind in ("quaternion_pd", "hysteretic_quaternion_pd", "mrp_pd_j_scaled", "basilisk_mrp_pd"):
     d["law"] = "baseline:" + kind
     json.dump(d, open(f"{sys.argv[2]}/unwind_{kind}.scenario.json", "w"))
 PY
-for kind in quaternion_pd hysteretic_quaternion_pd mrp_pd; do
+for kind in quaternion_pd hysteretic_quaternion_pd mrp_pd_j_scaled basilisk_mrp_pd; do
   "$etalon" simulate "$work/unwind_$kind.scenario.json" --csv "$work/unwind_$kind.csv" >"$work/unwind_$kind.log" ||
     fail "simulate unwind $kind"
   "$etalon" crosscheck "$work/unwind_$kind.scenario.json" --json "$work/cc_$kind.json" >"$work/cc_$kind.log" ||
@@ -56,7 +56,7 @@ checks = {
     "simulate marks the baseline": pd["baseline"] is True and pd["law"] == "baseline:quaternion_pd"
                                    and "linearization" in pd["prediction"],
 }
-for kind, way in (("quaternion_pd", -1), ("hysteretic_quaternion_pd", 1), ("mrp_pd", -1)):
+for kind, way in (("quaternion_pd", -1), ("hysteretic_quaternion_pd", 1), ("mrp_pd_j_scaled", -1), ("basilisk_mrp_pd", -1)):
     rows = list(csv.DictReader(open(f"{w}/unwind_{kind}.csv")))
     nu0 = float(rows[-1]["nu0"])
     print(f"unwinding from nu0 = -0.05: {kind} ends on nu0 = {nu0:.6f}")

@@ -1,13 +1,15 @@
 #define BOOST_TEST_MODULE runtime_baseline_loop
 // The classical baselines flown by runtime/simulation/baseline_loop.hpp, checked against what is
 // independent of the loop: the small-angle linearization (runtime/design/small_angle_prediction.hpp)
-// in the limit where it is exact, the sampled loop against the continuous one, the reference-form
+// in the limit where it is exact, at rest and on a moving program (there for Basilisk's mrpPD a
+// linearization of its own, with its gyroscopic coupling, integrated here), the sampled loop against the continuous one, the reference-form
 // angle of the paper's laws against the attitude, and the classic behaviours: which way each law
 // turns from ν0 slightly below 0 (the hysteretic law unwinds within its band, the memoryless ones do
 // not), and the switch chattering that attitude noise near 180° causes in the memoryless law only.
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/design/settling_time.hpp"
 #include "etalon/runtime/design/small_angle_prediction.hpp"
+#include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/law.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/simulation/attitude_sensor.hpp"
@@ -21,6 +23,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace etalon;
@@ -39,32 +42,134 @@ const Eigen::Vector3d kAxis = Eigen::Vector3d(1, 2, -1).normalized();
 
 Eigen::Quaterniond about_axis(double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kPi / 180, kAxis)); }
 
+const BaselineSpec spec_of(BaselineKind kind) { return BaselineSpec{kind, 0.8, 0.5, 0.2}; }
+
 std::vector<LoopSample> fly(BaselineKind kind, const BodyState& start, double t_end, double dt,
-                            const AttitudeMeasurement& attitude = {}, const RateSensor& gyro = {}) {
+                            const AttitudeMeasurement& attitude = {}, const RateSensor& gyro = {},
+                            const ProgramMotion& program = kRest) {
   std::vector<LoopSample> out;
-  fly_baseline(BaselineSetup{BaselineSpec{kind, 0.8, 0.5, 0.2}, kJ}, kRest, kNone, start, t_end, dt, gyro, attitude,
+  fly_baseline(BaselineSetup{spec_of(kind), kJ}, program, kNone, start, t_end, dt, gyro, attitude,
                [&out](const LoopSample& s) { out.push_back(s); });
   return out;
 }
 
 double phi_deg(const LoopSample& s) { return error_angle(s.lambda, Eigen::Quaterniond::Identity()) * kDeg; }
 
+// The rotation vector θ of the error ν* (LoopSample::mu, scalar first), on the branch ν0 ≥ 0.
+Eigen::Vector3d rotation_vector(const Eigen::Vector4d& mu) {
+  const Eigen::Vector4d m = mu[0] < 0 ? (-mu).eval() : mu;
+  const Eigen::Vector3d v = m.tail<3>();
+  return v.norm() > 0 ? (2 * std::atan2(v.norm(), m[0]) / v.norm() * v).eval() : Eigen::Vector3d::Zero().eval();
+}
+
+// Basilisk's mrpPD linearized on a moving program, J θ̈ + P θ̇ + (K/4) θ + θ̇ × J ω_Z°(t) = 0
+// (J Δω̇_X = −K σ − P Δω_X − Δω_X × J ω_X at σ ≈ θ/4, Δω_X ≈ θ̇, ω_X ≈ ω_Z°), by classical RK4 at
+// step h: θ(t) at every multiple of h.
+class CoupledLinearization {
+ public:
+  CoupledLinearization(const BaselineLaw& law, const ProgramMotion& program, const Eigen::Vector3d& theta0,
+                       const Eigen::Vector3d& theta_dot0, double t_end, double h)
+      : h_(h) {
+    const Eigen::Matrix3d& J = kJ.matrix();
+    const double K = law.position_gain(), P = law.rate_gain();
+    auto f = [&](double t, const Eigen::Matrix<double, 6, 1>& x) {
+      const Eigen::Vector3d th = x.head<3>(), thd = x.tail<3>();
+      Eigen::Matrix<double, 6, 1> d;
+      d << thd, kJ.inverse() * (-P * thd - K / 4 * th - thd.cross(J * program.at(t).omega_z));
+      return d;
+    };
+    Eigen::Matrix<double, 6, 1> x;
+    x << theta0, theta_dot0;
+    const auto n = static_cast<std::size_t>(std::llround(t_end / h));
+    theta_.push_back(theta0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * h;
+      const auto k1 = f(t, x), k2 = f(t + h / 2, x + h / 2 * k1), k3 = f(t + h / 2, x + h / 2 * k2), k4 = f(t + h, x + h * k3);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      theta_.push_back(x.head<3>());
+    }
+  }
+  // θ(t), linear between the steps (the steps are 1e-3 s: far below the figures compared).
+  Eigen::Vector3d theta(double t) const {
+    const double u = t / h_;
+    const auto k = std::min(static_cast<std::size_t>(u), theta_.size() - 2);
+    const double a = u - static_cast<double>(k);
+    return (1 - a) * theta_[k] + a * theta_[k + 1];
+  }
+
+ private:
+  double h_;
+  std::vector<Eigen::Vector3d> theta_;
+};
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(at_small_angles_each_baseline_follows_its_linearization) {
-  // 0.5° and 0.002 rad/s: the linearization's neglected terms are O(φ³), so the flown angle stays
-  // within 1e-4 of the start angle's scale of the prediction.
+  // 0.5° and 0.002 rad/s at rest: the linearization's neglected terms in φ are O(φ³) for the J-scaled
+  // laws, so the flown angle stays within 5.8e-6 of the start angle's scale of the prediction; Basilisk's
+  // mrpPD (on J's principal axes, SmallAnglePrediction::of_baseline with J) keeps −Δω_X × J Δω_X,
+  // within 1e-4 of it.
   const Eigen::Vector3d rate(0.002, -0.001, 0.0015);
-  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+  for (BaselineKind kind : baseline_kinds) {
     const BodyState start{about_axis(0.5), rate};
     const auto samples = fly(kind, start, 30, 0);
-    const SmallAnglePrediction lin = SmallAnglePrediction::at_start(0.8, 0.5, start.lambda, 1, rate);
+    const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec_of(kind), kJ, kRest.at(0), start);
     double worst = 0;
     for (const LoopSample& s : samples) worst = std::max(worst, std::abs(phi_deg(s) - lin.phi_deg(s.t)));
     BOOST_TEST_MESSAGE(to_string(kind) << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " steps");
-    BOOST_TEST(worst < 1e-4 * 0.5);
+    BOOST_TEST(worst < (kind == BaselineKind::basilisk_mrp_pd ? 1e-4 : 5.8e-6) * 0.5);
     BOOST_TEST(phi_deg(samples.back()) < 1e-3);
     BOOST_TEST(samples.back().t == 30.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(on_a_moving_program_each_baseline_tracks_its_linearization) {
+  // A coning program (ω_Z° and ε_Z° ≠ 0, changing direction and size, up to 0.08 rad/s) from a
+  // λ°(0) ≠ 1; the body φ0 = 0.5° off it with Δω_X(0) = (0.002, −0.001, 0.0015). The J-scaled laws
+  // make Δω̇_X = −u exactly on any program, so SmallAnglePrediction holds as at rest. Basilisk's
+  // mrpPD adds −Δω_X × J ω_X: its prediction is the coupled linearization (CoupledLinearization);
+  // the uncoupled one (of_baseline with J) misses by the coupling. What the linearizations leave out
+  // is second order (θ × Δω_X in the kinematics), so |θ − θ_lin| / θ0 halves with the start: the
+  // same run from 0.25° and half the rate error checks that it is the linearization being tracked.
+  const ConingProgram program(Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d(0, 1, 1).normalized())),
+                              ConingAngle{0.05, 0.1, 0.3}, ConingAngle{0.02, 0.05, 0.5});
+  const ProgramSample p0 = program.at(0);
+  for (BaselineKind kind : baseline_kinds) {
+    // max |θ − θ_lin| / θ0 from φ0 = 0.5° · scale, against the coupled and the uncoupled prediction.
+    auto deviation = [&](double scale, double& uncoupled) {
+      const double theta0 = 0.5 * scale / kDeg;
+      const Eigen::Quaterniond nu0(Eigen::AngleAxisd(theta0, kAxis));
+      const Eigen::Vector3d rate_error = scale * Eigen::Vector3d(0.002, -0.001, 0.0015);
+      const BodyState start{p0.lambda * nu0, rate_error + rotate_by_conjugate(nu0, p0.omega_z)};
+      const auto samples = fly(kind, start, 30, 0, {}, {}, program);
+      BOOST_TEST(samples.back().t == 30.0);
+      BOOST_TEST(rotation_vector(samples.back().mu).norm() < 3.5e-5 * theta0);  // measured 3.8e-6 to 4.8e-6
+      const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec_of(kind), kJ, p0, start);
+      double worst = 0;
+      uncoupled = 0;
+      if (kind == BaselineKind::basilisk_mrp_pd) {
+        const CoupledLinearization coupled(BaselineLaw(spec_of(kind), kJ), program, lin.theta(0), rate_error, 30, 1e-3);
+        for (const LoopSample& s : samples) {
+          worst = std::max(worst, (rotation_vector(s.mu) - coupled.theta(s.t)).norm());
+          uncoupled = std::max(uncoupled, (rotation_vector(s.mu) - lin.theta(s.t)).norm());
+        }
+      } else {
+        for (const LoopSample& s : samples) worst = std::max(worst, (rotation_vector(s.mu) - lin.theta(s.t)).norm());
+        uncoupled = worst;
+      }
+      return worst / theta0;
+    };
+    double uncoupled = 0, uncoupled_half = 0;
+    const double full = deviation(1, uncoupled), half = deviation(0.5, uncoupled_half);
+    BOOST_TEST_MESSAGE(to_string(kind) << ": max |theta - theta_lin| / theta0 " << full << " from 0.5 deg, " << half
+                                       << " from 0.25 deg"
+                                       << (kind == BaselineKind::basilisk_mrp_pd
+                                               ? "; without the gyroscopic coupling " + std::to_string(uncoupled / (0.5 / kDeg))
+                                               : std::string()));
+    BOOST_TEST(full < 3e-3);
+    BOOST_TEST(full / half > 1.8);
+    BOOST_TEST(full / half < 2.2);
+    if (kind == BaselineKind::basilisk_mrp_pd) BOOST_TEST(uncoupled / (0.5 / kDeg) > 10 * full);
   }
 }
 
@@ -85,7 +190,7 @@ BOOST_AUTO_TEST_CASE(the_sampled_loop_converges_to_the_continuous_one_at_first_o
   // The held torque lags the continuous law by dt/2 on average, so the sampled angle differs from
   // the continuous one by O(dt): halving dt halves the largest difference along a 120° slew.
   const BodyState start{about_axis(120), Eigen::Vector3d(0.05, -0.02, 0.03)};
-  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+  for (BaselineKind kind : baseline_kinds) {
     const auto cont = fly(kind, start, 20, 0);
     auto deviation = [&](double dt) {
       const auto samp = fly(kind, start, 20, dt);
@@ -114,7 +219,7 @@ BOOST_AUTO_TEST_CASE(from_nu0_just_below_zero_only_the_hysteretic_law_unwinds) {
   const Eigen::Quaterniond start(nu0, std::sqrt(1 - nu0 * nu0) * kAxis[0], std::sqrt(1 - nu0 * nu0) * kAxis[1],
                                  std::sqrt(1 - nu0 * nu0) * kAxis[2]);
   const double phi0 = 2 * std::acos(std::abs(nu0)) * kDeg;
-  for (BaselineKind kind : {BaselineKind::quaternion_pd, BaselineKind::hysteretic_quaternion_pd, BaselineKind::mrp_pd}) {
+  for (BaselineKind kind : baseline_kinds) {
     const auto samples = fly(kind, BodyState{start, Eigen::Vector3d::Zero()}, 80, 0);
     double peak = 0;
     for (const LoopSample& s : samples) peak = std::max(peak, phi_deg(s));
@@ -199,7 +304,7 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_refused_naming_them) {
       {"hysteresis", "1.5"});
   require_throw_naming<std::invalid_argument>(
       [&] {
-        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::mrp_pd, 1, -2}, kJ}, kRest, kNone, start, 1, 0.01, {}, {},
+        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::mrp_pd_j_scaled, 1, -2}, kJ}, kRest, kNone, start, 1, 0.01, {}, {},
                      [](const LoopSample&) {});
       },
       {"omega_n"});

@@ -13,7 +13,7 @@
 
 namespace etalon::app {
 
-// "law_5_7_5_12 (5.7)-(5.12)" or "baseline:mrp_pd (baseline)": a law's legend in figures.
+// "law_5_7_5_12 (5.7)-(5.12)" or "baseline:basilisk_mrp_pd (baseline)": a law's legend in figures.
 std::string campaign_law_legend(const CampaignLaw& law);
 
 // One law flown from the campaign's nominal start (no dispersion): its figures as the campaign

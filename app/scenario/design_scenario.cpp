@@ -72,7 +72,7 @@ void read_scenario_json(const std::string& path, const json& j, ScenarioSpec& sp
       const std::string name = err.text(key, value);
       if (name.rfind("baseline:", 0) == 0) {
         const auto kind = baseline_kind(name.substr(9));
-        if (!kind) err.bad_value(key, value, std::string("a baseline of ") + baseline_names + " after \"baseline:\"");
+        if (!kind) err.bad_value(key, value, "a baseline of " + baseline_names() + " after \"baseline:\"");
         spec.baseline = BaselineSpec{*kind};
         continue;
       }

@@ -70,9 +70,10 @@ struct ScenarioSpec {
     std::optional<double> hysteresis;
   };
   std::optional<Damping> damping;
-  // "law": "baseline:quaternion_pd" | "baseline:hysteretic_quaternion_pd" | "baseline:mrp_pd": a
-  // classical baseline (runtime/flight/baseline_law.hpp) instead of a law of the catalogue; `law`
-  // then only sets the start's rate-error sense (Δω_X, body axes, as (5.7)-(5.12)).
+  // "law": "baseline:" + a name of baseline_names() (quaternion_pd, hysteretic_quaternion_pd,
+  // mrp_pd_j_scaled, basilisk_mrp_pd): a classical baseline (runtime/flight/baseline_law.hpp)
+  // instead of a law of the catalogue; `law` then only sets the start's rate-error sense (Δω_X,
+  // body axes, as (5.7)-(5.12)).
   std::optional<BaselineSpec> baseline;
   // The law's name in every output: the catalogue id, or "baseline:…".
   std::string law_name() const { return baseline ? baseline->name() : std::string(law.id()); }

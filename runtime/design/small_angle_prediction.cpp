@@ -3,17 +3,33 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace etalon {
 
 SmallAnglePrediction::SmallAnglePrediction(double zeta, double omega_n, const Eigen::Vector3d& theta0,
                                            const Eigen::Vector3d& theta_dot0)
-    : zeta_(zeta), omega_n_(omega_n), theta0_(theta0), theta_dot0_(theta_dot0) {
-  require_positive(zeta, "zeta");
-  require_positive(omega_n, "omega_n");
+    : SmallAnglePrediction(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Constant(zeta),
+                           Eigen::Vector3d::Constant(omega_n), theta0, theta_dot0) {}
+
+SmallAnglePrediction::SmallAnglePrediction(const Eigen::Matrix3d& axes, const Eigen::Vector3d& zeta,
+                                           const Eigen::Vector3d& omega_n, const Eigen::Vector3d& theta0,
+                                           const Eigen::Vector3d& theta_dot0)
+    : axes_(axes), zeta_(zeta), omega_n_(omega_n) {
+  for (int i = 0; i < 3; ++i) {
+    require_positive(zeta[i], "zeta");
+    require_positive(omega_n[i], "omega_n");
+  }
   require_finite(theta0, "theta(0)");
   require_finite(theta_dot0, "theta_dot(0)");
+  if (!(axes.allFinite() && (axes.transpose() * axes - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12))
+    throw std::invalid_argument("small-angle prediction: the axes must be orthonormal");
+  theta0_ = axes.transpose() * theta0;
+  theta_dot0_ = axes.transpose() * theta_dot0;
 }
 
 SmallAnglePrediction SmallAnglePrediction::at_start(double zeta, double omega_n, const Eigen::Quaterniond& nu,
@@ -35,14 +51,28 @@ SmallAnglePrediction SmallAnglePrediction::of_baseline(const BaselineSpec& spec,
                   initial.omega_x - rotate_by_conjugate(nu, p0.omega_z));  // Δω_X
 }
 
-double SmallAnglePrediction::decay_rate() const noexcept {
-  if (zeta_ < 1) return zeta_ * omega_n_;
-  if (zeta_ == 1) return omega_n_;
-  return omega_n_ * (zeta_ - std::sqrt(zeta_ * zeta_ - 1));
+SmallAnglePrediction SmallAnglePrediction::of_baseline(const BaselineSpec& spec, const InertiaTensor& inertia,
+                                                      const ProgramSample& p0, const BodyState& initial) {
+  const SmallAnglePrediction common = of_baseline(spec, p0, initial);
+  if (spec.kind != BaselineKind::basilisk_mrp_pd) return common;
+  // I_i θ̈_i + P θ̇_i + (K/4) θ_i = 0 on the principal axes, K = 4 I3 ω_n², P = 2 I3 ζω_n:
+  // ω_n,i = ω_n √(I3/I_i), ζ_i = ζ √(I3/I_i).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia.matrix());
+  const Eigen::Vector3d scale = (inertia.principal_moments()[2] * eigen.eigenvalues().cwiseInverse()).cwiseSqrt();
+  return SmallAnglePrediction(eigen.eigenvectors(), spec.zeta * scale, spec.omega_n * scale, common.theta(0),
+                              common.axes_ * common.theta_dot0_);
 }
 
-void SmallAnglePrediction::fundamental(double t, double& a, double& b) const {
-  const double w = omega_n_, z = zeta_;
+double SmallAnglePrediction::decay_rate() const noexcept {
+  double slowest = INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    const double z = zeta_[i], w = omega_n_[i];
+    slowest = std::min(slowest, z < 1 ? z * w : z == 1 ? w : w * (z - std::sqrt(z * z - 1)));
+  }
+  return slowest;
+}
+
+void SmallAnglePrediction::fundamental(double z, double w, double t, double& a, double& b) {
   const double e = std::exp(-z * w * t);
   if (z < 1) {  // x = e^{−ζωt}(A cos ω_d t + B sin ω_d t)
     const double wd = w * std::sqrt(1 - z * z);
@@ -61,9 +91,13 @@ void SmallAnglePrediction::fundamental(double t, double& a, double& b) const {
 }
 
 Eigen::Vector3d SmallAnglePrediction::theta(double t) const {
-  double a = 0, b = 0;
-  fundamental(t, a, b);
-  return a * theta0_ + b * theta_dot0_;
+  Eigen::Vector3d on_axes;
+  for (int i = 0; i < 3; ++i) {
+    double a = 0, b = 0;
+    fundamental(zeta_[i], omega_n_[i], t, a, b);
+    on_axes[i] = a * theta0_[i] + b * theta_dot0_[i];
+  }
+  return axes_ * on_axes;
 }
 
 double SmallAnglePrediction::phi_deg(double t) const { return theta(t).norm() * 180 / 3.14159265358979323846; }
