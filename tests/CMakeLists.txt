@@ -229,8 +229,13 @@ etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DI
 # for how long it saturated; the gains `etalon design --max-torque 0.999` gives for that limit never
 # saturate and follow the exact transient within 1e-7; a 1e-3 rad/s gyro bias with 1 Hz attitude
 # fixes and the bias estimate ends within 0.01 deg (17 deg without them).
+# The clip's switches are located events: the saturated time (8.1278 s, the measure of the clipped
+# set) and the solution's max |mu - mu_exact| (0.3459) are the same at output intervals 1 s and
+# 0.01 s (the limit ignored gives 0 s; switches stepped over gave 7.5 s and 8.125 s).
 etalon_cli(simulate_saturated_slew 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/saturated-slew.json
-           OUTPUT "saturated [0-9.]+ s: ok" JSON_CHECKS "status=ok|saturated_s=number")
+           OUTPUT "max \\|mu - mu_exact\\| 3\\.459e-01 .*saturated 8\\.1278[0-9]* s: ok" JSON_CHECKS "status=ok|saturated_s=number")
+etalon_cli(simulate_saturated_slew_rows 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/saturated-slew-rows-0.01.json
+           OUTPUT "max \\|mu - mu_exact\\| 3\\.459e-01 .*saturated 8\\.1278[0-9]* s: ok" JSON_CHECKS "status=ok|saturated_s=number")
 etalon_cli(simulate_saturated_slew_designed 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/saturated-slew-designed.json
            OUTPUT "max \\|mu - mu_exact\\| [0-9.e-]+ \\(tolerance 1.0e-07\\), saturated 0 s: ok" JSON_CHECKS "status=ok|saturated_s=0.0")
 etalon_cli(simulate_gyro_bias_with_fixes 0 ARGS simulate ${PROJECT_SOURCE_DIR}/examples/gyro-bias-with-fixes.json

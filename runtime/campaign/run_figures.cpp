@@ -5,6 +5,7 @@
 #include "etalon/runtime/simulation/dense_figure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace etalon {
@@ -28,40 +29,46 @@ double RunFigures::relative_rate(const LoopSample& s) const {
   return (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm();  // |Δω_X|
 }
 
+namespace {
+enum Figure { phi_figure, rate_figure, torque_figure, mu_figure, deviation_figure, figure_count };
+}
+
 void RunFigures::operator()(const LoopInterval& I) {
   const double t0 = I.start().t, t1 = I.end().t;
-  const SampleFigure phi = [this](const LoopSample& s) { return phi_deg(s); };
-  const SampleFigure rate = [this](const LoopSample& s) { return relative_rate(s); };
-  const SampleFigure torque = [](const LoopSample& s) { return s.torque.norm(); };
-  const SampleFigure mu_error = [this](const LoopSample& s) {
-    const double e = (s.mu - exact_.mu(s.t)).norm();
-    return std::isnan(e) ? INFINITY : e;
-  };
-  const SampleFigure deviation = [this](const LoopSample& s) {
-    const double d = std::abs(phi_deg(s) - error_angle_deg(variable_, exact_.mu(s.t)));
-    return std::isnan(d) ? INFINITY : d;
+  // Every figure of a sample at once: one program sample and one exact μ serve them all.
+  using Values = std::array<double, figure_count>;
+  auto values = [this](const LoopSample& s) {
+    const ProgramSample p = program_.at(s.t);
+    const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
+    const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * kDeg;
+    const Eigen::Vector4d mu_exact = exact_.mu(s.t);
+    const double e = (s.mu - mu_exact).norm(), d = std::abs(phi - error_angle_deg(variable_, mu_exact));
+    return Values{phi, (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm(), s.torque.norm(),
+                  std::isnan(e) ? INFINITY : e, std::isnan(d) ? INFINITY : d};
   };
   const double h = probe_step(t1 - t0);
-  const LoopSample start_probe = I.along(false, h), end_probe = I.along(true, -h);
-  auto ends = [&](const SampleFigure& f) { return figure_ends(I, f, start_probe, end_probe, h); };
+  const Values v0 = values(I.start()), v1 = values(I.end()), p0 = values(I.along(false, h)),
+               p1 = values(I.along(true, -h));
+  auto ends = [&](Figure k) { return FigureEnds{v0[k], (p0[k] - v0[k]) / h, v1[k], (v1[k] - p1[k]) / h}; };
+  auto figure = [&values](Figure k) { return SampleFigure([&values, k](const LoopSample& s) { return values(s)[k]; }); };
+  const SampleFigure phi = figure(phi_figure);
 
   if (intervals_ == 0) {
-    const LoopSample& s = I.start();
-    peak_rate = rate(s), peak_torque = torque(s), max_mu_error = mu_error(s), max_mu_error_time = s.t;
-    max_phi_deviation_deg = deviation(s);
+    peak_rate = v0[rate_figure], peak_torque = v0[torque_figure], max_mu_error = v0[mu_figure], max_mu_error_time = t0;
+    max_phi_deviation_deg = v0[deviation_figure];
   }
-  peak_rate = std::max(peak_rate, interval_maximum(I, rate, ends(rate), peak_rate, 0));
-  peak_torque = std::max(peak_torque, interval_maximum(I, torque, ends(torque), peak_torque, 0));
+  peak_rate = std::max(peak_rate, interval_maximum(I, figure(rate_figure), ends(rate_figure), peak_rate, 0));
+  peak_torque = std::max(peak_torque, interval_maximum(I, figure(torque_figure), ends(torque_figure), peak_torque, 0));
   double at = 0;
-  const double m = interval_maximum(I, mu_error, ends(mu_error), max_mu_error, mu_resolution, &at);
+  const double m = interval_maximum(I, figure(mu_figure), ends(mu_figure), max_mu_error, mu_resolution, &at);
   if (m > max_mu_error) max_mu_error = m, max_mu_error_time = at;
-  max_phi_deviation_deg =
-      std::max(max_phi_deviation_deg,
-               interval_maximum(I, deviation, ends(deviation), max_phi_deviation_deg, phi_resolution_deg));
+  max_phi_deviation_deg = std::max(max_phi_deviation_deg, interval_maximum(I, figure(deviation_figure),
+                                                                           ends(deviation_figure),
+                                                                           max_phi_deviation_deg, phi_resolution_deg));
 
   // Settling: the last downward crossing of settle_deg, also one that rises and falls back inside
   // the interval (its maximum located when the interpolant comes near the level).
-  const FigureEnds e = ends(phi);
+  const FigureEnds e = ends(phi_figure);
   if (intervals_ == 0 && e.f0 <= settle_) settled_ = true, settling_time_ = t0;
   if (e.f1 > settle_) {
     settled_ = false;
@@ -78,8 +85,8 @@ void RunFigures::operator()(const LoopInterval& I) {
     last_predicted_ = predicted(t0);
     if (last_predicted_ <= settle_) predicted_settled_ = true, predicted_settling_ = t0;
   }
-  const double p1 = predicted(t1);
-  if (p1 > settle_) {
+  const double predicted_end = predicted(t1);
+  if (predicted_end > settle_) {
     predicted_settled_ = false;
   } else if (!predicted_settled_) {
     double lo = t0, hi = t1;  // predicted(lo) > settle_ >= predicted(hi)
@@ -89,10 +96,10 @@ void RunFigures::operator()(const LoopInterval& I) {
     }
     predicted_settled_ = true, predicted_settling_ = hi;
   }
-  last_predicted_ = p1;
+  last_predicted_ = predicted_end;
 
   if (I.saturated()) saturated_time += t1 - t0;
-  final_phi_deg = e.f1, final_rate = rate(I.end()), end_time = t1;
+  final_phi_deg = v1[phi_figure], final_rate = v1[rate_figure], end_time = t1;
   ++intervals_;
 }
 
