@@ -39,7 +39,7 @@ SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gy
   const double dt = c.rate_hz > 0 ? 1 / c.rate_hz : 0;
   SimulatedCase r;
   r.baseline = true;
-  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.program->at(0), c.initial);
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.setup.inertia, c.program->at(0), c.initial);
   double next_output = 0, settled_at = 0, last_phi = 0;
   int last_sign = 0;
   std::optional<LoopSample> previous;
@@ -150,7 +150,7 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
   config.output_interval = c.output_interval;
   BaselineCrosscheck r;
   r.tolerance_deg = baseline_crosscheck_tolerance_deg;
-  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.program->at(0), c.initial);
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.setup.inertia, c.program->at(0), c.initial);
   std::size_t j = 0;
   const ClosedLoopStats stats = run_closed_loop(config, [&](const ClosedLoopSample& x, bool at_output) {
     law->commit(x.lambda, x.program);  // the hysteretic switch, between accepted steps

@@ -182,7 +182,7 @@ RunResult flown(const Campaign& campaign, const FigureObserver& figures, RunResu
 // attitude-sensor streams as the paper's laws), against its small-angle prediction.
 RunResult fly_baseline_run(const Campaign& campaign, const RunCase& run, const RunDraw& draw, RunResult& r) {
   const BaselineSpec& spec = *run.baseline;
-  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, run.environment.program->at(0.0), run.initial);
+  const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, run.setup.inertia, run.environment.program->at(0.0), run.initial);
   FigureObserver figures(run, lin, campaign.criteria);
   return flown(campaign, figures, r, [&] {
     const double dt = campaign.rate_hz > 0 ? 1 / campaign.rate_hz : 0;

@@ -3,11 +3,10 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/hybrid_integration.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/odeint.hpp"
 #include "etalon/runtime/simulation/rigid_body.hpp"
-
-#include <boost/math/tools/roots.hpp>
 
 #include <algorithm>
 #include <array>
@@ -85,13 +84,6 @@ struct ClosedLoop {
 };
 
 using Fehlberg78 = odeint::runge_kutta_fehlberg78<State>;
-using Stepper = odeint::controlled_runge_kutta<Fehlberg78>;
-
-Stepper make_stepper(const IntegrationTolerances& tolerances) {
-  return Stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
-      tolerances.abs_tol, tolerances.rel_tol)};
-}
-
 // The start both entry points take: λ(0) on λ°(0)'s hemisphere, as the onboard controller does
 // (onboard_controller.hpp), and the law's start states.
 State start_state(const LoopSetup& setup, const ProgramMotion& program, const BodyState& initial) {
@@ -156,102 +148,48 @@ class ClosedLoopInterval final : public LoopInterval {
   LoopSample start_, end_;
 };
 
-// Whether switching function value g agrees with the branch on `surface` (0 agrees with both).
-bool agrees(const ActuatorBranch& b, const ActuatorLimits& a, int surface, double g) {
-  const bool on = a.kind == ActuatorLimits::Kind::box ? b.clip[static_cast<std::size_t>(surface)] != 0 : b.scaled;
-  return g == 0 || on == (g > 0);
-}
+// The loop's actuator branch as a hybrid system (hybrid_integration.hpp): surface j's margin is its
+// switching function |U_j| − U_max (|U| − U_max) signed to be ≥ 0 while the branch holds.
+struct HybridLoop {
+  ClosedLoop& loop;
+  bool crossed = false;
+  void operator()(const State& x, State& dxdt, double t) const { loop(x, dxdt, t); }
+  int surfaces() const { return loop.setup.plant.actuator.surfaces(); }
+  double margin(const State& x, double t, int j) const {
+    const ActuatorLimits& a = loop.setup.plant.actuator;
+    const double g = a.switching(loop.evaluate(x, t).law.torque, j);
+    const bool on = a.kind == ActuatorLimits::Kind::box ? loop.branch.clip[static_cast<std::size_t>(j)] != 0
+                                                        : loop.branch.scaled;
+    return on ? g : -g;
+  }
+  void cross(const State& x, double t, int j) {
+    const ActuatorLimits& a = loop.setup.plant.actuator;
+    if (a.kind == ActuatorLimits::Kind::box) {
+      int& c = loop.branch.clip[static_cast<std::size_t>(j)];
+      c = c != 0 ? 0 : (loop.evaluate(x, t).law.torque[j] > 0 ? 1 : -1);
+    } else {
+      loop.branch.scaled = !loop.branch.scaled;
+    }
+    crossed = true;
+  }
+};
 
-// The loop integrated over [0, t_end] as a hybrid system: error-controlled fehlberg78 steps on one
-// branch of the actuator limits; after each accepted step the switching functions at its end are
-// compared with the branch, and at a disagreement the earliest switch is located on the step's
-// extension (TOMS 748 to the time's last bits), the step cut there and the branch changed. Every
+// The loop on its branch as hybrid_integration.hpp integrates it, and the run's start sample; every
 // piece goes to `on_interval`, the first sample to `on_start`.
 template <class OnStart, class OnInterval>
-void integrate_hybrid(ClosedLoop& loop, State x, double t_end, const IntegrationTolerances& tolerances,
-                      OnStart&& on_start, OnInterval&& on_interval) {
+void fly_hybrid(ClosedLoop& loop, const State& x_start, double t_end, const IntegrationTolerances& tolerances,
+                OnStart&& on_start, OnInterval&& on_interval) {
   const ActuatorLimits& actuator = loop.setup.plant.actuator;
-  const int surfaces = actuator.surfaces();
-  auto command = [&](const State& s, double t) { return loop.evaluate(s, t).law.torque; };
-  double t = 0;
-  if (surfaces > 0) loop.branch = actuator.branch_of(command(x, t));
-  LoopSample start = sample_at(loop, x, t);
+  if (actuator.surfaces() > 0) loop.branch = actuator.branch_of(loop.evaluate(x_start, 0.0).law.torque);
+  LoopSample start = sample_at(loop, x_start, 0.0);
   on_start(start);
-  Stepper stepper = make_stepper(tolerances);
-  double dt = std::min(t_end, 1e-3);
-  std::size_t rejected = 0;
-  while (t < t_end) {
-    const State x0 = x;
-    const double t0 = t;
-    if (t + dt > t_end || t_end - (t + dt) < 1e-12 * t_end) dt = t_end - t;
-    const bool last = dt == t_end - t;
-    odeint::controlled_step_result tried;
-    try {
-      tried = stepper.try_step(loop, x, t, dt);
-    } catch (const LoopDivergence& e) {
-      // A trial stage beyond the finite numbers is the step overshooting a divergence (stages are
-      // not in time order): shorter steps, until the divergence is the solution's own.
-      x = x0, t = t0;
-      if (dt > 1e-10 * std::max(1.0, std::abs(t))) {
-        dt *= 0.25;
-        continue;
-      }
-      // The shortest step cannot be taken: the divergence is at its end (a stage's own time can lie
-      // before it).
-      const std::string m = e.what(), at = ": " + e.state() + " ";
-      const std::size_t k = m.find(at);
-      throw LoopDivergence(e.state(), e.value(), t0 + dt, k == std::string::npos ? m : m.substr(k + at.size()));
-    }
-    if (tried == odeint::fail) {
-      if (++rejected > 10000 || !(t + dt > t))
-        throw LoopDivergence("step", dt, t, "= " + format_number(dt) + " s: the integrator cannot meet its tolerance");
-      continue;
-    }
-    rejected = 0;
-    ActuatorBranch next = loop.branch;
-    bool cut = false;
-    if (surfaces > 0) {
-      const Eigen::Vector3d u1 = command(x, t);
-      double first = t;
-      int surface = -1;
-      Fehlberg78 rk;
-      for (int j = 0; j < surfaces; ++j) {
-        if (agrees(loop.branch, actuator, j, actuator.switching(u1, j))) continue;
-        auto g = [&](double tau) {
-          if (tau == t) return actuator.switching(u1, j);
-          State xs;
-          rk.do_step(loop, x0, t0, xs, tau - t0);
-          return actuator.switching(command(xs, tau), j);
-        };
-        const double g0 = actuator.switching(command(x0, t0), j), g1 = g(t);
-        if (!(g0 * g1 < 0)) continue;  // the start on the surface: no earlier root to find
-        std::uintmax_t iterations = 100;
-        const auto r = boost::math::tools::toms748_solve(g, t0, t, g0, g1,
-                                                         boost::math::tools::eps_tolerance<double>(52), iterations);
-        if (r.second < first) first = r.second, surface = j;
-      }
-      if (surface >= 0 && first > t0) {
-        if (first < t) {
-          rk.do_step(loop, x0, t0, x, first - t0);
-          t = first;
-          cut = true;
-        }
-        const Eigen::Vector3d u = command(x, t);
-        if (actuator.kind == ActuatorLimits::Kind::box) {
-          int& c = next.clip[static_cast<std::size_t>(surface)];
-          c = c != 0 ? 0 : (u[surface] > 0 ? 1 : -1);
-        } else {
-          next.scaled = !next.scaled;
-        }
-      }
-    }
-    if (last && !cut) t = t_end;  // t0 + (t_end − t0) can miss t_end by a rounding
-    const ActuatorBranch piece_branch = loop.branch;
-    const ClosedLoopInterval piece(loop, x0, t0, start, x, t);
+  HybridLoop hybrid{loop};
+  integrate_hybrid(hybrid, x_start, t_end, tolerances, [&](const State& x0, double t0, const State& x1, double t1) {
+    if (hybrid.crossed) start = sample_at(loop, x0, t0), hybrid.crossed = false;  // on the new branch
+    const ClosedLoopInterval piece(loop, x0, t0, start, x1, t1);
     on_interval(piece);
-    loop.branch = next;
-    start = next == piece_branch ? piece.end() : sample_at(loop, x, t);
-  }
+    start = piece.end();
+  });
 }
 
 }  // namespace
@@ -292,7 +230,7 @@ void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& prog
   require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
   ClosedLoop loop{setup, program, disturbance};
-  integrate_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, [](const LoopSample&) {}, observe);
+  fly_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, [](const LoopSample&) {}, observe);
 }
 
 void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
@@ -302,8 +240,8 @@ void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
   require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
   ClosedLoop loop{setup, program, disturbance};
-  integrate_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, observe,
-                   [&](const LoopInterval& piece) { observe(piece.end()); });
+  fly_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, observe,
+             [&](const LoopInterval& piece) { observe(piece.end()); });
 }
 
 }  // namespace etalon
