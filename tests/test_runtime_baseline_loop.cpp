@@ -53,6 +53,15 @@ std::vector<LoopSample> fly(BaselineKind kind, const BodyState& start, double t_
   return out;
 }
 
+// The continuous loop's rows every `step` on its continuous solution (OutputGrid), not its steps.
+std::vector<LoopSample> rows(BaselineKind kind, const BodyState& start, double t_end, double step) {
+  std::vector<LoopSample> out;
+  OutputGrid grid(step, t_end);
+  fly_baseline_intervals(BaselineSetup{spec_of(kind), kJ}, kRest, kNone, start, t_end, 0, {}, {},
+                         [&](const LoopInterval& piece) { grid(piece, [&out](const LoopSample& s) { out.push_back(s); }); });
+  return out;
+}
+
 double phi_deg(const LoopSample& s) { return error_angle(s.lambda, Eigen::Quaterniond::Identity()) * kDeg; }
 
 // The rotation vector θ of the error ν* (LoopSample::mu, scalar first), on the branch ν0 ≥ 0.
@@ -112,11 +121,11 @@ BOOST_AUTO_TEST_CASE(at_small_angles_each_baseline_follows_its_linearization) {
   const Eigen::Vector3d rate(0.002, -0.001, 0.0015);
   for (BaselineKind kind : baseline_kinds) {
     const BodyState start{about_axis(0.5), rate};
-    const auto samples = fly(kind, start, 30, 0);
+    const auto samples = rows(kind, start, 30, 0.01);
     const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec_of(kind), kJ, kRest.at(0), start);
     double worst = 0;
     for (const LoopSample& s : samples) worst = std::max(worst, std::abs(phi_deg(s) - lin.phi_deg(s.t)));
-    BOOST_TEST_MESSAGE(to_string(kind) << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " steps");
+    BOOST_TEST_MESSAGE(to_string(kind) << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " rows");
     BOOST_TEST(worst < (kind == BaselineKind::basilisk_mrp_pd ? 1e-4 : 5.8e-6) * 0.5);
     BOOST_TEST(phi_deg(samples.back()) < 1e-3);
     BOOST_TEST(samples.back().t == 30.0);
@@ -176,7 +185,7 @@ BOOST_AUTO_TEST_CASE(on_a_moving_program_each_baseline_tracks_its_linearization)
 BOOST_AUTO_TEST_CASE(at_170_deg_the_linearization_is_too_fast) {
   // sin(φ/2) < φ/2: the position feedback is weaker than linearized, so the body settles later.
   const BodyState start{about_axis(170), Eigen::Vector3d::Zero()};
-  const auto samples = fly(BaselineKind::quaternion_pd, start, 60, 0);
+  const auto samples = rows(BaselineKind::quaternion_pd, start, 60, 1e-3);
   const SmallAnglePrediction lin = SmallAnglePrediction::at_start(0.8, 0.5, start.lambda, 1, Eigen::Vector3d::Zero());
   const double predicted = settling_time([&](double t) { return lin.phi_deg(t); }, 1.0, 60, 0.01);
   double actual = 0;
@@ -191,7 +200,7 @@ BOOST_AUTO_TEST_CASE(the_sampled_loop_converges_to_the_continuous_one_at_first_o
   // the continuous one by O(dt): halving dt halves the largest difference along a 120° slew.
   const BodyState start{about_axis(120), Eigen::Vector3d(0.05, -0.02, 0.03)};
   for (BaselineKind kind : baseline_kinds) {
-    const auto cont = fly(kind, start, 20, 0);
+    const auto cont = rows(kind, start, 20, 1e-3);  // on the sampled loops' grids
     auto deviation = [&](double dt) {
       const auto samp = fly(kind, start, 20, dt);
       double worst = 0;
@@ -220,7 +229,8 @@ BOOST_AUTO_TEST_CASE(from_nu0_just_below_zero_only_the_hysteretic_law_unwinds) {
                                  std::sqrt(1 - nu0 * nu0) * kAxis[2]);
   const double phi0 = 2 * std::acos(std::abs(nu0)) * kDeg;
   for (BaselineKind kind : baseline_kinds) {
-    const auto samples = fly(kind, BodyState{start, Eigen::Vector3d::Zero()}, 80, 0);
+    // φ on 1-ms rows of the solution: its peak at 180° is not at an integrator step.
+    const auto samples = rows(kind, BodyState{start, Eigen::Vector3d::Zero()}, 80, 1e-3);
     double peak = 0;
     for (const LoopSample& s : samples) peak = std::max(peak, phi_deg(s));
     const double end_nu0 = samples.back().mu[0];

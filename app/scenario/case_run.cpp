@@ -32,7 +32,8 @@ RateSensor case_gyro(const ScenarioCase& c) {
 
 }  // namespace
 
-// A baseline flown on the case, φ(t) against its small-angle prediction.
+// A baseline flown on the case, φ(t) against its small-angle prediction; the figures from the run's
+// continuous solution (run_figures.hpp), the rows every output_interval.
 SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gyro, const AttitudeMeasurement& attitude) {
   const BaselineSpec& spec = *c.baseline;
   BaselineSetup setup{spec, c.setup.inertia, c.setup.plant};
@@ -40,41 +41,35 @@ SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gy
   SimulatedCase r;
   r.baseline = true;
   const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.setup.inertia, c.program->at(0), c.initial);
-  double next_output = 0, settled_at = 0, last_phi = 0;
-  int last_sign = 0;
-  std::optional<LoopSample> previous;
-  fly_baseline(setup, *c.program, c.torque, c.initial, c.duration, dt, gyro, attitude, [&](const LoopSample& s) {
-    const double phi = error_deg(s.lambda, c.program->at(s.t).lambda), predicted = lin.phi_deg(s.t);
-    r.max_phi_deviation_deg = std::max(r.max_phi_deviation_deg, std::abs(phi - predicted));
-    r.max_torque = std::max(r.max_torque, s.torque.norm());
-    // Settling: the last downward crossing of the threshold, linear between the two samples.
-    if (phi > baseline_settle_deg) {
-      settled_at = INFINITY;
-    } else if (previous && last_phi > baseline_settle_deg) {
-      settled_at = previous->t + (s.t - previous->t) * (last_phi - baseline_settle_deg) / (last_phi - phi);
-    }
-    last_phi = phi;
-    if (previous) {
-      r.saturated_time += 0.5 * (s.t - previous->t) * ((previous->saturated ? 1 : 0) + (s.saturated ? 1 : 0));
-      if (s.sign != last_sign) ++r.sign_switches;
-    }
-    last_sign = s.sign;
-    ++r.run_samples;
-    // Rows every output_interval: the continuous loop's accepted steps are not on the grid, so the
-    // first step at or after each output time is kept (sampled: exactly the output times).
-    if (s.t >= next_output - 1e-9 * std::max(1.0, next_output) || s.t == c.duration) {
-      r.samples.push_back(s), r.phi_deg.push_back(phi), r.predicted_phi_deg.push_back(predicted);
-      next_output += c.output_interval;
-    }
-    previous = s;
-  });
+  RunFigures figures(*c.program, [&lin](double t) { return lin.phi_deg(t); }, baseline_settle_deg);
+  auto row = [&](const LoopSample& s) {
+    r.samples.push_back(s), r.phi_deg.push_back(figures.phi_deg(s)), r.predicted_phi_deg.push_back(lin.phi_deg(s.t));
+  };
+  if (dt > 0) {
+    const auto stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(c.output_interval / dt)));
+    fly_baseline_intervals(setup, *c.program, c.torque, c.initial, c.duration, dt, gyro, attitude, std::ref(figures), {},
+                           [&](const LoopSample& s) {
+                             if (r.run_samples++ % stride == 0) row(s);
+                           });
+  } else {
+    OutputGrid grid(c.output_interval, c.duration);
+    fly_baseline_intervals(setup, *c.program, c.torque, c.initial, c.duration, 0, gyro, attitude,
+                           [&](const LoopInterval& piece) {
+                             figures(piece);
+                             grid(piece, row);
+                           });
+    r.run_samples = figures.intervals() + 1;
+  }
+  r.max_phi_deviation_deg = figures.max_phi_deviation_deg;
+  r.max_torque = figures.peak_torque;
+  r.saturated_time = figures.saturated_time;
+  r.sign_switches = static_cast<int>(figures.sign_switches);
   r.predicted_settling_time =
       settling_time([&](double t) { return lin.phi_deg(t); }, baseline_settle_deg, c.duration,
                     std::min(0.01, 0.05 / (spec.omega_n * (spec.zeta + std::sqrt(spec.zeta * spec.zeta + 1)))));
-  r.final_error_deg = error_deg(previous->lambda, c.program->at(previous->t).lambda);
-  r.end_time = previous->t;
-  if (!std::isfinite(settled_at)) settled_at = r.end_time;
-  r.settling_time = settled_at;
+  r.final_error_deg = figures.final_phi_deg;
+  r.end_time = figures.end_time;
+  r.settling_time = std::isfinite(figures.settling_time()) ? figures.settling_time() : r.end_time;
   return r;
 }
 
@@ -110,16 +105,10 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
                           });
   } else {
     // Output times on the extension of the step that holds them: the solution does not depend on them.
-    const auto count = static_cast<std::size_t>(std::floor(c.duration / c.output_interval * (1 + 1e-9)));
-    std::size_t k = 1;
+    OutputGrid grid(c.output_interval, c.duration);
     fly_closed_loop_intervals(c.setup, *c.program, c.torque, c.initial, c.duration, [&](const LoopInterval& piece) {
       figures(piece);
-      if (r.samples.empty()) row(piece.start());
-      for (; k <= count; ++k) {
-        const double tk = std::min(static_cast<double>(k) * c.output_interval, c.duration);
-        if (tk > piece.end().t) break;
-        row(tk == piece.end().t ? piece.end() : piece.at(tk));
-      }
+      grid(piece, row);
     });
     r.run_samples = figures.intervals() + 1;
   }
@@ -133,10 +122,14 @@ SimulatedCase simulate_case(const ScenarioCase& c) {
 
 BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
   const BaselineSpec& spec = *c.baseline;
-  // The runtime loop first (continuous, the law's own model), kept at every sample.
+  // The runtime loop first (continuous, the law's own model), its rows every output_interval on its
+  // continuous solution.
   std::vector<LoopSample> runtime;
-  fly_baseline(BaselineSetup{spec, c.setup.inertia}, *c.program, c.torque, c.initial, c.duration, 0, {}, {},
-               [&runtime](const LoopSample& s) { runtime.push_back(s); });
+  OutputGrid grid(c.output_interval, c.duration);
+  fly_baseline_intervals(BaselineSetup{spec, c.setup.inertia}, *c.program, c.torque, c.initial, c.duration, 0, {}, {},
+                         [&](const LoopInterval& piece) {
+                           grid(piece, [&runtime](const LoopSample& s) { runtime.push_back(s); });
+                         });
   auto law = std::make_shared<BaselineLaw>(spec, c.setup.inertia);
   ClosedLoopConfig config;
   config.control = [law](double, const Eigen::Quaterniond& l, const Eigen::Vector3d& w, const ProgramSample& p,
@@ -156,8 +149,7 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
     law->commit(x.lambda, x.program);  // the hysteretic switch, between accepted steps
     if (!at_output) return;
     const double phi = error_deg(x.lambda, x.program.lambda);
-    // The runtime loop's sample at the same time (its steps end on every multiple of
-    // baseline_piece_s and at the end); none: the row is Simbody's alone.
+    // The runtime loop's row at the same time; none: the row is Simbody's alone.
     while (j + 1 < runtime.size() && runtime[j + 1].t <= x.t + 1e-9) ++j;
     double phi_rt = NAN;
     if (std::abs(runtime[j].t - x.t) <= 1e-9 * std::max(1.0, x.t)) {

@@ -16,7 +16,11 @@ constexpr double kDeg = 180 / 3.14159265358979323846;
 
 RunFigures::RunFigures(const ProgramMotion& program, const LawTransient& exact, ErrorVariable variable,
                        double settle_deg)
-    : program_(program), exact_(exact), variable_(variable), settle_(settle_deg) {}
+    : program_(program), exact_(&exact), variable_(variable),
+      predicted_([&exact, variable](double t) { return error_angle_deg(variable, exact.mu(t)); }), settle_(settle_deg) {}
+
+RunFigures::RunFigures(const ProgramMotion& program, std::function<double(double)> predicted_phi_deg, double settle_deg)
+    : program_(program), predicted_(std::move(predicted_phi_deg)), settle_(settle_deg) {}
 
 double RunFigures::phi_deg(const LoopSample& s) const {
   const Eigen::Quaterniond nu = program_.at(s.t).lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
@@ -41,8 +45,14 @@ void RunFigures::operator()(const LoopInterval& I) {
     const ProgramSample p = program_.at(s.t);
     const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
     const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * kDeg;
-    const Eigen::Vector4d mu_exact = exact_.mu(s.t);
-    const double e = (s.mu - mu_exact).norm(), d = std::abs(phi - error_angle_deg(variable_, mu_exact));
+    double e = 0, predicted = 0;
+    if (exact_) {
+      const Eigen::Vector4d mu_exact = exact_->mu(s.t);
+      e = (s.mu - mu_exact).norm(), predicted = error_angle_deg(variable_, mu_exact);
+    } else {
+      predicted = predicted_(s.t);
+    }
+    const double d = std::abs(phi - predicted);
     return Values{phi, (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm(), s.torque.norm(),
                   std::isnan(e) ? INFINITY : e, std::isnan(d) ? INFINITY : d};
   };
@@ -80,7 +90,7 @@ void RunFigures::operator()(const LoopInterval& I) {
       settled_ = true, settling_time_ = interval_crossing(I, phi, settle_, peak_at, t1);
   }
 
-  auto predicted = [this](double t) { return error_angle_deg(variable_, exact_.mu(t)); };
+  const std::function<double(double)>& predicted = predicted_;
   if (intervals_ == 0) {
     last_predicted_ = predicted(t0);
     if (last_predicted_ <= settle_) predicted_settled_ = true, predicted_settling_ = t0;
@@ -97,6 +107,9 @@ void RunFigures::operator()(const LoopInterval& I) {
     predicted_settled_ = true, predicted_settling_ = hi;
   }
   last_predicted_ = predicted_end;
+
+  if (intervals_ > 0 && I.start().sign != last_sign_) ++sign_switches;
+  last_sign_ = I.end().sign;
 
   if (I.saturated()) saturated_time += t1 - t0;
   final_phi_deg = v1[phi_figure], final_rate = v1[rate_figure], end_time = t1;

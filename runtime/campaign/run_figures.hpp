@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 
 namespace etalon {
 
@@ -26,6 +27,10 @@ class RunFigures {
 
   // A paper law's run against its exact transient (φ_predicted from μ_exact by error_angle_deg).
   RunFigures(const ProgramMotion& program, const LawTransient& exact, ErrorVariable variable, double settle_deg);
+  // A baseline's run against its prediction φ_predicted(t) (degrees; the small-angle
+  // linearization, small_angle_prediction.hpp): no exact transient, max_mu_error stays 0; the
+  // changes of the law's sign (LoopSample::sign) between intervals are counted.
+  RunFigures(const ProgramMotion& program, std::function<double(double)> predicted_phi_deg, double settle_deg);
 
   void operator()(const LoopInterval& interval);
 
@@ -45,12 +50,15 @@ class RunFigures {
   double max_phi_deviation_deg = 0;  // max |φ − φ_predicted|, degrees
   double saturated_time = 0;       // s on a saturated branch
   double final_phi_deg = 0, final_rate = 0, end_time = 0;  // at the last interval's end
+  std::uint64_t sign_switches = 0;  // a baseline's sign changes (0 for the paper's laws)
   std::uint64_t intervals() const noexcept { return intervals_; }
 
  private:
   const ProgramMotion& program_;
-  const LawTransient& exact_;
-  ErrorVariable variable_;
+  const LawTransient* exact_ = nullptr;  // null for a baseline
+  ErrorVariable variable_{};
+  std::function<double(double)> predicted_;  // φ_predicted(t), degrees
+  int last_sign_ = 0;
   double settle_;
   bool settled_ = false;
   double settling_time_ = INFINITY;

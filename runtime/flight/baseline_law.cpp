@@ -67,9 +67,22 @@ void BaselineLaw::commit(const Eigen::Quaterniond& lambda, const ProgramSample& 
   last_sign_ = sign;
 }
 
+double BaselineLaw::sign_margin(const Eigen::Quaterniond& lambda, const ProgramSample& program, int sign) const {
+  const Eigen::Quaterniond nu = normalized_unit(program.lambda, "program lambda").conjugate() *
+                                normalized_unit(lambda, "lambda");
+  return sign * nu.w() + (kind_ == BaselineKind::hysteretic_quaternion_pd ? hysteresis_ : 0.0);
+}
+
+Eigen::Vector3d BaselineLaw::torque_on_branch(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                                              const ProgramSample& program, const Eigen::Vector3d& M, int sign) const {
+  if (sign != 1 && sign != -1) throw std::invalid_argument("baseline branch sign must be +1 or -1, got " + std::to_string(sign));
+  int h = sign, used = sign;
+  return evaluate(lambda, omega_x, program, M, false, h, used, sign);
+}
+
 Eigen::Vector3d BaselineLaw::evaluate(const Eigen::Quaterniond& lambda_in, const Eigen::Vector3d& omega_x,
                                       const ProgramSample& program, const Eigen::Vector3d& M, bool switch_h,
-                                      int& h, int& sign) const {
+                                      int& h, int& sign, int forced) const {
   const Eigen::Quaterniond lambda = normalized_unit(lambda_in, "lambda");
   const Eigen::Quaterniond lp = normalized_unit(program.lambda, "program lambda");
   require_finite(omega_x, "omega_x");
@@ -84,18 +97,18 @@ Eigen::Vector3d BaselineLaw::evaluate(const Eigen::Quaterniond& lambda_in, const
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   switch (kind_) {
     case BaselineKind::quaternion_pd:
-      sign = nu.w() >= 0 ? 1 : -1;
+      sign = forced != 0 ? forced : nu.w() >= 0 ? 1 : -1;
       position = sign * nu.vec();
       break;
     case BaselineKind::hysteretic_quaternion_pd:
       if (switch_h && h * nu.w() < -hysteresis_) h = nu.w() >= 0 ? 1 : -1;
-      sign = h;
+      sign = forced != 0 ? forced : h;
       position = sign * nu.vec();
       break;
     case BaselineKind::mrp_pd_j_scaled:
     case BaselineKind::basilisk_mrp_pd: {
       Eigen::Vector3d sigma = nu.vec() / (1 + nu.w());
-      if (!(1 + nu.w() > 0) || sigma.squaredNorm() > 1) {  // the shadow set −σ/|σ|² = −q_v/(1 − q0)
+      if (forced == -1 || (forced == 0 && (!(1 + nu.w() > 0) || sigma.squaredNorm() > 1))) {  // the shadow set −σ/|σ|² = −q_v/(1 − q0)
         sigma = -nu.vec() / (1 - nu.w());
         sign = -1;
       }

@@ -93,6 +93,19 @@ class BaselineLaw {
   // Applies the hysteretic switch (and records the sign) at an accepted state; the checks of torque().
   void commit(const Eigen::Quaterniond& lambda, const ProgramSample& program);
 
+  // The sign as a hybrid loop's branch (hybrid_integration.hpp). Every kind switches where the error
+  // quaternion's scalar part ν0 of ν* = λ̄°∘λ (on the body's integrated sign) crosses a level: the
+  // memoryless laws at ν0 = 0 (quaternion_pd's s = sign(ν0), the MRP laws' shadow set |σ| > 1 ⇔
+  // ν0 < 0), the hysteretic one at h ν0 = −δ. sign_margin is s ν0 + width (width δ for the
+  // hysteretic law, 0 otherwise): ≥ 0 while the branch s holds.
+  double sign_margin(const Eigen::Quaterniond& lambda, const ProgramSample& program, int sign) const;
+  // The torque with the sign fixed to `sign` (±1): s of the quaternion laws, +1/−1 for σ / its shadow
+  // set. Smooth in the state on the branch, continued beyond its surface.
+  Eigen::Vector3d torque_on_branch(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
+                                   const ProgramSample& program, const Eigen::Vector3d& M, int sign) const;
+  // The branch a hybrid loop crossed to: h (hysteretic law) and the recorded sign set to `sign`.
+  void set_sign(int sign) noexcept { h_ = sign, last_sign_ = sign; }
+
   BaselineKind kind() const noexcept { return kind_; }
   // The sign the last torque used: s (quaternion laws) or +1/−1 for σ / its shadow set (MRP laws).
   int last_sign() const noexcept { return last_sign_; }
@@ -114,7 +127,7 @@ class BaselineLaw {
   // used and the new h come back through `sign` and `h`.
   Eigen::Vector3d evaluate(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                            const ProgramSample& program, const Eigen::Vector3d& M, bool switch_h, int& h,
-                           int& sign) const;
+                           int& sign, int forced = 0) const;
 };
 
 }  // namespace etalon

@@ -2,6 +2,7 @@
 
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/simulation/hybrid_integration.hpp"
 #include "etalon/runtime/simulation/odeint.hpp"
 #include "etalon/runtime/simulation/plant_step.hpp"
 #include "etalon/runtime/simulation/rigid_body.hpp"
@@ -38,32 +39,36 @@ LoopSample sample(double t, const Eigen::Quaterniond& raw, const Eigen::Vector3d
   return s;
 }
 
-// The continuous loop: the law's h held over each step, switched between steps.
+// The continuous loop on its branch: the law's sign (BaselineLaw::torque_on_branch) and the
+// actuators' (actuator.hpp); both switch at located events (hybrid_integration.hpp), surface 0 the
+// sign, surfaces 1… the actuator limit's.
 struct ContinuousLoop {
   const BaselineSetup& setup;
   const BaselineLaw& law;
   const ProgramMotion& program;
   const ExternalTorque& disturbance;
   const ExternalTorque& on_body;
+  int sign = 1;
+  ActuatorBranch branch{};
 
-  Eigen::Vector3d torque(const State& x, double t, bool& saturated) const {
+  Eigen::Vector3d command(const State& x, double t) const {
     require_finite_state(x, t);
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
     const Eigen::Vector3d M = require_finite(disturbance(t, lambda, omega), "external torque M");
-    Eigen::Vector3d U;
     try {
-      U = law.torque_held(lambda, omega, program.at(t), M);
+      return law.torque_on_branch(lambda, omega, program.at(t), M, sign);
     } catch (const std::invalid_argument& e) {
       throw LoopDivergence("torque", std::nan(""), t, std::string("cannot be formed at omega_x = ") +
                                                           format_vector(omega) + " (" + e.what() + ")");
     }
-    return setup.plant.actuator.limit(U, saturated);
+  }
+  Eigen::Vector3d delivered(const State& x, double t) const {
+    return setup.plant.actuator.on_branch(command(x, t), branch);
   }
 
   void operator()(const State& x, State& dxdt, double t) const {
-    bool saturated = false;
-    const Eigen::Vector3d U = torque(x, t, saturated);
+    const Eigen::Vector3d U = delivered(x, t);
     const Eigen::Quaterniond lambda = raw_attitude(x).normalized();
     const Eigen::Vector3d omega = rate(x);
     const Eigen::Vector3d M = require_finite(on_body(t, lambda, omega), "external torque M");
@@ -72,14 +77,115 @@ struct ContinuousLoop {
     for (int i = 0; i < 4; ++i) dxdt[i] = ld[i];
     for (int i = 0; i < 3; ++i) dxdt[4 + i] = wd[i];
   }
+
+  int surfaces() const { return 1 + setup.plant.actuator.surfaces(); }
+  double margin(const State& x, double t, int j) const {
+    if (j == 0) return law.sign_margin(raw_attitude(x).normalized(), program.at(t), sign);
+    const ActuatorLimits& a = setup.plant.actuator;
+    const double g = a.switching(command(x, t), j - 1);
+    const bool on = a.kind == ActuatorLimits::Kind::box ? branch.clip[static_cast<std::size_t>(j - 1)] != 0 : branch.scaled;
+    return on ? g : -g;
+  }
+  void cross(const State& x, double t, int j) {
+    if (j == 0) {
+      sign = -sign;
+      return;
+    }
+    const ActuatorLimits& a = setup.plant.actuator;
+    if (a.kind == ActuatorLimits::Kind::box) {
+      int& c = branch.clip[static_cast<std::size_t>(j - 1)];
+      c = c != 0 ? 0 : (command(x, t)[j - 1] > 0 ? 1 : -1);
+    } else {
+      branch.scaled = !branch.scaled;
+    }
+  }
+
+  LoopSample sample_at(const State& x, double t) const {
+    return sample(t, raw_attitude(x), rate(x), program.at(t), delivered(x, t), branch.saturated(), sign);
+  }
 };
 
-}  // namespace
+// One piece of the continuous loop on its branch; the extension is one fehlberg78 step from t0.
+class ContinuousInterval final : public LoopInterval {
+ public:
+  ContinuousInterval(const ContinuousLoop& loop, const State& x0, double t0, const LoopSample& start, const State& x1,
+                     double t1)
+      : loop_(loop), x0_(x0), x1_(x1), t0_(t0), t1_(t1), start_(start), end_(loop.sample_at(x1, t1)) {}
+  const LoopSample& start() const override { return start_; }
+  const LoopSample& end() const override { return end_; }
+  bool saturated() const override { return loop_.branch.saturated(); }
+  LoopSample at(double t) const override {
+    if (t <= t0_) return start_;
+    if (t >= t1_) return end_;
+    State x;
+    HybridStepper<State>().do_step(loop_, x0_, t0_, x, t - t0_);
+    return loop_.sample_at(x, t);
+  }
+  LoopSample along(bool from_end, double h) const override {
+    const State& x = from_end ? x1_ : x0_;
+    const double t = from_end ? t1_ : t0_;
+    State dxdt, probe;
+    loop_(x, dxdt, t);
+    for (std::size_t i = 0; i < x.size(); ++i) probe[i] = x[i] + h * dxdt[i];
+    return loop_.sample_at(probe, t + h);
+  }
 
-void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
-                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
-                  const AttitudeMeasurement& attitude, const SampleObserver& observe,
-                  const IntegrationTolerances& tolerances) {
+ private:
+  const ContinuousLoop& loop_;
+  State x0_, x1_;
+  double t0_, t1_;
+  LoopSample start_, end_;
+};
+
+// One control interval of the sampled loop under the held torque; the extension is propagate_plant.
+class SampledInterval final : public LoopInterval {
+ public:
+  SampledInterval(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& on_body,
+                  const IntegrationTolerances& tolerances, const LoopSample& start, const State& x0, double t0,
+                  const State& x1, double t1)
+      : setup_(setup), program_(program), on_body_(on_body), tolerances_(tolerances), x0_(x0), x1_(x1), t0_(t0),
+        t1_(t1), start_(start), end_(of(x1, t1)) {}
+  const LoopSample& start() const override { return start_; }
+  const LoopSample& end() const override { return end_; }
+  bool saturated() const override { return start_.saturated; }
+  LoopSample at(double t) const override {
+    if (t <= t0_) return start_;
+    if (t >= t1_) return end_;
+    State x = x0_;
+    propagate_plant(setup_.plant_inertia(), on_body_, start_.torque, x, t0_, t, tolerances_);
+    return of(x, t);
+  }
+  LoopSample along(bool from_end, double h) const override {
+    const State& x = from_end ? x1_ : x0_;
+    const double t = from_end ? t1_ : t0_;
+    const Eigen::Quaterniond raw = raw_attitude(x);
+    const Eigen::Vector3d omega = rate(x);
+    const Eigen::Vector4d ld = attitude_rate(raw, omega);
+    const Eigen::Vector3d wd = angular_acceleration(setup_.plant_inertia(), omega, start_.torque,
+                                                    require_finite(on_body_(t, raw.normalized(), omega), "external torque M"));
+    State probe = x;
+    for (int i = 0; i < 4; ++i) probe[static_cast<std::size_t>(i)] += h * ld[i];
+    for (int i = 0; i < 3; ++i) probe[static_cast<std::size_t>(4 + i)] += h * wd[i];
+    return of(probe, t + h);
+  }
+
+ private:
+  LoopSample of(const State& x, double t) const {
+    return sample(t, raw_attitude(x), rate(x), program_.at(t), start_.torque, start_.saturated, start_.sign);
+  }
+  const BaselineSetup& setup_;
+  const ProgramMotion& program_;
+  const ExternalTorque& on_body_;
+  const IntegrationTolerances& tolerances_;
+  State x0_, x1_;
+  double t0_, t1_;
+  LoopSample start_, end_;
+};
+
+void fly(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+         const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+         const AttitudeMeasurement& attitude, const SampleObserver* observe, const IntervalObserver* intervals,
+         const IntegrationTolerances& tolerances) {
   if (!(std::isfinite(dt) && dt >= 0))
     throw std::invalid_argument("baseline dt must be finite and >= 0 (0: continuous), got " + format_number(dt));
   require_valid_run(initial, t_end, dt > 0 ? dt : t_end, dt > 0 ? "dt" : "t_end", tolerances, setup.plant);
@@ -94,27 +200,22 @@ void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, cons
                                   " N m/s) acts between control steps: it needs the sampled controller");
     if (gyro || attitude)
       throw std::invalid_argument("a gyro or attitude sensor needs the sampled controller (dt > 0)");
-    const ContinuousLoop loop{setup, law, program, disturbance, on_body};
-    auto emit = [&](const State& s, double t) {
-      law.commit(raw_attitude(s).normalized(), program.at(t));  // the switch, between steps
-      bool saturated = false;
-      const Eigen::Vector3d U = loop.torque(s, t, saturated);
-      observe(sample(t, raw_attitude(s), rate(s), program.at(t), U, saturated, law.last_sign()));
-    };
-    using Stepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
-    Stepper stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
-        tolerances.abs_tol, tolerances.rel_tol)};
-    emit(x, 0.0);
-    // Pieces of baseline_piece_s, each integrated adaptively, h committed after every step.
-    const double piece = baseline_piece_s(setup.spec.kind);
-    const auto pieces = static_cast<std::size_t>(std::ceil(t_end / piece * (1 - 1e-12)));
-    double t = 0, h = std::min(t_end, 1e-3);
-    for (std::size_t k = 1; k <= pieces; ++k) {
-      const double t1 = k == pieces ? t_end : static_cast<double>(k) * piece;
-      odeint::integrate_adaptive(boost::ref(stepper), loop, x, t, t1, std::min(h, t1 - t),
-                                 [&](const State& s, double ts) { if (ts > t) emit(s, ts); });
-      t = t1;
-    }
+    ContinuousLoop loop{setup, law, program, disturbance, on_body};
+    law.commit(raw_attitude(x).normalized(), program.at(0.0));  // the sign the law takes at the start
+    loop.sign = law.last_sign();
+    if (setup.plant.actuator.surfaces() > 0) loop.branch = setup.plant.actuator.branch_of(loop.command(x, 0.0));
+    LoopSample start = loop.sample_at(x, 0.0);
+    if (observe) (*observe)(start);
+    int sign = loop.sign;
+    ActuatorBranch branch = loop.branch;
+    integrate_hybrid(loop, x, t_end, tolerances, [&](const State& x0, double t0, const State& x1, double t1) {
+      if (loop.sign != sign || loop.branch != branch) start = loop.sample_at(x0, t0);  // crossed: the new branch
+      sign = loop.sign, branch = loop.branch;
+      const ContinuousInterval piece(loop, x0, t0, start, x1, t1);
+      if (observe) (*observe)(piece.end());
+      if (intervals) (*intervals)(piece);
+      start = piece.end();
+    });
     return;
   }
 
@@ -150,11 +251,34 @@ void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, cons
     const Eigen::Vector3d torque = k == 0 ? setup.plant.actuator.limit(command, saturated)
                                           : setup.plant.actuator.limit(command, held, dt, saturated);
     held = torque;
-    observe(sample(t, raw, omega, p, torque, saturated, law.last_sign()));
+    const LoopSample now = sample(t, raw, omega, p, torque, saturated, law.last_sign());
+    if (observe) (*observe)(now);
     if (k == count) break;
-    propagate_plant(setup.plant_inertia(), on_body, torque, x, t, static_cast<double>(k + 1) * dt, tolerances,
-                    &carried);
+    const State x0 = x;
+    const double t1 = static_cast<double>(k + 1) * dt;
+    propagate_plant(setup.plant_inertia(), on_body, torque, x, t, t1, tolerances, &carried);
+    if (intervals) {
+      require_finite_state(x, t1);
+      (*intervals)(SampledInterval(setup, program, on_body, tolerances, now, x0, t, x, t1));
+    }
   }
+}
+
+}  // namespace
+
+void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                  const AttitudeMeasurement& attitude, const SampleObserver& observe,
+                  const IntegrationTolerances& tolerances) {
+  fly(setup, program, disturbance, initial, t_end, dt, gyro, attitude, &observe, nullptr, tolerances);
+}
+
+void fly_baseline_intervals(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                            const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                            const AttitudeMeasurement& attitude, const IntervalObserver& observe,
+                            const IntegrationTolerances& tolerances, const SampleObserver& samples) {
+  fly(setup, program, disturbance, initial, t_end, dt, gyro, attitude, samples ? &samples : nullptr, &observe,
+      tolerances);
 }
 
 }  // namespace etalon

@@ -1,12 +1,11 @@
 #pragma once
 // The classical baselines (runtime/flight/baseline_law.hpp) flown on the plant the paper's laws fly
 // on, so the two are compared on the same body, start, program and torque M_X:
-//   continuous (dt = 0): λ, ω_X integrated by the same controlled Runge–Kutta–Fehlberg 7(8) as
-//     closed_loop.hpp, the torque at every right-hand-side evaluation, in pieces that end on every
-//     multiple of baseline_piece_s(kind); the hysteretic state h is held within an integrator step
-//     and switched between steps (BaselineLaw::commit), so for the hysteretic law the pieces are
-//     baseline_max_step_s long and a switch is decided within that time of the crossing (the
-//     memoryless laws switch inside the right-hand side; their pieces only set where steps end);
+//   continuous (dt = 0): λ, ω_X integrated as a hybrid system by the same Runge–Kutta–Fehlberg 7(8)
+//     as closed_loop.hpp (hybrid_integration.hpp): the torque on the law's sign branch
+//     (BaselineLaw::torque_on_branch), each switch of the sign — ν0 = 0 for quaternion_pd and the
+//     MRP laws' shadow set, h ν0 = −δ for the hysteretic law (BaselineLaw::sign_margin) — and of an
+//     actuator limit located as an event and the integration restarted on the new branch;
 //   sampled (dt > 0): the law at t_k = k dt from the measured rate (a RateSensor) and the measured
 //     attitude (truth, or an attitude sensor's measurement every step), the torque held over the
 //     interval through the actuators, the plant advanced by plant_step.hpp.
@@ -16,6 +15,7 @@
 // integrated sign, LoopSample::sign the sign the law used, s = ω0 = 0.
 #include "etalon/runtime/flight/baseline_law.hpp"
 #include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <functional>
@@ -32,13 +32,6 @@ struct BaselineSetup {
 // The attitude a sampled baseline is given at t for the body's true λ (truth when empty).
 using AttitudeMeasurement = std::function<Eigen::Quaterniond(double t, const Eigen::Quaterniond& truth)>;
 
-// The continuous loop's longest integrator step for the hysteretic law (s): the delay of its switch.
-inline constexpr double baseline_max_step_s = 0.01;
-// The continuous loop's pieces (s): its samples include every multiple of this.
-inline constexpr double baseline_piece_s(BaselineKind kind) {
-  return kind == BaselineKind::hysteretic_quaternion_pd ? baseline_max_step_s : 0.5;
-}
-
 // Flies the baseline over [0, t_end]: `observe` gets the sample at t = 0 and every accepted step
 // (continuous) or every control step (sampled). The checks and errors of the loops
 // (simulation.hpp: require_valid_run; LoopDivergence for a run that leaves the finite numbers;
@@ -48,5 +41,13 @@ void fly_baseline(const BaselineSetup& setup, const ProgramMotion& program, cons
                   const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                   const AttitudeMeasurement& attitude, const SampleObserver& observe,
                   const IntegrationTolerances& tolerances = {});
+
+// The same run handed as its intervals (loop_interval.hpp) with their continuous extension: each
+// accepted step cut at every located switch (continuous), each control interval under the held
+// torque (sampled); `samples` (optional) gets fly_baseline's samples as well.
+void fly_baseline_intervals(const BaselineSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
+                            const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
+                            const AttitudeMeasurement& attitude, const IntervalObserver& observe,
+                            const IntegrationTolerances& tolerances = {}, const SampleObserver& samples = {});
 
 }  // namespace etalon

@@ -203,21 +203,14 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
   require_continuous_actuator(setup.plant.actuator);
   require_stable_gains(setup.law, setup.gains);
 
-  const auto count = static_cast<std::size_t>(std::floor(t_end / output_interval * (1 + 1e-9)));
+  OutputGrid grid(output_interval, t_end);
   std::vector<LoopSample> samples;
-  samples.reserve(count + 1);
-  std::size_t k = 1;  // the next output time k·output_interval
+  samples.reserve(grid.rows());
   // The output times lie on the run's own solution: evaluated on the extension of the piece that
   // holds them, so the solution does not depend on output_interval.
   fly_closed_loop_intervals(setup, program, disturbance, initial, t_end,
                             [&](const LoopInterval& piece) {
-                              if (samples.empty()) samples.push_back(piece.start());
-                              for (; k <= count; ++k) {
-                                const double tk = std::min(static_cast<double>(k) * output_interval, t_end);
-                                if (tk > piece.end().t) break;
-                                samples.push_back(tk == piece.end().t ? piece.end() : piece.at(tk));
-                                samples.back().t = static_cast<double>(k) * output_interval;
-                              }
+                              grid(piece, [&samples](const LoopSample& row) { samples.push_back(row); });
                             },
                             tolerances);
   return samples;

@@ -6,6 +6,9 @@
 // of the solution, not of where the samples or the output rows happen to fall (dense_figure.hpp).
 #include "etalon/runtime/simulation/simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <functional>
 
 namespace etalon {
@@ -26,6 +29,31 @@ class LoopInterval {
   virtual LoopSample along(bool from_end, double h) const = 0;
   // Whether the actuators deliver less than commanded on the open interval (its branch).
   virtual bool saturated() const = 0;
+};
+
+// The rows at t = k·step, k = 0 … ⌊t_end/step⌋ (a relative 1e-9 slack lets 10/0.1 give 101), each
+// on the extension of the interval that holds it: rows on the run's own solution, which does not
+// depend on them. Feed it the run's intervals in order; `emit` gets each row (its t the grid's).
+class OutputGrid {
+ public:
+  OutputGrid(double step, double t_end)
+      : step_(step), t_end_(t_end), count_(static_cast<std::size_t>(std::floor(t_end / step * (1 + 1e-9)))) {}
+  std::size_t rows() const noexcept { return count_ + 1; }
+  template <class Emit>
+  void operator()(const LoopInterval& piece, Emit&& emit) {
+    if (next_ == 0) emit(piece.start()), next_ = 1;
+    for (; next_ <= count_; ++next_) {
+      const double t = std::min(static_cast<double>(next_) * step_, t_end_);
+      if (t > piece.end().t) break;
+      LoopSample row = t == piece.end().t ? piece.end() : piece.at(t);
+      row.t = static_cast<double>(next_) * step_;
+      emit(row);
+    }
+  }
+
+ private:
+  double step_, t_end_;
+  std::size_t count_, next_ = 0;
 };
 
 // What a loop hands its caller for each interval, in time order (fly_closed_loop_intervals,
