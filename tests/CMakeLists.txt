@@ -89,6 +89,8 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_si
 # Attitude fixes, the gyro-bias estimate and the external-estimate mode of the onboard controller.
 etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
+# The confidence statements as printed: lower bounds rounded down, against the exact bounds.
+etalon_test(test_runtime_confidence_text SOURCES test_runtime_confidence_text.cpp LIBS etalon_campaign)
 etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS etalon_simulation)
 # The realism layer against independent oracles: angular momentum, the clipped single-axis ODE with
 # its switches located, the box and rate limits step by step, an inertia error to first order.

@@ -68,8 +68,25 @@ for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "-
 done
 echo "malformed campaigns and options: exit 2 naming the key, nothing written"
 
-# --plan.
-"$etalon" montecarlo --plan 0.99865 0.9 | grep -q "^plan: 1705 runs" || fail "--plan 0.99865 0.9 is not 1705 runs"
+# --plan: the fewest runs, and a statement that never claims more than they give (never 100 % for
+# p < 1: 0.999999999999 needs 2302636031263 runs, ln 0.1 / ln p rounded up in exact arithmetic).
+"$etalon" montecarlo --plan 0.99865 0.9 | grep -qF 'plan: 1705 runs without a failure state "converged in >= 99.865 % of cases at confidence 90 %"' ||
+  fail "--plan 0.99865 0.9 is not 1705 runs stating 99.865 %: $("$etalon" montecarlo --plan 0.99865 0.9)"
+"$etalon" montecarlo --plan 0.999999999999 0.9 |
+  grep -qF 'plan: 2302636031263 runs without a failure state "converged in >= 99.9999999999 % of cases at confidence 90 %"' ||
+  fail "--plan 0.999999999999 0.9: $("$etalon" montecarlo --plan 0.999999999999 0.9)"
+"$etalon" montecarlo --plan 0.9999999999999999 0.9 | grep -qF '"converged in >= 99.999999999999988 % of cases' ||
+  fail "--plan 0.9999999999999999 0.9: $("$etalon" montecarlo --plan 0.9999999999999999 0.9)"
+# The statement: 60 runs without failure give 0.1^(1/60) = 0.96235062…, printed rounded down
+# (96.235, where %.6g gave 96.2351), on the terminal and in the JSON.
+grep -qF "converged in >= 96.235 % of cases at confidence 90 % (60 flown runs, 0 not converged)" "$work/t1.log" ||
+  fail "the statement of 60 runs is not rounded down to 96.235 %: $(grep 'converged in' "$work/t1.log")"
+python3 - "$work/t1.json" <<'PY'
+import json, sys
+for l in json.load(open(sys.argv[1]))["laws"]:
+    assert l["statement"] == "converged in >= 96.235 % of cases at confidence 90 % (60 flown runs, 0 not converged)", l["statement"]
+    assert abs(l["converged_lower_bound"] - 0.1 ** (1 / 60)) < 1e-15, l["converged_lower_bound"]
+PY
 
 # --dry-run: the draws reach the built runs (body, start, gains, program parameters).
 for c in small coning_sampled; do

@@ -320,3 +320,28 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_refused_naming_them) {
       {"omega_n"});
   BOOST_CHECK_THROW(SmallAnglePrediction(1, 0.5, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::Zero()), std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_CASE(a_sign_switch_is_an_event_of_the_solution) {
+  // From 160° with 2 rad/s along the error axis, away from the program: ν0 (on the integrated
+  // sign) falls through 0 and through −δ = −0.2, so each law switches its sign once. The switch is
+  // where the branch's margin crosses 0 on the solution — ν0 = 0 for the memoryless laws, ν0 = −δ
+  // for the hysteretic one — not at the next integrator step. Measured: |ν0 − level| ≤ 7e-17 at the
+  // switch.
+  const BodyState start{about_axis(160), 2.0 * kAxis};
+  for (BaselineKind kind : baseline_kinds) {
+    const double level = kind == BaselineKind::hysteretic_quaternion_pd ? -0.2 : 0.0;
+    std::vector<double> at_switch;
+    int last = 0;
+    double last_nu0 = 0;
+    fly_baseline_intervals(BaselineSetup{spec_of(kind), kJ}, kRest, kNone, start, 60, 0, {}, {},
+                           [&](const LoopInterval& piece) {
+                             if (last != 0 && piece.start().sign != last) at_switch.push_back(last_nu0);
+                             last = piece.end().sign, last_nu0 = piece.end().mu[0];
+                           });
+    BOOST_TEST_CONTEXT(to_string(kind)) {
+      BOOST_TEST_REQUIRE(at_switch.size() == 1u);
+      BOOST_TEST_MESSAGE(to_string(kind) << ": nu0 at the switch " << at_switch[0] << ", level " << level);
+      BOOST_TEST(std::abs(at_switch[0] - level) <= 1e-15);
+    }
+  }
+}

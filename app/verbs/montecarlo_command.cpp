@@ -324,8 +324,8 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
     if (!o.campaign.empty()) throw std::invalid_argument("option --plan takes no campaign file");
     const std::uint64_t n = runs_needed(o.plan[0], o.plan[1]);
     if (mpi.rank() == 0)
-      std::printf("plan: %llu runs without a failure state \"converged in >= %.6g %% of cases at confidence %.6g %%\" "
-                  "((1 - C)^(1/N) >= p)\n", static_cast<unsigned long long>(n), 100 * o.plan[0], 100 * o.plan[1]);
+      std::printf("plan: %llu runs without a failure state \"%s\" ((1 - C)^(1/N) >= p)\n",
+                  static_cast<unsigned long long>(n), plan_statement(o.plan[0], o.plan[1]).c_str());
     return kOk;
   }
   if (o.campaign.empty()) throw std::invalid_argument("montecarlo needs a campaign file (or --plan P C)");

@@ -54,7 +54,26 @@ double success_lower_bound(std::uint64_t trials, std::uint64_t successes, double
 // confidence C" (1 705 for p = 0.99865, C = 0.9). p, C in (0, 1), else std::invalid_argument.
 std::uint64_t runs_needed(double p, double confidence);
 
-// "converged in >= 99.9865 % of cases at confidence 90 % (N flown runs, F failures)".
+// A bound as printed: x·10^shift in decimal with at most `digits` significant digits (1 … 17),
+// rounded from x's exact binary value down (toward −∞: a lower bound) or up (toward +∞: an upper
+// bound), so the printed figure never claims more than the computed one; trailing zeros dropped,
+// fixed notation as %g chooses it. 0.9997698 with 6 digits, shift 2: "99.9769" down, "99.977" up
+// (%.6g rounds to the nearest: "99.977", which overstates a lower bound). x finite, else
+// std::invalid_argument.
+enum class Rounding { down, up };
+std::string directed_decimal(double x, int digits, Rounding direction, int shift = 0);
+
+// The shortest decimal that reads back as x, times 10^shift: an input echoed as it was given
+// (0.95 → "95" with shift 2, where the double is 0.9499999999999999556); never "100" for x < 1.
+std::string shortest_decimal(double x, int shift = 0);
+
+// "converged in >= 99.9769 % of cases at confidence 90 % (N flown runs, F not converged)": the
+// lower bound rounded down at 6 significant digits, the confidence as given.
 std::string reviewer_statement(const LawSummary& s);
+
+// What `runs_needed(p, C)` runs without failure state: "converged in >= P % of cases at confidence
+// C %", P the lower bound those runs give, rounded down with the fewest digits that still read as
+// at least p (0.99865 → "99.865"; 0.999999999999 → "99.9999999999", never "100").
+std::string plan_statement(double p, double confidence);
 
 }  // namespace etalon
