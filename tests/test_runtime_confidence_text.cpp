@@ -130,13 +130,15 @@ BOOST_AUTO_TEST_CASE(bounds_with_failures_are_rounded_down) {
 }
 
 BOOST_AUTO_TEST_CASE(the_suites_statements_are_rounded_down) {
-  // (flown runs, not converged) of the statements the campaigns of the suite and of docs/ print:
-  // tests/montecarlo_check.sh, baselines_check.sh, report_safety.sh, the report's campaigns, the
-  // examples' campaigns of docs/montecarlo.md.
+  // (flown runs, not converged) of the statements the suite's campaigns print, as measured:
+  // montecarlo_check.sh (60/0, 300/0, 300/1, 6/0, 6/6 without fixes, 50/0), baselines_check.sh
+  // (20/0 for 5 laws), montecarlo_mid_interval (6/0), report_safety.sh and report_render.sh (50/0,
+  // 2/0), the quickstart report's campaigns at 500 runs (500/0, 500/1), docs/montecarlo.md
+  // (10000/0, 1000/0, 2000/0, 2000/4); and neighbours of them.
   const std::vector<std::pair<std::uint64_t, std::uint64_t>> cases{
-      {60, 0},   {300, 0},  {300, 1},  {300, 2},   {300, 3},   {6, 0},    {0, 0},    {50, 0},
-      {20, 0},   {2, 0},    {500, 0},  {500, 1},   {500, 2},   {500, 3},  {2000, 0}, {2000, 4},
-      {1000, 0}, {10000, 0}, {40, 0},  {1705, 0},  {60, 1},    {120, 0}};
+      {60, 0},   {300, 0},   {300, 1}, {6, 0},    {6, 6},    {50, 0},   {20, 0},   {2, 0},
+      {500, 0},  {500, 1},   {10000, 0}, {1000, 0}, {2000, 0}, {2000, 4}, {0, 0},   {300, 2},
+      {300, 3},  {500, 2},   {500, 3}, {40, 0},   {1705, 0}, {60, 1},   {120, 0},  {20, 1}};
   int statements = 0;
   for (const auto& [flown, failures] : cases) {
     LawSummary s;
@@ -147,7 +149,7 @@ BOOST_AUTO_TEST_CASE(the_suites_statements_are_rounded_down) {
     const std::string statement = reviewer_statement(s);
     BOOST_TEST_MESSAGE(statement);
     BOOST_TEST(statement.find("at confidence 90 %") != std::string::npos, statement);
-    if (flown == 0) {
+    if (flown == failures) {  // nothing converged (or nothing flew): the bound is 0
       BOOST_TEST(stated_percent(statement) == "0");
       continue;
     }
