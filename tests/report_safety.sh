@@ -4,7 +4,8 @@
 #      backquotes and a backslash: exit 0, no command run (no MARKER file anywhere), the name on the
 #      page escaped, nothing of it in the gnuplot script but its [A-Za-z0-9_-] bytes;
 #   2. two files slew.json in two folders: two figures, two rows, every id on the page distinct,
-#      every img src percent-encoded and naming a file that exists;
+#      each figure and data file under its own id and otherwise the same bytes, every img src
+#      percent-encoded and naming a file that exists;
 #   3. DIR an input, or holding one, or a directory that is not a report: exit 2, nothing touched;
 #   4. a re-run that fails after the work (a gnuplot that fails, first on PATH) and a re-run refused
 #      (a malformed scenario): the old DIR byte for byte, no temporary left beside it;
@@ -72,7 +73,17 @@ for id in scenario_1_slew scenario_2_slew; do
   [ -s "$work/rep/plots/$id.svg" ] || no "no figure plots/$id.svg"
 done
 [ "$(ls "$work/rep/plots" | grep -c '^scenario_')" -eq 3 ] || no "not 3 scenario figures: $(ls "$work/rep/plots")"
-cmp -s "$work/rep/plots/scenario_1_slew.svg" "$work/rep/plots/scenario_2_slew.svg" && : # same data, own files
+# Same data, own files: the two copies of slew.json give figures and data files that name their
+# own id and are otherwise byte for byte the same.
+same_but_id() {  # same_but_id FILE_1 FILE_2: equal once scenario_1_slew and scenario_2_slew read ID
+  grep -qF "scenario_1_slew" "$1" && grep -qF "scenario_2_slew" "$2" &&
+    ! grep -qF "scenario_2_slew" "$1" && ! grep -qF "scenario_1_slew" "$2" &&
+    cmp -s <(sed 's/scenario_1_slew/ID/g' "$1") <(sed 's/scenario_2_slew/ID/g' "$2")
+}
+for f in plots/scenario_%_slew.svg data/scenario_%_slew_runtime.dat data/scenario_%_slew_simbody.dat; do
+  same_but_id "$work/rep/${f/\%/1}" "$work/rep/${f/\%/2}" ||
+    no "${f/\%/1} and ${f/\%/2} are not the same data each under its own id"
+done
 dups=$(grep -o ' id="[^"]*"' "$page" | sort | uniq -d)
 [ -z "$dups" ] || no "duplicate ids on the page: $dups"
 srcs=$(grep -o ' \(src\|href\)="[^"]*"' "$page" | sed 's/^ [a-z]*="\(.*\)"$/\1/')
