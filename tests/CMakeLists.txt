@@ -509,9 +509,13 @@ add_test(NAME report_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_rend
                                     ${PROJECT_SOURCE_DIR}/examples/slew_170.json
                                     ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json)
 set_tests_properties(report_render PROPERTIES FIXTURES_REQUIRED errata_json SKIP_RETURN_CODE 77)
+# Its exit status (kToolMissing, 69), its message and DIR not written, checked by etalon_cli_check.cmake
+# run with PATH=/nonexistent (the check itself names etalon by its full path).
 add_test(NAME report_without_gnuplot
-         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:etalon> report ${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot)
-set_tests_properties(report_without_gnuplot PROPERTIES PASS_REGULAR_EXPRESSION "gnuplot is not on PATH \\(Debian package gnuplot-nox")
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent
+                 ${CMAKE_COMMAND} -DETALON=$<TARGET_FILE:etalon> "-DARGS=report|${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot"
+                 -DEXPECT_RC=69 "-DEXPECT_OUTPUT=gnuplot is not on PATH \\(Debian package gnuplot-nox"
+                 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/report_no_gnuplot -P ${CMAKE_CURRENT_SOURCE_DIR}/etalon_cli_check.cmake)
 # design takes the paper's laws only: a baseline scenario is refused naming the key, whatever the mode.
 set(baseline_chatter ${PROJECT_SOURCE_DIR}/examples/baselines-chatter-179.5.json)
 etalon_cli(design_baseline_scalar 2 ARGS design --zeta 1 --wn 0.5 --scenario ${baseline_chatter}
