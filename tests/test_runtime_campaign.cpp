@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE runtime_campaign
 // The campaign library (runtime/campaign/): its random streams against the distributions they
-// claim (SO(3) by the Haar law of the angle, Kolmogorov–Smirnov), the independence of the streams,
+// claim (SO(3) by the Haar law of the angle, each quaternion component's S³ marginal and the axes
+// uniform on the sphere, Kolmogorov–Smirnov), the independence of the streams,
 // the physical bodies, the order statistics against the binomial tail computed here, the figures of
 // a run against a dense run of the same loop, and the results' independence of the thread count.
 #include "etalon/runtime/campaign/campaign_runner.hpp"
@@ -15,6 +16,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -58,6 +60,64 @@ double binomial_upper_tail(std::uint64_t n, std::uint64_t x, double p) {
     sum += std::exp(lc + k * std::log(p) + (n - k) * std::log1p(-p));
   }
   return sum;
+}
+
+// The Kolmogorov–Smirnov statistic sup |F_n − F| of a sample against the CDF F.
+template <class Cdf>
+double ks_statistic(std::vector<double> x, Cdf F) {
+  std::sort(x.begin(), x.end());
+  const double n = static_cast<double>(x.size());
+  double d = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double f = F(x[k]);
+    d = std::max({d, std::abs(f - static_cast<double>(k) / n), std::abs(f - static_cast<double>(k + 1) / n)});
+  }
+  return d;
+}
+
+// What a uniform draw on SO(3) (the unit quaternion uniform on S³) implies, beyond its angle's law:
+// each quaternion component has the S³ marginal, density (2/π) √(1 − x²) on [−1, 1], CDF
+// 1/2 + (x √(1 − x²) + asin x)/π; the rotation axis e (the vector part normalized) and the image
+// R u of a fixed unit vector are uniform on S², so each of their components is uniform on [−1, 1]
+// (Archimedes), mean 0.
+struct So3Figures {
+  std::array<double, 4> component_ks{};             // w, x, y, z against the S³ marginal
+  std::array<double, 3> axis_ks{}, image_ks{};      // against uniform on [−1, 1]
+  std::array<double, 3> axis_mean{}, image_mean{};
+  double angle_ks = 0;                              // φ against (φ − sin φ)/π
+};
+
+So3Figures so3_figures(const std::vector<Eigen::Quaterniond>& draws) {
+  const auto marginal = [](double x) {
+    x = std::clamp(x, -1.0, 1.0);
+    return 0.5 + (x * std::sqrt(1 - x * x) + std::asin(x)) / kPi;
+  };
+  const auto uniform = [](double x) { return std::clamp((x + 1) / 2, 0.0, 1.0); };
+  const Eigen::Vector3d u = Eigen::Vector3d(0.3, -0.8, 0.52).normalized();
+  const double n = static_cast<double>(draws.size());
+  So3Figures f;
+  std::array<std::vector<double>, 4> component;
+  std::array<std::vector<double>, 3> axis, image;
+  std::vector<double> phi;
+  for (const Eigen::Quaterniond& q : draws) {
+    const Eigen::Vector4d c(q.w(), q.x(), q.y(), q.z());
+    const Eigen::Vector3d e = q.vec().normalized(), r = q * u;
+    for (std::size_t i = 0; i < 4; ++i) component[i].push_back(c[static_cast<Eigen::Index>(i)]);
+    for (std::size_t i = 0; i < 3; ++i) {
+      axis[i].push_back(e[static_cast<Eigen::Index>(i)]);
+      image[i].push_back(r[static_cast<Eigen::Index>(i)]);
+      f.axis_mean[i] += e[static_cast<Eigen::Index>(i)] / n;
+      f.image_mean[i] += r[static_cast<Eigen::Index>(i)] / n;
+    }
+    phi.push_back(error_angle(q, Eigen::Quaterniond::Identity()));
+  }
+  for (std::size_t i = 0; i < 4; ++i) f.component_ks[i] = ks_statistic(component[i], marginal);
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.axis_ks[i] = ks_statistic(axis[i], uniform);
+    f.image_ks[i] = ks_statistic(image[i], uniform);
+  }
+  f.angle_ks = ks_statistic(phi, [](double x) { return (x - std::sin(x)) / kPi; });
+  return f;
 }
 
 }  // namespace
@@ -108,6 +168,49 @@ BOOST_AUTO_TEST_CASE(so3_draws_follow_the_haar_law_of_the_angle) {
   }
   BOOST_TEST(d < 1.63 / std::sqrt(n));
   BOOST_TEST(std::abs(negative / static_cast<double>(n) - 0.5) < 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(so3_draws_are_uniform_on_s3_with_axes_uniform_on_the_sphere) {
+  // The campaign's draw (draw_run, attitude "so3"), 20 000 runs at seed 1: each quaternion
+  // component against its S³ marginal and each component of the rotation axis and of a rotated
+  // fixed vector against uniform on [−1, 1], by Kolmogorov–Smirnov (critical value 1.63/√N =
+  // 0.0115 at 1 % for each statistic), their means within 4 standard errors (1/√(3N) = 0.0041)
+  // of 0, beside the angle's law. A sampler drawing the same angles about one fixed axis passes
+  // the angle's test and fails these.
+  const int n = 20000;
+  Dispersions d;
+  d.attitude = AttitudeDispersion{};
+  const NominalRun nominal{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), InertiaTensor(body())};
+  std::vector<Eigen::Quaterniond> draws, fixed_axis;
+  for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
+    const Eigen::Quaterniond q = draw_run(1, k, d, nominal).attitude_error;
+    draws.push_back(q);
+    const double phi = error_angle(q, Eigen::Quaterniond::Identity());
+    fixed_axis.push_back(make_quaternion(std::cos(phi / 2), std::sin(phi / 2) * Eigen::Vector3d(0, 0, 1)));
+  }
+  const double critical = 1.63 / std::sqrt(n), mean_bound = 4 / std::sqrt(3.0 * n);
+  const So3Figures f = so3_figures(draws);
+  BOOST_TEST_MESSAGE("S3 marginal KS: w " << f.component_ks[0] << ", x " << f.component_ks[1] << ", y "
+                     << f.component_ks[2] << ", z " << f.component_ks[3] << "; axis KS " << f.axis_ks[0] << ", "
+                     << f.axis_ks[1] << ", " << f.axis_ks[2] << ", means " << f.axis_mean[0] << ", " << f.axis_mean[1]
+                     << ", " << f.axis_mean[2] << "; R u KS " << f.image_ks[0] << ", " << f.image_ks[1] << ", "
+                     << f.image_ks[2] << "; angle KS " << f.angle_ks << " (critical " << critical << ")");
+  for (std::size_t i = 0; i < 4; ++i) BOOST_TEST(f.component_ks[i] < critical, "component " << i);
+  for (std::size_t i = 0; i < 3; ++i) {
+    BOOST_TEST(f.axis_ks[i] < critical, "axis component " << i);
+    BOOST_TEST(f.image_ks[i] < critical, "R u component " << i);
+    BOOST_TEST(std::abs(f.axis_mean[i]) < mean_bound, "axis mean " << i);
+    BOOST_TEST(std::abs(f.image_mean[i]) < mean_bound, "R u mean " << i);
+  }
+  BOOST_TEST(f.angle_ks < critical);
+  // The fixed-axis sampler: the angle's law holds, the rest does not.
+  const So3Figures g = so3_figures(fixed_axis);
+  BOOST_TEST_MESSAGE("fixed axis: angle KS " << g.angle_ks << ", x KS " << g.component_ks[1] << ", axis z KS "
+                     << g.axis_ks[2] << ", axis z mean " << g.axis_mean[2]);
+  BOOST_TEST(g.angle_ks < critical);
+  BOOST_TEST(g.component_ks[1] > critical);
+  BOOST_TEST(g.axis_ks[2] > critical);
+  BOOST_TEST(g.image_ks[0] > critical);
 }
 
 BOOST_AUTO_TEST_CASE(adding_a_dispersion_leaves_the_other_draws_unchanged) {
