@@ -39,26 +39,35 @@ enum Figure { phi_figure, rate_figure, torque_figure, mu_figure, deviation_figur
 
 void RunFigures::operator()(const LoopInterval& I) {
   const double t0 = I.start().t, t1 = I.end().t;
-  // Every figure of a sample at once: one program sample and one exact μ serve them all.
+  // Every figure of a sample at once: one program sample and one exact μ serve them all. The exact
+  // transient at the interval's ends (with its rate, for the probes h away: μ_exact ± h μ̇_exact,
+  // as accurate as the difference quotient they serve) is evaluated once per time: an interval's
+  // start is the previous one's end.
   using Values = std::array<double, figure_count>;
-  auto values = [this](const LoopSample& s) {
+  auto values_with = [this](const LoopSample& s, const Eigen::Vector4d& mu_exact) {
     const ProgramSample p = program_.at(s.t);
     const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
     const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * kDeg;
-    double e = 0, predicted = 0;
-    if (exact_) {
-      const Eigen::Vector4d mu_exact = exact_->mu(s.t);
-      e = (s.mu - mu_exact).norm(), predicted = error_angle_deg(variable_, mu_exact);
-    } else {
-      predicted = predicted_(s.t);
-    }
+    const double e = exact_ ? (s.mu - mu_exact).norm() : 0.0;
+    const double predicted = exact_ ? error_angle_deg(variable_, mu_exact) : predicted_(s.t);
     const double d = std::abs(phi - predicted);
     return Values{phi, (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm(), s.torque.norm(),
                   std::isnan(e) ? INFINITY : e, std::isnan(d) ? INFINITY : d};
   };
+  auto exact_at = [this](double t) {
+    if (!exact_) return ExactAt{t, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+    if (cached_.t == t && cached_known_) return cached_;
+    return ExactAt{t, exact_->mu(t), exact_->mu_dot(t)};
+  };
+  auto values = [&](const LoopSample& s) {
+    return values_with(s, exact_ ? Eigen::Vector4d(exact_->mu(s.t)) : Eigen::Vector4d::Zero());
+  };
   const double h = probe_step(t1 - t0);
-  const Values v0 = values(I.start()), v1 = values(I.end()), p0 = values(I.along(false, h)),
-               p1 = values(I.along(true, -h));
+  const ExactAt e0 = exact_at(t0), e1 = exact_at(t1);
+  cached_ = e1, cached_known_ = true;
+  const Values v0 = values_with(I.start(), e0.mu), v1 = values_with(I.end(), e1.mu),
+               p0 = values_with(I.along(false, h), e0.mu + h * e0.mu_dot),
+               p1 = values_with(I.along(true, -h), e1.mu - h * e1.mu_dot);
   auto ends = [&](Figure k) { return FigureEnds{v0[k], (p0[k] - v0[k]) / h, v1[k], (v1[k] - p1[k]) / h}; };
   auto figure = [&values](Figure k) { return SampleFigure([&values, k](const LoopSample& s) { return values(s)[k]; }); };
   const SampleFigure phi = figure(phi_figure);
@@ -92,10 +101,10 @@ void RunFigures::operator()(const LoopInterval& I) {
 
   const std::function<double(double)>& predicted = predicted_;
   if (intervals_ == 0) {
-    last_predicted_ = predicted(t0);
+    last_predicted_ = exact_ ? error_angle_deg(variable_, e0.mu) : predicted(t0);
     if (last_predicted_ <= settle_) predicted_settled_ = true, predicted_settling_ = t0;
   }
-  const double predicted_end = predicted(t1);
+  const double predicted_end = exact_ ? error_angle_deg(variable_, e1.mu) : predicted(t1);
   if (predicted_end > settle_) {
     predicted_settled_ = false;
   } else if (!predicted_settled_) {

@@ -59,6 +59,12 @@ class RunFigures {
   ErrorVariable variable_{};
   std::function<double(double)> predicted_;  // φ_predicted(t), degrees
   int last_sign_ = 0;
+  struct ExactAt {
+    double t;
+    Eigen::Vector4d mu, mu_dot;
+  };
+  ExactAt cached_{0, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};  // the last interval's end
+  bool cached_known_ = false;
   double settle_;
   bool settled_ = false;
   double settling_time_ = INFINITY;
