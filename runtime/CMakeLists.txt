@@ -45,7 +45,8 @@ etalon_stage_include_root(etalon_simulation runtime/simulation)
 target_link_libraries(etalon_simulation PUBLIC etalon_flight PRIVATE Boost::headers)
 
 # Design (sec. 3): exact transients, quaternion gains, gain design from specifications. Built on
-# flight only, never on the simulators (Boost.Math for roots and minima).
+# flight only, never on the simulators (Boost.Math for roots and minima, Boost.Odeint for the
+# first-order deviation's forced reference form).
 add_library(etalon_design
   design/exact_transient.cpp       # (3.1)-(3.7): scalar transient and its start constants
   design/quaternion_roots.cpp      # roots of (3.9) by (3.10)-(3.13) in the canonical axes
@@ -58,6 +59,7 @@ add_library(etalon_design
   design/torque_bounded_gains.cpp  # quaternion gains of chosen roots, slowed to a torque limit
   design/small_angle_prediction.cpp  # a classical baseline's linearized transient
   design/settling_time.cpp         # settling time of a predicted error angle, phi of a reference-form variable
+  design/first_order_deviation.cpp # an imperfect loop's first-order deviation from its reference form (Odeint)
 )
 etalon_stage_include_root(etalon_design runtime/design)
 target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)

@@ -95,6 +95,10 @@ etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS e
 # The realism layer against independent oracles: angular momentum, the clipped single-axis ODE with
 # its switches located, the box and rate limits step by step, an inertia error to first order.
 etalon_test(test_runtime_realism_oracles SOURCES test_runtime_realism_oracles.cpp LIBS etalon_simulation)
+# The first-order deviation from the reference form (runtime/design/first_order_deviation.hpp): a
+# hand-derived one-axis inertia error, and the loops at small inertia errors, rates and gyro biases.
+etalon_test(test_runtime_first_order_deviation SOURCES test_runtime_first_order_deviation.cpp
+            LIBS etalon_simulation etalon_design)
 etalon_test(test_runtime_baseline_law SOURCES test_runtime_baseline_law.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_baseline_loop SOURCES test_runtime_baseline_loop.cpp LIBS etalon_simulation etalon_design)
 # The plant step against a 1e-13 integration; fly_onboard: observer, gyro model.

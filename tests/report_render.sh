@@ -59,14 +59,15 @@ fi
 loaded=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]}
 # (5.7)-(5.12) has three cases (the three regimes): three plots, three cross-check rows, one proof;
 # the scenario one plot and one row; the campaign four plots and a row per law (four laws); --sweeps
-# five plots (four sweeps, the slews), a row per run of the sweeps (5 + 4 + 4 + 5) and two slew rows.
-[ "$total" -eq 17 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 17 of 17 (three cross-check figures, each also in its law's section; the campaign's five: settling, torque, mu_error, phi0, nominal; ...)"; fail=1; }
+# six plots (five sweeps, the slews), a row per run of the sweeps (5 + 4 + 4 + 5 + 8 torque limits) and two
+# slew rows.
+[ "$total" -eq 18 ] && [ "$loaded" -eq "$total" ] || { echo "report_render: $loaded of $total images loaded, expected 18 of 18 (three cross-check figures, each also in its law's section; the campaign's five: settling, torque, mu_error, phi0, nominal; ...)"; fail=1; }
 grep -q ' proofs=1\b' <<<"$line" || { echo "report_render: the proof table does not have its 1 row"; fail=1; }
 grep -q ' crosscheck=3\b' <<<"$line" || { echo "report_render: the cross-check table does not have its 3 rows"; fail=1; }
 grep -q ' examples=1\b' <<<"$line" || { echo "report_render: the examples table does not have its 1 row"; fail=1; }
 grep -Eq ' campaign_1_[A-Za-z0-9_-]*_laws=4( |$)' <<<"$line" || { echo "report_render: the campaign table does not have its 4 rows"; fail=1; }
 grep -Eq ' errata=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the errata table has no rows"; fail=1; }
-grep -q ' sweeps_table=18\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 18 rows"; fail=1; }
+grep -q ' sweeps_table=26\b' <<<"$line" || { echo "report_render: the sweeps table does not have its 26 rows"; fail=1; }
 # The page's contents link to sections that exist; one section per proved law, linking its prints
 # and its cross-check figures.
 [[ $line =~ CONTENTS\ ([0-9]+)/([0-9]+) ]] && [ "${BASH_REMATCH[1]}" -eq "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -ge 6 ] ||
@@ -90,10 +91,16 @@ grep -q ' campaign_1_montecarlo-regular_comparison=4\b' <<<"$line" || { echo "re
   { echo "report_render: KaTeX is not copied into the report"; fail=1; }
 grep -Eq ' traceability=[1-9][0-9]*\b' <<<"$line" || { echo "report_render: the traceability table has no rows"; fail=1; }
 grep -q ' sweeps_slew=2\b' <<<"$line" || { echo "report_render: the slew table does not have its 2 rows"; fail=1; }
-# --sweeps: the section, and its five figures written and named by the page.
+# --sweeps: the section, its first-order theory, and its six figures written and named by the page.
 grep -q '<h2 id="flight">The loop as flight has it</h2>' "$work/index.html" ||
   { echo "report_render: no section \"The loop as flight has it\""; fail=1; }
-for f in sweep_rate sweep_gyro_noise sweep_gyro_bias sweep_inertia sweep_slew; do
+grep -q '<p id="sweeps_theory">' "$work/index.html" && grep -q '<p id="sweeps_torque_theory">' "$work/index.html" ||
+  { echo "report_render: the sweeps' first-order theory is not stated"; fail=1; }
+# Every run has its measured / predicted (a number; the two torque limits above the threshold are
+# predicted 0): 5 rates, 4 + 3 noise, 4 + 3 bias, 5 + 4 inertia (each with its own part), 6 torque limits.
+ratios=$(grep -o '<td class="ratio">[0-9][.][0-9]\{4\}</td>' "$work/index.html" | wc -l)
+[ "$ratios" -eq 34 ] || { echo "report_render: $ratios measured/predicted ratios in the sweeps table, expected 34"; fail=1; }
+for f in sweep_rate sweep_gyro_noise sweep_gyro_bias sweep_inertia sweep_torque_limit sweep_slew; do
   [ -s "$work/plots/$f.svg" ] || { echo "report_render: plots/$f.svg is missing"; fail=1; }
   grep -q "<img src=\"plots/$f.svg\"" "$work/index.html" || { echo "report_render: the page does not show plots/$f.svg"; fail=1; }
 done

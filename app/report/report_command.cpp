@@ -11,8 +11,12 @@
 #include "app/report/report_directory.hpp"
 #include "etalon/runtime/campaign/campaign_runner.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
+#include "etalon/runtime/design/first_order_deviation.hpp"
+#include "etalon/runtime/design/transient_peaks.hpp"
 #include "etalon/runtime/flight/controller_divergence.hpp"
 #include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
+#include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/errata_table.hpp"
@@ -443,11 +447,16 @@ std::string per_law(const CampaignRun& c, Count count) {
 
 // --- --sweeps: the loop as flight has it ---------------------------------------------------------
 
-// One run of a sweep: the factor's value (its label generated, "%g"), the run or why there is none.
+// One run of a sweep: the factor's value (its label generated, "%g"), the run or why there is none,
+// and the first-order theory beside it (NaN where there is none).
 struct SweepPoint {
   std::string label;
+  double epsilon = 0;          // the factor's small parameter: dt (s), σ, |b| (rad/s), δ; U_max (N m)
   std::optional<SimulatedCase> run;
-  std::string failure;   // the divergence or the exception; empty when `run` is set
+  std::string failure;         // the divergence or the exception; empty when `run` is set
+  double predicted = NAN;      // the first-order max |μ − μ_exact| of the run (all its imperfections)
+  double own_measured = NAN;   // max over the control steps of |μ − μ_{ε=0}|: the factor's own part
+  double own_predicted = NAN;  // ε D
 };
 
 struct Sweep {
@@ -455,20 +464,35 @@ struct Sweep {
   std::string factor;   // generated, the table's and the axis' text (gnuplot-safe)
   std::string factor_html;
   std::vector<SweepPoint> points;
+  std::string epsilon_html;    // the small parameter's name
+  bool own = false;            // the factor's own part against its ε = 0 run (the 100 Hz sweeps)
+  double D = NAN, D_time = NAN;  // the sensitivity d max|μ − μ_exact|/dε at ε → 0, where |e| peaks
+  std::string theory_html;     // how D was found
 };
 
 struct SweepsRun {
+  SweepsRun(std::string base_file, std::string saturated_file, std::string designed_file, ScenarioCase base_case,
+            ScenarioCase saturated_case, ScenarioCase designed_case)
+      : base_path(std::move(base_file)), saturated_path(std::move(saturated_file)), designed_path(std::move(designed_file)),
+        base(std::move(base_case)), saturated(std::move(saturated_case)), designed(std::move(designed_case)) {}
   std::string base_path, saturated_path, designed_path;   // under the source root (HTML only, escaped)
   ScenarioCase base, saturated, designed;
   std::vector<Sweep> sweeps;
   SweepPoint saturated_run, designed_run;
   double cpu_s = 0;
+  double theory_cpu_s = 0;     // the first-order predictions (the noise's two runs included)
+  double limit_cpu_s = 0;      // the torque-limit sweep's runs
+  std::string theory_failure;  // why there is no prediction (empty: there is)
+  double peak_torque = NAN, peak_torque_time = NAN;  // the saturated slew's exact transient, unlimited
+  double held_D = NAN;         // the held torque's D (ε = dt), for the text
+  double noise_h = NAN;        // the noise's central-difference step
 };
 
-// The runtime loop on `c`: a divergence, an exception or a non-finite deviation is the point's
-// failure, never the report's.
-SweepPoint fly_point(const ScenarioCase& c, const std::string& label) {
-  SweepPoint p{label, std::nullopt, ""};
+// The runtime loop on `c` into `p`: a divergence, an exception or a non-finite deviation is the
+// point's failure, never the report's.
+void fly_point(SweepPoint& p, const ScenarioCase& c) {
+  p.run.reset();
+  p.failure.clear();
   try {
     SimulatedCase r = simulate_case(c);
     if (!std::isfinite(r.max_mu_error) || !std::isfinite(r.final_error_deg))
@@ -480,31 +504,82 @@ SweepPoint fly_point(const ScenarioCase& c, const std::string& label) {
   } catch (const std::exception& e) {
     p.failure = std::string("threw: ") + e.what();
   }
-  return p;
 }
 
-// index, label, max |μ − μ_exact| (NaN where the run failed or the deviation is zero).
+// μ − μ_exact at every row of a run flown with a row per control step; the rows are dropped.
+std::vector<Eigen::Vector4d> take_deviation(SimulatedCase& r) {
+  std::vector<Eigen::Vector4d> d;
+  d.reserve(r.samples.size());
+  for (std::size_t k = 0; k < r.samples.size(); ++k) d.push_back(r.samples[k].mu - r.exact_mu[k]);
+  r.samples = {};
+  r.exact_mu = {};
+  return d;
+}
+
+// The tumble as the first-order theory takes it.
+DesignScenario design_scenario_of(const ScenarioCase& c) {
+  return {c.setup.law, c.setup.inertia, c.program, c.initial, c.torque};
+}
+
+// The gyro noise's e(t) = ∂(μ − μ_exact)/∂σ at every control step of the base case, by the loop's
+// central difference at σ = ±h with the noise sequence of the file's seed (GyroSensor's draws at
+// σ = 1, scaled): a linearity check of the loop, not an independent theory.
+std::vector<Eigen::Vector4d> noise_response(const ScenarioCase& b, double h) {
+  const double dt = 1 / b.rate_hz;
+  std::vector<Eigen::Vector4d> plus;
+  for (const double sign : {1.0, -1.0}) {
+    GyroErrors unit;
+    unit.noise_rad_s = 1;
+    auto gyro = std::make_shared<GyroSensor>(unit, b.gyro_seed);
+    const RateSensor sensor = [gyro, step = sign * h](double t, const Eigen::Vector3d& w) {
+      return (w + step * ((*gyro)(t, w) - w)).eval();
+    };
+    std::size_t k = 0;
+    fly_onboard(b.setup, *b.program, b.torque, b.initial, b.duration, dt, sensor, [&](const LoopSample& s) {
+      if (sign > 0) {
+        plus.push_back(s.mu);
+      } else {
+        Eigen::Vector4d& d = plus.at(k);
+        d = (d - s.mu) / (2 * h);
+        ++k;
+      }
+    });
+    if (sign < 0 && k != plus.size()) throw std::runtime_error("the noise runs have different lengths");
+  }
+  return plus;
+}
+
+// index, label, measured, predicted, own measured, own predicted (NaN where a value is missing, zero
+// or not a point of the log axis).
 void write_sweep(const Sweep& s, const fs::path& path) {
   std::ofstream out(path);
-  out << "# index value max_mu_error  (" << s.id << ")\n";
+  out << "# index value max_mu_error first_order own_part epsilon_D  (" << s.id << ")\n";
+  auto v = [](double x) { return std::isfinite(x) && x > 0 ? number("%.10e", x) : std::string("NaN"); };
   for (std::size_t k = 0; k < s.points.size(); ++k) {
     const SweepPoint& p = s.points[k];
-    const bool plotted = p.run && p.run->max_mu_error > 0;
-    out << k << ' ' << p.label << ' ' << (plotted ? number("%.10e", p.run->max_mu_error) : std::string("NaN")) << '\n';
+    out << k << ' ' << p.label << ' ' << v(p.run ? p.run->max_mu_error : NAN) << ' ' << v(p.predicted) << ' '
+        << v(p.run ? p.own_measured : NAN) << ' ' << v(p.own_predicted) << '\n';
   }
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
-std::string sweep_plot(const Sweep& s) {
+std::string sweep_plot(const Sweep& s, const std::string& title) {
   std::ostringstream g;
+  const std::string data = gnuplot_file("data/" + s.id + ".dat");
   g << "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\n"
     << "set output " << gnuplot_file("plots/" + s.id + ".svg") << "\n"
-    << "set title " << gp("tumble from 179.99 deg: max |μ − μ_exact| against the " + s.factor) << " noenhanced\n"
-    << "set grid\nset key off\nset xlabel " << gp(s.factor) << " noenhanced\n"
+    << "set title " << gp(title) << " noenhanced\n"
+    << "set grid\nset key " << (s.id == "sweep_rate" ? "top right" : s.id == "sweep_torque_limit" ? "bottom left" : "top left")
+    << " noenhanced\nset xlabel " << gp(s.factor) << " noenhanced\n"
     << "set ylabel 'max |μ − μ_{exact}| (log scale)'\nset logscale y\nset format y '10^{%L}'\n"
     << "set offsets 0.3, 0.3, 0, 0\n"
-    << "plot " << gnuplot_file("data/" + s.id + ".dat") << " using 1:3:xticlabels(2) with linespoints lw 1.5 pt 7\n"
-    << "unset output\n";
+    << "plot " << data << " using 1:3:xticlabels(2) with linespoints lw 1.5 pt 7 title " << gp("measured")
+    << ", " << data << " using 1:4 with linespoints dt 2 lw 1.5 pt 6 title "
+    << gp(s.id == "sweep_gyro_noise" ? "first order (central difference of the loop: a linearity check)" : "first-order prediction");
+  if (s.own)
+    g << ", " << data << " using 1:5 with linespoints lw 1 pt 5 title " << gp("its own part, measured: max |μ − μ(ε = 0)|")
+      << ", " << data << " using 1:6 with linespoints dt 3 lw 1 pt 4 title " << gp("its own part, predicted: ε D");
+  g << "\nunset output\n";
   return g.str();
 }
 
@@ -523,58 +598,175 @@ void write_phi(const SimulatedCase& r, const ProgramMotion& program, const std::
 void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosity verbosity) {
   const std::clock_t start = std::clock();
   const ScenarioCase& b = s.base;
+  const double dt0 = 1 / b.rate_hz;   // the file's controller (load_case: a sampled case)
   auto with = [&](auto change) {
     ScenarioCase c = b;
     change(c);
     return c;
   };
+  const Eigen::Vector3d skew = Eigen::Vector3d(1, -2, 3).normalized();   // the bias' fixed axis
+  const double noise_h = 1e-6;   // rad/s: 1e-3 of the noise sweep's range (see the section's text)
+  s.noise_h = noise_h;
+
+  // The first-order theory (first_order_deviation.hpp) on the control steps of the base case, and
+  // the torque limit's threshold; the noise's response from the loop (noise_response).
+  std::optional<FirstOrderDeviation> held, bias_e, inertia_e;
+  std::vector<Eigen::Vector4d> noise_e;
+  double noise_D = 0, noise_D_time = 0;
+  {
+    const std::clock_t theory = std::clock();
+    try {
+      const DesignScenario tumble = design_scenario_of(b);
+      held.emplace(tumble, b.setup.gains, FirstOrderFactor::held_torque(), b.duration, dt0);
+      bias_e.emplace(tumble, b.setup.gains, FirstOrderFactor::gyro_bias(skew), b.duration, dt0);
+      // The plant (1 + δ) J: ΔJ = J per unit δ.
+      inertia_e.emplace(tumble, b.setup.gains, FirstOrderFactor::inertia(b.setup.inertia.matrix()), b.duration, dt0);
+      noise_e = noise_response(b, noise_h);
+      for (std::size_t k = 0; k < noise_e.size(); ++k)
+        if (noise_e[k].norm() > noise_D) noise_D = noise_e[k].norm(), noise_D_time = static_cast<double>(k) * dt0;
+      if (noise_e.size() != held->deviation().size()) throw std::runtime_error("the noise runs are not on the control steps");
+      const TransientPeaks peaks = transient_peaks(s.saturated.setup.gains, design_scenario_of(s.saturated));
+      s.peak_torque = peaks.torque.value, s.peak_torque_time = peaks.torque.t;
+      s.held_D = held->sensitivity();
+    } catch (const std::exception& e) {
+      s.theory_failure = e.what();
+      held.reset(), bias_e.reset(), inertia_e.reset(), noise_e.clear();
+    }
+    s.theory_cpu_s += static_cast<double>(std::clock() - theory) / CLOCKS_PER_SEC;
+  }
+  const bool theory = s.theory_failure.empty();
+
   std::vector<std::pair<Sweep, std::vector<ScenarioCase>>> plan;
   {
-    Sweep w{"sweep_rate", "controller rate, Hz", "controller rate, Hz", {}};
+    Sweep w{"sweep_rate", "controller rate, Hz", "controller rate, Hz", {}, "dt", false, NAN, NAN,
+            "tangent-linear: the held torque's mean &minus;(dt/2) U&#775;"};
     std::vector<ScenarioCase> cases;
     for (double hz : {25.0, 50.0, 100.0, 200.0, 400.0}) {
-      w.points.push_back({number("%g", hz), std::nullopt, ""});
+      SweepPoint p;
+      p.label = number("%g", hz), p.epsilon = 1 / hz;
+      w.points.push_back(p);
       cases.push_back(with([&](ScenarioCase& c) { c.rate_hz = hz, c.output_interval = 1; }));
     }
+    if (theory) w.D = held->sensitivity(), w.D_time = held->sensitivity_time();
     plan.emplace_back(w, cases);
   }
-  const Eigen::Vector3d skew = Eigen::Vector3d(1, -2, 3).normalized();   // the bias' fixed axis
   for (const bool bias : {false, true}) {
     Sweep w{bias ? "sweep_gyro_bias" : "sweep_gyro_noise",
             bias ? "gyro bias |b|, rad/s" : "gyro white noise σ per sample, rad/s",
-            bias ? "gyro bias |b|, rad/s" : "gyro white noise &sigma; per sample, rad/s", {}};
+            bias ? "gyro bias |b|, rad/s" : "gyro white noise &sigma; per sample, rad/s", {},
+            bias ? "|b|" : "&sigma;", true, NAN, NAN,
+            bias ? "tangent-linear: the gyroscopic term J<sup>&minus;1</sup>(b &times; J&omega; + &omega; &times; Jb) and the "
+                   "controller's attitude drift &theta;&#775; = b &minus; &omega; &times; &theta;"
+                 : "not a theory: the loop's own central difference at &sigma; = &plusmn;" + number("%g", noise_h) +
+                       " rad/s, the same noise sequence (a linearity check)"};
     std::vector<ScenarioCase> cases;
     for (double x : {0.0, 1e-5, 1e-4, 1e-3}) {
-      w.points.push_back({number("%g", x), std::nullopt, ""});
+      SweepPoint p;
+      p.label = number("%g", x), p.epsilon = x;
+      w.points.push_back(p);
       cases.push_back(with([&](ScenarioCase& c) {
         if (bias) c.gyro.bias = x * skew;
         else c.gyro.noise_rad_s = x;
+        c.output_interval = dt0;   // a row per control step: the factor's own part
       }));
+    }
+    if (theory) {
+      if (bias) w.D = bias_e->sensitivity(), w.D_time = bias_e->sensitivity_time();
+      else w.D = noise_D, w.D_time = noise_D_time;
     }
     plan.emplace_back(w, cases);
   }
   {
-    Sweep w{"sweep_inertia", "plant inertia error δ, %", "plant inertia error &delta;, %", {}};
+    Sweep w{"sweep_inertia", "plant inertia error δ, %", "plant inertia error &delta;, %", {}, "&delta;", true, NAN, NAN,
+            "tangent-linear: the plant's acceleration &minus;&delta; J<sup>&minus;1</sup>(U + M) off the law's"};
     std::vector<ScenarioCase> cases;
     for (double pct : {0.0, 2.0, 5.0, 10.0, 20.0}) {
-      w.points.push_back({number("%g", pct), std::nullopt, ""});
+      SweepPoint p;
+      p.label = number("%g", pct), p.epsilon = pct / 100;
+      w.points.push_back(p);
       // The plant's principal moments scaled by (1 + δ), its principal axes kept: V diag((1 + δ) I) Vᵀ
       // = (1 + δ) J; the law keeps J (setup.inertia) as its model.
-      cases.push_back(with([&](ScenarioCase& c) { c.setup.plant.inertia = InertiaTensor((1 + pct / 100) * b.setup.inertia.matrix()); }));
+      cases.push_back(with([&](ScenarioCase& c) {
+        c.setup.plant.inertia = InertiaTensor((1 + pct / 100) * b.setup.inertia.matrix());
+        c.output_interval = dt0;
+      }));
     }
+    if (theory) w.D = inertia_e->sensitivity(), w.D_time = inertia_e->sensitivity_time();
     plan.emplace_back(w, cases);
+  }
+  {
+    // The torque limit across its threshold, the saturated slew's start (continuous law): U_max as
+    // fractions of the exact transient's peak |U_X|, and the file's own 1 N m.
+    Sweep w{"sweep_torque_limit", "torque limit |U_X| ≤ U_max, N m", "torque limit |U<sub>X</sub>| &le; U<sub>max</sub>, N m",
+            {}, "U<sub>max</sub>", false, NAN, NAN,
+            "first order in the torque removed, f(U) = limit(U) &minus; U: zero above the exact transient's peak |U<sub>X</sub>|"};
+    std::vector<ScenarioCase> cases;
+    if (theory) {
+      std::vector<double> limits{s.saturated.setup.plant.actuator.max_torque};
+      for (double f : {0.5, 0.75, 0.9, 0.97, 0.99, 1.01, 1.5}) limits.push_back(f * s.peak_torque);
+      for (double U : limits) {
+        SweepPoint p;
+        p.label = number("%.4g", U), p.epsilon = U;
+        w.points.push_back(p);
+        cases.push_back(s.saturated);
+        cases.back().setup.plant.actuator.max_torque = U;
+      }
+      w.D = s.peak_torque, w.D_time = s.peak_torque_time;
+      plan.emplace_back(w, cases);
+    }
   }
   std::size_t total = 2;
   for (const auto& [w, cases] : plan) total += cases.size();
   Progress progress("report sweeps", total, verbosity);
   for (auto& [w, cases] : plan) {
+    std::vector<Eigen::Vector4d> zero;   // the ε = 0 run's μ − μ_exact at every control step
     for (std::size_t k = 0; k < cases.size(); ++k) {
-      progress.begin(w.id + " " + w.points[k].label);
-      w.points[k] = fly_point(cases[k], w.points[k].label);
-      progress.end(w.points[k].run ? number("max |mu - mu_exact| %.3e", w.points[k].run->max_mu_error) : w.points[k].failure);
+      SweepPoint& p = w.points[k];
+      progress.begin(w.id + " " + p.label);
+      const std::clock_t run_start = std::clock();
+      fly_point(p, cases[k]);
+      if (w.id == "sweep_torque_limit") s.limit_cpu_s += static_cast<double>(std::clock() - run_start) / CLOCKS_PER_SEC;
+      progress.end(p.run ? number("max |mu - mu_exact| %.3e", p.run->max_mu_error) : p.failure);
+      if (!p.run || !theory) continue;
+      const std::clock_t theory_start = std::clock();
+      try {   // a prediction that cannot be formed is a missing cell, never the report's end
+        if (w.id == "sweep_rate") {
+          p.predicted = p.epsilon * held->sensitivity();
+        } else if (w.id == "sweep_torque_limit") {
+          const ActuatorLimits limits = cases[k].setup.plant.actuator;
+          const FirstOrderDeviation e(design_scenario_of(cases[k]), cases[k].setup.gains,
+                                      FirstOrderFactor::torque([limits](const Eigen::Vector3d& U) -> Eigen::Vector3d {
+                                        bool saturated = false;
+                                        return limits.limit(U, saturated) - U;
+                                      }),
+                                      cases[k].duration, 0.01);
+          p.predicted = e.sensitivity();
+        } else {
+          const std::vector<Eigen::Vector4d>& e = w.id == "sweep_gyro_bias" ? bias_e->deviation()
+                                                  : w.id == "sweep_inertia" ? inertia_e->deviation()
+                                                                            : noise_e;
+          p.predicted = first_order_max({{dt0, &held->deviation()}, {p.epsilon, &e}});
+          p.own_predicted = p.epsilon * w.D;
+          std::vector<Eigen::Vector4d> d = take_deviation(*p.run);
+          if (k == 0) {
+            zero = std::move(d);
+            p.own_measured = 0;
+          } else if (!zero.empty() && d.size() == zero.size()) {
+            double own = 0;
+            for (std::size_t j = 0; j < d.size(); ++j) own = std::max(own, (d[j] - zero[j]).norm());
+            p.own_measured = own;
+          }
+        }
+      } catch (const std::exception&) {
+        p.predicted = p.own_predicted = p.own_measured = NAN;
+      }
+      s.theory_cpu_s += static_cast<double>(std::clock() - theory_start) / CLOCKS_PER_SEC;
     }
     write_sweep(w, dir / ("data/" + w.id + ".dat"));
-    script += sweep_plot(w);
+    script += sweep_plot(w, w.id == "sweep_torque_limit"
+                                ? "170 deg slew: max |μ − μ_exact| against the torque limit (threshold " +
+                                      number("%.4g", s.peak_torque) + " N m)"
+                                : "tumble from 179.99 deg: max |μ − μ_exact| against the " + w.factor);
     s.sweeps.push_back(std::move(w));
   }
   // The saturated slew and its designed twin, each its own file's duration (continuous law).
@@ -583,7 +775,8 @@ void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosit
        {std::make_tuple(&s.saturated_run, &s.saturated, "saturated", "saturated-slew (critical gains)"),
         std::make_tuple(&s.designed_run, &s.designed, "designed", "saturated-slew-designed (designed gains)")}) {
     progress.begin(std::string("sweep_slew ") + name);
-    *point = fly_point(*c, name);
+    point->label = name;
+    fly_point(*point, *c);
     progress.end(point->run ? number("saturated %.1f s", point->run->saturated_time) : point->failure);
     if (!point->run) continue;
     const std::string data = std::string("data/sweep_slew_") + name + ".dat";
@@ -601,31 +794,155 @@ void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosit
   s.cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
+// measured / predicted, or why there is none.
+std::string ratio_cell(double measured, double predicted) {
+  if (!std::isfinite(predicted)) return "&mdash;";
+  if (predicted == 0) return "(predicted 0)";
+  return number("%.4f", measured / predicted);
+}
+
+// The ratio at a sweep's point (NaN where there is none).
+double point_ratio(const SweepPoint& p, bool own) {
+  if (!p.run) return NAN;
+  const double m = own ? p.own_measured : p.run->max_mu_error, q = own ? p.own_predicted : p.predicted;
+  return std::isfinite(m) && std::isfinite(q) && q > 0 ? m / q : NAN;
+}
+
 // The section's HTML.
 std::string sweeps_html(const SweepsRun& s) {
   std::ostringstream h;
   const Law& law = s.base.setup.law;
+  const bool theory = s.theory_failure.empty();
   h << "<h2 id=\"flight\">The loop as flight has it</h2>\n<p>How far the plant's imperfections move the closed loop "
        "from its reference form: <code>" << html(printable(s.base_path)) << "</code> (" << html(law.id()) << " "
     << html(law.equations()) << ", a 179.99&deg; error and a 1 rad/s tumble) flown by the runtime loop (the "
        "OnboardController, as <code>etalon simulate</code>) with one imperfection at a time, every other as the file "
        "has it (100 Hz, an exact gyro, the plant the law's model), and judged by max |&mu; &minus; &mu;<sub>exact</sub>| "
-       "over every control step against the exact transient of the law's reference form. Each run flies the file's "
-    << number("%g", s.base.duration) << " s (output every 1 s, a whole number of steps at every rate). The gyro's errors "
+       "over the run's solution against the exact transient of the law's reference form. Each run flies the file's "
+    << number("%g", s.base.duration) << " s. The gyro's errors "
        "are drawn with the file's seed (" << s.base.gyro_seed << "); the bias lies along the fixed axis (1, &minus;2, 3)/&radic;14. "
        "The plant's inertia is (1 + &delta;) J, its principal moments scaled by (1 + &delta;) about the same axes, while the "
        "law keeps J. A run that diverged or threw is a row saying so and no point of its figure. The section took "
-    << number("%.2f", s.cpu_s) << " s of CPU.</p>\n<table id=\"sweeps_table\"><thead><tr><th>factor</th><th>value</th>"
+    << number("%.2f", s.cpu_s) << " s of CPU, of which the first-order predictions " << number("%.3f", s.theory_cpu_s)
+    << " s and the torque-limit sweep's runs " << number("%.3f", s.limit_cpu_s) << " s.</p>\n";
+  // The theory.
+  h << "<p id=\"sweeps_theory\"><b>Against the first-order theory.</b> On any trajectory of body and controller the "
+       "law's variable obeys &mu;&#776; = &minus;P &mu;&#775; &minus; Q &mu; + G (&omega;&#775;<sub>X</sub> &minus; "
+       "&epsilon;<sub>X</sub>), G = &part;&mu;&#775;/&part;&omega;<sub>X</sub>: the law makes the reference form exact "
+       "when the plant's acceleration is the law's &epsilon;<sub>X</sub>. An imperfection of size &epsilon; that moves "
+       "the acceleration by &epsilon; a(t) therefore leaves &mu; &minus; &mu;<sub>exact</sub> = &epsilon; e(t) + "
+       "O(&epsilon;<sup>2</sup>), where e obeys the reference form forced along the exact transient, "
+       "e&#776; + p<sub>0</sub> e&#775; + q<sub>0</sub> e = G a, integrated by Boost.Odeint without flying the loop "
+       "(<code>runtime/design/first_order_deviation.hpp</code>). The factors: the torque the controller forms at each "
+       "sample and holds for dt differs from the continuous law's by &minus;(&tau; &minus; t<sub>k</sub>) U&#775;, whose "
+       "mean &minus;(dt/2) U&#775; is first order in dt (&epsilon; = dt, a = &minus;&frac12;J<sup>&minus;1</sup>U&#775;); "
+       "the inertia error (&epsilon; = &delta;, a = &minus;J<sup>&minus;1</sup>(U + M)); a constant gyro bias "
+       "(&epsilon; = |b|: the law's gyroscopic term formed with the measured rate, and the controller's attitude drift "
+       "&theta;&#775; = b &minus; &omega; &times; &theta;, which &mu;, taken at the body's own attitude, sees). "
+       "D = max<sub>t</sub> |e(t)| is the sensitivity d max|&mu; &minus; &mu;<sub>exact</sub>|/d&epsilon; at "
+       "&epsilon; &rarr; 0. The gyro's white noise is not in this theory (a per-sample forcing of the sampled loop, "
+       "which the continuous forcing does not describe): its e(t) is the loop's own central difference at &sigma; = "
+       "&plusmn;" << number("%g", s.noise_h) << " rad/s with the same noise sequence, a linearity check and not an "
+       "independent prediction (a step of 1e-3 of the sweep's range: at 1e-9 rad/s the integrator's own noise, about "
+       "1e-12 in &mu;, would be 1e-3 of the difference). Every run at 100 Hz also carries the held torque's first order, "
+       "so its prediction is max<sub>t</sub> |dt e<sub>dt</sub>(t) + &epsilon; e(t)| (first order in both; at &epsilon; = 0 "
+       "the 100 Hz run's own), and the factor's own part, max |&mu; &minus; &mu;<sub>&epsilon;=0</sub>| over the control "
+       "steps, is set against &epsilon; D.</p>\n";
+  if (!theory) {
+    h << "<p class=\"bad\">No first-order prediction: " << html(printable(s.theory_failure)) << "</p>\n";
+  } else {
+    // Where it holds and where it breaks down, from the runs.
+    h << "<p id=\"sweeps_holds\">Measured / predicted, ";
+    double worst_own = 0, worst_all = 0;
+    std::string worst_own_at, worst_all_at;
+    for (const Sweep& w : s.sweeps) {
+      if (w.id == "sweep_torque_limit") continue;
+      h << w.factor_html << " (D = " << number("%.4g", w.D) << ", |e| largest at t = " << number("%.2f", w.D_time)
+        << " s; " << w.theory_html << "): ";
+      bool first = true;
+      for (const SweepPoint& p : w.points) {
+        const double r = point_ratio(p, w.own);
+        if (!std::isfinite(r) || (w.own && p.epsilon == 0)) continue;
+        h << (first ? "" : ", ") << number("%.4f", r) << " at " << html(p.label);
+        first = false;
+        const double all = point_ratio(p, false);
+        if (w.own && std::abs(r - 1) > worst_own) worst_own = std::abs(r - 1), worst_own_at = w.factor_html + " at " + html(p.label);
+        if (std::isfinite(all) && std::abs(all - 1) > worst_all)
+          worst_all = std::abs(all - 1), worst_all_at = w.factor_html + " at " + html(p.label);
+      }
+      h << (w.own ? " (its own part); " : "; ");
+    }
+    h << "so the first order holds over these sweeps to " << number("%.2g", worst_own)
+      << " for the factors' own parts (furthest from 1: " << worst_own_at << ") and to " << number("%.2g", worst_all)
+      << " for the whole deviation (" << worst_all_at << "). A ratio leaves 1 with &epsilon;, as the next order does: "
+         "the held torque's distance from 1 halves as dt does, the inertia error's grows with &delta;. The whole deviation's prediction is least accurate where the held torque's part and the factor's cancel in "
+         "part (their maxima near the same time with opposite signs), the mixed term dt &middot; &epsilon;, second order, "
+         "then not small against what is left. The bias's own part holds although the controller's attitude drifts by "
+         "|b| t (0.1 rad in 100 s at 1e-3 rad/s): 0.1 rad is still a small angle.</p>\n";
+    // The torque limit: the points below the threshold by their η = 1 − U_max/peak, the exponent
+    // from the two nearest the threshold.
+    std::vector<std::pair<double, double>> below;   // η, measured / predicted; and the measured values
+    std::vector<std::pair<double, double>> measured_below;
+    double above_max = 0;
+    std::size_t above = 0;
+    for (const Sweep& w : s.sweeps)
+      if (w.id == "sweep_torque_limit")
+        for (const SweepPoint& p : w.points) {
+          if (!p.run) continue;
+          const double eta = 1 - p.epsilon / s.peak_torque;
+          if (eta > 0) {
+            below.emplace_back(eta, point_ratio(p, false));
+            measured_below.emplace_back(eta, p.run->max_mu_error);
+          } else {
+            above_max = std::max(above_max, p.run->max_mu_error), ++above;
+          }
+        }
+    std::sort(below.begin(), below.end());
+    std::sort(measured_below.begin(), measured_below.end());
+    const bool at_start = s.peak_torque_time <= 1e-9 * std::max(1.0, s.saturated.duration);
+    h << "<p id=\"sweeps_torque_theory\"><b>The torque limit</b> is not a small parameter: its first order is in the "
+         "torque the limit removes, f(U) = limit(U) &minus; U (a = J<sup>&minus;1</sup> f), which vanishes identically "
+         "while U<sub>max</sub> is above the exact transient's peak |U<sub>X</sub>| (<code>runtime/design/transient_peaks.hpp"
+         "</code>: " << number("%.6g", s.peak_torque) << " N m at t = " << number("%.3f", s.peak_torque_time)
+      << " s, <code>" << html(printable(s.saturated_path)) << "</code>'s start without its limit): the threshold. Above it "
+         "there is no deviation at all: the " << above << " runs above it are off their reference form by at most "
+      << number("%.1e", above_max) << ", the integrator's tolerance. Just below it, with &eta; = 1 &minus; "
+         "U<sub>max</sub>/peak, the limit clips "
+      << (at_start ? "from the start (the torque is largest at t = 0 and falls as the body turns) for a time &prop; &eta;"
+                   : "around the peak for a time &prop; &radic;&eta;")
+      << " by a torque &prop; &eta;, so the deviation grows as &eta;<sup>" << (at_start ? "2" : "3/2") << "</sup>";
+    if (measured_below.size() >= 2 && measured_below[0].second > 0 && measured_below[1].second > 0)
+      h << " (measured: exponent " << number("%.2f", std::log(measured_below[1].second / measured_below[0].second) /
+                                                     std::log(measured_below[1].first / measured_below[0].first))
+        << " between &eta; = " << number("%.3g", measured_below[0].first) << " and " << number("%.3g", measured_below[1].first) << ")";
+    h << ". Measured / predicted ";
+    for (std::size_t k = 0; k < below.size(); ++k)
+      h << (k ? ", " : "") << number("%.4f", below[k].second) << " at &eta; = " << number("%.3g", below[k].first);
+    h << ": the first order holds as &eta; &rarr; 0 and breaks down far below the threshold, where the clip holds for "
+         "seconds and the loop leaves its transient (the file's own limit).</p>\n";
+  }
+  h << "<table id=\"sweeps_table\"><thead><tr><th>factor</th><th>value</th>"
        "<th>max |&mu; &minus; &mu;<sub>exact</sub>|</th><th>at t, s</th><th>final error, deg</th><th>max |U<sub>X</sub>|, "
-       "N m</th></tr></thead><tbody>\n";
+       "N m</th><th>first-order prediction</th><th>measured / predicted</th><th>its own part: max |&mu; &minus; "
+       "&mu;<sub>&epsilon;=0</sub>|</th><th>&epsilon; D</th><th>measured / predicted</th></tr></thead><tbody>\n";
   for (const Sweep& w : s.sweeps)
     for (const SweepPoint& p : w.points) {
       h << "<tr><td>" << w.factor_html << "</td><td>" << html(p.label) << "</td>";
-      if (p.run)
+      if (p.run) {
         h << "<td>" << number("%.3e", p.run->max_mu_error) << "</td><td>" << number("%.2f", p.run->max_mu_error_time)
           << "</td><td>" << number("%.3e", p.run->final_error_deg) << "</td><td>" << number("%.4g", p.run->max_torque) << "</td>";
-      else
-        h << "<td colspan=\"4\" class=\"bad\">" << html(printable(p.failure)) << "</td>";
+        h << "<td>" << (std::isfinite(p.predicted) ? number("%.3e", p.predicted) : std::string("&mdash;"))
+          << "</td><td class=\"ratio\">" << ratio_cell(p.run->max_mu_error, p.predicted) << "</td>";
+        if (w.own)
+          h << "<td>" << (std::isfinite(p.own_measured) ? number("%.3e", p.own_measured) : std::string("&mdash;"))
+            << "</td><td>" << (std::isfinite(p.own_predicted) ? number("%.3e", p.own_predicted) : std::string("&mdash;"))
+            << "</td><td class=\"ratio\">" << (p.epsilon == 0 ? std::string("&mdash;") : ratio_cell(p.own_measured, p.own_predicted))
+            << "</td>";
+        else
+          h << "<td colspan=\"3\">the whole deviation (its &epsilon; = 0 is the exact transient)</td>";
+      } else {
+        h << "<td colspan=\"9\" class=\"bad\">" << html(printable(p.failure)) << "</td>";
+      }
       h << "</tr>\n";
     }
   h << "</tbody></table>\n";
@@ -634,6 +951,11 @@ std::string sweeps_html(const SweepsRun& s) {
     for (const SweepPoint& p : w.points) failed += p.run ? 0 : 1;
     h << "<figure id=\"" << html(w.id) << "\"><img src=\"" << html(url("plots/" + w.id + ".svg", true)) << "\" alt=\""
       << html(w.id) << "\"><figcaption>Max |&mu; &minus; &mu;<sub>exact</sub>| against the " << w.factor_html
+      << ", measured and its first-order prediction"
+      << (w.own ? std::string(", and the factor's own part beside &epsilon; D (D = ") + number("%.4g", w.D) + ")" : std::string())
+      << (w.id == "sweep_torque_limit" ? std::string("; a prediction of 0 (above the threshold ") +
+                                             number("%.4g", s.peak_torque) + " N m) is off the log axis"
+                                       : std::string())
       << (failed ? ", " + std::to_string(failed) + " failed runs not plotted (see the table)" : std::string()) << ".</figcaption></figure>\n";
   }
   auto saturated = [](const SweepPoint& p) {
@@ -684,8 +1006,9 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
       ->needs(campaign);
   r->add_flag("--sweeps", o.sweeps,
               "also the section \"The loop as flight has it\": examples/tumble-179.99deg-100hz.json of the source tree "
-              "swept over controller rate, gyro noise and bias, inertia error, and the saturated slew beside its designed "
-              "twin (well under a second of CPU)");
+              "swept over controller rate, gyro noise and bias, inertia error, the saturated slew's start over its torque "
+              "limit, each run beside its first-order prediction, and the saturated slew beside its designed twin (well "
+              "under a second of CPU)");
   r->add_option("--errata-json", o.errata_json, "errata rows from `etalon errata --json FILE` instead of recomputing");
   return r;
 }
@@ -728,7 +1051,7 @@ int run_report(const ReportOptions& o, Verbosity verbosity) {
       inputs.push_back(f);
     }
     sweeps.emplace(SweepsRun{paths[0], paths[1], paths[2], load_case(paths[0]), load_case(paths[1]),
-                             load_case(paths[2]), {}, {}, {}, 0});
+                             load_case(paths[2])});
     sweeps->base.output_interval = 1;
   }
   std::vector<symbolic::ErrataRow> errata_rows;
