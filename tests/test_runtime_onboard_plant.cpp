@@ -51,7 +51,7 @@ Eigen::Matrix3d diagonal(double a, double b, double c) { return Eigen::Vector3d(
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(one_held_torque_interval_is_within_1e_9_of_a_tight_integration) {
+BOOST_AUTO_TEST_CASE(one_held_torque_interval_is_within_5e_14_of_a_tight_integration) {
   // Tumbling bodies at 100 Hz: rates up to 4 rad/s about skew axes, three inertias (the scenario's
   // non-diagonal J, a near-symmetric and a strongly asymmetric one), the scenario's t-, λ- and
   // ω-dependent M, a torque that changes at every interval. 400 intervals each, every one started
@@ -87,14 +87,16 @@ BOOST_AUTO_TEST_CASE(one_held_torque_interval_is_within_1e_9_of_a_tight_integrat
   BOOST_TEST_MESSAGE("plant step vs fehlberg78 at 1e-13: worst " << worst << " over " << intervals
                                                                  << " intervals, " << bisected << " bisected");
   BOOST_TEST(intervals == 3 * 3 * 400);
-  BOOST_TEST(worst <= 1e-9);
+  BOOST_TEST(worst <= 5e-14);  // measured 9.1e-15
 }
 
 BOOST_AUTO_TEST_CASE(the_carried_first_stage_is_the_evaluated_one) {
   // Consecutive intervals under a torque that changes at every one: ẋ carried from each
   // interval's end (shifted by J⁻¹ ΔU) gives the same states as evaluating it afresh, and both stay
-  // within 1e-9 of the tight integration of the whole run, at the loop's and at the campaigns'
-  // tolerances (which bisect some intervals: the carry across a bisection is exercised too).
+  // near the tight integration of the whole run, at the loop's and at the campaigns' tolerances
+  // (which bisect some intervals: the carry across a bisection is exercised too). Bounds per
+  // tolerance, under 10x the measured figures: carried vs fresh 8.9e-16 and 2.8e-17, against the
+  // tight run 5.1e-13 and 3.4e-14.
   const double dt = 0.01;
   const InertiaTensor J(test::scenario_inertia());
   const ExternalTorque M = test::scenario_disturbance(J);
@@ -115,8 +117,9 @@ BOOST_AUTO_TEST_CASE(the_carried_first_stage_is_the_evaluated_one) {
       drift = std::max(drift, state_gap(carried, reference));
     }
     BOOST_TEST_MESSAGE("carried vs fresh first stage: " << gap << ", vs the tight run " << drift << ", " << pieces << " pieces");
-    BOOST_TEST(gap <= 1e-13);
-    BOOST_TEST(drift <= 1e-9);
+    const bool tight = tol.abs_tol < 1e-13;
+    BOOST_TEST(gap <= (tight ? 2e-16 : 5e-15));
+    BOOST_TEST(drift <= (tight ? 3e-13 : 5e-12));
     if (tol.abs_tol < 1e-13) BOOST_TEST(pieces > 300);
   }
 }
@@ -212,7 +215,7 @@ BOOST_AUTO_TEST_CASE(a_gyro_bias_is_what_the_controller_sees) {
     // |b| t less the lag of the transient (seconds at p0 = 1, q0 = 0.25), about −b.
     BOOST_TEST_MESSAGE("bias " << b.norm() << " rad/s: angle " << angle << " rad after " << t_end
                                << " s, omega_x + b " << (last.omega_x + b).norm());
-    BOOST_TEST((last.omega_x + b).norm() < 1e-2 * b.norm());
+    BOOST_TEST((last.omega_x + b).norm() < 2e-12 * b.norm());  // measured 6.2e-16 = 2.3e-13 |b|
     BOOST_TEST(angle > 0.85 * b.norm() * t_end);
     BOOST_TEST(angle < 1.01 * b.norm() * t_end);
     const Eigen::Vector3d axis = (offset.w() < 0 ? -1.0 : 1.0) * offset.vec().normalized();
