@@ -272,7 +272,7 @@ BOOST_AUTO_TEST_CASE(external_truth_at_every_sample_converges_like_the_true_rate
                      << ref_final << " deg, largest gap between the two " << gap / kDeg << " deg");
   BOOST_TEST(ext.final_error_deg < 0.01);
   BOOST_TEST(ref_final < 0.01);
-  BOOST_TEST(gap < 1e-3);
+  BOOST_TEST(gap < 2e-6);  // rad; measured 2.5e-7 (1.46e-5 deg)
   // With a biased, noisy gyro the true attitude still brings it to the program (no walk).
   o.gyro_errors = true;
   o.t_end = 300.0;
