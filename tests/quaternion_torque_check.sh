@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `etalon design --z1 --z2 --max-torque U --scenario FILE` (quaternion gains slowed to a torque
 # limit) against `etalon simulate`: the case flown with the designed gains peaks at U (the limit
-# binds: within 1e-6 relative), and the roots as given exceed it (the `cli_design_quaternion_torque` test).
+# binds: within 1e-10 relative, measured 2.0e-11), and the roots as given exceed it (the `cli_design_quaternion_torque` test).
 #   quaternion_torque_check.sh ETALON SCENARIO WORK_DIR
 set -euo pipefail
 etalon=$1 scenario=$2 work=$3 limit=1
@@ -24,7 +24,7 @@ import json, sys
 work, limit = sys.argv[1], float(sys.argv[2])
 d, r = (json.load(open(f"{work}/{n}.out.json"))["max_torque"] for n in ("designed", "roots"))
 scale = json.load(open(f"{work}/design.json"))["scale"]
-assert abs(d - limit) <= 1e-6 * limit, (d, limit)
+assert abs(d - limit) <= 1e-10 * limit, (d, limit)
 assert r > limit, r
 assert 0 < scale < 1, scale
 print(f"quaternion roots slowed by c = {scale:.6f}: simulate peaks at {d:.9f} N m (limit {limit}); the roots as given: {r:.4f} N m")
