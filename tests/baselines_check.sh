@@ -5,7 +5,8 @@
 #    once; with the attitude sensor removed (gyro noise only) the memoryless law does not switch;
 #  - unwinding: from nu0 = -0.05 at rest the memoryless law ends on nu* = -1 (the short way), the
 #    hysteretic one on nu* = +1 (the long way, its band keeps h = +1), read from simulate's CSV;
-#  - crosscheck: each baseline on Simbody agrees with the runtime loop (exit 0, "baseline": true);
+#  - crosscheck: each baseline on Simbody agrees with the runtime loop (exit 0, "baseline": true,
+#    within 2e-7 deg);
 #  - a campaign of the paper's law and the four baselines marks every baseline in its JSON and CSV,
 #    gives the same summary on 1 and 2 threads, and leaves max_mu_error empty for the baselines.
 #   baselines_check.sh ETALON SOURCE_ROOT WORK_DIR
@@ -66,6 +67,9 @@ for kind, way in (("quaternion_pd", -1), ("hysteretic_quaternion_pd", 1), ("mrp_
           f"at {cc['rows_compared']} rows")
     checks[f"crosscheck {kind} marks the baseline and passes"] = cc["baseline"] is True and cc["status"] == "ok" \
         and cc["rows_compared"] >= 2
+    # The command passes within baseline_crosscheck_tolerance_deg (1e-5 deg); the test asks for
+    # 2e-7 deg, under 10x the measured 1.8e-8 ... 2.4e-8 deg of the four kinds.
+    checks[f"crosscheck {kind} within 2e-7 deg"] = cc["max_runtime_deviation_deg"] <= 2e-7
 one, two = (json.load(open(f"{w}/mc{k}.json")) for k in (1, 2))
 one.pop("timing"); two.pop("timing")
 checks["the campaign is the same on 1 and 2 threads"] = one == two
