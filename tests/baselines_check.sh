@@ -67,8 +67,8 @@ for kind, way in (("quaternion_pd", -1), ("hysteretic_quaternion_pd", 1), ("mrp_
           f"at {cc['rows_compared']} rows")
     checks[f"crosscheck {kind} marks the baseline and passes"] = cc["baseline"] is True and cc["status"] == "ok" \
         and cc["rows_compared"] >= 2
-    # The command passes within baseline_crosscheck_tolerance_deg (1e-5 deg); the test asks for
-    # 2e-7 deg, under 10x the measured 1.8e-8 ... 2.4e-8 deg of the four kinds.
+    # The command's baseline_crosscheck_tolerance_deg (2e-7 deg), under 10x the measured 1.8e-8 ...
+    # 2.4e-8 deg of the four kinds.
     checks[f"crosscheck {kind} within 2e-7 deg"] = cc["max_runtime_deviation_deg"] <= 2e-7
 one, two = (json.load(open(f"{w}/mc{k}.json")) for k in (1, 2))
 one.pop("timing"); two.pop("timing")

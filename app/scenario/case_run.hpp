@@ -70,8 +70,9 @@ struct BaselineCrosscheck {
   double wall_s = 0;
   bool passed() const { return max_runtime_deviation_deg <= tolerance_deg; }
 };
-// The agreement asked of Simbody and the runtime loop on a baseline's φ, degrees.
-inline constexpr double baseline_crosscheck_tolerance_deg = 1e-5;
+// The agreement asked of Simbody and the runtime loop on a baseline's φ, degrees: under 10x the
+// measured 1.8e-8 to 2.4e-8° of the four kinds from 170° and 2.8e-11° of the 179.5° chatter case.
+inline constexpr double baseline_crosscheck_tolerance_deg = 2e-7;
 BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c);
 
 // The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike), by atan2
