@@ -45,5 +45,5 @@ int main() {
   std::printf("campaign: %zu runs of law_5_7_5_12, %zu converged, settling within %.2g s of the exact "
               "transient's, max |mu - mu_exact| %.2g, 1 and 2 threads identical: %s\n",
               runs.size(), converged, settling_gap, mu_error, identical ? "yes" : "no");
-  return identical && converged == runs.size() && settling_gap < 1e-2 && mu_error < 1e-6 ? 0 : 1;
+  return identical && converged == runs.size() && settling_gap < 1e-8 && mu_error < 1e-10 ? 0 : 1;
 }
