@@ -4,7 +4,9 @@
 // reconstructed from μ(t) and refined by Brent on the transient itself), the exact transient's
 // settling, the loop's own rows at a fine output interval, and the saturated set measured from the
 // commanded torque at fine rows. And the same figures and trajectory at two output intervals.
+#include "etalon/runtime/campaign/campaign.hpp"
 #include "etalon/runtime/campaign/run_figures.hpp"
+#include "etalon/runtime/campaign/run_outcome.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/design/transient_peaks.hpp"
 #include "etalon/runtime/simulation/closed_loop.hpp"
@@ -85,15 +87,15 @@ BOOST_AUTO_TEST_CASE(peaks_and_settling_of_an_ideal_run_are_the_exact_transients
 }
 
 BOOST_AUTO_TEST_CASE(a_peak_between_steps_is_found) {
-  // A start like a campaign's run (φ0 ≈ 169°, |Δω_X(0)| ≈ 0.59 rad/s, rest program): its peak rate
-  // lies between two of the integrator's ~1-s steps, where the largest step end reads low by ~0.7 %.
-  // The dense figure must be the exact transient's peak (measured: equal to the last bit) and above every
-  // step end.
+  // A start like a campaign's run (φ0 ≈ 169°, a small rate, rest program): its peak rate lies
+  // between two of the integrator's steps (the largest step end reads low; the test requires it to,
+  // by more than 3e-5, so it stays a test of the refinement). The dense figure must be the exact
+  // transient's peak (measured: 1.4e-14 relative; the largest step end 7e-5 low) and above every step end.
   const Law law = Law::find("(5.7)-(5.12)");
   const InertiaTensor J((Eigen::Matrix3d() << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7).finished());
   auto program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
   const Eigen::Quaterniond l0(Eigen::AngleAxisd(169.39 * kPi / 180, Eigen::Vector3d(0.3, -0.8, 0.52).normalized()));
-  const BodyState start{l0, Eigen::Vector3d(0.31, 0.42, -0.29)};
+  const BodyState start{l0, Eigen::Vector3d(0.03, -0.02, 0.01)};
   const ScalarGains gains(1.0, 0.25);
   const DesignScenario sc{law, J, program, start, {}};
   const TransientPeaks exact_peaks = transient_peaks(gains, sc);
@@ -112,7 +114,9 @@ BOOST_AUTO_TEST_CASE(a_peak_between_steps_is_found) {
   });
   BOOST_TEST_MESSAGE("peak rate rel " << std::abs(f.peak_rate / exact_peaks.rate.value - 1) << ", exact " << exact_peaks.rate.value << ", largest step end "
                                   << largest_end << " over " << steps << " steps");
-  BOOST_TEST(std::abs(f.peak_rate / exact_peaks.rate.value - 1) < 1e-12);
+  BOOST_TEST(exact_peaks.rate.t > 1.0);
+  BOOST_TEST(largest_end < exact_peaks.rate.value * (1 - 3e-5));
+  BOOST_TEST(std::abs(f.peak_rate / exact_peaks.rate.value - 1) < 1.4e-13);
   BOOST_TEST(f.peak_rate >= largest_end);
 }
 
@@ -187,4 +191,41 @@ BOOST_AUTO_TEST_CASE(sampled_loop_figures_come_from_the_body_between_control_ste
   BOOST_TEST(f.peak_rate >= sample_peak);
   BOOST_TEST(saturated_steps > 0u);
   BOOST_TEST(std::abs(f.saturated_time - static_cast<double>(saturated_steps) * dt) <= 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(a_campaigns_peak_rate_is_each_runs_exact_transient_peak) {
+  // The campaign of examples/montecarlo-regular.json for (5.7)-(5.12) (SO(3) starts, rates up to 1
+  // rad/s, the body ±20 % with turned axes, seed 17, the campaign's 1e-10 tolerance): every run's
+  // peak |Δω_X| against the exact transient's peak on the run's own body and start
+  // (transient_peaks). Measured: within 2.7e-11 relative over 120 runs; taken at the interval ends
+  // alone (the refinement disabled) the worst reads 0.81 % low.
+  Campaign c;
+  c.laws = {{Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25)}};
+  c.nominal = NominalRun{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
+                         InertiaTensor((Eigen::Matrix3d() << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7).finished())};
+  const auto program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+  c.environment = [program](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
+    return Environment{program, [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); }, {}};
+  };
+  c.duration = 300;
+  c.seed = 17;
+  c.criteria = ConvergenceCriteria{0.01, 1e-4, 1};
+  c.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::so3, {}};
+  c.dispersions.rate = RateDispersion{{0, 1}};
+  c.dispersions.inertia = InertiaDispersion{InertiaDispersion::Distribution::uniform, {-0.2, 0.2}, 0, true};
+  double worst = 0;
+  std::size_t runs = 0;
+  for (std::uint64_t k = 0; k < 120; ++k) {
+    const RunDraw draw = draw_run(c.seed, k, c.dispersions, c.nominal);
+    const RunResult r = fly_run(c, 0, draw);
+    if (r.outcome == RunOutcome::refused) continue;
+    const RunCase run = build_run(c, 0, draw);
+    const DesignScenario sc{run.setup.law, run.setup.inertia, run.environment.program, run.initial, {}};
+    const TransientPeaks exact = transient_peaks(run.setup.gains, sc);
+    worst = std::max(worst, std::abs(r.peak_rate / exact.rate.value - 1));
+    ++runs;
+  }
+  BOOST_TEST_MESSAGE("peak rate against the exact transient's over " << runs << " runs: " << worst << " relative");
+  BOOST_TEST(runs >= 100u);
+  BOOST_TEST(worst <= 2.7e-10);
 }
