@@ -65,10 +65,26 @@ void RunFigures::operator()(const LoopInterval& I) {
   const double h = probe_step(t1 - t0);
   const ExactAt e0 = exact_at(t0), e1 = exact_at(t1);
   cached_ = e1, cached_known_ = true;
-  const Values v0 = values_with(I.start(), e0.mu), v1 = values_with(I.end(), e1.mu),
-               p0 = values_with(I.along(false, h), e0.mu + h * e0.mu_dot),
-               p1 = values_with(I.along(true, -h), e1.mu - h * e1.mu_dot);
-  auto ends = [&](Figure k) { return FigureEnds{v0[k], (p0[k] - v0[k]) / h, v1[k], (v1[k] - p1[k]) / h}; };
+  // An interval that starts where the previous one ended, on the same right-hand side (the continuous
+  // loop between two switches: the same sample), has the previous end's values and rates.
+  const LoopSample& s0 = I.start();
+  const bool continued = intervals_ > 0 && s0.t == last_end_.t && s0.torque == last_end_.torque &&
+                         s0.lambda.coeffs() == last_end_.lambda.coeffs() && s0.omega_x == last_end_.omega_x &&
+                         s0.s == last_end_.s && s0.omega0 == last_end_.omega0 && s0.saturated == last_end_.saturated &&
+                         s0.sign == last_end_.sign;
+  Values v0, rate0;
+  if (continued) {
+    v0 = last_values_, rate0 = last_rates_;
+  } else {
+    v0 = values_with(s0, e0.mu);
+    const Values p0 = values_with(I.along(false, h), e0.mu + h * e0.mu_dot);
+    for (std::size_t k = 0; k < figure_count; ++k) rate0[k] = (p0[k] - v0[k]) / h;
+  }
+  const Values v1 = values_with(I.end(), e1.mu), p1 = values_with(I.along(true, -h), e1.mu - h * e1.mu_dot);
+  Values rate1;
+  for (std::size_t k = 0; k < figure_count; ++k) rate1[k] = (v1[k] - p1[k]) / h;
+  last_end_ = I.end(), last_values_ = v1, last_rates_ = rate1;
+  auto ends = [&](Figure k) { return FigureEnds{v0[k], rate0[k], v1[k], rate1[k]}; };
   auto figure = [&values](Figure k) { return SampleFigure([&values, k](const LoopSample& s) { return values(s)[k]; }); };
   const SampleFigure phi = figure(phi_figure);
 

@@ -14,6 +14,7 @@
 #include "etalon/runtime/flight/program_motion.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -65,6 +66,8 @@ class RunFigures {
   };
   ExactAt cached_{0, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};  // the last interval's end
   bool cached_known_ = false;
+  LoopSample last_end_{};                      // the last interval's end, its figures and their rates
+  std::array<double, 5> last_values_{}, last_rates_{};
   double settle_;
   bool settled_ = false;
   double settling_time_ = INFINITY;
