@@ -56,6 +56,21 @@ double ActuatorLimits::switching(const Eigen::Vector3d& command, int surface) co
   return (kind == Kind::box ? std::abs(command[surface]) : command.norm()) - max_torque;
 }
 
+double ActuatorLimits::margin(const Eigen::Vector3d& command, const ActuatorBranch& b, int surface) const {
+  const bool on = kind == Kind::box ? b.clip[static_cast<std::size_t>(surface)] != 0 : b.scaled;
+  const double g = switching(command, surface);
+  return on ? g : -g;
+}
+
+void ActuatorLimits::cross(ActuatorBranch& b, const Eigen::Vector3d& command, int surface) const {
+  if (kind == Kind::box) {
+    int& c = b.clip[static_cast<std::size_t>(surface)];
+    c = c != 0 ? 0 : (command[surface] > 0 ? 1 : -1);
+  } else if (kind == Kind::norm) {
+    b.scaled = !b.scaled;
+  }
+}
+
 Eigen::Vector3d ActuatorLimits::limit(const Eigen::Vector3d& command, const Eigen::Vector3d& previous,
                                       double dt, bool& saturated) const {
   Eigen::Vector3d u = limit(command, saturated);

@@ -40,6 +40,10 @@ struct ActuatorLimits {
   // |U| − max_torque) is crossed where its value changes sign; `surfaces()` of them (0: none).
   int surfaces() const noexcept { return kind == Kind::box ? 3 : kind == Kind::norm ? 1 : 0; }
   double switching(const Eigen::Vector3d& command, int surface) const;
+  // The switching function signed to be ≥ 0 while `branch` holds on `surface` (hybrid_integration.hpp).
+  double margin(const Eigen::Vector3d& command, const ActuatorBranch& branch, int surface) const;
+  // `branch` beyond `surface`, crossed at `command`.
+  void cross(ActuatorBranch& branch, const Eigen::Vector3d& command, int surface) const;
   // The same after the rate limit from `previous` (the torque held over the last dt).
   Eigen::Vector3d limit(const Eigen::Vector3d& command, const Eigen::Vector3d& previous, double dt,
                         bool& saturated) const;

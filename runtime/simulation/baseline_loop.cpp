@@ -81,23 +81,14 @@ struct ContinuousLoop {
   int surfaces() const { return 1 + setup.plant.actuator.surfaces(); }
   double margin(const State& x, double t, int j) const {
     if (j == 0) return law.sign_margin(raw_attitude(x).normalized(), program.at(t), sign);
-    const ActuatorLimits& a = setup.plant.actuator;
-    const double g = a.switching(command(x, t), j - 1);
-    const bool on = a.kind == ActuatorLimits::Kind::box ? branch.clip[static_cast<std::size_t>(j - 1)] != 0 : branch.scaled;
-    return on ? g : -g;
+    return setup.plant.actuator.margin(command(x, t), branch, j - 1);
   }
   void cross(const State& x, double t, int j) {
     if (j == 0) {
       sign = -sign;
       return;
     }
-    const ActuatorLimits& a = setup.plant.actuator;
-    if (a.kind == ActuatorLimits::Kind::box) {
-      int& c = branch.clip[static_cast<std::size_t>(j - 1)];
-      c = c != 0 ? 0 : (command(x, t)[j - 1] > 0 ? 1 : -1);
-    } else {
-      branch.scaled = !branch.scaled;
-    }
+    setup.plant.actuator.cross(branch, command(x, t), j - 1);
   }
 
   LoopSample sample_at(const State& x, double t) const {

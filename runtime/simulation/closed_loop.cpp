@@ -156,20 +156,10 @@ struct HybridLoop {
   void operator()(const State& x, State& dxdt, double t) const { loop(x, dxdt, t); }
   int surfaces() const { return loop.setup.plant.actuator.surfaces(); }
   double margin(const State& x, double t, int j) const {
-    const ActuatorLimits& a = loop.setup.plant.actuator;
-    const double g = a.switching(loop.evaluate(x, t).law.torque, j);
-    const bool on = a.kind == ActuatorLimits::Kind::box ? loop.branch.clip[static_cast<std::size_t>(j)] != 0
-                                                        : loop.branch.scaled;
-    return on ? g : -g;
+    return loop.setup.plant.actuator.margin(loop.evaluate(x, t).law.torque, loop.branch, j);
   }
   void cross(const State& x, double t, int j) {
-    const ActuatorLimits& a = loop.setup.plant.actuator;
-    if (a.kind == ActuatorLimits::Kind::box) {
-      int& c = loop.branch.clip[static_cast<std::size_t>(j)];
-      c = c != 0 ? 0 : (loop.evaluate(x, t).law.torque[j] > 0 ? 1 : -1);
-    } else {
-      loop.branch.scaled = !loop.branch.scaled;
-    }
+    loop.setup.plant.actuator.cross(loop.branch, loop.evaluate(x, t).law.torque, j);
     crossed = true;
   }
 };
