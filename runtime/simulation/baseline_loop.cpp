@@ -30,7 +30,7 @@ ExternalTorque plant_torque(const BaselineSetup& setup, const ExternalTorque& di
   };
 }
 
-LoopSample sample(double t, const Eigen::Quaterniond& raw, const Eigen::Vector3d& omega, const ProgramSample& p,
+LoopSample make_sample(double t, const Eigen::Quaterniond& raw, const Eigen::Vector3d& omega, const ProgramSample& p,
                   const Eigen::Vector3d& torque, bool saturated, int sign) {
   const Eigen::Quaterniond lambda(raw.coeffs() / raw.norm());
   const Eigen::Quaterniond nu = p.lambda.conjugate() * lambda;  // ν* = λ̄°∘λ
@@ -91,41 +91,9 @@ struct ContinuousLoop {
     setup.plant.actuator.cross(branch, command(x, t), j - 1);
   }
 
-  LoopSample sample_at(const State& x, double t) const {
-    return sample(t, raw_attitude(x), rate(x), program.at(t), delivered(x, t), branch.saturated(), sign);
+  LoopSample sample(const State& x, double t) const {
+    return make_sample(t, raw_attitude(x), rate(x), program.at(t), delivered(x, t), branch.saturated(), sign);
   }
-};
-
-// One piece of the continuous loop on its branch; the extension is one fehlberg78 step from t0.
-class ContinuousInterval final : public LoopInterval {
- public:
-  ContinuousInterval(const ContinuousLoop& loop, const State& x0, double t0, const LoopSample& start, const State& x1,
-                     double t1)
-      : loop_(loop), x0_(x0), x1_(x1), t0_(t0), t1_(t1), start_(start), end_(loop.sample_at(x1, t1)) {}
-  const LoopSample& start() const override { return start_; }
-  const LoopSample& end() const override { return end_; }
-  bool saturated() const override { return loop_.branch.saturated(); }
-  LoopSample at(double t) const override {
-    if (t <= t0_) return start_;
-    if (t >= t1_) return end_;
-    State x;
-    HybridStepper<State>().do_step(loop_, x0_, t0_, x, t - t0_);
-    return loop_.sample_at(x, t);
-  }
-  LoopSample along(bool from_end, double h) const override {
-    const State& x = from_end ? x1_ : x0_;
-    const double t = from_end ? t1_ : t0_;
-    State dxdt, probe;
-    loop_(x, dxdt, t);
-    for (std::size_t i = 0; i < x.size(); ++i) probe[i] = x[i] + h * dxdt[i];
-    return loop_.sample_at(probe, t + h);
-  }
-
- private:
-  const ContinuousLoop& loop_;
-  State x0_, x1_;
-  double t0_, t1_;
-  LoopSample start_, end_;
 };
 
 // One control interval of the sampled loop under the held torque; the extension is propagate_plant.
@@ -162,7 +130,7 @@ class SampledInterval final : public LoopInterval {
 
  private:
   LoopSample of(const State& x, double t) const {
-    return sample(t, raw_attitude(x), rate(x), program_.at(t), start_.torque, start_.saturated, start_.sign);
+    return make_sample(t, raw_attitude(x), rate(x), program_.at(t), start_.torque, start_.saturated, start_.sign);
   }
   const BaselineSetup& setup_;
   const ProgramMotion& program_;
@@ -195,14 +163,14 @@ void fly(const BaselineSetup& setup, const ProgramMotion& program, const Externa
     law.commit(raw_attitude(x).normalized(), program.at(0.0));  // the sign the law takes at the start
     loop.sign = law.last_sign();
     if (setup.plant.actuator.surfaces() > 0) loop.branch = setup.plant.actuator.branch_of(loop.command(x, 0.0));
-    LoopSample start = loop.sample_at(x, 0.0);
+    LoopSample start = loop.sample(x, 0.0);
     if (observe) (*observe)(start);
     int sign = loop.sign;
     ActuatorBranch branch = loop.branch;
     integrate_hybrid(loop, x, t_end, tolerances, [&](const State& x0, double t0, const State& x1, double t1) {
-      if (loop.sign != sign || loop.branch != branch) start = loop.sample_at(x0, t0);  // crossed: the new branch
+      if (loop.sign != sign || loop.branch != branch) start = loop.sample(x0, t0);  // crossed: the new branch
       sign = loop.sign, branch = loop.branch;
-      const ContinuousInterval piece(loop, x0, t0, start, x1, t1);
+      const HybridInterval<State, ContinuousLoop> piece(loop, x0, t0, start, x1, t1);
       if (observe) (*observe)(piece.end());
       if (intervals) (*intervals)(piece);
       start = piece.end();
@@ -242,7 +210,7 @@ void fly(const BaselineSetup& setup, const ProgramMotion& program, const Externa
     const Eigen::Vector3d torque = k == 0 ? setup.plant.actuator.limit(command, saturated)
                                           : setup.plant.actuator.limit(command, held, dt, saturated);
     held = torque;
-    const LoopSample now = sample(t, raw, omega, p, torque, saturated, law.last_sign());
+    const LoopSample now = make_sample(t, raw, omega, p, torque, saturated, law.last_sign());
     if (observe) (*observe)(now);
     if (k == count) break;
     const State x0 = x;

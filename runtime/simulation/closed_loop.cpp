@@ -81,6 +81,8 @@ struct ClosedLoop {
     dxdt[7] = e.law.state_rate[0];   // zero for a law without states
     dxdt[8] = e.law.state_rate[1];
   }
+
+  LoopSample sample(const State& x, double t) const;
 };
 
 using Fehlberg78 = odeint::runge_kutta_fehlberg78<State>;
@@ -101,52 +103,22 @@ void require_continuous_actuator(const ActuatorLimits& a) {
                                 " N m/s) acts between control steps: it needs the sampled controller");
 }
 
-LoopSample sample_at(const ClosedLoop& loop, const State& s, double t) {
-  const ClosedLoop::Evaluation e = loop.evaluate(s, t);
+// The checks of every entry point: the run's arguments, no rate limit, stable gains.
+void require_valid_continuous_run(const LoopSetup& setup, const BodyState& initial, double t_end, double step,
+                                  const char* step_name, const IntegrationTolerances& tolerances) {
+  require_valid_run(initial, t_end, step, step_name, tolerances, setup.plant);
+  require_continuous_actuator(setup.plant.actuator);
+  require_stable_gains(setup.law, setup.gains);
+}
+
+LoopSample ClosedLoop::sample(const State& s, double t) const {
+  const ClosedLoop::Evaluation e = evaluate(s, t);
   const LoopSample sample{t, e.lambda, rate(s), s[7], s[8], e.delivered,
-                          loop.setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]),
-                                               loop.setup.gains).x,
+                          setup.law.error(e.lambda, rate(s), e.program, LawStates(s[7], s[8]), setup.gains).x,
                           std::abs(raw_attitude(s).norm() - 1.0), e.saturated};
   require_finite_sample(sample);
   return sample;
 }
-
-// One accepted piece [t0, t1] on the loop's branch; the extension is one fehlberg78 step from t0.
-class ClosedLoopInterval final : public LoopInterval {
- public:
-  ClosedLoopInterval(const ClosedLoop& loop, const State& x0, double t0, const LoopSample& start, const State& x1,
-                     double t1)
-      : loop_(loop), x0_(x0), x1_(x1), t0_(t0), t1_(t1), start_(start), end_(sample_at(loop, x1, t1)) {}
-
-  const LoopSample& start() const override { return start_; }
-  const LoopSample& end() const override { return end_; }
-  bool saturated() const override { return loop_.branch.saturated(); }
-  State state_at(double t) const {
-    if (t <= t0_) return x0_;
-    if (t >= t1_) return x1_;
-    State x;
-    Fehlberg78 rk;
-    rk.do_step(loop_, x0_, t0_, x, t - t0_);
-    return x;
-  }
-  LoopSample at(double t) const override {
-    return t == t1_ ? end_ : t == t0_ ? start_ : sample_at(loop_, state_at(t), t);
-  }
-  LoopSample along(bool from_end, double h) const override {
-    const State& x = from_end ? x1_ : x0_;
-    const double t = from_end ? t1_ : t0_;
-    State dxdt, probe;
-    loop_(x, dxdt, t);
-    for (std::size_t i = 0; i < x.size(); ++i) probe[i] = x[i] + h * dxdt[i];
-    return sample_at(loop_, probe, t + h);
-  }
-
- private:
-  const ClosedLoop& loop_;
-  State x0_, x1_;
-  double t0_, t1_;
-  LoopSample start_, end_;
-};
 
 // The loop's actuator branch as a hybrid system (hybrid_integration.hpp): surface j's margin is its
 // switching function |U_j| − U_max (|U| − U_max) signed to be ≥ 0 while the branch holds.
@@ -171,12 +143,12 @@ void fly_hybrid(ClosedLoop& loop, const State& x_start, double t_end, const Inte
                 OnStart&& on_start, OnInterval&& on_interval) {
   const ActuatorLimits& actuator = loop.setup.plant.actuator;
   if (actuator.surfaces() > 0) loop.branch = actuator.branch_of(loop.evaluate(x_start, 0.0).law.torque);
-  LoopSample start = sample_at(loop, x_start, 0.0);
+  LoopSample start = loop.sample(x_start, 0.0);
   on_start(start);
   HybridLoop hybrid{loop};
   integrate_hybrid(hybrid, x_start, t_end, tolerances, [&](const State& x0, double t0, const State& x1, double t1) {
-    if (hybrid.crossed) start = sample_at(loop, x0, t0), hybrid.crossed = false;  // on the new branch
-    const ClosedLoopInterval piece(loop, x0, t0, start, x1, t1);
+    if (hybrid.crossed) start = loop.sample(x0, t0), hybrid.crossed = false;  // on the new branch
+    const HybridInterval<State, ClosedLoop> piece(loop, x0, t0, start, x1, t1);
     on_interval(piece);
     start = piece.end();
   });
@@ -189,9 +161,7 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
                                              const BodyState& initial, double t_end,
                                              double output_interval,
                                              const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, output_interval, "output_interval", tolerances, setup.plant);
-  require_continuous_actuator(setup.plant.actuator);
-  require_stable_gains(setup.law, setup.gains);
+  require_valid_continuous_run(setup, initial, t_end, output_interval, "output_interval", tolerances);
 
   OutputGrid grid(output_interval, t_end);
   std::vector<LoopSample> samples;
@@ -209,9 +179,7 @@ std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const Progr
 void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& program,
                                const ExternalTorque& disturbance, const BodyState& initial, double t_end,
                                const IntervalObserver& observe, const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, t_end, "t_end", tolerances, setup.plant);
-  require_continuous_actuator(setup.plant.actuator);
-  require_stable_gains(setup.law, setup.gains);
+  require_valid_continuous_run(setup, initial, t_end, t_end, "t_end", tolerances);
   ClosedLoop loop{setup, program, disturbance};
   fly_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, [](const LoopSample&) {}, observe);
 }
@@ -219,9 +187,7 @@ void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& prog
 void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
                      const ExternalTorque& disturbance, const BodyState& initial, double t_end,
                      const SampleObserver& observe, const IntegrationTolerances& tolerances) {
-  require_valid_run(initial, t_end, t_end, "t_end", tolerances, setup.plant);
-  require_continuous_actuator(setup.plant.actuator);
-  require_stable_gains(setup.law, setup.gains);
+  require_valid_continuous_run(setup, initial, t_end, t_end, "t_end", tolerances);
   ClosedLoop loop{setup, program, disturbance};
   fly_hybrid(loop, start_state(setup, program, initial), t_end, tolerances, observe,
              [&](const LoopInterval& piece) { observe(piece.end()); });

@@ -14,6 +14,7 @@
 //   void cross(const State& x, double t, int surface)               the branch beyond the surface
 // on_piece(x0, t0, x1, t1) gets each piece on its branch, before the branch changes.
 #include "etalon/runtime/simulation/loop_divergence.hpp"
+#include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/odeint.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
@@ -28,6 +29,40 @@ namespace etalon {
 
 template <class State>
 using HybridStepper = boost::numeric::odeint::runge_kutta_fehlberg78<State>;
+
+// One piece [t0, t1] of a hybrid loop on its branch (loop_interval.hpp); its extension is one
+// fehlberg78 step from t0. Loop: the right-hand side on its branch (operator()), its branch's
+// `branch.saturated()` and `LoopSample sample(const State&, double t) const`.
+template <class State, class Loop>
+class HybridInterval final : public LoopInterval {
+ public:
+  HybridInterval(const Loop& loop, const State& x0, double t0, const LoopSample& start, const State& x1, double t1)
+      : loop_(loop), x0_(x0), x1_(x1), t0_(t0), t1_(t1), start_(start), end_(loop.sample(x1, t1)) {}
+  const LoopSample& start() const override { return start_; }
+  const LoopSample& end() const override { return end_; }
+  bool saturated() const override { return loop_.branch.saturated(); }
+  LoopSample at(double t) const override {
+    if (t <= t0_) return start_;
+    if (t >= t1_) return end_;
+    State x;
+    HybridStepper<State>().do_step(loop_, x0_, t0_, x, t - t0_);
+    return loop_.sample(x, t);
+  }
+  LoopSample along(bool from_end, double h) const override {
+    const State& x = from_end ? x1_ : x0_;
+    const double t = from_end ? t1_ : t0_;
+    State dxdt, probe;
+    loop_(x, dxdt, t);
+    for (std::size_t i = 0; i < x.size(); ++i) probe[i] = x[i] + h * dxdt[i];
+    return loop_.sample(probe, t + h);
+  }
+
+ private:
+  const Loop& loop_;
+  State x0_, x1_;
+  double t0_, t1_;
+  LoopSample start_, end_;
+};
 
 template <class State, class System, class OnPiece>
 void integrate_hybrid(System& system, State x, double t_end, const IntegrationTolerances& tolerances,
