@@ -582,6 +582,10 @@ etalon_test(test_runtime_loop_divergence SOURCES test_runtime_loop_divergence.cp
 # saturated set from the commanded torque, the same at two output intervals.
 etalon_test(test_runtime_dense_figures SOURCES test_runtime_dense_figures.cpp LIBS etalon_campaign etalon_design etalon_simulation)
 
+# Kills of a mutation pass over the realism layer (docs/testing.md): figures, compositions and
+# bookkeeping against their definitions on the cases where a plausible fault changes the answer.
+etalon_test(test_runtime_mutation_kills SOURCES test_runtime_mutation_kills.cpp LIBS etalon_campaign etalon_design etalon_simulation)
+
 # The sanitized suite (ETALON_SANITIZE=ON, scripts/quickstart test): the runtime, verify and CLI
 # tests under AddressSanitizer + UndefinedBehaviorSanitizer, by the CTest label `sanitize`; the
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `etalon montecarlo` end to end (the `cli_montecarlo` test):
-#  - the same --json summary, timing aside, for --threads 1, --threads 2 and `mpirun -np 2`;
+#  - the same --json summary, timing aside, for --threads 1, --threads 2 and `mpirun -np 2`, and the
+#    same per-run --csv rows (in run order) for one process and two ranks;
 #  - each malformed campaign of tests/campaigns/bad_*.json exits 2 naming its key, writes nothing;
 #  - --plan, --dry-run (every draw reached its run, one CSV row per run and law), --replay K (the
 #    run's figures are the campaign's record of run K, its CSV has the scenario columns);
@@ -19,9 +20,11 @@ small=$src/tests/campaigns/small.json
 if [ "$mpi" = mpi ]; then
   command -v mpirun >/dev/null || fail "mpirun is missing (scripts/install-deps installs openmpi-bin)"
   if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
-  mpirun -np 2 --oversubscribe "$etalon" montecarlo "$small" --threads 1 --json "$work/m2.json" >"$work/m2.log" 2>&1 ||
-    fail "mpirun -np 2: $(cat "$work/m2.log")"
+  mpirun -np 2 --oversubscribe "$etalon" montecarlo "$small" --threads 1 --json "$work/m2.json" --csv "$work/m2.csv" \
+    >"$work/m2.log" 2>&1 || fail "mpirun -np 2: $(cat "$work/m2.log")"
   grep -q "x 2 ranks" "$work/m2.log" || fail "the MPI run did not report 2 ranks"
+  # Rank 0 gathers every rank's runs into run order: the per-run rows are one process's, byte for byte.
+  cmp -s "$work/t1.csv" "$work/m2.csv" || fail "mpirun -np 2: the per-run CSV differs from one process's (rows out of run order)"
 else
   echo "MPI ranks: not run here (no-mpi: the sanitized suite; the Release suite runs them)"
 fi
