@@ -66,11 +66,13 @@ void RunFigures::operator()(const LoopInterval& I) {
   const ExactAt e0 = exact_at(t0), e1 = exact_at(t1);
   cached_ = e1, cached_known_ = true;
   // An interval that starts where the previous one ended, on the same right-hand side (the continuous
-  // loop between two switches: the same sample), has the previous end's values and rates.
+  // loop between two switches: the same sample), has the previous end's values and rates. Not on a
+  // saturated branch: a box limit can switch between two saturated branches with the same sample and
+  // a kink in the figures' rates.
   const LoopSample& s0 = I.start();
   const bool continued = intervals_ > 0 && s0.t == last_end_.t && s0.torque == last_end_.torque &&
                          s0.lambda.coeffs() == last_end_.lambda.coeffs() && s0.omega_x == last_end_.omega_x &&
-                         s0.s == last_end_.s && s0.omega0 == last_end_.omega0 && s0.saturated == last_end_.saturated &&
+                         s0.s == last_end_.s && s0.omega0 == last_end_.omega0 && !s0.saturated && !last_end_.saturated &&
                          s0.sign == last_end_.sign;
   Values v0, rate0;
   if (continued) {
