@@ -173,7 +173,7 @@ void law_2_14(const LawInputs& in, const double* g, const double*, LawOutputs* o
 }
 
 // The matrix-gain laws (2.1)-(2.4) print their control through C(v), S(Θ) of Part 1; the twins solve
-// the reference form (1.1)/(1.2) for it instead, from the error kinematics (MATH.md sec. 3).
+// the reference form (1.1)/(1.2) for it instead, from the error kinematics (docs/math.md sec. 3).
 //
 // The error quaternion of a matrix law, its rate and the part of its second derivative without the
 // control. δ variants: ν = λ∘λ̄°, δω_X = ω_X − ω_Z°, δω_ξ = λ∘δω_X∘λ̄; 2ν̇ = δω_ξ∘ν and

@@ -12,7 +12,7 @@ add_library(etalon_symbolic OBJECT
   controlled_body.cpp
   unit_sphere.cpp
   reference_form.cpp     # (1.1)-(1.4)
-  error_coordinates.cpp  # n, d and the lemmas (L2), (L3) (MATH.md §9)
+  error_coordinates.cpp  # n, d and the lemmas (L2), (L3) (docs/math.md §9)
   law.cpp                # the catalogue: ids from equation numbers, numeric order
   law_steps.cpp
   closed_loop_proof.cpp

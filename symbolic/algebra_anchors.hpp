@@ -7,7 +7,7 @@
 //   Hamilton's i∘j = k, j∘k = i, k∘i = j, i∘i = −1; a∘b = m(a) b, the matrix of (1.13) as printed,
 //   and = the forms' hamilton_product;
 //   a × b = K(a) b, the right-handed skew matrix of the forms; matrix_gain_times = diag(d) ± K(v);
-//   the rotation by 90° about z, λ = (1 + k)/√2, as the frame change v_ξ = λ∘v_X∘λ̄ of MATH.md §1:
+//   the rotation by 90° about z, λ = (1 + k)/√2, as the frame change v_ξ = λ∘v_X∘λ̄ of docs/math.md §1:
 //   x -> y, y -> −x, z -> z (its matrix), and rotate_by_conjugate's λ̄∘y∘λ = x;
 //   (5.1) 2λ̇ = λ∘ω_X along closed_loop_field: at λ = 1, spinning about z at unit rate, the body's
 //   x axis moves toward inertial y, d(λ∘x∘λ̄)/dt = y;

@@ -1,5 +1,5 @@
 #pragma once
-// The controlled rigid body of MATH.md §2 as symbols, for one law shape: attitude λ, body rate ω_X,
+// The controlled rigid body of docs/math.md §2 as symbols, for one law shape: attitude λ, body rate ω_X,
 // full symmetric inertia tensor J (six symbols), free external torque M_X, free program motion
 // (λ°, ω_Z°, ε_Z°), the gains of the shape's structure and, for the regular laws, the controller
 // states s, ω0. Also the closed-loop vector field along which time derivatives are taken.

@@ -1,5 +1,5 @@
 #pragma once
-// Derivation of a law from its reference form, in error coordinates (MATH.md §9) on the lemmas
+// Derivation of a law from its reference form, in error coordinates (docs/math.md §9) on the lemmas
 // (L1)-(L3) that prove_closed_loop checks:
 //   ṡ    (regular laws) from the norm equation (2.21), d‖N‖/dt = ω0 ‖N‖, with N = n/s;
 //   the control — (ω̇0, u) for the regular laws, u alone otherwise: the form's variable is

@@ -1,5 +1,5 @@
 #pragma once
-// Error coordinates (MATH.md §9): the unit error quaternion n and the rate error d in the frame of
+// Error coordinates (docs/math.md §9): the unit error quaternion n and the rate error d in the frame of
 // the law's variant — δ: n = ν = λ∘λ̄°, d = δω_ξ = λ∘(ω_X − ω_Z°)∘λ̄;  Δ: n = ν* = λ̄°∘λ,
 // d = Δω_X = ω_X − ν̄*∘ω_Z°∘ν* — as fresh symbols. With the lemmas
 //   (L2) 2ṅ = d∘n (δ), 2ṅ = n∘d (Δ);

@@ -6,7 +6,7 @@
 
 namespace etalon::symbolic {
 
-// The variable a law drives to its reference form, MATH.md §3-§4:
+// The variable a law drives to its reference form, docs/math.md §3-§4:
 //   nu_v      ν_v,  ν = λ∘λ̄° (ξ axes)          -> (1.1)
 //   theta_xi  Θ_ξ = ν_v/ν0                       -> (1.1)
 //   nu_star_v ν*_v, ν* = λ̄°∘λ (X axes)          -> (1.2)

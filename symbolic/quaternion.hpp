@@ -1,5 +1,5 @@
 #pragma once
-// Quaternion and 3-vector algebra over GiNaC expressions (MATH.md §1).
+// Quaternion and 3-vector algebra over GiNaC expressions (docs/math.md §1).
 // Scalar first, Hamilton product: a∘b = a0 b0 − a_v·b_v + a0 b_v + b0 a_v + a_v × b_v.
 #include <ginac/ginac.h>
 

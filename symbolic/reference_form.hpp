@@ -1,5 +1,5 @@
 #pragma once
-// The reference (эталонные) forms of sec. 1 in the error variables (MATH.md §3-§4):
+// The reference (эталонные) forms of sec. 1 in the error variables (docs/math.md §3-§4):
 //   (1.1)  ÿ + P0 ẏ + K(p_v) ẏ + Q0 y + K(q_v) y = 0,    y = ν_v or Θ_ξ = ν_v/ν0,  ν  = λ∘λ̄°
 //   (1.2)  z̈ + P0* ż − K(p_v*) ż + Q0* z − K(q_v*) z = 0, z = ν*_v or Θ_X,       ν* = λ̄°∘λ
 //   (1.3)  N̈ + p∘Ṅ + q∘(N − 1) = 0,      N  = Λ∘λ̄° = ν/s
@@ -16,7 +16,7 @@
 
 namespace etalon::symbolic {
 
-// The forms' operators, written out as MATH.md §1 defines them: K(v) x with the skew matrix
+// The forms' operators, written out as docs/math.md §1 defines them: K(v) x with the skew matrix
 // K(v) = [[0, −v3, v2], [v3, 0, −v1], [−v2, v1, 0]] (K(v) x = v × x), diag(d) x, and the Hamilton
 // product a∘b = a0 b0 − a_v·b_v + a0 b_v + b0 a_v + a_v × b_v in components.
 Vec3 skew_matrix_times(const Vec3& v, const Vec3& x);

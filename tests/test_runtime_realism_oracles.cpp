@@ -51,7 +51,7 @@ BodyState skew_slew_start() {
   return {Eigen::Quaterniond(Eigen::AngleAxisd(2.9, Eigen::Vector3d(1, 2, -1).normalized())), Eigen::Vector3d::Zero()};
 }
 
-// The inertial angular momentum. 2 λ̇ = λ∘ω_X (rigid_body.hpp, MATH.md sec. 1): λ takes body axes to
+// The inertial angular momentum. 2 λ̇ = λ∘ω_X (rigid_body.hpp, docs/math.md sec. 1): λ takes body axes to
 // inertial ones, v_ξ = λ∘v_X∘λ̄, which is Eigen's q * v. With `conjugate` the other convention
 // λ̄∘v_X∘λ (wrong here), to show the balance tells them apart.
 Eigen::Vector3d inertial(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& v, bool conjugate = false) {

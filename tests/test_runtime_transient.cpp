@@ -180,7 +180,7 @@ BOOST_AUTO_TEST_CASE(transient_start_is_the_derivative_of_the_error_variable) {
 BOOST_AUTO_TEST_CASE(error_quaternions_are_the_printed_ones_and_related_by_the_body_frame_change) {
   // Written out here independently of the generated error kernels:
   // N = λ∘λ̄° / s (inertial axes, (1.3)), N* = λ̄°∘λ / s (body axes, (1.4)); so N* = λ̄∘N∘λ
-  // (MATH.md sec. 3: ν* = λ̄∘ν∘λ), both have tensor 1/s, and μ = N − 1 or N* − 1.
+  // (docs/math.md sec. 3: ν* = λ̄∘ν∘λ), both have tensor 1/s, and μ = N − 1 or N* − 1.
   const Eigen::Quaterniond lp = kProgram.at(0.7).lambda;
   const ProgramSample p = kProgram.at(0.7);
   const double s = 0.8;

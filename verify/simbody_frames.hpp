@@ -1,5 +1,5 @@
 #pragma once
-// Adapters between Simbody's Free-mobilizer conventions and the project's (MATH.md sec. 1).
+// Adapters between Simbody's Free-mobilizer conventions and the project's (docs/math.md sec. 1).
 //
 // Simbody, MobilizedBody::Free with ground as parent and coincident frames:
 //   q[0..3]  quaternion of B in G, scalar first (not kept exactly unit between projections),

@@ -1,5 +1,5 @@
 #pragma once
-// Gravity-gradient torque on a body on the orbit of an OrbitalFrameProgram (MATH.md sec. 7):
+// Gravity-gradient torque on a body on the orbit of an OrbitalFrameProgram (docs/math.md sec. 7):
 //   M_X = 3 μ r⁻³ e_X × J e_X,  e_X = λ̄∘e_ξ∘λ,
 // e_ξ the unit geocentric radius vector (Z3 of the orbital frame) in ξ, r the orbit radius. The
 // torque is even in e, so the sign convention of the vertical does not enter. One model for every

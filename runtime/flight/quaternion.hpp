@@ -1,6 +1,6 @@
 #pragma once
-// Bridges between Eigen::Quaterniond and the scalar-first layout of MATH.md sec. 1 and generated/.
-// Eigen's quaternion product is the Hamilton product a∘b of MATH.md; Eigen stores (x, y, z, w), so
+// Bridges between Eigen::Quaterniond and the scalar-first layout of docs/math.md sec. 1 and generated/.
+// Eigen's quaternion product is the Hamilton product a∘b of docs/math.md; Eigen stores (x, y, z, w), so
 // every conversion to or from raw arrays goes through here.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,7 +25,7 @@ Eigen::Quaterniond from_array(const double in[4]);
 Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
 Eigen::Vector4d quaternion_inverse(const Eigen::Vector4d& a);
 
-// The quaternion a0 + v (a 3-vector is the quaternion with zero scalar part, MATH.md sec. 1).
+// The quaternion a0 + v (a 3-vector is the quaternion with zero scalar part, docs/math.md sec. 1).
 Eigen::Quaterniond make_quaternion(double a0, const Eigen::Vector3d& v);
 inline Eigen::Quaterniond pure(const Eigen::Vector3d& v) { return make_quaternion(0.0, v); }
 // q̄∘v∘q: v re-expressed in the frame q turns into (e.g. ω_Z° in body axes with q = ν*, (5.8)).

@@ -1,7 +1,7 @@
 // A test-only law of a second shape: error variable ν*_v, scalar gains, no controller states;
 // claimed closed loop: reference form (1.2) with the scalar gains of (2.10), z̈ + p0 ż + q0 z = 0,
 // z = ν*_v. It exists to show that a law of another shape than (5.1)-(5.12) goes through the same
-// prover, generator, runtime and Simbody paths. Derived here from the error equations (MATH.md §3):
+// prover, generator, runtime and Simbody paths. Derived here from the error equations (docs/math.md §3):
 //   2ν̇* = ν*∘Δω_X  ⇒  ż = ½(ν0 Δω + z × Δω),  ν̇0 = −½ z·Δω;
 //   z̈ = −p0 ż − q0 z  ⇔  (ν0 E + K(z)) Δu = b,  b = −2p0 ż − 2q0 z + ½(z·Δω) Δω − ż × Δω,
 //   (ν0 E + K(z))⁻¹ b = ν0 b + (z·b) z/ν0 − z × b  on ‖ν*‖ = 1 (singular at ν0 = 0, φ = 180°);
