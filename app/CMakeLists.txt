@@ -1,6 +1,5 @@
 # The etalon command: sits on top of every stage. app/ by concern: verbs/ (one file per verb),
-# scenario/ (scenario files: reading, envelope, a case's runs), report/ (etalon report), cli/ (what
-# every verb shares: exit statuses, outputs as a set, terminal text, progress).
+# report/ (etalon report), cli/ (what every verb shares: exit statuses, outputs as a set, progress).
 add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
@@ -9,20 +8,25 @@ set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_SOURCE
 # The top of the pipeline sees every stage: app/ here, the others through what it links.
 etalon_stage_include_root(etalon app)
 target_link_libraries(etalon PRIVATE etalon_simulation)
+# etalon verify, program-equations, generate: the proofs, sec. 4 against (4.1), generated/.
+target_sources(etalon PRIVATE verbs/verify_command.cpp verbs/program_equations_command.cpp verbs/generate_command.cpp)
+# etalon crosscheck: the built-in cases on Simbody (a scenario file's case: verbs/case_commands.cpp).
+target_sources(etalon PRIVATE verbs/crosscheck_command.cpp)
 # etalon design: scalar gains from specifications (sec. 3).
-target_sources(etalon PRIVATE verbs/design_command.cpp scenario/design_scenario.cpp verbs/quaternion_design.cpp)
+target_sources(etalon PRIVATE verbs/design_command.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
-# etalon errata --latex/--markdown: the errata as documents.
-target_sources(etalon PRIVATE verbs/errata_document.cpp)
+# etalon errata: the printed formulas against the derivation; --latex/--markdown: as documents.
+target_sources(etalon PRIVATE verbs/errata_command.cpp verbs/errata_document.cpp)
 # etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
 target_sources(etalon PRIVATE verbs/trace_command.cpp verbs/traceability.cpp)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
+# etalon baselines: the classical baselines of the registry (runtime/flight/baselines/).
+target_sources(etalon PRIVATE verbs/baselines_command.cpp)
 # Scenario files: a whole case (docs/scenario.md); etalon simulate and etalon crosscheck SCENARIO.
-target_sources(etalon PRIVATE scenario/case_scenario.cpp scenario/case_run.cpp verbs/case_commands.cpp
-                              scenario/scenario_envelope.cpp scenario/input_files.cpp)
+target_sources(etalon PRIVATE verbs/case_commands.cpp)
 # What every verb shares: values echoed on the terminal, output files written as a set.
-target_sources(etalon PRIVATE cli/terminal_text.cpp cli/output_files.cpp)
+target_sources(etalon PRIVATE cli/output_files.cpp)
 # Progress and logs of long runs on stderr (a terminal only, --quiet, --verbose).
 find_package(Threads REQUIRED)
 target_sources(etalon PRIVATE cli/progress.cpp)
@@ -38,5 +42,5 @@ target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.
                               report/page_text.cpp report/campaign_comparison.cpp report/baseline_examples.cpp
                               report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
 # etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
-target_sources(etalon PRIVATE verbs/montecarlo_command.cpp scenario/campaign_file.cpp)
+target_sources(etalon PRIVATE verbs/montecarlo_command.cpp)
 target_link_libraries(etalon PRIVATE etalon_campaign_mpi)

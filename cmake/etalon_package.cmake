@@ -1,14 +1,15 @@
 # The installable package. `cmake --install` puts under <prefix>:
-#   lib/       the flight, simulation, design and campaign libraries (static, or shared with
-#              BUILD_SHARED_LIBS)
-#   include/etalon/runtime/{flight,simulation,design,campaign}/, include/etalon/generated/: their headers,
+#   lib/       the flight, simulation, design, scenario and campaign libraries (static, or shared
+#              with BUILD_SHARED_LIBS)
+#   include/etalon/runtime/{flight,simulation,design,scenario,campaign}/, include/etalon/generated/: their headers,
 #              spelled as inside the project: #include <etalon/runtime/flight/law.hpp>
 #   include/etalon/runtime/flight/flight.hpp: the main header (the conventions, every flight header)
 #   lib/cmake/etalon/: etalonConfig.cmake, its version file and the exported targets, so
-#     find_package(etalon 0.1 COMPONENTS flight simulation design campaign) gives etalon::flight
-#     (etalon::runtime is its alias), etalon::simulation, etalon::design, etalon::campaign (the Monte
+#     find_package(etalon 0.1 COMPONENTS flight simulation design scenario campaign) gives etalon::flight
+#     (etalon::runtime is its alias), etalon::simulation, etalon::design, etalon::scenario (scenario
+#     files: load_scenario, a RunSpec, fly), etalon::campaign (the Monte
 #     Carlo engine on oneTBB; its MPI front end stays in the build) and the header-only etalon::generated;
-#   lib/pkgconfig/etalon-{flight,simulation,design,campaign}.pc, for Make and Meson;
+#   lib/pkgconfig/etalon-{flight,simulation,design,scenario,campaign}.pc, for Make and Meson;
 #   bin/etalon, the command.
 # `cmake --build build --target package` makes the Debian packages of it (CPack): etalon (the
 # command) and etalon-dev (libraries, headers, CMake and pkg-config files).
@@ -16,16 +17,17 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(etalon_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/etalon)
-set(etalon_libraries etalon_flight etalon_simulation etalon_design etalon_campaign)
+set(etalon_libraries etalon_flight etalon_simulation etalon_design etalon_scenario etalon_campaign)
 
 # The same names inside the build, for a project that adds etalon as a subdirectory.
 add_library(etalon::flight ALIAS etalon_flight)
 add_library(etalon::runtime ALIAS etalon_flight)
 add_library(etalon::simulation ALIAS etalon_simulation)
 add_library(etalon::design ALIAS etalon_design)
+add_library(etalon::scenario ALIAS etalon_scenario)
 add_library(etalon::campaign ALIAS etalon_campaign)
 add_library(etalon::generated ALIAS etalon_generated)
-foreach(component flight simulation design campaign generated)
+foreach(component flight simulation design scenario campaign generated)
   set_target_properties(etalon_${component} PROPERTIES EXPORT_NAME ${component})
 endforeach()
 if(BUILD_SHARED_LIBS)
@@ -38,7 +40,7 @@ install(TARGETS ${etalon_libraries} etalon_generated EXPORT etalonTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT dev
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(dir runtime/flight runtime/simulation runtime/design runtime/campaign generated)
+foreach(dir runtime/flight runtime/simulation runtime/design runtime/scenario runtime/campaign generated)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/etalon/${dir}
           COMPONENT dev FILES_MATCHING PATTERN "*.hpp"
           PATTERN "distributed_campaign.hpp" EXCLUDE)   # its MPI library is not installed
@@ -61,9 +63,11 @@ set(pc_requires_design "etalon-flight")
 set(pc_summary_flight "etalon flight library: the generated laws, the onboard controller (Eigen only)")
 set(pc_summary_simulation "etalon simulation library: the plant and closed loops (Boost.Odeint)")
 set(pc_summary_design "etalon design library: exact transients, quaternion gains, gain design (sec. 3)")
-set(pc_requires_campaign "etalon-simulation etalon-design tbb")
+set(pc_requires_scenario "etalon-simulation etalon-design nlohmann_json")
+set(pc_summary_scenario "etalon scenario library: scenario files, one run as a RunSpec, fly")
+set(pc_requires_campaign "etalon-scenario tbb")
 set(pc_summary_campaign "etalon campaign library: Monte Carlo campaigns over threads (oneTBB)")
-foreach(component flight simulation design campaign)
+foreach(component flight simulation design scenario campaign)
   set(PC_NAME etalon-${component})
   set(PC_LIBRARY etalon_${component})
   set(PC_REQUIRES ${pc_requires_${component}})
@@ -88,9 +92,9 @@ set(CPACK_DEBIAN_COMMAND_PACKAGE_NAME etalon)
 set(CPACK_DEBIAN_COMMAND_PACKAGE_SHLIBDEPS ON)   # the command's shared libraries (GiNaC, Simbody, ...)
 set(CPACK_DEBIAN_COMMAND_PACKAGE_RECOMMENDS "gnuplot-nox, openmpi-bin")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME etalon-dev)
-set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libboost-dev (>= 1.74), libtbb-dev")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libboost-dev (>= 1.74), libtbb-dev, nlohmann-json3-dev")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "etalon, pkg-config")
 set(CPACK_COMPONENT_COMMAND_DESCRIPTION "the etalon command: derive, prove, generate, fly, cross-check, report")
-set(CPACK_COMPONENT_DEV_DESCRIPTION "etalon's flight, simulation, design and campaign libraries, headers, CMake and pkg-config files")
+set(CPACK_COMPONENT_DEV_DESCRIPTION "etalon's flight, simulation, design, scenario and campaign libraries, headers, CMake and pkg-config files")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

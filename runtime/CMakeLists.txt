@@ -1,6 +1,29 @@
 # runtime/ is three libraries, by what a user links. Each sees generated/ and the runtime dirs it is
 # built on, never a sibling (cmake/etalon_stage.cmake): design and simulation both sit on flight only.
 
+# A classical baseline is one file in flight/baselines/, found here without an edit (CONFIGURE_DEPENDS
+# re-globs when a file is added). Its ETALON_REGISTER_BASELINE defines the anchor
+# etalon::baseline_anchor::<file stem>; the list below, written at configure time, references every
+# anchor from the registry (baseline.cpp), so a static etalon_flight links every registration.
+file(GLOB baseline_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flight/baselines/*.cpp)
+set(baseline_declarations "")
+set(baseline_calls "")
+foreach(file IN LISTS baseline_files)
+  get_filename_component(id ${file} NAME_WE)
+  string(APPEND baseline_declarations "void ${id}();\n")
+  string(APPEND baseline_calls "  baseline_anchor::${id}();\n")
+endforeach()
+set(baseline_anchors ${CMAKE_CURRENT_BINARY_DIR}/baseline_anchors.cpp)
+file(CONFIGURE OUTPUT ${baseline_anchors} CONTENT "// Written by runtime/CMakeLists.txt: every file of runtime/flight/baselines/.
+namespace etalon::baseline_anchor {
+${baseline_declarations}}
+namespace etalon {
+void link_registered_baselines();
+void link_registered_baselines() {
+${baseline_calls}}
+}  // namespace etalon
+")
+
 # Flight library: Eigen only, law math from generated/. No GiNaC, no simulator, no Boost.
 add_library(etalon_flight
   # sources are listed here, one concept per file
@@ -20,7 +43,9 @@ add_library(etalon_flight
   flight/law.cpp                 # a law of the generated catalogue: lookup, checked evaluation, error variable
   flight/reference_form.cpp      # the law's reference form as x' = A x, its stability (matrix, quaternion gains)
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
-  flight/baseline_law.cpp        # classical baselines: quaternion PD, hysteretic, MRP with shadow sets
+  flight/baseline.cpp            # the classical baselines' interface and registry
+  flight/baseline_law.cpp        # a registered baseline with its state (hysteretic sign)
+  ${baseline_files} ${baseline_anchors}
   # header only: body_state.hpp (λ, ω_X), external_torque.hpp (model of M_X the law compensates),
   # hermite_interpolation.hpp (the stream's and the two-point problems' interpolants)
 )
@@ -64,6 +89,23 @@ add_library(etalon_design
 etalon_stage_include_root(etalon_design runtime/design)
 target_link_libraries(etalon_design PUBLIC etalon_flight PRIVATE Boost::headers)
 
+# Scenarios (docs/scenario.md): one run as a value (the law or baseline, gains, body, start, program,
+# controller, plant imperfections, duration, outputs), read from a scenario file within one envelope
+# and flown by the simulation loops against the law's exact transient. Built on simulation and
+# design; JSON by nlohmann-json.
+add_library(etalon_scenario
+  scenario/echoed_text.cpp        # user strings in messages: escaped, shortened
+  scenario/input_files.cpp        # input files checked before they are read, bounded JSON
+  scenario/json_document.cpp      # JSON documents by SAX: duplicate keys refused with their places
+  scenario/scenario_envelope.cpp  # the envelope of a scenario's values, a run's work budget
+  scenario/design_scenario.cpp    # the design keys of a scenario file
+  scenario/case_scenario.cpp      # a whole run from a scenario file
+  scenario/run_figures.cpp        # a run's figures from its continuous solution
+  scenario/fly.cpp                # one run flown, its samples and figures
+)
+etalon_stage_include_root(etalon_scenario runtime/scenario)
+target_link_libraries(etalon_scenario PUBLIC etalon_simulation etalon_design nlohmann_json::nlohmann_json)
+
 # Monte Carlo campaigns: dispersed runs of the simulation loops, reduced to per-run figures and a
 # summary with its confidence statement; the runs spread over threads with oneTBB. Built on flight,
 # simulation and design (the exact transient each run is measured against).
@@ -71,14 +113,14 @@ add_library(etalon_campaign
   campaign/random_stream.cpp      # per-parameter streams keyed by (seed, name, run)
   campaign/dispersions.cpp        # what a campaign disperses, one run's draws
   campaign/campaign.cpp           # the campaign, a run built from its draws
-  campaign/run_figures.cpp        # a run's figures from its continuous solution
   campaign/run_outcome.cpp        # one run flown and reduced to its figures
+  campaign/campaign_file.cpp      # a campaign file: a scenario file plus laws, dispersions, criteria
   campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
   campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement
   campaign/controller_rate.cpp    # the controller rate a case needs for a deviation tolerance
 )
 etalon_stage_include_root(etalon_campaign runtime/campaign)
-target_link_libraries(etalon_campaign PUBLIC etalon_simulation etalon_design TBB::tbb PRIVATE Boost::headers)
+target_link_libraries(etalon_campaign PUBLIC etalon_scenario TBB::tbb PRIVATE Boost::headers)
 
 # The same campaign over MPI ranks (Open MPI's C API), rank 0 gathering.
 add_library(etalon_campaign_mpi campaign/distributed_campaign.cpp)

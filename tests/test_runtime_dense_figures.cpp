@@ -5,7 +5,7 @@
 // settling, the loop's own rows at a fine output interval, and the saturated set measured from the
 // commanded torque at fine rows. And the same figures and trajectory at two output intervals.
 #include "etalon/runtime/campaign/campaign.hpp"
-#include "etalon/runtime/campaign/run_figures.hpp"
+#include "etalon/runtime/scenario/run_figures.hpp"
 #include "etalon/runtime/campaign/run_outcome.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/design/transient_peaks.hpp"

@@ -2,7 +2,7 @@
 // The envelope of scenario_envelope.hpp for command-line numbers: CLI11 validators that refuse a
 // value that is not a finite number within the bound (nan, inf, 1e20 for --duration), naming the
 // bound. Their refusals are usage errors (exit 2, CLI11's message).
-#include "app/scenario/scenario_envelope.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
 
 #include <CLI/CLI.hpp>
 

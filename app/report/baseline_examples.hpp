@@ -3,7 +3,7 @@
 // exact transient and no proof, so it is not an example of the paper's laws. The report flies it as
 // `etalon simulate` and `etalon crosscheck` do (against its small-angle prediction, and Simbody
 // against the runtime loop) and shows it in a table of its own, marked as a baseline.
-#include "app/scenario/case_run.hpp"
+#include "verify/scenario_crosscheck.hpp"
 
 #include <optional>
 #include <string>

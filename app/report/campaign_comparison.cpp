@@ -2,7 +2,7 @@
 
 #include "app/report/gnuplot.hpp"
 #include "app/report/page_text.hpp"
-#include "app/scenario/case_run.hpp"
+#include "verify/scenario_crosscheck.hpp"
 #include "etalon/runtime/campaign/run_outcome.hpp"
 #include "etalon/runtime/design/settling_time.hpp"
 

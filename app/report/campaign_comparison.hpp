@@ -4,7 +4,7 @@
 // laws the prediction is their exact transient (the claim etalon proves); for the classical
 // baselines (runtime/flight/baseline_law.hpp) it is the small-angle linearization, which is all
 // their designers have. Every baseline is labelled as one and never called proved.
-#include "app/scenario/campaign_file.hpp"
+#include "etalon/runtime/campaign/campaign_file.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 
 #include <filesystem>

@@ -1,11 +1,11 @@
 #include "app/verbs/case_commands.hpp"
 
-#include "app/scenario/case_run.hpp"
-#include "app/scenario/case_scenario.hpp"
+#include "verify/scenario_crosscheck.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
 #include "app/cli/cli_checks.hpp"
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 #include "etalon/runtime/flight/controller_divergence.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "verify/crosscheck.hpp"
@@ -156,7 +156,7 @@ int run_simulate(const SimulateOptions& o) {
                                   {"prediction", "small-angle linearization (not an exact transient)"},
                                   {"zeta", c.baseline->zeta},
                                   {"omega_n", c.baseline->omega_n},
-                                  {"hysteresis", c.baseline->kind == BaselineKind::hysteretic_quaternion_pd
+                                  {"hysteresis", c.baseline->baseline().has_hysteresis()
                                                      ? json(c.baseline->hysteresis)
                                                      : json(nullptr)},
                                   {"controller", controller_json(c)},
@@ -331,7 +331,7 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
   if (has_csv) {
     out.directory("--csv", csv_dir);
     // "baseline_quaternion_pd.csv" for a baseline (no ':' in a file name).
-    csv_path = csv_dir + "/" + (c.baseline ? "baseline_" + std::string(to_string(c.baseline->kind))
+    csv_path = csv_dir + "/" + (c.baseline ? "baseline_" + c.baseline->id
                                            : std::string(c.setup.law.id()) + "_" + c.regime) + ".csv";
     csv = out.add("--csv", csv_path);
   }

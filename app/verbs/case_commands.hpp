@@ -18,9 +18,12 @@
 
 #include <string>
 
+namespace etalon {
+struct SimulatedCase;
+}  // namespace etalon
+
 namespace etalon::app {
 
-struct SimulatedCase;
 // The samples of a run as CSV (the columns of docs/scenario.md: t, q0..q3, w1..w3, s, om0,
 // mu0..mu3, ref0..ref3, u1..u3); std::runtime_error if it cannot be written.
 void write_simulated_csv(const SimulatedCase& run, const std::string& path);

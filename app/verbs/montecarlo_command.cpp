@@ -2,9 +2,9 @@
 
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
-#include "app/cli/terminal_text.hpp"
-#include "app/scenario/campaign_file.hpp"
-#include "app/scenario/case_run.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
+#include "etalon/runtime/campaign/campaign_file.hpp"
+#include "verify/scenario_crosscheck.hpp"
 #include "app/verbs/case_commands.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 #include "etalon/runtime/campaign/distributed_campaign.hpp"
@@ -398,7 +398,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
     if (baseline) {
       const BaselineSpec& b = *c.laws[l].baseline;
       lj["gains"] = {{"zeta", b.zeta}, {"omega_n", b.omega_n}};
-      if (b.kind == BaselineKind::hysteretic_quaternion_pd) lj["gains"]["hysteresis"] = b.hysteresis;
+      if (b.baseline().has_hysteresis()) lj["gains"]["hysteresis"] = b.hysteresis;
       lj["max_mu_error"] = nullptr;
     } else {
       lj["gains"] = c.laws[l].gains.describe();

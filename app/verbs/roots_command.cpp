@@ -1,7 +1,7 @@
 #include "app/verbs/roots_command.hpp"
 
 #include "app/cli/output_files.hpp"
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include "etalon/runtime/design/quaternion_roots.hpp"
 #include "etalon/runtime/design/stability.hpp"

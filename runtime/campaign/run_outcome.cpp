@@ -1,7 +1,7 @@
 #include "etalon/runtime/campaign/run_outcome.hpp"
 
 #include "etalon/runtime/campaign/random_stream.hpp"
-#include "etalon/runtime/campaign/run_figures.hpp"
+#include "etalon/runtime/scenario/run_figures.hpp"
 #include "etalon/runtime/simulation/attitude_sensor.hpp"
 #include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"

@@ -13,7 +13,7 @@
 #include <functional>
 #include <string>
 
-namespace etalon::app::envelope {
+namespace etalon::envelope {
 
 // Physical bounds.
 inline constexpr double max_duration_s = 1e7;       // s (116 days): duration, --duration, program T
@@ -49,9 +49,9 @@ inline constexpr double max_integrator_steps = 2.5e5;
 // motion decays, 0.02-0.2 rad. The runtime's Fehlberg 7(8) takes longer steps. docs/scenario.md.
 inline constexpr double phase_per_step = 0.004;
 
-}  // namespace etalon::app::envelope
+}  // namespace etalon::envelope
 
-namespace etalon::app {
+namespace etalon {
 
 // ρ: the largest |eigenvalue| of the law's reference form for its gains (1/ρ its fastest time
 // constant).
@@ -81,4 +81,4 @@ void require_within_budget(const WorkEstimate& w, double duration, double fastes
                            const std::string& rate_key,
                            const std::function<void(const std::string&, const std::string&)>& fail);
 
-}  // namespace etalon::app
+}  // namespace etalon

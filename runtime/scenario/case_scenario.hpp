@@ -3,8 +3,8 @@
 // design_scenario.hpp, and the runnable case `etalon simulate` and `etalon crosscheck SCENARIO`
 // build from it. Everything is checked while the file is read and the case is built, before
 // anything runs; every failure is std::invalid_argument naming the file and the field.
-#include "app/scenario/design_scenario.hpp"
-#include "app/scenario/scenario_fields.hpp"
+#include "etalon/runtime/scenario/design_scenario.hpp"
+#include "etalon/runtime/scenario/scenario_fields.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-namespace etalon::app {
+namespace etalon {
 
 // The case keys, for the unknown-key message.
 inline constexpr const char* case_keys_known =
@@ -70,4 +70,4 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
 // One line describing the case.
 std::string describe(const ScenarioCase& c);
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -1,6 +1,7 @@
-#include "app/scenario/input_files.hpp"
+#include "etalon/runtime/scenario/input_files.hpp"
 
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
+#include "etalon/runtime/scenario/json_document.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace fs = std::filesystem;
 
@@ -59,10 +60,10 @@ nlohmann::json read_json_file(const std::string& what, const std::string& path, 
   if (in.bad()) throw std::invalid_argument(name + "cannot be read");
   if (const std::string p = json_depth_problem(s); !p.empty()) throw std::invalid_argument(name + p);
   try {
-    return nlohmann::json::parse(s);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(name + "is not valid JSON: " + terminal_text(e.what(), 400));
+    return parse_json_document(s);   // a key twice in one object refused, both places named
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + e.what());
   }
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -1,4 +1,4 @@
-#include "etalon/runtime/campaign/run_figures.hpp"
+#include "etalon/runtime/scenario/run_figures.hpp"
 
 #include "etalon/runtime/design/settling_time.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"

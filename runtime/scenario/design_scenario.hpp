@@ -19,7 +19,7 @@
 // read by case_scenario.hpp. `design` uses the law, start, inertia, program and disturbance of it.
 // The start: λ(0) = λ°(0)∘ν*(0), ν*(0) = exp(axis φ/2); ω_X(0) = ω_Z°(0) + rate_error (δ) or
 // ν̄*∘ω_Z°(0)∘ν* + rate_error (Δ); the controller starts at s = 1, ω0 = 0.
-#include "app/scenario/scenario_fields.hpp"
+#include "etalon/runtime/scenario/scenario_fields.hpp"
 #include "etalon/runtime/design/transient_peaks.hpp"
 
 #include <Eigen/Core>
@@ -40,7 +40,7 @@
 #include <set>
 #include <string>
 
-namespace etalon::app {
+namespace etalon {
 
 struct ScenarioSpec {
   // The built-in default scenario's law; any law of the catalogue by id or equation numbers.
@@ -70,8 +70,8 @@ struct ScenarioSpec {
     std::optional<double> hysteresis;
   };
   std::optional<Damping> damping;
-  // "law": "baseline:" + a name of baseline_names() (quaternion_pd, hysteretic_quaternion_pd,
-  // mrp_pd_j_scaled, basilisk_mrp_pd): a classical baseline (runtime/flight/baseline_law.hpp)
+  // "law": "baseline:" + an id of baselines() (quaternion_pd, hysteretic_quaternion_pd,
+  // mrp_pd_j_scaled, basilisk_mrp_pd, …): a classical baseline (runtime/flight/baseline.hpp)
   // instead of a law of the catalogue; `law` then only sets the start's rate-error sense (Δω_X,
   // body axes, as (5.7)-(5.12)).
   std::optional<BaselineSpec> baseline;
@@ -127,4 +127,4 @@ PeakOptions peak_options(const ScenarioSpec& spec);
 // One line for the report.
 std::string describe(const ScenarioSpec& spec);
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace etalon::app {
+namespace etalon {
 
 inline constexpr std::uintmax_t kMaxScenarioBytes = std::uintmax_t{16} << 20;   // 16 MiB
 inline constexpr std::uintmax_t kMaxStreamBytes = std::uintmax_t{256} << 20;    // 256 MiB (~2e6 rows)
@@ -23,9 +23,10 @@ std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes
 // 100 000-deep text is refused without recursion.
 std::string json_depth_problem(std::string_view text, int max_depth = kMaxJsonDepth);
 
-// Reads the whole file (after input_file_problem) and parses it (after json_depth_problem);
+// Reads the whole file (after input_file_problem) and parses it (after json_depth_problem) by
+// parse_json_document (json_document.hpp: a key twice in one object is refused, both places named);
 // std::invalid_argument "WHAT 'PATH': REASON", nlohmann's line and column for invalid JSON.
 nlohmann::json read_json_file(const std::string& what, const std::string& path,
                               std::uintmax_t max_bytes = kMaxScenarioBytes);
 
-}  // namespace etalon::app
+}  // namespace etalon

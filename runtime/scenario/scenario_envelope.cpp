@@ -1,4 +1,4 @@
-#include "app/scenario/scenario_envelope.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
 
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace etalon::app {
+namespace etalon {
 
 double reference_rate(const Law& law, const LawGains& gains) {
   const Eigen::MatrixXd A = reference_form_system(law, gains);
@@ -63,4 +63,4 @@ void require_within_budget(const WorkEstimate& w, double duration, double fastes
                            n(envelope::max_integrator_steps) + " steps");
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -4,7 +4,7 @@
 // field ("program.eccentricity"), PATH and VALUE as terminal_text.hpp echoes them (escaped, elided,
 // depth-limited). Shared by the design keys (design_scenario.cpp) and the case keys
 // (case_scenario.cpp) of the one scenario schema (docs/scenario.md).
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace etalon::app {
+namespace etalon {
 
 class FileError {
  public:
@@ -29,10 +29,10 @@ class FileError {
   }
   [[noreturn]] void bad_value(const std::string& key, const nlohmann::json& value,
                               const std::string& expected) const {
-    fail("key \"" + key + "\" must be " + expected + ", got " + echo_json(value));
+    fail("key \"" + terminal_text(key) + "\" must be " + expected + ", got " + echo_json(value));
   }
   [[noreturn]] void bad_key(const std::string& key, const std::string& what) const {
-    fail("key \"" + key + "\" " + what);
+    fail("key \"" + terminal_text(key) + "\" " + what);
   }
 
   double number(const std::string& key, const nlohmann::json& value) const {
@@ -49,13 +49,14 @@ class FileError {
   }
 
   // Runs `build`, turning the runtime's refusal (std::invalid_argument, which names the quantity)
-  // into one naming the file and `key`.
+  // into one naming the file and `key`. The refusal may quote the user's text (a tracking CSV's
+  // header or field): it is escaped as terminal_text does and shortened beyond 1000 characters.
   template <class F>
   auto checked(const std::string& key, F&& build) const -> decltype(build()) {
     try {
       return build();
     } catch (const std::invalid_argument& e) {
-      fail("key \"" + key + "\": " + e.what());
+      fail("key \"" + terminal_text(key) + "\": " + terminal_text(e.what(), 1000));
     }
   }
 
@@ -134,4 +135,4 @@ class FileError {
   std::string path_;
 };
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -3,15 +3,15 @@
 // loop (continuous law, or the OnboardController at the file's "controller" rate) and the
 // continuous law closed on Simbody; both against the exact transient of the law's reference form.
 // `etalon simulate`, `etalon crosscheck SCENARIO` and `etalon report --scenario` share them.
-#include "app/scenario/case_scenario.hpp"
-#include "verify/crosscheck.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
+#include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
 
 #include <functional>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon {
 
 // The runtime loop's samples every output_interval, with the exact μ(t) beside them.
 struct SimulatedCase {
@@ -49,34 +49,8 @@ SimulatedCase simulate_case(const ScenarioCase& c);
 SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gyro,
                                      const std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)>& attitude);
 
-// The continuous law on Simbody (verify/crosscheck.hpp), the case's rows every output_interval.
-CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c);
-
-// A baseline closed on Simbody (verify/simbody_closed_loop.hpp, its `control`), set beside the same
-// baseline in the runtime loop (a second implementation of the same closed loop: they must agree)
-// and beside its small-angle prediction (which it need not: a figure, not a check).
-struct BaselineCrosscheck {
-  struct Row {
-    double t, phi_simbody_deg, phi_runtime_deg, phi_lin_deg;
-    Eigen::Vector4d q;   // λ from Simbody
-    Eigen::Vector3d w, u;
-  };
-  std::vector<Row> rows;             // every output_interval
-  double max_runtime_deviation_deg = 0;  // max |φ_Simbody − φ_runtime| at the rows (the check)
-  std::size_t rows_compared = 0;         // rows on the runtime loop's piece ends (baseline_loop.hpp)
-  double max_phi_deviation_deg = 0;      // max |φ_Simbody − φ_lin| at the rows (the figure)
-  double tolerance_deg = 0;
-  long steps = 0;
-  double wall_s = 0;
-  bool passed() const { return max_runtime_deviation_deg <= tolerance_deg; }
-};
-// The agreement asked of Simbody and the runtime loop on a baseline's φ, degrees: under 10x the
-// measured 1.8e-8 to 2.4e-8° of the four kinds from 170° and 2.8e-11° of the 179.5° chatter case.
-inline constexpr double baseline_crosscheck_tolerance_deg = 2e-7;
-BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c);
-
 // The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike), by atan2
 // from ν* = λ̄°∘λ = cos(φ/2) + e sin(φ/2) (accurate near 0, where acos is not).
 double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& program);
 
-}  // namespace etalon::app
+}  // namespace etalon

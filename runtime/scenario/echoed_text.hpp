@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace etalon::app {
+namespace etalon {
 
 inline constexpr std::size_t kEchoChars = 80;    // a value in a message
 inline constexpr std::size_t kEchoPathChars = 240;  // a path in a message
@@ -29,4 +29,4 @@ std::string terminal_text(std::string_view text, std::size_t max_chars = kEchoCh
 // "...". Bounded work and recursion whatever the value's size and depth; never throws.
 std::string echo_json(const nlohmann::json& value, std::size_t max_chars = kEchoChars);
 
-}  // namespace etalon::app
+}  // namespace etalon

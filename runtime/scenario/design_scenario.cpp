@@ -1,10 +1,10 @@
-#include "app/scenario/design_scenario.hpp"
+#include "etalon/runtime/scenario/design_scenario.hpp"
 
-#include "app/scenario/case_scenario.hpp"
-#include "app/scenario/input_files.hpp"
-#include "app/scenario/scenario_envelope.hpp"
-#include "app/scenario/scenario_fields.hpp"
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
+#include "etalon/runtime/scenario/input_files.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
+#include "etalon/runtime/scenario/scenario_fields.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/gravity_gradient.hpp"
@@ -18,7 +18,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace {
 
@@ -71,9 +71,9 @@ void read_scenario_json(const std::string& path, const json& j, ScenarioSpec& sp
     if (key == "law") {
       const std::string name = err.text(key, value);
       if (name.rfind("baseline:", 0) == 0) {
-        const auto kind = baseline_kind(name.substr(9));
-        if (!kind) err.bad_value(key, value, "a baseline of " + baseline_names() + " after \"baseline:\"");
-        spec.baseline = BaselineSpec{*kind};
+        if (!find_baseline(name.substr(9)))
+          err.bad_value(key, value, "a baseline of " + baseline_names() + " after \"baseline:\"");
+        spec.baseline = BaselineSpec{name.substr(9)};
         continue;
       }
       try {
@@ -203,4 +203,4 @@ std::string describe(const ScenarioSpec& s) {
   return out;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

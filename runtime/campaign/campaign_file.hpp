@@ -4,7 +4,7 @@
 // "seed", "confidence", "integration_tolerance". Each law of "laws" gets the scenario's case
 // (load_case_json with its own "law" and "gains"), so every refusal names the file and the key;
 // the whole file is checked before any run.
-#include "app/scenario/case_scenario.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
 #include "etalon/runtime/campaign/campaign.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace campaign_envelope {
 inline constexpr std::uint64_t max_runs = 10'000'000;   // runs of one campaign (per law)
@@ -39,4 +39,4 @@ CampaignFile load_campaign(const std::string& path);
 // The campaign's description on one line (laws, controller, dispersions).
 std::string describe(const CampaignFile& c);
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -1,8 +1,8 @@
-#include "app/scenario/case_scenario.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
 
-#include "app/scenario/input_files.hpp"
-#include "app/scenario/scenario_envelope.hpp"
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/input_files.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 #include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/onboard_controller.hpp"
 #include "etalon/runtime/flight/euler_rotation_program.hpp"
@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <functional>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace {
 
@@ -182,7 +182,7 @@ void FileError::object(const std::string& key, const json& value,
     bool known = false;
     std::string list;
     for (const char* a : allowed) known = known || item.key() == a, list += (list.empty() ? "" : ", ") + std::string(a);
-    if (!known) fail("unknown key \"" + key + "." + item.key() + "\" (known: " + list + ")");
+    if (!known) fail("unknown key \"" + terminal_text(key + "." + item.key()) + "\" (known: " + list + ")");
   }
   for (const char* r : required)
     if (!value.contains(r)) fail("key \"" + key + "." + r + "\" is missing");
@@ -294,6 +294,14 @@ bool read_case_key(const FileError& err, const std::string& key, const json& val
 
 namespace {
 
+// "baseline:hysteretic_quaternion_pd's switch": the switches a "hysteresis" width belongs to.
+std::string hysteresis_owners() {
+  std::string names;
+  for (const Baseline* b : baselines())
+    if (b->has_hysteresis()) names += (names.empty() ? "baseline:" : " or baseline:") + b->id() + "'s";
+  return names + " switch";
+}
+
 // "gains" as ζ, ω_n (ScenarioSpec::Damping): a baseline's own specification, or a paper law's gains of
 // its structure with the same linear specification. A baseline takes no other form of gains.
 void resolve_gains(const FileError& err, ScenarioSpec& s) {
@@ -304,8 +312,8 @@ void resolve_gains(const FileError& err, ScenarioSpec& s) {
     s.baseline->zeta = s.damping->zeta;
     s.baseline->omega_n = s.damping->omega_n;
     if (s.damping->hysteresis) {
-      if (s.baseline->kind != BaselineKind::hysteretic_quaternion_pd)
-        err.bad_key("gains.hysteresis", "is the width of baseline:hysteretic_quaternion_pd's switch; " + s.law_name() + " has none");
+      if (!s.baseline->baseline().has_hysteresis())
+        err.bad_key("gains.hysteresis", "is the width of " + hysteresis_owners() + "; " + s.law_name() + " has none");
       s.baseline->hysteresis = *s.damping->hysteresis;
     }
     s.gains = LawGains(ScalarGains(2 * s.damping->zeta * s.damping->omega_n, s.damping->omega_n * s.damping->omega_n));
@@ -313,7 +321,7 @@ void resolve_gains(const FileError& err, ScenarioSpec& s) {
   }
   if (!s.damping) return;
   if (s.damping->hysteresis)
-    err.bad_key("gains.hysteresis", "is the width of baseline:hysteretic_quaternion_pd's switch; law " + std::string(s.law.id()) + " has none");
+    err.bad_key("gains.hysteresis", "is the width of " + hysteresis_owners() + "; law " + std::string(s.law.id()) + " has none");
   const double p0 = 2 * s.damping->zeta * s.damping->omega_n, q0 = s.damping->omega_n * s.damping->omega_n;
   if (!(p0 <= envelope::max_gain))
     err.bad_key("gains", "2 zeta omega_n = " + fmt(p0) + " exceeds the gain envelope " + fmt(envelope::max_gain));
@@ -473,7 +481,7 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
 std::string describe(const ScenarioCase& c) {
   const std::string gains =
       c.baseline ? "zeta " + fmt(c.baseline->zeta) + ", omega_n " + fmt(c.baseline->omega_n) + " rad/s" +
-                       (c.baseline->kind == BaselineKind::hysteretic_quaternion_pd ? ", hysteresis " + fmt(c.baseline->hysteresis) : "")
+                       (c.baseline->baseline().has_hysteresis() ? ", hysteresis " + fmt(c.baseline->hysteresis) : "")
                  : c.setup.gains.describe();
   std::string out = describe(c.spec) + ", " + gains + ", " +
                     (c.rate_hz > 0 ? "sampled control at " + fmt(c.rate_hz) + " Hz" +
@@ -484,4 +492,4 @@ std::string describe(const ScenarioCase& c) {
   return out;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

@@ -1,9 +1,9 @@
-#include "app/cli/terminal_text.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include <cstdint>
 #include <cstdio>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace {
 
@@ -130,4 +130,4 @@ std::string echo_json(const nlohmann::json& value, std::size_t max_chars) {
   return std::move(e).result();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

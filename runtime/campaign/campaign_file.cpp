@@ -1,9 +1,9 @@
-#include "app/scenario/campaign_file.hpp"
+#include "etalon/runtime/campaign/campaign_file.hpp"
 
-#include "app/scenario/design_scenario.hpp"
-#include "app/scenario/input_files.hpp"
-#include "app/scenario/scenario_envelope.hpp"
-#include "app/scenario/scenario_fields.hpp"
+#include "etalon/runtime/scenario/design_scenario.hpp"
+#include "etalon/runtime/scenario/input_files.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
+#include "etalon/runtime/scenario/scenario_fields.hpp"
 #include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/euler_rotation_program.hpp"
 #include "etalon/runtime/flight/orbital_frame_program.hpp"
@@ -15,7 +15,7 @@
 #include <memory>
 #include <set>
 
-namespace etalon::app {
+namespace etalon {
 
 namespace {
 
@@ -340,4 +340,4 @@ std::string describe(const CampaignFile& f) {
          ", " + format_number(c.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
 }
 
-}  // namespace etalon::app
+}  // namespace etalon
