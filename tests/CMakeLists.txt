@@ -186,6 +186,13 @@ add_test(NAME one_file_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_law
 set_tests_properties(one_file_law PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
                      ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR};ETALON_WERROR=${ETALON_WERROR}")
 
+# "A classical baseline is one new file in runtime/flight/baselines/", on a scratch copy of the sources:
+# basilisk_mrp_pd.cpp copied under a new id is listed, simulated and flown in a campaign with the
+# original's figures.
+add_test(NAME one_file_baseline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_baseline.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_file_baseline 2)
+set_tests_properties(one_file_baseline PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
+                     ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR};ETALON_WERROR=${ETALON_WERROR}")
+
 # A test-only law of a second shape (ν*_v, no controller states), probe_law/law_99_1.cpp: proved
 # and derived by the same symbolic paths, generated at build time into its own catalogue, then
 # evaluated and simulated by the same runtime and Simbody paths. It lives here, so nothing removes it.
@@ -264,6 +271,9 @@ else()
 endif()
 add_test(NAME cli_montecarlo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo ${montecarlo_mpi})
+# `etalon baselines` lists the registry, and the documents' lists of baselines name every one.
+add_test(NAME cli_baselines_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baselines_docs_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_baselines_docs)
 # The classical baselines through simulate, crosscheck and montecarlo: chattering, unwinding,
 # Simbody against the runtime loop, every output marking them.
 add_test(NAME cli_baselines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baselines_check.sh

@@ -38,22 +38,22 @@ BOOST_AUTO_TEST_CASE(torques_at_fixed_states_are_the_hand_computed_ones) {
   // ζ = 0.5, ω_n = 1: k = 2, c = 1 (quaternion), K = 4, P = 1 (MRP). λ: 90° about x, ω = (0.1, 0.2, 0),
   // J = diag(2, 3, 4): ω × Jω = (0, 0, 0.02); q_v = (√2/2, 0, 0), σ = (tan 22.5°, 0, 0).
   const Eigen::Vector3d w(0.1, 0.2, 0);
-  BaselineLaw pd(BaselineKind::quaternion_pd, 0.5, 1.0, kJ);
+  BaselineLaw pd("quaternion_pd", 0.5, 1.0, kJ);
   const Eigen::Vector3d U = pd.torque(about_x(90), w, kRest, Eigen::Vector3d::Zero());
   const double qx = std::sqrt(0.5);
   BOOST_TEST((U - Eigen::Vector3d(-2 * (2 * qx + 0.1), -3 * 0.2, 0.02)).norm() < 1e-14);
-  BaselineLaw mrp(BaselineKind::mrp_pd_j_scaled, 0.5, 1.0, kJ);
+  BaselineLaw mrp("mrp_pd_j_scaled", 0.5, 1.0, kJ);
   const Eigen::Vector3d V = mrp.torque(about_x(90), w, kRest, Eigen::Vector3d(0.5, 0, 0));
   BOOST_TEST((V - Eigen::Vector3d(-2 * (4 * std::tan(kPi / 8) + 0.1) - 0.5, -0.6, 0.02)).norm() < 1e-14);
   // Basilisk's form, K = 4 I3 ω_n² = 16, P = 2 I3 ζω_n = 4 (I3 = 4): −K σ − P ω + 0 × Jω + J(0 − ω × 0) − M.
-  BaselineLaw bsk(BaselineKind::basilisk_mrp_pd, 0.5, 1.0, kJ);
+  BaselineLaw bsk("basilisk_mrp_pd", 0.5, 1.0, kJ);
   const Eigen::Vector3d B = bsk.torque(about_x(90), w, kRest, Eigen::Vector3d(0.5, 0, 0));
   BOOST_TEST((B - Eigen::Vector3d(-16 * std::tan(kPi / 8) - 0.4 - 0.5, -0.8, 0)).norm() < 1e-14);
   BOOST_TEST(pd.position_gain() == 2.0);
   BOOST_TEST(mrp.position_gain() == 4.0);
   BOOST_TEST(bsk.position_gain() == 16.0);
   BOOST_TEST(bsk.rate_gain() == 4.0);
-  require_throw_naming<std::invalid_argument>([] { BaselineLaw(BaselineKind::mrp_pd_j_scaled, 0, 1, kJ); }, {"zeta"});
+  require_throw_naming<std::invalid_argument>([] { BaselineLaw("mrp_pd_j_scaled", 0, 1, kJ); }, {"zeta"});
   require_throw_naming<std::invalid_argument>(
       [&] { pd.torque(Eigen::Quaterniond(2, 0, 0, 0), w, kRest, Eigen::Vector3d::Zero()); }, {"lambda"});
 }
@@ -73,18 +73,16 @@ BOOST_AUTO_TEST_CASE(torques_on_a_moving_program_are_the_hand_computed_ones_for_
   const Eigen::Quaterniond lambda = lp * about_x(90);
   const Eigen::Vector3d w(0.2, 0.1, -0.1), M(0.05, -0.02, 0.01);
   const double qx = std::sqrt(0.5), sx = std::sqrt(2.0) - 1;
-  for (BaselineKind kind : baseline_kinds) {
+  for (const std::string& kind : baseline_ids()) {
     Eigen::Vector3d expected = Eigen::Vector3d::Zero();
-    switch (kind) {
-      case BaselineKind::quaternion_pd:
-      case BaselineKind::hysteretic_quaternion_pd: expected = {-0.26 - 2 * 2 * qx, 0.66, -0.67}; break;
-      case BaselineKind::mrp_pd_j_scaled: expected = {-0.26 - 2 * 4 * sx, 0.66, -0.67}; break;
-      case BaselineKind::basilisk_mrp_pd: expected = {-0.51 - 16 * sx, 0.78, -0.78}; break;
-    }
+    if (kind == "quaternion_pd" || kind == "hysteretic_quaternion_pd") expected = {-0.26 - 2 * 2 * qx, 0.66, -0.67};
+    else if (kind == "mrp_pd_j_scaled") expected = {-0.26 - 2 * 4 * sx, 0.66, -0.67};
+    else if (kind == "basilisk_mrp_pd") expected = {-0.51 - 16 * sx, 0.78, -0.78};
+    else BOOST_FAIL("no torque by hand for baseline " + kind);
     BaselineLaw law(kind, 0.5, 1.0, kJ);
     const Eigen::Vector3d U = law.torque(lambda, w, moving, M);
-    BOOST_TEST_MESSAGE(to_string(kind) << ": |U - U_hand| " << (U - expected).norm() << " N m");
-    BOOST_TEST((U - expected).norm() < 9e-15, to_string(kind));
+    BOOST_TEST_MESSAGE(kind << ": |U - U_hand| " << (U - expected).norm() << " N m");
+    BOOST_TEST((U - expected).norm() < 9e-15, kind);
     BOOST_TEST(law.last_sign() == 1);
   }
 }
@@ -109,7 +107,7 @@ BOOST_AUTO_TEST_CASE(basilisk_mrp_pd_reproduces_the_published_unit_test_of_mrpPD
   const Eigen::Quaterniond lp(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 2).normalized()));
   const ProgramSample reference{lp, rotate(nu, omega_rn), rotate(nu, domega_rn)};
   const Eigen::Quaterniond lambda = lp * nu;
-  BaselineLaw bsk(BaselineKind::basilisk_mrp_pd, zeta, omega_n, I);
+  BaselineLaw bsk("basilisk_mrp_pd", zeta, omega_n, I);
   BOOST_TEST(std::abs(bsk.position_gain() - K) < 1e-15 * K);
   BOOST_TEST(std::abs(bsk.rate_gain() - P) < 1e-15 * P);
   for (const Eigen::Vector3d& L : {Eigen::Vector3d::Zero().eval(), Eigen::Vector3d(0.1, 0.2, 0.3)}) {
@@ -123,7 +121,7 @@ BOOST_AUTO_TEST_CASE(basilisk_mrp_pd_reproduces_the_published_unit_test_of_mrpPD
   }
   // The J-scaled form with the same gains on the axis of I3 (K/I3, P/I3) is another law here: it
   // scales σ and ω_BR by J and puts ω_X, not ω_r, in the gyroscopic term.
-  BaselineLaw scaled(BaselineKind::mrp_pd_j_scaled, zeta, omega_n, I);
+  BaselineLaw scaled("mrp_pd_j_scaled", zeta, omega_n, I);
   const Eigen::Vector3d published(-1.435, 3.865, -1.495);
   const Eigen::Vector3d V = scaled.torque(lambda, omega_br + omega_rn, reference, Eigen::Vector3d::Zero());
   const Eigen::Vector3d relative = (V - published).cwiseQuotient(published).cwiseAbs();
@@ -132,26 +130,37 @@ BOOST_AUTO_TEST_CASE(basilisk_mrp_pd_reproduces_the_published_unit_test_of_mrpPD
   BOOST_TEST(relative.maxCoeff() > 0.1);
 }
 
-BOOST_AUTO_TEST_CASE(the_names_are_the_kinds_and_the_old_mrp_pd_is_gone) {
+BOOST_AUTO_TEST_CASE(the_registry_lists_every_baseline_in_rank_order_and_the_old_mrp_pd_is_gone) {
   BOOST_TEST(baseline_names() == "quaternion_pd, hysteretic_quaternion_pd, mrp_pd_j_scaled, basilisk_mrp_pd");
-  for (BaselineKind kind : baseline_kinds) BOOST_TEST((baseline_kind(to_string(kind)) == kind));
+  for (const Baseline* b : baselines()) {
+    BOOST_TEST(find_baseline(b->id()) == b);
+    BOOST_TEST(&baseline(b->id()) == b);
+    // One file each, named by its id, with its description and citation.
+    BOOST_TEST(baseline_source_file(*b).find("runtime/flight/baselines/" + b->id() + ".cpp") != std::string::npos,
+               baseline_source_file(*b));
+    BOOST_TEST(!b->description().empty());
+    BOOST_TEST(!b->citation().empty());
+    BOOST_TEST(b->has_hysteresis() == (b->id() == "hysteretic_quaternion_pd"));
+  }
   // "mrp_pd" was etalon's J-scaled law under the name of Basilisk's mrpPD: refused now, so that no
   // file flies either law by the other's name.
-  BOOST_TEST(!baseline_kind("mrp_pd"));
+  BOOST_TEST(!find_baseline("mrp_pd"));
+  require_throw_naming<std::invalid_argument>([] { baseline("mrp_pd"); }, {"mrp_pd", "basilisk_mrp_pd"});
+  require_throw_naming<std::invalid_argument>([] { BaselineLaw("mrp_pd", 1, 1, kJ); }, {"mrp_pd"});
 }
 
 BOOST_AUTO_TEST_CASE(the_shadow_set_and_the_memoryless_sign_turn_the_short_way) {
   // 190° about x is 170° the other way: σ = tan(47.5°) > 1 switches to the shadow set
   // −q_v/(1 − q0), |σ_s| = tan(42.5°), and both memoryless laws push +x (the short way).
-  BaselineLaw mrp(BaselineKind::mrp_pd_j_scaled, 1.0, 1.0, kJ);
+  BaselineLaw mrp("mrp_pd_j_scaled", 1.0, 1.0, kJ);
   const Eigen::Vector3d U = mrp.torque(about_x(190), Eigen::Vector3d::Zero(), kRest, Eigen::Vector3d::Zero());
   BOOST_TEST(mrp.last_sign() == -1);
   BOOST_TEST(std::abs(U[0] - 2 * 4 * std::tan(42.5 * kPi / 180)) < 1e-12);
-  BaselineLaw bsk(BaselineKind::basilisk_mrp_pd, 1.0, 1.0, kJ);  // K = 4 I3 = 16
+  BaselineLaw bsk("basilisk_mrp_pd", 1.0, 1.0, kJ);  // K = 4 I3 = 16
   const Eigen::Vector3d S = bsk.torque(about_x(190), Eigen::Vector3d::Zero(), kRest, Eigen::Vector3d::Zero());
   BOOST_TEST(bsk.last_sign() == -1);
   BOOST_TEST(std::abs(S[0] - 16 * std::tan(42.5 * kPi / 180)) < 1e-12);
-  BaselineLaw pd(BaselineKind::quaternion_pd, 1.0, 1.0, kJ);
+  BaselineLaw pd("quaternion_pd", 1.0, 1.0, kJ);
   const Eigen::Vector3d P = pd.torque(about_x(190), Eigen::Vector3d::Zero(), kRest, Eigen::Vector3d::Zero());
   BOOST_TEST(pd.last_sign() == -1);
   BOOST_TEST(P[0] > 0);
@@ -160,7 +169,7 @@ BOOST_AUTO_TEST_CASE(the_shadow_set_and_the_memoryless_sign_turn_the_short_way) 
 }
 
 BOOST_AUTO_TEST_CASE(the_hysteresis_switches_only_beyond_its_width) {
-  BaselineLaw h(BaselineKind::hysteretic_quaternion_pd, 1.0, 1.0, kJ, 0.2);
+  BaselineLaw h("hysteretic_quaternion_pd", 1.0, 1.0, kJ, 0.2);
   auto at_q0 = [](double q0) { return Eigen::Quaterniond(q0, std::sqrt(1 - q0 * q0), 0, 0); };
   const Eigen::Vector3d w = Eigen::Vector3d::Zero();
   h.torque(at_q0(0.1), w, kRest, w);
@@ -179,7 +188,7 @@ BOOST_AUTO_TEST_CASE(noise_near_180_deg_chatters_the_memoryless_switch_not_the_h
   // From 179.5° at rest, attitude measured with 0.02 rad of noise per axis at 100 Hz, 1 s, slow
   // gains (ω_n = 0.2): q0 starts at 0.0044 with noise of about 0.01. Count the sign switches.
   const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, -1).normalized();
-  auto switches = [&](BaselineKind kind) {
+  auto switches = [&](const std::string& kind) {
     BaselineLaw law(kind, 1.0, 0.2, kJ, 0.2);
     const Eigen::Quaterniond l0(Eigen::AngleAxisd(179.5 * kPi / 180, axis));
     PlantState x{l0.w(), l0.x(), l0.y(), l0.z(), 0, 0, 0};
@@ -198,8 +207,8 @@ BOOST_AUTO_TEST_CASE(noise_near_180_deg_chatters_the_memoryless_switch_not_the_h
     }
     return count;
   };
-  const int memoryless = switches(BaselineKind::quaternion_pd);
-  const int hysteretic = switches(BaselineKind::hysteretic_quaternion_pd);
+  const int memoryless = switches("quaternion_pd");
+  const int hysteretic = switches("hysteretic_quaternion_pd");
   BOOST_TEST_MESSAGE("sign switches in the first second: memoryless " << memoryless << ", hysteretic " << hysteretic);
   BOOST_TEST(memoryless > 1);
   BOOST_TEST(hysteretic <= 1);

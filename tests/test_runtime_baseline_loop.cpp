@@ -42,9 +42,9 @@ const Eigen::Vector3d kAxis = Eigen::Vector3d(1, 2, -1).normalized();
 
 Eigen::Quaterniond about_axis(double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kPi / 180, kAxis)); }
 
-const BaselineSpec spec_of(BaselineKind kind) { return BaselineSpec{kind, 0.8, 0.5, 0.2}; }
+const BaselineSpec spec_of(const std::string& kind) { return BaselineSpec{kind, 0.8, 0.5, 0.2}; }
 
-std::vector<LoopSample> fly(BaselineKind kind, const BodyState& start, double t_end, double dt,
+std::vector<LoopSample> fly(const std::string& kind, const BodyState& start, double t_end, double dt,
                             const AttitudeMeasurement& attitude = {}, const RateSensor& gyro = {},
                             const ProgramMotion& program = kRest) {
   std::vector<LoopSample> out;
@@ -54,7 +54,7 @@ std::vector<LoopSample> fly(BaselineKind kind, const BodyState& start, double t_
 }
 
 // The continuous loop's rows every `step` on its continuous solution (OutputGrid), not its steps.
-std::vector<LoopSample> rows(BaselineKind kind, const BodyState& start, double t_end, double step) {
+std::vector<LoopSample> rows(const std::string& kind, const BodyState& start, double t_end, double step) {
   std::vector<LoopSample> out;
   OutputGrid grid(step, t_end);
   fly_baseline_intervals(BaselineSetup{spec_of(kind), kJ}, kRest, kNone, start, t_end, 0, {}, {},
@@ -119,14 +119,14 @@ BOOST_AUTO_TEST_CASE(at_small_angles_each_baseline_follows_its_linearization) {
   // mrpPD (on J's principal axes, SmallAnglePrediction::of_baseline with J) keeps −Δω_X × J Δω_X,
   // within 1e-4 of it.
   const Eigen::Vector3d rate(0.002, -0.001, 0.0015);
-  for (BaselineKind kind : baseline_kinds) {
+  for (const std::string& kind : baseline_ids()) {
     const BodyState start{about_axis(0.5), rate};
     const auto samples = rows(kind, start, 30, 0.01);
     const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec_of(kind), kJ, kRest.at(0), start);
     double worst = 0;
     for (const LoopSample& s : samples) worst = std::max(worst, std::abs(phi_deg(s) - lin.phi_deg(s.t)));
-    BOOST_TEST_MESSAGE(to_string(kind) << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " rows");
-    BOOST_TEST(worst < (kind == BaselineKind::basilisk_mrp_pd ? 1e-4 : 5.8e-6) * 0.5);
+    BOOST_TEST_MESSAGE(kind << ": max |phi - phi_lin| " << worst << " deg over " << samples.size() << " rows");
+    BOOST_TEST(worst < (kind == "basilisk_mrp_pd" ? 1e-4 : 5.8e-6) * 0.5);
     BOOST_TEST(phi_deg(samples.back()) < 1e-3);
     BOOST_TEST(samples.back().t == 30.0);
   }
@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(on_a_moving_program_each_baseline_tracks_its_linearization)
   const ConingProgram program(Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d(0, 1, 1).normalized())),
                               ConingAngle{0.05, 0.1, 0.3}, ConingAngle{0.02, 0.05, 0.5});
   const ProgramSample p0 = program.at(0);
-  for (BaselineKind kind : baseline_kinds) {
+  for (const std::string& kind : baseline_ids()) {
     // max |θ − θ_lin| / θ0 from φ0 = 0.5° · scale, against the coupled and the uncoupled prediction.
     auto deviation = [&](double scale, double& uncoupled) {
       const double theta0 = 0.5 * scale / kDeg;
@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(on_a_moving_program_each_baseline_tracks_its_linearization)
       const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec_of(kind), kJ, p0, start);
       double worst = 0;
       uncoupled = 0;
-      if (kind == BaselineKind::basilisk_mrp_pd) {
+      if (kind == "basilisk_mrp_pd") {
         const CoupledLinearization coupled(BaselineLaw(spec_of(kind), kJ), program, lin.theta(0), rate_error, 30, 1e-3);
         for (const LoopSample& s : samples) {
           worst = std::max(worst, (rotation_vector(s.mu) - coupled.theta(s.t)).norm());
@@ -170,22 +170,22 @@ BOOST_AUTO_TEST_CASE(on_a_moving_program_each_baseline_tracks_its_linearization)
     };
     double uncoupled = 0, uncoupled_half = 0;
     const double full = deviation(1, uncoupled), half = deviation(0.5, uncoupled_half);
-    BOOST_TEST_MESSAGE(to_string(kind) << ": max |theta - theta_lin| / theta0 " << full << " from 0.5 deg, " << half
+    BOOST_TEST_MESSAGE(kind << ": max |theta - theta_lin| / theta0 " << full << " from 0.5 deg, " << half
                                        << " from 0.25 deg"
-                                       << (kind == BaselineKind::basilisk_mrp_pd
+                                       << (kind == "basilisk_mrp_pd"
                                                ? "; without the gyroscopic coupling " + std::to_string(uncoupled / (0.5 / kDeg))
                                                : std::string()));
     BOOST_TEST(full < 3e-3);
     BOOST_TEST(full / half > 1.8);
     BOOST_TEST(full / half < 2.2);
-    if (kind == BaselineKind::basilisk_mrp_pd) BOOST_TEST(uncoupled / (0.5 / kDeg) > 10 * full);
+    if (kind == "basilisk_mrp_pd") BOOST_TEST(uncoupled / (0.5 / kDeg) > 10 * full);
   }
 }
 
 BOOST_AUTO_TEST_CASE(at_170_deg_the_linearization_is_too_fast) {
   // sin(φ/2) < φ/2: the position feedback is weaker than linearized, so the body settles later.
   const BodyState start{about_axis(170), Eigen::Vector3d::Zero()};
-  const auto samples = rows(BaselineKind::quaternion_pd, start, 60, 1e-3);
+  const auto samples = rows("quaternion_pd", start, 60, 1e-3);
   const SmallAnglePrediction lin = SmallAnglePrediction::at_start(0.8, 0.5, start.lambda, 1, Eigen::Vector3d::Zero());
   const double predicted = settling_time([&](double t) { return lin.phi_deg(t); }, 1.0, 60, 0.01);
   double actual = 0;
@@ -199,7 +199,7 @@ BOOST_AUTO_TEST_CASE(the_sampled_loop_converges_to_the_continuous_one_at_first_o
   // The held torque lags the continuous law by dt/2 on average, so the sampled angle differs from
   // the continuous one by O(dt): halving dt halves the largest difference along a 120° slew.
   const BodyState start{about_axis(120), Eigen::Vector3d(0.05, -0.02, 0.03)};
-  for (BaselineKind kind : baseline_kinds) {
+  for (const std::string& kind : baseline_ids()) {
     const auto cont = rows(kind, start, 20, 1e-3);  // on the sampled loops' grids
     auto deviation = [&](double dt) {
       const auto samp = fly(kind, start, 20, dt);
@@ -212,7 +212,7 @@ BOOST_AUTO_TEST_CASE(the_sampled_loop_converges_to_the_continuous_one_at_first_o
       return worst;
     };
     const double coarse = deviation(2e-3), fine = deviation(1e-3);
-    BOOST_TEST_MESSAGE(to_string(kind) << ": continuous vs 500 Hz / 1 kHz max |dphi| " << coarse << " / " << fine << " deg");
+    BOOST_TEST_MESSAGE(kind << ": continuous vs 500 Hz / 1 kHz max |dphi| " << coarse << " / " << fine << " deg");
     BOOST_TEST(fine < 0.02);
     BOOST_TEST(coarse / fine > 1.8);
     BOOST_TEST(coarse / fine < 2.2);
@@ -228,15 +228,15 @@ BOOST_AUTO_TEST_CASE(from_nu0_just_below_zero_only_the_hysteretic_law_unwinds) {
   const Eigen::Quaterniond start(nu0, std::sqrt(1 - nu0 * nu0) * kAxis[0], std::sqrt(1 - nu0 * nu0) * kAxis[1],
                                  std::sqrt(1 - nu0 * nu0) * kAxis[2]);
   const double phi0 = 2 * std::acos(std::abs(nu0)) * kDeg;
-  for (BaselineKind kind : baseline_kinds) {
+  for (const std::string& kind : baseline_ids()) {
     // φ on 1-ms rows of the solution: its peak at 180° is not at an integrator step.
     const auto samples = rows(kind, BodyState{start, Eigen::Vector3d::Zero()}, 80, 1e-3);
     double peak = 0;
     for (const LoopSample& s : samples) peak = std::max(peak, phi_deg(s));
     const double end_nu0 = samples.back().mu[0];
-    BOOST_TEST_MESSAGE(to_string(kind) << ": phi0 " << phi0 << " deg, peak phi " << peak << ", final nu0 " << end_nu0);
+    BOOST_TEST_MESSAGE(kind << ": phi0 " << phi0 << " deg, peak phi " << peak << ", final nu0 " << end_nu0);
     BOOST_TEST(phi_deg(samples.back()) < 0.01);
-    if (kind == BaselineKind::hysteretic_quaternion_pd) {
+    if (kind == "hysteretic_quaternion_pd") {
       BOOST_TEST(end_nu0 > 0.999);
       BOOST_TEST(peak > 179.99);
     } else {
@@ -260,12 +260,12 @@ BOOST_AUTO_TEST_CASE(attitude_noise_at_179_5_deg_chatters_only_the_memoryless_sw
     auto sensor = std::make_shared<AttitudeSensor>(0.02, 7);
     return AttitudeMeasurement([sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); });
   };
-  const int memoryless = switches(fly(BaselineKind::quaternion_pd, start, 2, 0.01, noisy()));
-  const int hysteretic = switches(fly(BaselineKind::hysteretic_quaternion_pd, start, 2, 0.01, noisy()));
+  const int memoryless = switches(fly("quaternion_pd", start, 2, 0.01, noisy()));
+  const int hysteretic = switches(fly("hysteretic_quaternion_pd", start, 2, 0.01, noisy()));
   GyroErrors errors;
   errors.noise_rad_s = 1e-3;
   auto gyro = std::make_shared<GyroSensor>(errors, 3);
-  const int gyro_only = switches(fly(BaselineKind::quaternion_pd, start, 2, 0.01, {},
+  const int gyro_only = switches(fly("quaternion_pd", start, 2, 0.01, {},
                                      [gyro](double t, const Eigen::Vector3d& w) { return (*gyro)(t, w); }));
   BOOST_TEST_MESSAGE("sign switches in the first second: memoryless " << memoryless << ", hysteretic " << hysteretic
                                                                       << ", memoryless with gyro noise only " << gyro_only);
@@ -301,20 +301,20 @@ BOOST_AUTO_TEST_CASE(settling_time_finds_the_last_crossing) {
 
 BOOST_AUTO_TEST_CASE(bad_inputs_are_refused_naming_them) {
   const BodyState start{about_axis(30), Eigen::Vector3d::Zero()};
-  require_throw_naming<std::invalid_argument>([&] { fly(BaselineKind::quaternion_pd, start, 1, -0.01); }, {"dt"});
-  require_throw_naming<std::invalid_argument>([&] { fly(BaselineKind::quaternion_pd, start, 0, 0); }, {"t_end"});
+  require_throw_naming<std::invalid_argument>([&] { fly("quaternion_pd", start, 1, -0.01); }, {"dt"});
+  require_throw_naming<std::invalid_argument>([&] { fly("quaternion_pd", start, 0, 0); }, {"t_end"});
   require_throw_naming<std::invalid_argument>(
-      [&] { fly(BaselineKind::quaternion_pd, BodyState{Eigen::Quaterniond(1, 1, 0, 0), Eigen::Vector3d::Zero()}, 1, 0); },
+      [&] { fly("quaternion_pd", BodyState{Eigen::Quaterniond(1, 1, 0, 0), Eigen::Vector3d::Zero()}, 1, 0); },
       {"lambda"});
   require_throw_naming<std::invalid_argument>(
       [&] {
-        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::hysteretic_quaternion_pd, 1, 0.5, 1.5}, kJ}, kRest, kNone,
+        fly_baseline(BaselineSetup{BaselineSpec{"hysteretic_quaternion_pd", 1, 0.5, 1.5}, kJ}, kRest, kNone,
                      start, 1, 0, {}, {}, [](const LoopSample&) {});
       },
       {"hysteresis", "1.5"});
   require_throw_naming<std::invalid_argument>(
       [&] {
-        fly_baseline(BaselineSetup{BaselineSpec{BaselineKind::mrp_pd_j_scaled, 1, -2}, kJ}, kRest, kNone, start, 1, 0.01, {}, {},
+        fly_baseline(BaselineSetup{BaselineSpec{"mrp_pd_j_scaled", 1, -2}, kJ}, kRest, kNone, start, 1, 0.01, {}, {},
                      [](const LoopSample&) {});
       },
       {"omega_n"});
@@ -328,8 +328,8 @@ BOOST_AUTO_TEST_CASE(a_sign_switch_is_an_event_of_the_solution) {
   // for the hysteretic one — not at the next integrator step. Measured: |ν0 − level| ≤ 7e-17 at the
   // switch.
   const BodyState start{about_axis(160), 2.0 * kAxis};
-  for (BaselineKind kind : baseline_kinds) {
-    const double level = kind == BaselineKind::hysteretic_quaternion_pd ? -0.2 : 0.0;
+  for (const std::string& kind : baseline_ids()) {
+    const double level = kind == "hysteretic_quaternion_pd" ? -0.2 : 0.0;
     std::vector<double> at_switch;
     int last = 0;
     double last_nu0 = 0;
@@ -338,9 +338,9 @@ BOOST_AUTO_TEST_CASE(a_sign_switch_is_an_event_of_the_solution) {
                              if (last != 0 && piece.start().sign != last) at_switch.push_back(last_nu0);
                              last = piece.end().sign, last_nu0 = piece.end().mu[0];
                            });
-    BOOST_TEST_CONTEXT(to_string(kind)) {
+    BOOST_TEST_CONTEXT(kind) {
       BOOST_TEST_REQUIRE(at_switch.size() == 1u);
-      BOOST_TEST_MESSAGE(to_string(kind) << ": nu0 at the switch " << at_switch[0] << ", level " << level);
+      BOOST_TEST_MESSAGE(kind << ": nu0 at the switch " << at_switch[0] << ", level " << level);
       BOOST_TEST(std::abs(at_switch[0] - level) <= 1e-15);
     }
   }

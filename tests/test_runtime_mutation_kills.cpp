@@ -6,7 +6,7 @@
 // criterion met with equality, a sensor error held constant).
 #include "etalon/runtime/campaign/campaign_runner.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
-#include "etalon/runtime/campaign/run_figures.hpp"
+#include "etalon/runtime/scenario/run_figures.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/design/settling_time.hpp"
 #include "etalon/runtime/flight/coning_program.hpp"
@@ -426,7 +426,7 @@ BOOST_AUTO_TEST_CASE(criteria_met_with_equality_are_converged_for_a_law_and_a_ba
   for (const bool baseline : {false, true}) {
     BOOST_TEST_CONTEXT((baseline ? "baseline:quaternion_pd" : "(5.7)-(5.12)")) {
       Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
-      if (baseline) c.laws[0].baseline = BaselineSpec{BaselineKind::quaternion_pd, 1.0, 0.5, 0.2};
+      if (baseline) c.laws[0].baseline = BaselineSpec{"quaternion_pd", 1.0, 0.5, 0.2};
       c.duration = 20;
       const RunDraw d = draw_run(c.seed, 1, c.dispersions, c.nominal);
       const RunResult first = fly_run(c, 0, d);
@@ -534,7 +534,7 @@ BOOST_AUTO_TEST_CASE(every_interval_ends_on_its_own_branch) {
     BOOST_TEST_REQUIRE(switches >= 1u);
     BOOST_TEST(bad == 0u, bad << " intervals off their branch");
   }
-  BaselineSetup base{BaselineSpec{BaselineKind::quaternion_pd, 1.0, 0.5, 0.2}, J};
+  BaselineSetup base{BaselineSpec{"quaternion_pd", 1.0, 0.5, 0.2}, J};
   base.plant.actuator.kind = ActuatorLimits::Kind::box;
   base.plant.actuator.max_torque = 0.5;
   // From ν0 just below 0 turning further: the memoryless sign switches once the body passes 180°.
@@ -610,7 +610,7 @@ BOOST_AUTO_TEST_CASE(every_loops_interval_extension_meets_its_ends_and_its_tange
   // 4 Hz (its SampledInterval) and continuous (its HybridInterval).
   SaturatedSlewLike c;
   const double dt = 0.25;
-  BaselineSetup base{BaselineSpec{BaselineKind::quaternion_pd, 0.8, 0.5, 0.2}, c.setup.inertia};
+  BaselineSetup base{BaselineSpec{"quaternion_pd", 0.8, 0.5, 0.2}, c.setup.inertia};
   base.plant.actuator.kind = ActuatorLimits::Kind::box;
   base.plant.actuator.max_torque = 0.8;
   LoopSetup limited = c.setup;
@@ -734,7 +734,7 @@ BOOST_AUTO_TEST_CASE(a_sampled_baselines_limits_act_on_its_delivered_torque_agai
   // of the torque delivered at the previous step. A twin BaselineLaw fed the loop's own sampled
   // states forms the commands.
   const InertiaTensor J(body());
-  const BaselineSpec spec{BaselineKind::quaternion_pd, 0.8, 0.5, 0.2};
+  const BaselineSpec spec{"quaternion_pd", 0.8, 0.5, 0.2};
   BaselineSetup setup{spec, J};
   setup.plant.actuator.kind = ActuatorLimits::Kind::box;
   setup.plant.actuator.max_torque = 0.6;
@@ -776,7 +776,7 @@ BOOST_AUTO_TEST_CASE(a_sampled_baseline_does_not_depend_on_its_attitude_sensors_
   // integrated λ's sign). From λ with λ0 < 0 at 170° (ν0 inside the hysteresis band), where the
   // sign matters to the law's memory.
   const InertiaTensor J(body());
-  const BaselineSetup setup{BaselineSpec{BaselineKind::hysteretic_quaternion_pd, 0.8, 0.5, 0.2}, J};
+  const BaselineSetup setup{BaselineSpec{"hysteretic_quaternion_pd", 0.8, 0.5, 0.2}, J};
   const RestProgram rest(Eigen::Quaterniond::Identity());
   Eigen::Quaterniond l0(Eigen::AngleAxisd(170 * kPi / 180, Eigen::Vector3d(1, 2, -1).normalized()));
   l0.coeffs() = -l0.coeffs();
@@ -802,7 +802,7 @@ BOOST_AUTO_TEST_CASE(the_continuous_and_the_sampled_baseline_feel_the_same_unmod
   // the baseline's rest attitude; the continuous loop and the sampled one at 1 kHz (first order in
   // dt) must come to the same offset, which is far from zero.
   const InertiaTensor J(body());
-  BaselineSetup setup{BaselineSpec{BaselineKind::quaternion_pd, 0.8, 0.5, 0.2}, J};
+  BaselineSetup setup{BaselineSpec{"quaternion_pd", 0.8, 0.5, 0.2}, J};
   setup.plant.unmodelled = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
     return Eigen::Vector3d(0.05, -0.03, 0.02).eval();
   };
@@ -828,7 +828,7 @@ BOOST_AUTO_TEST_CASE(a_baselines_peak_torque_at_its_sign_switch_is_the_old_branc
   // peak torque (RunFigures on the continuous solution) must be at or above that branch's torque
   // along its pieces (rows every 1/200 of each, ends included), and no higher.
   const InertiaTensor J(body());
-  BaselineSetup setup{BaselineSpec{BaselineKind::quaternion_pd, 0.8, 0.5, 0.2}, J};
+  BaselineSetup setup{BaselineSpec{"quaternion_pd", 0.8, 0.5, 0.2}, J};
   const Eigen::Vector3d axis = Eigen::Vector3d(1, -1, 2).normalized();
   setup.plant.unmodelled = [axis](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return (8.0 * axis).eval(); };
   const RestProgram rest(Eigen::Quaterniond::Identity());

@@ -3,8 +3,6 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -54,13 +52,9 @@ SmallAnglePrediction SmallAnglePrediction::of_baseline(const BaselineSpec& spec,
 SmallAnglePrediction SmallAnglePrediction::of_baseline(const BaselineSpec& spec, const InertiaTensor& inertia,
                                                       const ProgramSample& p0, const BodyState& initial) {
   const SmallAnglePrediction common = of_baseline(spec, p0, initial);
-  if (spec.kind != BaselineKind::basilisk_mrp_pd) return common;
-  // I_i θ̈_i + P θ̇_i + (K/4) θ_i = 0 on the principal axes, K = 4 I3 ω_n², P = 2 I3 ζω_n:
-  // ω_n,i = ω_n √(I3/I_i), ζ_i = ζ √(I3/I_i).
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia.matrix());
-  const Eigen::Vector3d scale = (inertia.principal_moments()[2] * eigen.eigenvalues().cwiseInverse()).cwiseSqrt();
-  return SmallAnglePrediction(eigen.eigenvectors(), spec.zeta * scale, spec.omega_n * scale, common.theta(0),
-                              common.axes_ * common.theta_dot0_);
+  const std::optional<SmallAngleAxes> axes = spec.baseline().linearization(spec.zeta, spec.omega_n, inertia);
+  if (!axes) return common;
+  return SmallAnglePrediction(axes->axes, axes->zeta, axes->omega_n, common.theta(0), common.axes_ * common.theta_dot0_);
 }
 
 double SmallAnglePrediction::decay_rate() const noexcept {

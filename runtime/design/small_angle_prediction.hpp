@@ -1,11 +1,12 @@
 #pragma once
-// What a classical baseline (runtime/flight/baseline_law.hpp) predicts of its own transient: the
+// What a classical baseline (runtime/flight/baseline.hpp) predicts of its own transient: the
 // small-angle linearization θ̈_i + 2ζ_i ω_n,i θ̇_i + ω_n,i² θ_i = 0 of its closed loop (q_v ≈ θ/2,
 // σ ≈ θ/4, Δω_X ≈ θ̇), θ the rotation vector of the error and θ_i its components on three orthonormal
-// axes. The J-scaled laws (quaternion_pd, hysteretic_quaternion_pd, mrp_pd_j_scaled) have one ζ, ω_n
-// on every axis, on any program. basilisk_mrp_pd (scalar K, P) has J θ̈ + P θ̇ + (K/4) θ = 0 at rest:
-// on J's principal axes, ω_n,i² = K/(4 I_i), 2ζ_i ω_n,i = P/I_i; on a moving program its closed loop
-// adds the gyroscopic coupling θ̇ × J ω_Z°, which this prediction leaves out. Per axis
+// axes, as the baseline's linearization() gives them. The J-scaled laws (quaternion_pd,
+// hysteretic_quaternion_pd, mrp_pd_j_scaled) have one ζ, ω_n on every axis, on any program.
+// basilisk_mrp_pd (scalar K, P) has J θ̈ + P θ̇ + (K/4) θ = 0 at rest: on J's principal axes,
+// ω_n,i² = K/(4 I_i), 2ζ_i ω_n,i = P/I_i; on a moving program its closed loop adds the gyroscopic
+// coupling θ̇ × J ω_Z°, which this prediction leaves out. Per axis
 // θ_i(t) = a_i(t) θ_i(0) + b_i(t) θ̇_i(0) with the fundamental solutions a, b (a(0) = 1, ȧ(0) = 0;
 // b(0) = 0, ḃ(0) = 1). It is exact only in the limit of small angles: at large angles the position
 // feedback is sin(φ/2) (tan(φ/4)) instead of φ/2 (φ/4), so the body turns more slowly (quickly)
@@ -34,10 +35,11 @@ class SmallAnglePrediction {
                                        const Eigen::Vector3d& rate_error);
   // The prediction of baseline `spec` flown from `initial` on the program whose sample at t = 0 is
   // `p0`: ν*, Δω_X of the start and the sign the law itself takes there (BaselineLaw::commit), with
-  // the law's J (basilisk_mrp_pd: on J's principal axes; the other laws do not depend on J).
+  // the law's J (Baseline::linearization: basilisk_mrp_pd on J's principal axes; the J-scaled laws
+  // do not depend on J).
   static SmallAnglePrediction of_baseline(const BaselineSpec& spec, const InertiaTensor& inertia, const ProgramSample& p0,
                                           const BodyState& initial);
-  // The same without J: for basilisk_mrp_pd, its specification ζ, ω_n on every axis, which is its
+  // The same without J: the specification ζ, ω_n on every axis, which is basilisk_mrp_pd's
   // linearization only for J = I3 E (the axis of the largest moment; the others are faster).
   static SmallAnglePrediction of_baseline(const BaselineSpec& spec, const ProgramSample& p0, const BodyState& initial);
 
