@@ -66,7 +66,7 @@ class Law_2_17 final : public Law {
   std::vector<Print> prints() const override {
     const ex half = ex(1) / 2;
     // (2.15) δU_ξ = −2q∘(1 − N⁻¹) − p∘δΩ_ξ + ½(|δω|² − ω0²), with or without the −ω0 δω_ξ that
-    // d(δΩ_ξ)/dt = δU_ξ (MATH.md §3) gives; then the 4-D (2.5) δE_X = Λ⁻¹∘δU_ξ∘Λ − ω_X × δω_X.
+    // d(δΩ_ξ)/dt = δU_ξ (docs/math.md §3) gives; then the 4-D (2.5) δE_X = Λ⁻¹∘δU_ξ∘Λ − ω_X × δω_X.
     auto control_2_15 = [half](bool with_omega0_term) {
       return [half, with_omega0_term](const ControlledBody& b, Program& prog, const LawOutputs& o) {
         const Vec3& r = o.rate_error;
@@ -78,7 +78,7 @@ class Law_2_17 final : public Law {
       };
     };
     Print p15{"(2.15)", {}, nullptr, control_2_15(false), "",
-              "delta U_xi read as d(delta Omega_xi)/dt (MATH.md sec. 3), turned into delta E_X by the "
+              "delta U_xi read as d(delta Omega_xi)/dt (docs/math.md sec. 3), turned into delta E_X by the "
               "4-D (2.5) delta E_X = Lambda^-1 o delta U_xi o Lambda - omega_X x delta omega_X", ""};
     Print p15c{"(2.15), with -omega0 delta omega_xi", {}, nullptr, control_2_15(true), "",
                p15.reading, "(2.15)"};

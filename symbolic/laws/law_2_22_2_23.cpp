@@ -57,7 +57,7 @@ class Law_2_22_2_23 final : public Law {
   std::vector<Print> prints() const override {
     const ex half = ex(1) / 2;
     // (2.16) ΔU_X = −2(1 − (N*)⁻¹)∘q* − ΔΩ_X∘p* + ½(|Δω|² − ω0²), with or without the −ω0 Δω_X
-    // that d(ΔΩ_X)/dt = ΔU_X (MATH.md §3) gives; then the 4-D (2.6) ΔE_X = ΔU_X + ω_X × Δω_X.
+    // that d(ΔΩ_X)/dt = ΔU_X (docs/math.md §3) gives; then the 4-D (2.6) ΔE_X = ΔU_X + ω_X × Δω_X.
     auto control_2_16 = [half](bool with_omega0_term) {
       return [half, with_omega0_term](const ControlledBody& b, Program&, const LawOutputs& o) {
         const Vec3& r = o.rate_error;
@@ -69,7 +69,7 @@ class Law_2_22_2_23 final : public Law {
       };
     };
     Print p16{"(2.16)", {}, nullptr, control_2_16(false), "",
-              "Delta U_X read as d(Delta Omega_X)/dt (MATH.md sec. 3), turned into Delta E_X by the "
+              "Delta U_X read as d(Delta Omega_X)/dt (docs/math.md sec. 3), turned into Delta E_X by the "
               "4-D (2.6) Delta E_X = Delta U_X + omega_X x Delta omega_X", ""};
     Print p16c{"(2.16), with -omega0 Delta omega_X", {}, nullptr, control_2_16(true), "",
                p16.reading, "(2.16)"};
