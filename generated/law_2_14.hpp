@@ -2,15 +2,16 @@
 // from symbolic/laws/law_2_14.cpp, input hash crc32:5c99c7fe.
 // Law (2.14): Gibbs-vector law, scalar gains, Delta variant (singular at 180 deg).
 // Error variable theta_x, scalar gains, states none; closed loop proved to be reference form (1.2) by `etalon verify`.
-// Operations: law 185, error variable 172 (each +, -, *, /, unary minus and function call counts one).
+// Operations: law 185 (each +, -, *, /, unary minus and function call counts one).
+// Its error kernel is error_theta_x (generated/error_theta_x.hpp), shared by the laws of its error variable.
 #pragma once
 
 #include "etalon/generated/law_interface.hpp"
+#include "etalon/generated/error_theta_x.hpp"
 
 namespace etalon::generated {
 
 constexpr int law_2_14_operations = 185;
-constexpr int law_2_14_error_operations = 172;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
 inline void law_2_14(const LawInputs& in, const ScalarGainInputs& gains,
@@ -61,59 +62,11 @@ inline void law_2_14(const LawInputs& in, const ScalarGainInputs& gains,
   out->torque[2] = torque_2;
 }
 
-// The reference form's variable x and its rate at this instant ((1.2)).
-inline void law_2_14_error(const LawInputs& in, const ScalarGainInputs& gains,
-    ErrorOutputs* out) {
-  (void)gains;  // unused unless a law's state rates use them
-  // unit error
-  const double nu_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
-  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
-  const double nu_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
-  const double nu_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
-  // (5.1), (4.1)
-  const double lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
-  const double lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
-  const double lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
-  const double lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
-  const double lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
-  const double lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
-  const double lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
-  const double lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
-  // unit error rate
-  const double nu_dot_0 = in.lambda[0]*lambdap0_dot + in.lambda[1]*lambdap1_dot + in.lambda[2]*lambdap2_dot + in.lambda[3]*lambdap3_dot + in.lambda_p[0]*lambda0_dot + in.lambda_p[1]*lambda1_dot + in.lambda_p[2]*lambda2_dot + in.lambda_p[3]*lambda3_dot;
-  const double nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[2]*lambdap3_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[3]*lambda2_dot - in.lambda[0]*lambdap1_dot - in.lambda[3]*lambdap2_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[2]*lambda3_dot;
-  const double nu_dot_2 = in.lambda[2]*lambdap0_dot + in.lambda[3]*lambdap1_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[1]*lambda3_dot - in.lambda[0]*lambdap2_dot - in.lambda[1]*lambdap3_dot - in.lambda_p[2]*lambda0_dot - in.lambda_p[3]*lambda1_dot;
-  const double nu_dot_3 = in.lambda[1]*lambdap2_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[2]*lambda1_dot - in.lambda[0]*lambdap3_dot - in.lambda[2]*lambdap1_dot - in.lambda_p[1]*lambda2_dot - in.lambda_p[3]*lambda0_dot;
-  // (1.2) x
-  const double t0 = 1.0/nu_0;
-  const double x_0 = nu_1*t0;
-  const double x_1 = nu_2*t0;
-  const double x_2 = nu_3*t0;
-  // (1.2) dx/dt
-  const double t1 = 1.0/(nu_0*nu_0);
-  const double x_dot_0 = nu_dot_1*t0 - nu_1*nu_dot_0*t1;
-  const double x_dot_1 = nu_dot_2*t0 - nu_2*nu_dot_0*t1;
-  const double x_dot_2 = nu_dot_3*t0 - nu_3*nu_dot_0*t1;
-  // outputs
-  out->x[0] = x_0;
-  out->x[1] = x_1;
-  out->x[2] = x_2;
-  out->x_dot[0] = x_dot_0;
-  out->x_dot[1] = x_dot_1;
-  out->x_dot[2] = x_dot_2;
-}
-
 // The catalogue's uniform signature: gains and states packed in their structs' order.
 inline void law_2_14_packed(const LawInputs& in, const double* gains, const double* states,
     LawOutputs* out) {
   (void)states;
   law_2_14(in, ScalarGainInputs::from(gains), out);
-}
-
-inline void law_2_14_error_packed(const LawInputs& in, const double* gains,
-    const double* states, ErrorOutputs* out) {
-  (void)states;
-  law_2_14_error(in, ScalarGainInputs::from(gains), out);
 }
 
 }  // namespace etalon::generated

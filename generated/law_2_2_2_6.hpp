@@ -2,15 +2,16 @@
 // from symbolic/laws/law_2_2_2_6.cpp, input hash crc32:d6bc1a7b.
 // Law (2.2)+(2.6): vector-part law, matrix gains, Delta variant (singular at 180 deg).
 // Error variable nu_star_v, matrix gains, states none; closed loop proved to be reference form (1.2) by `etalon verify`.
-// Operations: law 291, error variable 132 (each +, -, *, /, unary minus and function call counts one).
+// Operations: law 291 (each +, -, *, /, unary minus and function call counts one).
+// Its error kernel is error_nu_star_v (generated/error_nu_star_v.hpp), shared by the laws of its error variable.
 #pragma once
 
 #include "etalon/generated/law_interface.hpp"
+#include "etalon/generated/error_nu_star_v.hpp"
 
 namespace etalon::generated {
 
 constexpr int law_2_2_2_6_operations = 291;
-constexpr int law_2_2_2_6_error_operations = 132;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
 inline void law_2_2_2_6(const LawInputs& in, const MatrixGainInputs& gains,
@@ -74,55 +75,11 @@ inline void law_2_2_2_6(const LawInputs& in, const MatrixGainInputs& gains,
   out->torque[2] = torque_2;
 }
 
-// The reference form's variable x and its rate at this instant ((1.2)).
-inline void law_2_2_2_6_error(const LawInputs& in, const MatrixGainInputs& gains,
-    ErrorOutputs* out) {
-  (void)gains;  // unused unless a law's state rates use them
-  // unit error
-  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
-  const double nu_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
-  const double nu_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
-  // (5.1), (4.1)
-  const double lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
-  const double lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
-  const double lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
-  const double lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
-  const double lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
-  const double lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
-  const double lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
-  const double lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
-  // unit error rate
-  const double nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[2]*lambdap3_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[3]*lambda2_dot - in.lambda[0]*lambdap1_dot - in.lambda[3]*lambdap2_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[2]*lambda3_dot;
-  const double nu_dot_2 = in.lambda[2]*lambdap0_dot + in.lambda[3]*lambdap1_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[1]*lambda3_dot - in.lambda[0]*lambdap2_dot - in.lambda[1]*lambdap3_dot - in.lambda_p[2]*lambda0_dot - in.lambda_p[3]*lambda1_dot;
-  const double nu_dot_3 = in.lambda[1]*lambdap2_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[2]*lambda1_dot - in.lambda[0]*lambdap3_dot - in.lambda[2]*lambdap1_dot - in.lambda_p[1]*lambda2_dot - in.lambda_p[3]*lambda0_dot;
-  // (1.2) x
-  const double x_0 = nu_1;
-  const double x_1 = nu_2;
-  const double x_2 = nu_3;
-  // (1.2) dx/dt
-  const double x_dot_0 = nu_dot_1;
-  const double x_dot_1 = nu_dot_2;
-  const double x_dot_2 = nu_dot_3;
-  // outputs
-  out->x[0] = x_0;
-  out->x[1] = x_1;
-  out->x[2] = x_2;
-  out->x_dot[0] = x_dot_0;
-  out->x_dot[1] = x_dot_1;
-  out->x_dot[2] = x_dot_2;
-}
-
 // The catalogue's uniform signature: gains and states packed in their structs' order.
 inline void law_2_2_2_6_packed(const LawInputs& in, const double* gains, const double* states,
     LawOutputs* out) {
   (void)states;
   law_2_2_2_6(in, MatrixGainInputs::from(gains), out);
-}
-
-inline void law_2_2_2_6_error_packed(const LawInputs& in, const double* gains,
-    const double* states, ErrorOutputs* out) {
-  (void)states;
-  law_2_2_2_6_error(in, MatrixGainInputs::from(gains), out);
 }
 
 }  // namespace etalon::generated

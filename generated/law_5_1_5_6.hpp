@@ -2,15 +2,16 @@
 // from symbolic/laws/law_5_1_5_6.cpp, input hash crc32:0b82eee6.
 // Law (5.1)-(5.6): regular quaternion algorithm, scalar gains, delta variant (error in inertial axes).
 // Error variable N, scalar gains, states s_omega0; closed loop proved to be reference form (1.3) by `etalon verify`.
-// Operations: law 122, error variable 181 (each +, -, *, /, unary minus and function call counts one).
+// Operations: law 122 (each +, -, *, /, unary minus and function call counts one).
+// Its error kernel is error_N (generated/error_N.hpp), shared by the laws of its error variable.
 #pragma once
 
 #include "etalon/generated/law_interface.hpp"
+#include "etalon/generated/error_N.hpp"
 
 namespace etalon::generated {
 
 constexpr int law_5_1_5_6_operations = 122;
-constexpr int law_5_1_5_6_error_operations = 181;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
 inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
@@ -61,63 +62,10 @@ inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, cons
   out->state_rate[1] = omega0_dot;
 }
 
-// The reference form's variable x and its rate at this instant ((1.3)).
-inline void law_5_1_5_6_error(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
-    ErrorOutputs* out) {
-  (void)gains;  // unused unless a law's state rates use them
-  // unit error
-  const double nu_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
-  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
-  const double nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
-  const double nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
-  // (5.1), (4.1)
-  const double lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
-  const double lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
-  const double lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
-  const double lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
-  const double lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
-  const double lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
-  const double lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
-  const double lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
-  // unit error rate
-  const double nu_dot_0 = in.lambda[0]*lambdap0_dot + in.lambda[1]*lambdap1_dot + in.lambda[2]*lambdap2_dot + in.lambda[3]*lambdap3_dot + in.lambda_p[0]*lambda0_dot + in.lambda_p[1]*lambda1_dot + in.lambda_p[2]*lambda2_dot + in.lambda_p[3]*lambda3_dot;
-  const double nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[3]*lambdap2_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[2]*lambda3_dot - in.lambda[0]*lambdap1_dot - in.lambda[2]*lambdap3_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[3]*lambda2_dot;
-  const double nu_dot_2 = in.lambda[1]*lambdap3_dot + in.lambda[2]*lambdap0_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[3]*lambda1_dot - in.lambda[0]*lambdap2_dot - in.lambda[3]*lambdap1_dot - in.lambda_p[1]*lambda3_dot - in.lambda_p[2]*lambda0_dot;
-  const double nu_dot_3 = in.lambda[2]*lambdap1_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[1]*lambda2_dot - in.lambda[0]*lambdap3_dot - in.lambda[1]*lambdap2_dot - in.lambda_p[2]*lambda1_dot - in.lambda_p[3]*lambda0_dot;
-  // state rates
-  const double s_dot = -0.5*states.omega0*states.s;
-  // (1.3) x
-  const double t0 = 1.0/states.s;
-  const double x_0 = nu_0*t0 - 1.0;
-  const double x_1 = nu_1*t0;
-  const double x_2 = nu_2*t0;
-  const double x_3 = nu_3*t0;
-  // (1.3) dx/dt
-  const double t1 = 1.0/(states.s*states.s);
-  const double x_dot_0 = nu_dot_0*t0 - nu_0*s_dot*t1;
-  const double x_dot_1 = nu_dot_1*t0 - nu_1*s_dot*t1;
-  const double x_dot_2 = nu_dot_2*t0 - nu_2*s_dot*t1;
-  const double x_dot_3 = nu_dot_3*t0 - nu_3*s_dot*t1;
-  // outputs
-  out->x[0] = x_0;
-  out->x[1] = x_1;
-  out->x[2] = x_2;
-  out->x[3] = x_3;
-  out->x_dot[0] = x_dot_0;
-  out->x_dot[1] = x_dot_1;
-  out->x_dot[2] = x_dot_2;
-  out->x_dot[3] = x_dot_3;
-}
-
 // The catalogue's uniform signature: gains and states packed in their structs' order.
 inline void law_5_1_5_6_packed(const LawInputs& in, const double* gains, const double* states,
     LawOutputs* out) {
   law_5_1_5_6(in, ScalarGainInputs::from(gains), RegularStates::from(states), out);
-}
-
-inline void law_5_1_5_6_error_packed(const LawInputs& in, const double* gains,
-    const double* states, ErrorOutputs* out) {
-  law_5_1_5_6_error(in, ScalarGainInputs::from(gains), RegularStates::from(states), out);
 }
 
 }  // namespace etalon::generated

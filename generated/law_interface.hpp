@@ -157,9 +157,9 @@ struct LawEntry {
   int state_count;             // 2 (s, ω0) or 0
   int error_dimension;         // 4 for (1.3), (1.4); 3 for (1.1), (1.2)
   LawKernel kernel;
-  ErrorKernel error_kernel;
+  ErrorKernel error_kernel;    // error_<variable>_packed, shared by the laws of the variable
   int operations;
-  int error_operations;
+  int error_operations;        // error_<variable>_operations
 };
 
 }  // namespace etalon::generated

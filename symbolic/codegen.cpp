@@ -269,57 +269,26 @@ std::string relative_source(const Law& law) {
 
 }  // namespace
 
-GeneratedFile generate_law(const Law& law) {
+namespace {
+
+// The error kernel of one law, before it is written to its error variable's shared file.
+struct ErrorKernelBody {
+  std::string body;        // statements and output assignments
+  int operations = 0;
+  std::string structured;  // the hashed input: the variable and every step in canonical text
+};
+
+// The error kernel: the form's homogeneous variable x and ẋ along the closed loop (ω̇_X does not
+// enter ẋ), with the law's own state rates — the initial constants of the exact transient.
+// Written as flat steps (sums of products of symbols, as the law's own steps are): ν (or ν*),
+// the rates λ̇ (5.1) and λ̇° (4.1), ν̇ by the chain rule, then x(ν, s) and ẋ. Only the error
+// variable and the state rates enter, so the laws of one variable share it (generate_error_kernel
+// requires that they do).
+ErrorKernelBody derive_error_kernel(const Law& law) {
   const LawShape shape = law.shape();
   ControlledBody b(shape);
   Program prog;
   const LawOutputs out = law.build(b, prog);
-
-  std::map<std::string, std::string> names;
-  for (const auto& in : b.inputs()) names[in.symbol.get_name()] = in.c_name;
-  for (const auto& s : prog.steps())
-    for (const auto& l : s.lhs) names[l.get_name()] = l.get_name();
-
-  // The outputs, named as law_outputs() describes them.
-  const KernelStruct& os_desc = law_outputs();
-  std::vector<std::pair<std::string, ex>> outs;
-  for (int i = 0; i < 3; ++i) outs.emplace_back(c_component(os_desc, field(os_desc, "eps_x"), i), out.eps_x[i]);
-  for (int i = 0; i < 3; ++i) outs.emplace_back(c_component(os_desc, field(os_desc, "torque"), i), out.torque[i]);
-  for (std::size_t i = 0; i < out.state_rates.size(); ++i)
-    outs.emplace_back(c_component(os_desc, field(os_desc, "state_rate"), static_cast<int>(i)), out.state_rates[i]);
-
-  // Live steps: those the outputs reach.
-  std::set<std::string> live;
-  std::vector<ex> work;
-  for (const auto& o : outs) work.push_back(o.second);
-  const auto& steps = prog.steps();
-  for (auto it = steps.rbegin(); it != steps.rend(); ++it)
-    for (std::size_t i = 0; i < it->lhs.size(); ++i) {
-      bool needed = false;
-      for (const auto& w : work) needed = needed || w.has(it->lhs[i]);
-      if (needed) work.push_back(it->rhs[i]), live.insert(it->lhs[i].get_name());
-    }
-  std::vector<Assignment> code;
-  std::ostringstream structured;   // the hashed input: shape and every live step in canonical text
-  structured << to_string(shape.variable) << ' ' << to_string(shape.gains) << '\n';
-  Printer canon(names);
-  for (const auto& s : steps)
-    for (std::size_t i = 0; i < s.lhs.size(); ++i)
-      if (live.count(s.lhs[i].get_name())) {
-        code.push_back({s.lhs[i], s.rhs[i], s.equation + " " + s.name});
-        structured << s.equation << ' ' << s.lhs[i].get_name() << " = " << canon.print(s.rhs[i])
-                   << '\n';
-      }
-  code = eliminate_common_subexpressions(std::move(code), names, canon);
-  number_temporaries(code, names, "cse");
-  Printer printer(names);
-  const std::string law_body = emit_body(code, outs, printer, names);
-  const int law_ops = printer.operations;
-
-  // The error kernel: the form's homogeneous variable x and ẋ along the closed loop (ω̇_X does not
-  // enter ẋ), with the law's own state rates — the initial constants of the exact transient.
-  // Written as flat steps (sums of products of symbols, as the law's own steps are): ν (or ν*),
-  // the rates λ̇ (5.1) and λ̇° (4.1), ν̇ by the chain rule, then x(ν, s) and ẋ.
   const ReferenceForm form = law.reference_form();
   const KernelStruct& eo = error_outputs();
   std::vector<Assignment> error_code;
@@ -382,54 +351,186 @@ GeneratedFile generate_law(const Law& law) {
     error_code = std::move(kept);
   }
   Printer error_canon(error_names);
+  ErrorKernelBody k;
+  std::ostringstream structured;
+  structured << "error " << to_string(shape.variable) << ' ' << form.number() << '\n';
+  for (const auto& a : error_code)
+    structured << a.comment << ' ' << a.lhs.get_name() << " = " << error_canon.print(a.rhs) << '\n';
+  for (const auto& [dst, value] : error_outs) structured << dst << " = " << error_canon.print(value) << '\n';
+  k.structured = structured.str();
   error_code = eliminate_common_subexpressions(std::move(error_code), error_names, error_canon);
   number_temporaries(error_code, error_names, "t");
   Printer error_printer(error_names);
-  const std::string error_body = emit_body(error_code, error_outs, error_printer, error_names);
-  const int error_ops = error_printer.operations;
-  structured << "error " << form.number() << '\n';
+  k.body = emit_body(error_code, error_outs, error_printer, error_names);
+  k.operations = error_printer.operations;
+  return k;
+}
 
+// What x is, per error variable (law_shape.hpp), for the shared file's comments.
+std::string error_variable_text(ErrorVariable v) {
+  switch (v) {
+    case ErrorVariable::nu_v: return "y = nu_v, nu = lambda o conj(lambda_p)";
+    case ErrorVariable::theta_xi: return "y = Theta_xi = nu_v/nu0, nu = lambda o conj(lambda_p)";
+    case ErrorVariable::nu_star_v: return "z = nu*_v, nu* = conj(lambda_p) o lambda";
+    case ErrorVariable::theta_x: return "z = Theta_X = nu*_v/nu*0, nu* = conj(lambda_p) o lambda";
+    case ErrorVariable::N: return "mu = N - 1, N = nu/s";
+    case ErrorVariable::N_star: return "mu = N* - 1, N* = nu*/s";
+  }
+  throw std::logic_error("unknown error variable");
+}
+
+// The controller states of the laws of a variable (they depend on it alone, law_shape.hpp).
+const KernelStruct* error_state_inputs(ErrorVariable v) {
+  return state_inputs(LawShape{v, GainStructure::scalar}.states());
+}
+
+std::string crc32_of(const std::string& input) {
   boost::crc_32_type crc;
-  const std::string input = structured.str();
   crc.process_bytes(input.data(), input.size());
+  return hex32(crc.checksum());
+}
+
+}  // namespace
+
+std::string error_kernel_name(ErrorVariable variable) { return "error_" + to_string(variable); }
+
+GeneratedFile generate_law(const Law& law) {
+  const LawShape shape = law.shape();
+  ControlledBody b(shape);
+  Program prog;
+  const LawOutputs out = law.build(b, prog);
+
+  std::map<std::string, std::string> names;
+  for (const auto& in : b.inputs()) names[in.symbol.get_name()] = in.c_name;
+  for (const auto& s : prog.steps())
+    for (const auto& l : s.lhs) names[l.get_name()] = l.get_name();
+
+  // The outputs, named as law_outputs() describes them.
+  const KernelStruct& os_desc = law_outputs();
+  std::vector<std::pair<std::string, ex>> outs;
+  for (int i = 0; i < 3; ++i) outs.emplace_back(c_component(os_desc, field(os_desc, "eps_x"), i), out.eps_x[i]);
+  for (int i = 0; i < 3; ++i) outs.emplace_back(c_component(os_desc, field(os_desc, "torque"), i), out.torque[i]);
+  for (std::size_t i = 0; i < out.state_rates.size(); ++i)
+    outs.emplace_back(c_component(os_desc, field(os_desc, "state_rate"), static_cast<int>(i)), out.state_rates[i]);
+
+  // Live steps: those the outputs reach.
+  std::set<std::string> live;
+  std::vector<ex> work;
+  for (const auto& o : outs) work.push_back(o.second);
+  const auto& steps = prog.steps();
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+    for (std::size_t i = 0; i < it->lhs.size(); ++i) {
+      bool needed = false;
+      for (const auto& w : work) needed = needed || w.has(it->lhs[i]);
+      if (needed) work.push_back(it->rhs[i]), live.insert(it->lhs[i].get_name());
+    }
+  std::vector<Assignment> code;
+  std::ostringstream structured;   // the hashed input: shape and every live step in canonical text
+  structured << to_string(shape.variable) << ' ' << to_string(shape.gains) << '\n';
+  Printer canon(names);
+  for (const auto& s : steps)
+    for (std::size_t i = 0; i < s.lhs.size(); ++i)
+      if (live.count(s.lhs[i].get_name())) {
+        code.push_back({s.lhs[i], s.rhs[i], s.equation + " " + s.name});
+        structured << s.equation << ' ' << s.lhs[i].get_name() << " = " << canon.print(s.rhs[i])
+                   << '\n';
+      }
+  code = eliminate_common_subexpressions(std::move(code), names, canon);
+  number_temporaries(code, names, "cse");
+  Printer printer(names);
+  const std::string law_body = emit_body(code, outs, printer, names);
+  const int law_ops = printer.operations;
+  const ReferenceForm form = law.reference_form();
+  structured << "error " << form.number() << '\n';
 
   GeneratedFile f;
   f.path = "generated/" + law.id() + ".hpp";
   f.operations = law_ops;
-  f.input_hash = hex32(crc.checksum());
+  f.input_hash = crc32_of(structured.str());
   const std::string id = law.id();
+  const std::string error = error_kernel_name(shape.variable);
   const KernelStruct* st = state_inputs(shape.states());
-  const std::string gains_t = gain_inputs(shape.gains).type;
   std::ostringstream os;
   os << kBanner << "// from " << relative_source(law) << ", input hash crc32:" << f.input_hash << ".\n"
      << "// Law " << law.equations() << ": " << law.title() << ".\n"
      << "// Error variable " << to_string(shape.variable) << ", " << to_string(shape.gains)
      << " gains, states " << to_string(shape.states()) << "; closed loop proved to be reference form "
      << form.number() << " by `etalon verify`.\n"
-     << "// Operations: law " << law_ops << ", error variable " << error_ops
-     << " (each +, -, *, /, unary minus and function call counts one).\n"
-     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n\nnamespace etalon::generated {\n\n"
-     << "constexpr int " << id << "_operations = " << law_ops << ";\n"
-     << "constexpr int " << id << "_error_operations = " << error_ops << ";\n\n"
+     << "// Operations: law " << law_ops << " (each +, -, *, /, unary minus and function call counts one).\n"
+     << "// Its error kernel is " << error << " (generated/" << error
+     << ".hpp), shared by the laws of its error variable.\n"
+     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n"
+     << "#include \"etalon/generated/" << error << ".hpp\"\n\nnamespace etalon::generated {\n\n"
+     << "constexpr int " << id << "_operations = " << law_ops << ";\n\n"
      << "// The law: ε_X, U_X and the state rates. No allocation, no branches.\n"
      << "inline void " << id << "(" << typed_parameters(shape) << ",\n    " << os_desc.type << "* "
      << os_desc.parameter << ") {\n"
      << law_body << "}\n\n"
-     << "// The reference form's variable x and its rate at this instant (" << form.number() << ").\n"
-     << "inline void " << id << "_error(" << typed_parameters(shape) << ",\n    " << eo.type << "* "
-     << eo.parameter << ") {\n";
-  os << "  (void)gains;  // unused unless a law's state rates use them\n" << error_body << "}\n\n"
      << "// The catalogue's uniform signature: gains and states packed in their structs' order.\n"
      << "inline void " << id << "_packed(const LawInputs& in, const double* gains, const double* states,\n"
      << "    LawOutputs* out) {\n";
   if (!st) os << "  (void)states;\n";
   os << "  " << id << "(" << unpacked_arguments(shape) << ", out);\n}\n\n"
-     << "inline void " << id << "_error_packed(const LawInputs& in, const double* gains,\n"
-     << "    const double* states, ErrorOutputs* out) {\n";
-  if (!st) os << "  (void)states;\n";
-  os << "  " << id << "_error(" << unpacked_arguments(shape) << ", out);\n}\n\n"
      << "}  // namespace etalon::generated\n";
-  (void)gains_t;
+  f.text = os.str();
+  return f;
+}
+
+GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<const Law*>& laws) {
+  const Law* first = nullptr;
+  ErrorKernelBody k;
+  for (const Law* l : laws) {
+    if (l->shape().variable != variable) continue;
+    ErrorKernelBody mine = derive_error_kernel(*l);
+    if (!first) {
+      first = l, k = std::move(mine);
+      continue;
+    }
+    if (mine.body != k.body || mine.structured != k.structured)
+      throw std::logic_error("codegen: the error kernel of " + l->id() + " differs from that of " +
+                             first->id() + ", both of error variable " + to_string(variable) +
+                             " (their state rates differ?): one kernel per error variable cannot hold both");
+  }
+  if (!first) throw std::logic_error("codegen: no law of error variable " + to_string(variable));
+  const std::string gains_parameter = gain_inputs(GainStructure::scalar).parameter;
+  if (k.body.find(gains_parameter + ".") != std::string::npos)
+    throw std::logic_error("codegen: the error kernel of error variable " + to_string(variable) +
+                           " (" + first->id() + ") reads the gains: it cannot be shared by gain structures");
+
+  const ReferenceForm form(variable);
+  const KernelStruct& eo = error_outputs();
+  const KernelStruct* st = error_state_inputs(variable);
+  const std::string name = error_kernel_name(variable);
+  GeneratedFile f;
+  f.path = "generated/" + name + ".hpp";
+  f.operations = k.operations;
+  f.input_hash = crc32_of(k.structured);
+  std::string typed = "const " + instant_inputs().type + "& " + instant_inputs().parameter;
+  std::string unpacked = "in";
+  if (st) typed += ", const " + st->type + "& " + st->parameter, unpacked += ", " + st->type + "::from(states)";
+  std::ostringstream os;
+  os << kBanner << "// from the reference form " << form.number() << " of error variable " << to_string(variable)
+     << " (symbolic/reference_form.cpp), the kinematics\n"
+     << "// (5.1), (4.1) (symbolic/controlled_body.cpp) and the state rates of its laws (symbolic/laws/),\n"
+     << "// input hash crc32:" << f.input_hash << ".\n"
+     << "// Error kernel of every law of error variable " << to_string(variable) << " (" << error_variable_text(variable)
+     << "):\n"
+     << "// the same for all of them, so written once; generated/catalogue.hpp names it for each law.\n"
+     << "// Operations: " << k.operations << " (each +, -, *, /, unary minus and function call counts one).\n"
+     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n\nnamespace etalon::generated {\n\n"
+     << "constexpr int " << name << "_operations = " << k.operations << ";\n\n"
+     << "// The reference form's variable x and its rate at this instant (" << form.number()
+     << "). No gains: x and its rate\n// along the closed loop do not depend on them.\n"
+     << "inline void " << name << "(" << typed << ",\n    " << eo.type << "* " << eo.parameter << ") {\n"
+     << k.body << "}\n\n"
+     << "// The catalogue's uniform signature (gains unused"
+     << (st ? "; states packed in their struct's order" : ", states unused, may be null") << ").\n"
+     << "inline void " << name << "_packed(const LawInputs& in, const double* gains,\n"
+     << "    const double* states, ErrorOutputs* out) {\n"
+     << "  (void)gains;\n";
+  if (!st) os << "  (void)states;\n";
+  os << "  " << name << "(" << unpacked << ", out);\n}\n\n"
+     << "}  // namespace etalon::generated\n";
   f.text = os.str();
   return f;
 }
@@ -498,9 +599,9 @@ GeneratedFile generate_interface() {
      << "  int state_count;             // 2 (s, ω0) or 0\n"
      << "  int error_dimension;         // 4 for (1.3), (1.4); 3 for (1.1), (1.2)\n"
      << "  LawKernel kernel;\n"
-     << "  ErrorKernel error_kernel;\n"
+     << "  ErrorKernel error_kernel;    // error_<variable>_packed, shared by the laws of the variable\n"
      << "  int operations;\n"
-     << "  int error_operations;\n"
+     << "  int error_operations;        // error_<variable>_operations\n"
      << "};\n\n}  // namespace etalon::generated\n";
   GeneratedFile f;
   f.path = "generated/law_interface.hpp";
@@ -511,23 +612,25 @@ GeneratedFile generate_interface() {
 GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
                                  const std::vector<GeneratedFile>& kernels, const std::string& name) {
   std::ostringstream includes, entries;
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    const Law& l = *laws[i];
+  for (const GeneratedFile& k : kernels) includes << "#include \"etalon/" << k.path << "\"\n";
+  for (const Law* law : laws) {
+    const Law& l = *law;
     const LawShape s = l.shape();
     const KernelStruct* st = state_inputs(s.states());
     const std::string id = l.id();
-    includes << "#include \"etalon/" << kernels[i].path << "\"\n";
+    const std::string error = error_kernel_name(s.variable);
     entries << "    {\"" << id << "\", \"" << l.equations() << "\",\n     \"" << l.title() << "\",\n     \""
             << l.reference_form().number() << "\", ErrorVariable::" << to_string(s.variable)
             << ", GainStructure::" << to_string(s.gains) << ", " << gain_inputs(s.gains).size() << ", "
             << (st ? st->size() : 0) << ", " << error_dimension(s.variable) << ",\n     &" << id
-            << "_packed, &" << id << "_error_packed, " << id << "_operations, " << id
-            << "_error_operations},\n";
+            << "_packed, &" << error << "_packed, " << id << "_operations, " << error
+            << "_operations},\n";
   }
   GeneratedFile f;
   f.path = "generated/" + name + ".hpp";
   std::ostringstream os;
-  os << kBanner << "// from the law catalogue (symbolic/laws/): every generated kernel, ordered by equation numbers.\n"
+  os << kBanner << "// from the law catalogue (symbolic/laws/): every generated kernel, ordered by equation numbers;\n"
+     << "// each law's error kernel is the one of its error variable (error_<variable>.hpp), shared.\n"
      << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n"
      << includes.str() << "\nnamespace etalon::generated {\n\n"
      << "inline constexpr LawEntry " << name << "[] = {\n"
@@ -540,6 +643,9 @@ std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
                                           const std::string& catalogue_name) {
   std::vector<GeneratedFile> files;
   for (const Law* l : laws) files.push_back(generate_law(*l));
+  for (ErrorVariable v : kErrorVariables)
+    if (std::any_of(laws.begin(), laws.end(), [v](const Law* l) { return l->shape().variable == v; }))
+      files.push_back(generate_error_kernel(v, laws));
   files.push_back(generate_catalogue(laws, files, catalogue_name));
   return files;
 }

@@ -16,17 +16,27 @@ struct GeneratedFile {
   std::string input_hash;  // CRC-32 of the law's structured form, as printed in the banner
 };
 
+// generated/<law id>.hpp: the law kernel; its error kernel is its error variable's (below).
 GeneratedFile generate_law(const Law& law);
+// "error_N_star": the error kernel of every law of `variable`, in generated/error_N_star.hpp.
+std::string error_kernel_name(ErrorVariable variable);
+// generated/error_<variable>.hpp: x of the reference form and its rate, for the laws of `laws` with
+// error variable `variable`. Derived from each of them; std::logic_error when they differ (a law
+// whose state rates change ẋ needs its own variable), when the kernel reads the gains, or when no
+// law of `laws` has the variable.
+GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<const Law*>& laws);
 // generated/law_interface.hpp: the argument structs, the shape enums and the catalogue entry type.
 GeneratedFile generate_interface();
-// generated/<name>.hpp: every kernel of `laws` (in that order) with its id, equations, shape and
-// operation counts, as `etalon::generated::<name>[]`.
+// generated/<name>.hpp: including every file of `kernels`, an entry per law of `laws` (in that
+// order) with its id, equations, shape, its kernel, its error variable's shared error kernel and
+// their operation counts, as `etalon::generated::<name>[]`.
 GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
                                  const std::vector<GeneratedFile>& kernels, const std::string& name);
-// One file per law, then their catalogue named `catalogue_name` (no interface file).
+// One file per law, one per error variable of those laws (in kErrorVariables order), then their
+// catalogue named `catalogue_name` (no interface file).
 std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
                                           const std::string& catalogue_name);
-// The interface, one file per law of the catalogue, then generated/catalogue.hpp.
+// The interface, one file per law of the catalogue, one per error variable, then generated/catalogue.hpp.
 std::vector<GeneratedFile> generate_all();
 
 // Files under `root` that differ from `files` (missing ones included); default: generate_all().

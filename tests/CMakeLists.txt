@@ -201,7 +201,8 @@ add_executable(probe_generate probe_law/generate_probe.cpp probe_law/law_99_1.cp
 target_link_libraries(probe_generate PRIVATE etalon_symbolic)
 set(probe_root ${CMAKE_CURRENT_BINARY_DIR}/probe_generated)
 # Written under etalon/generated/, the spelling the kernels include each other by.
-add_custom_command(OUTPUT ${probe_root}/etalon/generated/law_99_1.hpp ${probe_root}/etalon/generated/probe_catalogue.hpp
+add_custom_command(OUTPUT ${probe_root}/etalon/generated/law_99_1.hpp ${probe_root}/etalon/generated/error_nu_star_v.hpp
+                          ${probe_root}/etalon/generated/probe_catalogue.hpp
                    COMMAND probe_generate ${probe_root}/etalon DEPENDS probe_generate
                    COMMENT "Generating the probe law's kernel (law_99_1)")
 etalon_test(test_probe_law_runtime
