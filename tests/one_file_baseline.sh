@@ -90,7 +90,7 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert b["law"] == "baseline:" + sys.argv[4] and a["law"] == "baseline:" + sys.argv[3], (a["law"], b["law"])
 assert b["baseline"] is True
 for j in (a, b):
-    j.pop("law"); j.pop("timing", None); j.pop("wall_s", None)
+    j.pop("law"); j.pop("scenario")  # the scenario file's path differs
 diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
 print("simulate: the twin's JSON equals the original's but for its name" if not diff else f"differs: {diff}")
 sys.exit(1 if diff else 0)
