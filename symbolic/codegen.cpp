@@ -510,8 +510,9 @@ GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<co
   if (st) typed += ", const " + st->type + "& " + st->parameter, unpacked += ", " + st->type + "::from(states)";
   std::ostringstream os;
   os << kBanner << "// from the reference form " << form.number() << " of error variable " << to_string(variable)
-     << " (symbolic/reference_form.cpp), the kinematics\n"
-     << "// (5.1), (4.1) (symbolic/controlled_body.cpp) and the state rates of its laws (symbolic/laws/),\n"
+     << " (symbolic/reference_form.cpp) and the kinematics\n"
+     << "// (5.1), (4.1) (symbolic/controlled_body.cpp)"
+     << (st ? " and the state rate ds/dt of its laws (symbolic/laws/)" : "") << ",\n"
      << "// input hash crc32:" << f.input_hash << ".\n"
      << "// Error kernel of every law of error variable " << to_string(variable) << " (" << error_variable_text(variable)
      << "):\n"
