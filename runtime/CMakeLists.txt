@@ -1,5 +1,6 @@
-# runtime/ is three libraries, by what a user links. Each sees generated/ and the runtime dirs it is
-# built on, never a sibling (cmake/etalon_stage.cmake): design and simulation both sit on flight only.
+# runtime/ is five libraries, by what a user links: flight; simulation and design, both on flight only;
+# scenario on those two; campaign (and its MPI front end) on scenario. Each sees generated/ and the
+# runtime dirs it is built on, never a sibling (cmake/etalon_stage.cmake).
 
 # A classical baseline is one file in flight/baselines/, found here without an edit (CONFIGURE_DEPENDS
 # re-globs when a file is added). Its ETALON_REGISTER_BASELINE defines the anchor

@@ -11,7 +11,7 @@
 
 namespace etalon {
 
-BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
+BaselineCrosscheck crosscheck_baseline_on_simbody(const RunSpec& c) {
   const BaselineSpec& spec = *c.baseline;
   // The runtime loop first (continuous, the law's own model), its rows every output_interval on its
   // continuous solution.
@@ -57,7 +57,7 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c) {
   return r;
 }
 
-CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c) {
+CrosscheckResult crosscheck_on_simbody(const RunSpec& c) {
   CrosscheckScenario sc = own_scenario(c.setup.inertia.matrix(), c.program, c.torque, c.initial);
   sc.duration = c.duration;
   sc.output_interval = c.output_interval;

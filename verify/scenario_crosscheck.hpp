@@ -12,7 +12,7 @@
 namespace etalon {
 
 // The continuous law on Simbody (verify/crosscheck.hpp), the case's rows every output_interval.
-CrosscheckResult crosscheck_on_simbody(const ScenarioCase& c);
+CrosscheckResult crosscheck_on_simbody(const RunSpec& c);
 
 // A baseline closed on Simbody (verify/simbody_closed_loop.hpp, its `control`), set beside the same
 // baseline in the runtime loop (a second implementation of the same closed loop: they must agree)
@@ -35,6 +35,6 @@ struct BaselineCrosscheck {
 // The agreement asked of Simbody and the runtime loop on a baseline's φ, degrees: under 10x the
 // measured 1.8e-8 to 2.4e-8° of the four kinds from 170° and 2.8e-11° of the 179.5° chatter case.
 inline constexpr double baseline_crosscheck_tolerance_deg = 2e-7;
-BaselineCrosscheck crosscheck_baseline_on_simbody(const ScenarioCase& c);
+BaselineCrosscheck crosscheck_baseline_on_simbody(const RunSpec& c);
 
 }  // namespace etalon

@@ -9,7 +9,12 @@ namespace etalon::app {
 
 void fly_baseline_example(BaselineExample& e) {
   try {
-    e.run = simulate_case(e.c);
+    e.run = fly(e.c);
+    if (e.run->diverged) {  // a divergence is the run's outcome
+      e.failure = e.run->diverged->message;
+      e.run.reset();
+      return;
+    }
     e.simbody = crosscheck_baseline_on_simbody(e.c);
   } catch (const std::invalid_argument&) {
     throw;

@@ -3,6 +3,7 @@
 // exact transient and no proof, so it is not an example of the paper's laws. The report flies it as
 // `etalon simulate` and `etalon crosscheck` do (against its small-angle prediction, and Simbody
 // against the runtime loop) and shows it in a table of its own, marked as a baseline.
+#include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 
 #include <optional>
@@ -14,7 +15,7 @@ namespace etalon::app {
 struct BaselineExample {
   std::string path;   // the file as named (the caller's string: HTML only, escaped)
   ScenarioCase c;
-  std::optional<SimulatedCase> run;           // empty: the run failed (`failure`)
+  std::optional<FlownRun> run;           // empty: the run failed (`failure`)
   std::optional<BaselineCrosscheck> simbody;  // empty: the Simbody loop failed
   std::string failure;
   bool passed() const { return run && simbody && simbody->passed(); }

@@ -2,6 +2,7 @@
 
 #include "app/report/gnuplot.hpp"
 #include "app/report/page_text.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "etalon/runtime/campaign/run_outcome.hpp"
 #include "etalon/runtime/design/settling_time.hpp"
@@ -15,15 +16,15 @@ namespace etalon::app {
 
 namespace fs = std::filesystem;
 
-std::string campaign_law_legend(const CampaignLaw& l) {
-  return l.baseline ? l.name() + " (baseline)" : l.name() + " " + l.equations();
+std::string campaign_law_legend(const RunSpec& l) {
+  return l.baseline ? l.law_name() + " (baseline)" : l.law_name() + " " + l.law_equations();
 }
 
 std::vector<NominalFlight> fly_nominal(const CampaignFile& file, const std::string& id, const fs::path& dir,
                                        std::string& script) {
   const Campaign& campaign = file.campaign;
   // The nominal draw: no dispersion, so every stream is unused and the run is the file's own start.
-  const RunDraw nominal = draw_run(campaign.seed, 0, Dispersions{}, campaign.nominal);
+  const RunDraw nominal = draw_run(campaign.seed, 0, Dispersions{}, nominal_run(campaign.laws.at(0)));
   std::vector<NominalFlight> out;
   std::ostringstream plot;
   plot << "reset\nset encoding utf8\nset terminal svg size 720,420 dynamic font 'sans,10'\n"
@@ -34,17 +35,18 @@ std::vector<NominalFlight> fly_nominal(const CampaignFile& file, const std::stri
   for (std::size_t l = 0; l < campaign.laws.size(); ++l) {
     NominalFlight n;
     n.figures = fly_run(campaign, l, nominal);
-    const CampaignLaw& law = campaign.laws[l];
+    const RunSpec& law = campaign.laws[l];
     try {
-      const SimulatedCase run = simulate_case(file.cases[l]);
+      const FlownRun run = fly(file.cases[l]);
+      if (run.diverged) throw std::runtime_error(run.diverged->message);
       n.data = "data/" + id + "_nominal_" + std::to_string(l) + ".dat";
       std::ofstream f(dir / n.data);
-      f << "# t phi_deg phi_predicted_deg  (" << id << " " << law.name() << ")\n";
+      f << "# t phi_deg phi_predicted_deg  (" << id << " " << law.law_name() << ")\n";
       for (std::size_t k = 0; k < run.samples.size(); ++k) {
         const LoopSample& s = run.samples[k];
         const double phi = run.baseline ? run.phi_deg[k] : error_deg(s.lambda, file.cases[l].program->at(s.t).lambda);
         const double predicted =
-            run.baseline ? run.predicted_phi_deg[k] : error_angle_deg(law.law.error_variable(), run.exact_mu[k]);
+            run.baseline ? run.predicted_phi_deg[k] : error_angle_deg(law.setup.law.error_variable(), run.exact_mu[k]);
         f << number("%.10e", s.t) << ' ' << number("%.10e", phi) << ' ' << number("%.10e", predicted) << '\n';
       }
       if (!f) throw std::runtime_error("cannot write '" + (dir / n.data).string() + "'");
@@ -83,11 +85,11 @@ std::string comparison_html(const CampaignFile& file, const std::vector<LawSumma
        "<th>runs: settling p50 predicted, s</th><th>runs: max |&phi; &minus; &phi;<sub>pred</sub>| max, deg</th>"
        "<th>runs: peak |U<sub>X</sub>| p50 / p99, N m</th><th>runs: sign switches max</th></tr></thead><tbody>\n";
   for (std::size_t l = 0; l < campaign.laws.size(); ++l) {
-    const CampaignLaw& law = campaign.laws[l];
+    const RunSpec& law = campaign.laws[l];
     const LawSummary& s = summaries[l];
     const RunResult& n = nominal[l].figures;
-    h << "<tr><td>" << html(law.name()) << "</td><td>"
-      << (law.baseline ? "classical baseline, not proved" : "paper " + html(law.equations()) + ", proved") << "</td><td>"
+    h << "<tr><td>" << html(law.law_name()) << "</td><td>"
+      << (law.baseline ? "classical baseline, not proved" : "paper " + html(law.law_equations()) + ", proved") << "</td><td>"
       << (law.baseline ? "small-angle linearization (approximate)" : "exact transient of its reference form") << "</td>";
     if (n.flown())
       h << "<td>" << seconds(n.settling_time) << "</td><td>" << seconds(n.predicted_settling_time) << "</td><td>"
@@ -103,7 +105,7 @@ std::string comparison_html(const CampaignFile& file, const std::vector<LawSumma
   h << "</tbody></table>\n";
   std::string notes;
   for (std::size_t l = 0; l < nominal.size(); ++l)
-    if (!nominal[l].note.empty()) notes += " " + html(campaign.laws[l].name()) + ": " + html(nominal[l].note) + ".";
+    if (!nominal[l].note.empty()) notes += " " + html(campaign.laws[l].law_name()) + ": " + html(nominal[l].note) + ".";
   h << "<figure id=\"" << html(id + "_nominal") << "\"><img src=\"plots/" << html(id) << "_nominal.svg\" alt=\""
     << html(id) << "_nominal\"><figcaption>Every law from the nominal start: &phi;(t) flown (solid) and the law's own "
        "prediction (dashed): the exact transient for the paper's laws (the dashed line lies on the solid one), the "

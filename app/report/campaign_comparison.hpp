@@ -14,7 +14,7 @@
 namespace etalon::app {
 
 // "law_5_7_5_12 (5.7)-(5.12)" or "baseline:basilisk_mrp_pd (baseline)": a law's legend in figures.
-std::string campaign_law_legend(const CampaignLaw& law);
+std::string campaign_law_legend(const RunSpec& law);
 
 // One law flown from the campaign's nominal start (no dispersion): its figures as the campaign
 // reduces a run (fly_run), and φ(t) every output interval for the figure.

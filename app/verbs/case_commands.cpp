@@ -61,9 +61,11 @@ auto refused_with_key(const ScenarioCase& c, F&& run) -> decltype(run()) {
 struct Divergence {
   std::string state, message;
   std::optional<double> value;
+  double time = 0;
+  std::string likely_cause;
 };
 
-std::optional<std::string> first_non_finite(const SimulatedCase& r) {
+std::optional<std::string> first_non_finite(const FlownRun& r) {
   const std::pair<const char*, double> figures[] = {{"final_error_deg", r.final_error_deg},
                                                      {"max_torque", r.max_torque},
                                                      {"max_mu_error", r.max_mu_error},
@@ -95,11 +97,15 @@ std::optional<std::string> first_non_finite(const CrosscheckResult& r) {
 json divergence_json(const ScenarioCase& c, const Divergence& d) {
   json j = {{"scenario", c.path}, {"law", c.law_name()}, {"equations", c.law_equations()},
             {"controller", controller_json(c)}, {"status", "diverged"}, {"diverged_state", d.state},
-            {"message", d.message}};
+            {"diverged_time_s", d.time}, {"message", d.message},
+            {"likely_cause", d.likely_cause.empty() ? json(nullptr) : json(d.likely_cause)}};
   if (c.baseline) j["baseline"] = true;
   if (d.value && std::isfinite(*d.value)) j["diverged_value"] = *d.value;
   return j;
 }
+
+// The settling time as simulate reports it: the end time when φ is still above the level there.
+double settled(const FlownRun& r) { return std::isfinite(r.settling_time) ? r.settling_time : r.end_time; }
 
 struct SimulateOptions {
   std::string scenario, csv, json_path;
@@ -115,24 +121,24 @@ int run_simulate(const SimulateOptions& o) {
   const std::string json_file = o.o_json->count() ? out.add("--json", o.json_path) : "";
   std::printf("scenario: %s\n          %s\n", terminal_text(o.scenario, kEchoPathChars).c_str(), describe(c).c_str());
   const std::string law = c.law_name();
-  SimulatedCase run;
+  // fly() refuses before the run what the reader let through only if the two disagree (naming the
+  // key then); after the start, a divergence is the run's outcome: the state, the time, the cause.
+  const FlownRun run = refused_with_key(c, [&] { return fly(c); });
   std::optional<Divergence> diverged;
-  try {
-    run = refused_with_key(c, [&] { return simulate_case(c); });
-    if (const auto bad = first_non_finite(run))
-      diverged = Divergence{*bad, "the loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt};
-  } catch (const ControllerDivergence& d) {
-    // A run outcome, not etalon's failure: the sampled controller met a state outside its range
-    // (runtime/flight/controller_divergence.hpp).
-    diverged = Divergence{d.state(), d.what(), d.value()};
-  } catch (const std::runtime_error& d) {   // the loop's own divergence (a non-finite state)
-    diverged = Divergence{"loop", d.what(), std::nullopt};
+  if (run.diverged) {
+    const RunDivergence& d = *run.diverged;
+    diverged = Divergence{d.state, d.message, d.value, d.time, d.likely_cause};
+  } else if (const auto bad = first_non_finite(run)) {
+    diverged = Divergence{*bad, "the loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt,
+                          run.end_time, ""};
   }
   if (diverged) {   // the summary says so; no CSV is written
     std::fprintf(stderr, "simulate: %s\n", terminal_text(diverged->message, 400).c_str());
     std::printf("simulate: %s: diverged (%s", law.c_str(), diverged->state.c_str());
     if (diverged->value && std::isfinite(*diverged->value)) std::printf(" = %.6g", *diverged->value);
-    std::printf(")\n");
+    std::printf(" at t = %.6g s)", diverged->time);
+    if (!diverged->likely_cause.empty()) std::printf("; likely cause: %s", diverged->likely_cause.c_str());
+    std::printf("\n");
     if (!csv.empty()) out.discard(o.csv);
     if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
     out.commit();
@@ -143,7 +149,7 @@ int run_simulate(const SimulateOptions& o) {
     std::printf("simulate: %s (classical baseline, not in the paper, not proved), %.0f s, final error %.3e deg, "
                 "max |U_X| %.4g N m, settling to %g deg %.4g s (linearized prediction %.4g s), "
                 "max |phi - phi_lin| %.3g deg, %d sign switches%s: ok\n",
-                law.c_str(), run.end_time, run.final_error_deg, run.max_torque, baseline_settle_deg, run.settling_time,
+                law.c_str(), run.end_time, run.final_error_deg, run.max_torque, baseline_settle_deg, settled(run),
                 run.predicted_settling_time, run.max_phi_deviation_deg, run.sign_switches,
                 c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
                     ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
@@ -165,7 +171,7 @@ int run_simulate(const SimulateOptions& o) {
                                   {"final_error_deg", run.final_error_deg},
                                   {"max_torque", run.max_torque},
                                   {"settle_deg", baseline_settle_deg},
-                                  {"settling_time_s", run.settling_time},
+                                  {"settling_time_s", settled(run)},
                                   {"predicted_settling_time_s", run.predicted_settling_time},
                                   {"max_phi_deviation_deg", run.max_phi_deviation_deg},
                                   {"sign_switches", run.sign_switches},
@@ -204,7 +210,7 @@ int run_simulate(const SimulateOptions& o) {
 
 }  // namespace
 
-void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
+void write_simulated_csv(const FlownRun& run, const std::string& p) {
   write_text_file(p, [&](std::FILE* f) {
     std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
     for (std::size_t k = 0; k < run.samples.size(); ++k) {
@@ -222,7 +228,7 @@ void write_simulated_csv(const SimulatedCase& run, const std::string& p) {
   });
 }
 
-void write_baseline_csv(const SimulatedCase& run, const std::string& p) {
+void write_baseline_csv(const FlownRun& run, const std::string& p) {
   write_text_file(p, [&](std::FILE* f) {
     // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
     std::fputs("t,q0,q1,q2,q3,w1,w2,w3,nu0,nu1,nu2,nu3,sign,phi_deg,phi_lin_deg,u1,u2,u3\n", f);
@@ -288,7 +294,7 @@ int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const std::stri
   } catch (const std::runtime_error& d) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.law_name().c_str(), d.what());
     if (!csv.empty()) out.discard(csv_path);
-    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, Divergence{"loop", d.what(), std::nullopt}));
+    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, Divergence{"loop", d.what(), std::nullopt, 0, ""}));
     out.commit();
     return kCheckFailed;
   }
@@ -347,9 +353,9 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
   try {
     r = refused_with_key(c, [&] { return crosscheck_on_simbody(c); });
     if (const auto bad = first_non_finite(r))
-      diverged = Divergence{*bad, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt};
+      diverged = Divergence{*bad, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt, 0, ""};
   } catch (const std::runtime_error& d) {
-    diverged = Divergence{"loop", d.what(), std::nullopt};
+    diverged = Divergence{"loop", d.what(), std::nullopt, 0, ""};
   }
   if (diverged) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.setup.law.id(), diverged->state.c_str());

@@ -4,6 +4,7 @@
 #include "app/cli/output_files.hpp"
 #include "etalon/runtime/scenario/echoed_text.hpp"
 #include "etalon/runtime/campaign/campaign_file.hpp"
+#include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "app/verbs/case_commands.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
@@ -103,7 +104,7 @@ void write_runs_csv(const std::string& path, const Campaign& c, const CampaignRe
         char mu[32] = "";
         if (!baseline) std::snprintf(mu, sizeof mu, "%.17g", x.max_mu_error);
         std::fprintf(f, "%s,%d,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%llu,%s\n",
-                     c.laws[l].name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
+                     c.laws[l].law_name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
                      to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate,
                      x.peak_torque, mu, x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
                      static_cast<unsigned long long>(x.samples), x.saturated_time,
@@ -129,13 +130,13 @@ void apply_options(const MontecarloOptions& o, CampaignFile& f) {
 std::size_t replay_law(const MontecarloOptions& o, const CampaignFile& f) {
   const auto& laws = f.campaign.laws;
   std::string ids;
-  for (const CampaignLaw& l : laws) ids += (ids.empty() ? "" : ", ") + l.name();
+  for (const RunSpec& l : laws) ids += (ids.empty() ? "" : ", ") + l.law_name();
   if (!o.o_law->count()) {
     if (laws.size() == 1) return 0;
     throw std::invalid_argument("option --replay needs --law: the campaign flies " + ids);
   }
   for (std::size_t i = 0; i < laws.size(); ++i)
-    if (o.law == laws[i].name() || (!laws[i].baseline && o.law == laws[i].law.equations())) return i;
+    if (o.law == laws[i].law_name() || (!laws[i].baseline && o.law == laws[i].setup.law.equations())) return i;
   throw std::invalid_argument("option --law '" + terminal_text(o.law) + "' is no law of the campaign (" + ids + ")");
 }
 
@@ -148,7 +149,7 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
   const DrawOrRefusal d = draw_or_refuse(c, o.replay);
   const RunResult figures = d.draw ? fly_run(c, law, *d.draw) : RunResult{o.replay, RunOutcome::refused, d.refusal};
   const bool baseline = c.laws[law].baseline.has_value();
-  std::printf("replay: run %llu of %s%s: %s", static_cast<unsigned long long>(o.replay), c.laws[law].name().c_str(),
+  std::printf("replay: run %llu of %s%s: %s", static_cast<unsigned long long>(o.replay), c.laws[law].law_name().c_str(),
               baseline ? " (classical baseline, not proved)" : "", to_string(figures.outcome));
   if (figures.flown()) {
     std::printf(", phi0 %.4g deg, settling %.4g s (predicted %.4g s%s), peak |U_X| %.4g N m", figures.phi0_deg,
@@ -158,40 +159,12 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
     std::printf(", final error %.3e deg", figures.final_error_deg);
   }
   std::printf("%s%s\n", figures.message.empty() ? "" : ": ", terminal_text(figures.message, 400).c_str());
-  SimulatedCase run;
+  // The rows of the same flight the figures come from (fly_run keeps them when asked).
+  FlownRun run;
   bool have_samples = false;
   if (figures.flown() && figures.outcome != RunOutcome::failed) {
-    const RunCase rc = build_run(c, law, *d.draw);
-    const ScenarioCase& sc = f.cases[law];
-    std::vector<LoopSample> samples;
-    std::size_t stride = 1;
-    if (baseline) {
-      // The run's nominal case with the drawn body, start and program: simulate_case's baseline path.
-      ScenarioCase one = sc;
-      one.setup = rc.setup;
-      one.program = rc.environment.program;
-      one.torque = rc.environment.torque;
-      one.initial = rc.initial;
-      run = simulate_baseline_case(one, c.rate_hz > 0 ? campaign_gyro(c, *d.draw) : RateSensor(),
-                                   campaign_attitude(c, *d.draw));
-      have_samples = true;
-    } else if (c.rate_hz > 0) {
-      const double dt = 1 / c.rate_hz;
-      stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(sc.output_interval / dt)));
-      std::size_t k = 0;
-      fly_onboard(rc.setup, *rc.environment.program, rc.environment.torque, rc.initial, c.duration, dt,
-                  campaign_gyro(c, *d.draw), [&](const LoopSample& s) { if (k++ % stride == 0) samples.push_back(s); });
-    } else {
-      samples = simulate_closed_loop(rc.setup, *rc.environment.program, rc.environment.torque, rc.initial, c.duration,
-                                     sc.output_interval, c.tolerances);
-    }
-    if (!baseline) {
-      const Law& l = rc.setup.law;
-      const LawTransient exact(l, rc.setup.gains, transient_start(l, rc.setup.gains, rc.initial.lambda, rc.initial.omega_x,
-                                                                   rc.environment.program->at(0), l.initial_states()));
-      for (const LoopSample& s : samples) run.samples.push_back(s), run.exact_mu.push_back(exact.mu(s.t));
-      have_samples = true;
-    }
+    fly_run(c, law, *d.draw, &run);
+    have_samples = true;
   }
   if (!csv.empty()) {
     if (have_samples && baseline) write_baseline_csv(run, csv);
@@ -199,7 +172,7 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
     else out.discard(o.csv);
   }
   if (!json_file.empty())
-    write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"run", o.replay}, {"law", c.laws[law].name()},
+    write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"run", o.replay}, {"law", c.laws[law].law_name()},
                                 {"baseline", baseline},
                                 {"predicted_settling_time_s", finite_or_null(figures.predicted_settling_time)},
                                 {"prediction", baseline ? "small-angle linearization (not an exact transient)" : "exact transient"},
@@ -237,7 +210,7 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
   for (std::uint64_t k = 0; k < f.runs; ++k) {
     const DrawOrRefusal d = draw_or_refuse(c, k);
     for (std::size_t law = 0; law < c.laws.size(); ++law) {
-      std::optional<RunCase> rc;
+      std::optional<RunSpec> rc;
       std::string refusal = d.refusal;
       if (d.draw) {
         try {
@@ -249,7 +222,7 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
       if (!rc) ++refused;
       if (rc) {  // what the plant and the law were given, against the draw
         const RunDraw& x = *d.draw;
-        const ProgramSample p0 = rc->environment.program->at(0.0);
+        const ProgramSample p0 = rc->program->at(0.0);
         const Eigen::Quaterniond nu = p0.lambda.conjugate() * rc->initial.lambda;
         if (c.dispersions.attitude)
           check("attitude", error_angle(x.attitude_error, Eigen::Quaterniond::Identity()), error_angle(nu, Eigen::Quaterniond::Identity()));
@@ -258,12 +231,12 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
         // The drawn body is the plant's; a campaign with "model" gives the law its own tensor.
         if (c.dispersions.inertia)
           check("inertia", 0, (rc->setup.plant_inertia().matrix() - x.inertia).norm() / x.inertia.norm());
-        if (c.model_inertia)
-          check("model.inertia", 0, (rc->setup.inertia.matrix() - c.model_inertia->matrix()).norm() / c.model_inertia->matrix().norm());
+        if (const RunSpec& nominal = c.laws[law]; nominal.setup.plant.inertia)
+          check("model.inertia", 0, (rc->setup.inertia.matrix() - nominal.setup.inertia.matrix()).norm() / nominal.setup.inertia.matrix().norm());
         if (c.dispersions.gains) {
           // Each packed component of the nominal gains (p0, q0 replaced by their draws) times its
           // factor, against what the law was given.
-          const LawGains& nominal = c.laws[law].gains;
+          const LawGains& nominal = c.laws[law].setup.gains;
           const bool scalar = nominal.structure() == GainStructure::scalar;
           double diff = 0;
           for (int i = 0; i < nominal.size(); ++i) {
@@ -274,13 +247,16 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
             diff = std::max(diff, std::abs(expected - rc->setup.gains.packed()[i]) / std::max(1.0, std::abs(expected)));
           }
           check("gains", 0, diff);
-          if (c.laws[law].gains.structure() == GainStructure::scalar) {
+          if (c.laws[law].setup.gains.structure() == GainStructure::scalar) {
             if (x.p0) check("gains.p0", *x.p0 * x.gain_factors[0], rc->setup.gains.scalar().p0());
             if (x.q0) check("gains.q0", *x.q0 * x.gain_factors[1], rc->setup.gains.scalar().q0());
           }
         }
-        for (std::size_t i = 0; i < x.program.size(); ++i)
-          check("program." + x.program[i].first, x.program[i].second, rc->environment.parameters.at(i).second);
+        if (!x.program.empty()) {  // what the program model built from the draws, read back
+          const Environment env = c.environment(x.program, InertiaTensor(x.inertia));
+          for (std::size_t i = 0; i < x.program.size(); ++i)
+            check("program." + x.program[i].first, x.program[i].second, env.parameters.at(i).second);
+        }
       }
       if (file) {
         const RunDraw x = d.draw ? *d.draw : RunDraw{};
@@ -289,7 +265,7 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
         std::string gains;
         if (rc) for (int i = 0; i < rc->setup.gains.size(); ++i) gains += (i ? " " : "") + format_number(rc->setup.gains.packed()[i]);
         std::fprintf(file, "%s,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g",
-                     c.laws[law].name().c_str(), static_cast<unsigned long long>(k), error_angle(nu, Eigen::Quaterniond::Identity()) * 180 / 3.14159265358979323846,
+                     c.laws[law].law_name().c_str(), static_cast<unsigned long long>(k), error_angle(nu, Eigen::Quaterniond::Identity()) * 180 / 3.14159265358979323846,
                      nu.w(), nu.x(), nu.y(), nu.z(), x.rate_error[0], x.rate_error[1], x.rate_error[2], J(0, 0), J(1, 1), J(2, 2),
                      J(0, 1), J(0, 2), J(1, 2), csv_text(gains).c_str(), x.gyro_bias[0], x.gyro_bias[1], x.gyro_bias[2]);
         for (std::size_t i = 0; i < c.dispersions.program.size(); ++i)
@@ -363,8 +339,8 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
     const bool baseline = c.laws[l].baseline.has_value();
     char mu[32] = "-";  // a baseline has no exact transient
     if (!baseline) std::snprintf(mu, sizeof mu, "%.3e", s.max_mu_error.values[4]);
-    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12s\n", c.laws[l].name().c_str(),
-                c.laws[l].equations().c_str(), static_cast<unsigned long long>(s.flown),
+    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12s\n", c.laws[l].law_name().c_str(),
+                c.laws[l].law_equations().c_str(), static_cast<unsigned long long>(s.flown),
                 static_cast<unsigned long long>(s.converged), s.converged_fraction,
                 static_cast<unsigned long long>(s.refused), s.settling_time.values[0],
                 s.predicted_settling_time.values[0], s.peak_torque.values[2], mu);
@@ -374,11 +350,11 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
                   s.max_phi_deviation_deg.values[0], s.max_phi_deviation_deg.values[4], s.sign_switches.values[0],
                   s.sign_switches.values[4]);
     std::printf("  %s\n", reviewer_statement(s).c_str());
-    if (c.actuator.limits_torque() || c.actuator.limits_rate())
+    if (c.laws[l].setup.plant.actuator.limits_torque() || c.laws[l].setup.plant.actuator.limits_rate())
       std::printf("  actuators saturated in %llu of %llu flown runs, for %.4g s at p50, %.4g s at most\n",
                   static_cast<unsigned long long>(s.saturated), static_cast<unsigned long long>(s.flown),
                   s.saturated_time.values[0], s.saturated_time.values[4]);
-    if ((!baseline && c.laws[l].law.singular_at_180()) || s.flown != s.converged) {
+    if ((!baseline && c.laws[l].setup.law.singular_at_180()) || s.flown != s.converged) {
       std::string line;
       for (const AngleBin& b : s.phi0_bins)
         if (b.runs > b.refused)
@@ -391,8 +367,8 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
       std::printf("  failure rate by phi0 bin (deg):%s\n", line.c_str());
     }
     json lj = summary_json(s);
-    lj["law"] = c.laws[l].name();
-    lj["equations"] = c.laws[l].equations();
+    lj["law"] = c.laws[l].law_name();
+    lj["equations"] = c.laws[l].law_equations();
     lj["baseline"] = baseline;
     lj["prediction"] = baseline ? "small-angle linearization (not an exact transient)" : "exact transient";
     if (baseline) {
@@ -401,7 +377,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
       if (b.baseline().has_hysteresis()) lj["gains"]["hysteresis"] = b.hysteresis;
       lj["max_mu_error"] = nullptr;
     } else {
-      lj["gains"] = c.laws[l].gains.describe();
+      lj["gains"] = c.laws[l].setup.gains.describe();
     }
     lj["not_converged_runs"] = failures_json(r.by_law[l]);
     laws.push_back(lj);
@@ -411,9 +387,10 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   if (!csv.empty()) write_runs_csv(csv, c, r);
   if (!json_file.empty()) {
     const ConvergenceCriteria& k = c.criteria;
+    const RunSpec& run = c.laws.front();
     write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"runs", f.runs},
-                                {"controller", c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}, {"gyro_noise_rad_s", c.gyro.noise_rad_s}} : json("continuous")},
-                                {"duration_s", c.duration},
+                                {"controller", run.rate_hz > 0 ? json{{"rate_hz", run.rate_hz}, {"gyro_noise_rad_s", run.gyro.noise_rad_s}} : json("continuous")},
+                                {"duration_s", run.duration},
                                 {"criteria", {{"final_error_deg", k.final_error_deg}, {"final_rate_rad_s", k.final_rate_error}, {"settle_deg", k.settle_deg}}},
                                 {"laws", laws},
                                 {"timing", {{"wall_s", r.wall_s}, {"runs_per_second", rate}, {"threads", threads}, {"ranks", mpi.size()}}}});

@@ -4,6 +4,7 @@
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/scenario/fly.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -22,8 +23,8 @@ void require_interval(const Interval& i, const std::string& name, double lo_boun
 
 }  // namespace
 
-LawGains run_gains(const CampaignLaw& law, const RunDraw& draw) {
-  const LawGains& g = law.gains;
+LawGains run_gains(const RunSpec& law, const RunDraw& draw) {
+  const LawGains& g = law.setup.gains;
   if (law.baseline) return g;  // not dispersed (require_valid_campaign)
   const auto& f = draw.gain_factors;
   LawGains out = g;
@@ -49,61 +50,68 @@ LawGains run_gains(const CampaignLaw& law, const RunDraw& draw) {
       break;
     }
   }
-  require_stable_gains(law.law, out);
+  require_stable_gains(law.setup.law, out);
   return out;
 }
 
-RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
-  const CampaignLaw& l = campaign.laws.at(law);
+NominalRun nominal_run(const RunSpec& spec) {
+  if (!spec.program) throw std::invalid_argument("a campaign's run needs a program motion, got none");
+  const ProgramSample p0 = spec.program->at(0.0);
+  const Eigen::Quaterniond nu = p0.lambda.conjugate() * spec.initial.lambda;
+  return NominalRun{nu, spec.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), spec.setup.plant_inertia()};
+}
+
+RunSpec build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
+  RunSpec run = campaign.laws.at(law);
   const InertiaTensor inertia(draw.inertia);
-  Environment env = campaign.environment(draw.program, inertia);
-  const ProgramSample p0 = env.program->at(0.0);
+  if (campaign.environment) {
+    Environment env = campaign.environment(draw.program, inertia);
+    run.program = std::move(env.program);
+    run.torque = std::move(env.torque);
+  }
+  const ProgramSample p0 = run.program->at(0.0);
   const Eigen::Quaterniond nu = draw.attitude_error.normalized();
-  const Eigen::Quaterniond lambda = (p0.lambda * nu).normalized();
-  const Eigen::Vector3d omega = rotate_by_conjugate(nu, p0.omega_z) + draw.rate_error;
-  LoopSetup setup{l.law, run_gains(l, draw), campaign.model_inertia.value_or(inertia)};
-  if (campaign.model_inertia) setup.plant.inertia = inertia;
-  setup.plant.unmodelled = campaign.unmodelled;
-  setup.plant.actuator = campaign.actuator;
-  setup.torque_form = campaign.torque_form;
-  return RunCase{std::move(setup), std::move(env), BodyState{lambda, omega}, l.baseline};
+  run.initial = BodyState{(p0.lambda * nu).normalized(), rotate_by_conjugate(nu, p0.omega_z) + draw.rate_error};
+  run.setup.gains = run_gains(run, draw);
+  if (run.setup.plant.inertia) run.setup.plant.inertia = inertia;  // the law keeps its own model of J
+  else run.setup.inertia = inertia;
+  run.settle_deg = campaign.criteria.settle_deg;
+  return run;
 }
 
 void require_valid_campaign(const Campaign& c) {
   if (c.laws.empty()) throw std::invalid_argument("a campaign needs at least one law, got none");
-  for (const CampaignLaw& l : c.laws) {
+  const RunSpec& first = c.laws.front();
+  for (const RunSpec& l : c.laws) {
+    require_flyable(l);
+    if (l.duration != first.duration || l.rate_hz != first.rate_hz)
+      throw std::invalid_argument("the laws of a campaign fly one controller for one duration: " + l.law_name() + " has " +
+                                  format_number(l.rate_hz) + " Hz, " + format_number(l.duration) + " s, " +
+                                  first.law_name() + " " + format_number(first.rate_hz) + " Hz, " +
+                                  format_number(first.duration) + " s");
     if (l.baseline) {
-      BaselineLaw(*l.baseline, InertiaTensor(Eigen::Matrix3d::Identity()));  // its checks of ζ, ω_n, δ
       if (c.dispersions.gains)
-        throw std::invalid_argument("gain dispersions apply to the paper's laws; " + l.name() +
+        throw std::invalid_argument("gain dispersions apply to the paper's laws; " + l.law_name() +
                                     " is specified by zeta, omega_n, not dispersed");
-      if (c.torque_form == SampledTorque::mid_interval)
-        throw std::invalid_argument("the mid-interval torque is the OnboardController's; " + l.name() +
+      if (l.setup.torque_form == SampledTorque::mid_interval)
+        throw std::invalid_argument("the mid-interval torque is the OnboardController's; " + l.law_name() +
                                     " holds the torque formed at each sample");
-      if (c.fix_every > 1)
-        throw std::invalid_argument(l.name() + " reads its attitude at every control step: attitude fixes every " +
-                                    std::to_string(c.fix_every) + " steps are the OnboardController's");
+      if (l.fix_every > 1)
+        throw std::invalid_argument(l.law_name() + " reads its attitude at every control step: attitude fixes every " +
+                                    std::to_string(l.fix_every) + " steps are the OnboardController's");
       continue;
     }
-    if (l.gains.structure() != l.law.gain_structure())
-      throw std::invalid_argument(std::string("law ") + l.law.id() + " takes " + to_string(l.law.gain_structure()) +
-                                  " gains, got " + l.gains.describe());
+    if (l.setup.gains.structure() != l.setup.law.gain_structure())
+      throw std::invalid_argument(std::string("law ") + l.setup.law.id() + " takes " + to_string(l.setup.law.gain_structure()) +
+                                  " gains, got " + l.setup.gains.describe());
   }
-  if (!c.environment) throw std::invalid_argument("a campaign needs an environment model, got none");
-  require_positive(c.duration, "campaign duration");
-  if (!(std::isfinite(c.rate_hz) && c.rate_hz >= 0))
-    throw std::invalid_argument("campaign rate_hz must be finite and >= 0, got " + format_number(c.rate_hz));
-  require_positive(c.tolerances.abs_tol, "abs_tol");
-  require_positive(c.tolerances.rel_tol, "rel_tol");
+  if (!c.environment && !c.dispersions.program.empty())
+    throw std::invalid_argument("program dispersions need an environment model (the program built from the drawn parameters), got none");
   require_positive(c.criteria.final_error_deg, "criteria final_error_deg");
   require_positive(c.criteria.final_rate_error, "criteria final_rate_error");
   require_positive(c.criteria.settle_deg, "criteria settle_deg");
-  require_valid(c.gyro);
-  require_valid(c.actuator);
-  if (c.rate_hz == 0 && (c.gyro.any() || c.dispersions.gyro_bias))
+  if (first.rate_hz == 0 && c.dispersions.gyro_bias)
     throw std::invalid_argument("a gyro model needs the sampled controller (rate_hz > 0); the continuous law measures the exact rate");
-  if (c.rate_hz == 0 && c.actuator.limits_rate())
-    throw std::invalid_argument("actuator max_rate acts between control steps: it needs the sampled controller");
   const Dispersions& d = c.dispersions;
   if (d.attitude && d.attitude->kind == AttitudeDispersion::Kind::angle)
     require_interval(d.attitude->angle_deg, "attitude angle_deg", 0);

@@ -11,6 +11,7 @@
 #include "etalon/runtime/flight/program_motion.hpp"
 #include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
+#include "etalon/runtime/scenario/run_spec.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -21,17 +22,6 @@
 #include <vector>
 
 namespace etalon {
-
-struct CampaignLaw {
-  Law law;
-  LawGains gains;  // nominal; GainDispersion disperses them per run
-  // A classical baseline flies instead (baseline_loop.hpp); `law` and `gains` are then
-  // (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n², its linear specification, used by no run.
-  std::optional<BaselineSpec> baseline{};
-  // The name in every output: the catalogue id, or "baseline:…".
-  std::string name() const { return baseline ? baseline->name() : std::string(law.id()); }
-  std::string equations() const { return baseline ? std::string("baseline") : std::string(law.equations()); }
-};
 
 // The program a run flies and the external torque M_X on the body (told to the law, as in the
 // scenario files), with the program parameters as the model read them back from what it built.
@@ -54,50 +44,37 @@ struct ConvergenceCriteria {
   double settle_deg = 1.0;
 };
 
+// A campaign is one RunSpec per law (the scenario's run: its start, body, program, controller,
+// plant and duration, each law with its own gains) plus what it disperses, how a run is judged and
+// the master seed. Run k of every law draws the same start, body and program.
 struct Campaign {
-  std::vector<CampaignLaw> laws;
-  NominalRun nominal;               // attitude error, rate error, body
-  EnvironmentModel environment;     // program and torque (from the drawn program parameters)
-  double duration = 300;            // s
-  double rate_hz = 0;               // 0: continuous law; else the OnboardController at rate_hz
-  SampledTorque torque_form = SampledTorque::at_sample;  // the held torque's form (simulation.hpp)
-  GyroErrors gyro;                  // the sampled controller's gyro (gyro_sensor.hpp), its noise
-                                    // from the run's stream "gyro.noise"
-  // The law's model where it differs from the plant (LoopSetup::plant): the inertia tensor the law
-  // is given (empty: the run's own, dispersed or not), a torque it is not told of, the actuators.
-  std::optional<InertiaTensor> model_inertia;
-  ExternalTorque unmodelled;
-  ActuatorLimits actuator;
-  // Attitude fixes of the sampled controller (AttitudeFixes, simulation.hpp): every `fix_every`
-  // control steps (0: none), noise per axis (rad) from the run's stream "attitude_sensor.noise".
-  std::size_t fix_every = 0;
-  double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
-  IntegrationTolerances tolerances{1e-10, 1e-10};  // continuous loop (fly_closed_loop)
+  std::vector<RunSpec> laws;        // the nominal run of each law (load_campaign: one scenario)
+  // Program and torque from the drawn program parameters; empty: each law's own program and
+  // torque (then nothing of the program is dispersed).
+  EnvironmentModel environment;
   ConvergenceCriteria criteria;
   Dispersions dispersions;
   std::uint64_t seed = 1;
 };
 
-// The runnable run: the law with its drawn gains, the drawn body (the plant's; the law's too unless
-// the campaign gives the law its own model_inertia), the
-// environment, the start λ(0) = λ°(0)∘ν*(0), ω_X(0) = ν̄*∘ω_Z°(0)∘ν* + Δω_X(0).
-struct RunCase {
-  LoopSetup setup;
-  Environment environment;
-  BodyState initial;
-  std::optional<BaselineSpec> baseline{};  // the campaign law's baseline, if it is one
-};
+// The nominal start and body the dispersions are drawn around: ν*(0) = λ̄°(0)∘λ(0),
+// Δω_X(0) = ω_X(0) − ν̄*∘ω_Z°(0)∘ν*, the plant's inertia.
+NominalRun nominal_run(const RunSpec& spec);
 
 // The gains law `law` flies in the run: the nominal ones, with the drawn p0, q0 (scalar laws) and
 // component factors. std::invalid_argument for gains the law refuses (unstable: require_stable_gains).
-LawGains run_gains(const CampaignLaw& law, const RunDraw& draw);
+LawGains run_gains(const RunSpec& law, const RunDraw& draw);
 
+// Run `draw` of law `law`: its nominal RunSpec with the drawn gains, the drawn body (the plant's;
+// the law's too unless the spec gives the law its own model of J), the environment, the start
+// λ(0) = λ°(0)∘ν*(0), ω_X(0) = ν̄*∘ω_Z°(0)∘ν* + Δω_X(0), settling counted to criteria.settle_deg.
 // std::invalid_argument naming the value for anything the run's law, body or program refuses.
-RunCase build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
+RunSpec build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
 
-// Checks a campaign before any run: at least one law, gains of each law's structure (a baseline:
-// its ζ, ω_n, hysteresis; no gain dispersion, no mid-interval torque, attitude at every step), the duration,
-// rate, tolerances, criteria and intervals finite and ordered; std::invalid_argument naming the value.
+// Checks a campaign before any run: at least one law, every law's nominal run flyable
+// (require_flyable) with gains of the law's structure (a baseline: no gain dispersion, no
+// mid-interval torque, attitude at every step), the laws on one controller and duration, the
+// criteria and intervals finite and ordered; std::invalid_argument naming the value.
 void require_valid_campaign(const Campaign& campaign);
 
 }  // namespace etalon

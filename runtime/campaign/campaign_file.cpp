@@ -260,9 +260,10 @@ CampaignFile load_campaign(const std::string& path) {
     c.seed = static_cast<std::uint64_t>(s);
   }
   if (file.contains("confidence")) out.confidence = err.number_in("confidence", file.at("confidence"), 0, 0.999999, "", true);
+  IntegrationTolerances tolerances{1e-10, 1e-10};  // a campaign's runs: figures, not the exactness claim
   if (file.contains("integration_tolerance")) {
     const double t = err.number_in("integration_tolerance", file.at("integration_tolerance"), 1e-14, 1e-3, "");
-    c.tolerances = {t, t};
+    tolerances = {t, t};
   }
 
   const json& laws = file.at("laws");
@@ -290,7 +291,8 @@ CampaignFile load_campaign(const std::string& path) {
     }();
     if (!seen.insert(sc.law_name()).second) err.bad_value(key, entry, "a law not listed before (each law once)");
     if (!sc.spec.stream_csv.empty()) out.inputs.push_back(sc.spec.stream_csv);
-    c.laws.push_back({sc.setup.law, sc.setup.gains, sc.baseline});
+    sc.tolerances = tolerances;
+    c.laws.push_back(sc);   // the scenario's run for this law (a RunSpec), nothing copied field by field
     out.cases.push_back(std::move(sc));
   }
   const ScenarioCase& first = out.cases.front();
@@ -298,24 +300,11 @@ CampaignFile load_campaign(const std::string& path) {
     err.fail("key \"dispersions.program\": a tracking program has no parameters to disperse");
   if (first.rate_hz == 0 && c.dispersions.gyro_bias)
     err.fail("key \"dispersions.gyro_bias\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
-  c.torque_form = first.setup.torque_form;
-  // The scenario's plant: its gyro, actuators, unmodelled torque, and the law's own model of J.
-  c.gyro = first.gyro;
-  c.actuator = first.setup.plant.actuator;
-  c.unmodelled = first.setup.plant.unmodelled;
-  if (first.setup.plant.inertia) c.model_inertia = first.setup.inertia;
-  c.fix_every = first.fix_every;
-  c.fix_noise_rad = first.fix_noise_rad, c.fix_gain = first.fix_gain, c.fix_bias_gain = first.fix_bias_gain;
   if (c.dispersions.gains && (c.dispersions.gains->p0 || c.dispersions.gains->q0)) {
     bool scalar = false;
-    for (const CampaignLaw& l : c.laws) scalar = scalar || (!l.baseline && l.law.gain_structure() == GainStructure::scalar);
+    for (const RunSpec& l : c.laws) scalar = scalar || (!l.baseline && l.setup.law.gain_structure() == GainStructure::scalar);
     if (!scalar) err.fail("key \"dispersions.gains\": p0, q0 disperse scalar gains, and no law of \"laws\" takes them");
   }
-  c.duration = first.duration;
-  c.rate_hz = first.rate_hz;
-  const ProgramSample p0 = first.program->at(0.0);
-  const Eigen::Quaterniond nu = p0.lambda.conjugate() * first.initial.lambda;
-  c.nominal = NominalRun{nu, first.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z), first.setup.plant_inertia()};
   c.environment = ProgramModel(path, scenario, first);
   err.checked("dispersions", [&] { require_valid_campaign(c); return 0; });
   return out;
@@ -324,7 +313,7 @@ CampaignFile load_campaign(const std::string& path) {
 std::string describe(const CampaignFile& f) {
   const Campaign& c = f.campaign;
   std::string laws;
-  for (const CampaignLaw& l : c.laws) laws += (laws.empty() ? "" : ", ") + (l.baseline ? l.name() : l.equations());
+  for (const RunSpec& l : c.laws) laws += (laws.empty() ? "" : ", ") + (l.baseline ? l.law_name() : l.law_equations());
   std::string d;
   const Dispersions& x = c.dispersions;
   if (x.attitude) d += x.attitude->kind == AttitudeDispersion::Kind::so3 ? "attitude SO(3)-uniform" :
@@ -334,10 +323,11 @@ std::string describe(const CampaignFile& f) {
   if (x.gains) d += std::string(d.empty() ? "" : ", ") + "gains";
   for (const auto& p : x.program) d += std::string(d.empty() ? "" : ", ") + "program." + p.name;
   if (x.gyro_bias) d += std::string(d.empty() ? "" : ", ") + "gyro bias";
-  return "laws " + laws + "; " + (c.rate_hz > 0 ? "OnboardController at " + format_number(c.rate_hz) + " Hz" +
-                                           (c.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")
+  const RunSpec& run = c.laws.front();
+  return "laws " + laws + "; " + (run.rate_hz > 0 ? "OnboardController at " + format_number(run.rate_hz) + " Hz" +
+                                           (run.setup.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")
                                      : std::string("continuous law")) +
-         ", " + format_number(c.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
+         ", " + format_number(run.duration) + " s; dispersed: " + (d.empty() ? "nothing" : d);
 }
 
 }  // namespace etalon

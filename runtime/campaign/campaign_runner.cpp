@@ -19,7 +19,7 @@ std::vector<std::uint64_t> run_indices(std::uint64_t count) {
 
 DrawOrRefusal draw_or_refuse(const Campaign& c, std::uint64_t run) {
   try {
-    return {draw_run(c.seed, run, c.dispersions, c.nominal), {}};
+    return {draw_run(c.seed, run, c.dispersions, nominal_run(c.laws.at(0))), {}};
   } catch (const std::exception& e) {
     return {std::nullopt, e.what()};
   }

@@ -3,6 +3,7 @@
 // accepted integrator step (fly_closed_loop), the sampled loop every control step (fly_onboard);
 // the figures are taken there, never at forced output stops, and nothing of the run is stored.
 #include "etalon/runtime/campaign/campaign.hpp"
+#include "etalon/runtime/scenario/fly.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -57,7 +58,9 @@ std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_at
                                                                                       const RunDraw& draw);
 
 // The run of law `law` on `draw` (draw_run): built (build_run; a refusal gives
-// RunOutcome::refused), flown, reduced. Never throws for anything the run meets.
-RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw);
+// RunOutcome::refused), flown by fly() with the run's own gyro and attitude-sensor streams,
+// reduced. Never throws for anything the run meets. `rows`: the flight itself, its rows every
+// output_interval kept (--replay: the rows of the flight the figures come from).
+RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw, FlownRun* rows = nullptr);
 
 }  // namespace etalon

@@ -377,8 +377,13 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     err.fail(std::string("key \"gains\": law ") + s.law.id() + " " + s.law.equations() + " takes " +
              to_string(s.law.gain_structure()) + " gains, got " + gains.describe());
   checked(err, "gains", [&] { require_stable_gains(s.law, gains); return 0; });
-  ScenarioCase c{path, s, LoopSetup{s.law, gains, d.inertia}, d.program, d.disturbance, d.initial, 0, 1, 0, 1e-7, "",
-                 s.gyro, s.gyro_seed};
+  ScenarioCase c{RunSpec(LoopSetup{s.law, gains, d.inertia}), s};
+  c.path = path;
+  c.program = d.program;
+  c.torque = d.disturbance;
+  c.initial = d.initial;
+  c.gyro = s.gyro;
+  c.gyro_seed = s.gyro_seed;
   c.baseline = s.baseline;
   if (c.baseline) {
     checked(err, "gains", [&] { return BaselineLaw(*c.baseline, d.inertia).position_gain(); });

@@ -5,6 +5,7 @@
 // anything runs; every failure is std::invalid_argument naming the file and the field.
 #include "etalon/runtime/scenario/design_scenario.hpp"
 #include "etalon/runtime/scenario/scenario_fields.hpp"
+#include "etalon/runtime/scenario/run_spec.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -26,34 +27,11 @@ inline constexpr const char* case_keys_known =
 bool read_case_key(const FileError& err, const std::string& key, const nlohmann::json& value,
                    ScenarioSpec& spec);
 
-struct ScenarioCase {
-  std::string path;            // the scenario file
+// A scenario file's run (RunSpec) and the file's values it came from (the design keys, the
+// program's description, the tracking stream: what `design`, describe() and the outputs' input
+// set read).
+struct ScenarioCase : RunSpec {
   ScenarioSpec spec;
-  LoopSetup setup;             // law, gains, the law's inertia; setup.plant: where the plant differs
-  std::shared_ptr<const ProgramMotion> program;
-  ExternalTorque torque;       // M_X applied to the body and told to the law (empty: none)
-  BodyState initial;
-  double duration = 0;         // s (the file's, or the command line's override)
-  double output_interval = 1;  // s
-  double rate_hz = 0;          // 0: continuous law
-  double mu_tolerance = 1e-7;
-  std::string regime;          // crosscheck label: the scalar regime, "matrix", "quaternion"
-  GyroErrors gyro;             // the sampled controller's gyro ("gyro"; none: the exact rate)
-  std::uint64_t gyro_seed = 1;
-  // "attitude_sensor": fixes every fix_every control steps (0: none), their noise, the fix gain,
-  // the bias-estimate gain (0: no estimate), the sensor's seed.
-  std::size_t fix_every = 0;
-  double fix_noise_rad = 0, fix_gain = 1, fix_bias_gain = 0;
-  std::uint64_t fix_seed = 2;
-  // A classical baseline ("law": "baseline:…") flies instead of setup.law (baseline_loop.hpp); setup
-  // then holds (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n², the same linear specification, which the
-  // checks before the run (work budget, step bound) use and nothing flies.
-  std::optional<BaselineSpec> baseline{};
-  std::string law_name() const { return spec.law_name(); }
-  std::string law_equations() const { return spec.law_equations(); }
-  // True when the file gives "actuator" or "model": the plant is not the law's model.
-  bool plant_differs() const { return setup.plant.actuator.limits_torque() || setup.plant.actuator.limits_rate() ||
-                                      setup.plant.inertia.has_value() || static_cast<bool>(setup.plant.unmodelled); }
 };
 // The inputs of its run, which no output may be: `path` and spec.stream_csv (if a tracking program).
 

@@ -1,53 +1,84 @@
 #pragma once
-// Running one scenario case (app/scenario/case_scenario.hpp) the two ways etalon can: the runtime closed
-// loop (continuous law, or the OnboardController at the file's "controller" rate) and the
-// continuous law closed on Simbody; both against the exact transient of the law's reference form.
-// `etalon simulate`, `etalon crosscheck SCENARIO` and `etalon report --scenario` share them.
-#include "etalon/runtime/scenario/case_scenario.hpp"
+// One run flown: the RunSpec (run_spec.hpp) in the runtime's closed loop (the continuous law, the
+// OnboardController at the spec's rate, or a classical baseline either way) against the exact
+// transient of the law's reference form (a baseline: its small-angle prediction). Every verb and
+// every campaign run flies through fly(); the figures come from the run's continuous solution
+// (run_figures.hpp), never from the rows kept.
+#include "etalon/runtime/scenario/run_spec.hpp"
+#include "etalon/runtime/simulation/baseline_loop.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
-#include <functional>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace etalon {
 
-// The runtime loop's samples every output_interval, with the exact μ(t) beside them.
-struct SimulatedCase {
-  std::vector<LoopSample> samples;
-  std::vector<Eigen::Vector4d> exact_mu;   // the exact transient at samples[k].t
-  // The figures from the run's continuous solution (run_figures.hpp), not from the rows kept.
-  double max_mu_error = 0, max_mu_error_time = 0;   // max |μ − μ_exact| and where
-  double max_torque = 0;                   // max |U_X|, N m
-  double final_error_deg = 0;              // φ at the end
-  double end_time = 0;                     // s, the run's last sample
-  std::size_t run_samples = 0;             // samples of the whole run: controller steps, or the
-                                           // integrator's accepted steps and located switches, + 1
-  double saturated_time = 0;               // s the actuators delivered less than commanded: the
-                                           // measure of the saturated branch (switches located)
-  // A baseline's run (ScenarioCase::baseline) has no exact transient (exact_mu empty, max_mu_error 0):
-  // its φ(t) is set beside the small-angle prediction (small_angle_prediction.hpp) instead.
-  bool baseline = false;
-  std::vector<double> phi_deg, predicted_phi_deg;  // at samples[k].t (baselines)
-  double max_phi_deviation_deg = 0;        // max |φ − φ_lin| over every sample (baselines)
-  double settling_time = 0;                // the last downward crossing of settle_deg, linear between
-                                           // samples (baselines); the end time if φ ends above it
-  double predicted_settling_time = 0;      // the same for φ_lin (to 1e-9 s)
-  int sign_switches = 0;                   // changes of the law's sign over the run (baselines)
-  bool passed(double tolerance) const { return baseline || max_mu_error <= tolerance; }
+// A run that left its envelope after it started: the loop left the finite numbers (LoopDivergence),
+// the sampled controller met a state outside its range (ControllerDivergence), or the law refused
+// a state the run reached. Not a caller's mistake: the inputs were flyable at the start.
+struct RunDivergence {
+  std::string state;             // "lambda", "omega_x", "s", "omega0", "torque", "mu", "rate", "law", …
+  std::optional<double> value;   // the offending value, when there is one
+  double time = 0;               // s
+  std::string message;           // what the loop or controller said
+  std::string likely_cause;      // the imperfection that drove it, when the run has any; else ""
 };
 
-// The angle a baseline's settling time is counted to in simulate and crosscheck (degrees).
+struct FlownRun {
+  // The rows every output_interval (FlyOptions::keep_rows), on the run's own solution.
+  std::vector<LoopSample> samples;
+  std::vector<Eigen::Vector4d> exact_mu;           // the exact transient at samples[k].t (paper laws)
+  std::vector<double> phi_deg, predicted_phi_deg;  // φ and its small-angle prediction (baselines)
+  bool baseline = false;
+  // Set when the run diverged; the figures are then those up to the divergence.
+  std::optional<RunDivergence> diverged;
+  bool completed() const noexcept { return !diverged; }
+
+  // The start.
+  double phi0_deg = 0;      // φ(0), degrees in [0, 180]
+  double rate0 = 0;         // |Δω_X(0)|, rad/s (the body's rate relative to the program's)
+  // The figures of the whole run (run_figures.hpp).
+  double max_mu_error = 0, max_mu_error_time = 0;  // max |μ − μ_exact| and where (0 for a baseline)
+  double max_torque = 0;                 // max |U_X|, N m
+  double peak_rate = 0;                  // max |Δω_X|, rad/s
+  double final_error_deg = 0;            // φ at the end (or at the divergence)
+  double final_rate = 0;                 // |Δω_X| there
+  double end_time = 0;                   // s
+  std::uint64_t run_samples = 0;         // controller steps, or accepted steps and located switches, + 1
+  double saturated_time = 0;             // s on a saturated actuator branch
+  double settling_time = INFINITY;       // the last downward crossing of spec.settle_deg (∞: never)
+  double predicted_settling_time = INFINITY;  // the same on the predicted φ(t)
+  double max_phi_deviation_deg = 0;      // max |φ − φ_predicted|, degrees
+  int sign_switches = 0;                 // a baseline's sign changes
+  // The exactness claim: max |μ − μ_exact| within `tolerance` (a baseline makes none).
+  bool passed(double tolerance) const { return completed() && (baseline || max_mu_error <= tolerance); }
+};
+
+// The angle a scenario's settling time is counted to (RunSpec::settle_deg's default), degrees.
 inline constexpr double baseline_settle_deg = 1.0;
 
-// The runtime loop on the case (a baseline: fly_baseline at the case's rate, or continuous). A sampled controller that meets a state outside its range throws
-// etalon::ControllerDivergence (runtime/flight/controller_divergence.hpp): a run outcome.
-SimulatedCase simulate_case(const ScenarioCase& c);
-// A baseline case (c.baseline) flown with the given gyro and attitude sensor (a campaign run's own
-// streams; simulate_case builds them from the file's seeds).
-SimulatedCase simulate_baseline_case(const ScenarioCase& c, const RateSensor& gyro,
-                                     const std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)>& attitude);
+struct FlyOptions {
+  bool keep_rows = true;  // false: figures only (a campaign's run keeps nothing of the trajectory)
+  // The sampled controller's gyro and attitude sensor; empty: built from the spec's errors and seeds.
+  RateSensor gyro{};
+  AttitudeMeasurement attitude{};
+};
+
+// The checks before the run: std::invalid_argument naming the value for a spec that cannot fly
+// (no program, a duration, interval or rate outside its range, gains the law refuses or that leave
+// its reference form unstable, a start the law refuses, a sampled step beyond the onboard bound at
+// the start, a baseline's ζ, ω_n, δ). fly() makes them first.
+void require_flyable(const RunSpec& spec);
+
+// Flies the spec. std::invalid_argument (require_flyable) before the run; after it started, nothing
+// the run meets throws: a divergence is FlownRun::diverged, with the figures up to it.
+FlownRun fly(const RunSpec& spec, const FlyOptions& options = {});
 
 // The attitude error φ between body and program, degrees in [0, 180] (λ and −λ alike), by atan2
 // from ν* = λ̄°∘λ = cos(φ/2) + e sin(φ/2) (accurate near 0, where acos is not).
