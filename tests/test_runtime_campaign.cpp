@@ -39,15 +39,25 @@ Eigen::Matrix3d body() {
   return J;
 }
 
+// The nominal run of `law` on the rest program: from the identity at rest, on body(), no torque,
+// 60 s, continuous, at the campaign runs' tolerance 1e-10.
+RunSpec rest_run(const char* law, const LawGains& gains, const std::shared_ptr<const ProgramMotion>& program) {
+  RunSpec spec(LoopSetup{Law::find(law), gains, InertiaTensor(body())});
+  spec.program = program;
+  spec.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+  spec.initial = BodyState{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
+  spec.duration = 60;
+  spec.tolerances = {1e-10, 1e-10};
+  return spec;
+}
+
 Campaign rest_campaign(const char* law, const LawGains& gains) {
   Campaign c;
-  c.laws = {{Law::find(law), gains}};
-  c.nominal = NominalRun{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), InertiaTensor(body())};
   const auto program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+  c.laws = {rest_run(law, gains, program)};
   c.environment = [program](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
     return Environment{program, [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); }, {}};
   };
-  c.duration = 60;
   c.seed = 42;
   return c;
 }
@@ -277,13 +287,13 @@ BOOST_AUTO_TEST_CASE(a_run_reduced_on_accepted_steps_agrees_with_a_dense_run) {
   c.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle, {120, 150}};
   c.dispersions.rate = RateDispersion{{0.2, 0.5}};
   for (std::uint64_t run = 0; run < 3; ++run) {
-    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.nominal);
+    const RunDraw d = draw_run(c.seed, run, c.dispersions, nominal_run(c.laws.front()));
     const RunResult r = fly_run(c, 0, d);
     BOOST_TEST(outcome(r) == "converged");
     BOOST_TEST(r.max_mu_error < 1e-6);
-    const RunCase rc = build_run(c, 0, d);
-    const auto samples = simulate_closed_loop(rc.setup, *rc.environment.program, rc.environment.torque, rc.initial,
-                                              c.duration, 0.005, c.tolerances);
+    const RunSpec rc = build_run(c, 0, d);
+    const auto samples = simulate_closed_loop(rc.setup, *rc.program, rc.torque, rc.initial, rc.duration, 0.005,
+                                              rc.tolerances);
     double settle = 0, peak_torque = 0;  // the last sample above the threshold, then the next
     for (const LoopSample& s : samples) {
       if (error_angle(s.lambda, Eigen::Quaterniond::Identity()) * 180 / kPi > c.criteria.settle_deg) settle = s.t;
@@ -333,7 +343,7 @@ BOOST_AUTO_TEST_CASE(a_run_that_throws_is_counted_with_its_message) {
   BOOST_TEST(r.message.find("singular") != std::string::npos, r.message);
   BOOST_TEST(r.run == 9u);
   BOOST_TEST(r.end_time > 0);
-  BOOST_TEST(r.end_time < c.duration);
+  BOOST_TEST(r.end_time < c.laws[0].duration);
 }
 
 BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_thread_count_or_the_rank_split) {

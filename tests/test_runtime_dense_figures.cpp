@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 using namespace etalon;
 
@@ -54,6 +55,19 @@ struct SaturatedSlew {
     setup.plant.actuator.max_torque = 1.0;
   }
 };
+
+// A campaign's nominal run of `law` on `program`: from the identity at rest on the body of
+// examples/montecarlo-regular.json, no torque, continuous, at the campaign runs' tolerance 1e-10.
+RunSpec rest_run(const Law& law, const LawGains& gains, const std::shared_ptr<const ProgramMotion>& program,
+                 double duration) {
+  RunSpec spec(LoopSetup{law, gains, InertiaTensor((Eigen::Matrix3d() << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7).finished())});
+  spec.program = program;
+  spec.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+  spec.initial = BodyState{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
+  spec.duration = duration;
+  spec.tolerances = {1e-10, 1e-10};
+  return spec;
+}
 
 }  // namespace
 
@@ -200,14 +214,11 @@ BOOST_AUTO_TEST_CASE(a_campaigns_peak_rate_is_each_runs_exact_transient_peak) {
   // (transient_peaks). Measured: within 2.7e-11 relative over 120 runs; taken at the interval ends
   // alone (the refinement disabled) the worst reads 0.81 % low.
   Campaign c;
-  c.laws = {{Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25)}};
-  c.nominal = NominalRun{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(),
-                         InertiaTensor((Eigen::Matrix3d() << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7).finished())};
   const auto program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+  c.laws = {rest_run(Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25), program, 300)};
   c.environment = [program](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
     return Environment{program, [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); }, {}};
   };
-  c.duration = 300;
   c.seed = 17;
   c.criteria = ConvergenceCriteria{0.01, 1e-4, 1};
   c.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::so3, {}};
@@ -216,11 +227,11 @@ BOOST_AUTO_TEST_CASE(a_campaigns_peak_rate_is_each_runs_exact_transient_peak) {
   double worst = 0;
   std::size_t runs = 0;
   for (std::uint64_t k = 0; k < 120; ++k) {
-    const RunDraw draw = draw_run(c.seed, k, c.dispersions, c.nominal);
+    const RunDraw draw = draw_run(c.seed, k, c.dispersions, nominal_run(c.laws.front()));
     const RunResult r = fly_run(c, 0, draw);
     if (r.outcome == RunOutcome::refused) continue;
-    const RunCase run = build_run(c, 0, draw);
-    const DesignScenario sc{run.setup.law, run.setup.inertia, run.environment.program, run.initial, {}};
+    const RunSpec run = build_run(c, 0, draw);
+    const DesignScenario sc{run.setup.law, run.setup.inertia, run.program, run.initial, {}};
     const TransientPeaks exact = transient_peaks(run.setup.gains, sc);
     worst = std::max(worst, std::abs(r.peak_rate / exact.rate.value - 1));
     ++runs;

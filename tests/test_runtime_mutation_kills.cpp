@@ -91,19 +91,36 @@ ExternalTorque no_torque() {
   return [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
 }
 
+// The nominal run of `law` on `program`: on body(), no torque, continuous, at the campaign runs'
+// tolerance 1e-10, from `initial`.
+RunSpec law_run(const char* law, const LawGains& gains, const std::shared_ptr<const ProgramMotion>& program,
+                const BodyState& initial, double duration) {
+  RunSpec spec(LoopSetup{Law::find(law), gains, InertiaTensor(body())});
+  spec.program = program;
+  spec.torque = no_torque();
+  spec.initial = initial;
+  spec.duration = duration;
+  spec.tolerances = {1e-10, 1e-10};
+  return spec;
+}
+
+// The start on the program itself: no attitude error ν*(0) = 1, no rate error Δω_X(0) = 0.
+BodyState on_program(const ProgramMotion& program) {
+  const ProgramSample p0 = program.at(0.0);
+  return BodyState{p0.lambda, p0.omega_z};
+}
+
 // A campaign on a program that is turned (λ°(0) ≠ 1) and moving (ω_Z°, ε_Z° ≠ 0): the coning
 // program of coning_program.hpp from a skew λ°(0).
 Campaign turned_campaign(const char* law, const LawGains& gains) {
   Campaign c;
-  c.laws = {{Law::find(law), gains}};
-  c.nominal = NominalRun{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), InertiaTensor(body())};
   const auto program = std::make_shared<ConingProgram>(
       Eigen::Quaterniond(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.5, 0.81).normalized())),
       ConingAngle{0.06, 0.03, 0.4}, ConingAngle{0.04, 0.02, 0.7});
+  c.laws = {law_run(law, gains, program, on_program(*program), 40)};
   c.environment = [program](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
     return Environment{program, no_torque(), {}};
   };
-  c.duration = 40;
   c.seed = 17;
   c.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle, {20, 60}};
   c.dispersions.rate = RateDispersion{{0.05, 0.2}};
@@ -265,9 +282,9 @@ BOOST_AUTO_TEST_CASE(a_drawn_start_is_composed_with_a_turned_moving_program) {
   // λ°(0) ≠ 1 and ω_Z°(0) ≠ 0, and the recorded φ0, |Δω_X(0)| must be theirs.
   const Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
   for (std::uint64_t run = 0; run < 6; ++run) {
-    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.nominal);
-    const RunCase rc = build_run(c, 0, d);
-    const ProgramSample p0 = rc.environment.program->at(0.0);
+    const RunDraw d = draw_run(c.seed, run, c.dispersions, nominal_run(c.laws.front()));
+    const RunSpec rc = build_run(c, 0, d);
+    const ProgramSample p0 = rc.program->at(0.0);
     BOOST_TEST_REQUIRE(p0.omega_z.norm() > 0.05);
     Eigen::Quaterniond nu = p0.lambda.conjugate() * rc.initial.lambda;
     if (nu.coeffs().dot(d.attitude_error.coeffs()) < 0) nu.coeffs() = -nu.coeffs();
@@ -287,13 +304,12 @@ BOOST_AUTO_TEST_CASE(the_rate_figures_on_a_turned_moving_program_are_the_relativ
   // last row (the same instant); its peak torque the rows' (these runs peak at the start).
   const Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
   for (std::uint64_t run = 0; run < 3; ++run) {
-    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.nominal);
+    const RunDraw d = draw_run(c.seed, run, c.dispersions, nominal_run(c.laws.front()));
     const RunResult r = fly_run(c, 0, d);
     BOOST_TEST_REQUIRE(to_string(r.outcome) == std::string("converged"));
-    const RunCase rc = build_run(c, 0, d);
-    const ProgramMotion& program = *rc.environment.program;
-    const auto rows = simulate_closed_loop(rc.setup, program, rc.environment.torque, rc.initial, c.duration, 0.01,
-                                           c.tolerances);
+    const RunSpec rc = build_run(c, 0, d);
+    const ProgramMotion& program = *rc.program;
+    const auto rows = simulate_closed_loop(rc.setup, program, rc.torque, rc.initial, rc.duration, 0.01, rc.tolerances);
     double row_peak = 0, row_final = 0, row_torque = 0;
     for (const LoopSample& s : rows) {
       const ProgramSample p = program.at(s.t);
@@ -358,16 +374,19 @@ BOOST_AUTO_TEST_CASE(the_drawn_gyro_bias_adds_to_the_constant_one) {
   // campaign_gyro: the campaign's GyroErrors with the drawn bias added (run_outcome.hpp). Without
   // noise the reading at the body's rate is ω + diag(s) ω + b_constant + b_drawn.
   Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
-  c.rate_hz = 20;
-  c.gyro.bias = Eigen::Vector3d(2e-3, -1e-3, 5e-4);
-  c.gyro.scale_factor = Eigen::Vector3d(0.01, 0.02, -0.01);
+  for (RunSpec& law : c.laws) {
+    law.rate_hz = 20;
+    law.gyro.bias = Eigen::Vector3d(2e-3, -1e-3, 5e-4);
+    law.gyro.scale_factor = Eigen::Vector3d(0.01, 0.02, -0.01);
+  }
   c.dispersions.gyro_bias = GyroBiasDispersion{{1e-3, 3e-3}};
+  const GyroErrors& gyro = c.laws.front().gyro;
   const Eigen::Vector3d w(0.1, -0.05, 0.2);
   for (std::uint64_t run = 0; run < 4; ++run) {
-    const RunDraw d = draw_run(c.seed, run, c.dispersions, c.nominal);
+    const RunDraw d = draw_run(c.seed, run, c.dispersions, nominal_run(c.laws.front()));
     BOOST_TEST_REQUIRE(d.gyro_bias.norm() >= 1e-3);
     const Eigen::Vector3d m = campaign_gyro(c, d)(0.0, w);
-    const Eigen::Vector3d expected = w + c.gyro.scale_factor.cwiseProduct(w) + c.gyro.bias + d.gyro_bias;
+    const Eigen::Vector3d expected = w + gyro.scale_factor.cwiseProduct(w) + gyro.bias + d.gyro_bias;
     BOOST_TEST((m - expected).norm() < 1.5e-16, "run "  // measured: 1.4e-17
                 << run << ": " << m.transpose() << " vs " << expected.transpose());
   }
@@ -380,18 +399,19 @@ BOOST_AUTO_TEST_CASE(an_underdamped_run_settles_at_its_last_crossing_and_peaks_b
   // Against the loop's own rows every 1 ms: the settling time lies in the cell after the last row
   // above 1°, the peak torque at or above every row, above the largest by less than a row's curvature.
   Campaign c;
-  c.laws = {{Law::find("(5.7)-(5.12)"), ScalarGains(0.25, 1.0)}};
-  c.nominal = NominalRun{Eigen::Quaterniond(Eigen::AngleAxisd(2 * kPi / 180, Eigen::Vector3d(1, 2, -1).normalized())),
-                         Eigen::Vector3d(0.08, -0.05, 0.06), InertiaTensor(body())};
   const auto program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+  // On the rest program λ°= 1, ω_Z° = 0: the start is the nominal error itself, ν*(0) = λ(0), Δω_X(0) = ω_X(0).
+  c.laws = {law_run("(5.7)-(5.12)", ScalarGains(0.25, 1.0), program,
+                    BodyState{Eigen::Quaterniond(Eigen::AngleAxisd(2 * kPi / 180, Eigen::Vector3d(1, 2, -1).normalized())),
+                              Eigen::Vector3d(0.08, -0.05, 0.06)},
+                    40)};
   c.environment = [program](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
     return Environment{program, no_torque(), {}};
   };
-  c.duration = 40;
-  const RunDraw d = draw_run(c.seed, 0, c.dispersions, c.nominal);
+  const RunDraw d = draw_run(c.seed, 0, c.dispersions, nominal_run(c.laws.front()));
   const RunResult r = fly_run(c, 0, d);
-  const RunCase rc = build_run(c, 0, d);
-  const auto rows = simulate_closed_loop(rc.setup, *program, rc.environment.torque, rc.initial, c.duration, 1e-3, c.tolerances);
+  const RunSpec rc = build_run(c, 0, d);
+  const auto rows = simulate_closed_loop(rc.setup, *program, rc.torque, rc.initial, rc.duration, 1e-3, rc.tolerances);
   double last_above = 0, row_torque = 0;
   int downward = 0;
   bool above = true;
@@ -427,8 +447,8 @@ BOOST_AUTO_TEST_CASE(criteria_met_with_equality_are_converged_for_a_law_and_a_ba
     BOOST_TEST_CONTEXT((baseline ? "baseline:quaternion_pd" : "(5.7)-(5.12)")) {
       Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
       if (baseline) c.laws[0].baseline = BaselineSpec{"quaternion_pd", 1.0, 0.5, 0.2};
-      c.duration = 20;
-      const RunDraw d = draw_run(c.seed, 1, c.dispersions, c.nominal);
+      for (RunSpec& law : c.laws) law.duration = 20;
+      const RunDraw d = draw_run(c.seed, 1, c.dispersions, nominal_run(c.laws.front()));
       const RunResult first = fly_run(c, 0, d);
       BOOST_TEST_REQUIRE(first.final_error_deg > 0);
       BOOST_TEST_REQUIRE(first.final_rate > 0);
@@ -711,15 +731,15 @@ BOOST_AUTO_TEST_CASE(a_runs_sample_count_is_the_samples_its_loop_formed) {
   // RunResult::samples: the control steps of a sampled run (k = 0 … 20 at 10 Hz over 2 s), the
   // samples fly_closed_loop hands its observer for a continuous one (its start and every step's end).
   Campaign c = turned_campaign("(5.7)-(5.12)", ScalarGains(1.0, 0.25));
-  c.duration = 2;
-  const RunDraw d = draw_run(c.seed, 0, c.dispersions, c.nominal);
+  for (RunSpec& law : c.laws) law.duration = 2;
+  const RunDraw d = draw_run(c.seed, 0, c.dispersions, nominal_run(c.laws.front()));
   const RunResult continuous = fly_run(c, 0, d);
-  const RunCase rc = build_run(c, 0, d);
+  const RunSpec rc = build_run(c, 0, d);
   std::uint64_t observed = 0;
-  fly_closed_loop(rc.setup, *rc.environment.program, rc.environment.torque, rc.initial, c.duration,
-                  [&observed](const LoopSample&) { ++observed; }, c.tolerances);
+  fly_closed_loop(rc.setup, *rc.program, rc.torque, rc.initial, rc.duration,
+                  [&observed](const LoopSample&) { ++observed; }, rc.tolerances);
   BOOST_TEST(continuous.samples == observed);
-  c.rate_hz = 10;
+  for (RunSpec& law : c.laws) law.rate_hz = 10;
   const RunResult sampled = fly_run(c, 0, d);
   BOOST_TEST_REQUIRE(to_string(sampled.outcome) != std::string("refused"), sampled.message);
   BOOST_TEST(sampled.samples == 21u);
