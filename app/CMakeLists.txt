@@ -15,8 +15,9 @@ target_sources(etalon PRIVATE verbs/crosscheck_command.cpp)
 # etalon design: scalar gains from specifications (sec. 3).
 target_sources(etalon PRIVATE verbs/design_command.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
-# etalon errata: the printed formulas against the derivation; --latex/--markdown: as documents.
-target_sources(etalon PRIVATE verbs/errata_command.cpp verbs/errata_document.cpp)
+# etalon errata: the printed formulas against the derivation; --latex/--markdown: as documents
+# (symbolic/errata_document.hpp).
+target_sources(etalon PRIVATE verbs/errata_command.cpp)
 # etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
 target_sources(etalon PRIVATE verbs/trace_command.cpp verbs/traceability.cpp)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.

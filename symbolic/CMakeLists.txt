@@ -20,6 +20,7 @@ add_library(etalon_symbolic OBJECT
   errata.cpp
   errata_table.cpp       # one table for secs. 1, 2, 5
   latex_form.cpp         # the errata's formulas as LaTeX with the paper's symbols
+  errata_document.cpp    # the errata table as a LaTeX and a Markdown document
   special_case.cpp       # the scalar laws as the quaternion-gain laws at (2.10)
   reference_form_equivalence.cpp  # sec. 1: (1.3) <=> (1.7) <=> (1.11) <=> (1.15), ...
   codegen.cpp

@@ -1,12 +1,17 @@
 #include "app/verbs/errata_command.hpp"
 
+#include "app/cli/exit_status.hpp"
 #include "app/cli/json_output.hpp"
+#include "app/cli/output_files.hpp"
 #include "symbolic/characteristic_polynomial.hpp"
+#include "symbolic/errata_document.hpp"
 #include "symbolic/errata_table.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,6 +20,55 @@
 namespace etalon::app {
 namespace {
 using nlohmann::json;
+using symbolic::ErrataRow;
+
+// A document declared in a run's output set: its option, path and temporary.
+struct ErrataDocument {
+  std::string option, path, temporary;
+};
+
+std::string document_text(const std::string& kind, const std::vector<ErrataRow>& rows) {
+  return kind == "--latex" ? symbolic::errata_latex(rows) : symbolic::errata_markdown(rows);
+}
+
+// The documents declared in `out` before the work (none with --check), then written to their
+// temporaries (the caller commits `out`).
+std::vector<ErrataDocument> declare_errata_documents(const ErrataDocuments& docs, OutputFiles& out) {
+  std::vector<ErrataDocument> declared;
+  if (docs.check) return declared;
+  if (!docs.latex.empty()) declared.push_back({"--latex", docs.latex, out.add("--latex", docs.latex)});
+  if (!docs.markdown.empty()) declared.push_back({"--markdown", docs.markdown, out.add("--markdown", docs.markdown)});
+  return declared;
+}
+
+void write_errata_documents(const std::vector<ErrataDocument>& declared, const std::vector<ErrataRow>& rows) {
+  for (const ErrataDocument& d : declared) {
+    std::ofstream o(d.temporary, std::ios::binary);
+    o << document_text(d.option, rows);
+    if (!o.flush()) throw std::runtime_error("cannot write " + d.path);
+  }
+}
+
+// --check: each named file against what would be written; kCheckFailed naming each stale or missing
+// one on stderr, else kOk.
+int check_errata_documents(const ErrataDocuments& docs, const std::vector<ErrataRow>& rows) {
+  int status = kOk;
+  for (const auto& [option, path] : {std::make_pair(std::string("--latex"), docs.latex),
+                                     std::make_pair(std::string("--markdown"), docs.markdown)}) {
+    if (path.empty()) continue;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream have;
+    have << in.rdbuf();
+    if (!in || have.str() != document_text(option, rows)) {
+      std::fprintf(stderr, "errata --check: %s is stale (run `etalon errata %s FILE`)\n", path.c_str(), option.c_str());
+      status = kCheckFailed;
+    } else {
+      std::printf("errata --check: %s is up to date\n", path.c_str());
+    }
+  }
+  return status;
+}
+
 }  // namespace
 
 CLI::App* add_errata_command(CLI::App& app, ErrataOptions& o) {

@@ -1,17 +1,11 @@
-#include "app/verbs/errata_document.hpp"
+#include "symbolic/errata_document.hpp"
 
-#include "app/cli/exit_status.hpp"
-#include "app/cli/output_files.hpp"
 #include "symbolic/latex_form.hpp"
 
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 
-namespace etalon::app {
+namespace etalon::symbolic {
 namespace {
-
-using symbolic::ErrataRow;
 
 std::string tex_text(const std::string& s) {
   std::string out;
@@ -54,23 +48,23 @@ enum class Format { latex, markdown };
 
 std::string prose(const std::string& s, Format f) {
   std::string out;
-  for (const symbolic::ProsePiece& p : symbolic::prose_pieces(s))
+  for (const ProsePiece& p : prose_pieces(s))
     out += p.math ? "$" + p.text + "$" : (f == Format::latex ? tex_text(p.text) : markdown_text(p.text));
   return out;
 }
 
 // A formula cell: each component as a formula (collected when too long), else the text.
 std::string formula(const std::string& text, const std::string& source, Format f,
-                    std::size_t readable_above = symbolic::kReadableAbove) {
+                    std::size_t readable_above = kReadableAbove) {
   if (text.empty()) return "";
-  const auto parts = symbolic::latex_components(text, symbolic::error_frame_of(source), readable_above);
-  if (!parts && text.size() > symbolic::kLongestFormulaText)
+  const auto parts = latex_components(text, error_frame_of(source), readable_above);
+  if (!parts && text.size() > kLongestFormulaText)
     return std::string(f == Format::latex ? "\\emph{" : "*") + "by components, too long to typeset: see etalon errata --json" +
            (f == Format::latex ? "}" : "*");
   if (!parts) return prose(text, f);
   std::string out;
-  const bool collected = symbolic::too_long_to_read(*parts);
-  for (const symbolic::LatexComponent& c : *parts) {
+  const bool collected = too_long_to_read(*parts);
+  for (const LatexComponent& c : *parts) {
     if (!out.empty()) out += f == Format::latex ? "\\newline " : "<br>";
     out += "$" + c.lead + breakable(c.readable) + "$";
   }
@@ -87,7 +81,7 @@ std::string correction(const ErrataRow& r, Format f) {
   if (r.corrected.empty()) return "";
   const std::string label = prose(r.corrected, f) + " (agrees)";
   if (r.corrected_form.empty()) return label;
-  return formula(r.corrected_form, r.source, f, symbolic::kPrintedReadableAbove) + (f == Format::latex ? "\\newline " : "<br>") + label;
+  return formula(r.corrected_form, r.source, f, kPrintedReadableAbove) + (f == Format::latex ? "\\newline " : "<br>") + label;
 }
 
 std::string part_of(const ErrataRow& r, Format f) {
@@ -117,7 +111,7 @@ std::string errata_latex(const std::vector<ErrataRow>& rows) {
        "\\endhead\n";
   for (const ErrataRow& r : rows)
     t << tex_text(r.equation) << " & " << (r.status == "agrees" ? tex_text(r.status) : "\\textbf{" + tex_text(r.status) + "}")
-      << " & " << part_of(r, Format::latex) << " & " << formula(r.printed, r.source, Format::latex, symbolic::kPrintedReadableAbove) << " & "
+      << " & " << part_of(r, Format::latex) << " & " << formula(r.printed, r.source, Format::latex, kPrintedReadableAbove) << " & "
       << correction(r, Format::latex) << " & " << formula(r.difference, r.source, Format::latex) << " & "
       << prose(r.reading, Format::latex) << " \\\\ \\hline\n";
   t << "\\end{longtable}\n}\n\\end{document}\n";
@@ -139,50 +133,10 @@ std::string errata_markdown(const std::vector<ErrataRow>& rows) {
        "|---|---|---|---|---|---|---|\n";
   for (const ErrataRow& r : rows)
     t << "| " << markdown_text(r.equation) << " | " << (r.status == "agrees" ? r.status : "**" + r.status + "**")
-      << " | " << part_of(r, Format::markdown) << " | " << formula(r.printed, r.source, Format::markdown, symbolic::kPrintedReadableAbove) << " | "
+      << " | " << part_of(r, Format::markdown) << " | " << formula(r.printed, r.source, Format::markdown, kPrintedReadableAbove) << " | "
       << correction(r, Format::markdown) << " | " << formula(r.difference, r.source, Format::markdown) << " | "
       << prose(r.reading, Format::markdown) << " |\n";
   return t.str();
 }
 
-namespace {
-std::string document_text(const std::string& kind, const std::vector<ErrataRow>& rows) {
-  return kind == "--latex" ? errata_latex(rows) : errata_markdown(rows);
-}
-}  // namespace
-
-std::vector<ErrataDocument> declare_errata_documents(const ErrataDocuments& docs, OutputFiles& out) {
-  std::vector<ErrataDocument> declared;
-  if (docs.check) return declared;
-  if (!docs.latex.empty()) declared.push_back({"--latex", docs.latex, out.add("--latex", docs.latex)});
-  if (!docs.markdown.empty()) declared.push_back({"--markdown", docs.markdown, out.add("--markdown", docs.markdown)});
-  return declared;
-}
-
-void write_errata_documents(const std::vector<ErrataDocument>& declared, const std::vector<ErrataRow>& rows) {
-  for (const ErrataDocument& d : declared) {
-    std::ofstream o(d.temporary, std::ios::binary);
-    o << document_text(d.option, rows);
-    if (!o.flush()) throw std::runtime_error("cannot write " + d.path);
-  }
-}
-
-int check_errata_documents(const ErrataDocuments& docs, const std::vector<ErrataRow>& rows) {
-  int status = kOk;
-  for (const auto& [option, path] : {std::make_pair(std::string("--latex"), docs.latex),
-                                     std::make_pair(std::string("--markdown"), docs.markdown)}) {
-    if (path.empty()) continue;
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream have;
-    have << in.rdbuf();
-    if (!in || have.str() != document_text(option, rows)) {
-      std::fprintf(stderr, "errata --check: %s is stale (run `etalon errata %s FILE`)\n", path.c_str(), option.c_str());
-      status = kCheckFailed;
-    } else {
-      std::printf("errata --check: %s is up to date\n", path.c_str());
-    }
-  }
-  return status;
-}
-
-}  // namespace etalon::app
+}  // namespace etalon::symbolic
