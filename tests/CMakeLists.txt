@@ -440,6 +440,29 @@ string(REPEAT "x" 300 long_run)
 etalon_cli(hostile_long_description 0 ARGS simulate ${hostile_out}/long_description.json
            OUTPUT "evil.x1B.31mred.x07.nnext line x+\\.\\.\\. \\(100[0-9]+ bytes\\)" REJECT_OUTPUT "[${raw_controls}]|${long_run}")
 set_tests_properties(cli_hostile_long_description PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+# A key twice in one object (top level, nested, in a campaign's laws[1]) is refused naming the full
+# key and both places, never the last silently taken (runtime/scenario/json_document.hpp).
+etalon_hostile(duplicate_key_top ${hostile}/duplicate_key_top.json "${in_file}duplicate_key_top.json': duplicate key \"duration\" at line 14, column 3 \\(first at line 11, column 3\\)")
+etalon_hostile(duplicate_key_nested ${hostile}/duplicate_key_nested.json "duplicate key \"gyro.noise_rad_s\" at line 12, column 12 \\(first at line 11, column 12\\)")
+etalon_cli(hostile_design_duplicate_key 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile}/duplicate_key_top.json
+           OUTPUT "duplicate key \"duration\" at line 14, column 3 \\(first at line 11, column 3\\)")
+etalon_cli(hostile_montecarlo_duplicate_key 2 ARGS montecarlo ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/bad_duplicate_key.json
+           OUTPUT "campaign file '[^']*bad_duplicate_key.json': duplicate key \"laws\\[1\\]\\.gains\\.p0\" at line 5, column 62 \\(first at line 5, column 39\\)")
+# A nested unknown key (in "model", in a campaign's "criteria") is echoed escaped - an escape
+# sequence and a bidi override as \x1B, \u202E - and cut at 80 characters with the original size:
+# a 1 MB key gives a line, not a megabyte.
+string(REPEAT "k" 300 long_key)
+etalon_cli(hostile_nested_key_controls 2 ARGS simulate ${hostile_out}/nested_key_controls.json
+           OUTPUT "unknown key \"model\\.evil\\\\x1B.31m\\\\u202Eyek\" \\(known: inertia, unmodelled_disturbance\\)"
+           REJECT_OUTPUT "[${raw_controls}]")
+etalon_cli(hostile_nested_key_1mb 2 ARGS simulate ${hostile_out}/nested_key_1mb.json
+           OUTPUT "unknown key \"model\\.k+\\.\\.\\. \\(1000006 bytes\\)\" \\(known: inertia" REJECT_OUTPUT "${long_key}")
+etalon_cli(hostile_campaign_key_controls 2 ARGS montecarlo ${hostile_out}/campaign_key_controls.json
+           OUTPUT "unknown key \"criteria\\.evil\\\\x1B.31m\\\\u202Eyek\"" REJECT_OUTPUT "[${raw_controls}]")
+etalon_cli(hostile_campaign_key_1mb 2 ARGS montecarlo ${hostile_out}/campaign_key_1mb.json
+           OUTPUT "unknown key \"criteria\\.k+\\.\\.\\. \\(1000009 bytes\\)\"" REJECT_OUTPUT "${long_key}")
+set_tests_properties(cli_hostile_nested_key_controls cli_hostile_nested_key_1mb cli_hostile_campaign_key_controls
+                     cli_hostile_campaign_key_1mb PROPERTIES FIXTURES_REQUIRED hostile_inputs)
 # Output paths: checked before any work, never an input or another output; a failed output
 # leaves none of the set.
 set(slew ${hostile_out}/slew.json)
@@ -576,6 +599,14 @@ add_test(NAME report_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_safe
                                     ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json
                                     ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/campaign_bad_runs.json)
 set_tests_properties(report_safety PROPERTIES FIXTURES_REQUIRED errata_json)
+# Outputs on every exit path: a verb stopped by SIGTERM or SIGINT mid-run (montecarlo, report) exits
+# 143 / 130 and leaves no output and no temporary, an earlier output kept byte for byte; stale
+# temporaries never block an output; trace never writes over a file it scans, also through a
+# symbolic link, `..` or a hard link (tests/output_safety.sh).
+add_test(NAME cli_output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_safety.sh $<TARGET_FILE:etalon>
+                                        ${CMAKE_CURRENT_BINARY_DIR}/output_safety ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/small.json
+                                        ${PROJECT_SOURCE_DIR}/examples/slew_170.json ${CMAKE_CURRENT_BINARY_DIR}/cli_errata.json)
+set_tests_properties(cli_output_safety PROPERTIES FIXTURES_REQUIRED errata_json)
 # Mutated scenario files through simulate, crosscheck and design (tests/fuzz/run_fuzz.sh).
 add_subdirectory(fuzz)
 

@@ -1,7 +1,7 @@
 # Runs the built `etalon` once and checks its exit status, its output and its JSON file.
 #   cmake -DETALON=path -DARGS="verb|--option|value|..." -DEXPECT_RC=0|2|3|4|nonzero
 #         [-DEXPECT_OUTPUT=regex] [-DREJECT_OUTPUT=regex] [-DJSON=file] [-DJSON_CHECKS="p/0=0.7|q/0=0.25|..."]
-#         [-DABSENT="file|..."]  (removed before the run, must not exist after it)
+#         [-DABSENT="file|..."]  (removed before the run, must not exist after it, nor any temporary of it)
 #         [-DSTDERR_EMPTY=ON] -P etalon_cli_check.cmake
 # REJECT_OUTPUT: a regex the output must not match (a raw control character, a value echoed whole).
 # STDERR_EMPTY: nothing on stderr (a run that is not on a terminal shows no progress).
@@ -16,8 +16,16 @@ if(JSON)
   list(APPEND ARGS --json "${JSON}")
 endif()
 string(REPLACE "|" ";" ABSENT "${ABSENT}")
+# An output's temporaries (app/cli/output_files.hpp): DIR/.NAME.partial-XXXXXX.
+function(temporaries_of f out)
+  get_filename_component(dir "${f}" DIRECTORY)
+  get_filename_component(name "${f}" NAME)
+  file(GLOB found LIST_DIRECTORIES true "${dir}/.${name}.partial-*")
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
 foreach(f IN LISTS ABSENT)
-  file(REMOVE "${f}" "${f}.partial")
+  temporaries_of("${f}" stale)
+  file(REMOVE_RECURSE "${f}" ${stale})
 endforeach()
 execute_process(COMMAND "${ETALON}" ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
@@ -30,8 +38,9 @@ elseif(NOT rc EQUAL EXPECT_RC)
   message(FATAL_ERROR "expected exit status ${EXPECT_RC}, got ${rc}")
 endif()
 foreach(f IN LISTS ABSENT)
-  if(EXISTS "${f}" OR EXISTS "${f}.partial")
-    message(FATAL_ERROR "output file ${f} was left behind")
+  temporaries_of("${f}" left)
+  if(EXISTS "${f}" OR left)
+    message(FATAL_ERROR "output file ${f} was left behind ${left}")
   endif()
 endforeach()
 if(DEFINED EXPECT_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUTPUT}")

@@ -62,6 +62,7 @@ check_bad bad_program_parameter.json dispersions.program.eccentricity
 check_bad bad_inertia_relative.json dispersions.inertia.relative
 check_bad bad_no_laws.json laws
 check_bad bad_duplicate_law.json "laws[2]"
+check_bad bad_duplicate_key.json "laws[1].gains.p0"
 check_bad bad_baseline_gain_dispersion.json dispersions
 for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "--replay 60"; do
   status=0

@@ -14,7 +14,10 @@
 #      as the scenario's: each its section, its summary table and its four figures (files that
 #      exist, named on the page), the hostile name escaped on the page only, nothing run; DIR
 #      holding a campaign: exit 2; a malformed campaign: exit 2 naming the file and the key, nothing
-#      written (no new DIR, an old one byte for byte).
+#      written (no new DIR, an old one byte for byte);
+#   7. an earlier report holding a file of the user's (DIR/data/notes.txt, a folder in plots/) or a
+#      file of the report's changed since (its manifest, .etalon-manifest): exit 2 naming it, the
+#      directory untouched.
 #   report_safety.sh ETALON WORK_DIR ERRATA_JSON SCENARIO BAD_SCENARIO CAMPAIGN BAD_CAMPAIGN
 set -u
 etalon=$1 work=$2 errata=$3 scenario=$4 bad=$5 campaign=$6 bad_campaign=$7
@@ -152,5 +155,28 @@ rc=$?
 [ "$(grep -c '<tr><td><a href="#scenario_' "$work/rep/index.html")" -eq 1 ] || no "the re-run's page has not 1 scenario row"
 [ -z "$(temporaries)" ] || no "the re-run left $(temporaries)"
 [ -z "$(markers)" ] || no "a command was run: $(markers)"
-[ "$fail" -eq 0 ] && echo "report_safety: hostile names, same stems, campaigns, DIR checks, failed and refused re-runs, replacement: ok"
+# 7. Nothing but the earlier report's own files is ever replaced.
+cp -a "$work/rep" "$work/rep.clean"
+foreign() {  # foreign WHAT NAMED: a re-run over $work/rep exits 2 naming NAMED, the directory as it was
+  cp -a "$work/rep" "$work/rep.before"
+  report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json"
+  local rc=$?
+  [ "$rc" -eq 2 ] && grep -qF "holds '$2', which $3" "$work/last.log" || no "$1: exit $rc, $(cat "$work/last.log")"
+  diff -r "$work/rep" "$work/rep.before" >/dev/null || no "$1: the refused run changed the directory"
+  [ -z "$(temporaries)" ] || no "$1: the refused run left $(temporaries)"
+  rm -rf "$work/rep.before"
+}
+echo mine >"$work/rep/data/notes.txt"
+foreign "a user's file in data/" data/notes.txt "the earlier report did not write"
+[ "$(cat "$work/rep/data/notes.txt" 2>/dev/null)" = mine ] || no "the user's data/notes.txt was not kept"
+rm "$work/rep/data/notes.txt" && mkdir "$work/rep/plots/mine"
+foreign "a user's folder in plots/" plots/mine "the earlier report did not write"
+rmdir "$work/rep/plots/mine" && echo '<!-- a note of mine -->' >>"$work/rep/index.html"
+foreign "a changed index.html" index.html "was changed since the earlier report wrote it"
+rm -rf "$work/rep" && cp -a "$work/rep.clean" "$work/rep"
+report "$work/rep" "${fast[@]}" --scenario "$work/in/a/slew.json"
+rc=$?
+[ "$rc" -eq 0 ] && [ -f "$work/rep/.etalon-manifest" ] || no "the report over its own earlier report: exit $rc, $(tail -3 "$work/last.log")"
+
+[ "$fail" -eq 0 ] && echo "report_safety: hostile names, same stems, campaigns, DIR checks, failed and refused re-runs, replacement, foreign files kept: ok"
 exit $fail

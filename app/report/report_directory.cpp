@@ -1,10 +1,18 @@
 #include "app/report/report_directory.hpp"
 
+#include "app/cli/output_files.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
+
 #include <algorithm>
 #include <cerrno>
+#include <cinttypes>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iterator>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -35,34 +43,101 @@ fs::path temporary(const fs::path& dir, const std::string& prefix) {
   std::string name = (dir / (prefix + "XXXXXX")).string();
   return mkdtemp(name.data()) ? fs::path(name) : fs::path();
 }
+
+std::string shown_path(const std::string& path) { return "'" + terminal_text(path, kEchoPathChars) + "'"; }
+
+// The manifest's line of a regular file: "f SIZE HASH PATH" (FNV-1a 64 of the bytes, hex), PATH
+// relative to the report, generic form; "" if it cannot be read.
+std::string file_line(const fs::path& file, const std::string& relative) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t hash = 14695981039346656037ull, size = 0;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    const std::streamsize n = in.gcount();
+    for (std::streamsize k = 0; k < n; ++k) hash = (hash ^ static_cast<unsigned char>(buf[k])) * 1099511628211ull;
+    size += static_cast<std::uint64_t>(n);
+    if (!in) break;
+  }
+  if (in.bad()) return "";
+  char head[64];
+  std::snprintf(head, sizeof head, "f %" PRIu64 " %016" PRIx64 " ", size, hash);
+  return head + relative;
+}
+
+// The manifest of `root`'s content, path -> line ("d PATH" for a directory); the manifest itself
+// left out. An entry that is neither a directory nor a regular file gets the line "? PATH" (never
+// a manifest's).
+std::map<std::string, std::string> content_of(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  std::error_code ec;
+  fs::recursive_directory_iterator it(root, fs::directory_options::none, ec);
+  if (ec) throw std::invalid_argument("report directory " + shown_path(root.string()) + " cannot be read: " + ec.message());
+  for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string rel = it->path().lexically_relative(root).generic_string();
+    if (rel == report_manifest) continue;
+    const fs::file_status st = it->symlink_status(ec);
+    if (fs::is_directory(st)) out[rel] = "d " + rel;
+    else if (fs::is_regular_file(st)) out[rel] = file_line(it->path(), rel);
+    else out[rel] = "? " + rel;
+    if (out[rel].empty()) out[rel] = "? " + rel;
+  }
+  if (ec) throw std::invalid_argument("report directory " + shown_path(root.string()) + " cannot be read: " + ec.message());
+  return out;
+}
+
+constexpr const char* kManifestHead = "etalon report manifest 1";
+
+// An existing, non-empty DIR: its content must be exactly its manifest's.
+void check_earlier_report(const fs::path& p, const std::string& named) {
+  std::map<std::string, std::string> listed;
+  std::ifstream in(p / report_manifest, std::ios::binary);
+  std::string line;
+  const bool has_manifest = in && std::getline(in, line) && line == kManifestHead;
+  if (has_manifest)
+    while (std::getline(in, line)) {   // "d PATH" or "f SIZE HASH PATH"
+      std::size_t at = std::string::npos;
+      if (line.rfind("d ", 0) == 0) at = 2;
+      else if (line.rfind("f ", 0) == 0)
+        if (const std::size_t size_end = line.find(' ', 2); size_end != std::string::npos)
+          if (const std::size_t hash_end = line.find(' ', size_end + 1); hash_end != std::string::npos) at = hash_end + 1;
+      if (at == std::string::npos || at >= line.size())
+        throw std::invalid_argument(named + ": its manifest " + report_manifest + " is malformed");
+      listed[line.substr(at)] = line;
+    }
+  for (const auto& [rel, have] : content_of(p)) {
+    const std::string what = named + " holds " + shown_path(rel);
+    if (!has_manifest)
+      throw std::invalid_argument(what + " and no manifest " + report_manifest +
+                                  " of an etalon report (the report replaces the directory whole): choose a new or "
+                                  "empty directory");
+    const auto l = listed.find(rel);
+    if (l == listed.end())
+      throw std::invalid_argument(what + ", which the earlier report did not write (not in its manifest " +
+                                  report_manifest + "; the report replaces the directory whole): move it away or "
+                                  "choose a new or empty directory");
+    if (l->second != have)
+      throw std::invalid_argument(what + ", which was changed since the earlier report wrote it (its manifest " +
+                                  report_manifest + "; the report replaces the directory whole): move it away or "
+                                  "choose a new or empty directory");
+  }
+}
 }  // namespace
 
 fs::path checked_report_dir(const std::string& dir, const std::vector<std::string>& inputs) {
   if (dir.empty()) throw std::invalid_argument("report directory '' is empty");
   const fs::path p = normalized(dir);
-  const std::string named = "report directory '" + dir + "'";
+  const std::string named = "report directory " + shown_path(dir);
   if (!p.has_filename() || p == p.root_path() || p.filename() == "." || p.filename() == "..")
     throw std::invalid_argument(named + " names no directory of its own (" + p.string() + ")");
   for (const std::string& input : inputs)
     if (within(normalized(input), p))
-      throw std::invalid_argument(named + " is or contains the input '" + input +
-                                  "' (the report replaces the directory whole): write it elsewhere");
+      throw std::invalid_argument(named + " is or contains the input " + shown_path(input) +
+                                  " (the report replaces the directory whole): write it elsewhere");
   std::error_code ec;
   const fs::file_status s = fs::status(p, ec);
   if (fs::exists(s) && !fs::is_directory(s)) throw std::invalid_argument(named + " exists and is not a directory");
-  if (fs::is_directory(s)) {
-    fs::directory_iterator it(p, ec);
-    if (ec) throw std::invalid_argument(named + " cannot be read: " + ec.message());
-    for (; it != fs::directory_iterator(); it.increment(ec)) {
-      const std::string entry = it->path().filename().string();
-      if (std::find(std::begin(report_entries), std::end(report_entries), entry) == std::end(report_entries))
-        throw std::invalid_argument(named + " holds '" + entry +
-                                    "', which is not an etalon report's (index.html, plots, data, plots.gp, "
-                                    "gnuplot.log, katex; the report replaces the directory whole): choose a new or "
-                                    "empty directory");
-    }
-    if (ec) throw std::invalid_argument(named + " cannot be read: " + ec.message());
-  }
+  if (fs::is_directory(s)) check_earlier_report(p, named);
   return p;
 }
 
@@ -70,24 +145,51 @@ ReportDirectory::ReportDirectory(const fs::path& dir) : dir_(dir) {
   std::error_code ec;
   fs::create_directories(dir_.parent_path(), ec);
   if (ec) throw std::invalid_argument("report directory '" + dir_.string() + "': its parent cannot be created: " + ec.message());
-  work_ = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".partial-");
-  if (work_.empty())
-    throw std::invalid_argument("report directory '" + dir_.string() + "': cannot create a directory in '" +
-                                dir_.parent_path().string() + "': " + std::strerror(errno));
+  {
+    const PublishSection held;   // no signal between the folder and its registration
+    work_ = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".partial-");
+    if (work_.empty())
+      throw std::invalid_argument("report directory " + shown_path(dir_.string()) + ": cannot create a directory in " +
+                                  shown_path(dir_.parent_path().string()) + ": " + std::strerror(errno));
+    try {
+      slot_ = register_temporary(work_.string(), TemporaryKind::tree);
+    } catch (const std::exception&) {
+      fs::remove(work_, ec);
+      throw;
+    }
+  }
 }
 
 ReportDirectory::~ReportDirectory() {
   std::error_code ec;
   if (!published_ && !work_.empty()) fs::remove_all(work_, ec);
+  unregister_temporary(slot_);
 }
 
 void ReportDirectory::publish() {
   const std::string from = work_.string(), to = dir_.string();
   std::error_code ec;
+  // A file put into the earlier report while this one ran is the user's: refused, as before the run.
+  if (fs::is_directory(fs::symlink_status(dir_, ec))) check_earlier_report(dir_, "report directory " + shown_path(to));
+  {
+    std::ostringstream manifest;
+    manifest << kManifestHead << '\n';
+    for (const auto& [rel, line] : content_of(work_)) {
+      if (line.rfind("? ", 0) == 0) throw std::runtime_error("report: " + shown_path(rel) + " cannot be listed in the manifest");
+      manifest << line << '\n';
+    }
+    std::ofstream out(work_ / report_manifest, std::ios::binary);
+    out << manifest.str();
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + shown_path((work_ / report_manifest).string()));
+  }
+  const PublishSection publishing;   // a signal waits for the exchange
   if (!fs::exists(fs::symlink_status(dir_, ec))) {
     if (std::rename(from.c_str(), to.c_str()) != 0)
       throw std::runtime_error("cannot rename '" + from + "' to '" + to + "': " + std::strerror(errno));
     published_ = true;
+    unregister_temporary(slot_);
+    slot_ = -1;
     return;
   }
 #ifdef RENAME_EXCHANGE
@@ -95,6 +197,8 @@ void ReportDirectory::publish() {
   if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
     published_ = true;
     fs::remove_all(work_, ec);
+    unregister_temporary(slot_);
+    slot_ = -1;
     return;
   }
 #endif
@@ -113,6 +217,8 @@ void ReportDirectory::publish() {
     throw std::runtime_error("cannot rename '" + from + "' to '" + to + "': " + why);
   }
   published_ = true;
+  unregister_temporary(slot_);
+  slot_ = -1;
   fs::remove_all(aside, ec);
 }
 
