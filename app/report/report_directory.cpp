@@ -144,7 +144,7 @@ fs::path checked_report_dir(const std::string& dir, const std::vector<std::strin
 ReportDirectory::ReportDirectory(const fs::path& dir) : dir_(dir) {
   std::error_code ec;
   fs::create_directories(dir_.parent_path(), ec);
-  if (ec) throw std::invalid_argument("report directory '" + dir_.string() + "': its parent cannot be created: " + ec.message());
+  if (ec) throw std::invalid_argument("report directory " + shown_path(dir_.string()) + ": its parent cannot be created: " + ec.message());
   {
     const PublishSection held;   // no signal between the folder and its registration
     work_ = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".partial-");
@@ -186,7 +186,7 @@ void ReportDirectory::publish() {
   const PublishSection publishing;   // a signal waits for the exchange
   if (!fs::exists(fs::symlink_status(dir_, ec))) {
     if (std::rename(from.c_str(), to.c_str()) != 0)
-      throw std::runtime_error("cannot rename '" + from + "' to '" + to + "': " + std::strerror(errno));
+      throw std::runtime_error("cannot rename " + shown_path(from) + " to " + shown_path(to) + ": " + std::strerror(errno));
     published_ = true;
     unregister_temporary(slot_);
     slot_ = -1;
@@ -205,16 +205,16 @@ void ReportDirectory::publish() {
   // POSIX: the old report aside (over an empty directory of our own), the new one in, the old removed.
   const fs::path aside = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".old-");
   if (aside.empty())
-    throw std::runtime_error("cannot create a directory in '" + dir_.parent_path().string() + "': " + std::strerror(errno));
+    throw std::runtime_error("cannot create a directory in " + shown_path(dir_.parent_path().string()) + ": " + std::strerror(errno));
   if (std::rename(to.c_str(), aside.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     fs::remove(aside, ec);
-    throw std::runtime_error("cannot move the old report '" + to + "' aside: " + why);
+    throw std::runtime_error("cannot move the old report " + shown_path(to) + " aside: " + why);
   }
   if (std::rename(from.c_str(), to.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::rename(aside.c_str(), to.c_str());   // the old one back
-    throw std::runtime_error("cannot rename '" + from + "' to '" + to + "': " + why);
+    throw std::runtime_error("cannot rename " + shown_path(from) + " to " + shown_path(to) + ": " + why);
   }
   published_ = true;
   unregister_temporary(slot_);
