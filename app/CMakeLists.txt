@@ -19,7 +19,8 @@ target_link_libraries(etalon PRIVATE etalon_design)
 # (symbolic/errata_document.hpp).
 target_sources(etalon PRIVATE verbs/errata_command.cpp)
 # etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
-target_sources(etalon PRIVATE verbs/trace_command.cpp verbs/traceability.cpp)
+target_sources(etalon PRIVATE verbs/trace_command.cpp)
+target_link_libraries(etalon PRIVATE etalon_traceability)   # also etalon report's matrix
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # etalon baselines: the classical baselines of the registry (runtime/flight/baselines/).

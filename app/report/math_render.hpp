@@ -2,10 +2,10 @@
 // The report's mathematics: the errata table with every formula as LaTeX (symbolic/latex_form.hpp)
 // typeset in the browser by KaTeX, copied from Debian's libjs-katex into the report so the page
 // works offline; a difference too long to read shown reduced and collected, the full one behind a
-// <details> toggle; and the traceability matrix (app/verbs/traceability.hpp). The TeX is written as
+// <details> toggle; and the traceability matrix (traceability/traceability.hpp). The TeX is written as
 // the text of <span class="math"> elements (HTML-escaped), which one script hands to katex.render;
 // without KaTeX the page shows the TeX source and says so.
-#include "app/verbs/traceability.hpp"
+#include "traceability/traceability.hpp"
 #include "symbolic/errata_table.hpp"
 
 #include <filesystem>

@@ -2,8 +2,8 @@
 
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
-#include "app/cli/terminal_text.hpp"
-#include "app/verbs/traceability.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
+#include "traceability/traceability.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +29,8 @@ int run_trace(const TraceOptions& o) {
   OutputFiles out;
   std::string json_temp, markdown_temp;
   if (!o.check) {
+    // The scanned sources are the run's inputs: an output over one of them is refused (exit 2).
+    for (const std::string& f : traced_files(o.root)) out.input("scanned source", f);
     if (!o.json.empty()) json_temp = out.add("--json", o.json);
     if (!o.markdown.empty()) markdown_temp = out.add("--markdown", o.markdown);
   }
@@ -43,10 +45,11 @@ int run_trace(const TraceOptions& o) {
       std::ostringstream have;
       have << in.rdbuf();
       if (!in || have.str() != text) {
-        std::fprintf(stderr, "trace --check: %s is stale (run `etalon trace %s FILE`)\n", path.c_str(), option.c_str());
+        std::fprintf(stderr, "trace --check: %s is stale (run `etalon trace %s FILE`)\n",
+                     terminal_text(path, kEchoPathChars).c_str(), option.c_str());
         status = kCheckFailed;
       } else {
-        std::printf("trace --check: %s is up to date\n", path.c_str());
+        std::printf("trace --check: %s is up to date\n", terminal_text(path, kEchoPathChars).c_str());
       }
     };
     compare("--markdown", o.markdown, markdown);
@@ -65,7 +68,7 @@ int run_trace(const TraceOptions& o) {
   if (!markdown_temp.empty()) {
     std::ofstream m(markdown_temp, std::ios::binary);
     m << markdown;
-    if (!m.flush()) throw std::runtime_error("cannot write " + o.markdown);
+    if (!m.flush()) throw std::runtime_error("cannot write " + terminal_text(o.markdown, kEchoPathChars));
   }
   out.commit();
   std::string list;

@@ -1,4 +1,4 @@
-#include "app/verbs/traceability.hpp"
+#include "traceability/traceability.hpp"
 
 #include "symbolic/codegen.hpp"
 #include "symbolic/law.hpp"
@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-namespace etalon::app {
+namespace etalon {
 namespace {
 
 namespace fs = std::filesystem;
@@ -205,6 +205,13 @@ std::vector<std::string> traced_equations(const std::string& root) {
   return out;
 }
 
+std::vector<std::string> traced_files(const std::string& root) {
+  std::vector<std::string> out;
+  for (const std::string dir : {"symbolic", "runtime", "verify", "tests"})
+    for (const fs::path& f : sources(root, dir)) out.push_back(f.string());
+  return out;
+}
+
 std::vector<EquationTrace> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata) {
   // The laws: the equations each covers, its file, its generated kernel.
   std::set<std::string> law_ids;
@@ -369,4 +376,4 @@ std::string trace_markdown(const std::vector<EquationTrace>& rows) {
   return t.str();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon

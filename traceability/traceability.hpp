@@ -9,7 +9,9 @@
 //   runtime      runtime::Law::find(id) for a law, else the first line of runtime/ citing it;
 //   tests        the files of tests/ citing the equation (a range (5.7)-(5.12) cites each) or
 //                the id of a law implementing it — the tests declare what they exercise.
-// Nothing in it is kept by hand: the sources are scanned under `root` each time.
+// Nothing in it is kept by hand: the sources are scanned under `root` each time. A library of its
+// own on the symbolic one (the catalogue, the errata table, the generated kernels), outside the
+// directories it scans; `etalon trace` writes it, `etalon report` shows it.
 #include "symbolic/errata_table.hpp"
 
 #include <nlohmann/json.hpp>
@@ -17,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon {
 
 struct SourceLine {
   std::string file;   // relative to the root
@@ -40,6 +42,10 @@ std::vector<std::string> traced_equations(const std::string& root);
 
 std::vector<EquationTrace> trace_matrix(const std::string& root, const std::vector<symbolic::ErrataRow>& errata);
 
+// Every file trace_matrix and trace_problems read under `root` (the sources of symbolic/, runtime/,
+// verify/ and tests/): the inputs of `etalon trace`, which no output of it may be.
+std::vector<std::string> traced_files(const std::string& root);
+
 // What the matrix must hold: a row for every traced equation, every implementing file existing,
 // and a test for every equation of a law; one message per failure.
 std::vector<std::string> trace_problems(const std::string& root, const std::vector<EquationTrace>& rows);
@@ -50,4 +56,4 @@ std::string trace_markdown(const std::vector<EquationTrace>& rows);
 // The equations in `text`: each "(s.n)", and every one of a range "(s.a)-(s.b)" (also with – or —).
 std::vector<std::string> cited_equations(const std::string& text);
 
-}  // namespace etalon::app
+}  // namespace etalon
