@@ -1,5 +1,8 @@
 #include "app/verbs/bench_command.hpp"
 
+#include "app/cli/output_files.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
+
 #include "bench/benchmarks.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
@@ -124,6 +127,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& o) {
 
 int run_bench(const BenchOptions& o, Verbosity verbosity) {
   const auto t0 = std::chrono::steady_clock::now();
+  OutputFiles out;   // --json: checked before any work, written whole after it (output_files.hpp)
+  const std::string json_file = o.json_path.empty() ? "" : out.add("--json", o.json_path);
   json report;
   {
     Progress progress("bench kernels", bench::kernel_benchmark_count(), verbosity);
@@ -149,13 +154,10 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
     report["proofs"] = proofs_report(o.witness_points, progress);
   }
   report["total_s"] = seconds_since(t0);
-  if (!o.json_path.empty()) {
-    std::ofstream out(o.json_path);
-    if (!(out << report.dump(2) << '\n'))
-      throw std::runtime_error("cannot write JSON file '" + o.json_path + "'");
-  }
+  if (!json_file.empty()) write_json_file(json_file, report);
+  out.commit();
   std::printf("bench: done in %.1f s%s%s\n", seconds_since(t0), o.json_path.empty() ? "" : ", figures in ",
-              o.json_path.c_str());
+              terminal_text(o.json_path, kEchoPathChars).c_str());
   return 0;
 }
 
