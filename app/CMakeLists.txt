@@ -13,7 +13,7 @@ target_sources(etalon PRIVATE verbs/verify_command.cpp verbs/program_equations_c
 # etalon crosscheck: the built-in cases on Simbody (a scenario file's case: verbs/case_commands.cpp).
 target_sources(etalon PRIVATE verbs/crosscheck_command.cpp)
 # etalon design: scalar gains from specifications (sec. 3).
-target_sources(etalon PRIVATE verbs/design_command.cpp verbs/quaternion_design.cpp)
+target_sources(etalon PRIVATE verbs/design_command.cpp verbs/design_report.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)
 # etalon errata: the printed formulas against the derivation; --latex/--markdown: as documents
 # (symbolic/errata_document.hpp).

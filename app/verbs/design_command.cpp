@@ -1,5 +1,6 @@
 #include "app/verbs/design_command.hpp"
 
+#include "app/verbs/design_report.hpp"
 #include "app/verbs/quaternion_design.hpp"
 #include "app/verbs/roots_command.hpp"
 
@@ -161,80 +162,6 @@ void reject(const DesignOptions& o, std::initializer_list<const CLI::Option*> op
     if (o.has(opt)) bad(opt->get_name() + " cannot be combined with " + because);
 }
 
-std::string fmt(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
-json figures_json(const GainDesign& d) {
-  const PredictedFigures& f = d.predicted;
-  return {{"p", {d.gains.p0(), 0.0, 0.0, 0.0}},
-          {"q", {d.gains.q0(), 0.0, 0.0, 0.0}},
-          {"predicted",
-           {{"settling_s", f.settling_s},
-            {"overshoot", f.overshoot},
-            {"peak_rate", f.peak_rate},
-            {"peak_accel", f.peak_accel},
-            {"peak_torque", f.peak_torque}}},
-          {"zeta", d.damping.zeta},
-          {"omega_n", d.damping.omega_n},
-          {"regime", to_string(d.gains.regime())},
-          {"band", d.band},
-          {"peak_times_s",
-           {{"rate", d.peaks.rate.t}, {"accel", d.peaks.accel.t}, {"torque", d.peaks.torque.t}}},
-          {"horizon_s", d.peaks.horizon}};
-}
-
-json limits_json(const Limits& l) {
-  json j = json::object();
-  if (std::isfinite(l.max_rate)) j["max_rate"] = l.max_rate;
-  if (std::isfinite(l.max_accel)) j["max_accel"] = l.max_accel;
-  if (std::isfinite(l.max_torque)) j["max_torque"] = l.max_torque;
-  return j;
-}
-
-json scenario_json(const ScenarioSpec& s) {
-  const Eigen::Quaterniond& q = s.program_attitude;
-  return {{"law", s.law.id()},
-          {"equations", s.law.equations()},
-          {"angle_deg", s.angle_deg},
-          {"axis", {s.axis[0], s.axis[1], s.axis[2]}},
-          {"rate_error", {s.rate_error[0], s.rate_error[1], s.rate_error[2]}},
-          {"inertia", s.inertia},
-          {"disturbance", {s.disturbance[0], s.disturbance[1], s.disturbance[2]}},
-          {"program", !s.program_description.empty() ? s.program_description : s.coning ? "coning" : "rest"},
-          {"coning", s.coning_parameters},
-          {"program_attitude", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-void print_design(const std::string& mode, const ScenarioSpec& spec, const GainDesign& d,
-                  const Limits& limits) {
-  const PredictedFigures& f = d.predicted;
-  std::printf("design:    %s\n", mode.c_str());
-  std::printf("scenario:  %s\n", describe(spec).c_str());
-  std::printf("gains:     p0 = %.10g, q0 = %.10g  (p = [p0, 0, 0, 0], q = [q0, 0, 0, 0])\n",
-              d.gains.p0(), d.gains.q0());
-  std::printf("           zeta %s, omega_n %s rad/s, %s\n", fmt(d.damping.zeta).c_str(),
-              fmt(d.damping.omega_n).c_str(), to_string(d.gains.regime()));
-  std::printf("predicted: settling (%s %% band) %s s, overshoot %s %%\n",
-              fmt(100 * d.band).c_str(), fmt(f.settling_s).c_str(),
-              fmt(100 * f.overshoot).c_str());
-  auto peak = [&](const char* name, const Peak& p, const char* unit, double bound) {
-    std::printf("           peak %-12s %-12s %-8s at t = %s s%s\n", name, fmt(p.value).c_str(), unit,
-                fmt(p.t).c_str(),
-                std::isfinite(bound) ? ("   (limit " + fmt(bound) + ")").c_str() : "");
-  };
-  peak("rate error", d.peaks.rate, "rad/s", limits.max_rate);
-  peak("|eps_X|", d.peaks.accel, "rad/s^2", limits.max_accel);
-  peak("|U_X|", d.peaks.torque, "N m", limits.max_torque);
-  std::printf("           (exact transient over [0, %s] s, %zu samples + Brent refinement)\n",
-              fmt(d.peaks.horizon).c_str(), d.peaks.samples);
-  if (!limits_json(limits).empty())
-    std::printf("limits:    met; binding %s (peak/limit %s)\n", binding_limit(f, limits),
-                fmt(limit_ratio(f, limits)).c_str());
-}
-
 // Every number given on the command line must be finite (the message names the option).
 void require_finite_options(const DesignOptions& o) {
   const std::pair<const CLI::Option*, const double*> scalars[] = {
@@ -352,9 +279,9 @@ int run_design(const DesignOptions& o, const std::string& json_file) {
       search.zeta_min = lo;
       search.zeta_max = hi;
       search.zeta_points = o.zeta_points;
-      mode = lo == hi ? "fastest settling within the limits, zeta fixed at " + fmt(lo)
-                      : "fastest settling within the limits, zeta in [" + fmt(lo) + ", " +
-                            fmt(hi) + "] (" + std::to_string(o.zeta_points) + " points + Brent)";
+      mode = lo == hi ? "fastest settling within the limits, zeta fixed at " + design_figure(lo)
+                      : "fastest settling within the limits, zeta in [" + design_figure(lo) + ", " +
+                            design_figure(hi) + "] (" + std::to_string(o.zeta_points) + " points + Brent)";
       return fastest_within_limits(scenario, limits, band, search);
     }
     bad("nothing to design from: give --zeta Z --wn W, or --settling T with --overshoot PCT or "
@@ -386,9 +313,9 @@ int run_rate_design(const DesignOptions& o, const std::string& json_file) {
              o.o_law, o.o_angle, o.o_axis, o.o_rate_error, o.o_program, o.o_z1, o.o_z2},
          "--controller-for-mu-error");
   if (!(o.rate_for > 0 && o.rate_for <= envelope::max_mu_tolerance))
-    bad("--controller-for-mu-error must be in (0, " + fmt(envelope::max_mu_tolerance) + "], got " + fmt(o.rate_for));
+    bad("--controller-for-mu-error must be in (0, " + design_figure(envelope::max_mu_tolerance) + "], got " + design_figure(o.rate_for));
   if (o.rate_range.size() != 2 || !(o.rate_range[0] >= 1 && o.rate_range[0] <= o.rate_range[1] && o.rate_range[1] <= envelope::max_rate_hz))
-    bad("--rate-range LO,HI must satisfy 1 <= LO <= HI <= " + fmt(envelope::max_rate_hz) + " Hz");
+    bad("--rate-range LO,HI must satisfy 1 <= LO <= HI <= " + design_figure(envelope::max_rate_hz) + " Hz");
   const ScenarioCase c = load_case(o.scenario_file);
   if (c.baseline)
     FileError(o.scenario_file).bad_key("law", "is " + c.law_name() + ", a classical baseline: --controller-for-mu-error measures the OnboardController");
@@ -408,9 +335,9 @@ int run_rate_design(const DesignOptions& o, const std::string& json_file) {
     throw;
   }
   std::printf("design:    controller rate for max |mu - mu_exact| <= %s over %s s (%s), by simulation\n",
-              fmt(o.rate_for).c_str(), fmt(c.duration).c_str(), c.setup.law.id());
-  std::printf("rate:      %s Hz: max |mu - mu_exact| %.3e; at %s Hz %.3e (%d simulations)\n", fmt(r.rate_hz).c_str(), r.deviation,
-              fmt(r.rate_hz - 1).c_str(), r.deviation_below, r.runs);
+              design_figure(o.rate_for).c_str(), design_figure(c.duration).c_str(), c.setup.law.id());
+  std::printf("rate:      %s Hz: max |mu - mu_exact| %.3e; at %s Hz %.3e (%d simulations)\n", design_figure(r.rate_hz).c_str(), r.deviation,
+              design_figure(r.rate_hz - 1).c_str(), r.deviation_below, r.runs);
   if (!json_file.empty())
     write_json_file(json_file, {{"mode", "controller rate"}, {"scenario", o.scenario_file}, {"law", c.setup.law.id()},
                                 {"tolerance", o.rate_for}, {"rate_hz", r.rate_hz}, {"max_mu_error", r.deviation},
@@ -428,7 +355,7 @@ int run_quaternion_torque_design(const DesignOptions& o, const std::string& json
              o.o_axis, o.o_rate_error, o.o_program},
          "--z1/--z2 with --max-torque");
   if (!(o.max_torque > 0 && o.max_torque <= envelope::max_torque))
-    bad("--max-torque must be in (0, " + fmt(envelope::max_torque) + "] N m, got " + fmt(o.max_torque));
+    bad("--max-torque must be in (0, " + design_figure(envelope::max_torque) + "] N m, got " + design_figure(o.max_torque));
   ScenarioSpec spec;
   read_scenario_file(o.scenario_file, spec);
   const FileError err(o.scenario_file);
@@ -440,18 +367,8 @@ int run_quaternion_torque_design(const DesignOptions& o, const std::string& json
   const DesignScenario scenario = err.checked("program", [&] { return build_scenario(spec); });
   const QuaternionGainPair roots = gains_from_roots(parse_quaternion(o.z1, "--z1"), parse_quaternion(o.z2, "--z2"));
   const ScaledQuaternionGains g = torque_bounded_quaternion_gains(roots.p, roots.q, scenario, o.max_torque);
-  std::printf("design:    quaternion gains of the roots --z1, --z2 within |U_X| <= %s N m on %s (%s)\n", fmt(o.max_torque).c_str(),
-              terminal_text(o.scenario_file, kEchoPathChars).c_str(), spec.law.id());
-  std::printf("scale:     c = %.10g (roots x c: p -> c p, q -> c^2 q; %d transients searched)\n", g.scale, g.evaluations);
-  std::printf("gains:     p = [%.10g, %.10g, %.10g, %.10g], q = [%.10g, %.10g, %.10g, %.10g]\n", g.p[0], g.p[1], g.p[2], g.p[3],
-              g.q[0], g.q[1], g.q[2], g.q[3]);
-  std::printf("predicted: peak |U_X| %.6g N m at t = %.6g s, peak rate error %.6g rad/s (exact transient over [0, %.6g] s)\n",
-              g.peaks.torque.value, g.peaks.torque.t, g.peaks.rate.value, g.peaks.horizon);
-  if (!json_file.empty())
-    write_json_file(json_file, {{"mode", "quaternion roots within a torque limit"}, {"scale", g.scale},
-                                {"p", {g.p[0], g.p[1], g.p[2], g.p[3]}}, {"q", {g.q[0], g.q[1], g.q[2], g.q[3]}},
-                                {"max_torque", o.max_torque}, {"peak_torque", g.peaks.torque.value},
-                                {"peak_torque_time", g.peaks.torque.t}, {"peak_rate", g.peaks.rate.value}});
+  print_torque_bounded_design(g, o.max_torque, o.scenario_file, spec.law.id());
+  if (!json_file.empty()) write_json_file(json_file, torque_bounded_json(g, o.max_torque));
   return 0;
 }
 
