@@ -103,6 +103,7 @@ add_library(etalon_scenario
   scenario/case_scenario.cpp      # a whole run from a scenario file
   scenario/run_figures.cpp        # a run's figures from its continuous solution
   scenario/fly.cpp                # one run flown, its samples and figures
+  scenario/scenario.cpp           # load_scenario: a scenario file as its RunSpec
 )
 etalon_stage_include_root(etalon_scenario runtime/scenario)
 target_link_libraries(etalon_scenario PUBLIC etalon_simulation etalon_design nlohmann_json::nlohmann_json)

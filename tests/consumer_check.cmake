@@ -1,13 +1,14 @@
 # The installed package from outside, three ways, each from the installed files only:
 #   1. `cmake --install` into a scratch prefix; tests/consumer configured with CMAKE_PREFIX_PATH
-#      (find_package(etalon COMPONENTS flight simulation design campaign)), built, run;
+#      (find_package(etalon COMPONENTS flight simulation design scenario campaign)), built, run, its
+#      scenario consumer's figures set beside the installed `etalon simulate`'s on the same file;
 #   2. the Debian packages CPack makes (`cpack -G DEB`), extracted with dpkg-deb into a scratch root,
 #      the same consumer built against root/usr; the packages' control files checked;
 #   3. the same consumer.cpp built with plain g++ and `pkg-config --cflags --libs etalon-flight
 #      etalon-simulation etalon-design` from the extracted package, campaign_consumer.cpp with
 #      `pkg-config … etalon-campaign`.
 #   cmake -DBUILD=<etalon build dir> -DSOURCE=<tests/consumer> -DWORK=<scratch dir>
-#         -DGENERATOR=<generator> -DCXX=<compiler> -P consumer_check.cmake
+#         -DGENERATOR=<generator> -DCXX=<compiler> -DSCENARIO=<a scenario file> -P consumer_check.cmake
 file(REMOVE_RECURSE "${WORK}")
 set(prefix "${WORK}/prefix")
 function(step what)
@@ -25,11 +26,25 @@ function(consumer what root)
   message("${what}: ${out}")
   step("${what}: run the campaign" "${WORK}/build_${what}/campaign_consumer")
   message("${what}: ${out}")
+  # etalon::fly(etalon::load_scenario(FILE)) from outside gives the figures `etalon simulate FILE`
+  # gives, to the last bit (both print nlohmann's shortest round-trip form of the same doubles).
+  step("${what}: fly the scenario" "${WORK}/build_${what}/scenario_consumer" "${SCENARIO}")
+  string(REGEX REPLACE "^scenario: ([^\n]*)\n?$" "\\1" flown "${out}")
+  step("${what}: etalon simulate" "${root}/bin/etalon" simulate "${SCENARIO}" --json "${WORK}/simulate_${what}.json")
+  file(READ "${WORK}/simulate_${what}.json" simulated)
+  foreach(key law samples final_error_deg max_torque max_mu_error max_mu_error_time)
+    string(JSON a GET "${flown}" ${key})
+    string(JSON b GET "${simulated}" ${key})
+    if(NOT a STREQUAL b)
+      message(FATAL_ERROR "consumer: ${what}: fly(load_scenario) gives ${key} ${a}, etalon simulate ${b}")
+    endif()
+  endforeach()
+  message("${what}: scenario ${flown} equals etalon simulate")
 endfunction()
 
 step("install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
 foreach(f include/etalon/runtime/flight/flight.hpp include/etalon/runtime/design/modal_design.hpp
-          include/etalon/runtime/campaign/campaign_runner.hpp
+          include/etalon/runtime/campaign/campaign_runner.hpp include/etalon/runtime/scenario/scenario.hpp
           include/etalon/runtime/simulation/rigid_body.hpp include/etalon/generated/catalogue.hpp bin/etalon)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "consumer: the install has no ${f}")
@@ -80,5 +95,13 @@ separate_arguments(flags UNIX_COMMAND "${flags}")
 step("g++ with pkg-config, the campaign" "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion
      -Werror "${SOURCE}/campaign_consumer.cpp" -o "${WORK}/campaign_consumer_pkgconfig" ${flags})
 step("pkg-config campaign consumer: run" "${WORK}/campaign_consumer_pkgconfig")
+set(campaign_line "${out}")
+step("pkg-config" pkg-config --cflags --libs etalon-scenario)
+string(STRIP "${out}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+step("g++ with pkg-config, the scenario" "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+     -Werror "${SOURCE}/scenario_consumer.cpp" -o "${WORK}/scenario_consumer_pkgconfig" ${flags})
+step("pkg-config scenario consumer: run" "${WORK}/scenario_consumer_pkgconfig" "${SCENARIO}")
 string(STRIP "${flight_line}" flight_line)
-message("pkg-config: ${flight_line} | ${out}")
+string(STRIP "${campaign_line}" campaign_line)
+message("pkg-config: ${flight_line} | ${campaign_line} | ${out}")

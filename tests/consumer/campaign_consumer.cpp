@@ -12,18 +12,17 @@
 
 int main() {
   using namespace etalon;
-  Campaign campaign;
-  campaign.laws = {{Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25)}};
   Eigen::Matrix3d inertia;
   inertia << 12, -1.5, 0.8, -1.5, 9, -0.6, 0.8, -0.6, 7;
-  campaign.nominal = NominalRun{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), InertiaTensor(inertia)};
-  const auto rest = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
-  campaign.environment = [rest](const std::vector<std::pair<std::string, double>>&, const InertiaTensor&) {
-    return Environment{rest, [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) {
-                         return Eigen::Vector3d::Zero().eval();
-                       }, {}};
-  };
-  campaign.duration = 60;
+  // The campaign's one law: its nominal run at rest, 60 s, the continuous law at 1e-10.
+  RunSpec run(LoopSetup{Law::find("(5.7)-(5.12)"), ScalarGains(1.0, 0.25), InertiaTensor(inertia)});
+  run.program = std::make_shared<RestProgram>(Eigen::Quaterniond::Identity());
+  run.torque = [](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+  run.initial = BodyState{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
+  run.duration = 60;
+  run.tolerances = {1e-10, 1e-10};
+  Campaign campaign;
+  campaign.laws = {run};
   campaign.seed = 7;
   campaign.dispersions.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle, {10, 170}};
   campaign.dispersions.rate = RateDispersion{{0, 0.1}};
