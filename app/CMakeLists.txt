@@ -40,6 +40,11 @@ if(benchmark_FOUND)
   set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_HAVE_BENCH=1)
 endif()
 # etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
+# One file per section of the page (report/report_sections.hpp).
+target_sources(etalon PRIVATE report/section_proofs.cpp report/section_laws.cpp report/section_errata.cpp
+                              report/section_traceability.cpp report/section_crosscheck.cpp
+                              report/section_examples.cpp report/section_campaigns.cpp report/section_sweeps.cpp
+                              report/section_sweeps_page.cpp report/trajectory_plot.cpp)
 target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp
                               report/page_text.cpp report/campaign_comparison.cpp report/baseline_examples.cpp
                               report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
