@@ -1,5 +1,6 @@
-# The etalon command: sits on top of every stage. app/ by concern: verbs/ (one file per verb),
-# report/ (etalon report), cli/ (what every verb shares: exit statuses, outputs as a set, progress).
+# The etalon command: sits on top of every stage; argument parsing and printing only. app/ by
+# concern: verbs/ (one file per verb, <verb>_command.cpp), report/ (etalon report, one file per
+# section of its page), cli/ (what every verb shares: exit statuses, outputs as a set, progress).
 add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
