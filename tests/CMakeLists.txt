@@ -89,6 +89,10 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_si
 # Attitude fixes, the gyro-bias estimate and the external-estimate mode of the onboard controller.
 etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
+# A dispersion is one descriptor: the registry's six, and one registered in the test's own file
+# reaching the parse, the draw, the run and the dry run; docs/campaign.md's table names them all.
+etalon_test(test_runtime_dispersion_registry SOURCES test_runtime_dispersion_registry.cpp LIBS etalon_campaign)
+target_compile_definitions(test_runtime_dispersion_registry PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The confidence statements as printed: lower bounds rounded down, against the exact bounds.
 etalon_test(test_runtime_confidence_text SOURCES test_runtime_confidence_text.cpp LIBS etalon_campaign)
 etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS etalon_simulation)
@@ -342,13 +346,27 @@ set(hostile ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/hostile)
 set(hostile_out ${CMAKE_CURRENT_BINARY_DIR}/hostile)
 add_test(NAME cli_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh ${hostile_out} ${examples})
 set_tests_properties(cli_hostile_inputs PROPERTIES FIXTURES_SETUP hostile_inputs)
+# A run that leaves its envelope after it started is the run's outcome (exit 1, "diverged"), named by
+# the state, the time and the imperfection that drove it, never a refusal of a key the user did not
+# change; a refusal before the run names the key whose values make it unflyable.
+etalon_cli(diverged_by_gyro_noise 1 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/hostile/gyro_noise_1_diverges.json
+           OUTPUT "diverged \\(nu0 at t = [0-9.]+ s\\); likely cause: gyro noise 1 rad/s per sample \\(gyro.noise_rad_s\\)"
+           JSON_CHECKS "status=diverged|diverged_state=nu0|likely_cause=gyro noise 1 rad/s per sample (gyro.noise_rad_s)")
+etalon_cli(diverged_by_unmodelled_torque 1 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/hostile/unmodelled_1e9_diverges.json
+           OUTPUT "diverged \\(omega_x at t = [0-9.]+ s\\); likely cause: unmodelled torque 1e\\+09 N m \\(model.unmodelled_disturbance\\)")
+etalon_cli(refused_zeta_omega_n_underflow 2 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/hostile/zeta_omega_n_underflow.json
+           OUTPUT "key \"gains\" zeta = 1e-300 with omega_n = 1e-10 rad/s gives 2 zeta omega_n = 2e-310")
 function(etalon_hostile name file expect_output)
   set(out ${hostile_out}/out_${name})
   etalon_cli(hostile_simulate_${name} 2 ARGS simulate ${file} --csv ${out}.csv --json ${out}.json
              OUTPUT "${expect_output}" ABSENT "${out}.csv|${out}.json")
   etalon_cli(hostile_crosscheck_${name} 2 ARGS crosscheck ${file} --csv ${out}_dir --json ${out}_cc.json
              OUTPUT "${expect_output}" ABSENT "${out}_dir|${out}_cc.json")
-  set_tests_properties(cli_hostile_simulate_${name} cli_hostile_crosscheck_${name} PROPERTIES FIXTURES_REQUIRED hostile_inputs)
+  # design reads the same file through the same reader: it refuses exactly what simulate refuses.
+  etalon_cli(hostile_design_as_simulate_${name} 2 ARGS design --scenario ${file} --json ${out}_design.json
+             OUTPUT "${expect_output}" ABSENT "${out}_design.json")
+  set_tests_properties(cli_hostile_simulate_${name} cli_hostile_crosscheck_${name} cli_hostile_design_as_simulate_${name}
+                       PROPERTIES FIXTURES_REQUIRED hostile_inputs)
 endfunction()
 set(in_file "scenario file '[^']*")
 etalon_hostile(duration_2e19 ${hostile}/duration_2e19.json "${in_file}duration_2e19.json': key \"duration\" must be in \\(0, 1e\\+07. s, got 2e\\+19")
@@ -413,7 +431,7 @@ foreach(deep deep_duration deep_top)
   set_tests_properties(cli_hostile_design_${deep} PROPERTIES FIXTURES_REQUIRED hostile_inputs)
 endforeach()
 etalon_cli(hostile_design_matrix_law 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile}/matrix_law.json
-           OUTPUT "${in_file}matrix_law.json': key \"law\" is law_2_4_2_6 \\(2.4\\)\\+\\(2.6\\), which takes matrix gains: design gives scalar gains")
+           OUTPUT "${in_file}matrix_law.json': key \"gains\": law law_2_4_2_6 \\(2.4\\)\\+\\(2.6\\) takes matrix gains, got scalar gains")
 etalon_cli(hostile_design_axis_zero 2 ARGS design --zeta 1 --wn 1 --scenario ${hostile}/axis_zero.json
            OUTPUT "${in_file}axis_zero.json': key \"axis\" must be non-zero")
 etalon_cli(hostile_design_wn_1e-9 2 ARGS design --zeta 1 --wn 1e-9
@@ -499,10 +517,10 @@ set_tests_properties(cli_hostile_non_utf8_path PROPERTIES FIXTURES_REQUIRED host
 add_test(NAME package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_consumer "-DGENERATOR=${CMAKE_GENERATOR}"
-                 -DCXX=${CMAKE_CXX_COMPILER}
+                 -DCXX=${CMAKE_CXX_COMPILER} -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/slew_170.json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
 set_tests_properties(package_consumer PROPERTIES
-  PASS_REGULAR_EXPRESSION "pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
+  PASS_REGULAR_EXPRESSION "install: scenario .*law_5_7_5_12.* equals etalon simulate.*pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
 # Each generated header compiles alone against an include root holding generated/ only (the
 # etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
 add_test(NAME generated_standalone

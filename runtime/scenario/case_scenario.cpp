@@ -15,6 +15,7 @@
 #include "etalon/runtime/flight/tracking_program.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -305,6 +306,13 @@ std::string hysteresis_owners() {
 // "gains" as ζ, ω_n (ScenarioSpec::Damping): a baseline's own specification, or a paper law's gains of
 // its structure with the same linear specification. A baseline takes no other form of gains.
 void resolve_gains(const FileError& err, ScenarioSpec& s) {
+  if (s.damping) {  // each within its envelope, their products need not be: 2ζω_n and ω_n² as gains
+    const double p0 = 2 * s.damping->zeta * s.damping->omega_n, q0 = s.damping->omega_n * s.damping->omega_n;
+    if (!(p0 >= std::numeric_limits<double>::min() && q0 >= std::numeric_limits<double>::min()))
+      err.bad_key("gains", "zeta = " + fmt(s.damping->zeta) + " with omega_n = " + fmt(s.damping->omega_n) +
+                               " rad/s gives 2 zeta omega_n = " + fmt(p0) + ", omega_n^2 = " + fmt(q0) +
+                               ": below the smallest normal double, no usable gain (raise gains.zeta or gains.omega_n)");
+  }
   if (s.baseline) {
     if (!s.damping)
       err.bad_key("gains", "of " + s.law_name() + " must be {\"zeta\", \"omega_n\"[, \"hysteresis\"]}: a baseline is specified by the "
@@ -316,7 +324,9 @@ void resolve_gains(const FileError& err, ScenarioSpec& s) {
         err.bad_key("gains.hysteresis", "is the width of " + hysteresis_owners() + "; " + s.law_name() + " has none");
       s.baseline->hysteresis = *s.damping->hysteresis;
     }
-    s.gains = LawGains(ScalarGains(2 * s.damping->zeta * s.damping->omega_n, s.damping->omega_n * s.damping->omega_n));
+    s.gains = checked(err, "gains", [&] {
+      return LawGains(ScalarGains(2 * s.damping->zeta * s.damping->omega_n, s.damping->omega_n * s.damping->omega_n));
+    });
     return;
   }
   if (!s.damping) return;
@@ -337,7 +347,58 @@ void resolve_gains(const FileError& err, ScenarioSpec& s) {
   });
 }
 
+// The 3x3 tensor of a scenario's [J11, J22, J33, J12, J13, J23].
+Eigen::Matrix3d packed_matrix(const std::array<double, 6>& J) {
+  Eigen::Matrix3d m;
+  m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+  return m;
+}
+
 }  // namespace
+
+void require_consistent_scenario(const FileError& err, const ScenarioSpec& s) {
+  const bool error_start = s.keys.count("angle_deg") > 0;
+  if (s.initial && (error_start || s.keys.count("axis") || s.keys.count("rate_error")))
+    err.fail("key \"initial\" and the error start (angle_deg, axis, rate_error) exclude each other");
+  if (s.keys.count("coning") && s.program_motion)
+    err.fail("key \"coning\" belongs to \"program\": \"coning\"; with a program object give \"theta1\", \"theta2\" in it");
+  if (s.gravity_gradient && !s.orbit)
+    err.fail("key \"disturbance\": \"gravity_gradient\" needs the orbital program (\"program\": {\"type\": \"orbital\", ...}), which gives the orbit");
+  if (!s.initial && s.angle_deg != 0 && s.axis.isZero(0))
+    err.bad_key("axis", "must be non-zero for the error angle " + fmt(s.angle_deg) + " deg, got [0, 0, 0]");
+  // Each inertia tensor alone, so that its refusal names its key.
+  const InertiaTensor inertia = checked(err, "inertia", [&] { return InertiaTensor(packed_matrix(s.inertia)); });
+  if (const std::string problem = inertia_problem(inertia); !problem.empty()) err.bad_key("inertia", problem);
+  if (s.model_inertia) {
+    const InertiaTensor model = checked(err, "model.inertia", [&] { return InertiaTensor(packed_matrix(*s.model_inertia)); });
+    if (const std::string problem = inertia_problem(model); !problem.empty()) err.bad_key("model.inertia", problem);
+  }
+  const std::string law_name = s.law_name();
+  if (s.baseline && s.torque_form == SampledTorque::mid_interval)
+    err.bad_key("controller.torque", "\"mid_interval\" is the OnboardController's predicted torque; " + law_name +
+                                         " holds the torque formed at each sample");
+  if (s.rate_hz == 0 && s.keys.count("gyro"))
+    err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
+  if (s.keys.count("attitude_sensor")) {
+    if (s.rate_hz == 0)
+      err.fail("key \"attitude_sensor\" feeds the sampled controller's fixes (\"controller\": {\"rate_hz\": N})");
+    const double steps = s.rate_hz / s.fix_rate_hz, k = std::round(steps);
+    if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))
+      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must divide the controller's rate " + fmt(s.rate_hz) +
+                                                 " Hz: a fix every whole number of control steps, got " + fmt(steps));
+    if (s.fix_bias_gain >= s.fix_gain)
+      err.bad_key("attitude_sensor.bias_gain", "(" + fmt(s.fix_bias_gain) + ") must be below the fix gain " + fmt(s.fix_gain) +
+                                                   " (0 < bias_gain < fix_gain <= 1 keeps the fix-to-fix error stable)");
+    if (s.baseline && k != 1)
+      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must be the controller's rate " + fmt(s.rate_hz) +
+                                                 " Hz for " + law_name + ", which reads its attitude at every control step");
+    if (s.baseline && (s.fix_bias_gain > 0 || s.fix_gain != 1))
+      err.bad_key("attitude_sensor", "fix_gain and bias_gain are the OnboardController's; " + law_name +
+                                         " takes the measured attitude as it is");
+  }
+  if (s.rate_hz == 0 && s.actuator.limits_rate())
+    err.fail("key \"actuator.max_rate\" acts between control steps: it needs the sampled controller (\"controller\": {\"rate_hz\": N})");
+}
 
 ScenarioCase load_case(const std::string& path, double duration_override) {
   return load_case_json(path, read_json_file("scenario file", path), duration_override);
@@ -351,23 +412,9 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   for (const char* k : {"law", "gains", "inertia", "program", "duration"})
     if (!s.keys.count(k)) err.fail(std::string("key \"") + k + "\" is missing (a case needs law, gains, inertia, program, duration and a start)");
   const bool error_start = s.keys.count("angle_deg") > 0;
-  if (s.initial && (error_start || s.keys.count("axis") || s.keys.count("rate_error")))
-    err.fail("key \"initial\" and the error start (angle_deg, axis, rate_error) exclude each other");
   if (!s.initial && !(error_start && s.keys.count("axis")))
     err.fail("the start is missing: key \"initial\" ({attitude, rate}) or keys \"angle_deg\" and \"axis\"");
-  if (s.keys.count("coning") && s.program_motion)
-    err.fail("key \"coning\" belongs to \"program\": \"coning\"; with a program object give \"theta1\", \"theta2\" in it");
-  if (s.gravity_gradient && !s.orbit)
-    err.fail("key \"disturbance\": \"gravity_gradient\" needs the orbital program (\"program\": {\"type\": \"orbital\", ...}), which gives the orbit");
-  if (!s.initial && s.angle_deg != 0 && s.axis.isZero(0))
-    err.bad_key("axis", "must be non-zero for the error angle " + fmt(s.angle_deg) + " deg, got [0, 0, 0]");
-  {  // the inertia tensor alone, so that its refusal names "inertia"
-    const auto& J = s.inertia;
-    Eigen::Matrix3d m;
-    m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
-    const InertiaTensor inertia = checked(err, "inertia", [&] { return InertiaTensor(m); });
-    if (const std::string problem = inertia_problem(inertia); !problem.empty()) err.bad_key("inertia", problem);
-  }
+  require_consistent_scenario(err, s);
   if (!s.program_motion && s.coning)
     s.program_frequency = std::max(std::abs(s.coning_parameters[2]), std::abs(s.coning_parameters[5]));
   resolve_gains(err, s);
@@ -387,18 +434,10 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
   c.baseline = s.baseline;
   if (c.baseline) {
     checked(err, "gains", [&] { return BaselineLaw(*c.baseline, d.inertia).position_gain(); });
-    if (s.torque_form == SampledTorque::mid_interval)
-      err.bad_key("controller.torque", "\"mid_interval\" is the OnboardController's predicted torque; " + c.law_name() +
-                                           " holds the torque formed at each sample");
   }
   if (s.model_inertia) {  // the law's model; the file's "inertia" stays the plant's
-    const auto& J = *s.model_inertia;
-    Eigen::Matrix3d m;
-    m << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
-    const InertiaTensor model = checked(err, "model.inertia", [&] { return InertiaTensor(m); });
-    if (const std::string problem = inertia_problem(model); !problem.empty()) err.bad_key("model.inertia", problem);
     c.setup.plant.inertia = d.inertia;
-    c.setup.inertia = model;
+    c.setup.inertia = InertiaTensor(packed_matrix(*s.model_inertia));  // checked by require_consistent_scenario
   }
   if (!s.unmodelled.isZero(0))
     c.setup.plant.unmodelled = [M = s.unmodelled](double, const Eigen::Quaterniond&, const Eigen::Vector3d&) { return M; };
@@ -413,34 +452,16 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     err.fail("key \"output_interval\" must be at most the duration " + fmt(c.duration) + " s, got " + fmt(c.output_interval));
   c.rate_hz = s.rate_hz;
   c.mu_tolerance = s.mu_tolerance;
-  if (c.rate_hz == 0 && s.keys.count("gyro"))
-    err.fail("key \"gyro\" is for the sampled controller (\"controller\": {\"rate_hz\": N}); the continuous law measures the exact rate");
-  if (s.keys.count("attitude_sensor")) {
-    if (c.rate_hz == 0)
-      err.fail("key \"attitude_sensor\" feeds the sampled controller's fixes (\"controller\": {\"rate_hz\": N})");
-    const double steps = c.rate_hz / s.fix_rate_hz, k = std::round(steps);
-    if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))
-      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must divide the controller's rate " + fmt(c.rate_hz) +
-                                                 " Hz: a fix every whole number of control steps, got " + fmt(steps));
-    if (s.fix_bias_gain >= s.fix_gain)
-      err.bad_key("attitude_sensor.bias_gain", "(" + fmt(s.fix_bias_gain) + ") must be below the fix gain " + fmt(s.fix_gain) +
-                                                   " (0 < bias_gain < fix_gain <= 1 keeps the fix-to-fix error stable)");
-    if (c.baseline && k != 1)
-      err.bad_key("attitude_sensor.rate_hz", "(" + fmt(s.fix_rate_hz) + " Hz) must be the controller's rate " + fmt(c.rate_hz) +
-                                                 " Hz for " + c.law_name() + ", which reads its attitude at every control step");
-    if (c.baseline && (s.fix_bias_gain > 0 || s.fix_gain != 1))
-      err.bad_key("attitude_sensor", "fix_gain and bias_gain are the OnboardController's; " + c.law_name() +
-                                         " takes the measured attitude as it is");
-    c.fix_every = static_cast<std::size_t>(k);
-    c.fix_noise_rad = s.fix_noise_rad, c.fix_gain = s.fix_gain, c.fix_bias_gain = s.fix_bias_gain, c.fix_seed = s.fix_seed;
-  }
-  if (c.rate_hz == 0 && s.actuator.limits_rate())
-    err.fail("key \"actuator.max_rate\" acts between control steps: it needs the sampled controller (\"controller\": {\"rate_hz\": N})");
   if (c.rate_hz > 0) {  // the rows are every k-th control step
     const double steps = c.output_interval * c.rate_hz, k = std::round(steps);
     if (!(k >= 1 && std::abs(steps - k) <= 1e-9 * k))
       err.fail("key \"output_interval\" (" + fmt(c.output_interval) + " s) must be a whole number of control steps dt = 1 / \"controller.rate_hz\" = " +
                fmt(1 / c.rate_hz) + " s, got " + fmt(steps) + " steps");
+  }
+  if (s.keys.count("attitude_sensor")) {
+    const double k = std::round(c.rate_hz / s.fix_rate_hz);
+    c.fix_every = static_cast<std::size_t>(k);
+    c.fix_noise_rad = s.fix_noise_rad, c.fix_gain = s.fix_gain, c.fix_bias_gain = s.fix_bias_gain, c.fix_seed = s.fix_seed;
   }
   // The sampled controller also reads the program one step past the end (simulate_onboard).
   const double needed = c.rate_hz > 0 ? c.duration + 1 / c.rate_hz : c.duration;

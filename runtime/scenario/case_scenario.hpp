@@ -30,6 +30,13 @@ bool read_case_key(const FileError& err, const std::string& key, const nlohmann:
 // A scenario file's run (RunSpec) and the file's values it came from (the design keys, the
 // program's description, the tracking stream: what `design`, describe() and the outputs' input
 // set read).
+// The refusals of a scenario's values alone and together, whatever the file is for (a whole case,
+// or the design keys `etalon design` reads): the start's two forms, the program's keys, each inertia
+// tensor (the plant's and the law's model) within the envelope, the gyro, attitude sensor and
+// actuator rate limit only on the sampled controller, a fix rate dividing the controller's, a
+// baseline's sensor and torque forms. std::invalid_argument naming the file and the key.
+void require_consistent_scenario(const FileError& err, const ScenarioSpec& spec);
+
 struct ScenarioCase : RunSpec {
   ScenarioSpec spec;
 };

@@ -57,7 +57,14 @@ void check_coning_angle(const FileError& err, const std::string& key, const json
 }
 
 void read_scenario_file(const std::string& path, ScenarioSpec& spec) {
-  read_scenario_json(path, read_json_file("scenario file", path), spec);
+  const json j = read_json_file("scenario file", path);
+  read_scenario_json(path, j, spec);
+  // What simulate and crosscheck refuse, design refuses too: a whole case is built as they build
+  // it (every refusal of load_case), a file of design keys only meets the same value checks.
+  bool whole_case = spec.keys.count("initial") || (spec.keys.count("angle_deg") && spec.keys.count("axis"));
+  for (const char* k : {"law", "gains", "inertia", "program", "duration"}) whole_case = whole_case && spec.keys.count(k);
+  if (whole_case) load_case_json(path, j);
+  else require_consistent_scenario(FileError(path), spec);
 }
 
 void read_scenario_json(const std::string& path, const json& j, ScenarioSpec& spec) {

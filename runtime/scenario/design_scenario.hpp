@@ -104,7 +104,8 @@ bool parse_program(const std::string& name);
 // std::invalid_argument naming the file and the bad key or value: unreadable file (a directory, a
 // device, beyond 16 MiB: input_files.hpp), invalid JSON or nested deeper than 64 levels, not an
 // object, unknown key, wrong type or length, non-finite number, a value outside the envelope of
-// scenario_envelope.hpp.
+// scenario_envelope.hpp; and whatever simulate refuses of the same file (a whole case: every
+// refusal of load_case; design keys only: require_consistent_scenario).
 void read_scenario_file(const std::string& path, ScenarioSpec& spec);
 // The same for the file's JSON already read (a campaign file's case for one of its laws); `path`
 // names the file in messages and anchors relative paths.

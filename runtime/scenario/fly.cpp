@@ -48,9 +48,9 @@ std::string imperfections(const RunSpec& s) {
   std::string out;
   auto add = [&out](const std::string& what) { out += (out.empty() ? "" : ", ") + what; };
   if (s.rate_hz > 0) {
-    if (s.gyro.noise_rad_s > 0) add("gyro noise " + format_number(s.gyro.noise_rad_s) + " rad/s per sample (gyro.noise)");
-    if (!s.gyro.bias.isZero(0)) add("gyro bias " + format_number(s.gyro.bias.norm()) + " rad/s (gyro.bias)");
-    if (s.gyro.bias_walk > 0) add("gyro bias walk " + format_number(s.gyro.bias_walk) + " rad/s/sqrt(s) (gyro.bias_walk)");
+    if (s.gyro.noise_rad_s > 0) add("gyro noise " + format_number(s.gyro.noise_rad_s) + " rad/s per sample (gyro.noise_rad_s)");
+    if (!s.gyro.bias.isZero(0)) add("gyro bias " + format_number(s.gyro.bias.norm()) + " rad/s (gyro.bias_rad_s)");
+    if (s.gyro.bias_walk > 0) add("gyro bias walk " + format_number(s.gyro.bias_walk) + " rad/s/sqrt(s) (gyro.bias_walk_rad_s_per_sqrt_s)");
     if (!s.gyro.scale_factor.isZero(0))
       add("gyro scale-factor error " + format_number(s.gyro.scale_factor.cwiseAbs().maxCoeff()) + " (gyro.scale_factor)");
     if (s.fix_every > 0 && s.fix_noise_rad > 0)
@@ -110,7 +110,13 @@ void flown(const RunSpec& spec, const RunFigures& figures, FlownRun& r, Run&& ru
   } catch (const ControllerDivergence& e) {
     d = RunDivergence{e.state(), e.value(), figures.end_time, e.what(), ""};
   } catch (const std::exception& e) {  // a law's or controller's refusal of a state the run reached
-    d = RunDivergence{"law", std::nullopt, figures.end_time, e.what(), ""};
+    const std::string what = e.what();
+    // The state the refusal is about: the body's rate beyond the onboard step bound, the error
+    // quaternion's scalar part within a singular law's margin of 180°, else the law's inputs.
+    const std::string state = what.find("step bound") != std::string::npos ? "omega_x"
+                              : what.find("singular") != std::string::npos  ? "nu0"
+                                                                             : "law";
+    d = RunDivergence{state, std::nullopt, figures.end_time, what, ""};
   }
   take_figures(figures, r);
   if (d.value && !std::isfinite(*d.value)) d.value.reset();

@@ -23,7 +23,9 @@ namespace etalon {
 // the sampled controller met a state outside its range (ControllerDivergence), or the law refused
 // a state the run reached. Not a caller's mistake: the inputs were flyable at the start.
 struct RunDivergence {
-  std::string state;             // "lambda", "omega_x", "s", "omega0", "torque", "mu", "rate", "law", …
+  std::string state;             // "lambda", "omega_x", "s", "omega0", "torque", "mu" (the loops'),
+                                 // "omega_x" beyond the step bound, "nu0" at a singular law's margin,
+                                 // "law" (another refusal of the law's inputs)
   std::optional<double> value;   // the offending value, when there is one
   double time = 0;               // s
   std::string message;           // what the loop or controller said
