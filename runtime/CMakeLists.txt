@@ -25,6 +25,28 @@ ${baseline_calls}}
 }  // namespace etalon
 ")
 
+# A campaign's dispersion is one file in campaign/dispersions/, found the same way: its
+# ETALON_REGISTER_DISPERSION defines etalon::dispersion_anchor::<file stem>, which the list below
+# references from the registry (dispersion.cpp), so a static etalon_campaign links every registration.
+file(GLOB dispersion_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/dispersions/*.cpp)
+set(dispersion_declarations "")
+set(dispersion_calls "")
+foreach(file IN LISTS dispersion_files)
+  get_filename_component(id ${file} NAME_WE)
+  string(APPEND dispersion_declarations "void ${id}();\n")
+  string(APPEND dispersion_calls "  dispersion_anchor::${id}();\n")
+endforeach()
+set(dispersion_anchors ${CMAKE_CURRENT_BINARY_DIR}/dispersion_anchors.cpp)
+file(CONFIGURE OUTPUT ${dispersion_anchors} CONTENT "// Written by runtime/CMakeLists.txt: every file of runtime/campaign/dispersions/.
+namespace etalon::dispersion_anchor {
+${dispersion_declarations}}
+namespace etalon {
+void link_registered_dispersions();
+void link_registered_dispersions() {
+${dispersion_calls}}
+}  // namespace etalon
+")
+
 # Flight library: Eigen only, law math from generated/. No GiNaC, no simulator, no Boost.
 add_library(etalon_flight
   # sources are listed here, one concept per file
@@ -113,7 +135,9 @@ target_link_libraries(etalon_scenario PUBLIC etalon_simulation etalon_design nlo
 # simulation and design (the exact transient each run is measured against).
 add_library(etalon_campaign
   campaign/random_stream.cpp      # per-parameter streams keyed by (seed, name, run)
+  campaign/dispersion.cpp         # a dispersion's interface and registry, the dry run's columns
   campaign/dispersions.cpp        # what a campaign disperses, one run's draws
+  ${dispersion_files} ${dispersion_anchors}
   campaign/campaign.cpp           # the campaign, a run built from its draws
   campaign/run_outcome.cpp        # one run flown and reduced to its figures
   campaign/campaign_file.cpp      # a campaign file: a scenario file plus laws, dispersions, criteria

@@ -4,6 +4,7 @@
 #include "app/cli/output_files.hpp"
 #include "etalon/runtime/scenario/echoed_text.hpp"
 #include "etalon/runtime/campaign/campaign_file.hpp"
+#include "etalon/runtime/campaign/dispersion.hpp"
 #include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "app/verbs/case_commands.hpp"
@@ -202,8 +203,8 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
   if (!csv.empty() && !file) throw std::runtime_error("cannot write " + csv);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(file, [](std::FILE* p) { return p ? std::fclose(p) : 0; });
   if (file) {
-    std::fputs("law,run,phi0_deg,nu0,nu1,nu2,nu3,rate_error1,rate_error2,rate_error3,J11,J22,J33,J12,J13,J23,gains,gyro_bias1,gyro_bias2,gyro_bias3", file);
-    for (const auto& p : c.dispersions.program) std::fprintf(file, ",program.%s", p.name.c_str());
+    std::fputs("law,run", file);  // then every registered dispersion's columns (dispersion.hpp)
+    for (const std::string& column : dry_run_columns(c.dispersions)) std::fprintf(file, ",%s", column.c_str());
     std::fputs(",refusal\n", file);
   }
   std::uint64_t refused = 0;
@@ -220,56 +221,12 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
         }
       }
       if (!rc) ++refused;
-      if (rc) {  // what the plant and the law were given, against the draw
-        const RunDraw& x = *d.draw;
-        const ProgramSample p0 = rc->program->at(0.0);
-        const Eigen::Quaterniond nu = p0.lambda.conjugate() * rc->initial.lambda;
-        if (c.dispersions.attitude)
-          check("attitude", error_angle(x.attitude_error, Eigen::Quaterniond::Identity()), error_angle(nu, Eigen::Quaterniond::Identity()));
-        if (c.dispersions.rate)
-          check("rate", 0, (rc->initial.omega_x - rotate_by_conjugate(nu, p0.omega_z) - x.rate_error).norm());
-        // The drawn body is the plant's; a campaign with "model" gives the law its own tensor.
-        if (c.dispersions.inertia)
-          check("inertia", 0, (rc->setup.plant_inertia().matrix() - x.inertia).norm() / x.inertia.norm());
-        if (const RunSpec& nominal = c.laws[law]; nominal.setup.plant.inertia)
-          check("model.inertia", 0, (rc->setup.inertia.matrix() - nominal.setup.inertia.matrix()).norm() / nominal.setup.inertia.matrix().norm());
-        if (c.dispersions.gains) {
-          // Each packed component of the nominal gains (p0, q0 replaced by their draws) times its
-          // factor, against what the law was given.
-          const LawGains& nominal = c.laws[law].setup.gains;
-          const bool scalar = nominal.structure() == GainStructure::scalar;
-          double diff = 0;
-          for (int i = 0; i < nominal.size(); ++i) {
-            double base = nominal.packed()[i];
-            if (scalar && i == 0 && x.p0) base = *x.p0;
-            if (scalar && i == 1 && x.q0) base = *x.q0;
-            const double expected = base * x.gain_factors[static_cast<std::size_t>(i)];
-            diff = std::max(diff, std::abs(expected - rc->setup.gains.packed()[i]) / std::max(1.0, std::abs(expected)));
-          }
-          check("gains", 0, diff);
-          if (c.laws[law].setup.gains.structure() == GainStructure::scalar) {
-            if (x.p0) check("gains.p0", *x.p0 * x.gain_factors[0], rc->setup.gains.scalar().p0());
-            if (x.q0) check("gains.q0", *x.q0 * x.gain_factors[1], rc->setup.gains.scalar().q0());
-          }
-        }
-        if (!x.program.empty()) {  // what the program model built from the draws, read back
-          const Environment env = c.environment(x.program, InertiaTensor(x.inertia));
-          for (std::size_t i = 0; i < x.program.size(); ++i)
-            check("program." + x.program[i].first, x.program[i].second, env.parameters.at(i).second);
-        }
-      }
+      if (rc)  // what the plant and the law were given, against the draw: each dispersion's checks
+        for (const Dispersion* x : registered_dispersions()) x->check_reached(c, law, *d.draw, *rc, check);
       if (file) {
         const RunDraw x = d.draw ? *d.draw : RunDraw{};
-        const Eigen::Quaterniond& nu = x.attitude_error;
-        const Eigen::Matrix3d& J = x.inertia;
-        std::string gains;
-        if (rc) for (int i = 0; i < rc->setup.gains.size(); ++i) gains += (i ? " " : "") + format_number(rc->setup.gains.packed()[i]);
-        std::fprintf(file, "%s,%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g",
-                     c.laws[law].law_name().c_str(), static_cast<unsigned long long>(k), error_angle(nu, Eigen::Quaterniond::Identity()) * 180 / 3.14159265358979323846,
-                     nu.w(), nu.x(), nu.y(), nu.z(), x.rate_error[0], x.rate_error[1], x.rate_error[2], J(0, 0), J(1, 1), J(2, 2),
-                     J(0, 1), J(0, 2), J(1, 2), csv_text(gains).c_str(), x.gyro_bias[0], x.gyro_bias[1], x.gyro_bias[2]);
-        for (std::size_t i = 0; i < c.dispersions.program.size(); ++i)
-          std::fprintf(file, ",%.17g", i < x.program.size() ? x.program[i].second : NAN);
+        std::fprintf(file, "%s,%llu", c.laws[law].law_name().c_str(), static_cast<unsigned long long>(k));
+        for (const std::string& cell : dry_run_cells(c.dispersions, x, rc ? &*rc : nullptr)) std::fprintf(file, ",%s", cell.c_str());
         std::fprintf(file, ",%s\n", csv_text(refusal).c_str());
       }
     }

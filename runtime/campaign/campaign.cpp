@@ -1,5 +1,7 @@
 #include "etalon/runtime/campaign/campaign.hpp"
 
+#include "etalon/runtime/campaign/dispersion.hpp"
+
 #include "etalon/generated/law_interface.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/reference_form.hpp"
@@ -11,17 +13,6 @@
 #include <string>
 
 namespace etalon {
-
-namespace {
-
-void require_interval(const Interval& i, const std::string& name, double lo_bound = -INFINITY) {
-  if (!(std::isfinite(i.lo) && std::isfinite(i.hi) && i.lo <= i.hi && i.lo >= lo_bound))
-    throw std::invalid_argument(name + " must be a finite interval [lo, hi] with lo <= hi" +
-                                (std::isfinite(lo_bound) ? " and lo >= " + format_number(lo_bound) : std::string()) +
-                                ", got [" + format_number(i.lo) + ", " + format_number(i.hi) + "]");
-}
-
-}  // namespace
 
 LawGains run_gains(const RunSpec& law, const RunDraw& draw) {
   const LawGains& g = law.setup.gains;
@@ -63,18 +54,9 @@ NominalRun nominal_run(const RunSpec& spec) {
 
 RunSpec build_run(const Campaign& campaign, std::size_t law, const RunDraw& draw) {
   RunSpec run = campaign.laws.at(law);
-  const InertiaTensor inertia(draw.inertia);
-  if (campaign.environment) {
-    Environment env = campaign.environment(draw.program, inertia);
-    run.program = std::move(env.program);
-    run.torque = std::move(env.torque);
-  }
-  const ProgramSample p0 = run.program->at(0.0);
-  const Eigen::Quaterniond nu = draw.attitude_error.normalized();
-  run.initial = BodyState{(p0.lambda * nu).normalized(), rotate_by_conjugate(nu, p0.omega_z) + draw.rate_error};
-  run.setup.gains = run_gains(run, draw);
-  if (run.setup.plant.inertia) run.setup.plant.inertia = inertia;  // the law keeps its own model of J
-  else run.setup.inertia = inertia;
+  // Every registered dispersion's draw into the run (dispersion.hpp), the body first, then the
+  // program built on it, the start on that program, the gains.
+  for (const Dispersion* d : dispersions_by_apply()) d->apply(campaign, law, draw, run);
   run.settle_deg = campaign.criteria.settle_deg;
   return run;
 }
@@ -90,9 +72,6 @@ void require_valid_campaign(const Campaign& c) {
                                   first.law_name() + " " + format_number(first.rate_hz) + " Hz, " +
                                   format_number(first.duration) + " s");
     if (l.baseline) {
-      if (c.dispersions.gains)
-        throw std::invalid_argument("gain dispersions apply to the paper's laws; " + l.law_name() +
-                                    " is specified by zeta, omega_n, not dispersed");
       if (l.setup.torque_form == SampledTorque::mid_interval)
         throw std::invalid_argument("the mid-interval torque is the OnboardController's; " + l.law_name() +
                                     " holds the torque formed at each sample");
@@ -105,31 +84,10 @@ void require_valid_campaign(const Campaign& c) {
       throw std::invalid_argument(std::string("law ") + l.setup.law.id() + " takes " + to_string(l.setup.law.gain_structure()) +
                                   " gains, got " + l.setup.gains.describe());
   }
-  if (!c.environment && !c.dispersions.program.empty())
-    throw std::invalid_argument("program dispersions need an environment model (the program built from the drawn parameters), got none");
   require_positive(c.criteria.final_error_deg, "criteria final_error_deg");
   require_positive(c.criteria.final_rate_error, "criteria final_rate_error");
   require_positive(c.criteria.settle_deg, "criteria settle_deg");
-  if (first.rate_hz == 0 && c.dispersions.gyro_bias)
-    throw std::invalid_argument("a gyro model needs the sampled controller (rate_hz > 0); the continuous law measures the exact rate");
-  const Dispersions& d = c.dispersions;
-  if (d.attitude && d.attitude->kind == AttitudeDispersion::Kind::angle)
-    require_interval(d.attitude->angle_deg, "attitude angle_deg", 0);
-  if (d.rate) require_interval(d.rate->magnitude, "rate magnitude", 0);
-  if (d.inertia) {
-    if (d.inertia->distribution == InertiaDispersion::Distribution::uniform)
-      require_interval(d.inertia->relative, "inertia relative", -1);
-    else if (!(std::isfinite(d.inertia->sigma) && d.inertia->sigma >= 0))
-      throw std::invalid_argument("inertia sigma must be finite and >= 0, got " + format_number(d.inertia->sigma));
-  }
-  if (d.gains) {
-    if (d.gains->p0) require_interval(*d.gains->p0, "gains p0", 0);
-    if (d.gains->q0) require_interval(*d.gains->q0, "gains q0", 0);
-    if (!(std::isfinite(d.gains->relative) && d.gains->relative >= 0 && d.gains->relative < 1))
-      throw std::invalid_argument("gains relative must be in [0, 1), got " + format_number(d.gains->relative));
-  }
-  for (const ProgramDispersion& p : d.program) require_interval(p.range, "program " + p.name);
-  if (d.gyro_bias) require_interval(d.gyro_bias->magnitude, "gyro_bias magnitude", 0);
+  for (const Dispersion* d : registered_dispersions()) d->require_valid(c);
 }
 
 }  // namespace etalon

@@ -1,5 +1,7 @@
 #include "etalon/runtime/campaign/campaign_file.hpp"
 
+#include "etalon/runtime/campaign/dispersion.hpp"
+
 #include "etalon/runtime/scenario/design_scenario.hpp"
 #include "etalon/runtime/scenario/input_files.hpp"
 #include "etalon/runtime/scenario/scenario_envelope.hpp"
@@ -27,120 +29,15 @@ namespace ce = campaign_envelope;
 const std::set<std::string> campaign_keys{"laws", "dispersions", "criteria", "runs", "seed",
                                           "confidence", "integration_tolerance"};
 
-Interval interval(const FileError& err, const std::string& key, const json& v, double lo, double hi, const char* unit) {
-  const auto a = err.numbers<2>(key, v);
-  for (double x : a)
-    if (!(x >= lo && x <= hi))
-      err.bad_value(key, v, "an interval [lo, hi] within [" + format_number(lo) + ", " + format_number(hi) + "]" +
-                                (*unit ? std::string(" ") + unit : std::string()));
-  if (!(a[0] <= a[1])) err.bad_value(key, v, "an interval [lo, hi] with lo <= hi (the bounds are reversed)");
-  return {a[0], a[1]};
-}
-
-// The program parameters a program object (or the legacy "coning" key) can have dispersed.
-std::vector<std::string> program_parameters(const json& j) {
-  std::string type;
-  if (j.contains("program") && j.at("program").is_object() && j.at("program").contains("type") &&
-      j.at("program").at("type").is_string())
-    type = j.at("program").at("type").get<std::string>();
-  else if (j.contains("program") && j.at("program") == "coning")
-    type = "coning";
-  if (type == "coning") {
-    std::vector<std::string> out;
-    for (const char* a : {"theta1", "theta2"})
-      for (const char* p : {"rate", "amplitude", "frequency"}) out.push_back(std::string(a) + "." + p);
-    return out;
-  }
-  if (type == "orbital") return {"eccentricity"};
-  if (type == "euler_rotation") return {"final_attitude.angle_deg", "T"};
-  return {};
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out.empty() ? "none" : out;
-}
-
-// {"magnitude": [lo, hi]} at `key`, within [0, max] `unit`.
-Interval magnitude(const FileError& err, const std::string& key, const json& v, double max, const char* unit) {
-  err.object(key, v, {"magnitude"}, {"magnitude"});
-  return interval(err, key + ".magnitude", v.at("magnitude"), 0, max, unit);
-}
-
+// The "dispersions" object: each key a registered dispersion's (dispersion.hpp), read by it.
 Dispersions read_dispersions(const FileError& err, const json& v, const json& file) {
-  namespace e = envelope;
+  if (!v.is_object()) err.bad_value("dispersions", v, "an object");
+  for (const auto& item : v.items())
+    if (!find_dispersion(item.key()))
+      err.fail("unknown key \"" + terminal_text("dispersions." + item.key()) + "\" (known: " + dispersion_names() + ")");
   Dispersions d;
-  err.object("dispersions", v, {"attitude", "rate", "inertia", "gains", "program", "gyro_bias"}, {});
-  if (v.contains("gyro_bias"))
-    d.gyro_bias = GyroBiasDispersion{magnitude(err, "dispersions.gyro_bias", v.at("gyro_bias"), envelope::max_gyro_error, "rad/s")};
-  if (v.contains("attitude")) {
-    const json& a = v.at("attitude");
-    if (a == "so3") {
-      d.attitude = AttitudeDispersion{AttitudeDispersion::Kind::so3, {}};
-    } else if (a.is_object()) {
-      err.object("dispersions.attitude", a, {"angle_deg"}, {"angle_deg"});
-      d.attitude = AttitudeDispersion{AttitudeDispersion::Kind::angle,
-                                      interval(err, "dispersions.attitude.angle_deg", a.at("angle_deg"), 0, 180, "deg")};
-    } else {
-      err.bad_value("dispersions.attitude", a, "\"so3\" or {\"angle_deg\": [lo, hi]}");
-    }
-  }
-  if (v.contains("rate")) d.rate = RateDispersion{magnitude(err, "dispersions.rate", v.at("rate"), e::max_rate, "rad/s")};
-  if (v.contains("inertia")) {
-    const json& i = v.at("inertia");
-    err.object("dispersions.inertia", i, {"distribution", "relative", "sigma", "axes"}, {"distribution"});
-    InertiaDispersion id;
-    const std::string dist = err.text("dispersions.inertia.distribution", i.at("distribution"));
-    if (dist == "uniform") {
-      if (!i.contains("relative")) err.fail("key \"dispersions.inertia.relative\" is missing (the uniform distribution's [lo, hi])");
-      if (i.contains("sigma")) err.fail("key \"dispersions.inertia.sigma\" belongs to the normal distribution");
-      id.distribution = InertiaDispersion::Distribution::uniform;
-      id.relative = interval(err, "dispersions.inertia.relative", i.at("relative"), -ce::max_relative, ce::max_relative, "");
-    } else if (dist == "normal") {
-      if (!i.contains("sigma")) err.fail("key \"dispersions.inertia.sigma\" is missing (the normal distribution's relative sigma)");
-      if (i.contains("relative")) err.fail("key \"dispersions.inertia.relative\" belongs to the uniform distribution");
-      id.distribution = InertiaDispersion::Distribution::normal;
-      id.sigma = err.number_in("dispersions.inertia.sigma", i.at("sigma"), 0, 0.5, "");
-    } else {
-      err.bad_value("dispersions.inertia.distribution", i.at("distribution"), "\"uniform\" or \"normal\"");
-    }
-    if (i.contains("axes")) {
-      const json& a = i.at("axes");
-      if (a != "nominal" && a != "so3") err.bad_value("dispersions.inertia.axes", a, "\"nominal\" or \"so3\"");
-      id.rotate_axes = a == "so3";
-    }
-    d.inertia = id;
-  }
-  if (v.contains("gains")) {
-    const json& g = v.at("gains");
-    err.object("dispersions.gains", g, {"p0", "q0", "relative"}, {});
-    GainDispersion gd;
-    if (g.contains("p0")) gd.p0 = interval(err, "dispersions.gains.p0", g.at("p0"), 0, e::max_gain, "1/s");
-    if (g.contains("q0")) gd.q0 = interval(err, "dispersions.gains.q0", g.at("q0"), 0, e::max_gain, "1/s^2");
-    if (gd.p0 && !(gd.p0->lo > 0)) err.bad_value("dispersions.gains.p0", g.at("p0"), "an interval of positive gains");
-    if (gd.q0 && !(gd.q0->lo > 0)) err.bad_value("dispersions.gains.q0", g.at("q0"), "an interval of positive gains");
-    if (g.contains("relative")) gd.relative = err.number_in("dispersions.gains.relative", g.at("relative"), 0, ce::max_relative, "");
-    d.gains = gd;
-  }
-  if (v.contains("program")) {
-    const json& p = v.at("program");
-    if (!p.is_object()) err.bad_value("dispersions.program", p, "an object {parameter: [lo, hi], ...}");
-    const std::vector<std::string> known = program_parameters(file);
-    for (const auto& [name, range] : p.items()) {
-      const std::string key = "dispersions.program." + name;
-      bool ok = false;
-      for (const auto& k : known) ok = ok || k == name;
-      if (!ok) err.fail("unknown key \"" + terminal_text(key) + "\" (this program's parameters: " + joined(known) + ")");
-      double lo = -e::max_rate, hi = e::max_rate;
-      const char* unit = "rad/s";
-      if (name == "eccentricity") lo = 0, hi = 0.99, unit = "";
-      if (name == "final_attitude.angle_deg") lo = -360, hi = 360, unit = "deg";
-      if (name == "T") lo = e::min_program_time_s, hi = e::max_duration_s, unit = "s";
-      if (name.find("amplitude") != std::string::npos) lo = -e::max_coning_amplitude, hi = e::max_coning_amplitude, unit = "rad";
-      d.program.push_back({name, interval(err, key, range, lo, hi, unit)});
-    }
-  }
+  for (const Dispersion* x : registered_dispersions())
+    if (v.contains(x->key())) x->parse(err, v.at(x->key()), file, d);
   return d;
 }
 
@@ -315,14 +212,8 @@ std::string describe(const CampaignFile& f) {
   std::string laws;
   for (const RunSpec& l : c.laws) laws += (laws.empty() ? "" : ", ") + (l.baseline ? l.law_name() : l.law_equations());
   std::string d;
-  const Dispersions& x = c.dispersions;
-  if (x.attitude) d += x.attitude->kind == AttitudeDispersion::Kind::so3 ? "attitude SO(3)-uniform" :
-      "attitude " + format_number(x.attitude->angle_deg.lo) + "-" + format_number(x.attitude->angle_deg.hi) + " deg";
-  if (x.rate) d += std::string(d.empty() ? "" : ", ") + "rate " + format_number(x.rate->magnitude.lo) + "-" + format_number(x.rate->magnitude.hi) + " rad/s";
-  if (x.inertia) d += std::string(d.empty() ? "" : ", ") + "inertia" + (x.inertia->rotate_axes ? " (axes SO(3))" : "");
-  if (x.gains) d += std::string(d.empty() ? "" : ", ") + "gains";
-  for (const auto& p : x.program) d += std::string(d.empty() ? "" : ", ") + "program." + p.name;
-  if (x.gyro_bias) d += std::string(d.empty() ? "" : ", ") + "gyro bias";
+  for (const Dispersion* x : registered_dispersions())
+    if (const std::string part = x->describe(c.dispersions); !part.empty()) d += (d.empty() ? "" : ", ") + part;
   const RunSpec& run = c.laws.front();
   return "laws " + laws + "; " + (run.rate_hz > 0 ? "OnboardController at " + format_number(run.rate_hz) + " Hz" +
                                            (run.setup.torque_form == SampledTorque::mid_interval ? " (mid-interval torque)" : "")

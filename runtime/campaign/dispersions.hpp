@@ -1,15 +1,19 @@
 #pragma once
 // What a Monte Carlo campaign disperses, and the draws of one run. Every parameter draws from its
 // own RandomStream keyed by (master seed, parameter name, run index) (random_stream.hpp); the
-// stream names are the `stream` strings below, which the dry run prints beside the values.
+// stream names are the `stream` strings below, which the dry run prints beside the values. Each of
+// these is one registered dispersion, runtime/campaign/dispersions/<key>.cpp (dispersion.hpp), which
+// parses, draws and applies it; another dispersion keeps its configuration in Dispersions::more.
 #include "etalon/generated/law_interface.hpp"
 #include "etalon/runtime/flight/inertia_tensor.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <any>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,6 +85,8 @@ struct Dispersions {
   std::optional<GainDispersion> gains;
   std::vector<ProgramDispersion> program;
   std::optional<GyroBiasDispersion> gyro_bias;
+  // The configurations of the other registered dispersions (dispersion.hpp), by key.
+  std::map<std::string, std::any> more;
 };
 
 // The drawn inputs of one run; the nominal value where nothing is dispersed.
@@ -93,6 +99,7 @@ struct RunDraw {
   std::array<double, generated::max_gains> gain_factors{};              // 1 + δ per packed component
   std::vector<std::pair<std::string, double>> program;                  // the program model's parameters
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();                  // rad/s, added to the gyro's own
+  std::map<std::string, std::vector<double>> more;                      // the other dispersions' draws, by key
 };
 
 // The nominal start and body a campaign disperses around.
@@ -102,7 +109,8 @@ struct NominalRun {
   InertiaTensor inertia{Eigen::Matrix3d::Identity()};
 };
 
-// Run `run`'s draws. InertiaDispersion that finds no physical body in max_draws triples throws
+// Run `run`'s draws: every registered dispersion's (dispersion.hpp), in the registry's order.
+// InertiaDispersion that finds no physical body in max_draws triples throws
 // std::invalid_argument naming the run (the run is then refused).
 RunDraw draw_run(std::uint64_t seed, std::uint64_t run, const Dispersions& dispersions,
                  const NominalRun& nominal);
