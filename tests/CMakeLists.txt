@@ -265,6 +265,18 @@ add_test(NAME cli_design_controller_rate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
 # `etalon design --z1 --z2 --max-torque`: the slowed quaternion gains peak at the limit in simulate.
 add_test(NAME cli_design_quaternion_torque COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quaternion_torque_check.sh
          $<TARGET_FILE:etalon> ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/quaternion-slew-170.json ${CMAKE_CURRENT_BINARY_DIR}/cli_design_quaternion_torque)
+# A campaign whose runs are all refused has no percentile: "-" in the table, null in the JSON, never 0;
+# --replay and --seed are checked as the user typed them ("-1" is no run, not 2^64 - 1).
+etalon_cli(montecarlo_all_refused 1 ARGS montecarlo ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/all_refused.json --threads 1
+           OUTPUT "law_2_11 +\\(2.11\\) +0 +0 +0.000000 +20 +- +- +- +-"
+           JSON_CHECKS "laws/0/refused=20|laws/0/settling_time_s/count=0|laws/0/settling_time_s/values/0=|laws/0/peak_torque_n_m/values/2=")
+etalon_cli(montecarlo_replay_negative 2 ARGS montecarlo ${examples}/montecarlo-regular.json --replay -1
+           OUTPUT "--replay: must be an unsigned 64-bit integer, got '-1'" REJECT_OUTPUT "18446744073709551615")
+# The campaign's work budget (docs/campaign.md): runs x laws x work per run, before the first run.
+etalon_cli(montecarlo_work_budget 2 ARGS montecarlo ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/bad_work_budget.json
+           OUTPUT "key \"runs\" 1000 x 4 laws \\(\"laws\"\\) x 1990001 controller steps a run \\(\"controller.rate_hz\" 10000 Hz for \"duration\" 199 s\\) is an estimated 39800.* core-seconds, beyond the campaign budget of 3600")
+etalon_cli(montecarlo_work_budget_runs 2 ARGS montecarlo ${examples}/montecarlo-sampled.json --runs 1000000
+           OUTPUT "option --runs 1000000 x 4 laws .* beyond the campaign budget of 3600")
 # `etalon montecarlo`: threads and MPI ranks give one summary, malformed campaigns exit 2 before
 # any run, dry run, replay, plan, failures counted (tests/montecarlo_check.sh).
 # Under the sanitizers the MPI part is left to the Release suite: LeakSanitizer reports Open MPI's

@@ -123,6 +123,7 @@ void apply_options(const MontecarloOptions& o, CampaignFile& f) {
     throw std::invalid_argument(std::string(o.o_runs->count() ? "option --runs " : "key \"runs\" ") + std::to_string(f.runs) +
                                 " x " + std::to_string(f.campaign.laws.size()) + " laws = " + std::to_string(flown) +
                                 " runs exceed the envelope's " + std::to_string(ce::max_flown) + " (every result is kept for the summary)");
+  if (o.o_runs->count()) require_campaign_budget(f, f.runs, "option --runs");
   if (o.o_replay->count() && o.replay >= f.runs)
     throw std::invalid_argument("option --replay " + std::to_string(o.replay) + " is no run of this campaign (runs 0 to " +
                                 std::to_string(f.runs - 1) + ")");
@@ -294,14 +295,19 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
     const LawSummary s = summarize(r.by_law[l], f.confidence);
     all = all && s.converged == s.runs;  // refused runs did not converge either
     const bool baseline = c.laws[l].baseline.has_value();
-    char mu[32] = "-";  // a baseline has no exact transient
-    if (!baseline) std::snprintf(mu, sizeof mu, "%.3e", s.max_mu_error.values[4]);
-    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10.4g %10.4g %12.4g %12s\n", c.laws[l].law_name().c_str(),
+    // A percentile over no run is no number ("-"); a baseline has no exact transient.
+    const auto cell = [](const Percentiles& p, std::size_t level, const char* format) {
+      char text[32] = "-";
+      if (p.count > 0) std::snprintf(text, sizeof text, format, p.values[level]);
+      return std::string(text);
+    };
+    const std::string mu = baseline ? "-" : cell(s.max_mu_error, 4, "%.3e");
+    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10s %10s %12s %12s\n", c.laws[l].law_name().c_str(),
                 c.laws[l].law_equations().c_str(), static_cast<unsigned long long>(s.flown),
                 static_cast<unsigned long long>(s.converged), s.converged_fraction,
-                static_cast<unsigned long long>(s.refused), s.settling_time.values[0],
-                s.predicted_settling_time.values[0], s.peak_torque.values[2], mu);
-    if (baseline)
+                static_cast<unsigned long long>(s.refused), cell(s.settling_time, 0, "%.4g").c_str(),
+                cell(s.predicted_settling_time, 0, "%.4g").c_str(), cell(s.peak_torque, 2, "%.4g").c_str(), mu.c_str());
+    if (baseline && s.flown > 0)
       std::printf("  classical baseline, not proved: predicted by its small-angle linearization (max |phi - phi_lin| "
                   "%.3g deg at p50, %.3g at most); sign switches %.0f at p50, %.0f at most\n",
                   s.max_phi_deviation_deg.values[0], s.max_phi_deviation_deg.values[4], s.sign_switches.values[0],
@@ -358,6 +364,22 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
 
 }  // namespace
 
+namespace {
+
+// An unsigned 64-bit integer as the user typed it, checked before CLI11 converts it (a strtoull
+// would take "-1" as 2^64 - 1); the refusal echoes the text escaped.
+CLI::Validator unsigned_64() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
+                            (text.size() < 20 || (text.size() == 20 && text <= "18446744073709551615"));
+        return digits ? "" : "must be an unsigned 64-bit integer, got '" + terminal_text(text) + "'";
+      },
+      "UINT64");
+}
+
+}  // namespace
+
 CLI::App* add_montecarlo_command(CLI::App& app) {
   auto o = std::make_shared<MontecarloOptions>();
   CLI::App* m = app.add_subcommand("montecarlo", "fly a campaign file's dispersed runs (threads, MPI ranks) and summarize them");
@@ -365,18 +387,13 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
   o->o_runs = m->add_option("--runs", o->runs, "runs per law instead of the file's")
                   ->check(CLI::Range(std::uint64_t{1}, ce::max_runs));
   o->o_seed = m->add_option("--seed", o->seed, "master seed instead of the file's (an unsigned 64-bit integer)")
-                  ->check(CLI::Validator(
-                      [](std::string& text) -> std::string {
-                        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
-                                            (text.size() < 20 || (text.size() == 20 && text <= "18446744073709551615"));
-                        return digits ? "" : "must be an unsigned 64-bit integer, got '" + text + "'";
-                      },
-                      "UINT64"));
+                  ->check(unsigned_64());
   o->o_threads = m->add_option("--threads", o->threads, "threads per process (default: the hardware's)")
                      ->check(CLI::Range(1, ce::max_threads));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");
   o->o_csv = m->add_option("--csv", o->csv, "write one row per run and law (--replay: the run's samples; --dry-run: the draws)");
-  o->o_replay = m->add_option("--replay", o->replay, "fly run K alone and write its samples to --csv");
+  o->o_replay = m->add_option("--replay", o->replay, "fly run K alone and write its samples to --csv")
+                    ->check(unsigned_64());   // checked as text: "-1" is no run, not 2^64 - 1
   o->o_law = m->add_option("--law", o->law, "the law of --replay (id or equation numbers)");
   m->add_flag("--dry-run", o->dry_run, "draw the runs without flying them; check that each draw reached its run");
   o->o_plan = m->add_option("--plan", o->plan, "P C: runs without failure needed for \"converged in >= P at confidence C\"")

@@ -3,6 +3,7 @@
 #include "etalon/runtime/campaign/dispersion.hpp"
 
 #include "etalon/runtime/scenario/design_scenario.hpp"
+#include "etalon/runtime/scenario/echoed_text.hpp"
 #include "etalon/runtime/scenario/input_files.hpp"
 #include "etalon/runtime/scenario/scenario_envelope.hpp"
 #include "etalon/runtime/scenario/scenario_fields.hpp"
@@ -204,7 +205,30 @@ CampaignFile load_campaign(const std::string& path) {
   }
   c.environment = ProgramModel(path, scenario, first);
   err.checked("dispersions", [&] { require_valid_campaign(c); return 0; });
+  require_campaign_budget(out, out.runs, "key \"runs\"");
   return out;
+}
+
+double estimated_core_seconds(const CampaignFile& f, std::uint64_t runs) {
+  double per_run = 0;  // every law flies every run
+  for (const ScenarioCase& c : f.cases)
+    per_run += c.rate_hz > 0 ? c.work.controller_steps * ce::control_step_s : c.work.integrator_steps * ce::integrator_step_s;
+  return static_cast<double>(runs) * per_run;
+}
+
+void require_campaign_budget(const CampaignFile& f, std::uint64_t runs, const std::string& runs_key) {
+  const double cost = estimated_core_seconds(f, runs);
+  if (cost <= ce::max_core_seconds) return;
+  const ScenarioCase& c = f.cases.front();
+  const std::string work = c.rate_hz > 0 ? format_number(c.work.controller_steps) + " controller steps a run (\"controller.rate_hz\" " +
+                                               format_number(c.rate_hz) + " Hz for \"duration\" " + format_number(c.duration) + " s)"
+                                         : format_number(c.work.integrator_steps) + " estimated integrator steps a run (\"duration\" " +
+                                               format_number(c.duration) + " s)";
+  throw std::invalid_argument("campaign file '" + terminal_text(f.path, kEchoPathChars) + "': " + runs_key + " " +
+                              std::to_string(runs) + " x " + std::to_string(f.cases.size()) + " laws (\"laws\") x " + work +
+                              " is an estimated " + format_number(cost) + " core-seconds, beyond the campaign budget of " +
+                              format_number(ce::max_core_seconds) +
+                              " (docs/campaign.md, \"Work budget\"): fewer runs, a lower rate or a shorter duration");
 }
 
 std::string describe(const CampaignFile& f) {

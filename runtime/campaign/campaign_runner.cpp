@@ -1,6 +1,7 @@
 #include "etalon/runtime/campaign/campaign_runner.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -42,6 +43,10 @@ CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::ui
       }
     }
   };
+  // The arena's threads, every one of them: oneTBB's workers are capped at the hardware's
+  // concurrency unless the process allows more, so a request beyond it would run fewer threads
+  // than it says.
+  tbb::global_control allowed(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size()), [&](const tbb::blocked_range<std::size_t>& r) {

@@ -5,6 +5,7 @@
 #include "etalon/runtime/campaign/run_outcome.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,7 +15,9 @@ namespace etalon {
 // Nearest-rank percentiles (the value of rank ⌈q n⌉ among the n sorted values) of one figure.
 struct Percentiles {
   static constexpr std::array<double, 5> levels{50, 90, 99, 99.865, 100};
-  std::array<double, 5> values{};  // at `levels`; INFINITY where the rank falls on an infinite value
+  // At `levels`; INFINITY where the rank falls on an infinite value; NaN without values (count 0:
+  // no run gave the figure, and no number stands for it).
+  std::array<double, 5> values{NAN, NAN, NAN, NAN, NAN};
   std::uint64_t count = 0;          // values it was taken over
 };
 Percentiles percentiles(std::vector<double> values);

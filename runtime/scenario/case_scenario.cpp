@@ -484,7 +484,8 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
     err.bad_key("program", "turns at up to " + fmt(program_rate) + " rad/s over the run, beyond the envelope's " +
                                fmt(e::max_rate) + " rad/s");
   const double fastest = reference_rate(s.law, gains) + c.initial.omega_x.norm() + program_rate + s.program_frequency;
-  require_within_budget(estimate_work(c.duration, c.output_interval, c.rate_hz, fastest), c.duration, fastest,
+  c.work = estimate_work(c.duration, c.output_interval, c.rate_hz, fastest);
+  require_within_budget(c.work, c.duration, fastest,
                         duration_key, "output_interval", "controller.rate_hz",
                         [&](const std::string& key, const std::string& what) {
                           if (key.rfind("--", 0) == 0) err.fail("option " + key + " " + what);

@@ -6,6 +6,7 @@
 #include "etalon/runtime/scenario/design_scenario.hpp"
 #include "etalon/runtime/scenario/scenario_fields.hpp"
 #include "etalon/runtime/scenario/run_spec.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,7 @@ void require_consistent_scenario(const FileError& err, const ScenarioSpec& spec)
 
 struct ScenarioCase : RunSpec {
   ScenarioSpec spec;
+  WorkEstimate work{};  // the run's estimated work (scenario_envelope.hpp), within the budget
 };
 // The inputs of its run, which no output may be: `path` and spec.stream_csv (if a tracking program).
 
