@@ -197,6 +197,13 @@ add_test(NAME one_file_baseline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_fil
 set_tests_properties(one_file_baseline PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
                      ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR};ETALON_WERROR=${ETALON_WERROR}")
 
+# "A campaign's dispersion is one new file in runtime/campaign/dispersions/", on a scratch copy of
+# the sources: mu_tolerance.cpp added alone is parsed, drawn, applied, described and given its
+# dry-run column and check, every other column and run unchanged.
+add_test(NAME one_file_dispersion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_file_dispersion.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_file_dispersion 2)
+set_tests_properties(one_file_dispersion PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE
+                     ENVIRONMENT "CMAKE_GENERATOR=${CMAKE_GENERATOR};ETALON_WERROR=${ETALON_WERROR}")
+
 # A test-only law of a second shape (ν*_v, no controller states), probe_law/law_99_1.cpp: proved
 # and derived by the same symbolic paths, generated at build time into its own catalogue, then
 # evaluated and simulated by the same runtime and Simbody paths. It lives here, so nothing removes it.
