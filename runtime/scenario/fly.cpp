@@ -30,6 +30,8 @@ double error_deg(const Eigen::Quaterniond& lambda, const Eigen::Quaterniond& pro
 
 namespace {
 
+constexpr double kDeg = 180 / 3.14159265358979323846;  // φ0 rounded once, as the campaigns always have
+
 RateSensor spec_gyro(const RunSpec& s) {
   if (!s.gyro.any()) return {};
   auto sensor = std::make_shared<GyroSensor>(s.gyro, s.gyro_seed);
@@ -172,7 +174,7 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
   FlownRun r;
   r.baseline = s.baseline.has_value();
   const ProgramSample p0 = s.program->at(0.0);
-  r.phi0_deg = error_deg(s.initial.lambda, p0.lambda);
+  r.phi0_deg = error_angle(s.initial.lambda, p0.lambda) * kDeg;
   const Eigen::Quaterniond nu = p0.lambda.conjugate() * s.initial.lambda;
   r.rate0 = (s.initial.omega_x - rotate_by_conjugate(nu, p0.omega_z)).norm();
   const double dt = s.rate_hz > 0 ? 1 / s.rate_hz : 0;
