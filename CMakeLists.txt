@@ -53,6 +53,7 @@ endif()
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
 add_subdirectory(verify)      # Simbody cross-check
 add_subdirectory(traceability)  # each equation to its code, kernel and tests, scanned from the sources
+add_subdirectory(report)      # the HTML page on top of verify/, traceability/ and the campaigns
 add_subdirectory(app)         # the etalon command
 include(etalon_package)       # cmake --install: find_package(etalon), etalon::runtime
 

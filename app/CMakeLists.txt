@@ -1,6 +1,6 @@
 # The etalon command: sits on top of every stage; argument parsing and printing only. app/ by
-# concern: verbs/ (one file per verb, <verb>_command.cpp), report/ (etalon report, one file per
-# section of its page), cli/ (what every verb shares: exit statuses, outputs as a set, progress).
+# concern: verbs/ (one file per verb, <verb>_command.cpp), cli/ (what every verb shares: exit
+# statuses, outputs as a set, progress).
 add_executable(etalon etalon.cpp)
 target_link_libraries(etalon PRIVATE etalon_symbolic etalon_verify CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default root for `etalon generate`: this source tree (override with --root).
@@ -21,7 +21,7 @@ target_link_libraries(etalon PRIVATE etalon_design)
 target_sources(etalon PRIVATE verbs/errata_command.cpp)
 # etalon trace: each numbered equation to its code, check, kernel, runtime entry and tests.
 target_sources(etalon PRIVATE verbs/trace_command.cpp)
-target_link_libraries(etalon PRIVATE etalon_traceability)   # also etalon report's matrix
+target_link_libraries(etalon PRIVATE etalon_traceability)
 # etalon roots: quaternion gains — roots of (3.9), stability tests, eigenvalues.
 target_sources(etalon PRIVATE verbs/roots_command.cpp)
 # etalon baselines: the classical baselines of the registry (runtime/flight/baselines/).
@@ -40,15 +40,9 @@ if(benchmark_FOUND)
   target_link_libraries(etalon PRIVATE etalon_benchmarks)
   set_property(SOURCE etalon.cpp APPEND PROPERTY COMPILE_DEFINITIONS ETALON_HAVE_BENCH=1)
 endif()
-# etalon report DIR: one HTML page, its plots drawn by gnuplot (found on PATH at run time).
-# One file per section of the page (report/report_sections.hpp).
-target_sources(etalon PRIVATE report/section_proofs.cpp report/section_laws.cpp report/section_errata.cpp
-                              report/section_traceability.cpp report/section_crosscheck.cpp
-                              report/section_examples.cpp report/section_campaigns.cpp report/section_sweeps.cpp
-                              report/section_sweeps_page.cpp report/trajectory_plot.cpp)
-target_sources(etalon PRIVATE report/report_command.cpp report/report_directory.cpp report/gnuplot.cpp
-                              report/page_text.cpp report/campaign_comparison.cpp report/baseline_examples.cpp
-                              report/math_render.cpp)   # the formulas typeset by KaTeX (libjs-katex)
+# etalon report DIR: the report's page (report/, etalon_report), its directory published whole.
+target_sources(etalon PRIVATE verbs/report_command.cpp verbs/report_publish.cpp)
+target_link_libraries(etalon PRIVATE etalon_report)
 # etalon montecarlo CAMPAIGN: dispersed runs over threads and MPI ranks (runtime/campaign/).
 target_sources(etalon PRIVATE verbs/montecarlo_command.cpp)
 target_link_libraries(etalon PRIVATE etalon_campaign_mpi)

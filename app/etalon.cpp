@@ -18,7 +18,6 @@
 //   every verb: [--quiet | --verbose]   progress on stderr when it is a terminal (app/cli/progress.hpp)
 #include "app/cli/exit_status.hpp"
 #include "app/cli/progress.hpp"
-#include "app/report/report_command.hpp"
 #include "app/verbs/bench_command.hpp"
 #include "app/verbs/case_commands.hpp"
 #include "app/verbs/crosscheck_command.hpp"
@@ -27,6 +26,7 @@
 #include "app/verbs/generate_command.hpp"
 #include "app/verbs/montecarlo_command.hpp"
 #include "app/verbs/program_equations_command.hpp"
+#include "app/verbs/report_command.hpp"
 #include "app/verbs/roots_command.hpp"
 #include "app/verbs/baselines_command.hpp"
 #include "app/verbs/trace_command.hpp"
@@ -73,8 +73,8 @@ int main(int argc, char** argv) {
   etalon::app::add_design_command(app);  // etalon design: gains from specifications
   etalon::app::add_roots_command(app);   // etalon roots: quaternion gains p, q of (1.3)
   etalon::app::add_baselines_command(app);  // etalon baselines: the registered classical baselines
-  etalon::app::ReportOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
-  report_options.source_root = root;          // --sweeps: the examples of this source tree
+  etalon::app::ReportCommandOptions report_options;  // etalon report DIR: the HTML page (gnuplot)
+  report_options.report.source_root = root;          // the matrix, --sweeps: this source tree
   CLI::App* report = etalon::app::add_report_command(app, report_options);
   etalon::app::TraceOptions trace_options;   // etalon trace: the traceability matrix
   trace_options.root = root;

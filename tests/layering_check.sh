@@ -9,12 +9,14 @@
 #
 # Rules, by the including file's place under ROOT:
 #   runtime/, generated/: no GiNaC (<ginac/..>, <cln/..>), no Simbody (<Simbody.h>, <simbody/..>,
-#                         SimTK*), nothing under symbolic/, verify/, traceability/, app/;
+#                         SimTK*), nothing under symbolic/, verify/, traceability/, report/, app/;
 #   generated/:           standard C++ library headers and "generated/..." only;
 #   runtime/flight/:      no runtime/simulation/, runtime/design/, no Boost (Odeint or any other);
 #   runtime/design/:      no runtime/simulation/;   runtime/simulation/: no runtime/design/;
-#   symbolic/:            no runtime/, generated/, verify/, traceability/, app/;
-#   traceability/:        no runtime/, generated/, verify/, app/ (it sits on symbolic/ only);
+#   symbolic/:            no runtime/, generated/, verify/, traceability/, report/, app/;
+#   traceability/:        no runtime/, generated/, verify/, report/, app/ (it sits on symbolic/ only);
+#   verify/:              no report/, app/;
+#   report/:              no app/ (it sits on verify/, traceability/ and the runtime; the command on it);
 #   everywhere:           no include path with a ".." component.
 # "etalon/runtime/..." and "etalon/generated/..." (the prefixed spelling) are read as runtime/...,
 # generated/....
@@ -29,7 +31,7 @@ cd "$root" || exit 2
 
 # The project's source directories (a build tree or .git under ROOT is not the project's).
 dirs=()
-for d in symbolic generated runtime verify traceability app tests bench; do
+for d in symbolic generated runtime verify traceability report app tests bench; do
   [ -d "$d" ] && dirs+=("$d")
 done
 prune=()
@@ -65,6 +67,8 @@ report=$(sources |
         under_simulation = file ~ /^runtime\/simulation\//
         under_symbolic = file ~ /^symbolic\//
         under_traceability = file ~ /^traceability\//
+        under_verify = file ~ /^verify\//
+        under_report = file ~ /^report\//
       }
       function bad(rule) { printf "%s:%d: %s (#include %s)\n", shown, FNR, rule, spelled }
       /^[ \t]*#[ \t]*include[ \t]*[<"]/ {
@@ -85,7 +89,7 @@ report=$(sources |
           if (path ~ /^(ginac|cln)\//) bad("GiNaC in " (under_runtime ? "runtime/" : "generated/"))
           if (path ~ /^Simbody\.h$/ || path ~ /^simbody\// || path ~ /^SimTK/)
             bad("Simbody in " (under_runtime ? "runtime/" : "generated/"))
-          if (path ~ /^(symbolic|verify|traceability|app)\//)
+          if (path ~ /^(symbolic|verify|traceability|report|app)\//)
             bad("a later stage or symbolic/ in " (under_runtime ? "runtime/" : "generated/"))
         }
         if (under_generated && !(path in is_std) && !(delim == "\"" && path ~ /^generated\//))
@@ -97,10 +101,12 @@ report=$(sources |
         }
         if (under_design && path ~ /^runtime\/simulation\//) bad("runtime/design/ includes runtime/simulation/")
         if (under_simulation && path ~ /^runtime\/design\//) bad("runtime/simulation/ includes runtime/design/")
-        if (under_symbolic && path ~ /^(runtime|generated|verify|traceability|app)\//)
+        if (under_symbolic && path ~ /^(runtime|generated|verify|traceability|report|app)\//)
           bad("symbolic/ includes a later stage")
-        if (under_traceability && path ~ /^(runtime|generated|verify|app)\//)
+        if (under_traceability && path ~ /^(runtime|generated|verify|report|app)\//)
           bad("traceability/ includes a stage other than symbolic/")
+        if (under_verify && path ~ /^(report|app)\//) bad("verify/ includes report/ or app/")
+        if (under_report && path ~ /^app\//) bad("report/ includes app/ (the command sits on the report)")
       }
     ' "$file"
   done)

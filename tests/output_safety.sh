@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Outputs on every exit path (app/cli/output_files.hpp, app/report/report_directory.hpp):
+# Outputs on every exit path (app/cli/output_files.hpp, app/verbs/report_publish.hpp):
 #   1. a verb stopped by SIGTERM or SIGINT mid-run (`montecarlo` with --json and --csv, `report`
 #      building its folder) ends with the signal's status (143, 130), leaves no output and no
 #      temporary, and an earlier output (a file, a report folder) stays byte for byte;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `etalon report` against hostile input and failures (app/report/report_directory.hpp, app/report/gnuplot.hpp):
+# `etalon report` against hostile input and failures (report/report_directory.hpp, report/gnuplot.hpp):
 #   1. a scenario whose file name holds a newline, gnuplot's `system "..."`, quotes, $(...),
 #      backquotes and a backslash: exit 0, no command run (no MARKER file anywhere), the name on the
 #      page escaped, nothing of it in the gnuplot script but its [A-Za-z0-9_-] bytes;
@@ -52,7 +52,7 @@ grep -q '"' "$script" && no "the gnuplot script holds a double quote"
 grep -q '`' "$script" && no "the gnuplot script holds a backquote"
 grep -qF '$(' "$script" && no "the gnuplot script holds \$("
 grep -qE '^[[:space:]]*(system|!|shell|load|call)' "$script" && no "the gnuplot script runs a command"
-# Every quoted literal is generated text (app/report/gnuplot.hpp's alphabet).
+# Every quoted literal is generated text (report/gnuplot.hpp's alphabet).
 if grep -o "'[^']*'" "$script" | LC_ALL=C grep -vqP "^'([A-Za-z0-9 _.,:+()/|*=^{}%\\[\\]-]|[\\x80-\\xff])*'\$"; then
   no "a literal of the gnuplot script is not generated text"
 fi

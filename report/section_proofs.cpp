@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,17 +11,17 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 }  // namespace
 
-std::vector<ProofRow> proofs(const std::vector<std::string>& laws, int witness_points, Verbosity v) {
+std::vector<ProofRow> proofs(const std::vector<std::string>& laws, int witness_points, const ProgressFactory& progress_to) {
   std::vector<const symbolic::Law*> selected;
   if (laws.empty()) selected = symbolic::law_catalogue();
   for (const auto& key : laws) selected.push_back(&symbolic::find_law(key));
-  Progress progress("report proofs", selected.size(), v);
+  Progress progress(progress_to, "report proofs", selected.size());
   std::vector<ProofRow> rows;
   for (const symbolic::Law* l : selected) {
     progress.begin(l->id() + " " + l->equations());
@@ -52,4 +52,4 @@ bool proofs_html(std::ostream& h, const std::vector<ProofRow>& proof_rows, const
   return ok;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

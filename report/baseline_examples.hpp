@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon::report {
 
 struct BaselineExample {
   std::string path;   // the file as named (the caller's string: HTML only, escaped)
@@ -30,4 +30,4 @@ void fly_baseline_example(BaselineExample& e);
 std::string baseline_examples_html(const std::vector<BaselineExample>& examples,
                                    const std::vector<std::string>& printable_paths);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,13 +1,13 @@
-#include "app/report/math_render.hpp"
+#include "report/math_render.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 #include "symbolic/latex_form.hpp"
 
 #include <set>
 #include <sstream>
 #include <system_error>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -139,4 +139,4 @@ std::string traceability_html(const std::vector<EquationTrace>& rows) {
   return h.str();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -76,9 +76,9 @@ void load_examples(const std::vector<std::string>& scenarios, double duration, s
   }
 }
 
-void fly_baseline_examples(std::vector<BaselineExample>& baseline_examples, Verbosity verbosity) {
+void fly_baseline_examples(std::vector<BaselineExample>& baseline_examples, const ProgressFactory& progress_to) {
   if (!baseline_examples.empty()) {
-    Progress progress("report baseline examples", baseline_examples.size(), verbosity);
+    Progress progress(progress_to, "report baseline examples", baseline_examples.size());
     for (BaselineExample& e : baseline_examples) {
       progress.begin(e.c.law_name());
       fly_baseline_example(e);
@@ -87,9 +87,9 @@ void fly_baseline_examples(std::vector<BaselineExample>& baseline_examples, Verb
   }
 }
 
-void run_examples(std::vector<ExampleRun>& examples, const fs::path& dir, std::string& script, Verbosity verbosity) {
+void run_examples(std::vector<ExampleRun>& examples, const fs::path& dir, std::string& script, const ProgressFactory& progress_to) {
   if (!examples.empty()) {
-    Progress progress("report examples", examples.size(), verbosity);
+    Progress progress(progress_to, "report examples", examples.size());
     for (ExampleRun& e : examples) {
       progress.begin(e.id);
       const Law& law = e.c.setup.law;
@@ -172,4 +172,4 @@ bool baseline_examples_section(std::ostream& h, std::vector<BaselineExample>& ba
   return ok;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,8 +1,8 @@
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <cstdio>
 
-namespace etalon::app {
+namespace etalon::report {
 
 std::string html(const std::string& s) {
   std::string out;
@@ -95,4 +95,4 @@ std::string url(const std::string& s, bool path) {
   return out;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -3,7 +3,7 @@
 // visible, ids and URLs.
 #include <string>
 
-namespace etalon::app {
+namespace etalon::report {
 
 // & < > " ' as HTML entities.
 std::string html(const std::string& s);
@@ -22,4 +22,4 @@ std::string safe_id(const std::string& prefix, const std::string& name);
 // ('/' kept between segments when `path`).
 std::string url(const std::string& s, bool path = false);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

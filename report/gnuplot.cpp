@@ -1,4 +1,4 @@
-#include "app/report/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace etalon::app {
+namespace etalon::report {
 
 std::string find_gnuplot() {
   const char* path = std::getenv("PATH");
@@ -72,4 +72,4 @@ void run_gnuplot(const std::string& gnuplot, const std::string& directory, const
   throw std::runtime_error(where + " failed (" + how + "; its messages are in '" + log + "')");
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

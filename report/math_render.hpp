@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon::report {
 
 // Where libjs-katex installs KaTeX.
 inline const char* const kKatexDir = "/usr/share/javascript/katex";
@@ -37,4 +37,4 @@ std::string reference_form_html(const std::vector<symbolic::ErrataRow>& rows, co
 // The traceability matrix as a table (id "traceability").
 std::string traceability_html(const std::vector<EquationTrace>& rows);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

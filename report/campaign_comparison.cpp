@@ -1,7 +1,7 @@
-#include "app/report/campaign_comparison.hpp"
+#include "report/campaign_comparison.hpp"
 
-#include "app/report/gnuplot.hpp"
-#include "app/report/page_text.hpp"
+#include "report/gnuplot.hpp"
+#include "report/page_text.hpp"
 #include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "etalon/runtime/campaign/run_outcome.hpp"
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace etalon::app {
+namespace etalon::report {
 
 namespace fs = std::filesystem;
 
@@ -115,4 +115,4 @@ std::string comparison_html(const CampaignFile& file, const std::vector<LawSumma
   return h.str();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

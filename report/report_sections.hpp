@@ -13,17 +13,15 @@
 // the one gnuplot script; its HTML is appended to the page (a section with a verdict returns
 // whether everything in it passed). trajectory_plot.cpp: the figure of a run that the cross-check
 // and the examples share.
-#include "app/cli/exit_status.hpp"
-#include "app/cli/progress.hpp"
 #include "etalon/runtime/campaign/campaign_file.hpp"
 #include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
-#include "app/report/baseline_examples.hpp"
-#include "app/report/campaign_comparison.hpp"
-#include "app/report/gnuplot.hpp"
-#include "app/report/math_render.hpp"
-#include "app/report/page_text.hpp"
-#include "app/report/report_directory.hpp"
+#include "report/baseline_examples.hpp"
+#include "report/campaign_comparison.hpp"
+#include "report/gnuplot.hpp"
+#include "report/math_render.hpp"
+#include "report/page_text.hpp"
+#include "report/progress.hpp"
 #include "etalon/runtime/campaign/campaign_runner.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 #include "etalon/runtime/design/first_order_deviation.hpp"
@@ -60,9 +58,9 @@
 #include <thread>
 #include <tuple>
 
-namespace etalon::app {
+namespace etalon::report {
 
-// Generated text in the gnuplot script (app/report/gnuplot.hpp refuses anything else).
+// Generated text in the gnuplot script (report/gnuplot.hpp refuses anything else).
 inline std::string gp(const std::string& s) { return gnuplot_literal(s); }
 
 // --- trajectory_plot.cpp ---
@@ -94,7 +92,7 @@ struct ProofRow {
   bool proved;
 };
 
-std::vector<ProofRow> proofs(const std::vector<std::string>& laws, int witness_points, Verbosity v);
+std::vector<ProofRow> proofs(const std::vector<std::string>& laws, int witness_points, const ProgressFactory& progress_to);
 bool proofs_html(std::ostream& h, const std::vector<ProofRow>& proof_rows, const std::vector<symbolic::ErrataRow>& errata_rows);
 void laws_html(std::ostream& h, const std::vector<ProofRow>& proof_rows, const std::vector<symbolic::ErrataRow>& errata_rows,
                const std::vector<CrosscheckResult>& results);
@@ -109,7 +107,7 @@ void traceability_section_html(std::ostream& h, const std::vector<EquationTrace>
 
 // --- section_crosscheck.cpp ---
 std::vector<CrosscheckResult> run_crosscheck_cases(const CrosscheckScenario& scenario, const std::filesystem::path& dir,
-                                                   std::string& script, Verbosity verbosity);
+                                                   std::string& script, const ProgressFactory& progress_to);
 bool crosscheck_html(std::ostream& h, const CrosscheckScenario& scenario, const std::vector<CrosscheckResult>& results);
 
 // --- section_examples.cpp ---
@@ -130,9 +128,9 @@ struct ExampleRun {
 // examples of the paper's laws or of the baselines; each file and its tracking stream in `inputs`.
 void load_examples(const std::vector<std::string>& scenarios, double duration, std::vector<ExampleRun>& examples,
                    std::vector<BaselineExample>& baseline_examples, std::vector<std::string>& inputs);
-void fly_baseline_examples(std::vector<BaselineExample>& baseline_examples, Verbosity verbosity);
+void fly_baseline_examples(std::vector<BaselineExample>& baseline_examples, const ProgressFactory& progress_to);
 void run_examples(std::vector<ExampleRun>& examples, const std::filesystem::path& dir, std::string& script,
-                  Verbosity verbosity);
+                  const ProgressFactory& progress_to);
 bool examples_html(std::ostream& h, const std::vector<ExampleRun>& examples);
 bool baseline_examples_section(std::ostream& h, std::vector<BaselineExample>& baseline_examples,
                                const std::vector<ExampleRun>& examples);
@@ -157,7 +155,7 @@ struct CampaignRun {
 std::vector<CampaignRun> load_campaigns(const std::vector<std::string>& files, std::uint64_t runs,
                                         std::vector<std::string>& inputs);
 void run_campaigns(std::vector<CampaignRun>& campaigns, const std::filesystem::path& dir, std::string& script,
-                   Verbosity verbosity);
+                   const ProgressFactory& progress_to);
 void campaigns_html(std::ostream& h, const std::vector<CampaignRun>& campaigns);
 
 // --- section_sweeps.cpp, section_sweeps_page.cpp ---
@@ -207,8 +205,8 @@ struct SweepsRun {
 // The source tree's examples the section flies, loaded and checked now (a missing one: exit 2).
 std::optional<SweepsRun> load_sweeps(const std::string& source_root, std::vector<std::string>& inputs);
 // The section's runs, data files and gnuplot script (appended to `script`).
-void run_sweeps(SweepsRun& s, const std::filesystem::path& dir, std::string& script, Verbosity verbosity);
+void run_sweeps(SweepsRun& s, const std::filesystem::path& dir, std::string& script, const ProgressFactory& progress_to);
 // The section's HTML.
 std::string sweeps_html(const SweepsRun& s);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

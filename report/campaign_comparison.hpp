@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace etalon::app {
+namespace etalon::report {
 
 // "law_5_7_5_12 (5.7)-(5.12)" or "baseline:basilisk_mrp_pd (baseline)": a law's legend in figures.
 std::string campaign_law_legend(const RunSpec& law);
@@ -36,4 +36,4 @@ std::vector<NominalFlight> fly_nominal(const CampaignFile& file, const std::stri
 std::string comparison_html(const CampaignFile& file, const std::vector<LawSummary>& summaries,
                             const std::vector<NominalFlight>& nominal, const std::string& id);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

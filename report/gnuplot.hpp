@@ -1,10 +1,10 @@
 #pragma once
-// gnuplot (Debian's gnuplot-nox), driven by the etalon command: the report's plots are gnuplot's,
+// gnuplot (Debian's gnuplot-nox), driven by the report: the report's plots are gnuplot's,
 // from data files the report writes. One script, one process, no shell: the script names its files
 // relative to the directory gnuplot runs in, so no caller's path or name ever enters the script.
 #include <string>
 
-namespace etalon::app {
+namespace etalon::report {
 
 // The gnuplot executable on PATH, or "" if there is none.
 std::string find_gnuplot();
@@ -26,4 +26,4 @@ std::string gnuplot_file(const std::string& relative);
 void run_gnuplot(const std::string& gnuplot, const std::string& directory, const std::string& script,
                  const std::string& log);
 
-}  // namespace etalon::app
+}  // namespace etalon::report

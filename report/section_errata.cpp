@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -48,4 +48,4 @@ void errata_html(std::ostream& h, const std::vector<symbolic::ErrataRow>& errata
        "derivation (an erratum is a finding, not a failure).</p>\n" << errata_table_html(errata_rows);
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

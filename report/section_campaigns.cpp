@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -137,9 +137,9 @@ std::vector<CampaignRun> load_campaigns(const std::vector<std::string>& files, s
   return campaigns;
 }
 
-void run_campaigns(std::vector<CampaignRun>& campaigns, const fs::path& dir, std::string& script, Verbosity verbosity) {
+void run_campaigns(std::vector<CampaignRun>& campaigns, const fs::path& dir, std::string& script, const ProgressFactory& progress_to) {
   if (!campaigns.empty()) {
-    Progress progress("report campaigns", campaigns.size(), verbosity);
+    Progress progress(progress_to, "report campaigns", campaigns.size());
     const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     for (CampaignRun& c : campaigns) {
       const Campaign& campaign = c.file.campaign;
@@ -245,4 +245,4 @@ void campaigns_html(std::ostream& h, const std::vector<CampaignRun>& campaigns) 
   }
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -205,4 +205,4 @@ std::string sweeps_html(const SweepsRun& s) {
   return h.str();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -144,7 +144,7 @@ std::optional<SweepsRun> load_sweeps(const std::string& source_root, std::vector
   return sweeps;
 }
 
-void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosity verbosity) {
+void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, const ProgressFactory& progress_to) {
   const std::clock_t start = std::clock();
   const ScenarioCase& b = s.base;
   const double dt0 = 1 / b.rate_hz;   // the file's controller (load_case: a sampled case)
@@ -266,7 +266,7 @@ void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosit
   }
   std::size_t total = 2;
   for (const auto& [w, cases] : plan) total += cases.size();
-  Progress progress("report sweeps", total, verbosity);
+  Progress progress(progress_to, "report sweeps", total);
   for (auto& [w, cases] : plan) {
     std::vector<Eigen::Vector4d> zero;   // the ε = 0 run's μ − μ_exact at every control step
     for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -343,4 +343,4 @@ void run_sweeps(SweepsRun& s, const fs::path& dir, std::string& script, Verbosit
   s.cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

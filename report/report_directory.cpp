@@ -1,24 +1,18 @@
-#include "app/report/report_directory.hpp"
+#include "report/report_directory.hpp"
 
-#include "app/cli/output_files.hpp"
 #include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
-#include <fcntl.h>
-#include <stdlib.h>
-
-namespace etalon::app {
+namespace etalon::report {
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,12 +30,6 @@ fs::path normalized(const std::string& p) {
   fs::path n = fs::weakly_canonical(fs::absolute(p), ec);
   if (ec) n = fs::absolute(p).lexically_normal();
   return n;
-}
-
-// mkdtemp on `dir`/`prefix`XXXXXX; "" (errno set) if it fails.
-fs::path temporary(const fs::path& dir, const std::string& prefix) {
-  std::string name = (dir / (prefix + "XXXXXX")).string();
-  return mkdtemp(name.data()) ? fs::path(name) : fs::path();
 }
 
 std::string shown_path(const std::string& path) { return "'" + terminal_text(path, kEchoPathChars) + "'"; }
@@ -88,7 +76,8 @@ std::map<std::string, std::string> content_of(const fs::path& root) {
 
 constexpr const char* kManifestHead = "etalon report manifest 1";
 
-// An existing, non-empty DIR: its content must be exactly its manifest's.
+}  // namespace
+
 void check_earlier_report(const fs::path& p, const std::string& named) {
   std::map<std::string, std::string> listed;
   std::ifstream in(p / report_manifest, std::ios::binary);
@@ -122,7 +111,6 @@ void check_earlier_report(const fs::path& p, const std::string& named) {
                                   "choose a new or empty directory");
   }
 }
-}  // namespace
 
 fs::path checked_report_dir(const std::string& dir, const std::vector<std::string>& inputs) {
   if (dir.empty()) throw std::invalid_argument("report directory '' is empty");
@@ -141,85 +129,17 @@ fs::path checked_report_dir(const std::string& dir, const std::vector<std::strin
   return p;
 }
 
-ReportDirectory::ReportDirectory(const fs::path& dir) : dir_(dir) {
-  std::error_code ec;
-  fs::create_directories(dir_.parent_path(), ec);
-  if (ec) throw std::invalid_argument("report directory " + shown_path(dir_.string()) + ": its parent cannot be created: " + ec.message());
-  {
-    const PublishSection held;   // no signal between the folder and its registration
-    work_ = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".partial-");
-    if (work_.empty())
-      throw std::invalid_argument("report directory " + shown_path(dir_.string()) + ": cannot create a directory in " +
-                                  shown_path(dir_.parent_path().string()) + ": " + std::strerror(errno));
-    try {
-      slot_ = register_temporary(work_.string(), TemporaryKind::tree);
-    } catch (const std::exception&) {
-      fs::remove(work_, ec);
-      throw;
-    }
+void write_manifest(const fs::path& dir) {
+  std::ostringstream manifest;
+  manifest << kManifestHead << '\n';
+  for (const auto& [rel, line] : content_of(dir)) {
+    if (line.rfind("? ", 0) == 0) throw std::runtime_error("report: " + shown_path(rel) + " cannot be listed in the manifest");
+    manifest << line << '\n';
   }
+  std::ofstream out(dir / report_manifest, std::ios::binary);
+  out << manifest.str();
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + shown_path((dir / report_manifest).string()));
 }
 
-ReportDirectory::~ReportDirectory() {
-  std::error_code ec;
-  if (!published_ && !work_.empty()) fs::remove_all(work_, ec);
-  unregister_temporary(slot_);
-}
-
-void ReportDirectory::publish() {
-  const std::string from = work_.string(), to = dir_.string();
-  std::error_code ec;
-  // A file put into the earlier report while this one ran is the user's: refused, as before the run.
-  if (fs::is_directory(fs::symlink_status(dir_, ec))) check_earlier_report(dir_, "report directory " + shown_path(to));
-  {
-    std::ostringstream manifest;
-    manifest << kManifestHead << '\n';
-    for (const auto& [rel, line] : content_of(work_)) {
-      if (line.rfind("? ", 0) == 0) throw std::runtime_error("report: " + shown_path(rel) + " cannot be listed in the manifest");
-      manifest << line << '\n';
-    }
-    std::ofstream out(work_ / report_manifest, std::ios::binary);
-    out << manifest.str();
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + shown_path((work_ / report_manifest).string()));
-  }
-  const PublishSection publishing;   // a signal waits for the exchange
-  if (!fs::exists(fs::symlink_status(dir_, ec))) {
-    if (std::rename(from.c_str(), to.c_str()) != 0)
-      throw std::runtime_error("cannot rename " + shown_path(from) + " to " + shown_path(to) + ": " + std::strerror(errno));
-    published_ = true;
-    unregister_temporary(slot_);
-    slot_ = -1;
-    return;
-  }
-#ifdef RENAME_EXCHANGE
-  // Linux: the two directories swap in one step; the temporary then holds the old report.
-  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
-    published_ = true;
-    fs::remove_all(work_, ec);
-    unregister_temporary(slot_);
-    slot_ = -1;
-    return;
-  }
-#endif
-  // POSIX: the old report aside (over an empty directory of our own), the new one in, the old removed.
-  const fs::path aside = temporary(dir_.parent_path(), "." + dir_.filename().string() + ".old-");
-  if (aside.empty())
-    throw std::runtime_error("cannot create a directory in " + shown_path(dir_.parent_path().string()) + ": " + std::strerror(errno));
-  if (std::rename(to.c_str(), aside.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    fs::remove(aside, ec);
-    throw std::runtime_error("cannot move the old report " + shown_path(to) + " aside: " + why);
-  }
-  if (std::rename(from.c_str(), to.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::rename(aside.c_str(), to.c_str());   // the old one back
-    throw std::runtime_error("cannot rename " + shown_path(from) + " to " + shown_path(to) + ": " + why);
-  }
-  published_ = true;
-  unregister_temporary(slot_);
-  slot_ = -1;
-  fs::remove_all(aside, ec);
-}
-
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,11 +1,11 @@
-#include "app/report/baseline_examples.hpp"
+#include "report/baseline_examples.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
-namespace etalon::app {
+namespace etalon::report {
 
 void fly_baseline_example(BaselineExample& e) {
   try {
@@ -50,4 +50,4 @@ std::string baseline_examples_html(const std::vector<BaselineExample>& examples,
   return h.str();
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

@@ -1,6 +1,6 @@
-#include "app/report/report_sections.hpp"
+#include "report/report_sections.hpp"
 
-#include "app/report/page_text.hpp"
+#include "report/page_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,17 +11,17 @@
 #include <stdexcept>
 #include <thread>
 
-namespace etalon::app {
+namespace etalon::report {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 }  // namespace
 
 std::vector<CrosscheckResult> run_crosscheck_cases(const CrosscheckScenario& scenario, const fs::path& dir,
-                                                   std::string& script, Verbosity verbosity) {
+                                                   std::string& script, const ProgressFactory& progress_to) {
   std::vector<CrosscheckResult> results;
   {
-    Progress progress("report crosscheck", scenario.cases.size(), verbosity);
+    Progress progress(progress_to, "report crosscheck", scenario.cases.size());
     const std::shared_ptr<const ProgramMotion> program = program_motion(scenario);
     for (const CrosscheckCase& c : scenario.cases) {
       progress.begin(std::string(c.law.id()) + " " + c.regime);
@@ -64,4 +64,4 @@ bool crosscheck_html(std::ostream& h, const CrosscheckScenario& scenario, const 
   return ok;
 }
 
-}  // namespace etalon::app
+}  // namespace etalon::report

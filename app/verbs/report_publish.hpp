@@ -1,31 +1,13 @@
 #pragma once
-// The report's directory, built aside and published whole: the page, its plots and its data are
+// etalon report's directory, built aside and published whole: the page, its plots and its data are
 // written into a temporary directory next to DIR (same filesystem), which replaces DIR by rename
 // only when everything is written. A failed run removes the temporary and leaves DIR as it was; so
 // does a run stopped by SIGINT, SIGTERM or SIGHUP (the temporary is in the table of temporaries,
-// app/cli/output_files.hpp, which the signal handler empties).
-//
-// A report directory holds a manifest, DIR/.etalon-manifest, written last: every directory and
-// regular file of the report with its size and FNV-1a hash. An existing DIR is replaced only when
-// it is empty or its content is exactly what its manifest lists (files the report wrote, unchanged
-// since): a file of the user's anywhere in it (DIR/data/notes.txt), a changed file, a symbolic link
-// or a directory without a manifest is refused by name, so the replacement never deletes anything
-// but an earlier report.
+// app/cli/output_files.hpp, which the signal handler empties). What DIR may hold, and its
+// manifest: report/report_directory.hpp.
 #include <filesystem>
-#include <string>
-#include <vector>
 
 namespace etalon::app {
-
-// The manifest's name in DIR.
-inline constexpr const char* report_manifest = ".etalon-manifest";
-
-// DIR made absolute and normalized, checked before any work: not the root, not an existing
-// non-directory, an existing directory only if it is empty or an earlier report whose content is
-// exactly its manifest's, neither equal to nor containing any of `inputs` (the run's files and
-// directories). std::invalid_argument naming DIR (and the input, the first foreign or changed
-// file) otherwise.
-std::filesystem::path checked_report_dir(const std::string& dir, const std::vector<std::string>& inputs);
 
 class ReportDirectory {
  public:
