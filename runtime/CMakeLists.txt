@@ -2,50 +2,37 @@
 # scenario on those two; campaign (and its MPI front end) on scenario. Each sees generated/ and the
 # runtime dirs it is built on, never a sibling (cmake/etalon_stage.cmake).
 
-# A classical baseline is one file in flight/baselines/, found here without an edit (CONFIGURE_DEPENDS
-# re-globs when a file is added). Its ETALON_REGISTER_BASELINE defines the anchor
-# etalon::baseline_anchor::<file stem>; the list below, written at configure time, references every
-# anchor from the registry (baseline.cpp), so a static etalon_flight links every registration.
-file(GLOB baseline_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flight/baselines/*.cpp)
-set(baseline_declarations "")
-set(baseline_calls "")
-foreach(file IN LISTS baseline_files)
-  get_filename_component(id ${file} NAME_WE)
-  string(APPEND baseline_declarations "void ${id}();\n")
-  string(APPEND baseline_calls "  baseline_anchor::${id}();\n")
-endforeach()
-set(baseline_anchors ${CMAKE_CURRENT_BINARY_DIR}/baseline_anchors.cpp)
-file(CONFIGURE OUTPUT ${baseline_anchors} CONTENT "// Written by runtime/CMakeLists.txt: every file of runtime/flight/baselines/.
-namespace etalon::baseline_anchor {
-${baseline_declarations}}
+# A classical baseline is one file in flight/baselines/, a campaign's dispersion one file in
+# campaign/dispersions/, each found here without an edit (CONFIGURE_DEPENDS re-globs when a file is
+# added). Its ETALON_REGISTER_BASELINE (ETALON_REGISTER_DISPERSION) defines the anchor
+# etalon::<kind>_anchor::<file stem>; etalon_registry_anchors writes, at configure time, a source
+# whose etalon::link_registered_<kind>s() references every anchor, called from the registry
+# (baseline.cpp, dispersion.cpp), so a static library links every registration. It sets
+# <kind>_files (the registered files) and <kind>_anchors (the written source).
+function(etalon_registry_anchors dir kind)
+  file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  set(declarations "")
+  set(calls "")
+  foreach(file IN LISTS files)
+    get_filename_component(id ${file} NAME_WE)
+    string(APPEND declarations "void ${id}();\n")
+    string(APPEND calls "  ${kind}_anchor::${id}();\n")
+  endforeach()
+  set(anchors ${CMAKE_CURRENT_BINARY_DIR}/${kind}_anchors.cpp)
+  file(CONFIGURE OUTPUT ${anchors} CONTENT "// Written by runtime/CMakeLists.txt: every file of runtime/${dir}/.
+namespace etalon::${kind}_anchor {
+${declarations}}
 namespace etalon {
-void link_registered_baselines();
-void link_registered_baselines() {
-${baseline_calls}}
+void link_registered_${kind}s();
+void link_registered_${kind}s() {
+${calls}}
 }  // namespace etalon
 ")
-
-# A campaign's dispersion is one file in campaign/dispersions/, found the same way: its
-# ETALON_REGISTER_DISPERSION defines etalon::dispersion_anchor::<file stem>, which the list below
-# references from the registry (dispersion.cpp), so a static etalon_campaign links every registration.
-file(GLOB dispersion_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/dispersions/*.cpp)
-set(dispersion_declarations "")
-set(dispersion_calls "")
-foreach(file IN LISTS dispersion_files)
-  get_filename_component(id ${file} NAME_WE)
-  string(APPEND dispersion_declarations "void ${id}();\n")
-  string(APPEND dispersion_calls "  dispersion_anchor::${id}();\n")
-endforeach()
-set(dispersion_anchors ${CMAKE_CURRENT_BINARY_DIR}/dispersion_anchors.cpp)
-file(CONFIGURE OUTPUT ${dispersion_anchors} CONTENT "// Written by runtime/CMakeLists.txt: every file of runtime/campaign/dispersions/.
-namespace etalon::dispersion_anchor {
-${dispersion_declarations}}
-namespace etalon {
-void link_registered_dispersions();
-void link_registered_dispersions() {
-${dispersion_calls}}
-}  // namespace etalon
-")
+  set(${kind}_files ${files} PARENT_SCOPE)
+  set(${kind}_anchors ${anchors} PARENT_SCOPE)
+endfunction()
+etalon_registry_anchors(flight/baselines baseline)
+etalon_registry_anchors(campaign/dispersions dispersion)
 
 # Flight library: Eigen only, law math from generated/. No GiNaC, no simulator, no Boost.
 add_library(etalon_flight
