@@ -12,7 +12,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -213,9 +212,13 @@ BOOST_AUTO_TEST_CASE(docs_campaign_md_lists_every_registered_dispersion_of_the_c
   const std::size_t start = doc.find("| key | value | stream |");
   BOOST_TEST_REQUIRE(start != std::string::npos);
   const std::string table = doc.substr(start, doc.find("\n\n", start) - start);
-  const std::regex row("\\n\\| `([a-z_0-9]+)` \\|");
-  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it)
-    BOOST_TEST(find_dispersion((*it)[1]) != nullptr, "docs/campaign.md lists " << (*it)[1] << ", which no file registers");
+  // Each row "| `key` | ..." (a plain scan: std::regex trips GCC 12's maybe-uninitialized under the sanitizers).
+  for (std::size_t at = table.find("\n| `"); at != std::string::npos; at = table.find("\n| `", at + 1)) {
+    const std::size_t begin = at + 4, end = table.find('`', begin);
+    BOOST_TEST_REQUIRE(end != std::string::npos);
+    const std::string key = table.substr(begin, end - begin);
+    BOOST_TEST(find_dispersion(key) != nullptr, "docs/campaign.md lists " << key << ", which no file registers");
+  }
 }
 
 }  // namespace
