@@ -197,9 +197,12 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
     flown(s, figures, r, [&] {
       if (dt > 0) {
         fly_baseline_intervals(setup, *s.program, s.torque, s.initial, s.duration, dt, gyro, attitude, std::ref(figures),
-                               s.tolerances, [&](const LoopSample& x) {
+                               s.tolerances, o.keep_rows ? SampleObserver([&](const LoopSample& x) {
                                  if (steps++ % stride == 0) row(x);
-                               });
+                               }) : SampleObserver());
+      } else if (!o.keep_rows) {
+        fly_baseline_intervals(setup, *s.program, s.torque, s.initial, s.duration, 0, gyro, attitude, std::ref(figures),
+                               s.tolerances);
       } else {
         OutputGrid grid(s.output_interval, s.duration);
         fly_baseline_intervals(setup, *s.program, s.torque, s.initial, s.duration, 0, gyro, attitude,
@@ -226,9 +229,11 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
       AttitudeFixes fixes;
       if (s.fix_every > 0) fixes = AttitudeFixes{s.fix_every, attitude, s.fix_gain, s.fix_bias_gain};
       fly_onboard_intervals(s.setup, *s.program, s.torque, s.initial, s.duration, dt, gyro, std::ref(figures),
-                            s.tolerances, fixes, [&](const LoopSample& x) {
+                            s.tolerances, fixes, o.keep_rows ? SampleObserver([&](const LoopSample& x) {
                               if (steps++ % stride == 0) row(x);
-                            });
+                            }) : SampleObserver());
+    } else if (!o.keep_rows) {  // figures only: no row is evaluated on the solution
+      fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration, std::ref(figures), s.tolerances);
     } else {
       OutputGrid grid(s.output_interval, s.duration);
       fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration,
