@@ -320,15 +320,9 @@ int run_rate_design(const DesignOptions& o, const std::string& json_file) {
   if (c.baseline)
     FileError(o.scenario_file).bad_key("law", "is " + c.law_name() + ", a classical baseline: --controller-for-mu-error measures the OnboardController");
   if (c.fix_every > 0) bad("--controller-for-mu-error measures the gyro-propagated controller: the scenario's \"attitude_sensor\" is not used by it; remove it");
-  RateSensor gyro;
-  if (c.gyro.any()) {
-    auto sensor = std::make_shared<GyroSensor>(c.gyro, c.gyro_seed);
-    gyro = [sensor](double t, const Eigen::Vector3d& w) { return (*sensor)(t, w); };
-  }
   RateFound r;
-  try {
-    r = required_controller_rate(c.setup, *c.program, c.torque, c.initial, c.duration,
-                                 RateSearch{o.rate_for, o.rate_range[0], o.rate_range[1]}, gyro);
+  try {  // the file's run at each rate tried, flown as simulate flies it (its gyro from the file's seed)
+    r = required_controller_rate(c, RateSearch{o.rate_for, o.rate_range[0], o.rate_range[1]});
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     if (what.rfind("no controller rate", 0) == 0) throw UnattainableRate(what);

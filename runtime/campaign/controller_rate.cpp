@@ -1,8 +1,7 @@
 #include "etalon/runtime/campaign/controller_rate.hpp"
 
-#include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/flight/require.hpp"
-#include "etalon/runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/scenario/fly.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,30 +10,26 @@
 
 namespace etalon {
 
-RateFound required_controller_rate(const LoopSetup& setup, const ProgramMotion& program,
-                                   const ExternalTorque& disturbance, const BodyState& initial,
-                                   double t_end, const RateSearch& search, const RateSensor& gyro) {
+RateFound required_controller_rate(const RunSpec& run, const RateSearch& search) {
   require_positive(search.tolerance, "tolerance");
   require_positive(search.min_hz, "min_hz");
   if (!(search.max_hz >= search.min_hz && std::isfinite(search.max_hz)))
     throw std::invalid_argument("max_hz must be finite and >= min_hz, got " + format_number(search.max_hz));
-  const Law& law = setup.law;
-  const LawTransient exact(law, setup.gains,
-                           transient_start(law, setup.gains, initial.lambda, initial.omega_x, program.at(0.0),
-                                           law.initial_states()));
+  if (run.baseline) throw std::invalid_argument("the controller rate is the OnboardController's; " + run.law_name() + " is a baseline");
   RateFound found;
+  FlyOptions figures_only;
+  figures_only.keep_rows = false;
   auto deviation = [&](double hz) -> double {
     ++found.runs;
-    double worst = 0;
+    RunSpec at = run;
+    at.rate_hz = hz;
+    at.output_interval = std::min(at.duration, 1 / hz);  // no rows are kept; one control step
     try {
-      fly_onboard(setup, program, disturbance, initial, t_end, 1 / hz, gyro, [&](const LoopSample& s) {
-        const double e = (s.mu - exact.mu(s.t)).norm();
-        worst = std::isnan(e) ? INFINITY : std::max(worst, e);
-      });
+      const FlownRun flown = fly(at, figures_only);
+      return flown.diverged || std::isnan(flown.max_mu_error) ? INFINITY : flown.max_mu_error;
     } catch (const std::exception&) {
-      return INFINITY;  // refused (dt bound) or diverged: not within the tolerance
+      return INFINITY;  // refused (the dt bound at the start): not within the tolerance
     }
-    return worst;
   };
   double hi = std::ceil(search.max_hz), lo = std::max(1.0, std::floor(search.min_hz));
   double dev_hi = deviation(hi);

@@ -1,12 +1,11 @@
 #pragma once
 // The controller rate a sampled law needs: the lowest rate (whole Hz) at which the OnboardController
-// loop of a case keeps max |μ − μ_exact| under a tolerance, measured by simulation (fly_onboard
-// against the exact transient of the law's reference form, with the case's gyro and plant), by
-// bisection on the rate. The deviation falls with the rate (second order in dt at rest); the
+// loop of a run keeps max |μ − μ_exact| under a tolerance, measured by simulation (the run flown by
+// fly() at each rate, its gyro and plant, max |μ − μ_exact| of the dense solution as `simulate`
+// reports it), by bisection on the rate. The deviation falls with the rate (second order in dt at rest); the
 // bisection assumes it falls monotonically between the bounds, and the result is checked at the
 // rate found and one below it.
-#include "etalon/runtime/flight/program_motion.hpp"
-#include "etalon/runtime/simulation/simulation.hpp"
+#include "etalon/runtime/scenario/run_spec.hpp"
 
 namespace etalon {
 
@@ -26,8 +25,7 @@ struct RateFound {
 // std::invalid_argument naming the value for a non-positive tolerance or bounds out of order, and
 // when even max_hz does not meet the tolerance (its deviation named). A rate at which the
 // controller refuses the start (its dt bound) or the loop diverges counts as not meeting it.
-RateFound required_controller_rate(const LoopSetup& setup, const ProgramMotion& program,
-                                   const ExternalTorque& disturbance, const BodyState& initial,
-                                   double t_end, const RateSearch& search, const RateSensor& gyro = {});
+// `run` is flown at each rate tried in place of its own (its rate_hz and output_interval unused).
+RateFound required_controller_rate(const RunSpec& run, const RateSearch& search);
 
 }  // namespace etalon
