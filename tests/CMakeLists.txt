@@ -99,6 +99,8 @@ etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS e
 # The realism layer against independent oracles: angular momentum, the clipped single-axis ODE with
 # its switches located, the box and rate limits step by step, an inertia error to first order.
 etalon_test(test_runtime_realism_oracles SOURCES test_runtime_realism_oracles.cpp LIBS etalon_simulation)
+# A sensor is one class behind its interface, reaching a run flown by fly().
+etalon_test(test_runtime_sensor_model SOURCES test_runtime_sensor_model.cpp LIBS etalon_scenario)
 # The first-order deviation from the reference form (runtime/design/first_order_deviation.hpp): a
 # hand-derived one-axis inertia error, and the loops at small inertia errors, rates and gyro biases.
 etalon_test(test_runtime_first_order_deviation SOURCES test_runtime_first_order_deviation.cpp

@@ -30,8 +30,7 @@ RateSensor campaign_gyro(const Campaign& campaign, const RunDraw& draw) {
   GyroErrors e = campaign.laws.at(0).gyro;
   e.bias += draw.gyro_bias;
   auto stream = std::make_shared<RandomStream>(campaign.seed, "gyro.noise", draw.run);
-  auto sensor = std::make_shared<GyroSensor>(e, [stream] { return stream->normal(); });
-  return [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
+  return read_by(std::make_shared<GyroSensor>(e, [stream] { return stream->normal(); }));
 }
 
 std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_attitude(const Campaign& campaign,
@@ -39,8 +38,7 @@ std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_at
   const RunSpec& spec = campaign.laws.at(0);
   if (spec.fix_every == 0) return {};
   auto stream = std::make_shared<RandomStream>(campaign.seed, "attitude_sensor.noise", draw.run);
-  auto sensor = std::make_shared<AttitudeSensor>(spec.fix_noise_rad, [stream] { return stream->normal(); });
-  return [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); };
+  return measured_by(std::make_shared<AttitudeSensor>(spec.fix_noise_rad, [stream] { return stream->normal(); }));
 }
 
 // The run built from its draws (build_run) and flown by fly() as any scenario's run, with the run's

@@ -33,15 +33,11 @@ namespace {
 constexpr double kDeg = 180 / 3.14159265358979323846;  // φ0 rounded once, as the campaigns always have
 
 RateSensor spec_gyro(const RunSpec& s) {
-  if (!s.gyro.any()) return {};
-  auto sensor = std::make_shared<GyroSensor>(s.gyro, s.gyro_seed);
-  return [sensor](double t, const Eigen::Vector3d& omega) { return (*sensor)(t, omega); };
+  return s.gyro.any() ? read_by(std::make_shared<GyroSensor>(s.gyro, s.gyro_seed)) : RateSensor();
 }
 
 AttitudeMeasurement spec_attitude(const RunSpec& s) {
-  if (s.fix_every == 0) return {};
-  auto sensor = std::make_shared<AttitudeSensor>(s.fix_noise_rad, s.fix_seed);
-  return [sensor](double t, const Eigen::Quaterniond& l) { return (*sensor)(t, l); };
+  return s.fix_every > 0 ? measured_by(std::make_shared<AttitudeSensor>(s.fix_noise_rad, s.fix_seed)) : AttitudeMeasurement();
 }
 
 // The imperfections of the run that can drive a loop out of its envelope, largest first as they

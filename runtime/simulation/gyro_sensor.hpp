@@ -7,6 +7,8 @@
 // is σ = d √f), n_k, m_k standard normal per axis.
 #include "etalon/runtime/simulation/simulation.hpp"
 
+#include "etalon/runtime/simulation/sensor_model.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -27,7 +29,7 @@ struct GyroErrors {
 // factor error > −1 (a gyro that still reads the rate's sign).
 void require_valid(const GyroErrors& errors);
 
-class GyroSensor {
+class GyroSensor : public RateSensorModel {
  public:
   // Standard normals from std::mt19937_64 seeded with `seed` (Boost.Random's normal distribution:
   // the same readings on every platform).
@@ -37,6 +39,7 @@ class GyroSensor {
 
   // The reading at t (called in time order, once per control step).
   Eigen::Vector3d operator()(double t, const Eigen::Vector3d& omega_x);
+  Eigen::Vector3d read(double t, const Eigen::Vector3d& omega_x) override { return (*this)(t, omega_x); }
   const Eigen::Vector3d& bias() const noexcept { return bias_; }  // b at the last reading
 
  private:
