@@ -20,6 +20,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace etalon {
@@ -67,6 +68,17 @@ std::string imperfections(const RunSpec& s) {
   if (s.setup.plant.actuator.limits_rate())
     add("actuator rate limit " + format_number(s.setup.plant.actuator.max_rate) + " N m/s (actuator.max_rate)");
   return out;
+}
+
+// A continuous loop's observer: every interval to the figures, and the rows on the interval's
+// extension (OutputGrid) only when they are kept (a figures-only run evaluates none).
+template <class Row>
+IntervalObserver observe_intervals(RunFigures& figures, OutputGrid& grid, Row& row, bool keep_rows) {
+  if (!keep_rows) return std::ref(figures);
+  return [&figures, &grid, &row](const LoopInterval& piece) {
+    figures(piece);
+    grid(piece, row);
+  };
 }
 
 // The reduction both kinds of run share: the figures of RunFigures into the FlownRun.
@@ -122,9 +134,9 @@ void flown(const RunSpec& spec, const RunFigures& figures, FlownRun& r, Run&& ru
   r.diverged = d;
 }
 
-}  // namespace
-
-void require_flyable(const RunSpec& s) {
+// require_flyable's checks, giving the start constants of the law's exact transient they computed
+// (empty for a baseline), so that fly() derives them once.
+std::optional<TransientStart> checked_start(const RunSpec& s) {
   if (!s.program) throw std::invalid_argument("a run needs a program motion, got none");
   if (!(std::isfinite(s.duration) && s.duration > 0))
     throw std::invalid_argument("run duration must be finite and > 0, got " + format_number(s.duration));
@@ -146,12 +158,13 @@ void require_flyable(const RunSpec& s) {
   if (s.rate_hz == 0 && s.setup.plant.actuator.limits_rate())
     throw std::invalid_argument("actuator max_rate acts between control steps: it needs the sampled controller");
   const ProgramSample p0 = s.program->at(0.0);
+  std::optional<TransientStart> start;
   if (s.baseline) {
     BaselineLaw(*s.baseline, s.setup.inertia);  // its checks of ζ, ω_n, δ
   } else {
     require_stable_gains(s.setup.law, s.setup.gains);
     // The start the law must accept (a singular law refuses one within its margin of 180°).
-    transient_start(s.setup.law, s.setup.gains, s.initial.lambda, s.initial.omega_x, p0, s.setup.law.initial_states());
+    start = transient_start(s.setup.law, s.setup.gains, s.initial.lambda, s.initial.omega_x, p0, s.setup.law.initial_states());
   }
   // The sampled controller's step bound at the start (onboard_controller.hpp); a baseline is held
   // to the same bound through its linear specification in setup.
@@ -163,10 +176,15 @@ void require_flyable(const RunSpec& s) {
                                   " s at this run's start (|omega_x(0)| = " + format_number(s.initial.omega_x.norm()) +
                                   " rad/s): the controller needs at least " + format_number(std::ceil(1 / bound)) + " Hz");
   }
+  return start;
 }
 
+}  // namespace
+
+void require_flyable(const RunSpec& s) { checked_start(s); }
+
 FlownRun fly(const RunSpec& s, const FlyOptions& o) {
-  require_flyable(s);
+  const std::optional<TransientStart> start = checked_start(s);
   FlownRun r;
   r.baseline = s.baseline.has_value();
   const ProgramSample p0 = s.program->at(0.0);
@@ -196,17 +214,10 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
                                s.tolerances, o.keep_rows ? SampleObserver([&](const LoopSample& x) {
                                  if (steps++ % stride == 0) row(x);
                                }) : SampleObserver());
-      } else if (!o.keep_rows) {
-        fly_baseline_intervals(setup, *s.program, s.torque, s.initial, s.duration, 0, gyro, attitude, std::ref(figures),
-                               s.tolerances);
       } else {
         OutputGrid grid(s.output_interval, s.duration);
         fly_baseline_intervals(setup, *s.program, s.torque, s.initial, s.duration, 0, gyro, attitude,
-                               [&](const LoopInterval& piece) {
-                                 figures(piece);
-                                 grid(piece, row);
-                               },
-                               s.tolerances);
+                               observe_intervals(figures, grid, row, o.keep_rows), s.tolerances);
       }
     });
     r.run_samples = figures.intervals() + (figures.empty() ? 0 : 1);
@@ -214,8 +225,7 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
   }
 
   const Law& law = s.setup.law;
-  const LawTransient exact(law, s.setup.gains,
-                           transient_start(law, s.setup.gains, s.initial.lambda, s.initial.omega_x, p0, law.initial_states()));
+  const LawTransient exact(law, s.setup.gains, *start);
   RunFigures figures(*s.program, exact, law.error_variable(), s.settle_deg);
   auto row = [&](const LoopSample& x) {
     if (o.keep_rows) r.samples.push_back(x), r.exact_mu.push_back(exact.mu(x.t));
@@ -228,16 +238,10 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
                             s.tolerances, fixes, o.keep_rows ? SampleObserver([&](const LoopSample& x) {
                               if (steps++ % stride == 0) row(x);
                             }) : SampleObserver());
-    } else if (!o.keep_rows) {  // figures only: no row is evaluated on the solution
-      fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration, std::ref(figures), s.tolerances);
     } else {
       OutputGrid grid(s.output_interval, s.duration);
       fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration,
-                                [&](const LoopInterval& piece) {
-                                  figures(piece);
-                                  grid(piece, row);
-                                },
-                                s.tolerances);
+                                observe_intervals(figures, grid, row, o.keep_rows), s.tolerances);
     }
   });
   r.run_samples = figures.intervals() + (figures.empty() ? 0 : 1);
