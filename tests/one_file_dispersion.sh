@@ -22,29 +22,9 @@ set -euo pipefail
 die() { echo "one_file_dispersion: FAIL: $*" >&2; exit 1; }
 [[ $# -eq 2 || $# -eq 3 ]] || { echo "usage: one_file_dispersion.sh SRC_ROOT WORK_DIR [JOBS]" >&2; exit 2; }
 jobs=${3:-$(nproc)}
-[[ -d $1 ]] || die "SRC_ROOT '$1' is not a directory"
-src_root=$(cd "$1" && pwd -P)
-top=$(git -C "$src_root" rev-parse --show-toplevel 2>/dev/null) || die "SRC_ROOT '$1' is not a git work tree"
-[[ $(cd "$top" && pwd -P) == "$src_root" ]] || die "SRC_ROOT '$1' is not the top of its git work tree ($top)"
-mkdir -p "$2"
-work=$(cd "$2" && pwd -P)
-case "$src_root/" in "$work/src/"*) die "SRC_ROOT '$1' lies in WORK_DIR/src, which this script removes" ;; esac
-case "$work/" in "$src_root/"*)
-  git -C "$src_root" check-ignore -q "$work" || die "WORK_DIR '$2' lies in SRC_ROOT and is not git-ignored" ;;
-esac
-src=$work/src build=$work/src/build
 new_file=runtime/campaign/dispersions/mu_tolerance.cpp
-[[ ! -e $src || -e $work/.one_file_dispersion ]] || die "$src exists but was not made by this script; remove it yourself"
-touch "$work/.one_file_dispersion"
-
-echo "== copy the files git knows from $src_root to $src"
-rm -rf "$src"
-mkdir -p "$src"
-git -C "$src_root" ls-files -z --cached --others --exclude-standard |
-  (cd "$src_root" && while IFS= read -r -d '' f; do
-     if [[ -e $f || -L $f ]]; then printf '%s\0' "$f"; fi
-   done) |
-  tar -C "$src_root" --null --no-recursion -T - -cf - | tar -C "$src" -xf - || die "copying failed"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch_tree.sh"
+scratch_tree one_file_dispersion "$1" "$2"
 [[ -d $src/runtime/campaign/dispersions ]] || die "the copy lacks runtime/campaign/dispersions/"
 [[ ! -e $src/$new_file ]] || die "$new_file already exists in SRC_ROOT: nothing to demonstrate"
 
