@@ -15,33 +15,37 @@ constexpr int error_nu_v_operations = 132;
 
 // The reference form's variable x and its rate at this instant ((1.1)). No gains: x and its rate
 // along the closed loop do not depend on them.
-inline void error_nu_v(const LawInputs& in,
-    ErrorOutputs* out) {
+// A template on its scalar (as SymForce's generated functions are): double for the catalogue,
+// a SIMD batch for lanes of runs (runtime/flight/kernel_lanes.hpp). Only +, -, * and / on Scalar,
+// so every lane of a batch gives the double kernel's result to the bit.
+template <class Scalar>
+inline void error_nu_v(const LawInputsT<Scalar>& in,
+    ErrorOutputsT<Scalar>* out) {
   // unit error
-  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
-  const double nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
-  const double nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
+  const Scalar nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
+  const Scalar nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
+  const Scalar nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
   // (5.1), (4.1)
-  const double lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
-  const double lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
-  const double lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
-  const double lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
-  const double lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
-  const double lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
-  const double lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
-  const double lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
+  const Scalar lambda0_dot = -0.5*in.lambda[1]*in.omega_x[0] - 0.5*in.lambda[2]*in.omega_x[1] - 0.5*in.lambda[3]*in.omega_x[2];
+  const Scalar lambda1_dot = 0.5*in.lambda[0]*in.omega_x[0] + 0.5*in.lambda[2]*in.omega_x[2] - 0.5*in.lambda[3]*in.omega_x[1];
+  const Scalar lambda2_dot = 0.5*in.lambda[0]*in.omega_x[1] + 0.5*in.lambda[3]*in.omega_x[0] - 0.5*in.lambda[1]*in.omega_x[2];
+  const Scalar lambda3_dot = 0.5*in.lambda[0]*in.omega_x[2] + 0.5*in.lambda[1]*in.omega_x[1] - 0.5*in.lambda[2]*in.omega_x[0];
+  const Scalar lambdap0_dot = -0.5*in.lambda_p[1]*in.omega_z[0] - 0.5*in.lambda_p[2]*in.omega_z[1] - 0.5*in.lambda_p[3]*in.omega_z[2];
+  const Scalar lambdap1_dot = 0.5*in.lambda_p[0]*in.omega_z[0] + 0.5*in.lambda_p[2]*in.omega_z[2] - 0.5*in.lambda_p[3]*in.omega_z[1];
+  const Scalar lambdap2_dot = 0.5*in.lambda_p[0]*in.omega_z[1] + 0.5*in.lambda_p[3]*in.omega_z[0] - 0.5*in.lambda_p[1]*in.omega_z[2];
+  const Scalar lambdap3_dot = 0.5*in.lambda_p[0]*in.omega_z[2] + 0.5*in.lambda_p[1]*in.omega_z[1] - 0.5*in.lambda_p[2]*in.omega_z[0];
   // unit error rate
-  const double nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[3]*lambdap2_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[2]*lambda3_dot - in.lambda[0]*lambdap1_dot - in.lambda[2]*lambdap3_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[3]*lambda2_dot;
-  const double nu_dot_2 = in.lambda[1]*lambdap3_dot + in.lambda[2]*lambdap0_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[3]*lambda1_dot - in.lambda[0]*lambdap2_dot - in.lambda[3]*lambdap1_dot - in.lambda_p[1]*lambda3_dot - in.lambda_p[2]*lambda0_dot;
-  const double nu_dot_3 = in.lambda[2]*lambdap1_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[1]*lambda2_dot - in.lambda[0]*lambdap3_dot - in.lambda[1]*lambdap2_dot - in.lambda_p[2]*lambda1_dot - in.lambda_p[3]*lambda0_dot;
+  const Scalar nu_dot_1 = in.lambda[1]*lambdap0_dot + in.lambda[3]*lambdap2_dot + in.lambda_p[0]*lambda1_dot + in.lambda_p[2]*lambda3_dot - in.lambda[0]*lambdap1_dot - in.lambda[2]*lambdap3_dot - in.lambda_p[1]*lambda0_dot - in.lambda_p[3]*lambda2_dot;
+  const Scalar nu_dot_2 = in.lambda[1]*lambdap3_dot + in.lambda[2]*lambdap0_dot + in.lambda_p[0]*lambda2_dot + in.lambda_p[3]*lambda1_dot - in.lambda[0]*lambdap2_dot - in.lambda[3]*lambdap1_dot - in.lambda_p[1]*lambda3_dot - in.lambda_p[2]*lambda0_dot;
+  const Scalar nu_dot_3 = in.lambda[2]*lambdap1_dot + in.lambda[3]*lambdap0_dot + in.lambda_p[0]*lambda3_dot + in.lambda_p[1]*lambda2_dot - in.lambda[0]*lambdap3_dot - in.lambda[1]*lambdap2_dot - in.lambda_p[2]*lambda1_dot - in.lambda_p[3]*lambda0_dot;
   // (1.1) x
-  const double x_0 = nu_1;
-  const double x_1 = nu_2;
-  const double x_2 = nu_3;
+  const Scalar x_0 = nu_1;
+  const Scalar x_1 = nu_2;
+  const Scalar x_2 = nu_3;
   // (1.1) dx/dt
-  const double x_dot_0 = nu_dot_1;
-  const double x_dot_1 = nu_dot_2;
-  const double x_dot_2 = nu_dot_3;
+  const Scalar x_dot_0 = nu_dot_1;
+  const Scalar x_dot_1 = nu_dot_2;
+  const Scalar x_dot_2 = nu_dot_3;
   // outputs
   out->x[0] = x_0;
   out->x[1] = x_1;
@@ -52,8 +56,9 @@ inline void error_nu_v(const LawInputs& in,
 }
 
 // The catalogue's uniform signature (gains unused, states unused, may be null).
-inline void error_nu_v_packed(const LawInputs& in, const double* gains,
-    const double* states, ErrorOutputs* out) {
+template <class Scalar>
+inline void error_nu_v_packed(const LawInputsT<Scalar>& in, const Scalar* gains,
+    const Scalar* states, ErrorOutputsT<Scalar>* out) {
   (void)gains;
   (void)states;
   error_nu_v(in, out);

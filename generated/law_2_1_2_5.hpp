@@ -14,58 +14,62 @@ namespace etalon::generated {
 constexpr int law_2_1_2_5_operations = 291;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
-inline void law_2_1_2_5(const LawInputs& in, const MatrixGainInputs& gains,
-    LawOutputs* out) {
+// A template on its scalar (as SymForce's generated functions are): double for the catalogue,
+// a SIMD batch for lanes of runs (runtime/flight/kernel_lanes.hpp). Only +, -, * and / on Scalar,
+// so every lane of a batch gives the double kernel's result to the bit.
+template <class Scalar>
+inline void law_2_1_2_5(const LawInputsT<Scalar>& in, const MatrixGainInputsT<Scalar>& gains,
+    LawOutputsT<Scalar>* out) {
   // (5.2) delta_omega
-  const double delta_omega_0 = in.omega_x[0] - in.omega_z[0];
-  const double delta_omega_1 = in.omega_x[1] - in.omega_z[1];
-  const double delta_omega_2 = in.omega_x[2] - in.omega_z[2];
+  const Scalar delta_omega_0 = in.omega_x[0] - in.omega_z[0];
+  const Scalar delta_omega_1 = in.omega_x[1] - in.omega_z[1];
+  const Scalar delta_omega_2 = in.omega_x[2] - in.omega_z[2];
   // (1.1) nu
-  const double nu_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
-  const double nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
-  const double nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
-  const double nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
+  const Scalar nu_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
+  const Scalar nu_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[2] - in.lambda[0]*in.lambda_p[1] - in.lambda[2]*in.lambda_p[3];
+  const Scalar nu_2 = in.lambda[1]*in.lambda_p[3] + in.lambda[2]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[2] - in.lambda[3]*in.lambda_p[1];
+  const Scalar nu_3 = in.lambda[2]*in.lambda_p[1] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[1]*in.lambda_p[2];
   // (1.1) delta_omega_xi
-  const double cse0 = delta_omega_0*in.lambda[2] - delta_omega_1*in.lambda[1];
-  const double cse1 = delta_omega_0*in.lambda[3] - delta_omega_2*in.lambda[1];
-  const double cse2 = delta_omega_1*in.lambda[3] - delta_omega_2*in.lambda[2];
-  const double delta_omega_xi_0 = delta_omega_0 - 2.0*cse0*in.lambda[2] - 2.0*cse1*in.lambda[3] - 2.0*cse2*in.lambda[0];
-  const double delta_omega_xi_1 = 2.0*cse0*in.lambda[1] + 2.0*cse1*in.lambda[0] + delta_omega_1 - 2.0*cse2*in.lambda[3];
-  const double delta_omega_xi_2 = 2.0*cse1*in.lambda[1] + 2.0*cse2*in.lambda[2] + delta_omega_2 - 2.0*cse0*in.lambda[0];
+  const Scalar cse0 = delta_omega_0*in.lambda[2] - delta_omega_1*in.lambda[1];
+  const Scalar cse1 = delta_omega_0*in.lambda[3] - delta_omega_2*in.lambda[1];
+  const Scalar cse2 = delta_omega_1*in.lambda[3] - delta_omega_2*in.lambda[2];
+  const Scalar delta_omega_xi_0 = delta_omega_0 - 2.0*cse0*in.lambda[2] - 2.0*cse1*in.lambda[3] - 2.0*cse2*in.lambda[0];
+  const Scalar delta_omega_xi_1 = 2.0*cse0*in.lambda[1] + 2.0*cse1*in.lambda[0] + delta_omega_1 - 2.0*cse2*in.lambda[3];
+  const Scalar delta_omega_xi_2 = 2.0*cse1*in.lambda[1] + 2.0*cse2*in.lambda[2] + delta_omega_2 - 2.0*cse0*in.lambda[0];
   // (1.1) y_dot
-  const double y_dot_0 = 0.5*delta_omega_xi_0*nu_0 + 0.5*delta_omega_xi_1*nu_3 - 0.5*delta_omega_xi_2*nu_2;
-  const double y_dot_1 = 0.5*delta_omega_xi_1*nu_0 + 0.5*delta_omega_xi_2*nu_1 - 0.5*delta_omega_xi_0*nu_3;
-  const double y_dot_2 = 0.5*delta_omega_xi_0*nu_2 + 0.5*delta_omega_xi_2*nu_0 - 0.5*delta_omega_xi_1*nu_1;
+  const Scalar y_dot_0 = 0.5*delta_omega_xi_0*nu_0 + 0.5*delta_omega_xi_1*nu_3 - 0.5*delta_omega_xi_2*nu_2;
+  const Scalar y_dot_1 = 0.5*delta_omega_xi_1*nu_0 + 0.5*delta_omega_xi_2*nu_1 - 0.5*delta_omega_xi_0*nu_3;
+  const Scalar y_dot_2 = 0.5*delta_omega_xi_0*nu_2 + 0.5*delta_omega_xi_2*nu_0 - 0.5*delta_omega_xi_1*nu_1;
   // (1.1) rhs
-  const double cse3 = delta_omega_xi_0*nu_1 + delta_omega_xi_1*nu_2 + delta_omega_xi_2*nu_3;
-  const double rhs_0 = 0.25*cse3*delta_omega_xi_0 + 0.5*delta_omega_xi_2*y_dot_1 + gains.p_v[2]*y_dot_1 + gains.q_v[2]*nu_2 - 0.5*delta_omega_xi_1*y_dot_2 - gains.p0[0]*y_dot_0 - gains.p_v[1]*y_dot_2 - gains.q0[0]*nu_1 - gains.q_v[1]*nu_3;
-  const double rhs_1 = 0.25*cse3*delta_omega_xi_1 + 0.5*delta_omega_xi_0*y_dot_2 + gains.p_v[0]*y_dot_2 + gains.q_v[0]*nu_3 - 0.5*delta_omega_xi_2*y_dot_0 - gains.p0[1]*y_dot_1 - gains.p_v[2]*y_dot_0 - gains.q0[1]*nu_2 - gains.q_v[2]*nu_1;
-  const double rhs_2 = 0.25*cse3*delta_omega_xi_2 + 0.5*delta_omega_xi_1*y_dot_0 + gains.p_v[1]*y_dot_0 + gains.q_v[1]*nu_1 - 0.5*delta_omega_xi_0*y_dot_1 - gains.p0[2]*y_dot_2 - gains.p_v[0]*y_dot_1 - gains.q0[2]*nu_3 - gains.q_v[0]*nu_2;
+  const Scalar cse3 = delta_omega_xi_0*nu_1 + delta_omega_xi_1*nu_2 + delta_omega_xi_2*nu_3;
+  const Scalar rhs_0 = 0.25*cse3*delta_omega_xi_0 + 0.5*delta_omega_xi_2*y_dot_1 + gains.p_v[2]*y_dot_1 + gains.q_v[2]*nu_2 - 0.5*delta_omega_xi_1*y_dot_2 - gains.p0[0]*y_dot_0 - gains.p_v[1]*y_dot_2 - gains.q0[0]*nu_1 - gains.q_v[1]*nu_3;
+  const Scalar rhs_1 = 0.25*cse3*delta_omega_xi_1 + 0.5*delta_omega_xi_0*y_dot_2 + gains.p_v[0]*y_dot_2 + gains.q_v[0]*nu_3 - 0.5*delta_omega_xi_2*y_dot_0 - gains.p0[1]*y_dot_1 - gains.p_v[2]*y_dot_0 - gains.q0[1]*nu_2 - gains.q_v[2]*nu_1;
+  const Scalar rhs_2 = 0.25*cse3*delta_omega_xi_2 + 0.5*delta_omega_xi_1*y_dot_0 + gains.p_v[1]*y_dot_0 + gains.q_v[1]*nu_1 - 0.5*delta_omega_xi_0*y_dot_1 - gains.p0[2]*y_dot_2 - gains.p_v[0]*y_dot_1 - gains.q0[2]*nu_3 - gains.q_v[0]*nu_2;
   // (1.1) nu_v_rhs
-  const double nu_v_rhs = (nu_1*rhs_0 + nu_2*rhs_1 + nu_3*rhs_2)/nu_0;
+  const Scalar nu_v_rhs = (nu_1*rhs_0 + nu_2*rhs_1 + nu_3*rhs_2)/nu_0;
   // (1.1) delta_u_xi
-  const double delta_u_xi_0 = 2.0*nu_0*rhs_0 + 2.0*nu_1*nu_v_rhs + 2.0*nu_2*rhs_2 - 2.0*nu_3*rhs_1;
-  const double delta_u_xi_1 = 2.0*nu_0*rhs_1 + 2.0*nu_2*nu_v_rhs + 2.0*nu_3*rhs_0 - 2.0*nu_1*rhs_2;
-  const double delta_u_xi_2 = 2.0*nu_0*rhs_2 + 2.0*nu_1*rhs_1 + 2.0*nu_3*nu_v_rhs - 2.0*nu_2*rhs_0;
+  const Scalar delta_u_xi_0 = 2.0*nu_0*rhs_0 + 2.0*nu_1*nu_v_rhs + 2.0*nu_2*rhs_2 - 2.0*nu_3*rhs_1;
+  const Scalar delta_u_xi_1 = 2.0*nu_0*rhs_1 + 2.0*nu_2*nu_v_rhs + 2.0*nu_3*rhs_0 - 2.0*nu_1*rhs_2;
+  const Scalar delta_u_xi_2 = 2.0*nu_0*rhs_2 + 2.0*nu_1*rhs_1 + 2.0*nu_3*nu_v_rhs - 2.0*nu_2*rhs_0;
   // (2.5) delta_eps
-  const double cse4 = delta_u_xi_0*in.lambda[2] - delta_u_xi_1*in.lambda[1];
-  const double cse5 = delta_u_xi_0*in.lambda[3] - delta_u_xi_2*in.lambda[1];
-  const double cse6 = delta_u_xi_1*in.lambda[3] - delta_u_xi_2*in.lambda[2];
-  const double delta_eps_0 = 2.0*cse6*in.lambda[0] + delta_omega_1*in.omega_x[2] + delta_u_xi_0 - 2.0*cse4*in.lambda[2] - 2.0*cse5*in.lambda[3] - delta_omega_2*in.omega_x[1];
-  const double delta_eps_1 = 2.0*cse4*in.lambda[1] + delta_omega_2*in.omega_x[0] + delta_u_xi_1 - 2.0*cse5*in.lambda[0] - 2.0*cse6*in.lambda[3] - delta_omega_0*in.omega_x[2];
-  const double delta_eps_2 = 2.0*cse4*in.lambda[0] + 2.0*cse5*in.lambda[1] + 2.0*cse6*in.lambda[2] + delta_omega_0*in.omega_x[1] + delta_u_xi_2 - delta_omega_1*in.omega_x[0];
+  const Scalar cse4 = delta_u_xi_0*in.lambda[2] - delta_u_xi_1*in.lambda[1];
+  const Scalar cse5 = delta_u_xi_0*in.lambda[3] - delta_u_xi_2*in.lambda[1];
+  const Scalar cse6 = delta_u_xi_1*in.lambda[3] - delta_u_xi_2*in.lambda[2];
+  const Scalar delta_eps_0 = 2.0*cse6*in.lambda[0] + delta_omega_1*in.omega_x[2] + delta_u_xi_0 - 2.0*cse4*in.lambda[2] - 2.0*cse5*in.lambda[3] - delta_omega_2*in.omega_x[1];
+  const Scalar delta_eps_1 = 2.0*cse4*in.lambda[1] + delta_omega_2*in.omega_x[0] + delta_u_xi_1 - 2.0*cse5*in.lambda[0] - 2.0*cse6*in.lambda[3] - delta_omega_0*in.omega_x[2];
+  const Scalar delta_eps_2 = 2.0*cse4*in.lambda[0] + 2.0*cse5*in.lambda[1] + 2.0*cse6*in.lambda[2] + delta_omega_0*in.omega_x[1] + delta_u_xi_2 - delta_omega_1*in.omega_x[0];
   // (2.7) eps_x
-  const double eps_x_0 = delta_eps_0 + in.eps_z[0];
-  const double eps_x_1 = delta_eps_1 + in.eps_z[1];
-  const double eps_x_2 = delta_eps_2 + in.eps_z[2];
+  const Scalar eps_x_0 = delta_eps_0 + in.eps_z[0];
+  const Scalar eps_x_1 = delta_eps_1 + in.eps_z[1];
+  const Scalar eps_x_2 = delta_eps_2 + in.eps_z[2];
   // (2.9) J_omega
-  const double J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
-  const double J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
-  const double J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
+  const Scalar J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
+  const Scalar J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
+  const Scalar J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
   // (2.9) torque
-  const double torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
-  const double torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
-  const double torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
+  const Scalar torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
+  const Scalar torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
+  const Scalar torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
   // outputs
   out->eps_x[0] = eps_x_0;
   out->eps_x[1] = eps_x_1;
@@ -76,10 +80,11 @@ inline void law_2_1_2_5(const LawInputs& in, const MatrixGainInputs& gains,
 }
 
 // The catalogue's uniform signature: gains and states packed in their structs' order.
-inline void law_2_1_2_5_packed(const LawInputs& in, const double* gains, const double* states,
-    LawOutputs* out) {
+template <class Scalar>
+inline void law_2_1_2_5_packed(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,
+    LawOutputsT<Scalar>* out) {
   (void)states;
-  law_2_1_2_5(in, MatrixGainInputs::from(gains), out);
+  law_2_1_2_5(in, MatrixGainInputsT<Scalar>::from(gains), out);
 }
 
 }  // namespace etalon::generated

@@ -14,58 +14,62 @@ namespace etalon::generated {
 constexpr int law_2_2_2_6_operations = 291;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
-inline void law_2_2_2_6(const LawInputs& in, const MatrixGainInputs& gains,
-    LawOutputs* out) {
+// A template on its scalar (as SymForce's generated functions are): double for the catalogue,
+// a SIMD batch for lanes of runs (runtime/flight/kernel_lanes.hpp). Only +, -, * and / on Scalar,
+// so every lane of a batch gives the double kernel's result to the bit.
+template <class Scalar>
+inline void law_2_2_2_6(const LawInputsT<Scalar>& in, const MatrixGainInputsT<Scalar>& gains,
+    LawOutputsT<Scalar>* out) {
   // (5.8) nu_star
-  const double nu_star_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
-  const double nu_star_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
-  const double nu_star_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
-  const double nu_star_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
+  const Scalar nu_star_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
+  const Scalar nu_star_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
+  const Scalar nu_star_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
+  const Scalar nu_star_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
   // (5.8) omega_z_in_body
-  const double cse0 = in.omega_z[0]*nu_star_2 - in.omega_z[1]*nu_star_1;
-  const double cse1 = in.omega_z[0]*nu_star_3 - in.omega_z[2]*nu_star_1;
-  const double cse2 = in.omega_z[1]*nu_star_3 - in.omega_z[2]*nu_star_2;
-  const double omega_z_in_body_0 = 2.0*cse2*nu_star_0 + in.omega_z[0] - 2.0*cse0*nu_star_2 - 2.0*cse1*nu_star_3;
-  const double omega_z_in_body_1 = 2.0*cse0*nu_star_1 + in.omega_z[1] - 2.0*cse1*nu_star_0 - 2.0*cse2*nu_star_3;
-  const double omega_z_in_body_2 = 2.0*cse0*nu_star_0 + 2.0*cse1*nu_star_1 + 2.0*cse2*nu_star_2 + in.omega_z[2];
+  const Scalar cse0 = in.omega_z[0]*nu_star_2 - in.omega_z[1]*nu_star_1;
+  const Scalar cse1 = in.omega_z[0]*nu_star_3 - in.omega_z[2]*nu_star_1;
+  const Scalar cse2 = in.omega_z[1]*nu_star_3 - in.omega_z[2]*nu_star_2;
+  const Scalar omega_z_in_body_0 = 2.0*cse2*nu_star_0 + in.omega_z[0] - 2.0*cse0*nu_star_2 - 2.0*cse1*nu_star_3;
+  const Scalar omega_z_in_body_1 = 2.0*cse0*nu_star_1 + in.omega_z[1] - 2.0*cse1*nu_star_0 - 2.0*cse2*nu_star_3;
+  const Scalar omega_z_in_body_2 = 2.0*cse0*nu_star_0 + 2.0*cse1*nu_star_1 + 2.0*cse2*nu_star_2 + in.omega_z[2];
   // (5.8) Delta_omega
-  const double Delta_omega_0 = in.omega_x[0] - omega_z_in_body_0;
-  const double Delta_omega_1 = in.omega_x[1] - omega_z_in_body_1;
-  const double Delta_omega_2 = in.omega_x[2] - omega_z_in_body_2;
+  const Scalar Delta_omega_0 = in.omega_x[0] - omega_z_in_body_0;
+  const Scalar Delta_omega_1 = in.omega_x[1] - omega_z_in_body_1;
+  const Scalar Delta_omega_2 = in.omega_x[2] - omega_z_in_body_2;
   // (1.2) z_dot
-  const double z_dot_0 = 0.5*Delta_omega_0*nu_star_0 + 0.5*Delta_omega_2*nu_star_2 - 0.5*Delta_omega_1*nu_star_3;
-  const double z_dot_1 = 0.5*Delta_omega_0*nu_star_3 + 0.5*Delta_omega_1*nu_star_0 - 0.5*Delta_omega_2*nu_star_1;
-  const double z_dot_2 = 0.5*Delta_omega_1*nu_star_1 + 0.5*Delta_omega_2*nu_star_0 - 0.5*Delta_omega_0*nu_star_2;
+  const Scalar z_dot_0 = 0.5*Delta_omega_0*nu_star_0 + 0.5*Delta_omega_2*nu_star_2 - 0.5*Delta_omega_1*nu_star_3;
+  const Scalar z_dot_1 = 0.5*Delta_omega_0*nu_star_3 + 0.5*Delta_omega_1*nu_star_0 - 0.5*Delta_omega_2*nu_star_1;
+  const Scalar z_dot_2 = 0.5*Delta_omega_1*nu_star_1 + 0.5*Delta_omega_2*nu_star_0 - 0.5*Delta_omega_0*nu_star_2;
   // (1.2) rhs
-  const double cse3 = Delta_omega_0*nu_star_1 + Delta_omega_1*nu_star_2 + Delta_omega_2*nu_star_3;
-  const double rhs_0 = 0.25*Delta_omega_0*cse3 + 0.5*Delta_omega_1*z_dot_2 + gains.p_v[1]*z_dot_2 + gains.q_v[1]*nu_star_3 - 0.5*Delta_omega_2*z_dot_1 - gains.p0[0]*z_dot_0 - gains.p_v[2]*z_dot_1 - gains.q0[0]*nu_star_1 - gains.q_v[2]*nu_star_2;
-  const double rhs_1 = 0.25*Delta_omega_1*cse3 + 0.5*Delta_omega_2*z_dot_0 + gains.p_v[2]*z_dot_0 + gains.q_v[2]*nu_star_1 - 0.5*Delta_omega_0*z_dot_2 - gains.p0[1]*z_dot_1 - gains.p_v[0]*z_dot_2 - gains.q0[1]*nu_star_2 - gains.q_v[0]*nu_star_3;
-  const double rhs_2 = 0.25*Delta_omega_2*cse3 + 0.5*Delta_omega_0*z_dot_1 + gains.p_v[0]*z_dot_1 + gains.q_v[0]*nu_star_2 - 0.5*Delta_omega_1*z_dot_0 - gains.p0[2]*z_dot_2 - gains.p_v[1]*z_dot_0 - gains.q0[2]*nu_star_3 - gains.q_v[1]*nu_star_1;
+  const Scalar cse3 = Delta_omega_0*nu_star_1 + Delta_omega_1*nu_star_2 + Delta_omega_2*nu_star_3;
+  const Scalar rhs_0 = 0.25*Delta_omega_0*cse3 + 0.5*Delta_omega_1*z_dot_2 + gains.p_v[1]*z_dot_2 + gains.q_v[1]*nu_star_3 - 0.5*Delta_omega_2*z_dot_1 - gains.p0[0]*z_dot_0 - gains.p_v[2]*z_dot_1 - gains.q0[0]*nu_star_1 - gains.q_v[2]*nu_star_2;
+  const Scalar rhs_1 = 0.25*Delta_omega_1*cse3 + 0.5*Delta_omega_2*z_dot_0 + gains.p_v[2]*z_dot_0 + gains.q_v[2]*nu_star_1 - 0.5*Delta_omega_0*z_dot_2 - gains.p0[1]*z_dot_1 - gains.p_v[0]*z_dot_2 - gains.q0[1]*nu_star_2 - gains.q_v[0]*nu_star_3;
+  const Scalar rhs_2 = 0.25*Delta_omega_2*cse3 + 0.5*Delta_omega_0*z_dot_1 + gains.p_v[0]*z_dot_1 + gains.q_v[0]*nu_star_2 - 0.5*Delta_omega_1*z_dot_0 - gains.p0[2]*z_dot_2 - gains.p_v[1]*z_dot_0 - gains.q0[2]*nu_star_3 - gains.q_v[1]*nu_star_1;
   // (1.2) nu_v_rhs
-  const double nu_v_rhs = (nu_star_1*rhs_0 + nu_star_2*rhs_1 + nu_star_3*rhs_2)/nu_star_0;
+  const Scalar nu_v_rhs = (nu_star_1*rhs_0 + nu_star_2*rhs_1 + nu_star_3*rhs_2)/nu_star_0;
   // (1.2) Delta_u
-  const double Delta_u_0 = 2.0*nu_star_0*rhs_0 + 2.0*nu_star_1*nu_v_rhs + 2.0*nu_star_3*rhs_1 - 2.0*nu_star_2*rhs_2;
-  const double Delta_u_1 = 2.0*nu_star_0*rhs_1 + 2.0*nu_star_1*rhs_2 + 2.0*nu_star_2*nu_v_rhs - 2.0*nu_star_3*rhs_0;
-  const double Delta_u_2 = 2.0*nu_star_0*rhs_2 + 2.0*nu_star_2*rhs_0 + 2.0*nu_star_3*nu_v_rhs - 2.0*nu_star_1*rhs_1;
+  const Scalar Delta_u_0 = 2.0*nu_star_0*rhs_0 + 2.0*nu_star_1*nu_v_rhs + 2.0*nu_star_3*rhs_1 - 2.0*nu_star_2*rhs_2;
+  const Scalar Delta_u_1 = 2.0*nu_star_0*rhs_1 + 2.0*nu_star_1*rhs_2 + 2.0*nu_star_2*nu_v_rhs - 2.0*nu_star_3*rhs_0;
+  const Scalar Delta_u_2 = 2.0*nu_star_0*rhs_2 + 2.0*nu_star_2*rhs_0 + 2.0*nu_star_3*nu_v_rhs - 2.0*nu_star_1*rhs_1;
   // (2.6) Delta_eps
-  const double Delta_eps_0 = Delta_omega_2*in.omega_x[1] + Delta_u_0 - Delta_omega_1*in.omega_x[2];
-  const double Delta_eps_1 = Delta_omega_0*in.omega_x[2] + Delta_u_1 - Delta_omega_2*in.omega_x[0];
-  const double Delta_eps_2 = Delta_omega_1*in.omega_x[0] + Delta_u_2 - Delta_omega_0*in.omega_x[1];
+  const Scalar Delta_eps_0 = Delta_omega_2*in.omega_x[1] + Delta_u_0 - Delta_omega_1*in.omega_x[2];
+  const Scalar Delta_eps_1 = Delta_omega_0*in.omega_x[2] + Delta_u_1 - Delta_omega_2*in.omega_x[0];
+  const Scalar Delta_eps_2 = Delta_omega_1*in.omega_x[0] + Delta_u_2 - Delta_omega_0*in.omega_x[1];
   // (2.8) eps_x
-  const double cse4 = in.eps_z[0]*nu_star_2 - in.eps_z[1]*nu_star_1;
-  const double cse5 = in.eps_z[0]*nu_star_3 - in.eps_z[2]*nu_star_1;
-  const double cse6 = in.eps_z[1]*nu_star_3 - in.eps_z[2]*nu_star_2;
-  const double eps_x_0 = 2.0*cse6*nu_star_0 + Delta_eps_0 + in.eps_z[0] - 2.0*cse4*nu_star_2 - 2.0*cse5*nu_star_3;
-  const double eps_x_1 = 2.0*cse4*nu_star_1 + Delta_eps_1 + in.eps_z[1] - 2.0*cse5*nu_star_0 - 2.0*cse6*nu_star_3;
-  const double eps_x_2 = 2.0*cse4*nu_star_0 + 2.0*cse5*nu_star_1 + 2.0*cse6*nu_star_2 + Delta_eps_2 + in.eps_z[2];
+  const Scalar cse4 = in.eps_z[0]*nu_star_2 - in.eps_z[1]*nu_star_1;
+  const Scalar cse5 = in.eps_z[0]*nu_star_3 - in.eps_z[2]*nu_star_1;
+  const Scalar cse6 = in.eps_z[1]*nu_star_3 - in.eps_z[2]*nu_star_2;
+  const Scalar eps_x_0 = 2.0*cse6*nu_star_0 + Delta_eps_0 + in.eps_z[0] - 2.0*cse4*nu_star_2 - 2.0*cse5*nu_star_3;
+  const Scalar eps_x_1 = 2.0*cse4*nu_star_1 + Delta_eps_1 + in.eps_z[1] - 2.0*cse5*nu_star_0 - 2.0*cse6*nu_star_3;
+  const Scalar eps_x_2 = 2.0*cse4*nu_star_0 + 2.0*cse5*nu_star_1 + 2.0*cse6*nu_star_2 + Delta_eps_2 + in.eps_z[2];
   // (2.9) J_omega
-  const double J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
-  const double J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
-  const double J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
+  const Scalar J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
+  const Scalar J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
+  const Scalar J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
   // (2.9) torque
-  const double torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
-  const double torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
-  const double torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
+  const Scalar torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
+  const Scalar torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
+  const Scalar torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
   // outputs
   out->eps_x[0] = eps_x_0;
   out->eps_x[1] = eps_x_1;
@@ -76,10 +80,11 @@ inline void law_2_2_2_6(const LawInputs& in, const MatrixGainInputs& gains,
 }
 
 // The catalogue's uniform signature: gains and states packed in their structs' order.
-inline void law_2_2_2_6_packed(const LawInputs& in, const double* gains, const double* states,
-    LawOutputs* out) {
+template <class Scalar>
+inline void law_2_2_2_6_packed(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,
+    LawOutputsT<Scalar>* out) {
   (void)states;
-  law_2_2_2_6(in, MatrixGainInputs::from(gains), out);
+  law_2_2_2_6(in, MatrixGainInputsT<Scalar>::from(gains), out);
 }
 
 }  // namespace etalon::generated

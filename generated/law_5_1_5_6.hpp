@@ -14,43 +14,47 @@ namespace etalon::generated {
 constexpr int law_5_1_5_6_operations = 122;
 
 // The law: ε_X, U_X and the state rates. No allocation, no branches.
-inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states,
-    LawOutputs* out) {
+// A template on its scalar (as SymForce's generated functions are): double for the catalogue,
+// a SIMD batch for lanes of runs (runtime/flight/kernel_lanes.hpp). Only +, -, * and / on Scalar,
+// so every lane of a batch gives the double kernel's result to the bit.
+template <class Scalar>
+inline void law_5_1_5_6(const LawInputsT<Scalar>& in, const ScalarGainInputsT<Scalar>& gains, const RegularStatesT<Scalar>& states,
+    LawOutputsT<Scalar>* out) {
   // (5.2) nu_star
-  const double nu_star_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
-  const double nu_star_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
-  const double nu_star_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
-  const double nu_star_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
+  const Scalar nu_star_0 = in.lambda[0]*in.lambda_p[0] + in.lambda[1]*in.lambda_p[1] + in.lambda[2]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[3];
+  const Scalar nu_star_1 = in.lambda[1]*in.lambda_p[0] + in.lambda[2]*in.lambda_p[3] - in.lambda[0]*in.lambda_p[1] - in.lambda[3]*in.lambda_p[2];
+  const Scalar nu_star_2 = in.lambda[2]*in.lambda_p[0] + in.lambda[3]*in.lambda_p[1] - in.lambda[0]*in.lambda_p[2] - in.lambda[1]*in.lambda_p[3];
+  const Scalar nu_star_3 = in.lambda[1]*in.lambda_p[2] + in.lambda[3]*in.lambda_p[0] - in.lambda[0]*in.lambda_p[3] - in.lambda[2]*in.lambda_p[1];
   // (5.2) delta_omega
-  const double delta_omega_0 = in.omega_x[0] - in.omega_z[0];
-  const double delta_omega_1 = in.omega_x[1] - in.omega_z[1];
-  const double delta_omega_2 = in.omega_x[2] - in.omega_z[2];
+  const Scalar delta_omega_0 = in.omega_x[0] - in.omega_z[0];
+  const Scalar delta_omega_1 = in.omega_x[1] - in.omega_z[1];
+  const Scalar delta_omega_2 = in.omega_x[2] - in.omega_z[2];
   // (5.3) s_dot
-  const double s_dot = -0.5*states.omega0*states.s;
+  const Scalar s_dot = -0.5*states.omega0*states.s;
   // (5.3) rate_term
-  const double rate_term = delta_omega_0*delta_omega_0 + delta_omega_1*delta_omega_1 + delta_omega_2*delta_omega_2 - states.omega0*states.omega0;
+  const Scalar rate_term = delta_omega_0*delta_omega_0 + delta_omega_1*delta_omega_1 + delta_omega_2*delta_omega_2 - states.omega0*states.omega0;
   // (5.3) omega0_dot
-  const double omega0_dot = 0.5*rate_term - 2.0*(1.0 - nu_star_0*states.s)*gains.q0 - gains.p0*states.omega0;
+  const Scalar omega0_dot = 0.5*rate_term - 2.0*(1.0 - nu_star_0*states.s)*gains.q0 - gains.p0*states.omega0;
   // (5.4) position_gain
-  const double position_gain = -2.0*gains.q0*states.s;
+  const Scalar position_gain = -2.0*gains.q0*states.s;
   // (5.4) rate_gain
-  const double rate_gain = gains.p0 + states.omega0;
+  const Scalar rate_gain = gains.p0 + states.omega0;
   // (5.4) delta_eps
-  const double delta_eps_0 = delta_omega_1*in.omega_x[2] + nu_star_1*position_gain - delta_omega_0*rate_gain - delta_omega_2*in.omega_x[1];
-  const double delta_eps_1 = delta_omega_2*in.omega_x[0] + nu_star_2*position_gain - delta_omega_0*in.omega_x[2] - delta_omega_1*rate_gain;
-  const double delta_eps_2 = delta_omega_0*in.omega_x[1] + nu_star_3*position_gain - delta_omega_1*in.omega_x[0] - delta_omega_2*rate_gain;
+  const Scalar delta_eps_0 = delta_omega_1*in.omega_x[2] + nu_star_1*position_gain - delta_omega_0*rate_gain - delta_omega_2*in.omega_x[1];
+  const Scalar delta_eps_1 = delta_omega_2*in.omega_x[0] + nu_star_2*position_gain - delta_omega_0*in.omega_x[2] - delta_omega_1*rate_gain;
+  const Scalar delta_eps_2 = delta_omega_0*in.omega_x[1] + nu_star_3*position_gain - delta_omega_1*in.omega_x[0] - delta_omega_2*rate_gain;
   // (5.5) eps_x
-  const double eps_x_0 = delta_eps_0 + in.eps_z[0];
-  const double eps_x_1 = delta_eps_1 + in.eps_z[1];
-  const double eps_x_2 = delta_eps_2 + in.eps_z[2];
+  const Scalar eps_x_0 = delta_eps_0 + in.eps_z[0];
+  const Scalar eps_x_1 = delta_eps_1 + in.eps_z[1];
+  const Scalar eps_x_2 = delta_eps_2 + in.eps_z[2];
   // (5.6) J_omega
-  const double J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
-  const double J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
-  const double J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
+  const Scalar J_omega_0 = in.J[0]*in.omega_x[0] + in.J[3]*in.omega_x[1] + in.J[4]*in.omega_x[2];
+  const Scalar J_omega_1 = in.J[1]*in.omega_x[1] + in.J[3]*in.omega_x[0] + in.J[5]*in.omega_x[2];
+  const Scalar J_omega_2 = in.J[2]*in.omega_x[2] + in.J[4]*in.omega_x[0] + in.J[5]*in.omega_x[1];
   // (5.6) torque
-  const double torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
-  const double torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
-  const double torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
+  const Scalar torque_0 = J_omega_2*in.omega_x[1] + eps_x_0*in.J[0] + eps_x_1*in.J[3] + eps_x_2*in.J[4] - J_omega_1*in.omega_x[2] - in.M[0];
+  const Scalar torque_1 = J_omega_0*in.omega_x[2] + eps_x_0*in.J[3] + eps_x_1*in.J[1] + eps_x_2*in.J[5] - J_omega_2*in.omega_x[0] - in.M[1];
+  const Scalar torque_2 = J_omega_1*in.omega_x[0] + eps_x_0*in.J[4] + eps_x_1*in.J[5] + eps_x_2*in.J[2] - J_omega_0*in.omega_x[1] - in.M[2];
   // outputs
   out->eps_x[0] = eps_x_0;
   out->eps_x[1] = eps_x_1;
@@ -63,9 +67,10 @@ inline void law_5_1_5_6(const LawInputs& in, const ScalarGainInputs& gains, cons
 }
 
 // The catalogue's uniform signature: gains and states packed in their structs' order.
-inline void law_5_1_5_6_packed(const LawInputs& in, const double* gains, const double* states,
-    LawOutputs* out) {
-  law_5_1_5_6(in, ScalarGainInputs::from(gains), RegularStates::from(states), out);
+template <class Scalar>
+inline void law_5_1_5_6_packed(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,
+    LawOutputsT<Scalar>* out) {
+  law_5_1_5_6(in, ScalarGainInputsT<Scalar>::from(gains), RegularStatesT<Scalar>::from(states), out);
 }
 
 }  // namespace etalon::generated

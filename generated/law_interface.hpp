@@ -11,42 +11,47 @@ enum class ErrorVariable { nu_v, theta_xi, nu_star_v, theta_x, N, N_star };
 enum class GainStructure { scalar, matrix, quaternion };
 
 // The body, the program and the model at one instant.
-struct LawInputs {
-  double lambda[4];  // λ: body attitude in ξ, scalar first, unit
-  double omega_x[3];  // ω_X: body rate, body axes, rad/s
-  double lambda_p[4];  // λ°: program attitude in ξ, scalar first, unit
-  double omega_z[3];  // ω_Z°: program rate, program axes, rad/s
-  double eps_z[3];  // ε_Z° = dω_Z°/dt, program axes, rad/s²
-  double J[6];  // inertia tensor, body axes: J11 J22 J33 J12 J13 J23
-  double M[3];  // M_X: external torque the law compensates, body axes
+template <class Scalar>
+struct LawInputsT {
+  Scalar lambda[4];  // λ: body attitude in ξ, scalar first, unit
+  Scalar omega_x[3];  // ω_X: body rate, body axes, rad/s
+  Scalar lambda_p[4];  // λ°: program attitude in ξ, scalar first, unit
+  Scalar omega_z[3];  // ω_Z°: program rate, program axes, rad/s
+  Scalar eps_z[3];  // ε_Z° = dω_Z°/dt, program axes, rad/s²
+  Scalar J[6];  // inertia tensor, body axes: J11 J22 J33 J12 J13 J23
+  Scalar M[3];  // M_X: external torque the law compensates, body axes
 };
+using LawInputs = LawInputsT<double>;
 
 // Scalar gains p0, q0 > 0 (the special case (2.10)).
-struct ScalarGainInputs {
-  double p0;  // p0: rate gain
-  double q0;  // q0: position gain
+template <class Scalar>
+struct ScalarGainInputsT {
+  Scalar p0;  // p0: rate gain
+  Scalar q0;  // q0: position gain
   static constexpr int size = 2;
-  static ScalarGainInputs from(const double* v) {
-    ScalarGainInputs r{};
+  static ScalarGainInputsT from(const Scalar* v) {
+    ScalarGainInputsT r{};
     r.p0 = v[0];
     r.q0 = v[1];
     return r;
   }
-  void to(double* v) const {
+  void to(Scalar* v) const {
     v[0] = p0;
     v[1] = q0;
   }
 };
+using ScalarGainInputs = ScalarGainInputsT<double>;
 
 // Matrix gains P0 = diag(p0) plus K(p_v), Q0 = diag(q0) plus K(q_v) of (1.1), (1.2).
-struct MatrixGainInputs {
-  double p0[3];  // diagonal of P0, > 0
-  double p_v[3];  // p_v of the skew part K(p_v)
-  double q0[3];  // diagonal of Q0, > 0
-  double q_v[3];  // q_v of the skew part K(q_v)
+template <class Scalar>
+struct MatrixGainInputsT {
+  Scalar p0[3];  // diagonal of P0, > 0
+  Scalar p_v[3];  // p_v of the skew part K(p_v)
+  Scalar q0[3];  // diagonal of Q0, > 0
+  Scalar q_v[3];  // q_v of the skew part K(q_v)
   static constexpr int size = 12;
-  static MatrixGainInputs from(const double* v) {
-    MatrixGainInputs r{};
+  static MatrixGainInputsT from(const Scalar* v) {
+    MatrixGainInputsT r{};
     r.p0[0] = v[0];
     r.p0[1] = v[1];
     r.p0[2] = v[2];
@@ -61,7 +66,7 @@ struct MatrixGainInputs {
     r.q_v[2] = v[11];
     return r;
   }
-  void to(double* v) const {
+  void to(Scalar* v) const {
     v[0] = p0[0];
     v[1] = p0[1];
     v[2] = p0[2];
@@ -76,14 +81,16 @@ struct MatrixGainInputs {
     v[11] = q_v[2];
   }
 };
+using MatrixGainInputs = MatrixGainInputsT<double>;
 
 // Quaternion gains p = p0 + p_v, q = q0 + q_v of (1.3), (1.4).
-struct QuaternionGainInputs {
-  double p[4];  // p, scalar first
-  double q[4];  // q, scalar first
+template <class Scalar>
+struct QuaternionGainInputsT {
+  Scalar p[4];  // p, scalar first
+  Scalar q[4];  // q, scalar first
   static constexpr int size = 8;
-  static QuaternionGainInputs from(const double* v) {
-    QuaternionGainInputs r{};
+  static QuaternionGainInputsT from(const Scalar* v) {
+    QuaternionGainInputsT r{};
     r.p[0] = v[0];
     r.p[1] = v[1];
     r.p[2] = v[2];
@@ -94,7 +101,7 @@ struct QuaternionGainInputs {
     r.q[3] = v[7];
     return r;
   }
-  void to(double* v) const {
+  void to(Scalar* v) const {
     v[0] = p[0];
     v[1] = p[1];
     v[2] = p[2];
@@ -105,46 +112,64 @@ struct QuaternionGainInputs {
     v[7] = q[3];
   }
 };
+using QuaternionGainInputs = QuaternionGainInputsT<double>;
 
 // The regular laws' controller states (sec. 5: s(0) = 1, ω0(0) = 0).
-struct RegularStates {
-  double s;  // s = |N*|⁻¹ (2.28), > 0
-  double omega0;  // ω0, scalar part of Ω_X = ω0 + ω_X
+template <class Scalar>
+struct RegularStatesT {
+  Scalar s;  // s = |N*|⁻¹ (2.28), > 0
+  Scalar omega0;  // ω0, scalar part of Ω_X = ω0 + ω_X
   static constexpr int size = 2;
-  static RegularStates from(const double* v) {
-    RegularStates r{};
+  static RegularStatesT from(const Scalar* v) {
+    RegularStatesT r{};
     r.s = v[0];
     r.omega0 = v[1];
     return r;
   }
-  void to(double* v) const {
+  void to(Scalar* v) const {
     v[0] = s;
     v[1] = omega0;
   }
 };
+using RegularStates = RegularStatesT<double>;
 
 // What a law kernel writes.
-struct LawOutputs {
-  double eps_x[3];  // ε_X: required absolute angular acceleration, body axes
-  double torque[3];  // U_X = J ε_X + ω_X × J ω_X − M_X (2.9), body axes
-  double state_rate[2];  // rates of the controller states in RegularStates order (ṡ, ω̇0); unused without states
+template <class Scalar>
+struct LawOutputsT {
+  Scalar eps_x[3];  // ε_X: required absolute angular acceleration, body axes
+  Scalar torque[3];  // U_X = J ε_X + ω_X × J ω_X − M_X (2.9), body axes
+  Scalar state_rate[2];  // rates of the controller states in RegularStates order (ṡ, ω̇0); unused without states
 };
+using LawOutputs = LawOutputsT<double>;
 
 // The reference form's homogeneous variable x and its rate: μ = N − 1 or N* − 1 (4 components) for (1.3), (1.4); y or z (first 3 components) for (1.1), (1.2).
-struct ErrorOutputs {
-  double x[4];  // x
-  double x_dot[4];  // dx/dt
+template <class Scalar>
+struct ErrorOutputsT {
+  Scalar x[4];  // x
+  Scalar x_dot[4];  // dx/dt
 };
+using ErrorOutputs = ErrorOutputsT<double>;
 
 constexpr int max_gains = 12;
 constexpr int max_states = 2;
 
 // Uniform signatures of the catalogue: gains and states packed in their structs' order
-// (states may be null for a law without states).
-using LawKernel = void (*)(const LawInputs& in, const double* gains, const double* states,
-    LawOutputs* out);
-using ErrorKernel = void (*)(const LawInputs& in, const double* gains, const double* states,
-    ErrorOutputs* out);
+// (states may be null for a law without states), for a kernel's scalar.
+template <class Scalar>
+using LawKernelT = void (*)(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,
+    LawOutputsT<Scalar>* out);
+template <class Scalar>
+using ErrorKernelT = void (*)(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,
+    ErrorOutputsT<Scalar>* out);
+using LawKernel = LawKernelT<double>;
+using ErrorKernel = ErrorKernelT<double>;
+
+// A law's two kernels for one scalar, as the catalogue orders them (kernels_for in catalogue.hpp).
+template <class Scalar>
+struct KernelPair {
+  LawKernelT<Scalar> law;
+  ErrorKernelT<Scalar> error;
+};
 
 struct LawEntry {
   const char* id;              // "law_5_7_5_12": the equation numbers, the one name of a law

@@ -51,6 +51,7 @@ add_library(etalon_flight
   flight/reference_program.cpp   # (4.4), (4.5): reference program motions, two-point problem
   flight/law_gains.cpp           # gains of any structure, packed for the generated kernels
   flight/law.cpp                 # a law of the generated catalogue: lookup, checked evaluation, error variable
+  flight/kernel_lanes.cpp        # the generated kernels over lanes of instants, dispatched to the widest SIMD set
   flight/reference_form.cpp      # the law's reference form as x' = A x, its stability (matrix, quaternion gains)
   flight/onboard_controller.cpp  # sec. 5 algorithm at a finite rate
   flight/baseline.cpp            # the classical baselines' interface and registry
@@ -61,6 +62,19 @@ add_library(etalon_flight
 )
 etalon_stage_include_root(etalon_flight runtime/flight)
 target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
+# xsimd's headers only (its target also names xtl, which the lanes do not use).
+target_include_directories(etalon_flight SYSTEM PRIVATE $<BUILD_INTERFACE:$<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>>)
+# One translation unit per x86 instruction set, each with its batch kernels (kernel_lanes_batch.hpp),
+# compiled for that set only and without fused multiply–adds: a lane rounds as the double kernel.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  foreach(set_flags "sse2;-msse2" "avx2;-mavx2" "avx512f;-mavx512f")
+    list(GET set_flags 0 set)
+    list(GET set_flags 1 flag)
+    target_sources(etalon_flight PRIVATE flight/kernel_lanes_${set}.cpp)
+    set_source_files_properties(flight/kernel_lanes_${set}.cpp PROPERTIES COMPILE_OPTIONS "${flag};-ffp-contract=off")
+  endforeach()
+  target_compile_definitions(etalon_flight PRIVATE ETALON_X86_LANES=1)
+endif()
 
 # Simulation: the plant and the closed loops around it (Boost.Odeint). Built on flight only.
 add_library(etalon_simulation

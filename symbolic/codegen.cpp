@@ -236,28 +236,37 @@ std::string emit_body(const std::vector<Assignment>& code,
   std::string last_comment;
   for (const auto& a : code) {
     if (a.comment != last_comment) body << "  // " << a.comment << '\n', last_comment = a.comment;
-    body << "  const double " << names.at(a.lhs.get_name()) << " = " << printer.print(a.rhs) << ";\n";
+    body << "  const Scalar " << names.at(a.lhs.get_name()) << " = " << printer.print(a.rhs) << ";\n";
   }
   body << "  // outputs\n";
   for (const auto& [dst, value] : outs) body << "  " << dst << " = " << printer.print(value) << ";\n";
   return body.str();
 }
 
-// "const LawInputs& in, const ScalarGainInputs& gains, const RegularStates& states"
+// A kernel struct's type for the kernel's scalar: "LawInputsT<Scalar>" (LawInputs is its double form).
+std::string of_scalar(const KernelStruct& s) { return s.type + "T<Scalar>"; }
+
+// "const LawInputsT<Scalar>& in, const ScalarGainInputsT<Scalar>& gains, const RegularStatesT<Scalar>& states"
 std::string typed_parameters(const LawShape& shape) {
-  std::string p = "const " + instant_inputs().type + "& " + instant_inputs().parameter;
+  std::string p = "const " + of_scalar(instant_inputs()) + "& " + instant_inputs().parameter;
   const KernelStruct& g = gain_inputs(shape.gains);
-  p += ", const " + g.type + "& " + g.parameter;
-  if (const KernelStruct* s = state_inputs(shape.states())) p += ", const " + s->type + "& " + s->parameter;
+  p += ", const " + of_scalar(g) + "& " + g.parameter;
+  if (const KernelStruct* s = state_inputs(shape.states())) p += ", const " + of_scalar(*s) + "& " + s->parameter;
   return p;
 }
 
 // The typed arguments rebuilt from the packed ones of the catalogue's uniform signature.
 std::string unpacked_arguments(const LawShape& shape) {
-  std::string a = "in, " + gain_inputs(shape.gains).type + "::from(gains)";
-  if (const KernelStruct* s = state_inputs(shape.states())) a += ", " + s->type + "::from(states)";
+  std::string a = "in, " + of_scalar(gain_inputs(shape.gains)) + "::from(gains)";
+  if (const KernelStruct* s = state_inputs(shape.states())) a += ", " + of_scalar(*s) + "::from(states)";
   return a;
 }
+
+// Why every kernel is a template: the one text for double and for SIMD batches.
+const char* kScalarNote =
+    "// A template on its scalar (as SymForce's generated functions are): double for the catalogue,\n"
+    "// a SIMD batch for lanes of runs (runtime/flight/kernel_lanes.hpp). Only +, -, * and / on Scalar,\n"
+    "// so every lane of a batch gives the double kernel's result to the bit.\n";
 
 // The source of a law relative to the repository root ("symbolic/laws/law_5_7_5_12.cpp").
 std::string relative_source(const Law& law) {
@@ -462,13 +471,15 @@ GeneratedFile generate_law(const Law& law) {
      << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n"
      << "#include \"etalon/generated/" << error << ".hpp\"\n\nnamespace etalon::generated {\n\n"
      << "constexpr int " << id << "_operations = " << law_ops << ";\n\n"
-     << "// The law: ε_X, U_X and the state rates. No allocation, no branches.\n"
-     << "inline void " << id << "(" << typed_parameters(shape) << ",\n    " << os_desc.type << "* "
+     << "// The law: ε_X, U_X and the state rates. No allocation, no branches.\n" << kScalarNote
+     << "template <class Scalar>\n"
+     << "inline void " << id << "(" << typed_parameters(shape) << ",\n    " << of_scalar(os_desc) << "* "
      << os_desc.parameter << ") {\n"
      << law_body << "}\n\n"
      << "// The catalogue's uniform signature: gains and states packed in their structs' order.\n"
-     << "inline void " << id << "_packed(const LawInputs& in, const double* gains, const double* states,\n"
-     << "    LawOutputs* out) {\n";
+     << "template <class Scalar>\n"
+     << "inline void " << id << "_packed(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,\n"
+     << "    LawOutputsT<Scalar>* out) {\n";
   if (!st) os << "  (void)states;\n";
   os << "  " << id << "(" << unpacked_arguments(shape) << ", out);\n}\n\n"
      << "}  // namespace etalon::generated\n";
@@ -505,9 +516,9 @@ GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<co
   f.path = "generated/" + name + ".hpp";
   f.operations = k.operations;
   f.input_hash = crc32_of(k.structured);
-  std::string typed = "const " + instant_inputs().type + "& " + instant_inputs().parameter;
+  std::string typed = "const " + of_scalar(instant_inputs()) + "& " + instant_inputs().parameter;
   std::string unpacked = "in";
-  if (st) typed += ", const " + st->type + "& " + st->parameter, unpacked += ", " + st->type + "::from(states)";
+  if (st) typed += ", const " + of_scalar(*st) + "& " + st->parameter, unpacked += ", " + of_scalar(*st) + "::from(states)";
   std::ostringstream os;
   os << kBanner << "// from the reference form " << form.number() << " of error variable " << to_string(variable)
      << " (symbolic/reference_form.cpp) and the kinematics\n"
@@ -521,13 +532,15 @@ GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<co
      << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n\nnamespace etalon::generated {\n\n"
      << "constexpr int " << name << "_operations = " << k.operations << ";\n\n"
      << "// The reference form's variable x and its rate at this instant (" << form.number()
-     << "). No gains: x and its rate\n// along the closed loop do not depend on them.\n"
-     << "inline void " << name << "(" << typed << ",\n    " << eo.type << "* " << eo.parameter << ") {\n"
+     << "). No gains: x and its rate\n// along the closed loop do not depend on them.\n" << kScalarNote
+     << "template <class Scalar>\n"
+     << "inline void " << name << "(" << typed << ",\n    " << of_scalar(eo) << "* " << eo.parameter << ") {\n"
      << k.body << "}\n\n"
      << "// The catalogue's uniform signature (gains unused"
      << (st ? "; states packed in their struct's order" : ", states unused, may be null") << ").\n"
-     << "inline void " << name << "_packed(const LawInputs& in, const double* gains,\n"
-     << "    const double* states, ErrorOutputs* out) {\n"
+     << "template <class Scalar>\n"
+     << "inline void " << name << "_packed(const LawInputsT<Scalar>& in, const Scalar* gains,\n"
+     << "    const Scalar* states, ErrorOutputsT<Scalar>* out) {\n"
      << "  (void)gains;\n";
   if (!st) os << "  (void)states;\n";
   os << "  " << name << "(" << unpacked << ", out);\n}\n\n"
@@ -538,22 +551,23 @@ GeneratedFile generate_error_kernel(ErrorVariable variable, const std::vector<co
 
 GeneratedFile generate_interface() {
   auto print_struct = [](std::ostringstream& os, const KernelStruct& s) {
-    os << "// " << s.doc << "\nstruct " << s.type << " {\n";
+    const std::string t = s.type + "T";
+    os << "// " << s.doc << "\ntemplate <class Scalar>\nstruct " << t << " {\n";
     for (const auto& f : s.fields) {
-      os << "  double " << f.name;
+      os << "  Scalar " << f.name;
       if (f.symbols.size() > 1) os << "[" << f.symbols.size() << "]";
       os << ";  // " << f.doc << "\n";
     }
     if (s.parameter != "out" && s.parameter != "in") {
       // Packed form: the members in order, as the catalogue's uniform kernels take them.
       os << "  static constexpr int size = " << s.size() << ";\n"
-         << "  static " << s.type << " from(const double* v) {\n    " << s.type << " r{};\n";
+         << "  static " << t << " from(const Scalar* v) {\n    " << t << " r{};\n";
       int k = 0;
       for (const auto& f : s.fields)
         for (std::size_t i = 0; i < f.symbols.size(); ++i)
           os << "    r." << f.name << (f.symbols.size() > 1 ? "[" + std::to_string(i) + "]" : "")
              << " = v[" << k++ << "];\n";
-      os << "    return r;\n  }\n  void to(double* v) const {\n";
+      os << "    return r;\n  }\n  void to(Scalar* v) const {\n";
       k = 0;
       for (const auto& f : s.fields)
         for (std::size_t i = 0; i < f.symbols.size(); ++i)
@@ -561,7 +575,7 @@ GeneratedFile generate_interface() {
              << (f.symbols.size() > 1 ? "[" + std::to_string(i) + "]" : "") << ";\n";
       os << "  }\n";
     }
-    os << "};\n\n";
+    os << "};\nusing " << s.type << " = " << t << "<double>;\n\n";
   };
   std::ostringstream os;
   os << kBanner << "// from symbolic/kernel_interface.cpp and symbolic/law_shape.hpp: the arguments of every\n"
@@ -584,11 +598,21 @@ GeneratedFile generate_interface() {
   os << "constexpr int max_gains = " << max_gains << ";\n"
      << "constexpr int max_states = " << state_inputs(ControllerStates::s_omega0)->size() << ";\n\n"
      << "// Uniform signatures of the catalogue: gains and states packed in their structs' order\n"
-     << "// (states may be null for a law without states).\n"
-     << "using LawKernel = void (*)(const LawInputs& in, const double* gains, const double* states,\n"
-     << "    LawOutputs* out);\n"
-     << "using ErrorKernel = void (*)(const LawInputs& in, const double* gains, const double* states,\n"
-     << "    ErrorOutputs* out);\n\n"
+     << "// (states may be null for a law without states), for a kernel's scalar.\n"
+     << "template <class Scalar>\n"
+     << "using LawKernelT = void (*)(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,\n"
+     << "    LawOutputsT<Scalar>* out);\n"
+     << "template <class Scalar>\n"
+     << "using ErrorKernelT = void (*)(const LawInputsT<Scalar>& in, const Scalar* gains, const Scalar* states,\n"
+     << "    ErrorOutputsT<Scalar>* out);\n"
+     << "using LawKernel = LawKernelT<double>;\n"
+     << "using ErrorKernel = ErrorKernelT<double>;\n\n"
+     << "// A law's two kernels for one scalar, as the catalogue orders them (kernels_for in catalogue.hpp).\n"
+     << "template <class Scalar>\n"
+     << "struct KernelPair {\n"
+     << "  LawKernelT<Scalar> law;\n"
+     << "  ErrorKernelT<Scalar> error;\n"
+     << "};\n\n"
      << "struct LawEntry {\n"
      << "  const char* id;              // \"law_5_7_5_12\": the equation numbers, the one name of a law\n"
      << "  const char* equations;       // \"(5.7)-(5.12)\"\n"
@@ -624,7 +648,7 @@ GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
             << l.reference_form().number() << "\", ErrorVariable::" << to_string(s.variable)
             << ", GainStructure::" << to_string(s.gains) << ", " << gain_inputs(s.gains).size() << ", "
             << (st ? st->size() : 0) << ", " << error_dimension(s.variable) << ",\n     &" << id
-            << "_packed, &" << error << "_packed, " << id << "_operations, " << error
+            << "_packed<double>, &" << error << "_packed<double>, " << id << "_operations, " << error
             << "_operations},\n";
   }
   GeneratedFile f;
@@ -640,6 +664,31 @@ GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
   return f;
 }
 
+GeneratedFile generate_catalogue_kernels(const std::vector<const Law*>& laws,
+                                         const std::vector<GeneratedFile>& kernels, const std::string& name) {
+  std::ostringstream includes, pairs;
+  for (const GeneratedFile& k : kernels) includes << "#include \"etalon/" << k.path << "\"\n";
+  for (const Law* law : laws)
+    pairs << "    {&" << law->id() << "_packed<Scalar>, &" << error_kernel_name(law->shape().variable)
+          << "_packed<Scalar>},\n";
+  GeneratedFile f;
+  f.path = "generated/" + name + "_kernels.hpp";
+  std::ostringstream os;
+  // Its own header, naming no double instance: a translation unit built for one instruction set
+  // (runtime/flight/kernel_lanes_*.cpp) instantiates its batch kernels and nothing another shares.
+  os << kBanner << "// from the law catalogue (symbolic/laws/): the kernels of " << name
+     << ".hpp, in its order, for any scalar:\n"
+     << "// with Scalar = double, entry i is " << name << "[i].kernel and .error_kernel; a SIMD batch type\n"
+     << "// gives them over lanes of runs.\n"
+     << "#pragma once\n\n#include \"etalon/generated/law_interface.hpp\"\n"
+     << includes.str() << "\nnamespace etalon::generated {\n\n"
+     << "template <class Scalar>\n"
+     << "inline constexpr KernelPair<Scalar> " << name << "_kernels[] = {\n"
+     << pairs.str() << "};\n\n}  // namespace etalon::generated\n";
+  f.text = os.str();
+  return f;
+}
+
 std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
                                           const std::string& catalogue_name) {
   std::vector<GeneratedFile> files;
@@ -647,7 +696,9 @@ std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
   for (ErrorVariable v : kErrorVariables)
     if (std::any_of(laws.begin(), laws.end(), [v](const Law* l) { return l->shape().variable == v; }))
       files.push_back(generate_error_kernel(v, laws));
-  files.push_back(generate_catalogue(laws, files, catalogue_name));
+  const std::vector<GeneratedFile> kernels = files;
+  files.push_back(generate_catalogue(laws, kernels, catalogue_name));
+  files.push_back(generate_catalogue_kernels(laws, kernels, catalogue_name));
   return files;
 }
 

@@ -32,11 +32,16 @@ GeneratedFile generate_interface();
 // their operation counts, as `etalon::generated::<name>[]`.
 GeneratedFile generate_catalogue(const std::vector<const Law*>& laws,
                                  const std::vector<GeneratedFile>& kernels, const std::string& name);
+// generated/<name>_kernels.hpp: the same laws' kernels, in the same order, for any scalar, as the
+// variable template `etalon::generated::<name>_kernels<Scalar>[]` (no double instance named).
+GeneratedFile generate_catalogue_kernels(const std::vector<const Law*>& laws,
+                                         const std::vector<GeneratedFile>& kernels, const std::string& name);
 // One file per law, one per error variable of those laws (in kErrorVariables order), then their
-// catalogue named `catalogue_name` (no interface file).
+// catalogue named `catalogue_name` and its kernels for any scalar (no interface file).
 std::vector<GeneratedFile> generate_files(const std::vector<const Law*>& laws,
                                           const std::string& catalogue_name);
-// The interface, one file per law of the catalogue, one per error variable, then generated/catalogue.hpp.
+// The interface, one file per law of the catalogue, one per error variable, then generated/catalogue.hpp
+// and generated/catalogue_kernels.hpp.
 std::vector<GeneratedFile> generate_all();
 
 // Files under `root` that differ from `files` (missing ones included); default: generate_all().

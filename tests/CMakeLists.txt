@@ -101,6 +101,9 @@ etalon_test(test_runtime_plant_truth SOURCES test_runtime_plant_truth.cpp LIBS e
 etalon_test(test_runtime_realism_oracles SOURCES test_runtime_realism_oracles.cpp LIBS etalon_simulation)
 # A sensor is one class behind its interface, reaching a run flown by fly().
 etalon_test(test_runtime_sensor_model SOURCES test_runtime_sensor_model.cpp LIBS etalon_scenario)
+# The generated kernels over SIMD lanes (runtime/flight/kernel_lanes.hpp) equal the double kernels to
+# the bit, for every law and instruction set that runs here.
+etalon_test(test_runtime_kernel_lanes SOURCES test_runtime_kernel_lanes.cpp LIBS etalon_flight)
 # The first-order deviation from the reference form (runtime/design/first_order_deviation.hpp): a
 # hand-derived one-axis inertia error, and the loops at small inertia errors, rates and gyro biases.
 etalon_test(test_runtime_first_order_deviation SOURCES test_runtime_first_order_deviation.cpp

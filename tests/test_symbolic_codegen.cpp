@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(generation_is_deterministic_and_counts_what_it_prints) {
     const GeneratedFile a = generate_law(*l), b = generate_law(*l);
     BOOST_TEST(a.text == b.text);
     BOOST_TEST(a.input_hash == b.input_hash);
-    BOOST_TEST(count_operations(a.text, "LawOutputs* out) {") == a.operations);
+    BOOST_TEST(count_operations(a.text, "LawOutputsT<Scalar>* out) {") == a.operations);
     BOOST_TEST(a.text.find("DO NOT EDIT") != std::string::npos);
     // The only headers: the generated argument structs and the law's shared error kernel
     // (standard headers only, none at all here); the law file has no error kernel of its own.
@@ -76,8 +76,20 @@ BOOST_AUTO_TEST_CASE(generation_is_deterministic_and_counts_what_it_prints) {
 
 BOOST_AUTO_TEST_CASE(one_error_kernel_per_error_variable) {
   const std::vector<GeneratedFile> all = generate_all();
-  const GeneratedFile& catalogue = all.back();
+  const GeneratedFile& catalogue = all[all.size() - 2];
   BOOST_TEST_REQUIRE(catalogue.path == "generated/catalogue.hpp");
+  // The kernels for any scalar: the same laws in the same order, each with its variable's error
+  // kernel, and no double instance named (a SIMD unit including it instantiates only its own).
+  const GeneratedFile& kernels = all.back();
+  BOOST_TEST_REQUIRE(kernels.path == "generated/catalogue_kernels.hpp");
+  BOOST_TEST(kernels.text.find("<double>") == std::string::npos);
+  std::size_t at = 0;
+  for (const Law* l : law_catalogue()) {
+    const std::string row = "{&" + l->id() + "_packed<Scalar>, &" + error_kernel_name(l->shape().variable) + "_packed<Scalar>}";
+    const auto found = kernels.text.find(row, at);
+    BOOST_TEST(found != std::string::npos, row);
+    if (found != std::string::npos) at = found;
+  }
   for (ErrorVariable v : catalogue_variables()) {
     const GeneratedFile a = generate_error_kernel(v, law_catalogue()),
                         b = generate_error_kernel(v, law_catalogue());
@@ -87,7 +99,7 @@ BOOST_AUTO_TEST_CASE(one_error_kernel_per_error_variable) {
     BOOST_TEST(a.input_hash == b.input_hash);
     BOOST_TEST(a.text.find("DO NOT EDIT") != std::string::npos);
     BOOST_TEST(a.text.find("input hash crc32:" + a.input_hash) != std::string::npos);
-    BOOST_TEST(count_operations(a.text, "ErrorOutputs* out) {") == a.operations);
+    BOOST_TEST(count_operations(a.text, "ErrorOutputsT<Scalar>* out) {") == a.operations);
     BOOST_TEST(a.text.find("constexpr int " + name + "_operations = " + std::to_string(a.operations) + ";") !=
                std::string::npos);
     BOOST_TEST(count_of(a.text, "#include") == 1);
@@ -101,7 +113,7 @@ BOOST_AUTO_TEST_CASE(one_error_kernel_per_error_variable) {
       const auto entry = catalogue.text.find("{\"" + l->id() + "\"");
       BOOST_TEST_REQUIRE(entry != std::string::npos);
       const std::string row = catalogue.text.substr(entry, catalogue.text.find("},\n", entry) - entry);
-      BOOST_TEST(row.find("&" + name + "_packed, " + l->id() + "_operations, " + name + "_operations") !=
+      BOOST_TEST(row.find("&" + name + "_packed<double>, " + l->id() + "_operations, " + name + "_operations") !=
                  std::string::npos, row);
     }
     BOOST_TEST_MESSAGE(name << ": " << a.operations << " operations");
@@ -114,8 +126,8 @@ BOOST_AUTO_TEST_CASE(stale_files_are_named) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "generated");
   const auto written = write_all(dir.string());
-  // The interface, a file per law, a file per error variable and the catalogue.
-  BOOST_TEST(written.size() == law_catalogue().size() + catalogue_variables().size() + 2);
+  // The interface, a file per law, a file per error variable, the catalogue and its kernels.
+  BOOST_TEST(written.size() == law_catalogue().size() + catalogue_variables().size() + 3);
   BOOST_TEST(stale_files(dir.string()).empty());
   {
     std::ofstream f(dir / written.front(), std::ios::app);
@@ -161,9 +173,9 @@ BOOST_AUTO_TEST_CASE(repeated_subexpressions_are_hoisted) {
   const GeneratedFile f = generate_law(RepeatedSum{});
   // The sum and both products by it are hoisted: 1 + 2, then one sum per component: 6.
   // (Without temporaries: 6 * 3 = 18.)
-  BOOST_TEST(f.text.find("const double cse0 = in.omega_x[0] + in.omega_x[1];") != std::string::npos);
-  BOOST_TEST(f.text.find("const double cse1 = cse0*gains.p0;") != std::string::npos);
-  BOOST_TEST(f.text.find("const double cse2 = cse0*gains.q0;") != std::string::npos);
+  BOOST_TEST(f.text.find("const Scalar cse0 = in.omega_x[0] + in.omega_x[1];") != std::string::npos);
+  BOOST_TEST(f.text.find("const Scalar cse1 = cse0*gains.p0;") != std::string::npos);
+  BOOST_TEST(f.text.find("const Scalar cse2 = cse0*gains.q0;") != std::string::npos);
   BOOST_TEST(f.text.find("cse3") == std::string::npos);
   BOOST_TEST(f.operations == 9);
 }

@@ -1,0 +1,131 @@
+#include "etalon/runtime/flight/kernel_lanes.hpp"
+
+#include "etalon/generated/catalogue.hpp"
+#include "etalon/runtime/flight/batch_lanes.hpp"
+
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#if ETALON_X86_LANES
+#include <xsimd/config/xsimd_cpuid.hpp>
+#endif
+
+namespace etalon {
+
+#if ETALON_X86_LANES
+namespace lanes {
+extern const BatchLanes sse2_lanes;
+extern const BatchLanes avx2_lanes;
+extern const BatchLanes avx512f_lanes;
+}  // namespace lanes
+#endif
+
+namespace {
+
+static_assert(sizeof(generated::LawInputs) == 26 * sizeof(double), "LawInputs is its doubles, unpadded");
+static_assert(sizeof(generated::LawOutputs) == 8 * sizeof(double), "LawOutputs is its doubles, unpadded");
+static_assert(sizeof(generated::ErrorOutputs) == 8 * sizeof(double), "ErrorOutputs is its doubles, unpadded");
+
+const BatchLanes* batch_lanes(InstructionSet set) noexcept {
+#if ETALON_X86_LANES
+  switch (set) {
+    case InstructionSet::sse2: return &lanes::sse2_lanes;
+    case InstructionSet::avx2: return &lanes::avx2_lanes;
+    case InstructionSet::avx512f: return &lanes::avx512f_lanes;
+    case InstructionSet::scalar: break;
+  }
+#else
+  (void)set;
+#endif
+  return nullptr;
+}
+
+std::size_t catalogue_index(const Law& law) {
+  const generated::LawEntry* e = &law.entry();
+  for (std::size_t i = 0; i < std::size(generated::catalogue); ++i)
+    if (e == &generated::catalogue[i]) return i;
+  throw std::invalid_argument(std::string("law ") + law.id() + " is not of the generated catalogue: no lanes for it");
+}
+
+template <class Out>
+void check(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains, const double* states,
+           const Out* out, InstructionSet set) {
+  if (!runs_here(set))
+    throw std::invalid_argument(std::string("instruction set ") + to_string(set) + " does not run here (widest: " +
+                                to_string(widest_instruction_set()) + ")");
+  if (n == 0) return;
+  if (!in || !out || (!gains && law.entry().gain_count > 0) || (!states && law.state_count() > 0))
+    throw std::invalid_argument("kernel lanes over n = " + std::to_string(n) + " instants need every array, got a null " +
+                                (!in ? "in" : !out ? "out" : !gains ? "gains" : "states"));
+}
+
+}  // namespace
+
+const char* to_string(InstructionSet set) noexcept {
+  switch (set) {
+    case InstructionSet::scalar: return "scalar";
+    case InstructionSet::sse2: return "sse2";
+    case InstructionSet::avx2: return "avx2";
+    case InstructionSet::avx512f: return "avx512f";
+  }
+  return "?";
+}
+
+std::size_t lane_width(InstructionSet set) noexcept {
+  switch (set) {
+    case InstructionSet::scalar: return 1;
+    case InstructionSet::sse2: return 2;
+    case InstructionSet::avx2: return 4;
+    case InstructionSet::avx512f: return 8;
+  }
+  return 1;
+}
+
+bool runs_here(InstructionSet set) noexcept {
+  if (set == InstructionSet::scalar) return true;
+#if ETALON_X86_LANES
+  const auto cpu = xsimd::available_architectures();
+  switch (set) {
+    case InstructionSet::sse2: return cpu.sse2 != 0;
+    case InstructionSet::avx2: return cpu.avx2 != 0;
+    case InstructionSet::avx512f: return cpu.avx512f != 0;
+    case InstructionSet::scalar: break;
+  }
+#endif
+  return false;
+}
+
+InstructionSet widest_instruction_set() noexcept {
+  for (InstructionSet s : {InstructionSet::avx512f, InstructionSet::avx2, InstructionSet::sse2})
+    if (runs_here(s)) return s;
+  return InstructionSet::scalar;
+}
+
+void law_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
+                      const double* states, generated::LawOutputs* out, InstructionSet set) {
+  const std::size_t index = catalogue_index(law);
+  check(law, n, in, gains, states, out, set);
+  const int gc = law.entry().gain_count, sc = law.state_count();
+  if (const BatchLanes* b = batch_lanes(set)) return b->law(index, n, in, gains, gc, states, sc, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = generated::LawOutputs{};
+    law.entry().kernel(in[i], gains + i * static_cast<std::size_t>(gc), sc ? states + i * static_cast<std::size_t>(sc) : nullptr,
+                       out + i);
+  }
+}
+
+void error_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
+                        const double* states, generated::ErrorOutputs* out, InstructionSet set) {
+  const std::size_t index = catalogue_index(law);
+  check(law, n, in, gains, states, out, set);
+  const int gc = law.entry().gain_count, sc = law.state_count();
+  if (const BatchLanes* b = batch_lanes(set)) return b->error(index, n, in, gains, gc, states, sc, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = generated::ErrorOutputs{};
+    law.entry().error_kernel(in[i], gains + i * static_cast<std::size_t>(gc),
+                             sc ? states + i * static_cast<std::size_t>(sc) : nullptr, out + i);
+  }
+}
+
+}  // namespace etalon
