@@ -32,7 +32,7 @@ etalon_test(test_bench_twins SOURCES ${PROJECT_SOURCE_DIR}/tests/test_bench_twin
 
 # The figures of `etalon bench`: kernels (Google Benchmark), front end, simulators.
 add_library(etalon_benchmarks STATIC benchmarks.cpp ${naive_dir}/naive_kernels.hpp ${naive_sources})
-target_link_libraries(etalon_benchmarks PUBLIC etalon_bench_twins etalon_simulation etalon_verify
+target_link_libraries(etalon_benchmarks PUBLIC etalon_bench_twins etalon_simulation etalon_campaign etalon_verify
                                        PRIVATE benchmark::benchmark)
 etalon_stage_include_root(etalon_benchmarks bench)
 target_include_directories(etalon_benchmarks PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/naive_root)

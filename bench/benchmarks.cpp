@@ -4,9 +4,18 @@
 #include "bench_naive/naive_kernels.hpp"
 #include "etalon/generated/catalogue.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
+#include "etalon/runtime/campaign/campaign_file.hpp"
+#include "etalon/runtime/campaign/campaign_runner.hpp"
+#include "etalon/runtime/campaign/dispersions.hpp"
+#include "etalon/runtime/flight/kernel_lanes.hpp"
 #include "etalon/runtime/flight/law.hpp"
+#include "etalon/runtime/flight/onboard_controller.hpp"
+#include "etalon/runtime/scenario/fly.hpp"
+#include "etalon/runtime/simulation/plant_step.hpp"
 #include "etalon/runtime/simulation/closed_loop.hpp"
+#include "etalon/runtime/simulation/gyro_sensor.hpp"
 #include "etalon/runtime/simulation/onboard_loop.hpp"
+#include "etalon/runtime/simulation/sensor_model.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 
@@ -17,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -84,6 +94,43 @@ void run_frontend(benchmark::State& state, const generated::LawEntry& entry) {
   }
 }
 
+constexpr InstructionSet kSets[] = {InstructionSet::scalar, InstructionSet::sse2, InstructionSet::avx2,
+                                    InstructionSet::avx512f};
+
+// kLaneInstants instants near the benchmark's one (attitudes and rates turned a little each), as a
+// campaign's lanes are: different runs of one law.
+void run_lanes(benchmark::State& state, const generated::LawEntry* catalogue_entry, InstructionSet set) {
+  const generated::LawEntry& entry = *catalogue_entry;   // the catalogue's own: the lanes look it up
+  const Instant x(entry);
+  const Law law(entry);
+  std::vector<generated::LawInputs> in(kLaneInstants, x.in);
+  for (std::size_t i = 0; i < kLaneInstants; ++i) {
+    const double d = 1e-3 * static_cast<double>(i);
+    in[i].omega_x[0] += d, in[i].omega_z[1] -= d, in[i].lambda[1] += d;
+  }
+  // As columns, the layout of a campaign's lanes (a batch loads in place).
+  std::vector<std::vector<double>> columns(26 + 2 * generated::max_gains + 8, std::vector<double>(kLaneInstants));
+  LawColumns c{};
+  OutputColumns out{};
+  for (std::size_t i = 0; i < kLaneInstants; ++i) {
+    double row[26];
+    std::memcpy(row, static_cast<const void*>(&in[i]), sizeof row);
+    for (std::size_t f = 0; f < 26; ++f) columns[f][i] = row[f];
+    for (int f = 0; f < entry.gain_count; ++f) columns[26 + static_cast<std::size_t>(f)][i] = x.gains[f];
+    for (int f = 0; f < entry.state_count; ++f) columns[26 + generated::max_gains + static_cast<std::size_t>(f)][i] = x.states[f];
+  }
+  for (std::size_t f = 0; f < 26; ++f) c.in[f] = columns[f].data();
+  for (std::size_t f = 0; f < generated::max_gains; ++f) c.gains[f] = columns[26 + f].data();
+  for (std::size_t f = 0; f < generated::max_states; ++f) c.states[f] = columns[26 + generated::max_gains + f].data();
+  for (std::size_t f = 0; f < 8; ++f) out.out[f] = columns[26 + 2 * generated::max_gains + f].data();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c.in[0]);
+    law_kernel_columns(law, kLaneInstants, c, out, set);
+    benchmark::DoNotOptimize(out.out[0]);
+    benchmark::ClobberMemory();
+  }
+}
+
 // Collects ns per iteration by benchmark name; prints nothing (the caller prints the table).
 class Collector : public benchmark::BenchmarkReporter {
  public:
@@ -118,7 +165,9 @@ double at(const std::map<std::string, double>& m, const std::string& k) {
 
 std::size_t kernel_benchmark_count() {
   std::size_t n = 0;
-  for (const auto& law : generated::catalogue) n += find_handwritten(law.id) ? 4 : 3;
+  std::size_t sets = 0;
+  for (InstructionSet set : kSets) sets += runs_here(set);
+  for (const auto& law : generated::catalogue) n += (find_handwritten(law.id) ? 4 : 3) + sets;
   return n;
 }
 
@@ -152,6 +201,11 @@ std::vector<KernelFigures> benchmark_kernels(double min_time_s, const StepHooks&
     f.naive_ops = n->operations;
     add("naive/" + f.law, run_kernel, n->kernel, law);
     add("frontend/" + f.law, run_frontend, law);
+    for (InstructionSet set : kSets)
+      if (runs_here(set)) {
+        add(std::string("lanes/") + to_string(set) + "/" + f.law, run_lanes, &law, set);
+        f.lanes.push_back({to_string(set), lane_width(set), 0});
+      }
     figures.push_back(f);
   }
   collect.expected = collect.names.size();
@@ -162,6 +216,8 @@ std::vector<KernelFigures> benchmark_kernels(double min_time_s, const StepHooks&
     if (find_handwritten(f.law.c_str())) f.handwritten_ns = at(collect.ns, "handwritten/" + f.law);
     f.naive_ns = at(collect.ns, "naive/" + f.law);
     f.frontend_ns = at(collect.ns, "frontend/" + f.law);
+    for (LaneFigures& l : f.lanes)
+      l.ns_per_instant = at(collect.ns, "lanes/" + l.set + "/" + f.law) / static_cast<double>(kLaneInstants);
   }
   benchmark::ClearRegisteredBenchmarks();
   return figures;
@@ -312,6 +368,106 @@ OnboardLoopFigures benchmark_onboard_loop(const StepHooks& hooks) {
   std::snprintf(detail, sizeof detail, "%.2f ms per run", f.ms_per_run);
   hooks.end(detail);
   return f;
+}
+
+double clock_ghz() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("cpu MHz", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return std::stod(line.substr(colon + 1)) / 1e3;
+    }
+  return 0;
+}
+
+double arithmetic_doubles_per_cycle() {
+  return 2.0 * static_cast<double>(std::min<std::size_t>(4, lane_width(widest_instruction_set())));
+}
+
+CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, int repeats,
+                                   const StepHooks& hooks) {
+  const CampaignFile loaded = load_campaign(file);
+  CampaignFigures f;
+  f.file = file, f.threads = threads, f.runs = runs, f.laws = loaded.campaign.laws.size();
+  char item[160];
+  std::snprintf(item, sizeof item, "%s, %llu runs, %d thread%s", file.c_str(), static_cast<unsigned long long>(runs),
+                threads, threads == 1 ? "" : "s");
+  hooks.begin(item);
+  f.wall_s = INFINITY;
+  for (int i = 0; i < repeats; ++i)
+    f.wall_s = std::min(f.wall_s, run_campaign(loaded.campaign, run_indices(runs), threads).wall_s);
+  f.runs_per_s = static_cast<double>(runs * f.laws) / f.wall_s;
+  std::snprintf(item, sizeof item, "%.0f runs/s", f.runs_per_s);
+  hooks.end(item);
+  return f;
+}
+
+StepBreakdown benchmark_sampled_step(const std::string& file, int repeats, const StepHooks& hooks) {
+  const CampaignFile loaded = load_campaign(file);
+  const Campaign& c = loaded.campaign;
+  const RunSpec spec = build_run(c, 0, draw_run(c.seed, 0, c.dispersions, nominal_run(c.laws.at(0))));
+  if (!(spec.rate_hz > 0) || spec.baseline)
+    throw std::invalid_argument("the step breakdown needs a sampled campaign of a law, got " + file);
+  StepBreakdown b;
+  b.file = file, b.law = spec.law_name();
+  b.law_operations = spec.setup.law.operations(), b.error_operations = spec.setup.law.entry().error_operations;
+  hooks.begin("sampled loop step breakdown, " + b.law);
+  const double dt = 1 / spec.rate_hz;
+  auto best = [repeats](auto&& f) {
+    double s = INFINITY;
+    for (int i = 0; i < repeats; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      f();
+      s = std::min(s, seconds_since(t0));
+    }
+    return s;
+  };
+  // The run's samples (for the controller's and the plant's inputs) and its step count.
+  std::vector<LoopSample> samples;
+  std::vector<Eigen::Vector3d> measured;
+  auto gyro_of = [&spec] { return spec.gyro.any() ? read_by(std::make_shared<GyroSensor>(spec.gyro, spec.gyro_seed)) : RateSensor(); };
+  {
+    const RateSensor gyro = gyro_of();
+    const RateSensor recorded = [&](double t, const Eigen::Vector3d& w) {
+      const Eigen::Vector3d m = gyro ? gyro(t, w) : w;
+      measured.push_back(m);
+      return m;
+    };
+    fly_onboard(spec.setup, *spec.program, spec.torque, spec.initial, spec.duration, dt, recorded,
+                [&](const LoopSample& x) { samples.push_back(x); }, spec.tolerances);
+  }
+  b.steps = static_cast<long>(samples.size());
+  const double steps = static_cast<double>(b.steps);
+  b.whole_us = 1e6 * best([&] { benchmark::DoNotOptimize(fly(spec)); }) / steps;
+  b.loop_us = 1e6 * best([&] {
+    fly_onboard(spec.setup, *spec.program, spec.torque, spec.initial, spec.duration, dt, gyro_of(),
+                [](const LoopSample& x) { benchmark::DoNotOptimize(x); }, spec.tolerances);
+  }) / steps;
+  b.controller_us = 1e6 * best([&] {
+    OnboardController controller(spec.setup.law, spec.setup.gains, spec.setup.inertia, spec.initial.lambda);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const double t = static_cast<double>(k) * dt;
+      const Eigen::Vector3d M = spec.torque(t, samples[k].lambda, samples[k].omega_x);
+      if (spec.setup.torque_form == SampledTorque::mid_interval)
+        benchmark::DoNotOptimize(controller.update(dt, measured[k], spec.program->at(t), spec.program->at(t + 0.5 * dt), M));
+      else
+        benchmark::DoNotOptimize(controller.update(dt, measured[k], spec.program->at(t), M));
+    }
+  }) / steps;
+  b.plant_us = 1e6 * best([&] {
+    PlantRate carried;
+    for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+      const LoopSample& x = samples[k];
+      PlantState p{x.lambda.w(), x.lambda.x(), x.lambda.y(), x.lambda.z(), x.omega_x[0], x.omega_x[1], x.omega_x[2]};
+      const double t = static_cast<double>(k) * dt;
+      propagate_plant(spec.setup.plant_inertia(), spec.torque, x.torque, p, t, t + dt, spec.tolerances, &carried);
+      benchmark::DoNotOptimize(p);
+    }
+  }) / steps;
+  char item[96];
+  std::snprintf(item, sizeof item, "%.3f us per step", b.whole_us);
+  hooks.end(item);
+  return b;
 }
 
 }  // namespace etalon::bench

@@ -2,6 +2,7 @@
 // The benchmarks of `etalon bench`: figures measured side by side in one run, reported (never
 // asserted). Kernels by Google Benchmark; the closed-loop simulators by wall clock over whole runs.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,8 +15,19 @@ struct StepHooks {
   std::function<void(const std::string& detail)> end = [](const std::string&) {};
 };
 
+// A law's kernel over lanes (runtime/flight/kernel_lanes.hpp) on one instruction set.
+struct LaneFigures {
+  std::string set;          // "scalar", "sse2", "avx2", "avx512f"
+  std::size_t width = 1;    // instants per batch
+  double ns_per_instant = 0;  // law_kernel_columns over kLaneInstants instants, per instant
+};
+
+// Instants per call of the lanes benchmarks (a campaign's lanes are as many runs as it has).
+constexpr std::size_t kLaneInstants = 1024;
+
 struct KernelFigures {
   std::string law, equations;
+  std::vector<LaneFigures> lanes;  // every instruction set that runs here, narrowest first
   double generated_ns = 0;     // the generated kernel, through the catalogue's pointer
   double handwritten_ns = -1;  // the hand-written Eigen twin (handwritten_laws.hpp); < 0: none
   double naive_ns = 0;         // GiNaC's unsimplified C output (naive_generate.cpp)
@@ -23,7 +35,8 @@ struct KernelFigures {
   int generated_ops = 0, naive_ops = 0;
 };
 
-// How many benchmarks benchmark_kernels runs (each law: generated, naive, front end, twin if any).
+// How many benchmarks benchmark_kernels runs (each law: generated, naive, front end, twin if any,
+// and the lanes of every instruction set that runs here).
 std::size_t kernel_benchmark_count();
 // Every law of the generated catalogue; `min_time_s` per benchmark (Google Benchmark's min time).
 std::vector<KernelFigures> benchmark_kernels(double min_time_s, const StepHooks& hooks);
@@ -53,5 +66,41 @@ struct OnboardLoopFigures {
 // The sampled loop (simulate_onboard): (5.7)-(5.12), p0 = 1, q0 = 0.25, the crosscheck scenario's
 // program, disturbance and J, from 120 deg with its rate error, 300 s at 100 Hz.
 OnboardLoopFigures benchmark_onboard_loop(const StepHooks& hooks);
+
+// The processor's clock, GHz, as the kernel reports it (/proc/cpuinfo "cpu MHz"; 0 if unknown):
+// what the arithmetic limit of the lanes is stated at.
+double clock_ghz();
+// Doubles of +, -, *, / the processor retires per cycle at best: two floating-point pipes, each the
+// widest set's lanes wide (AVX-512 on two 256-bit pipes counts 8 as AVX2 does).
+double arithmetic_doubles_per_cycle();
+
+struct CampaignFigures {
+  std::string file;          // the campaign file flown
+  int threads = 1;
+  std::uint64_t runs = 0;    // run indices 0..runs-1, every law of the file
+  std::size_t laws = 0;
+  double wall_s = 0;
+  double runs_per_s = 0;     // runs x laws over the wall time, as `etalon montecarlo` prints it
+};
+
+// The campaign `file` over `runs` run indices on `threads` threads (run_campaign), best of `repeats`.
+CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, int repeats,
+                                   const StepHooks& hooks);
+
+// Where a control step of the sampled loop goes: run 0 of the campaign `file`'s first law, flown
+// whole (fly: the loop and the run's dense figures), the loop alone (fly_onboard, no observer),
+// the controller alone (its updates on that run's measured rates), the plant alone (its held-torque
+// intervals from that run's states and torques). µs per control step, best of `repeats`.
+struct StepBreakdown {
+  std::string file, law;
+  long steps = 0;
+  double whole_us = 0, loop_us = 0, controller_us = 0, plant_us = 0;
+  double figures_us() const { return whole_us - loop_us; }
+  double rest_us() const { return loop_us - controller_us - plant_us; }  // sample, sensors, checks
+  int law_evaluations_per_step = 4;   // the controller's RK4 stages k2..k4 and the sample's
+  int error_evaluations_per_step = 4; // the sample's μ, the interval's end and two probes
+  int law_operations = 0, error_operations = 0;
+};
+StepBreakdown benchmark_sampled_step(const std::string& file, int repeats, const StepHooks& hooks);
 
 }  // namespace etalon::bench

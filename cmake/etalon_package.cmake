@@ -44,8 +44,7 @@ foreach(dir runtime/flight runtime/simulation runtime/design runtime/scenario ru
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/etalon/${dir}
           COMPONENT dev FILES_MATCHING PATTERN "*.hpp"
           PATTERN "distributed_campaign.hpp" EXCLUDE    # its MPI library is not installed
-          PATTERN "kernel_lanes_batch.hpp" EXCLUDE      # the lanes' build-time template (xsimd)
-          PATTERN "batch_lanes.hpp" EXCLUDE)
+          PATTERN "kernel_lanes_batch.hpp" EXCLUDE)     # the lanes' build-time template (xsimd)
 endforeach()
 install(EXPORT etalonTargets NAMESPACE etalon:: DESTINATION ${etalon_cmake_dir} COMPONENT dev)
 install(TARGETS etalon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT command)

@@ -77,6 +77,33 @@ void check_law(const Law& law, std::size_t n, double scale, std::mt19937_64& rng
     std::memset(static_cast<void*>(error.data()), 0x7f, n * sizeof(generated::ErrorOutputs));
     law_kernel_lanes(law, n, x.in.data(), x.gains.data(), states, out.data(), set);
     error_kernel_lanes(law, n, x.in.data(), x.gains.data(), states, error.data(), set);
+    // The same instants as columns.
+    std::vector<std::vector<double>> in_cols(26, std::vector<double>(n)), gain_cols(gc, std::vector<double>(n)),
+        state_cols(sc, std::vector<double>(n)), out_cols(8, std::vector<double>(n, 7.0)), error_cols(8, std::vector<double>(n, 7.0));
+    LawColumns columns{};
+    OutputColumns law_out{}, error_out{};
+    for (std::size_t i = 0; i < n; ++i) {
+      double row[26];
+      std::memcpy(row, static_cast<const void*>(&x.in[i]), sizeof row);
+      for (std::size_t f = 0; f < 26; ++f) in_cols[f][i] = row[f];
+      for (std::size_t f = 0; f < gc; ++f) gain_cols[f][i] = x.gains[i * gc + f];
+      for (std::size_t f = 0; f < sc; ++f) state_cols[f][i] = x.states[i * sc + f];
+    }
+    for (std::size_t f = 0; f < 26; ++f) columns.in[f] = in_cols[f].data();
+    for (std::size_t f = 0; f < gc; ++f) columns.gains[f] = gain_cols[f].data();
+    for (std::size_t f = 0; f < sc; ++f) columns.states[f] = state_cols[f].data();
+    for (std::size_t f = 0; f < 8; ++f) law_out.out[f] = out_cols[f].data(), error_out.out[f] = error_cols[f].data();
+    law_kernel_columns(law, n, columns, law_out, set);
+    error_kernel_columns(law, n, columns, error_out, set);
+    for (std::size_t i = 0; i < n; ++i) {
+      double rows_law[8], rows_error[8];
+      std::memcpy(rows_law, static_cast<const void*>(&out[i]), sizeof rows_law);
+      std::memcpy(rows_error, static_cast<const void*>(&error[i]), sizeof rows_error);
+      for (std::size_t f = 0; f < 8; ++f) {
+        BOOST_TEST(same(&out_cols[f][i], &rows_law[f], 1), law.id() << " " << to_string(set) << " column " << f << ", instant " << i);
+        BOOST_TEST(same(&error_cols[f][i], &rows_error[f], 1), law.id() << " " << to_string(set) << " error column " << f);
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       BOOST_TEST(same(&out[i].eps_x[0], &expected[i].eps_x[0], 3), law.id() << " " << to_string(set) << " eps_x, instant " << i << " of " << n);
       BOOST_TEST(same(&out[i].torque[0], &expected[i].torque[0], 3), law.id() << " " << to_string(set) << " torque, instant " << i);
@@ -136,6 +163,10 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_value) {
   const generated::LawEntry copy = generated::catalogue[0];
   BOOST_TEST(message([&] { law_kernel_lanes(Law(copy), 1, &in, gains, nullptr, &out); }).find("not of the generated catalogue") !=
              std::string::npos);
+  LawColumns columns{};
+  OutputColumns outputs{};
+  BOOST_TEST(message([&] { law_kernel_columns(law, 1, columns, outputs); }).find("null input column 0") != std::string::npos);
+  BOOST_CHECK_NO_THROW(law_kernel_columns(law, 0, columns, outputs));
   for (InstructionSet set : kSets)
     if (!runs_here(set))
       BOOST_TEST(message([&] { law_kernel_lanes(law, 1, &in, gains, nullptr, &out, set); }).find(to_string(set)) !=

@@ -11,6 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <utility>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -56,6 +59,32 @@ json kernels_report(const std::vector<bench::KernelFigures>& figures) {
                     {"naive_ns", f.naive_ns}, {"frontend_ns", f.frontend_ns},
                     {"generated_ops", f.generated_ops}, {"naive_ops", f.naive_ops}});
   }
+  // The lanes: ns per instant on each instruction set, and how far from the arithmetic limit
+  // (operations / (doubles per cycle x clock)).
+  const double ghz = bench::clock_ghz(), per_cycle = bench::arithmetic_doubles_per_cycle();
+  std::printf("kernel lanes: ns per instant over %zu instants per call as columns (the same generated template for "
+              "double and xsimd batches); limit = ops / (%.0f doubles per cycle x %.2f GHz)\n",
+              bench::kLaneInstants, per_cycle, ghz);
+  std::printf("%-14s", "law");
+  if (!figures.empty())
+    for (const auto& l : figures.front().lanes) std::printf(" %9s", (l.set + "x" + std::to_string(l.width)).c_str());
+  std::printf(" %9s %9s %9s\n", "limit", "best/lim", "scal/best");
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    const auto& f = figures[i];
+    std::printf("%-14s", f.law.c_str());
+    double best = INFINITY, scalar = 0;
+    json lanes = json::array();
+    for (const auto& l : f.lanes) {
+      std::printf(" %9.2f", l.ns_per_instant);
+      best = std::min(best, l.ns_per_instant);
+      if (l.set == "scalar") scalar = l.ns_per_instant;
+      lanes.push_back({{"set", l.set}, {"width", l.width}, {"ns_per_instant", l.ns_per_instant}});
+    }
+    const double limit = ghz > 0 ? f.generated_ops / (per_cycle * ghz) : 0;
+    std::printf(" %9.2f %9.2f %9.2f\n", limit, limit > 0 ? best / limit : 0.0, scalar / best);
+    rows[i]["lanes"] = lanes;
+    rows[i]["lanes_limit_ns"] = limit;
+  }
   const int n = static_cast<int>(figures.size());
   std::printf("target generated <= hand-written: %d of %d laws with a twin (%d have none)\n", as_fast,
               twins, n - twins);
@@ -84,6 +113,36 @@ json simulators_report(const std::vector<bench::SimulatorFigures>& figures) {
                     {"simbody_steps", f.simbody_steps}});
   }
   return rows;
+}
+
+// The example campaigns through the campaign library, on 1 and 2 threads, and where a sampled
+// control step goes.
+json campaigns_report(Progress& progress) {
+  bench::StepHooks hooks = hooks_of(progress);
+  json rows = json::array();
+  std::printf("campaigns: runs x laws per second over the wall time (run_campaign, best of 2)\n");
+  for (const auto& [file, runs] : {std::pair<const char*, std::uint64_t>{"examples/montecarlo-regular.json", 4000},
+                                   {"examples/montecarlo-sampled.json", 50}})
+    for (int threads : {1, 2}) {
+      const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, 2, hooks);
+      std::printf("  %-34s %6llu runs x %zu laws, %d thread%s: %9.1f runs/s (%.2f s)\n", file,
+                  static_cast<unsigned long long>(runs), f.laws, threads, threads == 1 ? " " : "s", f.runs_per_s,
+                  f.wall_s);
+      rows.push_back({{"file", file}, {"runs", runs}, {"laws", f.laws}, {"threads", threads},
+                      {"wall_s", f.wall_s}, {"runs_per_s", f.runs_per_s}});
+    }
+  const bench::StepBreakdown b = bench::benchmark_sampled_step("examples/montecarlo-sampled.json", 3, hooks);
+  const double ghz = bench::clock_ghz(), per_cycle = bench::arithmetic_doubles_per_cycle();
+  const double kernel_ops = b.law_evaluations_per_step * b.law_operations + b.error_evaluations_per_step * b.error_operations;
+  const double limit_us = ghz > 0 ? kernel_ops / (per_cycle * ghz) / 1e3 : 0;
+  std::printf("sampled control step, %s run 0 (%ld steps): %.3f us = controller %.3f + plant %.3f + sample, sensor "
+              "and checks %.3f + dense figures %.3f; its kernels' arithmetic (%g ops) %.3f us at the limit, %.0fx\n",
+              b.law.c_str(), b.steps, b.whole_us, b.controller_us, b.plant_us, b.rest_us(), b.figures_us(), kernel_ops,
+              limit_us, limit_us > 0 ? b.whole_us / limit_us : 0.0);
+  return {{"runs", rows},
+          {"sampled_step", {{"law", b.law}, {"steps", b.steps}, {"whole_us", b.whole_us}, {"controller_us", b.controller_us},
+                            {"plant_us", b.plant_us}, {"rest_us", b.rest_us()}, {"figures_us", b.figures_us()},
+                            {"kernel_ops", kernel_ops}, {"kernel_limit_us", limit_us}}}};
 }
 
 // The proof suite as `etalon verify` runs it: each law's proof and derivation comparison.
@@ -120,6 +179,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& o) {
       ->check(CLI::PositiveNumber);
   b->add_flag("!--no-simulators", o.simulators, "skip the closed-loop simulators");
   b->add_flag("!--no-proofs", o.proofs, "skip the proof suite");
+  b->add_flag("!--no-campaigns", o.campaigns,
+              "skip the example campaigns (examples/montecarlo-regular.json, -sampled.json: run from the source tree)");
   b->add_option("--witness-points", o.witness_points, "witness points per proof (as etalon verify)")
       ->check(CLI::Range(1, 100000));
   return b;
@@ -147,6 +208,11 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
                 "(5.7)-(5.12) p0 = 1, q0 = 0.25 from 120 deg\n",
                 f.ms_per_run, f.steps, 1e3 * f.ms_per_run / static_cast<double>(f.steps));
     report["onboard_loop"] = {{"ms_per_run", f.ms_per_run}, {"steps", f.steps}};
+  }
+  report["campaigns"] = json::object();
+  if (o.campaigns) {
+    Progress progress("bench campaigns", 5, verbosity);
+    report["campaigns"] = campaigns_report(progress);
   }
   report["proofs"] = json::object();
   if (o.proofs) {

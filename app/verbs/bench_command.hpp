@@ -1,5 +1,5 @@
 #pragma once
-// etalon bench [--json FILE] [--min-time S] [--accuracy A]... [--no-simulators] [--no-proofs]:
+// etalon bench [--json FILE] [--min-time S] [--accuracy A]... [--no-simulators] [--no-proofs] [--no-campaigns]:
 // the benchmarks of bench/ (Google Benchmark for the kernels) printed as figures and ratios, and
 // the proof suite's seconds. Targets are printed as met or missed, never asserted.
 #include "app/cli/progress.hpp"
@@ -17,6 +17,7 @@ struct BenchOptions {
   std::vector<double> accuracies = {1e-8, 1e-11};
   bool simulators = true;
   bool proofs = true;
+  bool campaigns = true;   // the example campaigns (read from examples/ under the working directory)
   int witness_points = 16;
 };
 

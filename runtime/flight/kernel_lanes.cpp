@@ -1,8 +1,8 @@
 #include "etalon/runtime/flight/kernel_lanes.hpp"
 
 #include "etalon/generated/catalogue.hpp"
-#include "etalon/runtime/flight/batch_lanes.hpp"
 
+#include <cstring>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -60,7 +60,59 @@ void check(const Law& law, std::size_t n, const generated::LawInputs* in, const 
                                 (!in ? "in" : !out ? "out" : !gains ? "gains" : "states"));
 }
 
+void check_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out, InstructionSet set) {
+  if (!runs_here(set))
+    throw std::invalid_argument(std::string("instruction set ") + to_string(set) + " does not run here (widest: " +
+                                to_string(widest_instruction_set()) + ")");
+  if (n == 0) return;
+  auto refuse = [n](const std::string& what) {
+    throw std::invalid_argument("kernel columns over n = " + std::to_string(n) + " instants need every column, got a null " + what);
+  };
+  for (std::size_t f = 0; f < std::size(in.in); ++f)
+    if (!in.in[f]) refuse("input column " + std::to_string(f));
+  for (int f = 0; f < law.entry().gain_count; ++f)
+    if (!in.gains[f]) refuse("gain column " + std::to_string(f));
+  for (int f = 0; f < law.state_count(); ++f)
+    if (!in.states[f]) refuse("state column " + std::to_string(f));
+  for (std::size_t f = 0; f < std::size(out.out); ++f)
+    if (!out.out[f]) refuse("output column " + std::to_string(f));
+}
+
+// The scalar path over columns: each instant gathered into the double kernel's structs.
+template <class Out, class Kernel>
+void scalar_columns(const Law& law, Kernel kernel, std::size_t n, const LawColumns& in, const OutputColumns& out) {
+  const int gc = law.entry().gain_count, sc = law.state_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    double x[26], g[generated::max_gains], s[generated::max_states], y[8];
+    for (std::size_t f = 0; f < 26; ++f) x[f] = in.in[f][i];
+    for (int f = 0; f < gc; ++f) g[f] = in.gains[f][i];
+    for (int f = 0; f < sc; ++f) s[f] = in.states[f][i];
+    generated::LawInputs instant;
+    std::memcpy(static_cast<void*>(&instant), x, sizeof instant);
+    Out result{};
+    kernel(instant, g, sc ? s : nullptr, &result);
+    std::memcpy(y, static_cast<const void*>(&result), sizeof y);
+    for (std::size_t f = 0; f < 8; ++f) out.out[f][i] = y[f];
+  }
+}
+
 }  // namespace
+
+void law_kernel_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out, InstructionSet set) {
+  const std::size_t index = catalogue_index(law);
+  check_columns(law, n, in, out, set);
+  if (const BatchLanes* b = batch_lanes(set)) return b->law_columns(index, n, in, law.entry().gain_count, law.state_count(), out);
+  scalar_columns<generated::LawOutputs>(law, law.entry().kernel, n, in, out);
+}
+
+void error_kernel_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out,
+                          InstructionSet set) {
+  const std::size_t index = catalogue_index(law);
+  check_columns(law, n, in, out, set);
+  if (const BatchLanes* b = batch_lanes(set))
+    return b->error_columns(index, n, in, law.entry().gain_count, law.state_count(), out);
+  scalar_columns<generated::ErrorOutputs>(law, law.entry().error_kernel, n, in, out);
+}
 
 const char* to_string(InstructionSet set) noexcept {
   switch (set) {

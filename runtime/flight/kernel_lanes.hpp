@@ -7,6 +7,7 @@
 #pragma once
 
 #include "etalon/generated/law_interface.hpp"
+#include "etalon/runtime/flight/batch_lanes.hpp"
 #include "etalon/runtime/flight/law.hpp"
 
 #include <cstddef>
@@ -35,5 +36,15 @@ void law_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs*
 void error_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
                         const double* states, generated::ErrorOutputs* out,
                         InstructionSet set = widest_instruction_set());
+
+
+// The same over columns (LawColumns, OutputColumns in batch_lanes.hpp): the layout a campaign's
+// lanes keep their runs in, where a batch loads and stores without transposing. The law's
+// gain_count and state_count columns are read; all 8 output columns are written (0 where the law
+// has no value). std::invalid_argument as above, naming a null column.
+void law_kernel_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out,
+                        InstructionSet set = widest_instruction_set());
+void error_kernel_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out,
+                          InstructionSet set = widest_instruction_set());
 
 }  // namespace etalon

@@ -77,7 +77,64 @@ struct Batch {
                     int gain_count, const double* states, int state_count, generated::ErrorOutputs* out) {
     run(generated::catalogue_kernels<B>[index].error, n, in, gains, gain_count, states, state_count, out);
   }
-  static constexpr BatchLanes lanes{&law, &error};
+  // Columns: whole batches load and store in place; the tail goes through a padded copy.
+  static void load(const double* const* columns, std::size_t k, std::size_t i, std::size_t count, B* fields) {
+    alignas(64) double column[W];
+    for (std::size_t f = 0; f < k; ++f) {
+      if (count == W) {
+        fields[f] = B::load_unaligned(columns[f] + i);
+        continue;
+      }
+      for (std::size_t j = 0; j < W; ++j) column[j] = columns[f][i + std::min(j, count - 1)];
+      fields[f] = B::load_aligned(column);
+    }
+  }
+  static void store(const B* fields, std::size_t k, std::size_t i, std::size_t count, double* const* columns) {
+    alignas(64) double column[W];
+    for (std::size_t f = 0; f < k; ++f) {
+      if (count == W) {
+        fields[f].store_unaligned(columns[f] + i);
+        continue;
+      }
+      fields[f].store_aligned(column);
+      for (std::size_t j = 0; j < count; ++j) columns[f][i + j] = column[j];
+    }
+  }
+
+  template <class OutB, class Kernel>
+  static void run_columns(Kernel kernel, std::size_t n, const LawColumns& in, int gain_count, int state_count,
+                          const OutputColumns& out) {
+    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double), k_out = 8;
+    static_assert(sizeof(OutB) == k_out * sizeof(B));
+    B in_fields[k_in], gain_fields[generated::max_gains], state_fields[generated::max_states], out_fields[k_out];
+    const auto gc = static_cast<std::size_t>(gain_count), sc = static_cast<std::size_t>(state_count);
+    for (std::size_t i = 0; i < n; i += W) {
+      const std::size_t count = std::min(W, n - i);
+      load(in.in, k_in, i, count, in_fields);
+      load(in.gains, gc, i, count, gain_fields);
+      load(in.states, sc, i, count, state_fields);
+      generated::LawInputsT<B> batch_in;
+      std::memcpy(static_cast<void*>(&batch_in), in_fields, sizeof batch_in);
+      OutB batch_out;
+      for (std::size_t f = 0; f < k_out; ++f) out_fields[f] = B(0.0);
+      std::memcpy(static_cast<void*>(&batch_out), out_fields, sizeof batch_out);
+      kernel(batch_in, gain_fields, state_fields, &batch_out);
+      std::memcpy(out_fields, static_cast<const void*>(&batch_out), sizeof batch_out);
+      store(out_fields, k_out, i, count, out.out);
+    }
+  }
+  static void law_columns(std::size_t index, std::size_t n, const LawColumns& in, int gain_count, int state_count,
+                          const OutputColumns& out) {
+    run_columns<generated::LawOutputsT<B>>(generated::catalogue_kernels<B>[index].law, n, in, gain_count, state_count,
+                                           out);
+  }
+  static void error_columns(std::size_t index, std::size_t n, const LawColumns& in, int gain_count, int state_count,
+                            const OutputColumns& out) {
+    run_columns<generated::ErrorOutputsT<B>>(generated::catalogue_kernels<B>[index].error, n, in, gain_count,
+                                             state_count, out);
+  }
+
+  static constexpr BatchLanes lanes{&law, &error, &law_columns, &error_columns};
 };
 
 }  // namespace etalon::lanes
