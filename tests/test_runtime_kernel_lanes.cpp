@@ -73,8 +73,10 @@ void check_law(const Law& law, std::size_t n, double scale, std::mt19937_64& rng
     std::vector<generated::LawOutputs> out(n);
     std::vector<generated::ErrorOutputs> error(n);
     // Poisoned first: every field is written.
-    std::memset(static_cast<void*>(out.data()), 0x7f, n * sizeof(generated::LawOutputs));
-    std::memset(static_cast<void*>(error.data()), 0x7f, n * sizeof(generated::ErrorOutputs));
+    if (n > 0) {
+      std::memset(static_cast<void*>(out.data()), 0x7f, n * sizeof(generated::LawOutputs));
+      std::memset(static_cast<void*>(error.data()), 0x7f, n * sizeof(generated::ErrorOutputs));
+    }
     law_kernel_lanes(law, n, x.in.data(), x.gains.data(), states, out.data(), set);
     error_kernel_lanes(law, n, x.in.data(), x.gains.data(), states, error.data(), set);
     // The same instants as columns.
