@@ -178,8 +178,10 @@ ErrorState Law::error(const Eigen::Quaterniond& lambda, const Eigen::Vector3d& o
   entry_->error_kernel(in, gains.packed(), states.data(), &out);
   ErrorState e{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   for (int i = 0; i < error_dimension(); ++i) e.x[i] = out.x[i], e.x_dot[i] = out.x_dot[i];
-  require_finite_output(e.x, "error variable", *this);
-  require_finite_output(e.x_dot, "error variable rate", *this);
+  if (!surely_finite(e.x, e.x_dot)) {
+    require_finite_output(e.x, "error variable", *this);
+    require_finite_output(e.x_dot, "error variable rate", *this);
+  }
   return e;
 }
 

@@ -61,8 +61,11 @@ Eigen::Quaterniond rotation_increment(const Eigen::Vector3d& omega, double dt) {
   // exp(v) = cos|v| + v sin|v| / |v|, v = ω dt / 2; the series of sin(x)/x keeps small |v| exact.
   const Eigen::Vector3d v = 0.5 * dt * omega;
   const double x = v.norm();
-  const double sinc = x < 1e-4 ? 1.0 - x * x / 6.0 : std::sin(x) / x;
-  return make_quaternion(std::cos(x), sinc * v);
+  if (x < 1e-4) return make_quaternion(std::cos(x), (1.0 - x * x / 6.0) * v);
+  // One argument reduction for both (glibc's sincos gives sin's and cos's results to the bit).
+  double sin_x = 0, cos_x = 0;
+  ::sincos(x, &sin_x, &cos_x);
+  return make_quaternion(cos_x, (sin_x / x) * v);
 }
 
 

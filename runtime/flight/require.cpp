@@ -36,16 +36,8 @@ double require_positive(double x, const char* name) {
   return x;
 }
 
-const Eigen::Vector3d& require_finite(const Eigen::Vector3d& v, const char* name) {
-  if (!v.allFinite())
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
-  return v;
-}
-
-const Eigen::Vector4d& require_finite(const Eigen::Vector4d& v, const char* name) {
-  if (!v.allFinite())
-    throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
-  return v;
+void refuse_non_finite(const Eigen::VectorXd& v, const char* name) {
+  throw std::invalid_argument(std::string(name) + " must be finite, got " + format_vector(v));
 }
 
 }  // namespace etalon

@@ -3,6 +3,7 @@
 // offending quantity and prints its value, so a bad input is never clamped or propagated as NaN.
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 
 namespace etalon {
@@ -16,8 +17,14 @@ std::string format_vector(const Eigen::VectorXd& v);
 double require_finite(double x, const char* name);
 // x must be finite and > 0; returns x.
 double require_positive(double x, const char* name);
-// Every component of v must be finite; returns v.
-const Eigen::Vector3d& require_finite(const Eigen::Vector3d& v, const char* name);
-const Eigen::Vector4d& require_finite(const Eigen::Vector4d& v, const char* name);
+// Every component of v must be finite; returns v. Inline, with one sum of squares for the usual
+// finite v (finite ⇔ the sum is, below ~1e154 per entry); the message is formed out of line.
+[[noreturn]] void refuse_non_finite(const Eigen::VectorXd& v, const char* name);
+template <int N>
+const Eigen::Matrix<double, N, 1>& require_finite(const Eigen::Matrix<double, N, 1>& v, const char* name) {
+  static_assert(N == 3 || N == 4, "require_finite takes 3- and 4-vectors");
+  if (v.squaredNorm() <= std::numeric_limits<double>::max() || v.allFinite()) return v;
+  refuse_non_finite(v, name);
+}
 
 }  // namespace etalon

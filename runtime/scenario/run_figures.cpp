@@ -44,15 +44,21 @@ void RunFigures::operator()(const LoopInterval& I) {
   // as accurate as the difference quotient they serve) is evaluated once per time: an interval's
   // start is the previous one's end.
   using Values = std::array<double, figure_count>;
-  auto values_with = [this](const LoopSample& s, const Eigen::Vector4d& mu_exact) {
+  auto mu_value = [this](const LoopSample& s, const Eigen::Vector4d& mu_exact) {
+    const double e = exact_ ? (s.mu - mu_exact).norm() : 0.0;
+    return std::isnan(e) ? INFINITY : e;
+  };
+  // `predicted_out`: the predicted φ the deviation is taken from, for a caller that needs it too.
+  auto values_with = [this, &mu_value](const LoopSample& s, const Eigen::Vector4d& mu_exact,
+                                       double* predicted_out = nullptr) {
     const ProgramSample p = program_.at(s.t);
     const Eigen::Quaterniond nu = p.lambda.conjugate() * s.lambda;  // ν* = λ̄°∘λ
     const double phi = 2 * std::atan2(nu.vec().norm(), std::abs(nu.w())) * kDeg;
-    const double e = exact_ ? (s.mu - mu_exact).norm() : 0.0;
     const double predicted = exact_ ? error_angle_deg(variable_, mu_exact) : predicted_(s.t);
+    if (predicted_out) *predicted_out = predicted;
     const double d = std::abs(phi - predicted);
     return Values{phi, (s.omega_x - rotate_by_conjugate(nu, p.omega_z)).norm(), s.torque.norm(),
-                  std::isnan(e) ? INFINITY : e, std::isnan(d) ? INFINITY : d};
+                  mu_value(s, mu_exact), std::isnan(d) ? INFINITY : d};
   };
   auto exact_at = [this](double t) {
     if (!exact_) return ExactAt{t, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
@@ -74,15 +80,28 @@ void RunFigures::operator()(const LoopInterval& I) {
                          s0.lambda.coeffs() == last_end_.lambda.coeffs() && s0.omega_x == last_end_.omega_x &&
                          s0.s == last_end_.s && s0.omega0 == last_end_.omega0 && !s0.saturated && !last_end_.saturated &&
                          s0.sign == last_end_.sign;
+  // A sampled loop's next interval starts at the same body state under a new torque and new
+  // controller states: φ, the rate error and the deviation from the prediction are the previous
+  // end's (λ on either hemisphere: they depend on ±λ alike, to the bit), the torque and μ are new.
+  const bool same_body = intervals_ > 0 && !continued && s0.t == last_end_.t && s0.omega_x == last_end_.omega_x &&
+                         (s0.lambda.coeffs() == last_end_.lambda.coeffs() ||
+                          s0.lambda.coeffs() == -last_end_.lambda.coeffs());
   Values v0, rate0;
   if (continued) {
     v0 = last_values_, rate0 = last_rates_;
   } else {
-    v0 = values_with(s0, e0.mu);
+    if (same_body) {
+      v0 = last_values_;
+      v0[torque_figure] = s0.torque.norm(), v0[mu_figure] = mu_value(s0, e0.mu);
+    } else {
+      v0 = values_with(s0, e0.mu);
+    }
     const Values p0 = values_with(I.along(false, h), e0.mu + h * e0.mu_dot);
     for (std::size_t k = 0; k < figure_count; ++k) rate0[k] = (p0[k] - v0[k]) / h;
   }
-  const Values v1 = values_with(I.end(), e1.mu), p1 = values_with(I.along(true, -h), e1.mu - h * e1.mu_dot);
+  double predicted_end = 0;  // the predicted φ at t1, as values_with takes it
+  const Values v1 = values_with(I.end(), e1.mu, &predicted_end),
+               p1 = values_with(I.along(true, -h), e1.mu - h * e1.mu_dot);
   Values rate1;
   for (std::size_t k = 0; k < figure_count; ++k) rate1[k] = (v1[k] - p1[k]) / h;
   last_end_ = I.end(), last_values_ = v1, last_rates_ = rate1;
@@ -122,7 +141,6 @@ void RunFigures::operator()(const LoopInterval& I) {
     last_predicted_ = exact_ ? error_angle_deg(variable_, e0.mu) : predicted(t0);
     if (last_predicted_ <= settle_) predicted_settled_ = true, predicted_settling_ = t0;
   }
-  const double predicted_end = exact_ ? error_angle_deg(variable_, e1.mu) : predicted(t1);
   if (predicted_end > settle_) {
     predicted_settled_ = false;
   } else if (!predicted_settled_) {

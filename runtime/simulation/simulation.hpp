@@ -122,6 +122,11 @@ void require_finite_part(const V& v, const char* name, double t) {
 
 // Every part of a sample: λ, ω_X, (s, ω0), U_X, μ. Once per sample.
 inline void require_finite_sample(const LoopSample& x) {
+  // One sum of squares for the usual finite sample (each part's is at most it); the parts only for
+  // one that fails.
+  const double sum = x.lambda.coeffs().squaredNorm() + x.omega_x.squaredNorm() + x.s * x.s + x.omega0 * x.omega0 +
+                     x.torque.squaredNorm() + x.mu.squaredNorm();
+  if (sum <= std::numeric_limits<double>::max()) return;
   require_finite_part(x.lambda.coeffs(), "lambda", x.t);
   require_finite_part(x.omega_x, "omega_x", x.t);
   require_finite_part(Eigen::Matrix<double, 1, 1>(x.s), "s", x.t);
