@@ -381,7 +381,7 @@ double clock_ghz() {
 }
 
 double arithmetic_doubles_per_cycle() {
-  return 2.0 * static_cast<double>(std::min<std::size_t>(4, lane_width(widest_instruction_set())));
+  return 4.0 * static_cast<double>(std::min<std::size_t>(4, lane_width(widest_instruction_set())));
 }
 
 CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, int repeats,

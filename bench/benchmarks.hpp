@@ -70,8 +70,9 @@ OnboardLoopFigures benchmark_onboard_loop(const StepHooks& hooks);
 // The processor's clock, GHz, as the kernel reports it (/proc/cpuinfo "cpu MHz"; 0 if unknown):
 // what the arithmetic limit of the lanes is stated at.
 double clock_ghz();
-// Doubles of +, -, *, / the processor retires per cycle at best: two floating-point pipes, each the
-// widest set's lanes wide (AVX-512 on two 256-bit pipes counts 8 as AVX2 does).
+// Doubles of +, -, *, / the processor retires per cycle at best, taken as a core with two multiply
+// and two add pipes of at most 256 bits (AMD Zen 4, this machine; AVX-512 runs on them in two
+// halves): 4 pipes × min(lanes, 4). A stated model, not a measurement.
 double arithmetic_doubles_per_cycle();
 
 struct CampaignFigures {
