@@ -522,3 +522,33 @@ BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(mu_and_rate_is_mu_and_mu_dot_to_the_bit) {
+  // The figures take μ and μ̇ of the exact transient together (RunFigures): one evaluation must give
+  // what the two give, bit for bit, for every law, every regime (the quaternion forms' one-root
+  // case at the critical gains) and quaternion gains that do not commute with μ.
+  auto check = [](const LawTransient& tr, const std::string& label) {
+    for (double t : {0.0, 0.013, 0.4, 2.0, 9.0, 61.7}) {
+      Eigen::Vector4d mu, mu_dot;
+      tr.mu_and_rate(t, mu, mu_dot);
+      const Eigen::Vector4d a = tr.mu(t), b = tr.mu_dot(t);
+      BOOST_TEST((mu.array() == a.array()).all(), label << " mu at t = " << t);
+      BOOST_TEST((mu_dot.array() == b.array()).all(), label << " mu_dot at t = " << t);
+    }
+  };
+  for (const Law& law : test::every_law())
+    for (const ScalarGains& g : kGains) {
+      const Eigen::Vector4d mu0 = law.gain_structure() == GainStructure::matrix
+                                      ? Eigen::Vector4d(kMu0[0], kMu0[1], kMu0[2], 0)
+                                      : Eigen::Vector4d(kMu0);
+      const Eigen::Vector4d mu_dot0 = law.gain_structure() == GainStructure::matrix
+                                          ? Eigen::Vector4d(kMuDot0[0], kMuDot0[1], kMuDot0[2], 0)
+                                          : Eigen::Vector4d(kMuDot0);
+      check(LawTransient(law, test::gains_for(law, g), {mu0, mu_dot0}), test::label(law) + " " + to_string(g.regime()));
+    }
+  const Eigen::Vector4d p(1.4, 0.3, -0.2, 0.5), q(1.1, -0.4, 0.6, 0.2);
+  for (ErrorVariable variable : {ErrorVariable::N, ErrorVariable::N_star}) {
+    const generated::LawEntry entry = quaternion_gain_entry(variable);
+    check(LawTransient(Law(entry), LawGains::quaternion(p, q), {kMu0, kMuDot0}), "non-commuting quaternion gains");
+  }
+}

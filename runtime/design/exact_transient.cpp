@@ -77,6 +77,16 @@ Eigen::Vector4d ScalarTransient::mu_dot(double t) const {
   return -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
 }
 
+void ScalarTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4d& mu_dot_out) const {
+  require_finite(t, "t");
+  const double k = 0.5 * gains_.p0();
+  const Basis b = basis(gains_, t);
+  const Eigen::Vector4d c = mu_dot0_ + k * mu0_;
+  mu_out = b.eC * mu0_ + b.eS * (mu_dot0_ + k * mu0_);
+  const Eigen::Vector4d m = b.eC * mu0_ + b.eS * c;
+  mu_dot_out = -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
+}
+
 MatrixTransient::MatrixTransient(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Vector3d& y0,
                                  const Eigen::Vector3d& y_dot0)
     : A_(A) {
@@ -155,6 +165,20 @@ Eigen::Vector4d LawTransient::mu(double t) const {
   }
   const Eigen::Vector4d m = quaternion_->mu(t);
   return conjugate_ ? conj4(m) : m;
+}
+
+void LawTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4d& mu_dot_out) const {
+  if (scalar_) return scalar_->mu_and_rate(t, mu_out, mu_dot_out);
+  if (matrix_) {
+    const Eigen::Matrix<double, 6, 1> x = matrix_->state(t);
+    mu_out = {x[0], x[1], x[2], 0.0};
+    mu_dot_out = {x[3], x[4], x[5], 0.0};
+    return;
+  }
+  Eigen::Vector4d m, m_dot;
+  quaternion_->mu_and_rate(t, m, m_dot);
+  mu_out = conjugate_ ? conj4(m) : m;
+  mu_dot_out = conjugate_ ? conj4(m_dot) : m_dot;
 }
 
 Eigen::Vector4d LawTransient::mu_dot(double t) const {

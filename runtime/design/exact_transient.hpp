@@ -24,6 +24,8 @@ class ScalarTransient {
 
   Eigen::Vector4d mu(double t) const;
   Eigen::Vector4d mu_dot(double t) const;
+  // Both at once, one basis: the values mu() and mu_dot() give, to the bit.
+  void mu_and_rate(double t, Eigen::Vector4d& mu, Eigen::Vector4d& mu_dot) const;
   Regime regime() const noexcept { return gains_.regime(); }
 
  private:
@@ -80,6 +82,9 @@ class LawTransient {
   LawTransient(const Law& law, const LawGains& gains, const TransientStart& start);
   Eigen::Vector4d mu(double t) const;
   Eigen::Vector4d mu_dot(double t) const;
+  // μ(t) and μ̇(t) at once (one matrix exponential, one pair of quaternion exponentials, one basis):
+  // the values mu() and mu_dot() give, to the bit, at about the cost of one of them.
+  void mu_and_rate(double t, Eigen::Vector4d& mu, Eigen::Vector4d& mu_dot) const;
 
  private:
   std::optional<ScalarTransient> scalar_;

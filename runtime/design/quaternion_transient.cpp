@@ -107,6 +107,21 @@ Eigen::Vector4d QuaternionTransient::mu_dot(double t) const {
   return quaternion_product(z1, mu(t)) + quaternion_product(quaternion_exp(-(p_ + z1), t), nu0);
 }
 
+void QuaternionTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4d& mu_dot_out) const {
+  require_finite(t, "t");
+  const Eigen::Vector4d& z1 = roots_.z1;
+  if (two_root_) {
+    const Eigen::Vector4d a = quaternion_product(quaternion_exp(z1, t), c1_);
+    const Eigen::Vector4d b = quaternion_product(quaternion_exp(roots_.z2, t), c2_);
+    mu_out = a + b;
+    mu_dot_out = quaternion_product(z1, a) + quaternion_product(roots_.z2, b);
+    return;
+  }
+  const Eigen::Vector4d nu0 = mu_dot0_ - quaternion_product(z1, mu0_);
+  mu_out = quaternion_product(quaternion_exp(z1, t), mu0_) + quaternion_product(convolution(z1, -(p_ + z1), t), nu0);
+  mu_dot_out = quaternion_product(z1, mu_out) + quaternion_product(quaternion_exp(-(p_ + z1), t), nu0);
+}
+
 Eigen::Vector4d QuaternionTransient::mu_ddot(double t) const {
   return -quaternion_product(p_, mu_dot(t)) - quaternion_product(q_, mu(t));
 }

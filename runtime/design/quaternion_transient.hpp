@@ -22,6 +22,8 @@ class QuaternionTransient {
   Eigen::Vector4d mu(double t) const;
   Eigen::Vector4d mu_dot(double t) const;
   Eigen::Vector4d mu_ddot(double t) const;  // −p∘μ̇ − q∘μ, from (1.7)
+  // μ(t) and μ̇(t) at once, sharing their exponentials: the values mu() and mu_dot() give, to the bit.
+  void mu_and_rate(double t, Eigen::Vector4d& mu, Eigen::Vector4d& mu_dot) const;
 
   const QuaternionRoots& roots() const noexcept { return roots_; }
   // true: (3.8) with c1(), c2(); false: the one-root form (repeated or nearly merged roots).

@@ -63,7 +63,9 @@ void RunFigures::operator()(const LoopInterval& I) {
   auto exact_at = [this](double t) {
     if (!exact_) return ExactAt{t, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
     if (cached_.t == t && cached_known_) return cached_;
-    return ExactAt{t, exact_->mu(t), exact_->mu_dot(t)};
+    ExactAt e{t, {}, {}};
+    exact_->mu_and_rate(t, e.mu, e.mu_dot);
+    return e;
   };
   auto values = [&](const LoopSample& s) {
     return values_with(s, exact_ ? Eigen::Vector4d(exact_->mu(s.t)) : Eigen::Vector4d::Zero());
