@@ -48,12 +48,16 @@ std::size_t catalogue_index(const Law& law) {
   throw std::invalid_argument(std::string("law ") + law.id() + " is not of the generated catalogue: no lanes for it");
 }
 
-template <class Out>
-void check(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains, const double* states,
-           const Out* out, InstructionSet set) {
+void require_runs_here(InstructionSet set) {
   if (!runs_here(set))
     throw std::invalid_argument(std::string("instruction set ") + to_string(set) + " does not run here (widest: " +
                                 to_string(widest_instruction_set()) + ")");
+}
+
+template <class Out>
+void check(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains, const double* states,
+           const Out* out, InstructionSet set) {
+  require_runs_here(set);
   if (n == 0) return;
   if (!in || !out || (!gains && law.entry().gain_count > 0) || (!states && law.state_count() > 0))
     throw std::invalid_argument("kernel lanes over n = " + std::to_string(n) + " instants need every array, got a null " +
@@ -61,9 +65,7 @@ void check(const Law& law, std::size_t n, const generated::LawInputs* in, const 
 }
 
 void check_columns(const Law& law, std::size_t n, const LawColumns& in, const OutputColumns& out, InstructionSet set) {
-  if (!runs_here(set))
-    throw std::invalid_argument(std::string("instruction set ") + to_string(set) + " does not run here (widest: " +
-                                to_string(widest_instruction_set()) + ")");
+  require_runs_here(set);
   if (n == 0) return;
   auto refuse = [n](const std::string& what) {
     throw std::invalid_argument("kernel columns over n = " + std::to_string(n) + " instants need every column, got a null " + what);
