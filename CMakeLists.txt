@@ -54,7 +54,9 @@ endif()
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
 add_subdirectory(verify)      # Simbody cross-check
 add_subdirectory(traceability)  # each equation to its code, kernel and tests, scanned from the sources
-add_subdirectory(report)      # the HTML page on top of verify/, traceability/ and the campaigns
+# The HTML page on top of verify/, traceability/ and the campaigns. Its objects go to build/report_library:
+# build/report is where `scripts/quickstart run` writes the page, a directory the report replaces whole.
+add_subdirectory(report report_library)
 add_subdirectory(app)         # the etalon command
 include(etalon_package)       # cmake --install: find_package(etalon), etalon::runtime
 

@@ -689,3 +689,7 @@ foreach(t IN LISTS etalon_all_tests)
   endif()
 endforeach()
 add_custom_target(sanitized_suite DEPENDS ${etalon_sanitized_targets})
+# `scripts/quickstart run` writes the report to build/report, a directory the report replaces whole:
+# no part of the build may live there (the report library builds in build/report_library).
+add_test(NAME quickstart_report_directory
+         COMMAND bash -c "test ! -d '${PROJECT_BINARY_DIR}/report/CMakeFiles' || { echo '${PROJECT_BINARY_DIR}/report holds CMake objects: scripts/quickstart run cannot write the report there'; exit 1; }")
