@@ -579,6 +579,9 @@ if(benchmark_FOUND)
   etalon_cli(bench 0 ARGS bench --no-proofs --no-campaigns --min-time 0.001 --accuracy 1e-6 OUTPUT "bench: done" STDERR_EMPTY
     JSON_CHECKS "kernels/*/lanes/0/set=scalar|kernels/*/lanes/0/ns_per_instant=number|kernels/*/lanes_limit_ns=number|kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
   etalon_cli(bench_bad_accuracy 2 ARGS bench --accuracy -1 OUTPUT "--accuracy: Value -1 not in range")
+  # The example campaigns' files are read before any benchmark: a missing one is refused up front.
+  etalon_cli(bench_missing_examples 2 ARGS bench --examples /nonexistent
+    OUTPUT "campaign file '/nonexistent/montecarlo-regular.json': cannot be read")
 endif()
 # `etalon report`: the page rendered by headless Chromium (skipped where it is absent), its errata rows
 # from cli_errata's JSON (not recomputed), with one example scenario and one Monte Carlo campaign

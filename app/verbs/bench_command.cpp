@@ -4,6 +4,7 @@
 #include "etalon/runtime/scenario/echoed_text.hpp"
 
 #include "bench/benchmarks.hpp"
+#include "etalon/runtime/campaign/campaign_file.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/law.hpp"
@@ -13,7 +14,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <utility>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -117,21 +120,27 @@ json simulators_report(const std::vector<bench::SimulatorFigures>& figures) {
 
 // The example campaigns through the campaign library, on 1 and 2 threads, and where a sampled
 // control step goes.
-json campaigns_report(Progress& progress) {
+// The two example campaigns under `dir`, continuous and sampled, with the runs each is flown for.
+std::vector<std::pair<std::string, std::uint64_t>> example_campaigns(const std::string& dir) {
+  return {{dir + "/montecarlo-regular.json", 4000}, {dir + "/montecarlo-sampled.json", 50}};
+}
+
+json campaigns_report(const std::string& dir, Progress& progress) {
   bench::StepHooks hooks = hooks_of(progress);
   json rows = json::array();
   std::printf("campaigns: runs x laws per second over the wall time (run_campaign, best of 2)\n");
-  for (const auto& [file, runs] : {std::pair<const char*, std::uint64_t>{"examples/montecarlo-regular.json", 4000},
-                                   {"examples/montecarlo-sampled.json", 50}})
+  const auto files = example_campaigns(dir);
+  for (const auto& [file, runs] : files)
     for (int threads : {1, 2}) {
       const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, 2, hooks);
-      std::printf("  %-34s %6llu runs x %zu laws, %d thread%s: %9.1f runs/s (%.2f s)\n", file,
+      std::printf("  %-34s %6llu runs x %zu laws, %d thread%s: %9.1f runs/s (%.2f s)\n",
+                  terminal_text(file, kEchoPathChars).c_str(),
                   static_cast<unsigned long long>(runs), f.laws, threads, threads == 1 ? " " : "s", f.runs_per_s,
                   f.wall_s);
       rows.push_back({{"file", file}, {"runs", runs}, {"laws", f.laws}, {"threads", threads},
                       {"wall_s", f.wall_s}, {"runs_per_s", f.runs_per_s}});
     }
-  const bench::StepBreakdown b = bench::benchmark_sampled_step("examples/montecarlo-sampled.json", 3, hooks);
+  const bench::StepBreakdown b = bench::benchmark_sampled_step(files[1].first, 3, hooks);
   const double ghz = bench::clock_ghz(), per_cycle = bench::arithmetic_doubles_per_cycle();
   const double kernel_ops = b.law_evaluations_per_step * b.law_operations + b.error_evaluations_per_step * b.error_operations;
   const double limit_us = ghz > 0 ? kernel_ops / (per_cycle * ghz) / 1e3 : 0;
@@ -179,8 +188,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& o) {
       ->check(CLI::PositiveNumber);
   b->add_flag("!--no-simulators", o.simulators, "skip the closed-loop simulators");
   b->add_flag("!--no-proofs", o.proofs, "skip the proof suite");
-  b->add_flag("!--no-campaigns", o.campaigns,
-              "skip the example campaigns (examples/montecarlo-regular.json, -sampled.json: run from the source tree)");
+  b->add_flag("!--no-campaigns", o.campaigns, "skip the example campaigns");
+  b->add_option("--examples", o.examples,
+                "the directory with montecarlo-regular.json and montecarlo-sampled.json (default: examples, "
+                "under the working directory); read and checked before any benchmark runs");
   b->add_option("--witness-points", o.witness_points, "witness points per proof (as etalon verify)")
       ->check(CLI::Range(1, 100000));
   return b;
@@ -190,6 +201,10 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
   const auto t0 = std::chrono::steady_clock::now();
   OutputFiles out;   // --json: checked before any work, written whole after it (output_files.hpp)
   const std::string json_file = o.json_path.empty() ? "" : out.add("--json", o.json_path);
+  // The campaign files read and checked first: a missing or malformed one is refused (exit 2)
+  // before any benchmark has run.
+  if (o.campaigns)
+    for (const auto& [file, runs] : example_campaigns(o.examples)) (void)load_campaign(file);
   json report;
   {
     Progress progress("bench kernels", bench::kernel_benchmark_count(), verbosity);
@@ -212,7 +227,7 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
   report["campaigns"] = json::object();
   if (o.campaigns) {
     Progress progress("bench campaigns", 5, verbosity);
-    report["campaigns"] = campaigns_report(progress);
+    report["campaigns"] = campaigns_report(o.examples, progress);
   }
   report["proofs"] = json::object();
   if (o.proofs) {

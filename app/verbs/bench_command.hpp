@@ -1,5 +1,6 @@
 #pragma once
-// etalon bench [--json FILE] [--min-time S] [--accuracy A]... [--no-simulators] [--no-proofs] [--no-campaigns]:
+// etalon bench [--json FILE] [--min-time S] [--accuracy A]... [--no-simulators] [--no-proofs] [--no-campaigns]
+//              [--examples DIR]:
 // the benchmarks of bench/ (Google Benchmark for the kernels) printed as figures and ratios, and
 // the proof suite's seconds. Targets are printed as met or missed, never asserted.
 #include "app/cli/progress.hpp"
@@ -17,7 +18,8 @@ struct BenchOptions {
   std::vector<double> accuracies = {1e-8, 1e-11};
   bool simulators = true;
   bool proofs = true;
-  bool campaigns = true;   // the example campaigns (read from examples/ under the working directory)
+  bool campaigns = true;   // the example campaigns
+  std::string examples = "examples";  // where their files are (montecarlo-regular.json, montecarlo-sampled.json)
   int witness_points = 16;
 };
 
