@@ -408,6 +408,11 @@ StepBreakdown benchmark_sampled_step(const std::string& file, int repeats, const
   const RunSpec spec = build_run(c, 0, draw_run(c.seed, 0, c.dispersions, nominal_run(c.laws.at(0))));
   if (!(spec.rate_hz > 0) || spec.baseline)
     throw std::invalid_argument("the step breakdown needs a sampled campaign of a law, got " + file);
+  // The parts are flown without attitude fixes and with the modelled torque alone: a run with
+  // either would be split into parts that do not add up to it.
+  if (spec.fix_every > 0 || spec.setup.plant.unmodelled)
+    throw std::invalid_argument("the step breakdown flies no attitude fixes and no unmodelled torque, and " + file +
+                                "'s run 0 has " + (spec.fix_every > 0 ? "attitude fixes" : "an unmodelled torque"));
   StepBreakdown b;
   b.file = file, b.law = spec.law_name();
   b.law_operations = spec.setup.law.operations(), b.error_operations = spec.setup.law.entry().error_operations;

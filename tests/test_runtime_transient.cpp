@@ -523,17 +523,21 @@ BOOST_AUTO_TEST_CASE(bad_transient_inputs_are_named) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(mu_and_rate_is_mu_and_mu_dot_to_the_bit) {
-  // The figures take μ and μ̇ of the exact transient together (RunFigures): one evaluation must give
-  // what the two give, bit for bit, for every law, every regime (the quaternion forms' one-root
-  // case at the critical gains) and quaternion gains that do not commute with μ.
+BOOST_AUTO_TEST_CASE(mu_and_rate_is_mu_and_its_derivative) {
+  // The figures take μ and μ̇ of the exact transient together (RunFigures), and mu_dot() is that
+  // rate. Its μ must be mu()'s (a formula of its own) to the bit, and its rate the derivative of
+  // mu(): a central difference, for every law, every regime (the quaternion forms' one-root case at
+  // the critical gains) and quaternion gains that do not commute with μ.
   auto check = [](const LawTransient& tr, const std::string& label) {
     for (double t : {0.0, 0.013, 0.4, 2.0, 9.0, 61.7}) {
       Eigen::Vector4d mu, mu_dot;
       tr.mu_and_rate(t, mu, mu_dot);
-      const Eigen::Vector4d a = tr.mu(t), b = tr.mu_dot(t);
+      const Eigen::Vector4d a = tr.mu(t);
       BOOST_TEST((mu.array() == a.array()).all(), label << " mu at t = " << t);
-      BOOST_TEST((mu_dot.array() == b.array()).all(), label << " mu_dot at t = " << t);
+      const double h = 1e-5;
+      const Eigen::Vector4d difference = (tr.mu(t + h) - tr.mu(t - h)) / (2 * h);
+      BOOST_TEST((mu_dot - difference).norm() <= 1e-8 * (1 + mu_dot.norm()), label << " rate at t = " << t << ": "
+                                                                               << (mu_dot - difference).norm());
     }
   };
   for (const Law& law : test::every_law())

@@ -68,23 +68,19 @@ Eigen::Vector4d ScalarTransient::mu(double t) const {
 }
 
 Eigen::Vector4d ScalarTransient::mu_dot(double t) const {
-  require_finite(t, "t");
-  // d/dt e^{-kt}[μ0 C + c S] = −k μ + e^{-kt}[μ0 d S + c C],  c = μ̇0 + k μ0.
-  const double k = 0.5 * gains_.p0();
-  const Basis b = basis(gains_, t);
-  const Eigen::Vector4d c = mu_dot0_ + k * mu0_;
-  const Eigen::Vector4d m = b.eC * mu0_ + b.eS * c;
-  return -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
+  Eigen::Vector4d m, m_dot;
+  mu_and_rate(t, m, m_dot);
+  return m_dot;
 }
 
 void ScalarTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4d& mu_dot_out) const {
   require_finite(t, "t");
+  // μ = e^{-kt}[μ0 C + c S], and d/dt of it = −k μ + e^{-kt}[μ0 d S + c C],  c = μ̇0 + k μ0.
   const double k = 0.5 * gains_.p0();
   const Basis b = basis(gains_, t);
   const Eigen::Vector4d c = mu_dot0_ + k * mu0_;
-  mu_out = b.eC * mu0_ + b.eS * (mu_dot0_ + k * mu0_);
-  const Eigen::Vector4d m = b.eC * mu0_ + b.eS * c;
-  mu_dot_out = -k * m + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
+  mu_out = b.eC * mu0_ + b.eS * c;
+  mu_dot_out = -k * mu_out + discriminant(gains_) * b.eS * mu0_ + b.eC * c;
 }
 
 MatrixTransient::MatrixTransient(const Eigen::Matrix<double, 6, 6>& A, const Eigen::Vector3d& y0,
@@ -182,13 +178,9 @@ void LawTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4
 }
 
 Eigen::Vector4d LawTransient::mu_dot(double t) const {
-  if (scalar_) return scalar_->mu_dot(t);
-  if (matrix_) {
-    const Eigen::Vector3d y = matrix_->y_dot(t);
-    return {y[0], y[1], y[2], 0.0};
-  }
-  const Eigen::Vector4d m = quaternion_->mu_dot(t);
-  return conjugate_ ? conj4(m) : m;
+  Eigen::Vector4d m, m_dot;
+  mu_and_rate(t, m, m_dot);
+  return m_dot;
 }
 
 }  // namespace etalon

@@ -98,13 +98,9 @@ Eigen::Vector4d QuaternionTransient::mu(double t) const {
 }
 
 Eigen::Vector4d QuaternionTransient::mu_dot(double t) const {
-  require_finite(t, "t");
-  const Eigen::Vector4d& z1 = roots_.z1;
-  const Eigen::Vector4d& z2 = roots_.z2;
-  if (two_root_)
-    return quaternion_product(z1, quaternion_product(quaternion_exp(z1, t), c1_)) + quaternion_product(z2, quaternion_product(quaternion_exp(z2, t), c2_));
-  const Eigen::Vector4d nu0 = mu_dot0_ - quaternion_product(z1, mu0_);
-  return quaternion_product(z1, mu(t)) + quaternion_product(quaternion_exp(-(p_ + z1), t), nu0);
+  Eigen::Vector4d m, m_dot;
+  mu_and_rate(t, m, m_dot);
+  return m_dot;
 }
 
 void QuaternionTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::Vector4d& mu_dot_out) const {
@@ -118,12 +114,14 @@ void QuaternionTransient::mu_and_rate(double t, Eigen::Vector4d& mu_out, Eigen::
     return;
   }
   const Eigen::Vector4d nu0 = mu_dot0_ - quaternion_product(z1, mu0_);
-  mu_out = quaternion_product(quaternion_exp(z1, t), mu0_) + quaternion_product(convolution(z1, -(p_ + z1), t), nu0);
+  mu_out = mu(t);
   mu_dot_out = quaternion_product(z1, mu_out) + quaternion_product(quaternion_exp(-(p_ + z1), t), nu0);
 }
 
 Eigen::Vector4d QuaternionTransient::mu_ddot(double t) const {
-  return -quaternion_product(p_, mu_dot(t)) - quaternion_product(q_, mu(t));
+  Eigen::Vector4d m, m_dot;
+  mu_and_rate(t, m, m_dot);
+  return -quaternion_product(p_, m_dot) - quaternion_product(q_, m);
 }
 
 }  // namespace etalon

@@ -80,6 +80,18 @@ void check_columns(const Law& law, std::size_t n, const LawColumns& in, const Ou
     if (!out.out[f]) refuse("output column " + std::to_string(f));
 }
 
+// The scalar path over rows: the double kernel instant by instant, each output zeroed first (as the
+// batches leave the fields a kernel does not write).
+template <class Out, class Kernel>
+void scalar_rows(const Law& law, Kernel kernel, std::size_t n, const generated::LawInputs* in, const double* gains,
+                 const double* states, Out* out) {
+  const auto gc = static_cast<std::size_t>(law.entry().gain_count), sc = static_cast<std::size_t>(law.state_count());
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = Out{};
+    kernel(in[i], gains + i * gc, sc ? states + i * sc : nullptr, out + i);
+  }
+}
+
 // The scalar path over columns: each instant gathered into the double kernel's structs.
 template <class Out, class Kernel>
 void scalar_columns(const Law& law, Kernel kernel, std::size_t n, const LawColumns& in, const OutputColumns& out) {
@@ -160,26 +172,18 @@ void law_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs*
                       const double* states, generated::LawOutputs* out, InstructionSet set) {
   const std::size_t index = catalogue_index(law);
   check(law, n, in, gains, states, out, set);
-  const int gc = law.entry().gain_count, sc = law.state_count();
-  if (const BatchLanes* b = batch_lanes(set)) return b->law(index, n, in, gains, gc, states, sc, out);
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] = generated::LawOutputs{};
-    law.entry().kernel(in[i], gains + i * static_cast<std::size_t>(gc), sc ? states + i * static_cast<std::size_t>(sc) : nullptr,
-                       out + i);
-  }
+  if (const BatchLanes* b = batch_lanes(set))
+    return b->law(index, n, in, gains, law.entry().gain_count, states, law.state_count(), out);
+  scalar_rows(law, law.entry().kernel, n, in, gains, states, out);
 }
 
 void error_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
                         const double* states, generated::ErrorOutputs* out, InstructionSet set) {
   const std::size_t index = catalogue_index(law);
   check(law, n, in, gains, states, out, set);
-  const int gc = law.entry().gain_count, sc = law.state_count();
-  if (const BatchLanes* b = batch_lanes(set)) return b->error(index, n, in, gains, gc, states, sc, out);
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] = generated::ErrorOutputs{};
-    law.entry().error_kernel(in[i], gains + i * static_cast<std::size_t>(gc),
-                             sc ? states + i * static_cast<std::size_t>(sc) : nullptr, out + i);
-  }
+  if (const BatchLanes* b = batch_lanes(set))
+    return b->error(index, n, in, gains, law.entry().gain_count, states, law.state_count(), out);
+  scalar_rows(law, law.entry().error_kernel, n, in, gains, states, out);
 }
 
 }  // namespace etalon

@@ -28,15 +28,14 @@ InstructionSet widest_instruction_set() noexcept;
 
 // Instant i reads in[i], gains + i·law.entry().gain_count and states + i·law.entry().state_count
 // (states may be null for a law without states) and writes every field of out[i] (those the law
-// has no value for, 0). std::invalid_argument for a set
-// that does not run here, a law not of the generated catalogue, or a null array with n > 0.
+// has no value for, 0). std::invalid_argument for a set that does not run here, a law not of the
+// generated catalogue, or a null array with n > 0.
 void law_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
                       const double* states, generated::LawOutputs* out,
                       InstructionSet set = widest_instruction_set());
 void error_kernel_lanes(const Law& law, std::size_t n, const generated::LawInputs* in, const double* gains,
                         const double* states, generated::ErrorOutputs* out,
                         InstructionSet set = widest_instruction_set());
-
 
 // The same over columns (LawColumns, OutputColumns in batch_lanes.hpp): the layout a campaign's
 // lanes keep their runs in, where a batch loads and stores without transposing. The law's

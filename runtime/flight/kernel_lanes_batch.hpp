@@ -38,33 +38,40 @@ struct Batch {
     }
   }
 
+  // The batch outputs of a law kernel (LawOutputs) or an error kernel (ErrorOutputs).
+  template <class Out>
+  using OutputsOf = std::conditional_t<std::is_same_v<Out, generated::LawOutputs>, generated::LawOutputsT<B>,
+                                       generated::ErrorOutputsT<B>>;
+
+  // One batch through the kernel, fields in and out. Every output field is written: zero first, so
+  // one the kernel leaves (state rates without states, a 3-vector's fourth component) is 0, as the
+  // scalar path leaves it.
+  template <class Out, class Kernel>
+  static void call(Kernel kernel, const B* in_fields, const B* gain_fields, const B* state_fields, B* out_fields) {
+    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double), k_out = sizeof(Out) / sizeof(double);
+    generated::LawInputsT<B> batch_in;
+    OutputsOf<Out> batch_out;
+    static_assert(sizeof(batch_in) == k_in * sizeof(B) && sizeof(batch_out) == k_out * sizeof(B));
+    std::memcpy(static_cast<void*>(&batch_in), in_fields, sizeof batch_in);
+    for (std::size_t f = 0; f < k_out; ++f) out_fields[f] = B(0.0);
+    std::memcpy(static_cast<void*>(&batch_out), out_fields, sizeof batch_out);
+    kernel(batch_in, gain_fields, state_fields, &batch_out);
+    std::memcpy(out_fields, static_cast<const void*>(&batch_out), sizeof batch_out);
+  }
+
   template <class Out, class Kernel>
   static void run(Kernel kernel, std::size_t n, const generated::LawInputs* in, const double* gains, int gain_count,
                   const double* states, int state_count, Out* out) {
-    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double);
-    constexpr std::size_t k_out = sizeof(Out) / sizeof(double);
-    using InB = generated::LawInputsT<B>;
-    static_assert(sizeof(InB) == k_in * sizeof(B));
+    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double), k_out = sizeof(Out) / sizeof(double);
     B in_fields[k_in], gain_fields[generated::max_gains], state_fields[generated::max_states], out_fields[k_out];
     const auto gc = static_cast<std::size_t>(gain_count), sc = static_cast<std::size_t>(state_count);
     for (std::size_t i = 0; i < n; i += W) {
       const std::size_t count = std::min(W, n - i);
-      // LawInputs is k_in doubles with no padding (static_assert in kernel_lanes.cpp).
+      // LawInputs and Out are their doubles with no padding (static_assert in kernel_lanes.cpp).
       gather(reinterpret_cast<const double*>(in + i), k_in, count, k_in, in_fields);
       gather(gains + i * gc, gc, count, gc, gain_fields);
       if (sc > 0) gather(states + i * sc, sc, count, sc, state_fields);
-      InB batch_in;
-      std::memcpy(static_cast<void*>(&batch_in), in_fields, sizeof batch_in);
-      // Zero first: a kernel leaves the fields its law has not (state rates without states, a 3-vector's
-      // fourth component) as the scalar path leaves them, 0.
-      std::conditional_t<std::is_same_v<Out, generated::LawOutputs>, generated::LawOutputsT<B>,
-                         generated::ErrorOutputsT<B>>
-          batch_out;
-      static_assert(sizeof(batch_out) == k_out * sizeof(B));
-      for (std::size_t f = 0; f < k_out; ++f) out_fields[f] = B(0.0);
-      std::memcpy(static_cast<void*>(&batch_out), out_fields, sizeof batch_out);
-      kernel(batch_in, gain_fields, state_fields, &batch_out);
-      std::memcpy(out_fields, static_cast<const void*>(&batch_out), sizeof batch_out);
+      call<Out>(kernel, in_fields, gain_fields, state_fields, out_fields);
       scatter(out_fields, k_out, count, reinterpret_cast<double*>(out + i), k_out);
     }
   }
@@ -101,11 +108,11 @@ struct Batch {
     }
   }
 
-  template <class OutB, class Kernel>
+  template <class Out, class Kernel>
   static void run_columns(Kernel kernel, std::size_t n, const LawColumns& in, int gain_count, int state_count,
                           const OutputColumns& out) {
-    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double), k_out = 8;
-    static_assert(sizeof(OutB) == k_out * sizeof(B));
+    constexpr std::size_t k_in = sizeof(generated::LawInputs) / sizeof(double), k_out = sizeof(Out) / sizeof(double);
+    static_assert(k_out == sizeof(out.out) / sizeof(out.out[0]));
     B in_fields[k_in], gain_fields[generated::max_gains], state_fields[generated::max_states], out_fields[k_out];
     const auto gc = static_cast<std::size_t>(gain_count), sc = static_cast<std::size_t>(state_count);
     for (std::size_t i = 0; i < n; i += W) {
@@ -113,25 +120,18 @@ struct Batch {
       load(in.in, k_in, i, count, in_fields);
       load(in.gains, gc, i, count, gain_fields);
       load(in.states, sc, i, count, state_fields);
-      generated::LawInputsT<B> batch_in;
-      std::memcpy(static_cast<void*>(&batch_in), in_fields, sizeof batch_in);
-      OutB batch_out;
-      for (std::size_t f = 0; f < k_out; ++f) out_fields[f] = B(0.0);
-      std::memcpy(static_cast<void*>(&batch_out), out_fields, sizeof batch_out);
-      kernel(batch_in, gain_fields, state_fields, &batch_out);
-      std::memcpy(out_fields, static_cast<const void*>(&batch_out), sizeof batch_out);
+      call<Out>(kernel, in_fields, gain_fields, state_fields, out_fields);
       store(out_fields, k_out, i, count, out.out);
     }
   }
   static void law_columns(std::size_t index, std::size_t n, const LawColumns& in, int gain_count, int state_count,
                           const OutputColumns& out) {
-    run_columns<generated::LawOutputsT<B>>(generated::catalogue_kernels<B>[index].law, n, in, gain_count, state_count,
-                                           out);
+    run_columns<generated::LawOutputs>(generated::catalogue_kernels<B>[index].law, n, in, gain_count, state_count, out);
   }
   static void error_columns(std::size_t index, std::size_t n, const LawColumns& in, int gain_count, int state_count,
                             const OutputColumns& out) {
-    run_columns<generated::ErrorOutputsT<B>>(generated::catalogue_kernels<B>[index].error, n, in, gain_count,
-                                             state_count, out);
+    run_columns<generated::ErrorOutputs>(generated::catalogue_kernels<B>[index].error, n, in, gain_count, state_count,
+                                         out);
   }
 
   static constexpr BatchLanes lanes{&law, &error, &law_columns, &error_columns};
