@@ -92,6 +92,8 @@ CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, 
 // whole (fly: the loop and the run's dense figures), the loop alone (fly_onboard, no observer),
 // the controller alone (its updates on that run's measured rates), the plant alone (its held-torque
 // intervals from that run's states and torques). µs per control step, best of `repeats`.
+// std::invalid_argument for a continuous or baseline campaign, or a run with attitude fixes or an
+// unmodelled torque (the parts would not add up to the run).
 struct StepBreakdown {
   std::string file, law;
   long steps = 0;
