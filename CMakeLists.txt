@@ -19,7 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(xsimd 8 REQUIRED)      # header only: the generated kernels over SIMD lanes (runtime/flight)
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework context)  # context: fibers of the campaign lanes
 find_package(Simbody REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -384,18 +384,18 @@ double arithmetic_doubles_per_cycle() {
   return 4.0 * static_cast<double>(std::min<std::size_t>(4, lane_width(widest_instruction_set())));
 }
 
-CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, int repeats,
-                                   const StepHooks& hooks) {
+CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, std::size_t lanes,
+                                   int repeats, const StepHooks& hooks) {
   const CampaignFile loaded = load_campaign(file);
   CampaignFigures f;
-  f.file = file, f.threads = threads, f.runs = runs, f.laws = loaded.campaign.laws.size();
-  char item[160];
-  std::snprintf(item, sizeof item, "%s, %llu runs, %d thread%s", file.c_str(), static_cast<unsigned long long>(runs),
-                threads, threads == 1 ? "" : "s");
+  f.file = file, f.threads = threads, f.lanes = lanes, f.runs = runs, f.laws = loaded.campaign.laws.size();
+  char item[200];
+  std::snprintf(item, sizeof item, "%s, %llu runs, %d thread%s, %zu lane%s", file.c_str(),
+                static_cast<unsigned long long>(runs), threads, threads == 1 ? "" : "s", lanes, lanes == 1 ? "" : "s");
   hooks.begin(item);
   f.wall_s = INFINITY;
   for (int i = 0; i < repeats; ++i)
-    f.wall_s = std::min(f.wall_s, run_campaign(loaded.campaign, run_indices(runs), threads).wall_s);
+    f.wall_s = std::min(f.wall_s, run_campaign(loaded.campaign, run_indices(runs), threads, lanes).wall_s);
   f.runs_per_s = static_cast<double>(runs * f.laws) / f.wall_s;
   std::snprintf(item, sizeof item, "%.0f runs/s", f.runs_per_s);
   hooks.end(item);

@@ -78,15 +78,17 @@ double arithmetic_doubles_per_cycle();
 struct CampaignFigures {
   std::string file;          // the campaign file flown
   int threads = 1;
+  std::size_t lanes = 1;     // runs in lockstep per thread (1: each run alone, the scalar path)
   std::uint64_t runs = 0;    // run indices 0..runs-1, every law of the file
   std::size_t laws = 0;
   double wall_s = 0;
   double runs_per_s = 0;     // runs x laws over the wall time, as `etalon montecarlo` prints it
 };
 
-// The campaign `file` over `runs` run indices on `threads` threads (run_campaign), best of `repeats`.
-CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, int repeats,
-                                   const StepHooks& hooks);
+// The campaign `file` over `runs` run indices on `threads` threads with `lanes` lockstep lanes
+// (run_campaign), best of `repeats`.
+CampaignFigures benchmark_campaign(const std::string& file, std::uint64_t runs, int threads, std::size_t lanes,
+                                   int repeats, const StepHooks& hooks);
 
 // Where a control step of the sampled loop goes: run 0 of the campaign `file`'s first law, flown
 // whole (fly: the loop and the run's dense figures), the loop alone (fly_onboard, no observer),

@@ -87,11 +87,25 @@ add_library(etalon_simulation
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
   simulation/baseline_loop.cpp   # the classical baselines flown on the same plant
+  simulation/loop_lanes.cpp      # the continuous loop's rates and stage sums over lockstep lanes
   # header only: simulation.hpp (what both loops share), loop_divergence.hpp (a run that left the
   # finite numbers), odeint.hpp (Boost.Odeint, warnings off)
 )
 etalon_stage_include_root(etalon_simulation runtime/simulation)
 target_link_libraries(etalon_simulation PUBLIC etalon_flight PRIVATE Boost::headers)
+target_include_directories(etalon_simulation SYSTEM PRIVATE $<BUILD_INTERFACE:$<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>>)
+# The loop lanes per instruction set, as the kernels' (loop_lanes_batch.hpp): a lane rounds as the
+# scalar loop.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  foreach(set_flags "sse2;-msse2" "avx2;-mavx2" "avx512f;-mavx512f")
+    list(GET set_flags 0 set)
+    list(GET set_flags 1 flag)
+    target_sources(etalon_simulation PRIVATE simulation/loop_lanes_${set}.cpp)
+    set_source_files_properties(simulation/loop_lanes_${set}.cpp PROPERTIES COMPILE_OPTIONS "${flag};-ffp-contract=off")
+  endforeach()
+  target_compile_definitions(etalon_simulation PRIVATE ETALON_X86_LANES=1)
+endif()
+set_source_files_properties(simulation/loop_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # Design (sec. 3): exact transients, quaternion gains, gain design from specifications. Built on
 # flight only, never on the simulators (Boost.Math for roots and minima, Boost.Odeint for the
@@ -143,11 +157,12 @@ add_library(etalon_campaign
   campaign/run_outcome.cpp        # one run flown and reduced to its figures
   campaign/campaign_file.cpp      # a campaign file: a scenario file plus laws, dispersions, criteria
   campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
+  campaign/lockstep_group.cpp     # runs in lockstep (Boost.Context fibers): the continuous loop's lanes
   campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement
   campaign/controller_rate.cpp    # the controller rate a case needs for a deviation tolerance
 )
 etalon_stage_include_root(etalon_campaign runtime/campaign)
-target_link_libraries(etalon_campaign PUBLIC etalon_scenario TBB::tbb PRIVATE Boost::headers)
+target_link_libraries(etalon_campaign PUBLIC etalon_scenario TBB::tbb PRIVATE Boost::headers Boost::context)
 
 # The same campaign over MPI ranks (Open MPI's C API), rank 0 gathering.
 add_library(etalon_campaign_mpi campaign/distributed_campaign.cpp)

@@ -89,6 +89,7 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_si
 # Attitude fixes, the gyro-bias estimate and the external-estimate mode of the onboard controller.
 etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
+etalon_test(test_runtime_lockstep SOURCES test_runtime_lockstep.cpp LIBS etalon_campaign)
 # A dispersion is one descriptor: the registry's six, and one registered in the test's own file
 # reaching the parse, the draw, the run and the dry run; docs/campaign.md's table names them all.
 etalon_test(test_runtime_dispersion_registry SOURCES test_runtime_dispersion_registry.cpp LIBS etalon_campaign)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `etalon montecarlo` end to end (the `cli_montecarlo` test):
-#  - the same --json summary, timing aside, for --threads 1, --threads 2 and `mpirun -np 2`, and the
-#    same per-run --csv rows (in run order) for one process and two ranks;
+#  - the same --json summary, timing aside, for --threads 1, --threads 2, --lanes 1 and
+#    `mpirun -np 2`, and the same per-run --csv rows (in run order) for one process, two ranks and
+#    each run flown alone;
 #  - each malformed campaign of tests/campaigns/bad_*.json exits 2 naming its key, writes nothing;
 #  - --plan, --dry-run (every draw reached its run, one CSV row per run and law), --replay K (the
 #    run's figures are the campaign's record of run K, its CSV has the scenario columns);
@@ -28,19 +29,27 @@ if [ "$mpi" = mpi ]; then
 else
   echo "MPI ranks: not run here (no-mpi: the sanitized suite; the Release suite runs them)"
 fi
+# Lockstep lanes: each run alone (--lanes 1, its own stepper) gives the per-run rows of the lanes,
+# byte for byte, and the same summary.
+"$etalon" montecarlo "$small" --threads 1 --lanes 1 --json "$work/l1.json" --csv "$work/l1.csv" >"$work/l1.log" || fail "lanes 1"
+grep -q "1 lockstep lane$" "$work/l1.log" || fail "--lanes 1 does not report one lane: $(grep '^runs:' "$work/l1.log")"
+grep -q "[0-9] lockstep lanes$" "$work/t1.log" || fail "the default does not fly lanes: $(grep '^runs:' "$work/t1.log")"
+cmp -s "$work/t1.csv" "$work/l1.csv" || fail "--lanes 1: the per-run CSV differs from the lanes'"
 python3 - "$work" "$mpi" <<'PY'
 import json, sys
 w, mpi = sys.argv[1], sys.argv[2] == "mpi"
-runs = {n: json.load(open(f"{w}/{n}.json")) for n in ("t1", "t2") + (("m2",) if mpi else ())}
+runs = {n: json.load(open(f"{w}/{n}.json")) for n in ("t1", "t2", "l1") + (("m2",) if mpi else ())}
 timing = {n: j.pop("timing") for n, j in runs.items()}
 assert timing["t1"]["threads"] == 1 and timing["t2"]["threads"] == 2, timing
+assert timing["l1"]["lanes"] == 1 and timing["t1"]["lanes"] > 1, timing
 assert runs["t1"] == runs["t2"], "--threads 1 and --threads 2 differ"
+assert runs["t1"] == runs["l1"], "--lanes 1 and the lanes differ"
 if mpi:
     assert timing["m2"]["ranks"] == 2, timing["m2"]
     assert runs["t1"] == runs["m2"], "mpirun -np 2 differs from one process"
 laws = runs["t1"]["laws"]
 assert len(laws) == 2 and all(l["runs"] == 60 for l in laws), [l["runs"] for l in laws]
-print("threads 1, threads 2" + (", 2 MPI ranks" if mpi else "") + ": the same summary;", ", ".join(f'{l["law"]} {l["converged"]}/{l["flown"]}' for l in laws))
+print("threads 1, threads 2, lanes 1" + (", 2 MPI ranks" if mpi else "") + ": the same summary;", ", ".join(f'{l["law"]} {l["converged"]}/{l["flown"]}' for l in laws))
 PY
 [ "$(wc -l <"$work/t1.csv")" -eq 121 ] || fail "--csv: expected 1 + 60 x 2 rows"
 
@@ -64,7 +73,7 @@ check_bad bad_no_laws.json laws
 check_bad bad_duplicate_law.json "laws[2]"
 check_bad bad_duplicate_key.json "laws[1].gains.p0"
 check_bad bad_baseline_gain_dispersion.json dispersions
-for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "--replay 60"; do
+for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "--replay 60" "--lanes 0" "--lanes 65"; do
   status=0
   # shellcheck disable=SC2086
   "$etalon" montecarlo "$small" $args >"$work/bad.log" 2>&1 || status=$?

@@ -5,6 +5,7 @@
 
 #include "bench/benchmarks.hpp"
 #include "etalon/runtime/campaign/campaign_file.hpp"
+#include "etalon/runtime/campaign/lockstep_group.hpp"
 #include "symbolic/closed_loop_proof.hpp"
 #include "symbolic/errata.hpp"
 #include "symbolic/law.hpp"
@@ -128,18 +129,24 @@ std::vector<std::pair<std::string, std::uint64_t>> example_campaigns(const std::
 json campaigns_report(const std::string& dir, Progress& progress) {
   bench::StepHooks hooks = hooks_of(progress);
   json rows = json::array();
-  std::printf("campaigns: runs x laws per second over the wall time (run_campaign, best of 2)\n");
+  std::printf("campaigns: runs x laws per second over the wall time (run_campaign, best of 2; lanes 1: each run "
+              "alone, the scalar path; more: runs in lockstep, the continuous loop's steps over SIMD lanes)\n");
   const auto files = example_campaigns(dir);
-  for (const auto& [file, runs] : files)
-    for (int threads : {1, 2}) {
-      const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, 2, hooks);
-      std::printf("  %-34s %6llu runs x %zu laws, %d thread%s: %9.1f runs/s (%.2f s)\n",
-                  terminal_text(file, kEchoPathChars).c_str(),
-                  static_cast<unsigned long long>(runs), f.laws, threads, threads == 1 ? " " : "s", f.runs_per_s,
-                  f.wall_s);
-      rows.push_back({{"file", file}, {"runs", runs}, {"laws", f.laws}, {"threads", threads},
-                      {"wall_s", f.wall_s}, {"runs_per_s", f.runs_per_s}});
-    }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const auto& [file, runs] = files[k];
+    // The sampled loops have no shared step: their lanes are the scalar path.
+    std::vector<std::size_t> lanes{1};
+    if (k == 0) lanes.push_back(default_lockstep_lanes());
+    for (std::size_t l : lanes)
+      for (int threads : {1, 2}) {
+        const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, l, 2, hooks);
+        std::printf("  %-34s %6llu runs x %zu laws, %d thread%s, %2zu lane%s: %9.1f runs/s (%.2f s)\n",
+                    terminal_text(file, kEchoPathChars).c_str(), static_cast<unsigned long long>(runs), f.laws, threads,
+                    threads == 1 ? " " : "s", l, l == 1 ? " " : "s", f.runs_per_s, f.wall_s);
+        rows.push_back({{"file", file}, {"runs", runs}, {"laws", f.laws}, {"threads", threads}, {"lanes", l},
+                        {"wall_s", f.wall_s}, {"runs_per_s", f.runs_per_s}});
+      }
+  }
   const bench::StepBreakdown b = bench::benchmark_sampled_step(files[1].first, 3, hooks);
   const double ghz = bench::clock_ghz(), per_cycle = bench::arithmetic_doubles_per_cycle();
   const double kernel_ops = b.law_evaluations_per_step * b.law_operations + b.error_evaluations_per_step * b.error_operations;
@@ -226,7 +233,7 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
   }
   report["campaigns"] = json::object();
   if (o.campaigns) {
-    Progress progress("bench campaigns", 5, verbosity);
+    Progress progress("bench campaigns", 7, verbosity);
     report["campaigns"] = campaigns_report(o.examples, progress);
   }
   report["proofs"] = json::object();

@@ -38,9 +38,10 @@ struct MontecarloOptions {
   std::string campaign, json_path, csv, law;
   std::uint64_t runs = 0, seed = 0, replay = 0;
   int threads = 0;
+  std::size_t lanes = 0;
   bool dry_run = false;
   std::vector<double> plan;
-  CLI::Option *o_runs = nullptr, *o_seed = nullptr, *o_threads = nullptr, *o_json = nullptr, *o_csv = nullptr,
+  CLI::Option *o_runs = nullptr, *o_seed = nullptr, *o_threads = nullptr, *o_lanes = nullptr, *o_json = nullptr, *o_csv = nullptr,
               *o_replay = nullptr, *o_law = nullptr, *o_plan = nullptr;
 };
 
@@ -282,11 +283,14 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   if (o.dry_run) return root ? dry_run(f, out, csv, json_file) : kOk;
 
   const Campaign& c = f.campaign;
-  const CampaignResults r = run_campaign_distributed(c, run_indices(f.runs), threads, mpi);
+  const std::size_t lanes = o.o_lanes->count() ? o.lanes : default_lockstep_lanes();
+  const CampaignResults r = run_campaign_distributed(c, run_indices(f.runs), threads, mpi, lanes);
   if (!root) return kOk;
   const double flown_runs = static_cast<double>(f.runs * c.laws.size());
-  std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s\n", static_cast<unsigned long long>(f.runs),
-              static_cast<unsigned long long>(c.seed), threads, threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s");
+  const std::size_t flown_lanes = lanes_flown(c, lanes);
+  std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s, %zu lockstep lane%s\n",
+              static_cast<unsigned long long>(f.runs), static_cast<unsigned long long>(c.seed), threads,
+              threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s", flown_lanes, flown_lanes == 1 ? "" : "s");
   std::printf("%-33s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
               "refused", "settle_p50", "predict_p50", "torque_p99", "mu_err_max");
   json laws = json::array();
@@ -356,7 +360,8 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
                                 {"duration_s", run.duration},
                                 {"criteria", {{"final_error_deg", k.final_error_deg}, {"final_rate_rad_s", k.final_rate_error}, {"settle_deg", k.settle_deg}}},
                                 {"laws", laws},
-                                {"timing", {{"wall_s", r.wall_s}, {"runs_per_second", rate}, {"threads", threads}, {"ranks", mpi.size()}}}});
+                                {"timing", {{"wall_s", r.wall_s}, {"runs_per_second", rate}, {"threads", threads}, {"ranks", mpi.size()},
+                                            {"lanes", flown_lanes}}}});
   }
   out.commit();
   return all ? kOk : kCheckFailed;
@@ -390,6 +395,10 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
                   ->check(unsigned_64());
   o->o_threads = m->add_option("--threads", o->threads, "threads per process (default: the hardware's)")
                      ->check(CLI::Range(1, ce::max_threads));
+  o->o_lanes = m->add_option("--lanes", o->lanes,
+                             "continuous campaigns: runs flown in lockstep per thread, their steps over SIMD lanes "
+                             "(1: each run alone; the same figures either way; default: twice the SIMD width in doubles)")
+                   ->check(CLI::Range(std::size_t{1}, max_lockstep_lanes));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");
   o->o_csv = m->add_option("--csv", o->csv, "write one row per run and law (--replay: the run's samples; --dry-run: the draws)");
   o->o_replay = m->add_option("--replay", o->replay, "fly run K alone and write its samples to --csv")

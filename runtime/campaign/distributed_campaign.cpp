@@ -117,10 +117,10 @@ std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, 
 }
 
 CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
-                                         int threads, const MpiSession& mpi) {
-  if (!mpi.active() || mpi.size() == 1) return run_campaign(campaign, runs, threads);
+                                         int threads, const MpiSession& mpi, std::size_t lanes) {
+  if (!mpi.active() || mpi.size() == 1) return run_campaign(campaign, runs, threads, lanes);
   const auto start = std::chrono::steady_clock::now();
-  CampaignResults mine = run_campaign(campaign, runs_of_rank(runs, mpi.rank(), mpi.size()), threads);
+  CampaignResults mine = run_campaign(campaign, runs_of_rank(runs, mpi.rank(), mpi.size()), threads, lanes);
   Writer w;
   for (const auto& law : mine.by_law)
     for (const RunResult& r : law) w.put(r);

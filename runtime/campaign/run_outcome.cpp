@@ -43,7 +43,7 @@ std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_at
 
 // The run built from its draws (build_run) and flown by fly() as any scenario's run, with the run's
 // own gyro and attitude-sensor streams; figures only.
-RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw, FlownRun* rows) {
+RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw, FlownRun* rows, StepSeat* seat) {
   RunResult r;
   r.run = draw.run;
   FlownRun flown;
@@ -51,6 +51,7 @@ RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw
     const RunSpec spec = build_run(campaign, law, draw);
     FlyOptions options;
     options.keep_rows = rows != nullptr;
+    options.seat = seat;
     if (spec.rate_hz > 0) options.gyro = campaign_gyro(campaign, draw);
     options.attitude = campaign_attitude(campaign, draw);
     flown = fly(spec, options);

@@ -60,7 +60,9 @@ std::function<Eigen::Quaterniond(double, const Eigen::Quaterniond&)> campaign_at
 // The run of law `law` on `draw` (draw_run): built (build_run; a refusal gives
 // RunOutcome::refused), flown by fly() with the run's own gyro and attitude-sensor streams,
 // reduced. Never throws for anything the run meets. `rows`: the flight itself, its rows every
-// output_interval kept (--replay: the rows of the flight the figures come from).
-RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw, FlownRun* rows = nullptr);
+// output_interval kept (--replay: the rows of the flight the figures come from). `seat`: the
+// lockstep group whose lanes take the continuous loop's steps (lockstep.hpp), the same figures.
+RunResult fly_run(const Campaign& campaign, std::size_t law, const RunDraw& draw, FlownRun* rows = nullptr,
+                  StepSeat* seat = nullptr);
 
 }  // namespace etalon

@@ -241,7 +241,7 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
     } else {
       OutputGrid grid(s.output_interval, s.duration);
       fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration,
-                                observe_intervals(figures, grid, row, o.keep_rows), s.tolerances);
+                                observe_intervals(figures, grid, row, o.keep_rows), s.tolerances, o.seat);
     }
   });
   r.run_samples = figures.intervals() + (figures.empty() ? 0 : 1);

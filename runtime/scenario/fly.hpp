@@ -6,6 +6,7 @@
 // (run_figures.hpp), never from the rows kept.
 #include "etalon/runtime/scenario/run_spec.hpp"
 #include "etalon/runtime/simulation/baseline_loop.hpp"
+#include "etalon/runtime/simulation/lockstep.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
@@ -70,6 +71,10 @@ struct FlyOptions {
   // The sampled controller's gyro and attitude sensor; empty: built from the spec's errors and seeds.
   RateSensor gyro{};
   AttitudeMeasurement attitude{};
+  // The lockstep group the continuous loop's steps are taken by (lockstep.hpp; the campaign
+  // engine's lanes), to the same bits; null: the run takes its own. Unused by the sampled loops and
+  // the baselines.
+  StepSeat* seat = nullptr;
 };
 
 // The checks before the run: std::invalid_argument naming the value for a spec that cannot fly

@@ -4,6 +4,7 @@
 // every right-hand-side evaluation. With exact compensation of M_X the simulated μ must follow the
 // exact transient (exact_transient.hpp) up to the integration error.
 #include "etalon/runtime/flight/program_motion.hpp"
+#include "etalon/runtime/simulation/lockstep.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
@@ -45,8 +46,10 @@ void fly_closed_loop(const LoopSetup& setup, const ProgramMotion& program,
 // The same run handed as its intervals (loop_interval.hpp): each accepted step, cut at every switch
 // of an actuator limit, with its continuous extension, so a caller takes a figure (a peak, a
 // crossing, the saturated time) from the solution itself (dense_figure.hpp).
+// With a seat (lockstep.hpp) the run's steps are taken by its group, to the same bits.
 void fly_closed_loop_intervals(const LoopSetup& setup, const ProgramMotion& program,
                                const ExternalTorque& disturbance, const BodyState& initial, double t_end,
-                               const IntervalObserver& observe, const IntegrationTolerances& tolerances = {});
+                               const IntervalObserver& observe, const IntegrationTolerances& tolerances = {},
+                               StepSeat* seat = nullptr);
 
 }  // namespace etalon

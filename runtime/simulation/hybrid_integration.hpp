@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace etalon {
@@ -64,9 +65,20 @@ class HybridInterval final : public LoopInterval {
   LoopSample start_, end_;
 };
 
-template <class State, class System, class OnPiece>
+// The steps a run takes alone (no lockstep group, lockstep.hpp).
+struct OwnSteps {
+  template <class State>
+  std::optional<boost::numeric::odeint::controlled_step_result> operator()(State&, double&, double&) const {
+    return std::nullopt;
+  }
+};
+
+// lockstep(x, t, dt) hands the error-controlled step the loop is about to try to its group and
+// returns its result (x, t, dt updated as the stepper's try_step updates them), or nothing when the
+// run is to take it itself.
+template <class State, class System, class OnPiece, class Lockstep = OwnSteps>
 void integrate_hybrid(System& system, State x, double t_end, const IntegrationTolerances& tolerances,
-                      OnPiece&& on_piece) {
+                      OnPiece&& on_piece, Lockstep&& lockstep = Lockstep{}) {
   namespace odeint = boost::numeric::odeint;
   using Stepper = odeint::controlled_runge_kutta<HybridStepper<State>>;
   Stepper stepper{odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
@@ -81,7 +93,8 @@ void integrate_hybrid(System& system, State x, double t_end, const IntegrationTo
     const bool last = dt == t_end - t;
     odeint::controlled_step_result tried;
     try {
-      tried = stepper.try_step(system, x, t, dt);
+      const auto shared = lockstep(x, t, dt);
+      tried = shared ? *shared : stepper.try_step(system, x, t, dt);
     } catch (const LoopDivergence& e) {
       // A trial stage beyond the finite numbers is the step overshooting a divergence (stages are
       // not in time order): shorter steps, until the divergence is the solution's own.
