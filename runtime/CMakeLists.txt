@@ -64,17 +64,21 @@ etalon_stage_include_root(etalon_flight runtime/flight)
 target_link_libraries(etalon_flight PUBLIC etalon_generated Eigen3::Eigen)
 # xsimd's headers only (its target also names xtl, which the lanes do not use).
 target_include_directories(etalon_flight SYSTEM PRIVATE $<BUILD_INTERFACE:$<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>>)
-# One translation unit per x86 instruction set, each with its batch kernels (kernel_lanes_batch.hpp),
-# compiled for that set only and without fused multiply–adds: a lane rounds as the double kernel.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  foreach(set_flags "sse2;-msse2" "avx2;-mavx2" "avx512f;-mavx512f")
-    list(GET set_flags 0 set)
-    list(GET set_flags 1 flag)
-    target_sources(etalon_flight PRIVATE flight/kernel_lanes_${set}.cpp)
-    set_source_files_properties(flight/kernel_lanes_${set}.cpp PROPERTIES COMPILE_OPTIONS "${flag};-ffp-contract=off")
-  endforeach()
-  target_compile_definitions(etalon_flight PRIVATE ETALON_X86_LANES=1)
-endif()
+# One translation unit per x86 instruction set, <stem>_<set>.cpp of `target`, compiled for that set
+# only and without fused multiply–adds: a lane rounds as the scalar code does.
+function(etalon_lane_units target stem)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    foreach(set_flags "sse2;-msse2" "avx2;-mavx2" "avx512f;-mavx512f")
+      list(GET set_flags 0 set)
+      list(GET set_flags 1 flag)
+      target_sources(${target} PRIVATE ${stem}_${set}.cpp)
+      set_source_files_properties(${stem}_${set}.cpp PROPERTIES COMPILE_OPTIONS "${flag};-ffp-contract=off")
+    endforeach()
+    target_compile_definitions(${target} PRIVATE ETALON_X86_LANES=1)
+  endif()
+endfunction()
+# The batch kernels per set (kernel_lanes_batch.hpp).
+etalon_lane_units(etalon_flight flight/kernel_lanes)
 
 # Simulation: the plant and the closed loops around it (Boost.Odeint). Built on flight only.
 add_library(etalon_simulation
@@ -94,17 +98,9 @@ add_library(etalon_simulation
 etalon_stage_include_root(etalon_simulation runtime/simulation)
 target_link_libraries(etalon_simulation PUBLIC etalon_flight PRIVATE Boost::headers)
 target_include_directories(etalon_simulation SYSTEM PRIVATE $<BUILD_INTERFACE:$<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>>)
-# The loop lanes per instruction set, as the kernels' (loop_lanes_batch.hpp): a lane rounds as the
-# scalar loop.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  foreach(set_flags "sse2;-msse2" "avx2;-mavx2" "avx512f;-mavx512f")
-    list(GET set_flags 0 set)
-    list(GET set_flags 1 flag)
-    target_sources(etalon_simulation PRIVATE simulation/loop_lanes_${set}.cpp)
-    set_source_files_properties(simulation/loop_lanes_${set}.cpp PROPERTIES COMPILE_OPTIONS "${flag};-ffp-contract=off")
-  endforeach()
-  target_compile_definitions(etalon_simulation PRIVATE ETALON_X86_LANES=1)
-endif()
+# The continuous loop's lanes per set (loop_lanes_batch.hpp), and their scalar fallback likewise
+# without contraction.
+etalon_lane_units(etalon_simulation simulation/loop_lanes)
 set_source_files_properties(simulation/loop_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # Design (sec. 3): exact transients, quaternion gains, gain design from specifications. Built on
