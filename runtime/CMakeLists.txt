@@ -91,7 +91,8 @@ add_library(etalon_simulation
   simulation/plant_step.cpp      # the sampled loop's plant over one held-torque interval
   simulation/onboard_loop.cpp    # sampled closed-loop simulation of the controller
   simulation/baseline_loop.cpp   # the classical baselines flown on the same plant
-  simulation/loop_lanes.cpp      # the continuous loop's rates and stage sums over lockstep lanes
+  simulation/loop_lanes.cpp      # the loops' rates and stage sums over lockstep lanes
+  simulation/lockstep.cpp        # a lockstep group's steps, each kind to its loop
   # header only: simulation.hpp (what both loops share), loop_divergence.hpp (a run that left the
   # finite numbers), odeint.hpp (Boost.Odeint, warnings off)
 )

@@ -1,8 +1,9 @@
 #define BOOST_TEST_MODULE runtime_lockstep
 // The campaign engine's lockstep lanes (runtime/campaign/lockstep_group.hpp,
-// runtime/simulation/lockstep.hpp): every run of a continuous campaign flown in lanes has the
-// figures, verdict and message of the same run flown alone (its own Odeint stepper and scalar
-// right-hand side), to the bit, for every dispersion, plant imperfection, program and law family;
+// runtime/simulation/lockstep.hpp): every run of a campaign flown in lanes has the figures, verdict
+// and message of the same run flown alone (its own Odeint steppers and scalar right-hand sides), to
+// the bit, for every dispersion, plant imperfection, sensor, program and law family, on the
+// continuous and the sampled loop;
 // the lanes do take the steps (the comparison is not the fallback against itself); a run the lanes
 // cannot take to the bit (a diverging state) leaves its steps to the run and reports the same
 // divergence; and fly_in_lockstep flies every run once, in any lane count, refusing a bad one.
@@ -29,14 +30,16 @@ using etalon::test::require_throw_naming;
 namespace {
 
 // A campaign file written from its text (the laws and the keys that make the case).
-CampaignFile campaign_of(const std::string& name, const std::string& keys) {
+// Continuous for 30 s, 20 runs; or the sampled controller at 50 Hz for 6 s, 6 runs.
+CampaignFile campaign_of(const std::string& name, const std::string& keys, bool sampled = false) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("etalon_lockstep_" + std::to_string(::getpid()) + "_" + name + ".json"))
           .string();
   std::ofstream(path) << "{\n" << keys << ",\n  \"inertia\": [12, 9, 7, -1.5, 0.8, -0.6],\n"
-                      << "  \"controller\": \"continuous\", \"duration\": 30,\n"
+                      << (sampled ? "  \"controller\": {\"rate_hz\": 50}, \"duration\": 6,\n"
+                                  : "  \"controller\": \"continuous\", \"duration\": 30,\n")
                       << "  \"criteria\": {\"final_error_deg\": 1, \"final_rate_rad_s\": 1e-2, \"settle_deg\": 1},\n"
-                      << "  \"runs\": 20, \"seed\": 29\n}\n";
+                      << "  \"runs\": " << (sampled ? 6 : 20) << ", \"seed\": 29\n}\n";
   CampaignFile f = load_campaign(path);
   std::filesystem::remove(path);
   return f;
@@ -54,32 +57,53 @@ const char* const singular_laws = R"J("laws": [
     {"law": "(2.11)", "gains": {"p0": 1.0, "q0": 0.25}},
     {"law": "(2.14)", "gains": {"p0": 1.0, "q0": 0.25}}])J";
 
-// The cases: each dispersion of a continuous campaign, the plant's imperfections, moving programs
-// and the disturbances the law compensates, over the regular and the singular laws.
-std::vector<std::pair<std::string, std::string>> cases() {
+struct Case {
+  std::string name, keys;
+  bool sampled;
+};
+
+// The cases: each dispersion of a campaign, the plant's imperfections, the sensors, moving programs
+// and the disturbances the law compensates, over the regular and the singular laws, both loops.
+std::vector<Case> cases() {
   const std::string rest = R"J("program": {"type": "rest", "attitude": [1, 0, 0, 0]}, "angle_deg": 0, "axis": [1, 0, 0])J";
   return {
       {"regular_so3_body", std::string(regular_laws) + ",\n" + rest + R"J(, "disturbance": "none",
   "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 1]},
-                  "inertia": {"distribution": "uniform", "relative": [-0.2, 0.2], "axes": "so3"}})J"},
+                  "inertia": {"distribution": "uniform", "relative": [-0.2, 0.2], "axes": "so3"}})J", false},
       {"singular_to_179", std::string(singular_laws) + ",\n" + rest + R"J(, "disturbance": "none",
-  "dispersions": {"attitude": {"angle_deg": [120, 179.8]}, "rate": {"magnitude": [0, 0.5]}})J"},
+  "dispersions": {"attitude": {"angle_deg": [120, 179.8]}, "rate": {"magnitude": [0, 0.5]}})J", false},
       {"gains_model_limits", std::string(regular_laws) + ",\n" + rest + R"J(, "disturbance": [0.01, -0.02, 0.005],
   "model": {"inertia": [11, 9.5, 7.2, -1.4, 0.7, -0.5], "unmodelled_disturbance": {"constant": [0.002, 0.001, -0.003]}},
   "actuator": {"max_torque": 2.0, "limit": "box"},
   "dispersions": {"attitude": {"angle_deg": [0, 170]}, "rate": {"magnitude": [0, 0.3]},
                   "gains": {"p0": [0.8, 1.2], "q0": [0.2, 0.3], "relative": 0.1},
-                  "inertia": {"distribution": "normal", "sigma": 0.05}})J"},
+                  "inertia": {"distribution": "normal", "sigma": 0.05}})J", false},
       {"coning_program", std::string(regular_laws) + R"J(,
   "program": {"type": "coning", "attitude": [1, 0, 0, 0], "theta1": [0.01, 0.2, 0.3], "theta2": [-0.02, 0.1, 0.5]},
   "angle_deg": 0, "axis": [1, 0, 0], "disturbance": "none", "actuator": {"max_torque": 3.0, "limit": "norm"},
   "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 0.5]},
-                  "program": {"theta1.amplitude": [0.1, 0.3], "theta2.frequency": [0.2, 0.6]}})J"},
+                  "program": {"theta1.amplitude": [0.1, 0.3], "theta2.frequency": [0.2, 0.6]}})J", false},
       {"orbital_gravity_gradient", std::string(singular_laws) + R"J(,
   "program": {"type": "orbital", "parameter_m": 7.0e6, "eccentricity": 0.1, "attitude0": [1, 0, 0, 0]},
   "angle_deg": 0, "axis": [1, 0, 0], "disturbance": "gravity_gradient",
   "dispersions": {"attitude": {"angle_deg": [0, 150]}, "rate": {"magnitude": [0, 0.2]},
-                  "program": {"eccentricity": [0, 0.2]}})J"},
+                  "program": {"eccentricity": [0, 0.2]}})J", false},
+      {"sampled_gyro_fixes", std::string(regular_laws) + ",\n" + rest + R"J(, "disturbance": "none",
+  "gyro": {"noise_rad_s": 1e-4, "bias_walk_rad_s_per_sqrt_s": 1e-6},
+  "attitude_sensor": {"rate_hz": 10, "noise_rad": 4.8e-5, "fix_gain": 1, "bias_gain": 0.25},
+  "dispersions": {"attitude": {"angle_deg": [10, 120]}, "rate": {"magnitude": [0, 0.3]},
+                  "gyro_bias": {"magnitude": [5e-4, 1e-3]}})J", true},
+      {"sampled_limits_model_coning", std::string(regular_laws) + R"J(,
+  "program": {"type": "coning", "attitude": [1, 0, 0, 0], "theta1": [0.01, 0.2, 0.3], "theta2": [-0.02, 0.1, 0.5]},
+  "angle_deg": 0, "axis": [1, 0, 0], "disturbance": [0.01, -0.02, 0.005],
+  "model": {"inertia": [11, 9.5, 7.2, -1.4, 0.7, -0.5], "unmodelled_disturbance": {"constant": [0.002, 0.001, -0.003]}},
+  "actuator": {"max_torque": 2.0, "limit": "box", "max_rate": 20},
+  "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 0.5]}, "gains": {"relative": 0.1},
+                  "inertia": {"distribution": "uniform", "relative": [-0.1, 0.1], "axes": "so3"},
+                  "program": {"theta1.amplitude": [0.1, 0.3]}})J", true},
+      {"sampled_singular", std::string(singular_laws) + ",\n" + rest + R"J(, "disturbance": "none",
+  "gyro": {"noise_rad_s": 1e-4},
+  "dispersions": {"attitude": {"angle_deg": [100, 179.8]}, "rate": {"magnitude": [0, 0.3]}})J", true},
   };
 }
 
@@ -109,6 +133,13 @@ void require_same_runs(const CampaignResults& alone, const CampaignResults& lane
   BOOST_TEST(flown > compared / 2, what << ": " << flown << " of " << compared << " runs flown");
 }
 
+std::size_t failed_runs(const CampaignResults& r) {
+  std::size_t failed = 0;
+  for (const auto& law : r.by_law)
+    for (const RunResult& run : law) failed += run.outcome == RunOutcome::failed;
+  return failed;
+}
+
 // A seat that counts the steps its group took and left.
 struct CountingSeat final : StepSeat {
   StepSeat* inner = nullptr;
@@ -122,9 +153,9 @@ struct CountingSeat final : StepSeat {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(every_continuous_case_is_the_same_run_in_lanes) {
-  for (const auto& [name, keys] : cases()) {
+  for (const auto& [name, keys, sampled] : cases()) {
     BOOST_TEST_CONTEXT(name) {
-      const CampaignFile f = campaign_of(name, keys);
+      const CampaignFile f = campaign_of(name, keys, sampled);
       const std::vector<std::uint64_t> runs = run_indices(f.runs);
       const CampaignResults alone = run_campaign(f.campaign, runs, 1, 1);
       require_same_runs(alone, run_campaign(f.campaign, runs, 2, max_lockstep_lanes), name + ", 64 lanes");
@@ -133,10 +164,13 @@ BOOST_AUTO_TEST_CASE(every_continuous_case_is_the_same_run_in_lanes) {
   }
 }
 
+// Both loops: every step the run tries is its group's (a continuous run's accepted and rejected
+// RKF78 steps; a sampled run's plant steps, at least one per control interval).
 BOOST_AUTO_TEST_CASE(the_lanes_take_the_steps) {
-  const CampaignFile f = campaign_of("taken", std::string(regular_laws) + R"J(,
+  for (const bool sampled : {false, true}) {
+  const CampaignFile f = campaign_of(sampled ? "taken_sampled" : "taken", std::string(regular_laws) + R"J(,
   "program": {"type": "rest", "attitude": [1, 0, 0, 0]}, "angle_deg": 0, "axis": [1, 0, 0], "disturbance": "none",
-  "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 1]}})J");
+  "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 1]}})J", sampled);
   for (std::size_t law = 0; law < f.campaign.laws.size(); ++law) {
     std::vector<CountingSeat> seats(12);
     std::vector<RunResult> results(seats.size());
@@ -147,10 +181,11 @@ BOOST_AUTO_TEST_CASE(the_lanes_take_the_steps) {
     for (std::size_t i = 0; i < seats.size(); ++i) {
       const RunResult alone = fly_run(f.campaign, law, *draw_or_refuse(f.campaign, i).draw);
       BOOST_TEST(seats[i].left == 0u);
-      BOOST_TEST(seats[i].taken >= alone.samples - 1, "every accepted step is a group's");
+      BOOST_TEST(seats[i].taken >= alone.samples - 1, "every accepted step or control interval is a group's");
       BOOST_TEST(same(results[i].max_mu_error, alone.max_mu_error));
       BOOST_TEST(results[i].samples == alone.samples);
     }
+  }
   }
 }
 
@@ -163,10 +198,7 @@ BOOST_AUTO_TEST_CASE(a_diverging_run_is_left_to_itself) {
   "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 1]}})J");
   const std::vector<std::uint64_t> runs = run_indices(8);
   const CampaignResults alone = run_campaign(f.campaign, runs, 1, 1);
-  std::size_t failed = 0;
-  for (const auto& law : alone.by_law)
-    for (const RunResult& r : law) failed += r.outcome == RunOutcome::failed;
-  BOOST_TEST(failed > 0u, "the unmodelled torque drives runs out of the finite numbers");
+  BOOST_TEST(failed_runs(alone) > 0u, "the unmodelled torque drives runs out of the finite numbers");
   require_same_runs(alone, run_campaign(f.campaign, runs, 1, 16), "diverging, 16 lanes");
   std::vector<CountingSeat> seats(4);
   fly_in_lockstep(seats.size(), 4, [&](std::size_t i, StepSeat& seat) {
@@ -174,6 +206,18 @@ BOOST_AUTO_TEST_CASE(a_diverging_run_is_left_to_itself) {
     fly_run(f.campaign, 0, *draw_or_refuse(f.campaign, i).draw, nullptr, &seats[i]);
   });
   for (const CountingSeat& s : seats) BOOST_TEST(s.left > 0u, "a diverging stage is left to the run");
+}
+
+// The sampled loop's plant under a torque it cannot hold in the finite numbers: the same.
+BOOST_AUTO_TEST_CASE(a_diverging_sampled_run_is_left_to_itself) {
+  const CampaignFile f = campaign_of("diverging_sampled", std::string(regular_laws) + R"J(,
+  "program": {"type": "rest", "attitude": [1, 0, 0, 0]}, "angle_deg": 0, "axis": [1, 0, 0], "disturbance": "none",
+  "model": {"unmodelled_disturbance": {"constant": [1e5, 0, 0]}},
+  "dispersions": {"attitude": "so3", "rate": {"magnitude": [0, 1]}})J", true);
+  const std::vector<std::uint64_t> runs = run_indices(6);
+  const CampaignResults alone = run_campaign(f.campaign, runs, 1, 1);
+  BOOST_TEST(failed_runs(alone) > 0u, "the unmodelled torque drives runs out of the finite numbers");
+  require_same_runs(alone, run_campaign(f.campaign, runs, 1, 16), "diverging sampled, 16 lanes");
 }
 
 BOOST_AUTO_TEST_CASE(fly_in_lockstep_flies_every_run_once) {

@@ -130,14 +130,10 @@ json campaigns_report(const std::string& dir, Progress& progress) {
   bench::StepHooks hooks = hooks_of(progress);
   json rows = json::array();
   std::printf("campaigns: runs x laws per second over the wall time (run_campaign, best of 2; lanes 1: each run "
-              "alone, the scalar path; more: runs in lockstep, the continuous loop's steps over SIMD lanes)\n");
+              "alone, the scalar path; more: runs in lockstep, the integrators' steps over SIMD lanes)\n");
   const auto files = example_campaigns(dir);
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    const auto& [file, runs] = files[k];
-    // The sampled loops have no shared step: their lanes are the scalar path.
-    std::vector<std::size_t> lanes{1};
-    if (k == 0) lanes.push_back(default_lockstep_lanes());
-    for (std::size_t l : lanes)
+  for (const auto& [file, runs] : files) {
+    for (std::size_t l : {std::size_t{1}, default_lockstep_lanes()})
       for (int threads : {1, 2}) {
         const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, l, 2, hooks);
         std::printf("  %-34s %6llu runs x %zu laws, %d thread%s, %2zu lane%s: %9.1f runs/s (%.2f s)\n",
@@ -233,7 +229,7 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
   }
   report["campaigns"] = json::object();
   if (o.campaigns) {
-    Progress progress("bench campaigns", 7, verbosity);
+    Progress progress("bench campaigns", 9, verbosity);
     report["campaigns"] = campaigns_report(o.examples, progress);
   }
   report["proofs"] = json::object();

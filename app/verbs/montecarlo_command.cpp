@@ -287,10 +287,9 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   const CampaignResults r = run_campaign_distributed(c, run_indices(f.runs), threads, mpi, lanes);
   if (!root) return kOk;
   const double flown_runs = static_cast<double>(f.runs * c.laws.size());
-  const std::size_t flown_lanes = lanes_flown(c, lanes);
   std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s, %zu lockstep lane%s\n",
               static_cast<unsigned long long>(f.runs), static_cast<unsigned long long>(c.seed), threads,
-              threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s", flown_lanes, flown_lanes == 1 ? "" : "s");
+              threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s", lanes, lanes == 1 ? "" : "s");
   std::printf("%-33s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
               "refused", "settle_p50", "predict_p50", "torque_p99", "mu_err_max");
   json laws = json::array();
@@ -361,7 +360,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
                                 {"criteria", {{"final_error_deg", k.final_error_deg}, {"final_rate_rad_s", k.final_rate_error}, {"settle_deg", k.settle_deg}}},
                                 {"laws", laws},
                                 {"timing", {{"wall_s", r.wall_s}, {"runs_per_second", rate}, {"threads", threads}, {"ranks", mpi.size()},
-                                            {"lanes", flown_lanes}}}});
+                                            {"lanes", lanes}}}});
   }
   out.commit();
   return all ? kOk : kCheckFailed;
@@ -396,8 +395,8 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
   o->o_threads = m->add_option("--threads", o->threads, "threads per process (default: the hardware's)")
                      ->check(CLI::Range(1, ce::max_threads));
   o->o_lanes = m->add_option("--lanes", o->lanes,
-                             "continuous campaigns: runs flown in lockstep per thread, their steps over SIMD lanes "
-                             "(1: each run alone; the same figures either way; default: twice the SIMD width in doubles)")
+                             "runs flown in lockstep per thread, their integrators' steps over SIMD lanes (1: each run "
+                             "alone; the same figures either way; default: twice the SIMD width in doubles)")
                    ->check(CLI::Range(std::size_t{1}, max_lockstep_lanes));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");
   o->o_csv = m->add_option("--csv", o->csv, "write one row per run and law (--replay: the run's samples; --dry-run: the draws)");

@@ -30,18 +30,6 @@ DrawOrRefusal draw_or_refuse(const Campaign& c, std::uint64_t run) {
   }
 }
 
-namespace {
-
-// Runs per group of the lanes: a fixed grouping by position in `runs`, so the groups are the same
-// whatever the threads (a run's figures do not depend on its group anyway, lockstep_group.hpp).
-constexpr std::size_t group_runs = 64;
-
-}  // namespace
-
-std::size_t lanes_flown(const Campaign& campaign, std::size_t lanes) noexcept {
-  return !campaign.laws.empty() && campaign.laws.front().rate_hz == 0 ? lanes : 1;
-}
-
 CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads,
                              std::size_t lanes) {
   if (threads < 1) throw std::invalid_argument("threads must be >= 1, got " + std::to_string(threads));
@@ -58,9 +46,13 @@ CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::ui
       r.run = runs[i], r.outcome = RunOutcome::refused, r.message = why;
     }
   };
-  // Group g: runs[g·group_runs …], each law's runs flown in lockstep (the continuous loop's steps
-  // over the lanes; the sampled loops have no shared step and fly each run alone).
-  const bool in_lanes = lanes_flown(campaign, lanes) > 1;
+  // Group g: runs[g·group_runs …], each law's runs flown in lockstep (the continuous loop's steps,
+  // the sampled loop's plant steps over the lanes).
+  const bool in_lanes = lanes > 1;
+  // Runs per group: a fixed grouping by position in `runs`, the same whatever the threads (a run's
+  // figures do not depend on its group anyway, lockstep_group.hpp). Four lane-loads, so that the
+  // group's last runs, flying with its lanes emptying, are a small part of it; one run without lanes.
+  const std::size_t group_runs = in_lanes ? 4 * lanes : 1;
   auto fly_group = [&](std::size_t g) {
     const std::size_t first = g * group_runs, count = std::min(group_runs, runs.size() - first);
     std::vector<std::optional<RunDraw>> draws(count);

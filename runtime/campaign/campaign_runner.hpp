@@ -20,15 +20,11 @@ struct CampaignResults {
 
 // threads ≥ 1 and lanes in [1, max_lockstep_lanes] (std::invalid_argument otherwise);
 // require_valid_campaign first. A run whose draw is refused (an inertia dispersion finding no
-// body) is refused for every law. With lanes > 1 a continuous campaign's runs fly in lockstep
-// groups (lockstep_group.hpp): the same figures, to the bit, as with lanes = 1, where each run
-// takes its own steps.
+// body) is refused for every law. With lanes > 1 the runs fly in lockstep groups
+// (lockstep_group.hpp): the same figures, to the bit, as with lanes = 1, where each run takes its
+// own steps.
 CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads,
                              std::size_t lanes = default_lockstep_lanes());
-
-// The lanes run_campaign flies `campaign` in when asked for `lanes`: those for the continuous
-// loop, 1 for the sampled loops (their runs share no step: each flies alone).
-std::size_t lanes_flown(const Campaign& campaign, std::size_t lanes) noexcept;
 
 // Runs 0 … count − 1.
 std::vector<std::uint64_t> run_indices(std::uint64_t count);

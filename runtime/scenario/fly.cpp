@@ -237,7 +237,7 @@ FlownRun fly(const RunSpec& s, const FlyOptions& o) {
       fly_onboard_intervals(s.setup, *s.program, s.torque, s.initial, s.duration, dt, gyro, std::ref(figures),
                             s.tolerances, fixes, o.keep_rows ? SampleObserver([&](const LoopSample& x) {
                               if (steps++ % stride == 0) row(x);
-                            }) : SampleObserver());
+                            }) : SampleObserver(), o.seat);
     } else {
       OutputGrid grid(s.output_interval, s.duration);
       fly_closed_loop_intervals(s.setup, *s.program, s.torque, s.initial, s.duration,

@@ -71,9 +71,9 @@ struct FlyOptions {
   // The sampled controller's gyro and attitude sensor; empty: built from the spec's errors and seeds.
   RateSensor gyro{};
   AttitudeMeasurement attitude{};
-  // The lockstep group the continuous loop's steps are taken by (lockstep.hpp; the campaign
-  // engine's lanes), to the same bits; null: the run takes its own. Unused by the sampled loops and
-  // the baselines.
+  // The lockstep group the loop's steps are taken by (lockstep.hpp; the campaign engine's lanes),
+  // to the same bits: the continuous loop's RKF78 steps, the sampled loop's plant steps; null: the
+  // run takes its own. Unused by the baselines.
   StepSeat* seat = nullptr;
 };
 

@@ -6,7 +6,7 @@
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
 #include "etalon/runtime/simulation/hybrid_integration.hpp"
-#include "etalon/runtime/simulation/lockstep.hpp"
+#include "etalon/runtime/simulation/lockstep_step.hpp"
 #include "etalon/runtime/simulation/loop_lanes.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
 #include "etalon/runtime/simulation/odeint.hpp"
@@ -161,12 +161,14 @@ void fly_hybrid(ClosedLoop& loop, const State& x_start, double t_end, const Inte
 }  // namespace
 
 // A step of the continuous loop as its controlled stepper tries it (integrate_hybrid).
-struct LockstepStep {
+struct LoopStep final : LockstepStep {
+  LoopStep(const ClosedLoop* l, const IntegrationTolerances* tol, const State& x0, double t0, double dt0)
+      : LockstepStep(Kind::loop), loop(l), tolerances(tol), x(x0), t(t0), dt(dt0) {}
   const ClosedLoop* loop;
   const IntegrationTolerances* tolerances;
   State x;
   double t, dt;
-  std::optional<odeint::controlled_step_result> result;  // nothing: left to the run
+  odeint::controlled_step_result result = odeint::fail;  // when taken
 };
 
 namespace {
@@ -174,12 +176,12 @@ namespace {
 // A group's pass: up to loop_lanes steps of one law, in columns (loop_lanes.hpp).
 class LockstepPass {
  public:
-  LockstepPass(LockstepStep* const* steps, std::size_t n)
+  LockstepPass(LoopStep* const* steps, std::size_t n)
       : steps_(steps), n_(n), law_(steps[0]->loop->setup.law),
         lanes_(loop_lane_functions(widest_instruction_set())) {
     regular_ = law_.state_count() == 2;
     for (std::size_t l = 0; l < n; ++l) {
-      const LockstepStep& s = *steps[l];
+      const LoopStep& s = *steps[l];
       const LoopSetup& setup = s.loop->setup;
       // One kernel per pass, and the gains of its structure (else evaluate() names them).
       live_[l] = setup.law == law_ && setup.gains.structure() == law_.gain_structure();
@@ -231,11 +233,9 @@ class LockstepPass {
     const odeint::default_step_adjuster<double, double> adjuster;
     odeint::array_algebra algebra;
     for (std::size_t l = 0; l < n_; ++l) {
-      LockstepStep& s = *steps_[l];
-      if (!live_[l]) {
-        s.result.reset();
-        continue;
-      }
+      LoopStep& s = *steps_[l];
+      s.taken = live_[l];
+      if (!live_[l]) continue;
       State out, err, rate0;
       for (std::size_t i = 0; i < 9; ++i) out[i] = xs_[i][l], err[i] = err_[i][l], rate0[i] = k_[0][i][l];
       const odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations> checker(
@@ -254,44 +254,29 @@ class LockstepPass {
   }
 
  private:
-  using Columns9 = double[9][loop_lanes];
-
   // ClosedLoop's right-hand side at (x, ts_) of the live lanes into xdot: the arithmetic over the
   // lanes, the program, M and the actuators' branch per lane as evaluate() takes them.
-  void rates(const Columns9& x, Columns9& xdot) {
-    lanes_.normalize(n_, x, lambda_, finite_);
-    for (std::size_t l = 0; l < n_; ++l) {
-      if (!live_[l]) continue;
-      if (finite_[l] == 0) {
-        live_[l] = false;
-        continue;
-      }
+  void rates(const LaneState& x, LaneState& xdot) {
+    for_live_lanes(lanes_, n_, x, lambda_, live_, [&](std::size_t l, const Eigen::Quaterniond& lambda,
+                                                       const Eigen::Vector3d& omega) {
       const ClosedLoop& loop = *steps_[l]->loop;
-      const Eigen::Quaterniond lambda(lambda_[0][l], lambda_[1][l], lambda_[2][l], lambda_[3][l]);
-      const Eigen::Vector3d omega(x[4][l], x[5][l], x[6][l]);
-      try {
-        const ProgramSample p = loop.program.at(ts_[l]);
-        const Eigen::Vector3d M = loop.disturbance(ts_[l], lambda, omega);
-        Eigen::Vector3d M_plant = M;
-        if (loop.setup.plant.unmodelled) {
-          const Eigen::Vector3d u = loop.setup.plant.unmodelled(ts_[l], lambda, omega);
-          if (!u.allFinite()) {
-            live_[l] = false;
-            continue;
-          }
-          M_plant += u;
-        }
-        const double program[10] = {p.lambda.w(), p.lambda.x(), p.lambda.y(), p.lambda.z(), p.omega_z[0],
-                                    p.omega_z[1],  p.omega_z[2],  p.eps_z[0],   p.eps_z[1],   p.eps_z[2]};
-        for (std::size_t i = 0; i < 10; ++i) program_[i][l] = program[i];
-        for (std::size_t i = 0; i < 3; ++i) M_[i][l] = M[static_cast<Eigen::Index>(i)],
-                                             M_plant_[i][l] = M_plant[static_cast<Eigen::Index>(i)];
-      } catch (...) {
-        live_[l] = false;  // evaluate() meets it and says what it is
+      const ProgramSample p = loop.program.at(ts_[l]);
+      const Eigen::Vector3d M = loop.disturbance(ts_[l], lambda, omega);
+      Eigen::Vector3d M_plant = M;
+      if (loop.setup.plant.unmodelled) {
+        const Eigen::Vector3d u = loop.setup.plant.unmodelled(ts_[l], lambda, omega);
+        if (!u.allFinite()) return false;
+        M_plant += u;
       }
-    }
+      const double program[10] = {p.lambda.w(), p.lambda.x(), p.lambda.y(), p.lambda.z(), p.omega_z[0],
+                                  p.omega_z[1],  p.omega_z[2],  p.eps_z[0],   p.eps_z[1],   p.eps_z[2]};
+      for (std::size_t i = 0; i < 10; ++i) program_[i][l] = program[i];
+      for (std::size_t i = 0; i < 3; ++i)
+        M_[i][l] = M[static_cast<Eigen::Index>(i)], M_plant_[i][l] = M_plant[static_cast<Eigen::Index>(i)];
+      return true;  // M's finiteness is among the front end's checks
+    });
     const LaneFront front{x, lambda_, program_, M_, J6_, margin_, regular_, law_.singular_at_180()};
-    lanes_.inputs(n_, front, finite_, in_, ok_);
+    lanes_.inputs(n_, front, in_, ok_);
     for (std::size_t l = 0; l < n_; ++l)
       if (ok_[l] == 0) live_[l] = false;
     LawColumns columns{};
@@ -316,7 +301,7 @@ class LockstepPass {
       if (ok_[l] == 0) live_[l] = false;  // evaluate() names the non-finite output
   }
 
-  LockstepStep* const* steps_;
+  LoopStep* const* steps_;
   std::size_t n_;
   const Law& law_;
   const LoopLaneFunctions& lanes_;
@@ -325,7 +310,7 @@ class LockstepPass {
   // The inputs' columns zero first: the lanes past n_ of a register compute on zeros and are not
   // read. The stages' columns are written whole (to the register) before they are read.
   double x0_[9][loop_lanes] = {}, xs_[9][loop_lanes], err_[9][loop_lanes], k_[13][9][loop_lanes];
-  double dt_[loop_lanes] = {}, ts_[loop_lanes] = {}, finite_[loop_lanes] = {}, ok_[loop_lanes] = {},
+  double dt_[loop_lanes] = {}, ts_[loop_lanes] = {}, ok_[loop_lanes] = {},
          margin_[loop_lanes] = {};
   double lambda_[4][loop_lanes] = {}, program_[10][loop_lanes] = {}, M_[3][loop_lanes] = {},
          M_plant_[3][loop_lanes] = {}, J6_[6][loop_lanes] = {}, Jp_[9][loop_lanes] = {}, Ji_[9][loop_lanes] = {},
@@ -348,20 +333,21 @@ void fly_hybrid(ClosedLoop& loop, const State& x_start, double t_end, const Inte
     start = piece.end();
   }, [&](State& x, double& t, double& dt) -> std::optional<odeint::controlled_step_result> {
     if (!seat) return std::nullopt;
-    LockstepStep step{&loop, &tolerances, x, t, dt, std::nullopt};
+    LoopStep step(&loop, &tolerances, x, t, dt);
     seat->await(step);
-    if (step.result) x = step.x, t = step.t, dt = step.dt;
+    if (!step.taken) return std::nullopt;
+    x = step.x, t = step.t, dt = step.dt;
     return step.result;
   });
 }
 
 }  // namespace
 
-bool taken_by_group(const LockstepStep& step) noexcept { return step.result.has_value(); }
-
-void take_lockstep_steps(LockstepStep* const* steps, std::size_t n) {
+void take_loop_steps(LockstepStep* const* steps, std::size_t n) {
+  std::vector<LoopStep*> loop(n);
+  for (std::size_t i = 0; i < n; ++i) loop[i] = static_cast<LoopStep*>(steps[i]);  // Kind::loop
   for (std::size_t first = 0; first < n; first += loop_lanes)
-    LockstepPass(steps + first, std::min(loop_lanes, n - first)).take();
+    LockstepPass(loop.data() + first, std::min(loop_lanes, n - first)).take();
 }
 
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,

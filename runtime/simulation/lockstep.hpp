@@ -14,7 +14,8 @@
 
 namespace etalon {
 
-// One run's step, waiting for its group (defined by the loop that tries it, closed_loop.cpp).
+// One run's step, waiting for its group (lockstep_step.hpp: the continuous loop's try_step or the
+// sampled plant's step over a control interval).
 struct LockstepStep;
 
 // A run's seat in a group: the loop hands each step it tries to await(), which returns once the

@@ -13,6 +13,7 @@ namespace etalon {
 enum class InstructionSet;  // kernel_lanes.hpp (standard headers only here: the per-set units include this)
 
 inline constexpr std::size_t loop_lanes = 16;  // columns' length: the lanes of one pass
+using LaneState = double[9][loop_lanes];        // a loop's state over the lanes: λ (raw), ω_X, s, ω0
 
 // What the front end reads: the state, the program sample, M_X and J of the law's model.
 struct LaneFront {
@@ -41,9 +42,9 @@ struct LaneBack {
 struct LoopLaneFunctions {
   // λ = x[0..3] / ‖x[0..3]‖ (Eigen's normalized()); finite[l] = 1 when x's nine values surely are.
   void (*normalize)(std::size_t n, const double (*x)[loop_lanes], double (*lambda)[loop_lanes], double* finite);
-  // The law kernel's 26 input columns (Law::kernel_inputs); ok[l] = 1 when every check of
-  // Law::evaluate surely passes (gains' structure aside), and finite[l] was 1.
-  void (*inputs)(std::size_t n, const LaneFront& f, const double* finite, double (*in)[loop_lanes], double* ok);
+  // The law kernel's 26 input columns (as Law::evaluate forms them); ok[l] = 1 when every check of
+  // Law::evaluate surely passes (the gains' structure aside).
+  void (*inputs)(std::size_t n, const LaneFront& f, double (*in)[loop_lanes], double* ok);
   // ẋ (9 columns): (5.1), Euler's equations, the state rates; ok[l] = 1 when the kernel's outputs
   // are finite.
   void (*rates)(std::size_t n, const LaneBack& b, double (*xdot)[loop_lanes], double* ok);

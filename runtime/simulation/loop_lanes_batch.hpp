@@ -26,7 +26,6 @@ struct Lane<double> {
   static double load(const double* p) { return *p; }
   static void store(double* p, double v) { *p = v; }
   static double mask(bool m) { return m ? 1.0 : 0.0; }
-  static bool is_set(double v) { return v != 0; }
   static double choose(bool m, double a, double b) { return m ? a : b; }
   static double root(double v) { return std::sqrt(v); }
   static double magnitude(double v) { return std::fabs(v); }
@@ -40,7 +39,6 @@ struct Lane<xsimd::batch<double, Arch>> {
   static V load(const double* p) { return V::load_unaligned(p); }
   static void store(double* p, const V& v) { v.store_unaligned(p); }
   static V mask(const M& m) { return xsimd::select(m, V(1.0), V(0.0)); }
-  static M is_set(const V& v) { return v != V(0.0); }
   static V choose(const M& m, const V& a, const V& b) { return xsimd::select(m, a, b); }
   static V root(const V& v) { return xsimd::sqrt(v); }
   static V magnitude(const V& v) { return xsimd::abs(v); }
@@ -75,7 +73,7 @@ struct LoopLanes {
     }
   }
 
-  static void inputs(std::size_t n, const LaneFront& f, const double* finite, double (*in)[loop_lanes], double* ok) {
+  static void inputs(std::size_t n, const LaneFront& f, double (*in)[loop_lanes], double* ok) {
     // Half of unit_quaternion_tolerance: Law's surely_unit.
     const V unit_slack(0.5e-9), big(std::numeric_limits<double>::max());
     for (std::size_t l = 0; l < n; l += W) {
@@ -95,8 +93,7 @@ struct LoopLanes {
         const V v = L::load(f.M[i] + l);
         sum = sum + v * v;
       }
-      auto good = L::is_set(L::load(finite + l)) & (sum <= big) & (L::magnitude(qq - V(1.0)) <= unit_slack) &
-                  (L::magnitude(pp - V(1.0)) <= unit_slack);
+      auto good = (sum <= big) & (L::magnitude(qq - V(1.0)) <= unit_slack) & (L::magnitude(pp - V(1.0)) <= unit_slack);
       if (f.regular) good = good & (L::load(f.x[7] + l) > V(0.0));
       if (f.singular) {
         // ν0 = λ°·λ near the margin is left to the scalar check (its sum may round otherwise).

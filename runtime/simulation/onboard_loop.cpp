@@ -94,7 +94,7 @@ class OnboardInterval final : public LoopInterval {
 void fly_sampled(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                  const SampleObserver* observe, const IntervalObserver* intervals,
-                 const IntegrationTolerances& tolerances, const AttitudeFixes& fixes);
+                 const IntegrationTolerances& tolerances, const AttitudeFixes& fixes, StepSeat* seat = nullptr);
 
 }  // namespace
 
@@ -108,9 +108,9 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
 void fly_onboard_intervals(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                            const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                            const IntervalObserver& observe, const IntegrationTolerances& tolerances,
-                           const AttitudeFixes& fixes, const SampleObserver& samples) {
+                           const AttitudeFixes& fixes, const SampleObserver& samples, StepSeat* seat) {
   fly_sampled(setup, program, disturbance, initial, t_end, dt, gyro, samples ? &samples : nullptr, &observe,
-              tolerances, fixes);
+              tolerances, fixes, seat);
 }
 
 namespace {
@@ -118,7 +118,7 @@ namespace {
 void fly_sampled(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                  const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                  const SampleObserver* observe, const IntervalObserver* intervals,
-                 const IntegrationTolerances& tolerances, const AttitudeFixes& fixes) {
+                 const IntegrationTolerances& tolerances, const AttitudeFixes& fixes, StepSeat* seat) {
   require_valid_run(initial, t_end, dt, "dt", tolerances, setup.plant);
   if (fixes.every > 0 && !fixes.measure) throw std::invalid_argument("attitude fixes need a measurement model, got none");
 
@@ -182,7 +182,7 @@ void fly_sampled(const LoopSetup& setup, const ProgramMotion& program, const Ext
     if (k == count) break;
     const PlantState x0 = x;
     const double t1 = static_cast<double>(k + 1) * dt;
-    propagate_plant(setup.plant_inertia(), plant_torque, torque, x, t, t1, tolerances, &carried);
+    propagate_plant(setup.plant_inertia(), plant_torque, torque, x, t, t1, tolerances, &carried, seat);
     if (intervals) {
       require_finite_state(x, t1);
       (*intervals)(OnboardInterval(plant, now, x0, t, sample, x, t1));

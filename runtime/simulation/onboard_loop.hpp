@@ -5,6 +5,7 @@
 // Compared with simulate_closed_loop it isolates the cost of running the law at a finite rate.
 #include "etalon/runtime/flight/program_motion.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
+#include "etalon/runtime/simulation/lockstep.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <vector>
@@ -43,10 +44,13 @@ void fly_onboard(const LoopSetup& setup, const ProgramMotion& program, const Ext
 // The same run handed as its control intervals (loop_interval.hpp): [t_k, t_k+1] under the torque
 // and controller states held from the update at t_k, with the body's continuous extension under
 // that torque, so a caller takes figures from the body's solution between the control steps.
-// `samples` (optional) is handed fly_onboard's samples as well, each before its interval.
+// `samples` (optional) is handed fly_onboard's samples as well, each before its interval. With a
+// seat (lockstep.hpp) the plant's steps over the control intervals are taken by the run's group,
+// to the same bits.
 void fly_onboard_intervals(const LoopSetup& setup, const ProgramMotion& program, const ExternalTorque& disturbance,
                            const BodyState& initial, double t_end, double dt, const RateSensor& gyro,
                            const IntervalObserver& observe, const IntegrationTolerances& tolerances = {},
-                           const AttitudeFixes& fixes = {}, const SampleObserver& samples = {});
+                           const AttitudeFixes& fixes = {}, const SampleObserver& samples = {},
+                           StepSeat* seat = nullptr);
 
 }  // namespace etalon

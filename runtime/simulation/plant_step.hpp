@@ -4,6 +4,7 @@
 // M_X(t, λ, ω_X). Declared apart from the loop so its accuracy can be checked on its own.
 #include "etalon/runtime/flight/external_torque.hpp"
 #include "etalon/runtime/flight/inertia_tensor.hpp"
+#include "etalon/runtime/simulation/lockstep.hpp"
 #include "etalon/runtime/simulation/simulation.hpp"
 
 #include <Eigen/Core>
@@ -37,8 +38,9 @@ struct PlantRate {
   PlantState rate{};
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // the torque `rate` was taken under
 };
+// With a seat (lockstep.hpp) each embedded step is taken by the run's group, to the same bits.
 int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
                     const Eigen::Vector3d& torque, PlantState& x, double t0, double t1,
-                    const IntegrationTolerances& tolerances, PlantRate* carried = nullptr);
+                    const IntegrationTolerances& tolerances, PlantRate* carried = nullptr, StepSeat* seat = nullptr);
 
 }  // namespace etalon
