@@ -133,7 +133,7 @@ json campaigns_report(const std::string& dir, Progress& progress) {
               "alone, the scalar path; more: runs in lockstep, the integrators' steps over SIMD lanes)\n");
   const auto files = example_campaigns(dir);
   for (const auto& [file, runs] : files) {
-    for (std::size_t l : {std::size_t{1}, default_lockstep_lanes()})
+    for (std::size_t l : {std::size_t{1}, default_lockstep_lanes()})  // the sampled loop's too, measured
       for (int threads : {1, 2}) {
         const bench::CampaignFigures f = bench::benchmark_campaign(file, runs, threads, l, 2, hooks);
         std::printf("  %-34s %6llu runs x %zu laws, %d thread%s, %2zu lane%s: %9.1f runs/s (%.2f s)\n",

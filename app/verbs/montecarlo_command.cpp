@@ -283,7 +283,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   if (o.dry_run) return root ? dry_run(f, out, csv, json_file) : kOk;
 
   const Campaign& c = f.campaign;
-  const std::size_t lanes = o.o_lanes->count() ? o.lanes : default_lockstep_lanes();
+  const std::size_t lanes = o.o_lanes->count() ? o.lanes : campaign_lanes(c);
   const CampaignResults r = run_campaign_distributed(c, run_indices(f.runs), threads, mpi, lanes);
   if (!root) return kOk;
   const double flown_runs = static_cast<double>(f.runs * c.laws.size());
@@ -396,7 +396,8 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
                      ->check(CLI::Range(1, ce::max_threads));
   o->o_lanes = m->add_option("--lanes", o->lanes,
                              "runs flown in lockstep per thread, their integrators' steps over SIMD lanes (1: each run "
-                             "alone; the same figures either way; default: twice the SIMD width in doubles)")
+                             "alone; the same figures either way; default: twice the SIMD width in doubles for "
+                             "the continuous loop, 1 for the sampled)")
                    ->check(CLI::Range(std::size_t{1}, max_lockstep_lanes));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");
   o->o_csv = m->add_option("--csv", o->csv, "write one row per run and law (--replay: the run's samples; --dry-run: the draws)");

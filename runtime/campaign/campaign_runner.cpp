@@ -30,6 +30,14 @@ DrawOrRefusal draw_or_refuse(const Campaign& c, std::uint64_t run) {
   }
 }
 
+std::size_t campaign_lanes(const Campaign& campaign) noexcept {
+  return !campaign.laws.empty() && campaign.laws.front().rate_hz > 0 ? 1 : default_lockstep_lanes();
+}
+
+CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads) {
+  return run_campaign(campaign, runs, threads, campaign_lanes(campaign));
+}
+
 CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads,
                              std::size_t lanes) {
   if (threads < 1) throw std::invalid_argument("threads must be >= 1, got " + std::to_string(threads));
@@ -50,10 +58,11 @@ CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::ui
   // the sampled loop's plant steps over the lanes).
   const bool in_lanes = lanes > 1;
   // Runs per group: a fixed grouping by position in `runs`, the same whatever the threads (a run's
-  // figures do not depend on its group anyway, lockstep_group.hpp). Four lane-loads, so that the
-  // group's last runs, flying with its lanes emptying, are a small part of it; one run without lanes.
-  const std::size_t group_runs = in_lanes ? 4 * lanes : 1;
-  auto fly_group = [&](std::size_t g) {
+  // figures do not depend on its group anyway, lockstep_group.hpp). Up to four lane-loads, so that
+  // the group's last runs, flying with its lanes emptying, are a small part of it, and at least 16
+  // groups where the runs allow, for the threads to share; one run without lanes.
+  const std::size_t group_runs = in_lanes ? std::clamp<std::size_t>(runs.size() / 16, lanes, 4 * lanes) : 1;
+  auto fly_group = [&](std::size_t g, LockstepStacks& stacks) {
     const std::size_t first = g * group_runs, count = std::min(group_runs, runs.size() - first);
     std::vector<std::optional<RunDraw>> draws(count);
     for (std::size_t j = 0; j < count; ++j) {
@@ -70,10 +79,13 @@ CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::ui
       std::vector<std::size_t> flown;  // the group's runs with a draw
       for (std::size_t j = 0; j < count; ++j)
         if (draws[j]) flown.push_back(j);
-      fly_in_lockstep(flown.size(), lanes, [&](std::size_t k, StepSeat& seat) {
-        const std::size_t j = flown[k];
-        out.by_law[law][first + j] = fly_run(campaign, law, *draws[j], nullptr, &seat);
-      });
+      fly_in_lockstep(
+          flown.size(), lanes,
+          [&](std::size_t k, StepSeat& seat) {
+            const std::size_t j = flown[k];
+            out.by_law[law][first + j] = fly_run(campaign, law, *draws[j], nullptr, &seat);
+          },
+          &stacks);
     }
   };
   const std::size_t groups = (runs.size() + group_runs - 1) / group_runs;
@@ -84,7 +96,8 @@ CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::ui
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t g = r.begin(); g != r.end(); ++g) fly_group(g);
+      LockstepStacks stacks;  // this thread's, for its groups in turn
+      for (std::size_t g = r.begin(); g != r.end(); ++g) fly_group(g, stacks);
     });
   });
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

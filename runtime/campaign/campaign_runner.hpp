@@ -24,7 +24,14 @@ struct CampaignResults {
 // (lockstep_group.hpp): the same figures, to the bit, as with lanes = 1, where each run takes its
 // own steps.
 CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads,
-                             std::size_t lanes = default_lockstep_lanes());
+                             std::size_t lanes);
+// The same with campaign_lanes(campaign).
+CampaignResults run_campaign(const Campaign& campaign, const std::vector<std::uint64_t>& runs, int threads);
+
+// The lanes that pay for `campaign`: default_lockstep_lanes() for the continuous loop, whose shared
+// step is nearly all of a run; 1 for the sampled loops, whose shared step (the plant's) is a sixth
+// of a control step and flies no faster in lanes (docs/benchmarks.md).
+std::size_t campaign_lanes(const Campaign& campaign) noexcept;
 
 // Runs 0 … count − 1.
 std::vector<std::uint64_t> run_indices(std::uint64_t count);

@@ -44,7 +44,6 @@ std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, 
 // `runs` in their order (wall_s: rank 0's time for the runs and the gathering), the other ranks
 // their own part only.
 CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
-                                         int threads, const MpiSession& mpi,
-                                         std::size_t lanes = default_lockstep_lanes());
+                                         int threads, const MpiSession& mpi, std::size_t lanes);
 
 }  // namespace etalon

@@ -49,28 +49,40 @@ void finish_switch(void* fake, StackExtent* from) {
 #endif
 }
 
-// The group's stacks, reused from run to run (a run's fiber is short: mapping a stack for each
-// would cost a few percent of a continuous run). `extent` gets the stack handed out.
-class ReusedStacks {
+}  // namespace
+
+// The stacks of a LockstepStacks lent to the fibers of one group, taken back as they end. `extent`
+// gets the stack handed out.
+class LockstepStackLender {
  public:
-  ReusedStacks(std::vector<context::stack_context>& pool, StackExtent& extent) : pool_(pool), extent_(extent) {}
+  LockstepStackLender(LockstepStacks& stacks, StackExtent& extent) : stacks_(stacks), extent_(extent) {}
   context::stack_context allocate() {
     context::stack_context s;
-    if (pool_.empty()) {
+    if (stacks_.free_.empty()) {
       s = context::protected_fixedsize_stack(stack_size).allocate();
     } else {
-      s = pool_.back();
-      pool_.pop_back();
+      s.sp = stacks_.free_.back().first, s.size = stacks_.free_.back().second;
+      stacks_.free_.pop_back();
     }
     extent_ = {static_cast<const char*>(s.sp) - s.size, s.size};  // sp is the stack's top
     return s;
   }
-  void deallocate(context::stack_context& s) noexcept { pool_.push_back(s); }
+  void deallocate(context::stack_context& s) noexcept { stacks_.free_.emplace_back(s.sp, s.size); }
 
  private:
-  std::vector<context::stack_context>& pool_;
+  LockstepStacks& stacks_;
   StackExtent& extent_;
 };
+
+LockstepStacks::~LockstepStacks() {
+  for (const auto& [sp, size] : free_) {
+    context::stack_context s;
+    s.sp = sp, s.size = size;
+    context::protected_fixedsize_stack(stack_size).deallocate(s);
+  }
+}
+
+namespace {
 
 struct Seat final : StepSeat {
   context::fiber scheduler;  // who resumed this run, while it flies
@@ -107,8 +119,7 @@ struct AloneSeat final : StepSeat {
 
 // The runs in fibers, `lanes` of them flying at once; errors[i] what run i let out.
 void fly_in_fibers(std::size_t count, std::size_t lanes, const std::function<void(std::size_t, StepSeat&)>& fly,
-                   std::vector<std::exception_ptr>& errors) {
-  std::vector<context::stack_context> pool;
+                   std::vector<std::exception_ptr>& errors, LockstepStacks& stacks) {
   {
     std::vector<Seat> seats(std::min(lanes, count));
     std::size_t next = 0;
@@ -117,7 +128,7 @@ void fly_in_fibers(std::size_t count, std::size_t lanes, const std::function<voi
       seat.index = next++;
       seat.pending = nullptr;
       seat.flying = true;
-      seat.run = context::fiber(std::allocator_arg, ReusedStacks(pool, seat.run_stack),
+      seat.run = context::fiber(std::allocator_arg, LockstepStackLender(stacks, seat.run_stack),
                                 [&seat, &fly, &errors](context::fiber&& from) {
                                   finish_switch(nullptr, &seat.scheduler_stack);
                                   seat.scheduler = std::move(from);
@@ -154,15 +165,15 @@ void fly_in_fibers(std::size_t count, std::size_t lanes, const std::function<voi
         refill(seat);
       }
     }
-  }  // every fiber has ended: its stack is back in the pool
-  for (context::stack_context& s : pool) context::protected_fixedsize_stack(stack_size).deallocate(s);
+  }  // every fiber has ended: its stack is back in `stacks`
 }
 
 }  // namespace
 
 std::size_t default_lockstep_lanes() noexcept { return 2 * lane_width(widest_instruction_set()); }
 
-void fly_in_lockstep(std::size_t count, std::size_t lanes, const std::function<void(std::size_t, StepSeat&)>& fly) {
+void fly_in_lockstep(std::size_t count, std::size_t lanes, const std::function<void(std::size_t, StepSeat&)>& fly,
+                     LockstepStacks* stacks) {
   if (lanes < 1 || lanes > max_lockstep_lanes)
     throw std::invalid_argument("lockstep lanes must be in [1, " + std::to_string(max_lockstep_lanes) + "], got " +
                                 std::to_string(lanes));
@@ -175,7 +186,8 @@ void fly_in_lockstep(std::size_t count, std::size_t lanes, const std::function<v
         errors[i] = std::current_exception();
       }
   } else {
-    fly_in_fibers(count, lanes, fly, errors);
+    LockstepStacks own;
+    fly_in_fibers(count, lanes, fly, errors, stacks ? *stacks : own);
   }
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);

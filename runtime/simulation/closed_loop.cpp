@@ -344,10 +344,9 @@ void fly_hybrid(ClosedLoop& loop, const State& x_start, double t_end, const Inte
 }  // namespace
 
 void take_loop_steps(LockstepStep* const* steps, std::size_t n) {
-  std::vector<LoopStep*> loop(n);
+  LoopStep* loop[loop_lanes];
   for (std::size_t i = 0; i < n; ++i) loop[i] = static_cast<LoopStep*>(steps[i]);  // Kind::loop
-  for (std::size_t first = 0; first < n; first += loop_lanes)
-    LockstepPass(loop.data() + first, std::min(loop_lanes, n - first)).take();
+  LockstepPass(loop, n).take();
 }
 
 std::vector<LoopSample> simulate_closed_loop(const LoopSetup& setup, const ProgramMotion& program,

@@ -1,11 +1,14 @@
 #pragma once
-// Continuous loops of several runs stepped in lockstep: the batch lanes of a campaign. Each run
-// keeps its own integration (its step sizes, switches, figures and errors); only the arithmetic of
-// the error-controlled Runge–Kutta–Fehlberg 7(8) steps it tries is shared. A group of runs, each
-// at its own (x, t, dt), takes one step of every run at once: the thirteen stages of all of them
-// together, the law's kernel over SIMD lanes (kernel_lanes.hpp), so a run's step is the same to the
-// bit as the one its own stepper takes (the same operations on the same numbers, in the same
-// order), and a run's figures do not depend on which runs it shares a group with.
+// The loops of several runs stepped in lockstep: the batch lanes of a campaign. Each run keeps its
+// own integration (its step sizes, switches, controller, sensors, figures and errors); only the
+// arithmetic of the steps its integrator tries is shared: the continuous loop's error-controlled
+// Runge–Kutta–Fehlberg 7(8) steps (closed_loop.cpp), the sampled loop's Dormand–Prince 5(4) plant
+// steps over its control intervals (plant_step.cpp). A group of runs, each at its own (x, t, dt),
+// takes one step of every run at once: the stages of all of them together, the loop's right-hand
+// side (and the continuous loop's law kernel, kernel_lanes.hpp) over SIMD lanes (loop_lanes.hpp),
+// so a run's step is the same to the bit as the one its own stepper takes (the same operations on
+// the same numbers, in the same order), and a run's figures do not depend on which runs it shares
+// a group with.
 //
 // A step a group cannot take to the bit (a stage at which a check of the loop or the law would not
 // surely pass: a state leaving the finite numbers, a law refusing its inputs, a non-finite output)

@@ -39,7 +39,8 @@ void for_live_lanes(const LoopLaneFunctions& lanes, std::size_t n, const LaneSta
   }
 }
 
-// The steps of one kind, taken together (closed_loop.cpp: loop; plant_step.cpp: plant).
+// The n ≤ loop_lanes steps of one kind, taken together (closed_loop.cpp: loop; plant_step.cpp:
+// plant).
 void take_loop_steps(LockstepStep* const* steps, std::size_t n);
 void take_plant_steps(LockstepStep* const* steps, std::size_t n);
 

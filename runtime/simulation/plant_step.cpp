@@ -178,10 +178,9 @@ int step(Dopri5& stepper, const Body& body, PlantState& x, double t0, double t1,
 }  // namespace
 
 void take_plant_steps(LockstepStep* const* steps, std::size_t n) {
-  std::vector<PlantStep*> plant(n);
+  PlantStep* plant[loop_lanes];
   for (std::size_t i = 0; i < n; ++i) plant[i] = static_cast<PlantStep*>(steps[i]);  // Kind::plant
-  for (std::size_t first = 0; first < n; first += loop_lanes)
-    PlantPass(plant.data() + first, std::min(loop_lanes, n - first)).take();
+  PlantPass(plant, n).take();
 }
 
 int propagate_plant(const InertiaTensor& inertia, const ExternalTorque& disturbance,
