@@ -79,6 +79,8 @@ for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "-
   "$etalon" montecarlo "$small" $args >"$work/bad.log" 2>&1 || status=$?
   [ "$status" -eq 2 ] || fail "montecarlo $args: exit $status, expected 2"
 done
+"$etalon" montecarlo "$small" --lanes 65 >"$work/bad.log" 2>&1 || true
+grep -q -- "--lanes" "$work/bad.log" || fail "--lanes 65: the refusal does not name --lanes: $(cat "$work/bad.log")"
 echo "malformed campaigns and options: exit 2 naming the key, nothing written"
 
 # --plan: the fewest runs, and a statement that never claims more than they give (never 100 % for

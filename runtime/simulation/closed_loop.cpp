@@ -275,7 +275,9 @@ class LockstepPass {
         M_[i][l] = M[static_cast<Eigen::Index>(i)], M_plant_[i][l] = M_plant[static_cast<Eigen::Index>(i)];
       return true;  // M's finiteness is among the front end's checks
     });
-    const LaneFront front{x, lambda_, program_, M_, J6_, margin_, regular_, law_.singular_at_180()};
+    // Law's surely_unit: half the tolerance, the rest covers rounding.
+    const LaneFront front{x,       lambda_, program_, M_, J6_, margin_, 0.5 * unit_quaternion_tolerance,
+                          regular_, law_.singular_at_180()};
     lanes_.inputs(n_, front, in_, ok_);
     for (std::size_t l = 0; l < n_; ++l)
       if (ok_[l] == 0) live_[l] = false;

@@ -23,6 +23,7 @@ struct LaneFront {
   const double (*M)[loop_lanes];           // 3
   const double (*J)[loop_lanes];           // 6, InertiaTensor::packed()
   const double* margin;                    // a singular law's |ν0| margin
+  double unit_slack;                       // | ‖q‖² − 1 | a quaternion surely unit stays within (Law's)
   bool regular;                            // the law has the states s, ω0 (s > 0 checked)
   bool singular;                           // the law divides by ν0 (its margin checked)
 };

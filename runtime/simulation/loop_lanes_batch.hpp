@@ -74,8 +74,7 @@ struct LoopLanes {
   }
 
   static void inputs(std::size_t n, const LaneFront& f, double (*in)[loop_lanes], double* ok) {
-    // Half of unit_quaternion_tolerance: Law's surely_unit.
-    const V unit_slack(0.5e-9), big(std::numeric_limits<double>::max());
+    const V unit_slack(f.unit_slack), big(std::numeric_limits<double>::max());
     for (std::size_t l = 0; l < n; l += W) {
       V q[4], p[4];
       for (std::size_t i = 0; i < 4; ++i) q[i] = L::load(f.lambda[i] + l), p[i] = L::load(f.program[i] + l);
