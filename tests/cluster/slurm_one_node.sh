@@ -14,9 +14,11 @@
 #
 # Exit 77 (skipped, CTest's SKIP_RETURN_CODE) only where the packages are absent (slurm-wlm,
 # munge: scripts/install-deps installs them); any other trouble is a failure, with the daemons'
-# logs. The daemons run as the calling user (root in CI) on their own ports (16817, 16818),
-# with their own munged socket, key and configuration under WORK_DIR, so a system SLURM or
-# munged on the same machine is left alone.
+# logs. The daemons run as the calling user (root in CI) on their own ports (16817, 16818, else
+# the next free pair), with their own munged socket, key and configuration under WORK_DIR, so a
+# system SLURM or munged on the same machine, or a second run of this test, is left alone.
+# Time: about 15 s (the node idle in 1-2 s, the scheduler's passes 1 s apart).
+# SLURM_ONE_NODE_CLUSTER_ONLY=1 stops after the trivial jobs (the cluster alone, no etalon).
 set -euo pipefail
 
 if [ $# -ne 3 ]; then
@@ -50,8 +52,19 @@ rm -rf -- "$work_arg"
 mkdir -p -- "$work_arg"
 work=$(realpath -- "$work_arg")
 chmod 755 "$work"
-mkdir -m 755 "$work/munge"
-mkdir -m 755 "$work/state" "$work/spool" "$work/log" "$work/run" "$work/jobs" "$work/tmp"
+mkdir -m 755 "$work/munge" "$work/state" "$work/log" "$work/run" "$work/jobs"
+# Unix socket paths have at most 107 bytes: munged's socket, slurmd's step sockets (its spool)
+# and PMIx's (TmpFS) go under WORK_DIR where it is short, else under a short directory of their
+# own in /tmp, removed at the end.
+if [ ${#work} -le 48 ]; then
+  sockets=$work
+else
+  sockets=$(mktemp -d /tmp/etalon-slurm.XXXXXX)
+  chmod 755 "$sockets"
+  echo "slurm_one_node: WORK_DIR is long: the sockets' directories in $sockets"
+fi
+mkdir -p "$sockets/munge-socket" "$sockets/spool" "$sockets/tmp"
+chmod 755 "$sockets/munge-socket" "$sockets/spool" "$sockets/tmp"
 
 # No variable of an enclosing SLURM job (or of the caller's habits) may steer this cluster's
 # clients: only SLURM_CONF below.
@@ -61,7 +74,7 @@ done < <(compgen -e | grep -E '^(SLURM_|SBATCH_|SRUN_|SALLOC_|SQUEUE_|SINFO_|SCO
 
 conf="$work/slurm.conf"
 export SLURM_CONF="$conf"
-sock="$work/munge/munge.socket"
+sock="$sockets/munge-socket/munge.socket"
 user=$(id -un)
 cpus=$(nproc)
 # RealMemory in MB, a little under the machine's so that slurmd's own count is never below it.
@@ -132,6 +145,7 @@ cleanup() {
   stop_pid "$slurmctld_pid"
   kill_job_processes
   stop_pid "$munged_pid"
+  [ "$sockets" = "$work" ] || rm -rf -- "$sockets"
   if [ "$rc" -ne 0 ] && [ "$rc" -ne 77 ]; then
     show_logs
   fi
@@ -164,20 +178,45 @@ done
 [ -S "$sock" ] || fail "munged made no socket $sock in 5 s"
 munge -n -S "$sock" | unmunge -S "$sock" >/dev/null || fail "munge/unmunge through $sock do not agree"
 
+# ---- Ports: 16817 (slurmctld) and 16818 (slurmd), not SLURM's 6817/6818; where taken (a second
+# run of this test, from another build tree), the next free pair below 16917.
+ports=$(python3 - <<'PY'
+import socket
+
+def free(port):
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        s.bind(("", port))
+        return True
+    except OSError:
+        return False
+    finally:
+        s.close()
+
+for port in range(16817, 16917, 2):
+    if free(port) and free(port + 1):
+        print(port, port + 1)
+        break
+PY
+)
+read -r ctld_port slurmd_port <<<"$ports" || true
+[ -n "${slurmd_port:-}" ] || fail "no free pair of ports in 16817-16918"
+
 # ---- slurm.conf: one node (localhost), one partition, no accounting, no cgroups.
 cat >"$conf" <<EOF
 ClusterName=etalon-ci
 SlurmctldHost=localhost
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
 CredType=cred/munge
 AuthInfo=socket=$sock
 StateSaveLocation=$work/state
-SlurmdSpoolDir=$work/spool
-TmpFS=$work/tmp
+SlurmdSpoolDir=$sockets/spool
+TmpFS=$sockets/tmp
 SlurmctldPidFile=$work/run/slurmctld.pid
 SlurmdPidFile=$work/run/slurmd.pid
 SlurmctldLogFile=$work/log/slurmctld.log
@@ -222,7 +261,7 @@ for i in $(seq 300); do
   sleep 0.2
 done
 [ "$state" = idle ] || fail "node localhost not idle in 60 s (state '${state}'): $(scontrol show node localhost 2>&1)"
-echo "slurm_one_node: node localhost idle ($cpus CPUs, ${mem_mb} MB) after $(( $(date +%s) - started )) s"
+echo "slurm_one_node: node localhost idle ($cpus CPUs, ${mem_mb} MB, ports $ctld_port $slurmd_port) after $(( $(date +%s) - started )) s"
 
 # ---- Jobs: their final states, waited for with a bound.
 terminal='^(COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|BOOT_FAIL|DEADLINE|PREEMPTED)$'
