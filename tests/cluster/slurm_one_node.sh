@@ -48,6 +48,9 @@ fail() {
 [ -x "$etalon" ] || fail "$etalon is not an executable"
 
 # A clean work directory each time: no job state, spool or shards of an earlier run.
+case $(realpath -m -- "$work_arg") in
+  / | "$HOME" | "$src") fail "WORK_DIR '$work_arg' would remove $(realpath -m -- "$work_arg")" ;;
+esac
 rm -rf -- "$work_arg"
 mkdir -p -- "$work_arg"
 work=$(realpath -- "$work_arg")
@@ -66,11 +69,12 @@ fi
 mkdir -p "$sockets/munge-socket" "$sockets/spool" "$sockets/tmp"
 chmod 755 "$sockets/munge-socket" "$sockets/spool" "$sockets/tmp"
 
-# No variable of an enclosing SLURM job (or of the caller's habits) may steer this cluster's
-# clients: only SLURM_CONF below.
+# No variable of an enclosing SLURM job or MPI launch (or of the caller's habits) may steer this
+# cluster's clients or etalon's MPI detection: only SLURM_CONF below. Open MPI's settings
+# (OMPI_MCA_*, OMPI_ALLOW_RUN_AS_ROOT*) stay.
 while IFS= read -r name; do
   unset "$name"
-done < <(compgen -e | grep -E '^(SLURM_|SBATCH_|SRUN_|SALLOC_|SQUEUE_|SINFO_|SCONTROL_|PMIX_|PMI_|OMPI_)' || true)
+done < <(compgen -e | grep -E '^(SLURM_|SBATCH_|SRUN_|SALLOC_|SQUEUE_|SINFO_|SCONTROL_|PMIX_|PMI_|OMPI_COMM_WORLD_|OMPI_UNIVERSE_SIZE)' || true)
 
 conf="$work/slurm.conf"
 export SLURM_CONF="$conf"
@@ -112,21 +116,18 @@ stop_pid() {
 # this slurmd's log file open. No other process is touched.
 marker="ETALON_SLURM_ONE_NODE=$work"
 kill_job_processes() {
-  local p fd pids=()
+  local f log_glob pids=()
   unset ETALON_SLURM_ONE_NODE
-  for p in /proc/[0-9]*; do
-    [ "${p#/proc/}" != "$$" ] || continue
-    if tr '\0' '\n' 2>/dev/null <"$p/environ" | grep -qxF "$marker"; then
-      pids+=("${p#/proc/}")
-      continue
-    fi
-    for fd in "$p"/fd/*; do
-      if [ "$(readlink -- "$fd" 2>/dev/null)" = "$work/log/slurmd.log" ]; then
-        pids+=("${p#/proc/}")
-        break
-      fi
-    done
-  done
+  log_glob=$work/log/slurmd.log
+  log_glob=${log_glob//[/\\[}
+  log_glob=${log_glob//\*/\\*}
+  log_glob=${log_glob//\?/\\?}
+  while IFS= read -r f; do
+    f=${f#/proc/}
+    f=${f%%/*}
+    [ "$f" = "$$" ] || pids+=("$f")
+  done < <(grep -lzxF -- "$marker" /proc/[0-9]*/environ 2>/dev/null || true
+           find /proc/[0-9]*/fd -lname "$log_glob" 2>/dev/null || true)
   [ ${#pids[@]} -gt 0 ] || return 0
   kill -KILL "${pids[@]}" 2>/dev/null || true
 }
