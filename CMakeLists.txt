@@ -26,6 +26,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)          # oneTBB: the campaigns over threads
 set(MPI_CXX_SKIP_MPICXX ON)         # the C API only (the C++ bindings are deprecated)
 find_package(MPI REQUIRED COMPONENTS CXX)   # Open MPI: the campaigns over ranks
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # libhdf5 (libhdf5-dev): a campaign's per-run tables and shards
+find_package(OpenSSL REQUIRED)              # libcrypto: the SHA-256 digest a shard records
 find_package(benchmark QUIET)
 # The benchmarks (bench/, `etalon bench`) compile GiNaC's unsimplified kernels, megabytes of C:
 # -DETALON_BENCH=OFF leaves them out (the one_file_law scratch build does).

@@ -132,6 +132,10 @@ std::vector<CampaignRun> load_campaigns(const std::vector<std::string>& files, s
                          load_campaign(f), {}, {}});
     CampaignFile& file = campaigns.back().file;
     if (runs > 0) file.runs = runs;
+    // The report holds and plots every run (~150 B a result); larger campaigns fly in shards.
+    if (file.runs > 10'000'000)
+      throw std::invalid_argument("campaign file '" + f + "': " + std::to_string(file.runs) +
+                                  " runs per law exceed the report's 10^7 (fly it with etalon montecarlo --out DIR)");
     inputs.insert(inputs.end(), file.inputs.begin(), file.inputs.end());
   }
   return campaigns;

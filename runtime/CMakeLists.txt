@@ -156,12 +156,33 @@ add_library(etalon_campaign
   campaign/campaign_runner.cpp    # the runs over threads (oneTBB)
   campaign/lockstep_group.cpp     # runs in lockstep (Boost.Context fibers): the continuous loop's lanes
   campaign/campaign_summary.cpp   # percentiles, worst runs, phi0 bins, the confidence statement
+  campaign/law_tally.cpp          # the mergeable part of a law's summary: counts, bins, worst runs
+  campaign/exact_percentiles.cpp  # exact percentiles of values read again (radix selection)
   campaign/controller_rate.cpp    # the controller rate a case needs for a deviation tolerance
 )
 etalon_stage_include_root(etalon_campaign runtime/campaign)
 target_link_libraries(etalon_campaign PUBLIC etalon_scenario TBB::tbb PRIVATE Boost::headers Boost::context)
 
-# The same campaign over MPI ranks (Open MPI's C API), rank 0 gathering.
+# A campaign on disk: per-run tables in HDF5 (libhdf5), shards whole or absent, their exact merge,
+# the campaign's identity (SHA-256, OpenSSL's libcrypto) and the summary's JSON.
+add_library(etalon_campaign_store
+  campaign/run_table.cpp          # the per-run table of each law, an HDF5 file
+  campaign/campaign_record.cpp    # the campaign's header, identity and summary JSON
+  campaign/campaign_shard.cpp     # a shard: runs first ... first + count - 1 flown and kept
+  campaign/campaign_merge.cpp     # shards merged into the one-process summary
+)
+etalon_stage_include_root(etalon_campaign_store runtime/campaign)
+target_link_libraries(etalon_campaign_store PUBLIC etalon_campaign PRIVATE PkgConfig::HDF5 OpenSSL::Crypto TBB::tbb)
+# The version a shard records: the project's and the source revision, read once at configure time.
+execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE etalon_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+if(NOT git_status EQUAL 0 OR etalon_revision STREQUAL "")
+  set(etalon_revision unknown)
+endif()
+set_source_files_properties(campaign/campaign_record.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ETALON_VERSION=\"${PROJECT_VERSION}+${etalon_revision}\"")
+
+# The same campaign over MPI ranks (Open MPI's C API): rank 0 receives the runs block by block.
 add_library(etalon_campaign_mpi campaign/distributed_campaign.cpp)
 etalon_stage_include_root(etalon_campaign_mpi runtime/campaign)
-target_link_libraries(etalon_campaign_mpi PUBLIC etalon_campaign PRIVATE MPI::MPI_CXX)
+target_link_libraries(etalon_campaign_mpi PUBLIC etalon_campaign_store PRIVATE MPI::MPI_CXX)

@@ -627,7 +627,7 @@ etalon_cli(report_malformed_scenario 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/r
   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/missing_gains.json OUTPUT "missing_gains.json")
 etalon_cli(report_malformed_campaign 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign
   --campaign ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/campaign_bad_runs.json
-  OUTPUT "campaign_bad_runs.json': key .runs. must be in \\[1, 1e\\+07\\], got 0"
+  OUTPUT "campaign_bad_runs.json': key .runs. must be in \\[1, 1e\\+12\\], got 0"
   ABSENT ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign)
 etalon_cli(report_campaign_runs_range 2 ARGS report ${CMAKE_CURRENT_BINARY_DIR}/report_bad_campaign
   --campaign ${PROJECT_SOURCE_DIR}/examples/montecarlo-regular.json --campaign-runs 0

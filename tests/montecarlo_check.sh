@@ -73,7 +73,7 @@ check_bad bad_no_laws.json laws
 check_bad bad_duplicate_law.json "laws[2]"
 check_bad bad_duplicate_key.json "laws[1].gains.p0"
 check_bad bad_baseline_gain_dispersion.json dispersions
-for args in "--runs -3" "--runs 0" "--runs 5000001" "--threads 0" "--seed -1" "--replay 60" "--lanes 0" "--lanes 65"; do
+for args in "--runs -3" "--runs 0" "--runs 1000000000001" "--threads 0" "--seed -1" "--replay 60" "--lanes 0" "--lanes 65"; do
   status=0
   # shellcheck disable=SC2086
   "$etalon" montecarlo "$small" $args >"$work/bad.log" 2>&1 || status=$?

@@ -8,6 +8,7 @@
 #include "etalon/runtime/scenario/case_scenario.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "app/verbs/case_commands.hpp"
+#include "etalon/runtime/campaign/campaign_merge.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 #include "etalon/runtime/campaign/distributed_campaign.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
@@ -18,7 +19,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <regex>
+#include <tuple>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -35,58 +41,20 @@ using nlohmann::json;
 namespace ce = campaign_envelope;
 
 struct MontecarloOptions {
-  std::string campaign, json_path, csv, law;
+  std::string campaign, json_path, csv, h5, law, shard, out, resume;
+  std::vector<std::string> merge;
+  std::uint64_t shards = 0;
   std::uint64_t runs = 0, seed = 0, replay = 0;
   int threads = 0;
   std::size_t lanes = 0;
   bool dry_run = false;
   std::vector<double> plan;
   CLI::Option *o_runs = nullptr, *o_seed = nullptr, *o_threads = nullptr, *o_lanes = nullptr, *o_json = nullptr, *o_csv = nullptr,
-              *o_replay = nullptr, *o_law = nullptr, *o_plan = nullptr;
+              *o_replay = nullptr, *o_law = nullptr, *o_plan = nullptr, *o_h5 = nullptr, *o_shard = nullptr,
+              *o_shards = nullptr, *o_out = nullptr, *o_resume = nullptr, *o_merge = nullptr;
 };
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-json percentiles_json(const Percentiles& p) {
-  json values = json::array();
-  for (double v : p.values) values.push_back(finite_or_null(v));
-  return {{"count", p.count}, {"values", values}};
-}
-
-json summary_json(const LawSummary& s) {
-  json bins = json::array();
-  for (const AngleBin& b : s.phi0_bins)
-    if (b.runs)
-      bins.push_back({{"phi0_deg", {b.lo_deg, b.lo_deg + 10}}, {"runs", b.runs}, {"refused", b.refused},
-                      {"failures", b.failures},
-                      {"failure_rate", b.runs > b.refused ? finite_or_null(static_cast<double>(b.failures) / static_cast<double>(b.runs - b.refused)) : json(nullptr)}});
-  return {{"runs", s.runs}, {"flown", s.flown}, {"converged", s.converged}, {"not_converged", s.not_converged},
-          {"failed", s.failed}, {"refused", s.refused}, {"converged_fraction", s.converged_fraction},
-          {"confidence", s.confidence}, {"converged_lower_bound", s.converged_lower_bound},
-          {"statement", reviewer_statement(s)},
-          {"percentile_levels", Percentiles::levels},
-          {"settling_time_s", percentiles_json(s.settling_time)}, {"peak_rate_rad_s", percentiles_json(s.peak_rate)},
-          {"peak_torque_n_m", percentiles_json(s.peak_torque)}, {"max_mu_error", percentiles_json(s.max_mu_error)},
-          {"final_error_deg", percentiles_json(s.final_error_deg)},
-          {"predicted_settling_time_s", percentiles_json(s.predicted_settling_time)},
-          {"max_phi_deviation_deg", percentiles_json(s.max_phi_deviation_deg)},
-          {"sign_switches", percentiles_json(s.sign_switches)},
-          {"saturated_runs", s.saturated}, {"saturated_time_s", percentiles_json(s.saturated_time)},
-          {"worst_runs", {{"settling_time", s.worst_settling}, {"peak_torque", s.worst_torque}, {"max_mu_error", s.worst_mu_error}}},
-          {"phi0_bins", bins}};
-}
-
-// Up to `n` runs that did not converge, with their messages.
-json failures_json(const std::vector<RunResult>& runs, std::size_t n = 20) {
-  json out = json::array();
-  for (const RunResult& r : runs) {
-    if (r.outcome == RunOutcome::converged) continue;
-    if (out.size() == n) break;
-    out.push_back({{"run", r.run}, {"outcome", to_string(r.outcome)}, {"phi0_deg", r.phi0_deg},
-                   {"final_error_deg", r.final_error_deg}, {"message", r.message}});
-  }
-  return out;
-}
 
 std::string csv_text(const std::string& s) {
   std::string out = "\"";
@@ -94,37 +62,30 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
-void write_runs_csv(const std::string& path, const Campaign& c, const CampaignResults& r) {
-  write_text_file(path, [&](std::FILE* f) {
-    // max_mu_error is empty for a baseline (no exact transient); "baseline" is 1 for one.
-    std::fputs("law,baseline,run,outcome,phi0_deg,rate0,settling_time,predicted_settling_time,peak_rate,peak_torque,"
-               "max_mu_error,max_phi_deviation_deg,final_error_deg,final_rate,end_time,samples,saturated_time,sign_switches,"
-               "message\n", f);
-    for (std::size_t l = 0; l < c.laws.size(); ++l)
-      for (const RunResult& x : r.by_law[l]) {
-        const bool baseline = c.laws[l].baseline.has_value();
-        char mu[32] = "";
-        if (!baseline) std::snprintf(mu, sizeof mu, "%.17g", x.max_mu_error);
-        std::fprintf(f, "%s,%d,%llu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%llu,%.17g,%llu,%s\n",
-                     c.laws[l].law_name().c_str(), baseline ? 1 : 0, static_cast<unsigned long long>(x.run),
-                     to_string(x.outcome), x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate,
-                     x.peak_torque, mu, x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
-                     static_cast<unsigned long long>(x.samples), x.saturated_time,
-                     static_cast<unsigned long long>(x.sign_switches), csv_text(x.message).c_str());
-      }
-  });
+// --shard I/N: 0 <= I < N, both decimal.
+std::pair<std::uint64_t, std::uint64_t> shard_option(const MontecarloOptions& o) {
+  static const std::regex form(R"(([0-9]{1,15})/([0-9]{1,15}))");
+  std::smatch m;
+  if (!std::regex_match(o.shard, m, form))
+    throw std::invalid_argument("option --shard '" + terminal_text(o.shard) + "' is not I/N (shard I of N, 0 <= I < N, e.g. 3/8)");
+  const std::uint64_t i = std::stoull(m[1].str()), n = std::stoull(m[2].str());
+  if (n < 1 || i >= n)
+    throw std::invalid_argument("option --shard '" + terminal_text(o.shard) + "': shard " + std::to_string(i) +
+                                " is no shard of " + std::to_string(n) + " (0 to " + std::to_string(n ? n - 1 : 0) + ")");
+  return {i, n};
 }
 
 // The campaign's options: the file's, then the command line's.
 void apply_options(const MontecarloOptions& o, CampaignFile& f) {
   if (o.o_runs->count()) f.runs = o.runs;
   if (o.o_seed->count()) f.campaign.seed = o.seed;
-  const std::uint64_t flown = f.runs * f.campaign.laws.size();
-  if (flown > ce::max_flown)
-    throw std::invalid_argument(std::string(o.o_runs->count() ? "option --runs " : "key \"runs\" ") + std::to_string(f.runs) +
-                                " x " + std::to_string(f.campaign.laws.size()) + " laws = " + std::to_string(flown) +
-                                " runs exceed the envelope's " + std::to_string(ce::max_flown) + " (every result is kept for the summary)");
-  if (o.o_runs->count()) require_campaign_budget(f, f.runs, "option --runs");
+  // The work of this process: one shard's runs with --shard, else all of them.
+  if (o.o_shard->count()) {
+    const auto [shard, shards] = shard_option(o);
+    require_campaign_budget(f, shard_range(f.runs, shard, shards).count, "option --shard " + o.shard + ":");
+  } else if (o.o_runs->count()) {
+    require_campaign_budget(f, f.runs, "option --runs");
+  }
   if (o.o_replay->count() && o.replay >= f.runs)
     throw std::invalid_argument("option --replay " + std::to_string(o.replay) + " is no run of this campaign (runs 0 to " +
                                 std::to_string(f.runs - 1) + ")");
@@ -254,6 +215,164 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
   return all ? kOk : kCheckFailed;
 }
 
+// The summary as printed and as --json, --csv and --h5 write it: one source, the merged shards,
+// whether they were flown now in one process, over ranks, or by a scheduler's jobs.
+struct Timing {
+  double flight_s = 0, merge_s = 0;
+  std::uint64_t flown_runs = 0;  // runs x laws flown by this command (0 for --merge)
+  int threads = 0, ranks = 1;
+  std::size_t lanes = 0;
+  std::uint64_t shards = 1;
+  bool merged_only = false;
+};
+
+int report_summary(const std::vector<ShardInfo>& shards, const Timing& t, OutputFiles& out, const std::string& csv,
+                   const std::string& h5, const std::string& json_file) {
+  const auto merge_start = std::chrono::steady_clock::now();
+  const MergedCampaign m = merge_shards(shards);
+  const CampaignHeader& h = m.header;
+  if (t.merged_only)
+    std::printf("runs: %llu per law, seed %llu, merged from %llu shard%s\n", static_cast<unsigned long long>(h.runs),
+                static_cast<unsigned long long>(h.seed), static_cast<unsigned long long>(shards.size()),
+                shards.size() == 1 ? "" : "s");
+  else
+    std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s, %zu lockstep lane%s\n",
+                static_cast<unsigned long long>(h.runs), static_cast<unsigned long long>(h.seed), t.threads,
+                t.threads == 1 ? "" : "s", t.ranks, t.ranks == 1 ? "" : "s", t.lanes, t.lanes == 1 ? "" : "s");
+  std::printf("%-33s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
+              "refused", "settle_p50", "predict_p50", "torque_p99", "mu_err_max");
+  bool all = true;
+  for (std::size_t l = 0; l < h.laws.size(); ++l) {
+    const LawSummary& s = m.laws[l];
+    const LawHeader& law = h.laws[l];
+    all = all && s.converged == s.runs;  // refused runs did not converge either
+    // A percentile over no run is no number ("-"); a baseline has no exact transient.
+    const auto cell = [](const Percentiles& p, std::size_t level, const char* format) {
+      char text[32] = "-";
+      if (p.count > 0) std::snprintf(text, sizeof text, format, p.values[level]);
+      return std::string(text);
+    };
+    const std::string mu = law.baseline ? "-" : cell(s.max_mu_error, 4, "%.3e");
+    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10s %10s %12s %12s\n", law.law.c_str(), law.equations.c_str(),
+                static_cast<unsigned long long>(s.flown), static_cast<unsigned long long>(s.converged), s.converged_fraction,
+                static_cast<unsigned long long>(s.refused), cell(s.settling_time, 0, "%.4g").c_str(),
+                cell(s.predicted_settling_time, 0, "%.4g").c_str(), cell(s.peak_torque, 2, "%.4g").c_str(), mu.c_str());
+    if (law.baseline && s.flown > 0)
+      std::printf("  classical baseline, not proved: predicted by its small-angle linearization (max |phi - phi_lin| "
+                  "%.3g deg at p50, %.3g at most); sign switches %.0f at p50, %.0f at most\n",
+                  s.max_phi_deviation_deg.values[0], s.max_phi_deviation_deg.values[4], s.sign_switches.values[0],
+                  s.sign_switches.values[4]);
+    std::printf("  %s\n", reviewer_statement(s).c_str());
+    if (law.limits_actuators)
+      std::printf("  actuators saturated in %llu of %llu flown runs, for %.4g s at p50, %.4g s at most\n",
+                  static_cast<unsigned long long>(s.saturated), static_cast<unsigned long long>(s.flown),
+                  s.saturated_time.values[0], s.saturated_time.values[4]);
+    if (law.singular_at_180 || s.flown != s.converged) {
+      std::string line;
+      for (const AngleBin& b : s.phi0_bins)
+        if (b.runs > b.refused) {
+          char bin[64];
+          std::snprintf(bin, sizeof bin, " %g-%g:%.3g%%", b.lo_deg, b.lo_deg + 10,
+                        100.0 * static_cast<double>(b.failures) / static_cast<double>(b.runs - b.refused));
+          line += bin;
+        }
+      std::printf("  failure rate by phi0 bin (deg):%s\n", line.c_str());
+    }
+  }
+  if (!csv.empty()) write_text_file(csv, [&](std::FILE* file) { write_runs_csv(shards, file); });
+  if (!h5.empty()) {
+    std::remove(h5.c_str());  // the temporary OutputFiles made: the table is created afresh there
+    write_runs_table(shards, h5);
+  }
+  const double merge_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - merge_start).count();
+  json timing;
+  if (t.merged_only) {
+    timing = {{"merged_shards", shards.size()}, {"merge_s", merge_s}};
+    std::printf("merged %llu shards in %.3f s\n", static_cast<unsigned long long>(shards.size()), merge_s);
+  } else {
+    const double rate = t.flight_s > 0 ? static_cast<double>(t.flown_runs) / t.flight_s : 0;
+    std::printf("wall %.3f s, %.0f runs/s (runs x laws over the wall time)\n", t.flight_s, rate);
+    timing = {{"wall_s", t.flight_s}, {"runs_per_second", rate}, {"threads", t.threads}, {"ranks", t.ranks},
+              {"lanes", t.lanes}, {"shards", t.shards}, {"merge_s", merge_s}};
+  }
+  if (!json_file.empty()) write_json_file(json_file, campaign_summary_json(h, m.laws, timing));
+  out.commit();
+  return all ? kOk : kCheckFailed;
+}
+
+// --merge DIR ...: the shards' summary, as one process would have given it.
+int merge_command(const MontecarloOptions& o, OutputFiles& out) {
+  for (CLI::Option* excluded : {o.o_runs, o.o_seed, o.o_threads, o.o_lanes, o.o_replay, o.o_law, o.o_shard, o.o_shards,
+                                o.o_out, o.o_resume})
+    if (excluded->count())
+      throw std::invalid_argument("option --merge takes no " + excluded->get_name() + " (the shards hold their campaign)");
+  if (o.dry_run) throw std::invalid_argument("option --merge takes no --dry-run");
+  if (!o.campaign.empty()) throw std::invalid_argument("option --merge takes no campaign file (the shards hold their campaign)");
+  const std::vector<ShardInfo> shards = shards_to_merge(o.merge);
+  for (const ShardInfo& s : shards) out.input("shard", s.path);
+  const std::string csv = o.o_csv->count() ? out.add("--csv", o.csv) : "";
+  const std::string h5 = o.o_h5->count() ? out.add("--h5", o.h5) : "";
+  const std::string json_file = o.o_json->count() ? out.add("--json", o.json_path) : "";
+  std::printf("merge: %llu shards of %s\n", static_cast<unsigned long long>(shards.size()),
+              terminal_text(shards.front().header.campaign, kEchoPathChars).c_str());
+  Timing t;
+  t.merged_only = true;
+  return report_summary(shards, t, out, csv, h5, json_file);
+}
+
+// A directory the shards go to: made if missing; std::invalid_argument naming the option if it
+// cannot be.
+std::string shard_directory(const char* option, const std::string& dir) {
+  if (dir.empty()) throw std::invalid_argument(std::string("option ") + option + ": an empty directory name");
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir, ec))
+    throw std::invalid_argument(std::string("option ") + option + " '" + terminal_text(dir, kEchoPathChars) +
+                                "' is not a directory and cannot be made one");
+  return dir;
+}
+
+// A campaign's scratch directory when no --out is given: the one shard a process flies, removed
+// after the summary (and by the signal handler if the run is stopped).
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "etalon-campaign-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch directory in " + std::filesystem::temp_directory_path().string());
+    path_ = pattern;
+    slot_ = register_temporary(path_, TemporaryKind::tree);
+  }
+  ~ScratchDirectory() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+    unregister_temporary(slot_);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+  int slot_ = -1;
+};
+
+// Shards a campaign is cut into when --shards is not given: one per 10^5 runs (a checkpoint a
+// thread flies in about a minute), at least one per rank, at most one per run.
+std::uint64_t default_shards(std::uint64_t runs, int ranks) {
+  return std::min<std::uint64_t>(runs, std::max<std::uint64_t>(static_cast<std::uint64_t>(ranks), (runs + 99'999) / 100'000));
+}
+
+// The shard count of a --resume directory: that of the shards it holds, if any.
+std::uint64_t shards_held(const std::string& dir) {
+  static const std::regex name(R"(shard-[0-9]+-of-([0-9]+)\.h5)");
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (std::regex_match(file, m, name)) return std::stoull(m[1].str());
+  }
+  return 0;
+}
+
 int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   if (o.o_plan->count()) {
     if (!o.campaign.empty()) throw std::invalid_argument("option --plan takes no campaign file");
@@ -263,18 +382,39 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
                   static_cast<unsigned long long>(n), plan_statement(o.plan[0], o.plan[1]).c_str());
     return kOk;
   }
-  if (o.campaign.empty()) throw std::invalid_argument("montecarlo needs a campaign file (or --plan P C)");
+  if (o.o_merge->count()) {
+    if (mpi.size() > 1) throw std::invalid_argument("option --merge runs in one process, not over MPI ranks");
+    OutputFiles out;
+    return merge_command(o, out);
+  }
+  if (o.campaign.empty()) throw std::invalid_argument("montecarlo needs a campaign file (or --plan P C, or --merge DIR)");
   if (o.o_replay->count() && o.dry_run) throw std::invalid_argument("options --replay and --dry-run exclude each other");
   if (o.o_law->count() && !o.o_replay->count()) throw std::invalid_argument("option --law selects the law of --replay");
+  if (o.o_out->count() && o.o_resume->count()) throw std::invalid_argument("options --out and --resume exclude each other");
+  const bool sharded = o.o_out->count() || o.o_resume->count();
+  if ((o.o_replay->count() || o.dry_run) && (sharded || o.o_shard->count() || o.o_shards->count()))
+    throw std::invalid_argument(std::string("option ") + (o.dry_run ? "--dry-run" : "--replay") + " flies no shards");
+  if (o.o_shard->count() && !sharded) throw std::invalid_argument("option --shard needs --out DIR or --resume DIR");
+  if (o.o_shard->count() && o.o_shards->count()) throw std::invalid_argument("option --shard I/N gives the shard count itself; no --shards");
+  if (o.o_shards->count() && !sharded) throw std::invalid_argument("option --shards needs --out DIR or --resume DIR");
+  if (o.o_shard->count())
+    for (CLI::Option* summary : {o.o_json, o.o_csv, o.o_h5})
+      if (summary->count())
+        throw std::invalid_argument("option --shard writes the shard only; " + summary->get_name() +
+                                    " belongs to the merge (montecarlo --merge DIR " + summary->get_name() + " FILE)");
   CampaignFile f = load_campaign(o.campaign);
   apply_options(o, f);
   const bool root = mpi.rank() == 0;
   // Every rank checks the same inputs; only rank 0 declares and writes the outputs.
   OutputFiles out;
-  std::string csv, json_file;
+  std::string csv, h5, json_file;
   if (root) {
     for (const std::string& in : f.inputs) out.input("campaign input", in);
     if (o.o_csv->count()) csv = out.add("--csv", o.csv);
+    if (o.o_h5->count()) {
+      if (o.o_replay->count() || o.dry_run) throw std::invalid_argument("option --h5 writes a campaign's per-run tables, not a replay or a dry run");
+      h5 = out.add("--h5", o.h5);
+    }
     if (o.o_json->count()) json_file = out.add("--json", o.json_path);
   }
   const int threads = o.o_threads->count() ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -284,86 +424,76 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
 
   const Campaign& c = f.campaign;
   const std::size_t lanes = o.o_lanes->count() ? o.lanes : campaign_lanes(c);
-  const CampaignResults r = run_campaign_distributed(c, run_indices(f.runs), threads, mpi, lanes);
+  const CampaignIdentity id = campaign_identity(f);
+  Timing t;
+  t.threads = threads, t.ranks = mpi.size(), t.lanes = lanes;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ShardInfo> shards;
+  if (!sharded) {
+    // One shard in a scratch directory; over ranks, rank 0 receives the blocks into it.
+    std::optional<ScratchDirectory> scratch;
+    std::optional<ShardWriter> writer;
+    if (root) scratch.emplace(), writer.emplace(scratch->path(), f, id, 0, 1);
+    fly_blocks_distributed(c, 0, f.runs, threads, mpi, lanes, [&](const std::vector<std::uint64_t>& runs, const CampaignResults& r) {
+      writer->add(runs, r, table_draws(c, runs, threads));
+    });
+    if (!root) return kOk;
+    shards.push_back(writer->commit());
+    writer.reset();
+    t.flight_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    t.flown_runs = f.runs * c.laws.size();
+    return report_summary(shards, t, out, csv, h5, json_file);
+  }
+  const bool resume = o.o_resume->count() != 0;
+  const char* option = resume ? "--resume" : "--out";
+  const std::string dir = shard_directory(option, resume ? o.resume : o.out);
+  std::uint64_t count = 0, only = 0;
+  if (o.o_shard->count()) {
+    std::tie(only, count) = shard_option(o);
+  } else if (o.o_shards->count()) {
+    count = o.shards;
+    if (count > f.runs)
+      throw std::invalid_argument("option --shards " + std::to_string(count) + " exceeds the runs (" + std::to_string(f.runs) + ")");
+  } else {
+    const std::uint64_t held = resume ? shards_held(dir) : 0;
+    count = held ? held : default_shards(f.runs, mpi.size());
+  }
+  if (o.o_shard->count()) shard_range(f.runs, only, count);  // refuses a shard the runs do not have
+  // Shards already there: under --resume the complete ones of this campaign are kept, under --out
+  // none may be there yet (a shard is never written over).
+  const std::vector<bool> complete = complete_shards(dir, id, count);
+  // Every rank has looked before any writes a shard (the same shards to fly on every rank).
+  mpi.any(false);
+  std::vector<std::uint64_t> todo;
+  for (std::uint64_t i = 0; i < count; ++i) {
+    if (o.o_shard->count() && i != only) continue;
+    if (complete[i] && !resume)
+      throw std::invalid_argument("option --out: shard '" + terminal_text((std::filesystem::path(dir) / shard_file_name(i, count)).string(), kEchoPathChars) +
+                                  "' exists already (--resume DIR keeps it and flies the missing shards)");
+    if (!complete[i]) todo.push_back(i);
+  }
+  if (root)
+    std::printf("shards: %llu of %llu to fly into %s (%llu complete)\n", static_cast<unsigned long long>(todo.size()),
+                static_cast<unsigned long long>(o.o_shard->count() ? 1 : count), terminal_text(dir, kEchoPathChars).c_str(),
+                static_cast<unsigned long long>(o.o_shard->count() ? 1 - todo.size() : count - todo.size()));
+  fly_shards_distributed(f, id, todo, count, dir, threads, mpi, lanes);
+  t.flight_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!root) return kOk;
-  const double flown_runs = static_cast<double>(f.runs * c.laws.size());
-  std::printf("runs: %llu per law, seed %llu, %d thread%s x %d rank%s, %zu lockstep lane%s\n",
-              static_cast<unsigned long long>(f.runs), static_cast<unsigned long long>(c.seed), threads,
-              threads == 1 ? "" : "s", mpi.size(), mpi.size() == 1 ? "" : "s", lanes, lanes == 1 ? "" : "s");
-  std::printf("%-33s %-14s %7s %9s %9s %7s %10s %10s %12s %12s\n", "law", "equations", "flown", "converged", "fraction",
-              "refused", "settle_p50", "predict_p50", "torque_p99", "mu_err_max");
-  json laws = json::array();
-  bool all = true;
-  for (std::size_t l = 0; l < c.laws.size(); ++l) {
-    const LawSummary s = summarize(r.by_law[l], f.confidence);
-    all = all && s.converged == s.runs;  // refused runs did not converge either
-    const bool baseline = c.laws[l].baseline.has_value();
-    // A percentile over no run is no number ("-"); a baseline has no exact transient.
-    const auto cell = [](const Percentiles& p, std::size_t level, const char* format) {
-      char text[32] = "-";
-      if (p.count > 0) std::snprintf(text, sizeof text, format, p.values[level]);
-      return std::string(text);
-    };
-    const std::string mu = baseline ? "-" : cell(s.max_mu_error, 4, "%.3e");
-    std::printf("%-33s %-14s %7llu %9llu %9.6f %7llu %10s %10s %12s %12s\n", c.laws[l].law_name().c_str(),
-                c.laws[l].law_equations().c_str(), static_cast<unsigned long long>(s.flown),
-                static_cast<unsigned long long>(s.converged), s.converged_fraction,
-                static_cast<unsigned long long>(s.refused), cell(s.settling_time, 0, "%.4g").c_str(),
-                cell(s.predicted_settling_time, 0, "%.4g").c_str(), cell(s.peak_torque, 2, "%.4g").c_str(), mu.c_str());
-    if (baseline && s.flown > 0)
-      std::printf("  classical baseline, not proved: predicted by its small-angle linearization (max |phi - phi_lin| "
-                  "%.3g deg at p50, %.3g at most); sign switches %.0f at p50, %.0f at most\n",
-                  s.max_phi_deviation_deg.values[0], s.max_phi_deviation_deg.values[4], s.sign_switches.values[0],
-                  s.sign_switches.values[4]);
-    std::printf("  %s\n", reviewer_statement(s).c_str());
-    if (c.laws[l].setup.plant.actuator.limits_torque() || c.laws[l].setup.plant.actuator.limits_rate())
-      std::printf("  actuators saturated in %llu of %llu flown runs, for %.4g s at p50, %.4g s at most\n",
-                  static_cast<unsigned long long>(s.saturated), static_cast<unsigned long long>(s.flown),
-                  s.saturated_time.values[0], s.saturated_time.values[4]);
-    if ((!baseline && c.laws[l].setup.law.singular_at_180()) || s.flown != s.converged) {
-      std::string line;
-      for (const AngleBin& b : s.phi0_bins)
-        if (b.runs > b.refused)
-        {
-          char cell[64];
-          std::snprintf(cell, sizeof cell, " %g-%g:%.3g%%", b.lo_deg, b.lo_deg + 10,
-                        100.0 * static_cast<double>(b.failures) / static_cast<double>(b.runs - b.refused));
-          line += cell;
-        }
-      std::printf("  failure rate by phi0 bin (deg):%s\n", line.c_str());
-    }
-    json lj = summary_json(s);
-    lj["law"] = c.laws[l].law_name();
-    lj["equations"] = c.laws[l].law_equations();
-    lj["baseline"] = baseline;
-    lj["prediction"] = baseline ? "small-angle linearization (not an exact transient)" : "exact transient";
-    if (baseline) {
-      const BaselineSpec& b = *c.laws[l].baseline;
-      lj["gains"] = {{"zeta", b.zeta}, {"omega_n", b.omega_n}};
-      if (b.baseline().has_hysteresis()) lj["gains"]["hysteresis"] = b.hysteresis;
-      lj["max_mu_error"] = nullptr;
-    } else {
-      lj["gains"] = c.laws[l].setup.gains.describe();
-    }
-    lj["not_converged_runs"] = failures_json(r.by_law[l]);
-    laws.push_back(lj);
+  std::uint64_t flown = 0;
+  for (std::uint64_t i : todo) flown += shard_range(f.runs, i, count).count;
+  t.flown_runs = flown * c.laws.size();
+  t.shards = count;
+  if (o.o_shard->count()) {
+    const ShardRange r = shard_range(f.runs, only, count);
+    std::printf("shard %llu/%llu: runs %llu to %llu %s %s\n", static_cast<unsigned long long>(only),
+                static_cast<unsigned long long>(count), static_cast<unsigned long long>(r.first),
+                static_cast<unsigned long long>(r.first + r.count - 1), todo.empty() ? "already complete in" : "written to",
+                terminal_text((std::filesystem::path(dir) / shard_file_name(only, count)).string(), kEchoPathChars).c_str());
+    out.commit();
+    return kOk;  // the verdict is the merge's
   }
-  const double rate = r.wall_s > 0 ? flown_runs / r.wall_s : 0;
-  std::printf("wall %.3f s, %.0f runs/s (runs x laws over the wall time)\n", r.wall_s, rate);
-  if (!csv.empty()) write_runs_csv(csv, c, r);
-  if (!json_file.empty()) {
-    const ConvergenceCriteria& k = c.criteria;
-    const RunSpec& run = c.laws.front();
-    write_json_file(json_file, {{"campaign", f.path}, {"seed", c.seed}, {"runs", f.runs},
-                                {"controller", run.rate_hz > 0 ? json{{"rate_hz", run.rate_hz}, {"gyro_noise_rad_s", run.gyro.noise_rad_s}} : json("continuous")},
-                                {"duration_s", run.duration},
-                                {"criteria", {{"final_error_deg", k.final_error_deg}, {"final_rate_rad_s", k.final_rate_error}, {"settle_deg", k.settle_deg}}},
-                                {"laws", laws},
-                                {"timing", {{"wall_s", r.wall_s}, {"runs_per_second", rate}, {"threads", threads}, {"ranks", mpi.size()},
-                                            {"lanes", lanes}}}});
-  }
-  out.commit();
-  return all ? kOk : kCheckFailed;
+  shards = shards_to_merge({dir});
+  return report_summary(shards, t, out, csv, h5, json_file);
 }
 
 }  // namespace
@@ -400,6 +530,14 @@ CLI::App* add_montecarlo_command(CLI::App& app) {
                              "the continuous loop, 1 for the sampled)")
                    ->check(CLI::Range(std::size_t{1}, max_lockstep_lanes));
   o->o_json = m->add_option("--json", o->json_path, "write the summary as JSON");
+  o->o_h5 = m->add_option("--h5", o->h5, "write every run of every law as HDF5, one table per law (docs/cluster.md)");
+  o->o_out = m->add_option("--out", o->out, "fly the campaign as shard files into DIR (made if missing; no shard may be there yet)");
+  o->o_resume = m->add_option("--resume", o->resume, "as --out, keeping the complete shards in DIR and flying the missing ones");
+  o->o_shard = m->add_option("--shard", o->shard, "I/N: fly shard I of N only (0 <= I < N) into --out or --resume DIR");
+  o->o_shards = m->add_option("--shards", o->shards, "the shards of --out or --resume (default: one per 1e5 runs, at least one per rank)")
+                    ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000}));
+  o->o_merge = m->add_option("--merge", o->merge, "merge the shards in DIR (or shard files) into the campaign's summary")
+                   ->expected(1, 1 << 20);
   o->o_csv = m->add_option("--csv", o->csv, "write one row per run and law (--replay: the run's samples; --dry-run: the draws)");
   o->o_replay = m->add_option("--replay", o->replay, "fly run K alone and write its samples to --csv")
                     ->check(unsigned_64());   // checked as text: "-1" is no run, not 2^64 - 1

@@ -14,6 +14,12 @@
 #include <utility>
 
 namespace etalon::app {
+
+namespace {
+// The report plots every run of its campaigns, held in memory (~150 B a result): a report's
+// campaign stays within 10^7 runs per law; larger campaigns are flown in shards (montecarlo --out).
+constexpr std::uint64_t max_report_campaign_runs = 10'000'000;
+}  // namespace
 namespace {
 // The report's tasks as the command's progress line on stderr (app/cli/progress.hpp).
 class CommandSteps : public report::ProgressSteps {
@@ -45,7 +51,7 @@ CLI::App* add_report_command(CLI::App& app, ReportCommandOptions& options) {
                     "also fly a Monte Carlo campaign file (as etalon montecarlo reads it) and summarize and plot its runs "
                     "(repeatable; e.g. examples/montecarlo-regular.json)");
   r->add_option("--campaign-runs", o.campaign_runs, "runs per law of every --campaign instead of the file's \"runs\"")
-      ->check(CLI::Range(std::uint64_t{1}, campaign_envelope::max_runs))
+      ->check(CLI::Range(std::uint64_t{1}, max_report_campaign_runs))
       ->needs(campaign);
   r->add_flag("--sweeps", o.sweeps,
               "also the section \"The loop as flight has it\": examples/tumble-179.99deg-100hz.json of the source tree "

@@ -16,8 +16,9 @@
 namespace etalon {
 
 namespace campaign_envelope {
-inline constexpr std::uint64_t max_runs = 10'000'000;   // runs of one campaign (per law)
-inline constexpr std::uint64_t max_flown = 10'000'000;  // runs × laws: each result is kept (~150 B)
+// Runs of one campaign (per law): the summary's memory does not grow with them (shards on disk,
+// campaign_shard.hpp); a process's work is bounded by the budget below, a cluster's by its shards.
+inline constexpr std::uint64_t max_runs = 1'000'000'000'000;
 inline constexpr double max_seed = 9007199254740992.0;  // 2^53: seeds a JSON number holds exactly
 inline constexpr int max_threads = 1024;
 inline constexpr double max_noise_rad_s = 1;            // gyro noise σ per sample

@@ -1,5 +1,6 @@
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 
+#include "etalon/runtime/campaign/exact_percentiles.hpp"
 #include "etalon/runtime/flight/require.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
@@ -19,18 +20,6 @@ namespace {
 
 void require_probability(double x, const char* name) {
   if (!(x > 0 && x < 1)) throw std::invalid_argument(std::string(name) + " must be in (0, 1), got " + format_number(x));
-}
-
-// The indices of up to `n` runs with the largest key (ties: the smaller run index first).
-template <class Key>
-std::vector<std::uint64_t> worst(const std::vector<RunResult>& runs, Key key, std::size_t n = 5) {
-  std::vector<const RunResult*> flown;
-  for (const RunResult& r : runs)
-    if (r.flown()) flown.push_back(&r);
-  std::stable_sort(flown.begin(), flown.end(), [&](const RunResult* a, const RunResult* b) { return key(*a) > key(*b); });
-  std::vector<std::uint64_t> out;
-  for (std::size_t i = 0; i < flown.size() && i < n; ++i) out.push_back(flown[i]->run);
-  return out;
 }
 
 // The significant digits and the decimal exponent of to_chars' scientific form "d.ddde±NN".
@@ -107,11 +96,8 @@ Percentiles percentiles(std::vector<double> values) {
   p.count = values.size();
   if (values.empty()) return p;
   std::sort(values.begin(), values.end());
-  const double n = static_cast<double>(values.size());
   for (std::size_t i = 0; i < Percentiles::levels.size(); ++i) {
-    const double rank = std::ceil(Percentiles::levels[i] / 100 * n - 1e-9);
-    const auto k = static_cast<std::size_t>(std::clamp(rank, 1.0, n)) - 1;
-    p.values[i] = values[k];
+    p.values[i] = values[nearest_rank(Percentiles::levels[i], p.count) - 1];
   }
   return p;
 }
@@ -139,52 +125,57 @@ std::uint64_t runs_needed(double p, double confidence) {
   return N;
 }
 
-LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
+std::array<double, summarized_figures> summarized_values(const RunResult& r) noexcept {
+  return {summarized_settling_time(r), r.peak_rate, r.peak_torque, r.max_mu_error, r.final_error_deg,
+          r.saturated_time, r.predicted_settling_time, r.max_phi_deviation_deg, static_cast<double>(r.sign_switches)};
+}
+
+LawSummary summarize(const LawTally& t, const std::vector<Percentiles>& figures, double confidence) {
   require_probability(confidence, "confidence");
+  if (figures.size() != summarized_figures)
+    throw std::invalid_argument("summarize: " + std::to_string(figures.size()) + " figures' percentiles, expected " +
+                                std::to_string(summarized_figures));
   LawSummary s;
   s.confidence = confidence;
-  s.phi0_bins.resize(18);
-  for (std::size_t b = 0; b < s.phi0_bins.size(); ++b) s.phi0_bins[b].lo_deg = 10.0 * static_cast<double>(b);
-  std::vector<double> settling, rate, torque, mu, final_error, saturated, predicted, deviation, switches;
-  for (const RunResult& r : runs) {
-    ++s.runs;
-    AngleBin& bin = s.phi0_bins[std::min<std::size_t>(17, static_cast<std::size_t>(std::max(0.0, r.phi0_deg) / 10))];
-    ++bin.runs;
-    switch (r.outcome) {
-      case RunOutcome::converged: ++s.converged; break;
-      case RunOutcome::not_converged: ++s.not_converged, ++bin.failures; break;
-      case RunOutcome::failed: ++s.failed, ++bin.failures; break;
-      case RunOutcome::refused: ++s.refused, ++bin.refused; continue;
-    }
-    ++s.flown;
-    settling.push_back(r.outcome == RunOutcome::converged ? r.settling_time : INFINITY);
-    rate.push_back(r.peak_rate);
-    torque.push_back(r.peak_torque);
-    mu.push_back(r.max_mu_error);
-    final_error.push_back(r.final_error_deg);
-    saturated.push_back(r.saturated_time);
-    predicted.push_back(r.predicted_settling_time);
-    deviation.push_back(r.max_phi_deviation_deg);
-    switches.push_back(static_cast<double>(r.sign_switches));
-    s.saturated += r.saturated_time > 0;
-  }
+  s.runs = t.runs, s.flown = t.flown(), s.converged = t.converged, s.not_converged = t.not_converged;
+  s.failed = t.failed, s.refused = t.refused, s.saturated = t.saturated;
+  s.phi0_bins.assign(t.phi0_bins.begin(), t.phi0_bins.end());
   s.converged_fraction = s.flown ? static_cast<double>(s.converged) / static_cast<double>(s.flown) : 0;
-  s.settling_time = percentiles(std::move(settling));
-  s.peak_rate = percentiles(std::move(rate));
-  s.peak_torque = percentiles(std::move(torque));
-  s.max_mu_error = percentiles(std::move(mu));
-  s.final_error_deg = percentiles(std::move(final_error));
-  s.saturated_time = percentiles(std::move(saturated));
-  s.predicted_settling_time = percentiles(std::move(predicted));
-  s.max_phi_deviation_deg = percentiles(std::move(deviation));
-  s.sign_switches = percentiles(std::move(switches));
-  s.worst_settling = worst(runs, [](const RunResult& r) {
-    return r.outcome == RunOutcome::converged ? r.settling_time : INFINITY;
-  });
-  s.worst_torque = worst(runs, [](const RunResult& r) { return r.peak_torque; });
-  s.worst_mu_error = worst(runs, [](const RunResult& r) { return r.max_mu_error; });
+  Percentiles* const order[summarized_figures] = {&s.settling_time, &s.peak_rate, &s.peak_torque,
+                                                  &s.max_mu_error, &s.final_error_deg, &s.saturated_time,
+                                                  &s.predicted_settling_time, &s.max_phi_deviation_deg, &s.sign_switches};
+  for (std::size_t k = 0; k < summarized_figures; ++k) {
+    if (figures[k].count != s.flown)
+      throw std::invalid_argument("summarize: percentiles over " + std::to_string(figures[k].count) + " values for " +
+                                  std::to_string(s.flown) + " flown runs");
+    *order[k] = figures[k];
+  }
+  const auto runs_of = [](const std::vector<RankedRun>& ranked) {
+    std::vector<std::uint64_t> out;
+    for (const RankedRun& r : ranked) out.push_back(r.run);
+    return out;
+  };
+  s.worst_settling = runs_of(t.worst_settling);
+  s.worst_torque = runs_of(t.worst_torque);
+  s.worst_mu_error = runs_of(t.worst_mu_error);
+  s.first_failures = t.first_failures;
   s.converged_lower_bound = s.flown ? success_lower_bound(s.flown, s.converged, confidence) : 0;
   return s;
+}
+
+LawSummary summarize(const std::vector<RunResult>& runs, double confidence) {
+  require_probability(confidence, "confidence");
+  LawTally tally;
+  std::vector<std::vector<double>> values(summarized_figures);
+  for (const RunResult& r : runs) {
+    tally.add(r);
+    if (!r.flown()) continue;
+    const auto v = summarized_values(r);
+    for (std::size_t k = 0; k < summarized_figures; ++k) values[k].push_back(v[k]);
+  }
+  std::vector<Percentiles> figures;
+  for (auto& v : values) figures.push_back(percentiles(std::move(v)));
+  return summarize(tally, figures, confidence);
 }
 
 std::string reviewer_statement(const LawSummary& s) {

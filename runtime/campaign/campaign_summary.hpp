@@ -3,6 +3,7 @@
 // least p of cases at confidence C", p the one-sided Clopper–Pearson lower bound on the converged
 // probability from the flown runs (order statistics: with no failure in N runs p = (1 − C)^(1/N)).
 #include "etalon/runtime/campaign/run_outcome.hpp"
+#include "etalon/runtime/campaign/law_tally.hpp"
 
 #include <array>
 #include <cmath>
@@ -22,12 +23,6 @@ struct Percentiles {
 };
 Percentiles percentiles(std::vector<double> values);
 
-// One 10° bin of φ0: [lo_deg, lo_deg + 10).
-struct AngleBin {
-  double lo_deg = 0;
-  std::uint64_t runs = 0, refused = 0, failures = 0;  // failures: flown, not converged or failed
-};
-
 struct LawSummary {
   std::uint64_t runs = 0, flown = 0, converged = 0, not_converged = 0, failed = 0, refused = 0;
   double converged_fraction = 0;  // converged / flown (0 when nothing flew)
@@ -44,9 +39,19 @@ struct LawSummary {
   double confidence = 0.9;
   double converged_lower_bound = 0;  // p of the statement
   std::vector<AngleBin> phi0_bins;   // 18 bins of 10°, 0 … 180°
+  std::vector<FailedRun> first_failures;  // the first runs (by index) that did not converge
 };
 
-// confidence in (0, 1), else std::invalid_argument.
+// The figures of a flown run the summary takes percentiles of, in LawSummary's order:
+// settling_time (summarized_settling_time), peak_rate, peak_torque, max_mu_error, final_error_deg,
+// saturated_time, predicted_settling_time, max_phi_deviation_deg, sign_switches.
+inline constexpr std::size_t summarized_figures = 9;
+std::array<double, summarized_figures> summarized_values(const RunResult& r) noexcept;
+
+// The summary of the runs a tally counted, with the percentiles of their summarized_values (one per
+// figure, over the flown runs). confidence in (0, 1), else std::invalid_argument.
+LawSummary summarize(const LawTally& tally, const std::vector<Percentiles>& figures, double confidence);
+// The same of runs held in memory (percentiles by sorting).
 LawSummary summarize(const std::vector<RunResult>& runs, double confidence);
 
 // The one-sided lower confidence bound on a success probability from `successes` in `trials`

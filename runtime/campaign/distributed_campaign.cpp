@@ -2,7 +2,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -114,6 +116,69 @@ std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, 
   for (std::size_t i = static_cast<std::size_t>(rank); i < runs.size(); i += static_cast<std::size_t>(size))
     mine.push_back(runs[i]);
   return mine;
+}
+
+double fly_blocks_distributed(const Campaign& campaign, std::uint64_t first, std::uint64_t count, int threads,
+                              const MpiSession& mpi, std::size_t lanes, const BlockSink& sink) {
+  const auto start = std::chrono::steady_clock::now();
+  const int size = mpi.active() ? mpi.size() : 1, rank = mpi.active() ? mpi.rank() : 0;
+  const std::uint64_t blocks = (count + shard_block_runs - 1) / shard_block_runs;
+  auto runs_of_block = [&](std::uint64_t b) {
+    const std::uint64_t from = first + b * shard_block_runs, n = std::min(shard_block_runs, first + count - from);
+    std::vector<std::uint64_t> runs(n);
+    for (std::uint64_t k = 0; k < n; ++k) runs[k] = from + k;
+    return runs;
+  };
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const int owner = static_cast<int>(b % static_cast<std::uint64_t>(size));
+    if (owner != rank && rank != 0) continue;
+    const std::vector<std::uint64_t> runs = runs_of_block(b);
+    if (owner == rank) {
+      const CampaignResults r = run_campaign(campaign, runs, threads, lanes);
+      if (rank == 0) {
+        sink(runs, r);
+        continue;
+      }
+      Writer w;
+      for (const auto& law : r.by_law)
+        for (const RunResult& x : law) w.put(x);
+      if (w.bytes().size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        throw std::runtime_error("rank " + std::to_string(rank) + ": a block's results exceed one MPI message");
+      MPI_Send(w.bytes().data(), static_cast<int>(w.bytes().size()), MPI_CHAR, 0, 0, MPI_COMM_WORLD);
+      continue;
+    }
+    // Rank 0: block b from its owner.
+    MPI_Status status;
+    MPI_Probe(owner, 0, MPI_COMM_WORLD, &status);
+    int bytes = 0;
+    MPI_Get_count(&status, MPI_CHAR, &bytes);
+    std::vector<char> buffer(static_cast<std::size_t>(bytes));
+    MPI_Recv(buffer.data(), bytes, MPI_CHAR, owner, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    Reader rd(buffer.data(), buffer.data() + buffer.size());
+    CampaignResults r;
+    r.by_law.assign(campaign.laws.size(), std::vector<RunResult>(runs.size()));
+    for (auto& law : r.by_law)
+      for (RunResult& x : law) x = rd.result();
+    sink(runs, r);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void fly_shards_distributed(const CampaignFile& f, const CampaignIdentity& id, const std::vector<std::uint64_t>& todo,
+                            std::uint64_t shards, const std::string& dir, int threads, const MpiSession& mpi,
+                            std::size_t lanes, const ShardProgress& progress) {
+  const int size = mpi.active() ? mpi.size() : 1, rank = mpi.active() ? mpi.rank() : 0;
+  bool failed = false;
+  for (std::size_t i = static_cast<std::size_t>(rank); i < todo.size(); i += static_cast<std::size_t>(size)) {
+    try {
+      fly_shard(f, id, todo[i], shards, dir, threads, lanes, progress);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "etalon: rank %d, shard %llu: %s\n", rank, static_cast<unsigned long long>(todo[i]), e.what());
+      failed = true;
+      break;
+    }
+  }
+  if (mpi.any(failed)) throw std::runtime_error("a rank could not fly its shards (its message above); --resume completes them");
 }
 
 CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,

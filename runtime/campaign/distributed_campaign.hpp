@@ -1,10 +1,14 @@
 #pragma once
-// A campaign across processes and machines (MPI, Open MPI's C API): rank r of n flies the runs
-// whose position i in the run list has i mod n = r (on its own threads, campaign_runner.hpp), and
-// rank 0 gathers every rank's results into the run list's order. Since a run is a pure function of
-// (campaign, run index), the gathered results equal a single process's, whatever n and the thread
-// counts. Linked as etalon_campaign_mpi, beside etalon_campaign (which needs no MPI).
+// A campaign across processes and machines (MPI, Open MPI's C API): the ranks fly blocks of runs
+// in turn and rank 0 receives them in run order, or the ranks share the shards of a campaign on a
+// shared directory (campaign_shard.hpp). Since a run is a pure function of (campaign, run index),
+// the results equal a single process's, whatever the ranks and the thread counts. Linked as
+// etalon_campaign_mpi, beside etalon_campaign (which needs no MPI).
 #include "etalon/runtime/campaign/campaign_runner.hpp"
+#include "etalon/runtime/campaign/campaign_shard.hpp"
+
+#include <functional>
+#include <string>
 
 #include <cstdint>
 #include <vector>
@@ -40,9 +44,26 @@ class MpiSession {
 // The runs of this rank (run list positions i with i mod size = rank).
 std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, int rank, int size);
 
+// Receives a block of runs and their results, on rank 0, in run order.
+using BlockSink = std::function<void(const std::vector<std::uint64_t>& runs, const CampaignResults& results)>;
+
+// Every rank calls it with the same campaign and range: the runs first … first + count − 1 in
+// blocks of shard_block_runs, block b flown by rank b mod size (on its threads) and sent to rank 0,
+// which hands the blocks to `sink` in order (its own among them). Rank 0 holds one block at a
+// time, so memory does not grow with the runs. Returns the wall time of the runs on this rank.
+double fly_blocks_distributed(const Campaign& campaign, std::uint64_t first, std::uint64_t count, int threads,
+                              const MpiSession& mpi, std::size_t lanes, const BlockSink& sink);
+
+// Every rank calls it: the shards `todo` (indices of `shards`) shared among the ranks (position
+// mod size), each flown and written into `dir` by its rank (fly_shard); returns when every rank
+// is done. A rank that fails reports on stderr and the call throws on every rank.
+void fly_shards_distributed(const CampaignFile& f, const CampaignIdentity& id, const std::vector<std::uint64_t>& todo,
+                            std::uint64_t shards, const std::string& dir, int threads, const MpiSession& mpi,
+                            std::size_t lanes, const ShardProgress& progress = {});
+
 // Every rank calls it with the same campaign and run list; rank 0 returns the results of all of
 // `runs` in their order (wall_s: rank 0's time for the runs and the gathering), the other ranks
-// their own part only.
+// nothing of theirs. Every result is held: for campaigns of any size use fly_blocks_distributed.
 CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
                                          int threads, const MpiSession& mpi, std::size_t lanes);
 
