@@ -90,6 +90,10 @@ etalon_test(test_runtime_onboard SOURCES test_runtime_onboard.cpp LIBS etalon_si
 etalon_test(test_runtime_onboard_fixes SOURCES test_runtime_onboard_fixes.cpp LIBS etalon_simulation)
 etalon_test(test_runtime_campaign SOURCES test_runtime_campaign.cpp LIBS etalon_campaign_mpi)
 etalon_test(test_runtime_lockstep SOURCES test_runtime_lockstep.cpp LIBS etalon_campaign)
+# A campaign on disk: exact percentiles, mergeable tallies, run tables, shards merged against the
+# campaign summarized in memory, the refusals of shards missing, doubled or of another campaign.
+etalon_test(test_runtime_campaign_store SOURCES test_runtime_campaign_store.cpp LIBS etalon_campaign_store)
+target_compile_definitions(test_runtime_campaign_store PRIVATE ETALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A dispersion is one descriptor: the registry's six, and one registered in the test's own file
 # reaching the parse, the draw, the run and the dry run; docs/campaign.md's table names them all.
 etalon_test(test_runtime_dispersion_registry SOURCES test_runtime_dispersion_registry.cpp LIBS etalon_campaign)
@@ -301,6 +305,22 @@ else()
 endif()
 add_test(NAME cli_montecarlo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo ${montecarlo_mpi})
+# Shards: flown one by one and merged, killed with SIGKILL and resumed, shared by MPI ranks: the
+# one-process summary and rows; the HDF5 tables read back with h5py equal the CSV
+# (tests/shard_check.sh).
+add_test(NAME cli_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_check.sh
+         $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_shards ${montecarlo_mpi})
+set_tests_properties(cli_shards PROPERTIES TIMEOUT 600)
+# A one-node SLURM cluster on localhost (its own munged, slurmctld and slurmd, stopped by a trap)
+# flies tests/campaigns/small.json through examples/slurm/ (job array + merge job, srun MPI job)
+# and compares their summaries with one process's; skipped (77) where slurm-wlm/munge are absent.
+# Left out of the sanitized build: LeakSanitizer reports Open MPI's own allocations.
+if(NOT ETALON_SANITIZE)
+  add_test(NAME slurm_one_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_one_node.sh
+           $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_one_node)
+  set_tests_properties(slurm_one_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240 RUN_SERIAL TRUE
+                       LABELS "cluster;slurm")
+endif()
 # `etalon baselines` lists the registry, and the documents' lists of baselines name every one.
 add_test(NAME cli_baselines_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/baselines_docs_check.sh
          $<TARGET_FILE:etalon> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_baselines_docs)

@@ -122,9 +122,15 @@ double fly_blocks_distributed(const Campaign& campaign, std::uint64_t first, std
                               const MpiSession& mpi, std::size_t lanes, const BlockSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   const int size = mpi.active() ? mpi.size() : 1, rank = mpi.active() ? mpi.rank() : 0;
-  const std::uint64_t blocks = (count + shard_block_runs - 1) / shard_block_runs;
+  // Over ranks, at least four blocks a rank where the runs allow (every rank flies, and a rank that
+  // finishes early waits for at most a quarter of another's share).
+  const std::uint64_t block =
+      size == 1 ? shard_block_runs
+                : std::clamp<std::uint64_t>((count + 4 * static_cast<std::uint64_t>(size) - 1) / (4 * static_cast<std::uint64_t>(size)),
+                                            1, shard_block_runs);
+  const std::uint64_t blocks = (count + block - 1) / block;
   auto runs_of_block = [&](std::uint64_t b) {
-    const std::uint64_t from = first + b * shard_block_runs, n = std::min(shard_block_runs, first + count - from);
+    const std::uint64_t from = first + b * block, n = std::min(block, first + count - from);
     std::vector<std::uint64_t> runs(n);
     for (std::uint64_t k = 0; k < n; ++k) runs[k] = from + k;
     return runs;

@@ -48,7 +48,8 @@ std::vector<std::uint64_t> runs_of_rank(const std::vector<std::uint64_t>& runs, 
 using BlockSink = std::function<void(const std::vector<std::uint64_t>& runs, const CampaignResults& results)>;
 
 // Every rank calls it with the same campaign and range: the runs first … first + count − 1 in
-// blocks of shard_block_runs, block b flown by rank b mod size (on its threads) and sent to rank 0,
+// blocks (shard_block_runs, smaller over ranks so that each has four or more), block b flown by
+// rank b mod size (on its threads) and sent to rank 0,
 // which hands the blocks to `sink` in order (its own among them). Rank 0 holds one block at a
 // time, so memory does not grow with the runs. Returns the wall time of the runs on this rank.
 double fly_blocks_distributed(const Campaign& campaign, std::uint64_t first, std::uint64_t count, int threads,
