@@ -44,6 +44,10 @@ foreach(dir runtime/flight runtime/simulation runtime/design runtime/scenario ru
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/etalon/${dir}
           COMPONENT dev FILES_MATCHING PATTERN "*.hpp"
           PATTERN "distributed_campaign.hpp" EXCLUDE    # its MPI library is not installed
+          PATTERN "run_table.hpp" EXCLUDE               # etalon_campaign_store (HDF5, libcrypto) is not installed
+          PATTERN "campaign_record.hpp" EXCLUDE
+          PATTERN "campaign_shard.hpp" EXCLUDE
+          PATTERN "campaign_merge.hpp" EXCLUDE
           PATTERN "kernel_lanes_batch.hpp" EXCLUDE)     # the lanes' build-time template (xsimd)
 endforeach()
 install(EXPORT etalonTargets NAMESPACE etalon:: DESTINATION ${etalon_cmake_dir} COMPONENT dev)

@@ -56,11 +56,6 @@ struct MontecarloOptions {
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-std::string csv_text(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : c == '\n' || c == '\r' ? std::string(" ") : std::string(1, c);
-  return out + "\"";
-}
 
 // --shard I/N: 0 <= I < N, both decimal.
 std::pair<std::uint64_t, std::uint64_t> shard_option(const MontecarloOptions& o) {
@@ -190,7 +185,7 @@ int dry_run(const CampaignFile& f, OutputFiles& out, const std::string& csv, con
         const RunDraw x = d.draw ? *d.draw : RunDraw{};
         std::fprintf(file, "%s,%llu", c.laws[law].law_name().c_str(), static_cast<unsigned long long>(k));
         for (const std::string& cell : dry_run_cells(c.dispersions, x, rc ? &*rc : nullptr)) std::fprintf(file, ",%s", cell.c_str());
-        std::fprintf(file, ",%s\n", csv_text(refusal).c_str());
+        std::fprintf(file, ",%s\n", csv_quoted(refusal).c_str());
       }
     }
   }

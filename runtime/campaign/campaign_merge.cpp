@@ -1,5 +1,6 @@
 #include "etalon/runtime/campaign/campaign_merge.hpp"
 
+#include "etalon/runtime/campaign/dispersion.hpp"
 #include "etalon/runtime/campaign/exact_percentiles.hpp"
 #include "etalon/runtime/campaign/run_table.hpp"
 
@@ -95,15 +96,6 @@ MergedCampaign merge_shards(const std::vector<ShardInfo>& shards) {
   return m;
 }
 
-namespace {
-
-std::string csv_text(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : c == '\n' || c == '\r' ? std::string(" ") : std::string(1, c);
-  return out + "\"";
-}
-
-}  // namespace
 
 void write_runs_csv(const std::vector<ShardInfo>& shards, std::FILE* f) {
   // max_mu_error is empty for a baseline (no exact transient); "baseline" is 1 for one.
@@ -126,7 +118,7 @@ void write_runs_csv(const std::vector<ShardInfo>& shards, std::FILE* f) {
                        x.phi0_deg, x.rate0, x.settling_time, x.predicted_settling_time, x.peak_rate, x.peak_torque, mu,
                        x.max_phi_deviation_deg, x.final_error_deg, x.final_rate, x.end_time,
                        static_cast<unsigned long long>(x.samples), x.saturated_time,
-                       static_cast<unsigned long long>(x.sign_switches), csv_text(x.message).c_str());
+                       static_cast<unsigned long long>(x.sign_switches), csv_quoted(x.message).c_str());
         }
       }
     }

@@ -187,41 +187,4 @@ void fly_shards_distributed(const CampaignFile& f, const CampaignIdentity& id, c
   if (mpi.any(failed)) throw std::runtime_error("a rank could not fly its shards (its message above); --resume completes them");
 }
 
-CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
-                                         int threads, const MpiSession& mpi, std::size_t lanes) {
-  if (!mpi.active() || mpi.size() == 1) return run_campaign(campaign, runs, threads, lanes);
-  const auto start = std::chrono::steady_clock::now();
-  CampaignResults mine = run_campaign(campaign, runs_of_rank(runs, mpi.rank(), mpi.size()), threads, lanes);
-  Writer w;
-  for (const auto& law : mine.by_law)
-    for (const RunResult& r : law) w.put(r);
-  // Byte counts to rank 0, then the bytes (a campaign's results fit an int's count: ~100 B a run).
-  if (w.bytes().size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::runtime_error("rank " + std::to_string(mpi.rank()) + "'s results exceed one MPI message");
-  int count = static_cast<int>(w.bytes().size());
-  std::vector<int> counts(static_cast<std::size_t>(mpi.size())), offsets(counts.size());
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<char> all;
-  if (mpi.rank() == 0) {
-    long long total = 0;
-    for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = static_cast<int>(total), total += counts[r];
-    if (total > std::numeric_limits<int>::max()) throw std::runtime_error("the gathered results exceed one MPI message");
-    all.resize(static_cast<std::size_t>(total));
-  }
-  MPI_Gatherv(w.bytes().data(), count, MPI_CHAR, all.data(), counts.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
-  if (mpi.rank() != 0) return mine;
-  CampaignResults out;
-  out.by_law.assign(campaign.laws.size(), std::vector<RunResult>(runs.size()));
-  for (int rank = 0; rank < mpi.size(); ++rank) {
-    Reader rd(all.data() + offsets[static_cast<std::size_t>(rank)],
-              all.data() + offsets[static_cast<std::size_t>(rank)] + counts[static_cast<std::size_t>(rank)]);
-    const std::size_t n = runs_of_rank(runs, rank, mpi.size()).size();
-    for (std::size_t law = 0; law < campaign.laws.size(); ++law)
-      for (std::size_t j = 0; j < n; ++j)
-        out.by_law[law][static_cast<std::size_t>(rank) + j * static_cast<std::size_t>(mpi.size())] = rd.result();
-  }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
-}
-
 }  // namespace etalon

@@ -62,10 +62,4 @@ void fly_shards_distributed(const CampaignFile& f, const CampaignIdentity& id, c
                             std::uint64_t shards, const std::string& dir, int threads, const MpiSession& mpi,
                             std::size_t lanes, const ShardProgress& progress = {});
 
-// Every rank calls it with the same campaign and run list; rank 0 returns the results of all of
-// `runs` in their order (wall_s: rank 0's time for the runs and the gathering), the other ranks
-// nothing of theirs. Every result is held: for campaigns of any size use fly_blocks_distributed.
-CampaignResults run_campaign_distributed(const Campaign& campaign, const std::vector<std::uint64_t>& runs,
-                                         int threads, const MpiSession& mpi, std::size_t lanes);
-
 }  // namespace etalon

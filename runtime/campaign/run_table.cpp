@@ -51,6 +51,10 @@ const std::vector<Column>& result_columns() {
 }
 
 constexpr hsize_t chunk_rows = 8192;
+// Each dataset's chunk cache: HDF5's default is 1 MiB a dataset, 150 MiB over a campaign's tables
+// of four laws; the rows are written and read in order, so two chunks a dataset are enough.
+constexpr std::size_t chunk_cache_bytes = 2 * chunk_rows * sizeof(double);
+
 
 // HDF5 prints its error stack by default; the table reports its own errors instead.
 void quiet_hdf5() {
@@ -86,6 +90,12 @@ hid_t checked(hid_t id, const std::string& path, const std::string& what) {
 }
 void checked(herr_t status, const std::string& path, const std::string& what, int) {
   if (status < 0) throw std::runtime_error("HDF5 file '" + path + "': cannot " + what);
+}
+
+Handle file_access() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_cache(fapl, 0, 521, chunk_cache_bytes, 1.0);
+  return fapl;
 }
 
 Handle text_type() {
@@ -150,7 +160,8 @@ RunTableWriter::RunTableWriter(const std::string& path, const std::vector<TableL
   quiet_hdf5();
   Impl& m = *impl_;
   m.laws = laws;
-  m.file = Handle(checked(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), path, "be created"), H5Fclose);
+  const Handle fapl = file_access();
+  m.file = Handle(checked(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl), path, "be created"), H5Fclose);
   std::vector<std::string> ids;
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   const hsize_t chunk = std::max<hsize_t>(1, std::min<hsize_t>(chunk_rows, rows));
@@ -270,7 +281,8 @@ RunTableReader::RunTableReader(const std::string& path) : impl_(std::make_unique
   quiet_hdf5();
   Impl& m = *impl_;
   if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error("'" + path + "' is no HDF5 file");
-  m.file = Handle(checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, "be opened"), H5Fclose);
+  const Handle fapl = file_access();
+  m.file = Handle(checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), path, "be opened"), H5Fclose);
   if (H5Aexists(m.file, "laws") <= 0) throw std::runtime_error("HDF5 file '" + path + "' holds no campaign run table (no attribute laws)");
   for (const std::string& id : split(read_text_attribute(m.file, "laws", path))) {
     m.groups.emplace_back(checked(H5Gopen2(m.file, id.c_str(), H5P_DEFAULT), path, "open group " + id), H5Gclose);
