@@ -4,8 +4,8 @@
 # writes OUT_DIR/shard-I-of-SHARDS.h5 whole or not at all. A task that failed is simply
 # submitted again: sbatch --array=3,5 montecarlo-array.sbatch ... with SHARDS (ETALON_SHARDS)
 # given, since such an array is no longer 0-(N-1). A task whose shard file is there already (a
-# requeued task, an array submitted again) flies nothing and succeeds: a shard file is only ever
-# there complete; should it be of another campaign, the merge refuses it (exit 2).
+# requeued task, an array submitted again) flies nothing and succeeds (etalon's --resume: a shard
+# file is only ever there complete); should it be of another campaign, the task exits 2 naming it.
 # Merge the shards with montecarlo-merge.sbatch, submitted with --dependency=afterok:<this job>;
 # submit.sh does both.
 #
@@ -75,18 +75,16 @@ command -v -- "$etalon" >/dev/null 2>&1 || die "the etalon command '$etalon' is 
 
 args=(montecarlo "$(as_path "$campaign")")
 if [ -n "$runs" ]; then
-  is_count "$runs" || die "RUNS '$runs' is no count of runs (1, 2, ...)"
+  [[ $runs =~ ^[1-9][0-9]{0,12}$ ]] || die "RUNS '$runs' is no count of runs (1, 2, ... up to 1e12)"
   args+=(--runs "$runs")
 fi
-args+=(--shard "$shard/$shards" --out "$(as_path "$out_dir")" --threads "$threads")
+# --resume: a complete shard of this campaign already there (a requeued task, an array submitted
+# again) is kept and nothing flies; a shard of another campaign there is refused (exit 2).
+args+=(--shard "$shard/$shards" --resume "$(as_path "$out_dir")" --threads "$threads")
 shard_file="$out_dir/shard-$shard-of-$shards.h5"
 
 mkdir -p -- "$(as_path "$out_dir")"
 echo "montecarlo-array: job ${SLURM_ARRAY_JOB_ID:-?} task $shard: shard $shard of $shards, $threads thread(s) on $(hostname)"
-if [ -f "$shard_file" ]; then
-  echo "montecarlo-array: $shard_file is there already (an earlier run of this task wrote it): not flown again"
-  exit 0
-fi
 rc=0
 "$etalon" "${args[@]}" || rc=$?
 if [ "$rc" -ne 0 ]; then

@@ -65,7 +65,7 @@ command -v -- "$etalon" >/dev/null 2>&1 || die "the etalon command '$etalon' is 
 
 args=(montecarlo "$(as_path "$campaign")")
 if [ -n "$runs" ]; then
-  is_count "$runs" || die "RUNS '$runs' is no count of runs (1, 2, ...)"
+  [[ $runs =~ ^[1-9][0-9]{0,12}$ ]] || die "RUNS '$runs' is no count of runs (1, 2, ... up to 1e12)"
   args+=(--runs "$runs")
 fi
 into=--out

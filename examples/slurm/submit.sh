@@ -42,7 +42,7 @@ out_dir=${positional[2]:-${ETALON_OUT:-shards}}
 shards=${ETALON_SHARDS:-8}
 
 [[ $shards =~ ^[1-9][0-9]{0,5}$ ]] || die "ETALON_SHARDS '$shards' is no count of shards (1, 2, ...)"
-[ -z "$runs" ] || [[ $runs =~ ^[1-9][0-9]{0,8}$ ]] || die "RUNS '$runs' is no count of runs (1, 2, ...)"
+[ -z "$runs" ] || [[ $runs =~ ^[1-9][0-9]{0,12}$ ]] || die "RUNS '$runs' is no count of runs (1, 2, ... up to 1e12)"
 [[ -f $campaign && -r $campaign ]] || die "campaign file '$campaign' is not a readable file"
 command -v sbatch >/dev/null 2>&1 || die "sbatch is not found"
 
