@@ -60,6 +60,13 @@ add_subdirectory(traceability)  # each equation to its code, kernel and tests, s
 # build/report is where `scripts/quickstart run` writes the page, a directory the report replaces whole.
 add_subdirectory(report report_library)
 add_subdirectory(app)         # the etalon command
+# The Python package etalon (pybind11) over the runtime libraries, beside the command (docs/python.md).
+# Not in the sanitized build: an instrumented extension module needs the sanitizer runtime preloaded
+# into the interpreter, and what it binds is the runtime the sanitized suite already runs.
+option(ETALON_PYTHON "build the Python package etalon (needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(ETALON_PYTHON AND NOT ETALON_SANITIZE)
+  add_subdirectory(python)
+endif()
 include(etalon_package)       # cmake --install: find_package(etalon), etalon::runtime
 
 enable_testing()

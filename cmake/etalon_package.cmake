@@ -11,8 +11,9 @@
 #     Carlo engine on oneTBB; its MPI front end stays in the build) and the header-only etalon::generated;
 #   lib/pkgconfig/etalon-{flight,simulation,design,scenario,campaign}.pc, for Make and Meson;
 #   bin/etalon, the command.
+#   lib/python3/dist-packages/etalon/: the Python package (python/), where Debian keeps packaged modules.
 # `cmake --build build --target package` makes the Debian packages of it (CPack): etalon (the
-# command) and etalon-dev (libraries, headers, CMake and pkg-config files).
+# command), etalon-dev (libraries, headers, CMake and pkg-config files) and python3-etalon.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -103,5 +104,21 @@ set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libboost-dev (>= 1
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "etalon, pkg-config")
 set(CPACK_COMPONENT_COMMAND_DESCRIPTION "the etalon command: derive, prove, generate, fly, cross-check, report")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "etalon's flight, simulation, design, scenario and campaign libraries, headers, CMake and pkg-config files")
+# python3-etalon: the Python package (python/CMakeLists.txt) in Debian's module path, for the
+# interpreter it was built against (its extension's ABI: python3 of that minor version).
+if(TARGET etalon_python)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+  string(REPLACE "." ";" etalon_python_version_parts "${ETALON_PYTHON_VERSION}")
+  list(GET etalon_python_version_parts 0 etalon_python_major)
+  list(GET etalon_python_version_parts 1 etalon_python_minor)
+  math(EXPR etalon_python_next_minor "${etalon_python_minor} + 1")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-etalon)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)   # the extension's shared libraries (HDF5, oneTBB, ...)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+      "python3 (>= ${ETALON_PYTHON_VERSION}), python3 (<< ${etalon_python_major}.${etalon_python_next_minor}), python3-numpy")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SUGGESTS "etalon, python3-matplotlib, python3-h5py")
+  set(CPACK_COMPONENT_PYTHON_DESCRIPTION "etalon for Python: the catalogue, kernels over numpy arrays, design, scenario files and campaigns (import etalon)")
+endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

@@ -137,6 +137,7 @@ add_library(etalon_scenario
   scenario/case_scenario.cpp      # a whole run from a scenario file
   scenario/run_figures.cpp        # a run's figures from its continuous solution
   scenario/fly.cpp                # one run flown, its samples and figures
+  scenario/flight_record.cpp      # a flown run as its outputs give it: sample columns, the JSON record
   scenario/scenario.cpp           # load_scenario: a scenario file as its RunSpec
 )
 etalon_stage_include_root(etalon_scenario runtime/scenario)

@@ -563,9 +563,40 @@ add_test(NAME package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_consumer "-DGENERATOR=${CMAKE_GENERATOR}"
                  -DCXX=${CMAKE_CXX_COMPILER} -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/slew_170.json
+                 "-DPYTHON=$<$<TARGET_EXISTS:etalon_python>:${ETALON_PYTHON_EXECUTABLE}>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
-set_tests_properties(package_consumer PROPERTIES
-  PASS_REGULAR_EXPRESSION "install: scenario .*law_5_7_5_12.* equals etalon simulate.*pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
+set(package_consumer_pass "install: scenario .*law_5_7_5_12.* equals etalon simulate.*pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
+if(TARGET etalon_python)
+  # python3-etalon too: imported from the install and from the extracted .deb.
+  set(package_consumer_pass "install: python .* law_5_7_5_12 ok .* laws: equals etalon simulate.*deb: python .* law_5_7_5_12 ok .* laws: equals etalon simulate.*${package_consumer_pass}")
+endif()
+set_tests_properties(package_consumer PROPERTIES PASS_REGULAR_EXPRESSION "${package_consumer_pass}")
+
+# The Python package (python/, docs/python.md) with pytest: every function against the command or
+# the runtime loop on the same input, its errors, the GIL released; PYTHONPATH=build/python, the
+# package as laid out in the build. And the analysts' example (examples/python/campaign.py).
+if(TARGET etalon_python)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ETALON_COMMAND=$<TARGET_FILE:etalon>"
+                 "ETALON_SOURCE=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg")
+  foreach(suite package catalogue kernel design scenario campaign gil)
+    add_test(NAME python_${suite}
+             COMMAND ${ETALON_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${python_env}" LABELS python TIMEOUT 600)
+  endforeach()
+  # The done-when command itself with the python3 first on PATH (pyenv's here, Debian's on a fresh machine).
+  add_test(NAME python_path_interpreter
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/path_interpreter_check.sh $<TARGET_FILE:etalon>
+                   ${PROJECT_BINARY_DIR}/python ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_path_interpreter
+                   ${ETALON_PYTHON_VERSION})
+  set_tests_properties(python_path_interpreter PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+  add_test(NAME python_example
+           COMMAND bash -c "set -e; rm -f \"$1\"; \"$0\" \"$2\" --runs 200 --threads 2 --out \"$1\"; head -c 8 \"$1\" | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+                   ${ETALON_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/python_example.png
+                   ${PROJECT_SOURCE_DIR}/examples/python/campaign.py)
+  set_tests_properties(python_example PROPERTIES ENVIRONMENT "${python_env}" LABELS python
+                       PASS_REGULAR_EXPRESSION "wrote .*python_example.png.*converged")
+endif()
 # Each generated header compiles alone against an include root holding generated/ only (the
 # etalon_generated root of cmake/etalon_stage.cmake), and the check refuses headers that are not.
 add_test(NAME generated_standalone

@@ -7,8 +7,12 @@
 #   3. the same consumer.cpp built with plain g++ and `pkg-config --cflags --libs etalon-flight
 #      etalon-simulation etalon-design` from the extracted package, campaign_consumer.cpp with
 #      `pkg-config … etalon-campaign`.
+#   4. with -DPYTHON=<interpreter>: the Python package, from the install and from the extracted
+#      python3-etalon package, imported from there (not the build), its fly(load_scenario(FILE))
+#      set beside the installed `etalon simulate`'s record.
 #   cmake -DBUILD=<etalon build dir> -DSOURCE=<tests/consumer> -DWORK=<scratch dir>
-#         -DGENERATOR=<generator> -DCXX=<compiler> -DSCENARIO=<a scenario file> -P consumer_check.cmake
+#         -DGENERATOR=<generator> -DCXX=<compiler> -DSCENARIO=<a scenario file> [-DPYTHON=<python3>]
+#         -P consumer_check.cmake
 file(REMOVE_RECURSE "${WORK}")
 set(prefix "${WORK}/prefix")
 function(step what)
@@ -42,7 +46,22 @@ function(consumer what root)
   message("${what}: scenario ${flown} equals etalon simulate")
 endfunction()
 
+# The package etalon imported from `site` (an isolated interpreter, `site` first on its path): its module file must be there, and
+# fly(load_scenario(SCENARIO)) must give the record the installed `etalon simulate` writes.
+function(python_package what site bin)
+  if(NOT PYTHON)
+    return()
+  endif()
+  step("${what}: etalon simulate for Python" "${bin}/etalon" simulate "${SCENARIO}" --json "${WORK}/python_${what}.json")
+  step("${what}: import etalon" "${PYTHON}" -I -c
+       "import sys; sys.path.insert(0, sys.argv[1]); import etalon, json; assert etalon.__file__.startswith(sys.argv[1]), etalon.__file__; r = etalon.fly(etalon.load_scenario(sys.argv[2]))['figures']; assert r == json.load(open(sys.argv[3])), r; print('python', etalon.version(), r['law'], r['status'], len(etalon.laws()), 'laws')"
+       "${site}" "${SCENARIO}" "${WORK}/python_${what}.json")
+  string(STRIP "${out}" out)
+  message("${what}: ${out}: equals etalon simulate")
+endfunction()
+
 step("install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
+python_package(install "${prefix}/lib/python3/dist-packages" "${prefix}/bin")
 foreach(f include/etalon/runtime/flight/flight.hpp include/etalon/runtime/design/modal_design.hpp
           include/etalon/runtime/campaign/campaign_runner.hpp include/etalon/runtime/scenario/scenario.hpp
           include/etalon/runtime/simulation/rigid_body.hpp include/etalon/generated/catalogue.hpp bin/etalon)
@@ -64,8 +83,12 @@ consumer(install "${prefix}")
 step("package" ${CMAKE_COMMAND} -E chdir "${BUILD}" cpack -G DEB -B "${WORK}/deb")
 file(GLOB debs "${WORK}/deb/*.deb")
 list(LENGTH debs n)
-if(NOT n EQUAL 2)
-  message(FATAL_ERROR "consumer: cpack made ${n} packages, expected etalon and etalon-dev: ${debs}")
+set(expected 2)
+if(PYTHON)
+  set(expected 3)
+endif()
+if(NOT n EQUAL expected)
+  message(FATAL_ERROR "consumer: cpack made ${n} packages, expected etalon, etalon-dev (and python3-etalon): ${debs}")
 endif()
 set(root "${WORK}/root")
 foreach(deb IN LISTS debs)
@@ -78,8 +101,12 @@ foreach(deb IN LISTS debs)
   if(out MATCHES "Package: etalon\n" AND NOT out MATCHES "libginac")
     message(FATAL_ERROR "consumer: the etalon package does not depend on GiNaC's library:\n${out}")
   endif()
+  if(out MATCHES "Package: python3-etalon" AND NOT (out MATCHES "python3-numpy" AND out MATCHES "libhdf5"))
+    message(FATAL_ERROR "consumer: python3-etalon does not depend on python3-numpy and libhdf5:\n${out}")
+  endif()
 endforeach()
 consumer(deb "${root}/usr")
+python_package(deb "${root}/usr/lib/python3/dist-packages" "${root}/usr/bin")
 
 set(ENV{PKG_CONFIG_PATH} "${root}/usr/lib/pkgconfig")
 step("pkg-config" pkg-config --cflags --libs etalon-flight etalon-simulation etalon-design)

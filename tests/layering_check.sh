@@ -17,6 +17,8 @@
 #   traceability/:        no runtime/, generated/, verify/, report/, app/ (it sits on symbolic/ only);
 #   verify/:              no report/, app/;
 #   report/:              no app/ (it sits on verify/, traceability/ and the runtime; the command on it);
+#   python/:              the runtime only: no GiNaC, no Simbody, nothing under symbolic/, verify/,
+#                         traceability/, report/, app/ (the package links no computer algebra);
 #   everywhere:           no include path with a ".." component.
 # "etalon/runtime/..." and "etalon/generated/..." (the prefixed spelling) are read as runtime/...,
 # generated/....
@@ -31,7 +33,7 @@ cd "$root" || exit 2
 
 # The project's source directories (a build tree or .git under ROOT is not the project's).
 dirs=()
-for d in symbolic generated runtime verify traceability report app tests bench; do
+for d in symbolic generated runtime verify traceability report app python tests bench; do
   [ -d "$d" ] && dirs+=("$d")
 done
 prune=()
@@ -69,6 +71,7 @@ report=$(sources |
         under_traceability = file ~ /^traceability\//
         under_verify = file ~ /^verify\//
         under_report = file ~ /^report\//
+        under_python = file ~ /^python\//
       }
       function bad(rule) { printf "%s:%d: %s (#include %s)\n", shown, FNR, rule, spelled }
       /^[ \t]*#[ \t]*include[ \t]*[<"]/ {
@@ -107,6 +110,11 @@ report=$(sources |
           bad("traceability/ includes a stage other than symbolic/")
         if (under_verify && path ~ /^(report|app)\//) bad("verify/ includes report/ or app/")
         if (under_report && path ~ /^app\//) bad("report/ includes app/ (the command sits on the report)")
+        if (under_python) {
+          if (path ~ /^(ginac|cln)\// || path ~ /^Simbody\.h$/ || path ~ /^simbody\// || path ~ /^SimTK/)
+            bad("GiNaC or Simbody in python/ (the package binds the runtime only)")
+          if (path ~ /^(symbolic|verify|traceability|report|app)\//) bad("python/ includes " path " (the runtime only)")
+        }
       }
     ' "$file"
   done)

@@ -2,6 +2,7 @@
 
 #include "verify/scenario_crosscheck.hpp"
 #include "etalon/runtime/scenario/case_scenario.hpp"
+#include "etalon/runtime/scenario/flight_record.hpp"
 #include "app/cli/cli_checks.hpp"
 #include "app/cli/exit_status.hpp"
 #include "app/cli/output_files.hpp"
@@ -27,24 +28,10 @@ namespace {
 
 using nlohmann::json;
 
-json controller_json(const ScenarioCase& c) {
-  if (c.rate_hz > 0 && c.setup.torque_form == SampledTorque::mid_interval)  // the default form is not echoed
-    return json{{"rate_hz", c.rate_hz}, {"torque", "mid_interval"}};
-  return c.rate_hz > 0 ? json{{"rate_hz", c.rate_hz}} : json("continuous");
-}
-
 // The inputs of a case's run, which no output may overwrite.
 void declare_inputs(OutputFiles& out, const ScenarioCase& c) {
   out.input("scenario file", c.path);
   if (!c.spec.stream_csv.empty()) out.input("tracking stream (program.csv)", c.spec.stream_csv);
-}
-
-// The key a refusal of the runtime during the run comes from.
-std::string refusal_key(const ScenarioCase& c, const std::string& what) {
-  if (c.rate_hz > 0 && what.rfind("dt = ", 0) == 0) return "controller.rate_hz";
-  if (what.find("external torque") != std::string::npos) return "disturbance";
-  if (what.find("program") != std::string::npos) return "program";
-  return c.spec.initial ? "initial" : "angle_deg";
 }
 
 // Runs `run`, turning the runtime's refusal into one naming the file and the key.
@@ -53,32 +40,8 @@ auto refused_with_key(const ScenarioCase& c, F&& run) -> decltype(run()) {
   try {
     return run();
   } catch (const std::invalid_argument& e) {
-    FileError(c.path).bad_key(refusal_key(c, e.what()), std::string("refused during the run: ") + e.what());
+    refused_during_run(c, e.what());
   }
-}
-
-// A loop that did not stay finite, or diverged: the outcome of the run (exit 1), not a result.
-struct Divergence {
-  std::string state, message;
-  std::optional<double> value;
-  double time = 0;
-  std::string likely_cause;
-};
-
-std::optional<std::string> first_non_finite(const FlownRun& r) {
-  const std::pair<const char*, double> figures[] = {{"final_error_deg", r.final_error_deg},
-                                                     {"max_torque", r.max_torque},
-                                                     {"max_mu_error", r.max_mu_error},
-                                                     {"end_time", r.end_time}};
-  for (const auto& [name, x] : figures)
-    if (!std::isfinite(x)) return std::string(name);
-  for (const LoopSample& s : r.samples)
-    if (!s.lambda.coeffs().allFinite() || !s.omega_x.allFinite() || !std::isfinite(s.s) ||
-        !std::isfinite(s.omega0) || !s.torque.allFinite() || !s.mu.allFinite())
-      return "the sample at t = " + format_number(s.t);
-  for (const Eigen::Vector4d& m : r.exact_mu)
-    if (!m.allFinite()) return std::string("exact transient");
-  return std::nullopt;
 }
 
 std::optional<std::string> first_non_finite(const CrosscheckResult& r) {
@@ -93,19 +56,6 @@ std::optional<std::string> first_non_finite(const CrosscheckResult& r) {
       return "the row at t = " + format_number(row.t);
   return std::nullopt;
 }
-
-json divergence_json(const ScenarioCase& c, const Divergence& d) {
-  json j = {{"scenario", c.path}, {"law", c.law_name()}, {"equations", c.law_equations()},
-            {"controller", controller_json(c)}, {"status", "diverged"}, {"diverged_state", d.state},
-            {"diverged_time_s", d.time}, {"message", d.message},
-            {"likely_cause", d.likely_cause.empty() ? json(nullptr) : json(d.likely_cause)}};
-  if (c.baseline) j["baseline"] = true;
-  if (d.value && std::isfinite(*d.value)) j["diverged_value"] = *d.value;
-  return j;
-}
-
-// The settling time as simulate reports it: the end time when φ is still above the level there.
-double settled(const FlownRun& r) { return std::isfinite(r.settling_time) ? r.settling_time : r.end_time; }
 
 struct SimulateOptions {
   std::string scenario, csv, json_path;
@@ -123,16 +73,10 @@ int run_simulate(const SimulateOptions& o) {
   const std::string law = c.law_name();
   // fly() refuses before the run what the reader let through only if the two disagree (naming the
   // key then); after the start, a divergence is the run's outcome: the state, the time, the cause.
-  const FlownRun run = refused_with_key(c, [&] { return fly(c); });
-  std::optional<Divergence> diverged;
-  if (run.diverged) {
-    const RunDivergence& d = *run.diverged;
-    diverged = Divergence{d.state, d.message, d.value, d.time, d.likely_cause};
-  } else if (const auto bad = first_non_finite(run)) {
-    diverged = Divergence{*bad, "the loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt,
-                          run.end_time, ""};
-  }
-  if (diverged) {   // the summary says so; no CSV is written
+  const FlownRun run = fly_case(c);
+  // The record is the library's (flight_record.hpp), the one etalon.fly gives in Python.
+  const json record = flight_record_json(c, run);
+  if (const std::optional<RunDivergence> diverged = reported_divergence(run)) {   // the summary says so; no CSV is written
     std::fprintf(stderr, "simulate: %s\n", terminal_text(diverged->message, 400).c_str());
     std::printf("simulate: %s: diverged (%s", law.c_str(), diverged->state.c_str());
     if (diverged->value && std::isfinite(*diverged->value)) std::printf(" = %.6g", *diverged->value);
@@ -140,107 +84,47 @@ int run_simulate(const SimulateOptions& o) {
     if (!diverged->likely_cause.empty()) std::printf("; likely cause: %s", diverged->likely_cause.c_str());
     std::printf("\n");
     if (!csv.empty()) out.discard(o.csv);
-    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
+    if (!json_file.empty()) write_json_file(json_file, record);
     out.commit();
     return kCheckFailed;
   }
+  if (!csv.empty()) write_samples_csv(run, csv);
+  if (!json_file.empty()) write_json_file(json_file, record);
+  const char* saturated_note = "";
+  const std::string saturated = ", saturated " + format_number(run.saturated_time) + " s";
+  if (c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()) saturated_note = saturated.c_str();
   if (c.baseline) {
-    if (!csv.empty()) write_baseline_csv(run, csv);
     std::printf("simulate: %s (classical baseline, not in the paper, not proved), %.0f s, final error %.3e deg, "
                 "max |U_X| %.4g N m, settling to %g deg %.4g s (linearized prediction %.4g s), "
                 "max |phi - phi_lin| %.3g deg, %d sign switches%s: ok\n",
-                law.c_str(), run.end_time, run.final_error_deg, run.max_torque, baseline_settle_deg, settled(run),
-                run.predicted_settling_time, run.max_phi_deviation_deg, run.sign_switches,
-                c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
-                    ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
-                    : "");
-    if (!json_file.empty())
-      write_json_file(json_file, {{"scenario", o.scenario},
-                                  {"law", law},
-                                  {"equations", c.law_equations()},
-                                  {"baseline", true},
-                                  {"prediction", "small-angle linearization (not an exact transient)"},
-                                  {"zeta", c.baseline->zeta},
-                                  {"omega_n", c.baseline->omega_n},
-                                  {"hysteresis", c.baseline->baseline().has_hysteresis()
-                                                     ? json(c.baseline->hysteresis)
-                                                     : json(nullptr)},
-                                  {"controller", controller_json(c)},
-                                  {"duration_s", run.end_time},
-                                  {"samples", run.run_samples},
-                                  {"final_error_deg", run.final_error_deg},
-                                  {"max_torque", run.max_torque},
-                                  {"settle_deg", baseline_settle_deg},
-                                  {"settling_time_s", settled(run)},
-                                  {"predicted_settling_time_s", run.predicted_settling_time},
-                                  {"max_phi_deviation_deg", run.max_phi_deviation_deg},
-                                  {"sign_switches", run.sign_switches},
-                                  {"saturated_s", run.saturated_time},
-                                  {"status", "ok"}});
+                law.c_str(), run.end_time, run.final_error_deg, run.max_torque, baseline_settle_deg, settled_time(run),
+                run.predicted_settling_time, run.max_phi_deviation_deg, run.sign_switches, saturated_note);
     out.commit();
     return kOk;
   }
   const bool ok = run.passed(c.mu_tolerance);
-  const char* status = ok ? "ok" : "tolerance_exceeded";
-  if (!csv.empty()) write_simulated_csv(run, csv);
   std::printf("simulate: %s, %.0f s, final error %.3e deg, max |U_X| %.4g N m, max |mu - mu_exact| %.3e "
               "(tolerance %.1e)%s: %s\n",
               law.c_str(), run.end_time, run.final_error_deg, run.max_torque, run.max_mu_error, c.mu_tolerance,
-              c.setup.plant.actuator.limits_torque() || c.setup.plant.actuator.limits_rate()
-                  ? (", saturated " + format_number(run.saturated_time) + " s").c_str()
-                  : "",
-              status);
-  if (!json_file.empty())
-    write_json_file(json_file, {{"scenario", o.scenario},
-                                {"law", law},
-                                {"equations", c.law_equations()},
-                                {"controller", controller_json(c)},
-                                {"duration_s", run.end_time},
-                                {"samples", run.run_samples},
-                                {"final_error_deg", run.final_error_deg},
-                                {"max_torque", run.max_torque},
-                                {"max_mu_error", run.max_mu_error},
-                                {"max_mu_error_time", run.max_mu_error_time},
-                                {"saturated_s", run.saturated_time},
-                                {"mu_tolerance", c.mu_tolerance},
-                                {"status", status}});
+              saturated_note, ok ? "ok" : "tolerance_exceeded");
   out.commit();
   return ok ? kOk : kCheckFailed;
 }
 
 }  // namespace
 
-void write_simulated_csv(const FlownRun& run, const std::string& p) {
+void write_samples_csv(const FlownRun& run, const std::string& p) {
+  const SampleColumns c = sample_columns(run);   // the columns etalon.fly gives in Python
   write_text_file(p, [&](std::FILE* f) {
-    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3\n", f);
-    for (std::size_t k = 0; k < run.samples.size(); ++k) {
-      const LoopSample& x = run.samples[k];
-      const Eigen::Vector4d q = to_vector4(x.lambda), ref = run.exact_mu[k];
-      std::fprintf(f, "%.17g", x.t);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-      std::fprintf(f, ",%.17g,%.17g", x.s, x.omega0);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", ref[i]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
-      std::fputc('\n', f);
-    }
-  });
-}
-
-void write_baseline_csv(const FlownRun& run, const std::string& p) {
-  write_text_file(p, [&](std::FILE* f) {
-    // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
-    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,nu0,nu1,nu2,nu3,sign,phi_deg,phi_lin_deg,u1,u2,u3\n", f);
-    for (std::size_t k = 0; k < run.samples.size(); ++k) {
-      const LoopSample& x = run.samples[k];
-      const Eigen::Vector4d q = to_vector4(x.lambda);
-      std::fprintf(f, "%.17g", x.t);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", q[i]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.omega_x[i]);
-      for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.mu[i]);
-      std::fprintf(f, ",%d,%.17g,%.17g", x.sign, run.phi_deg[k], run.predicted_phi_deg[k]);
-      for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.torque[i]);
+    for (std::size_t i = 0; i < c.names.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", c.names[i].c_str());
+    std::fputc('\n', f);
+    const std::size_t rows = c.values.empty() ? 0 : c.values.front().size();
+    for (std::size_t k = 0; k < rows; ++k) {
+      for (std::size_t i = 0; i < c.values.size(); ++i) {
+        // A baseline's sign is an integer column.
+        if (c.names[i] == "sign") std::fprintf(f, ",%d", static_cast<int>(c.values[i][k]));
+        else std::fprintf(f, i ? ",%.17g" : "%.17g", c.values[i][k]);
+      }
       std::fputc('\n', f);
     }
   });
@@ -294,7 +178,7 @@ int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const std::stri
   } catch (const std::runtime_error& d) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.law_name().c_str(), d.what());
     if (!csv.empty()) out.discard(csv_path);
-    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, Divergence{"loop", d.what(), std::nullopt, 0, ""}));
+    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, RunDivergence{"loop", std::nullopt, 0, d.what(), ""}));
     out.commit();
     return kCheckFailed;
   }
@@ -348,14 +232,14 @@ int crosscheck_case(const std::string& scenario, const std::string& json_path, b
     std::printf("crosscheck: the Simbody loop closes the law's own model; \"actuator\", \"gyro\" and \"model\" are for simulate and the campaigns\n");
   std::printf("scenario: %s\n          %s\n", terminal_text(scenario, kEchoPathChars).c_str(), describe(c).c_str());
   if (c.baseline) return crosscheck_baseline(c, out, json_file, csv, csv_path);
-  std::optional<Divergence> diverged;
+  std::optional<RunDivergence> diverged;
   CrosscheckResult r;
   try {
     r = refused_with_key(c, [&] { return crosscheck_on_simbody(c); });
     if (const auto bad = first_non_finite(r))
-      diverged = Divergence{*bad, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", std::nullopt, 0, ""};
+      diverged = RunDivergence{*bad, std::nullopt, 0, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", ""};
   } catch (const std::runtime_error& d) {
-    diverged = Divergence{"loop", d.what(), std::nullopt, 0, ""};
+    diverged = RunDivergence{"loop", std::nullopt, 0, d.what(), ""};
   }
   if (diverged) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.setup.law.id(), diverged->state.c_str());

@@ -24,12 +24,10 @@ struct FlownRun;
 
 namespace etalon::app {
 
-// The samples of a run as CSV (the columns of docs/scenario.md: t, q0..q3, w1..w3, s, om0,
-// mu0..mu3, ref0..ref3, u1..u3); std::runtime_error if it cannot be written.
-void write_simulated_csv(const FlownRun& run, const std::string& path);
-// A baseline's run as CSV: t, q0..q3, w1..w3, nu0..nu3 (ν* on the integrated sign), sign, phi_deg,
-// phi_lin_deg (the small-angle prediction), u1..u3.
-void write_baseline_csv(const FlownRun& run, const std::string& path);
+// The samples of a run as CSV, the columns of sample_columns (flight_record.hpp; docs/scenario.md):
+// a paper law's t, q0..q3, w1..w3, s, om0, mu0..mu3, ref0..ref3, u1..u3, a baseline's t, q0..q3,
+// w1..w3, nu0..nu3, sign, phi_deg, phi_lin_deg, u1..u3; std::runtime_error if it cannot be written.
+void write_samples_csv(const FlownRun& run, const std::string& path);
 
 // Adds `simulate`; its callback runs the case and throws CLI::RuntimeError(status) (as `design`).
 CLI::App* add_simulate_command(CLI::App& app);

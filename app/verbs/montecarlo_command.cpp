@@ -126,8 +126,7 @@ int replay(const MontecarloOptions& o, const CampaignFile& f, OutputFiles& out, 
     have_samples = true;
   }
   if (!csv.empty()) {
-    if (have_samples && baseline) write_baseline_csv(run, csv);
-    else if (have_samples) write_simulated_csv(run, csv);
+    if (have_samples) write_samples_csv(run, csv);
     else out.discard(o.csv);
   }
   if (!json_file.empty())

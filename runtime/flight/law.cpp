@@ -76,6 +76,18 @@ bool surely_unit(const Eigen::Quaterniond& q) {
 
 }  // namespace
 
+const char* to_string(ErrorVariable variable) {
+  switch (variable) {
+    case ErrorVariable::nu_v: return "nu_v";
+    case ErrorVariable::theta_xi: return "theta_xi";
+    case ErrorVariable::nu_star_v: return "nu_star_v";
+    case ErrorVariable::theta_x: return "theta_x";
+    case ErrorVariable::N: return "N";
+    case ErrorVariable::N_star: return "N_star";
+  }
+  return "unknown";
+}
+
 Law Law::find(const std::string& key) {
   std::string known;
   for (const auto& entry : generated::catalogue) {

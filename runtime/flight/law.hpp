@@ -17,6 +17,10 @@ namespace etalon {
 
 using generated::ErrorVariable;
 
+// The error variable's name: "nu_v", "theta_xi", "nu_star_v", "theta_x", "N", "N_star" (ν_v, Θ_ξ,
+// ν*_v, Θ_X, N, N* of sec. 2).
+const char* to_string(ErrorVariable variable);
+
 // Controller states (s, ω0) of the regular laws, in RegularStates order; unused entries stay 0.
 using LawStates = Eigen::Vector2d;
 

@@ -519,4 +519,28 @@ std::string describe(const ScenarioCase& c) {
   return out;
 }
 
+namespace {
+
+// The key a refusal of the runtime during the run comes from.
+std::string refusal_key(const ScenarioCase& c, const std::string& what) {
+  if (c.rate_hz > 0 && what.rfind("dt = ", 0) == 0) return "controller.rate_hz";
+  if (what.find("external torque") != std::string::npos) return "disturbance";
+  if (what.find("program") != std::string::npos) return "program";
+  return c.spec.initial ? "initial" : "angle_deg";
+}
+
+}  // namespace
+
+void refused_during_run(const ScenarioCase& c, const std::string& what) {
+  FileError(c.path).bad_key(refusal_key(c, what), "refused during the run: " + what);
+}
+
+FlownRun fly_case(const ScenarioCase& c, const FlyOptions& options) {
+  try {
+    return fly(c, options);
+  } catch (const std::invalid_argument& e) {
+    refused_during_run(c, e.what());
+  }
+}
+
 }  // namespace etalon

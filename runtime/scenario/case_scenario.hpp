@@ -4,6 +4,7 @@
 // build from it. Everything is checked while the file is read and the case is built, before
 // anything runs; every failure is std::invalid_argument naming the file and the field.
 #include "etalon/runtime/scenario/design_scenario.hpp"
+#include "etalon/runtime/scenario/fly.hpp"
 #include "etalon/runtime/scenario/scenario_fields.hpp"
 #include "etalon/runtime/scenario/run_spec.hpp"
 #include "etalon/runtime/scenario/scenario_envelope.hpp"
@@ -56,5 +57,12 @@ ScenarioCase load_case_json(const std::string& path, const nlohmann::json& j, do
 
 // One line describing the case.
 std::string describe(const ScenarioCase& c);
+
+// Flies the case (fly.hpp); a refusal of the runtime at the start that the reader let through (the
+// two disagree) is std::invalid_argument naming the file and the key it comes from ("refused
+// during the run: …"), as every other refusal of the file.
+FlownRun fly_case(const ScenarioCase& c, const FlyOptions& options = {});
+// That refusal: std::invalid_argument naming the file, the key `what` comes from and `what`.
+[[noreturn]] void refused_during_run(const ScenarioCase& c, const std::string& what);
 
 }  // namespace etalon
