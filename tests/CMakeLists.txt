@@ -565,10 +565,13 @@ add_test(NAME package_consumer
                  -DCXX=${CMAKE_CXX_COMPILER} -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/slew_170.json
                  "-DPYTHON=$<$<TARGET_EXISTS:etalon_python>:${ETALON_PYTHON_EXECUTABLE}>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
-set(package_consumer_pass "install: scenario .*law_5_7_5_12.* equals etalon simulate.*pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
+set(package_consumer_install "install: scenario .*law_5_7_5_12.* equals etalon simulate")
+set(package_consumer_pkgconfig "pkg-config: consumer: law_2_22_2_23 .*max .phi - phi_exact. .* [|] campaign: 16 runs of law_5_7_5_12, 16 converged, .* identical: yes")
+set(package_consumer_pass "${package_consumer_install}.*${package_consumer_pkgconfig}")
 if(TARGET etalon_python)
-  # python3-etalon too: imported from the install and from the extracted .deb.
-  set(package_consumer_pass "install: python .* law_5_7_5_12 ok .* laws: equals etalon simulate.*deb: python .* law_5_7_5_12 ok .* laws: equals etalon simulate.*${package_consumer_pass}")
+  # python3-etalon too: imported from the install (first) and from the extracted .deb (last).
+  set(python_line "python .* law_5_7_5_12 ok [0-9]+ laws: equals etalon simulate")
+  set(package_consumer_pass "install: ${python_line}.*${package_consumer_install}.*deb: ${python_line}.*${package_consumer_pkgconfig}")
 endif()
 set_tests_properties(package_consumer PROPERTIES PASS_REGULAR_EXPRESSION "${package_consumer_pass}")
 

@@ -53,9 +53,20 @@ function(python_package what site bin)
     return()
   endif()
   step("${what}: etalon simulate for Python" "${bin}/etalon" simulate "${SCENARIO}" --json "${WORK}/python_${what}.json")
-  step("${what}: import etalon" "${PYTHON}" -I -c
-       "import sys; sys.path.insert(0, sys.argv[1]); import etalon, json; assert etalon.__file__.startswith(sys.argv[1]), etalon.__file__; r = etalon.fly(etalon.load_scenario(sys.argv[2]))['figures']; assert r == json.load(open(sys.argv[3])), r; print('python', etalon.version(), r['law'], r['status'], len(etalon.laws()), 'laws')"
-       "${site}" "${SCENARIO}" "${WORK}/python_${what}.json")
+  # A script file, not -c: step() passes its arguments through a list, which splits at semicolons.
+  file(WRITE "${WORK}/python_${what}.py" [=[
+import json
+import sys
+sys.path.insert(0, sys.argv[1])
+import etalon
+assert etalon.__file__.startswith(sys.argv[1]), etalon.__file__
+r = etalon.fly(etalon.load_scenario(sys.argv[2]))["figures"]
+with open(sys.argv[3]) as f:
+    assert r == json.load(f), r
+print("python", etalon.version(), r["law"], r["status"], len(etalon.laws()), "laws")
+]=])
+  step("${what}: import etalon" "${PYTHON}" -I "${WORK}/python_${what}.py" "${site}" "${SCENARIO}"
+       "${WORK}/python_${what}.json")
   string(STRIP "${out}" out)
   message("${what}: ${out}: equals etalon simulate")
 endfunction()

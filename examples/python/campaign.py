@@ -8,8 +8,10 @@ The runs come back as numpy columns (the CSV's), the summary as the --json recor
 parsed from text. Needs python3-matplotlib (scripts/install-deps installs it).
 """
 import argparse
+import math
 import os
 import sys
+import textwrap
 
 import matplotlib
 
@@ -43,8 +45,12 @@ def main():
     summary, runs = flown["summary"], flown["runs"]
 
     laws = summary["laws"]
-    fig, axes = plt.subplots(1, len(laws), figsize=(4.2 * len(laws), 4.2), sharey=True, squeeze=False)
-    for ax, law in zip(axes[0], laws):
+    cols = min(2, len(laws))
+    rows = math.ceil(len(laws) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.0 * cols, 4.6 * rows), sharex=True, sharey=True, squeeze=False)
+    for ax in axes.flat[len(laws):]:
+        ax.set_visible(False)
+    for ax, law in zip(axes.flat, laws):
         mine = runs["law"] == law["law"]
         converged = mine & (runs["outcome"] == "converged")
         others = mine & ~converged
@@ -52,12 +58,13 @@ def main():
         if np.any(others):
             ax.scatter(runs["phi0_deg"][others], np.nan_to_num(runs["settling_time"][others], posinf=0),
                        s=8, color="red", marker="x", label="not converged")
-        ax.set_title(f"{law['law']}  {law['equations']}", fontsize=9)
-        ax.set_xlabel("initial error phi0 (deg)")
+        ax.set_title(f"{law['law']}  {law['equations']}\n" + textwrap.fill(law["statement"], 70), fontsize=8)
         ax.set_xlim(0, 180)
-        ax.text(0.02, 0.98, law["statement"], transform=ax.transAxes, va="top", fontsize=7, wrap=True)
         ax.legend(loc="lower right", fontsize=7)
-    axes[0][0].set_ylabel(f"settling time to {summary['criteria']['settle_deg']} deg (s)")
+    for ax in axes[-1]:
+        ax.set_xlabel("initial error phi0 (deg)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel(f"settling time to {summary['criteria']['settle_deg']} deg (s)")
     fig.suptitle(f"{os.path.basename(args.campaign)}: {summary['runs']} runs per law, seed {summary['seed']}")
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
