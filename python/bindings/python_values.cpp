@@ -70,7 +70,7 @@ nlohmann::json from_python(const py::handle& value, const std::string& what) {
                               " is not a JSON value (dict, list, str, int, float, bool or None)");
 }
 
-Rows::Rows(const py::handle& value, const char* what, int k) : k_(k) {
+Rows::Rows(const py::handle& value, const char* what, int k, bool one_row) : k_(k) {
   py::array_t<double, py::array::c_style | py::array::forcecast> a;
   try {
     a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
@@ -83,8 +83,11 @@ Rows::Rows(const py::handle& value, const char* what, int k) : k_(k) {
   if (a.ndim() == 1 && a.shape(0) == k) {
     broadcast_ = true;
     n_ = 1;
-  } else if (a.ndim() == 2 && a.shape(1) == k) {
+  } else if (a.ndim() == 2 && a.shape(1) == k && !one_row) {
     n_ = static_cast<std::size_t>(a.shape(0));
+  } else if (one_row) {
+    throw std::invalid_argument(std::string(what) + " has shape " + shape + ", not (" + std::to_string(k) + ",): one vector of " +
+                                std::to_string(k) + " numbers");
   } else {
     throw std::invalid_argument(std::string(what) + " has shape " + shape + ", not (n, " + std::to_string(k) + ") or (" +
                                 std::to_string(k) + ",)");

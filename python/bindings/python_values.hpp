@@ -29,7 +29,8 @@ nlohmann::json from_python(const py::handle& value, const std::string& what);
 // and k otherwise, and for a non-finite entry (naming its row).
 class Rows {
  public:
-  Rows(const py::handle& value, const char* what, int k);
+  // one_row: only the shape (k,) is accepted (a single vector argument).
+  Rows(const py::handle& value, const char* what, int k, bool one_row = false);
   std::size_t count() const noexcept { return n_; }   // 1 for a broadcast single row
   bool broadcast() const noexcept { return broadcast_; }
   const double* row(std::size_t i) const noexcept { return data_.data() + (broadcast_ ? 0 : i * static_cast<std::size_t>(k_)); }
@@ -53,10 +54,7 @@ std::size_t common_rows(std::initializer_list<const Rows*> rows, std::initialize
 // or a non-finite entry.
 template <int K>
 Eigen::Matrix<double, K, 1> vector_of(const py::handle& value, const char* what) {
-  const Rows r(value, what, K);
-  if (!r.broadcast())
-    throw std::invalid_argument(std::string(what) + " must be one vector of " + std::to_string(K) + " numbers, shape (" +
-                                std::to_string(K) + ",)");
+  const Rows r(value, what, K, true);
   return r.vector<K>(0);
 }
 

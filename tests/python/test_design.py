@@ -88,3 +88,23 @@ def test_gains_from_damping_and_settling():
     assert etalon.settling_time(1.0, 0.25, 0.02) > 0
     with pytest.raises(ValueError):
         etalon.gains_from_damping(float("nan"), 1.0)
+
+
+def test_settling_time_is_the_last_crossing_of_the_band():
+    # Critical damping p0 = 1, q0 = 0.25: mu(t)/mu(0) = e^(-t/2) (1 + t/2) decreases monotonically;
+    # T_s(band) solves it = band (bisection here, independent of the library).
+    band = 0.02
+    a = lambda t: np.exp(-t / 2) * (1 + t / 2)
+    lo, hi = 0.0, 100.0
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if a(mid) > band else (lo, mid)
+    assert abs(etalon.settling_time(1.0, 0.25, band) - lo) < 1e-9
+    # Underdamped: the last time |mu| leaves the band, on the exact transient sampled densely.
+    p0, q0 = 0.4, 1.0
+    t = np.linspace(0, 60, 600001)
+    mu, _ = etalon.scalar_transient(p0, q0, [1, 0, 0, 0], [0, 0, 0, 0], t)
+    outside = np.nonzero(np.abs(mu[:, 0]) > band)[0]
+    assert abs(etalon.settling_time(p0, q0, band) - t[outside[-1]]) < 2e-4
+    with pytest.raises(ValueError):
+        etalon.settling_time(1.0, 0.25, 1.5)
