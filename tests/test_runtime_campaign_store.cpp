@@ -100,6 +100,19 @@ BOOST_AUTO_TEST_CASE(exact_percentiles_equal_those_of_the_sorted_values_in_any_o
                                          {"showed 2 values, expected 3"});
 }
 
+BOOST_AUTO_TEST_CASE(shard_file_names_are_read_exactly) {
+  using Named = std::optional<std::pair<std::uint64_t, std::uint64_t>>;
+  BOOST_TEST((shard_of_file_name("shard-3-of-8.h5") == Named({3, 8})));
+  BOOST_TEST((shard_of_file_name(shard_file_name(999999999999998, 999999999999999)) ==
+              Named({999999999999998, 999999999999999})));   // 15 digits each, the most
+  BOOST_TEST((shard_of_file_name("shard-03-of-8.h5") == Named({3, 8})));   // named so; complete_shards refuses it
+  for (const char* other : {"shard-3-of-8.h5.partial-x", ".shard-3-of-8.h5.partial-abc", "shard-3-of-8.h", "shard--of-8.h5",
+                            "shard-3-of-.h5", "shard-3of-8.h5", "shard-+3-of-8.h5", "shard-1000000000000000-of-8.h5",
+                            "shard-3-of-1000000000000000.h5",
+                            "shard-3-of-8.h5x", "Shard-3-of-8.h5", "shard-3-of-8", ""})
+    BOOST_TEST(!shard_of_file_name(other), other);
+}
+
 BOOST_AUTO_TEST_CASE(ordered_bits_keep_the_order_of_the_numbers) {
   const std::vector<double> xs{-INFINITY, -1e300, -1, -1e-300, -0.0, 0.0, 1e-300, 1, 1e300, INFINITY};
   for (std::size_t i = 0; i + 1 < xs.size(); ++i) BOOST_TEST(ordered_bits(xs[i]) < ordered_bits(xs[i + 1]), xs[i]);

@@ -22,7 +22,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <tuple>
 #include <cstdlib>
 #include <cstdio>
@@ -57,13 +56,15 @@ struct MontecarloOptions {
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 
-// --shard I/N: 0 <= I < N, both decimal.
+// --shard I/N: 0 <= I < N, both decimal (1 to 15 digits).
 std::pair<std::uint64_t, std::uint64_t> shard_option(const MontecarloOptions& o) {
-  static const std::regex form(R"(([0-9]{1,15})/([0-9]{1,15}))");
-  std::smatch m;
-  if (!std::regex_match(o.shard, m, form))
+  const auto count = [](const std::string& text) {
+    return !text.empty() && text.size() <= 15 && text.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const std::size_t slash = o.shard.find('/');
+  if (slash == std::string::npos || !count(o.shard.substr(0, slash)) || !count(o.shard.substr(slash + 1)))
     throw std::invalid_argument("option --shard '" + terminal_text(o.shard) + "' is not I/N (shard I of N, 0 <= I < N, e.g. 3/8)");
-  const std::uint64_t i = std::stoull(m[1].str()), n = std::stoull(m[2].str());
+  const std::uint64_t i = std::stoull(o.shard.substr(0, slash)), n = std::stoull(o.shard.substr(slash + 1));
   if (n < 1 || i >= n)
     throw std::invalid_argument("option --shard '" + terminal_text(o.shard) + "': shard " + std::to_string(i) +
                                 " is no shard of " + std::to_string(n) + " (0 to " + std::to_string(n ? n - 1 : 0) + ")");
@@ -358,12 +359,8 @@ std::uint64_t default_shards(std::uint64_t runs, int ranks) {
 
 // The shard count of a --resume directory: that of the shards it holds, if any.
 std::uint64_t shards_held(const std::string& dir) {
-  static const std::regex name(R"(shard-[0-9]+-of-([0-9]+)\.h5)");
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string file = e.path().filename().string();
-    if (std::regex_match(file, m, name)) return std::stoull(m[1].str());
-  }
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (const auto named = shard_of_file_name(e.path().filename().string())) return named->second;
   return 0;
 }
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <stdexcept>
 
 namespace etalon {
@@ -15,14 +14,13 @@ namespace etalon {
 namespace fs = std::filesystem;
 
 std::vector<ShardInfo> shards_to_merge(const std::vector<std::string>& places) {
-  static const std::regex shard_name(R"(shard-[0-9]+-of-[0-9]+\.h5)");
   std::vector<std::string> files;
   for (const std::string& p : places) {
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> here;
       for (const fs::directory_entry& e : fs::directory_iterator(p))
-        if (std::regex_match(e.path().filename().string(), shard_name)) here.push_back(e.path().string());
+        if (shard_of_file_name(e.path().filename().string())) here.push_back(e.path().string());
       if (here.empty()) throw std::invalid_argument("--merge '" + p + "' holds no shard file (shard-I-of-N.h5)");
       std::sort(here.begin(), here.end());
       files.insert(files.end(), here.begin(), here.end());

@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
-#include <regex>
 #include <stdexcept>
 
 namespace etalon {
@@ -39,6 +38,33 @@ ShardRange shard_range(std::uint64_t runs, std::uint64_t shard, std::uint64_t sh
 
 std::string shard_file_name(std::uint64_t shard, std::uint64_t shards) {
   return "shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".h5";
+}
+
+namespace {
+
+// At most 15 decimal digits from name[at] on, the next character not a digit; advances `at`.
+bool read_count(const std::string& name, std::size_t& at, std::uint64_t& value) {
+  const std::size_t from = at;
+  value = 0;
+  while (at < name.size() && name[at] >= '0' && name[at] <= '9') {
+    if (at - from == 15) return false;
+    value = value * 10 + static_cast<std::uint64_t>(name[at++] - '0');
+  }
+  return at > from;
+}
+
+}  // namespace
+
+std::optional<std::pair<std::uint64_t, std::uint64_t>> shard_of_file_name(const std::string& name) {
+  static const std::string head = "shard-", middle = "-of-", tail = ".h5";
+  std::uint64_t shard = 0, shards = 0;
+  std::size_t at = head.size();
+  if (name.compare(0, head.size(), head) != 0 || !read_count(name, at, shard) ||
+      name.compare(at, middle.size(), middle) != 0)
+    return std::nullopt;
+  at += middle.size();
+  if (!read_count(name, at, shards) || name.compare(at, std::string::npos, tail) != 0) return std::nullopt;
+  return std::make_pair(shard, shards);
 }
 
 namespace {
@@ -275,11 +301,9 @@ ShardInfo fly_shard(const CampaignFile& f, const CampaignIdentity& id, std::uint
 
 std::vector<bool> complete_shards(const std::string& dir, const CampaignIdentity& id, std::uint64_t shards) {
   std::vector<bool> complete(shards, false);
-  static const std::regex shard_name(R"(shard-([0-9]+)-of-([0-9]+)\.h5)");
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    std::smatch m;
-    if (!std::regex_match(name, m, shard_name)) continue;
+    if (!shard_of_file_name(name)) continue;
     const std::string path = e.path().string();
     ShardInfo info;
     try {
@@ -295,7 +319,7 @@ std::vector<bool> complete_shards(const std::string& dir, const CampaignIdentity
                                   ", " + info.identity.version + ", " + std::to_string(info.identity.runs) + " runs, seed " +
                                   std::to_string(info.identity.seed) + "; this campaign: " + id.digest.substr(0, 12) + ", " +
                                   id.version + ", " + std::to_string(id.runs) + " runs, seed " + std::to_string(id.seed) + ")");
-    if (info.shard >= shards || m[1].str() != std::to_string(info.shard))
+    if (info.shard >= shards || name != shard_file_name(info.shard, info.shards))
       throw std::invalid_argument("shard file '" + path + "' holds shard " + std::to_string(info.shard) + ", not the one it is named");
     complete[info.shard] = true;
   }

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,9 @@ struct ShardRange {
 // shard < shards.
 ShardRange shard_range(std::uint64_t runs, std::uint64_t shard, std::uint64_t shards);
 std::string shard_file_name(std::uint64_t shard, std::uint64_t shards);  // "shard-3-of-8.h5"
+// The (I, N) of a file named "shard-I-of-N.h5" (I and N decimal, 1 to 15 digits each); none for any
+// other name.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> shard_of_file_name(const std::string& name);
 
 // Runs flown per block (results held in memory at once: a few tens of MB over four laws).
 inline constexpr std::uint64_t shard_block_runs = 1 << 15;
