@@ -49,6 +49,7 @@ foreach(dir runtime/flight runtime/simulation runtime/design runtime/scenario ru
           PATTERN "campaign_record.hpp" EXCLUDE
           PATTERN "campaign_shard.hpp" EXCLUDE
           PATTERN "campaign_merge.hpp" EXCLUDE
+          PATTERN "scratch_directory.hpp" EXCLUDE
           PATTERN "kernel_lanes_batch.hpp" EXCLUDE)     # the lanes' build-time template (xsimd)
 endforeach()
 install(EXPORT etalonTargets NAMESPACE etalon:: DESTINATION ${etalon_cmake_dir} COMPONENT dev)

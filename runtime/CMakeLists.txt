@@ -171,6 +171,7 @@ add_library(etalon_campaign_store
   campaign/campaign_record.cpp    # the campaign's header, identity and summary JSON
   campaign/campaign_shard.cpp     # a shard: runs first ... first + count - 1 flown and kept
   campaign/campaign_merge.cpp     # shards merged into the one-process summary
+  campaign/scratch_directory.cpp  # a private directory for one process's shard, removed after
 )
 etalon_stage_include_root(etalon_campaign_store runtime/campaign)
 target_link_libraries(etalon_campaign_store PUBLIC etalon_campaign PRIVATE PkgConfig::HDF5 OpenSSL::Crypto TBB::tbb)

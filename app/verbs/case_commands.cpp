@@ -120,11 +120,8 @@ void write_samples_csv(const FlownRun& run, const std::string& p) {
     std::fputc('\n', f);
     const std::size_t rows = c.values.empty() ? 0 : c.values.front().size();
     for (std::size_t k = 0; k < rows; ++k) {
-      for (std::size_t i = 0; i < c.values.size(); ++i) {
-        // A baseline's sign is an integer column.
-        if (c.names[i] == "sign") std::fprintf(f, ",%d", static_cast<int>(c.values[i][k]));
-        else std::fprintf(f, i ? ",%.17g" : "%.17g", c.values[i][k]);
-      }
+      // %.17g: every double read back exactly (a baseline's integer sign prints as -1, 0, 1).
+      for (std::size_t i = 0; i < c.values.size(); ++i) std::fprintf(f, i ? ",%.17g" : "%.17g", c.values[i][k]);
       std::fputc('\n', f);
     }
   });

@@ -11,6 +11,7 @@
 #include "etalon/runtime/campaign/campaign_merge.hpp"
 #include "etalon/runtime/campaign/campaign_summary.hpp"
 #include "etalon/runtime/campaign/distributed_campaign.hpp"
+#include "etalon/runtime/campaign/scratch_directory.hpp"
 #include "etalon/runtime/design/exact_transient.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/simulation/closed_loop.hpp"
@@ -327,28 +328,19 @@ std::string shard_directory(const char* option, const std::string& dir) {
   return dir;
 }
 
-// A campaign's scratch directory when no --out is given: the one shard a process flies, removed
-// after the summary (and by the signal handler if the run is stopped).
-class ScratchDirectory {
+// The scratch directory of a campaign flown with no --out (scratch_directory.hpp), known to the
+// signal handler too, which removes it if the run is stopped.
+class SignalCleanedScratch {
  public:
-  ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "etalon-campaign-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch directory in " + std::filesystem::temp_directory_path().string());
-    path_ = pattern;
-    slot_ = register_temporary(path_, TemporaryKind::tree);
-  }
-  ~ScratchDirectory() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-    unregister_temporary(slot_);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  const std::string& path() const noexcept { return path_; }
+  SignalCleanedScratch() : slot_(register_temporary(dir_.path(), TemporaryKind::tree)) {}
+  ~SignalCleanedScratch() { unregister_temporary(slot_); }   // before dir_ removes the tree
+  SignalCleanedScratch(const SignalCleanedScratch&) = delete;
+  SignalCleanedScratch& operator=(const SignalCleanedScratch&) = delete;
+  const std::string& path() const noexcept { return dir_.path(); }
 
  private:
-  std::string path_;
-  int slot_ = -1;
+  ScratchDirectory dir_;
+  int slot_;
 };
 
 // Shards a campaign is cut into when --shards is not given: one per 10^5 runs (a checkpoint a
@@ -422,7 +414,7 @@ int run_montecarlo(const MontecarloOptions& o, const MpiSession& mpi) {
   std::vector<ShardInfo> shards;
   if (!sharded) {
     // One shard in a scratch directory; over ranks, rank 0 receives the blocks into it.
-    std::optional<ScratchDirectory> scratch;
+    std::optional<SignalCleanedScratch> scratch;
     std::optional<ShardWriter> writer;
     if (root) scratch.emplace(), writer.emplace(scratch->path(), f, id, 0, 1);
     fly_blocks_distributed(c, 0, f.runs, threads, mpi, lanes, [&](const std::vector<std::uint64_t>& runs, const CampaignResults& r) {

@@ -12,15 +12,13 @@
 #include "etalon/runtime/campaign/campaign_shard.hpp"
 #include "etalon/runtime/campaign/lockstep_group.hpp"
 #include "etalon/runtime/campaign/run_table.hpp"
+#include "etalon/runtime/campaign/scratch_directory.hpp"
 
 #include <pybind11/stl.h>
-
-#include <stdlib.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,27 +30,6 @@ namespace etalon::python {
 namespace {
 
 namespace ce = campaign_envelope;
-
-// The campaign's one shard lives here while the call runs; removed on return, whatever happened.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "etalon-python-XXXXXX").string();
-    if (!::mkdtemp(pattern.data()))
-      throw std::runtime_error("cannot make a scratch directory in " + std::filesystem::temp_directory_path().string());
-    path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  const std::string& path() const noexcept { return path_; }
-
- private:
-  std::string path_;
-};
 
 // Thrown through the flight when the progress callback raised: the Python error is kept and raised
 // again once the GIL is back.
@@ -143,7 +120,7 @@ py::dict run_columns(const ShardInfo& shard, py::dict& draws_out) {
 
 py::dict montecarlo(const py::handle& path_like, std::optional<std::uint64_t> runs, std::optional<std::uint64_t> seed,
                     std::optional<int> threads, std::optional<std::size_t> lanes, const py::object& progress, bool table) {
-  const std::string path = py::str(py::module_::import("os").attr("fspath")(path_like)).cast<std::string>();
+  const std::string path = path_of(path_like, "montecarlo");
   CampaignFile f = load_campaign(path);
   if (runs) {
     if (*runs < 1 || *runs > ce::max_runs)
@@ -162,7 +139,7 @@ py::dict montecarlo(const py::handle& path_like, std::optional<std::uint64_t> ru
     throw std::invalid_argument("progress must be callable as progress(flown, runs), not a " +
                                 py::str(progress.get_type().attr("__name__")).cast<std::string>());
 
-  const ScratchDirectory scratch;
+  const ScratchDirectory scratch("etalon-python");   // the campaign's one shard while the call runs
   const CampaignIdentity id = campaign_identity(f);
   std::unique_ptr<py::error_already_set> raised;
   ShardProgress report;

@@ -1,6 +1,7 @@
 #include "python/bindings/python_values.hpp"
 
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/scenario/input_files.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -30,7 +31,11 @@ py::object to_python(const nlohmann::json& j) {
   }
 }
 
-nlohmann::json from_python(const py::handle& value, const std::string& what) {
+namespace {
+
+nlohmann::json from_python(const py::handle& value, const std::string& what, int depth) {
+  if (depth > kMaxJsonDepth)
+    throw std::invalid_argument(what + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   if (value.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::int_>(value)) {
@@ -56,18 +61,34 @@ nlohmann::json from_python(const py::handle& value, const std::string& what) {
       if (!py::isinstance<py::str>(key))
         throw std::invalid_argument(what + ": the key " + py::repr(key).cast<std::string>() + " is not a string");
       const std::string k = key.cast<std::string>();
-      j[k] = from_python(x, what + "." + k);
+      j[k] = from_python(x, what + "." + k, depth + 1);
     }
     return j;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     nlohmann::json j = nlohmann::json::array();
     std::size_t i = 0;
-    for (const auto& x : value) j.push_back(from_python(x, what + "[" + std::to_string(i++) + "]"));
+    for (const auto& x : value) j.push_back(from_python(x, what + "[" + std::to_string(i++) + "]", depth + 1));
     return j;
   }
   throw std::invalid_argument(what + ": a " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
                               " is not a JSON value (dict, list, str, int, float, bool or None)");
+}
+
+}  // namespace
+
+nlohmann::json from_python(const py::handle& value, const std::string& what) { return from_python(value, what, 1); }
+
+std::string path_of(const py::handle& value, const char* what) {
+  py::object path;
+  try {
+    path = py::module_::import("os").attr("fspath")(value);
+  } catch (const py::error_already_set&) {
+    throw std::invalid_argument(std::string(what) + " takes a path (str or os.PathLike), not a " +
+                                py::str(value.get_type().attr("__name__")).cast<std::string>());
+  }
+  if (!py::isinstance<py::str>(path)) throw std::invalid_argument(std::string(what) + ": a path given as bytes; give it as str");
+  return path.cast<std::string>();
 }
 
 Rows::Rows(const py::handle& value, const char* what, int k, bool one_row) : k_(k) {

@@ -21,8 +21,12 @@ namespace py = pybind11;
 py::object to_python(const nlohmann::json& j);
 // A Python value made of dict (str keys), list/tuple, str, int, float, bool, None as JSON;
 // std::invalid_argument naming `what` and the path inside it for anything else (a non-finite float
-// included: JSON has none).
+// included: JSON has none) and for nesting deeper than a JSON file may have (kMaxJsonDepth).
 nlohmann::json from_python(const py::handle& value, const std::string& what);
+
+// A path given as str or os.PathLike, as the libraries take it; std::invalid_argument naming
+// `what` for anything else (bytes included).
+std::string path_of(const py::handle& value, const char* what);
 
 // Rows of a numpy array (or anything numpy converts) of shape (n, k), or (k,) for one row given to
 // every one of n rows: row(i) is the i-th k-vector. std::invalid_argument naming `what`, the shape

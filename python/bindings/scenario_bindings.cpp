@@ -5,7 +5,6 @@
 #include "etalon/runtime/scenario/case_scenario.hpp"
 #include "etalon/runtime/scenario/flight_record.hpp"
 #include "etalon/runtime/scenario/fly.hpp"
-#include "etalon/runtime/scenario/json_document.hpp"
 
 #include "etalon/runtime/flight/quaternion.hpp"
 
@@ -31,22 +30,12 @@ ScenarioCase load(const py::handle& source, const std::optional<double>& duratio
   const double d = duration_override(duration);
   if (py::isinstance<py::dict>(source)) {
     const std::string path = name.value_or("<dict>");
-    // Through the same JSON reader as a file (its depth bound, its duplicate-key refusal do not
-    // arise from a dict, whose keys are unique).
-    const nlohmann::json j = from_python(source, path);
-    return load_case_json(path, j, d);
+    // As the file's JSON once read (load_case_json); a dict has no duplicate keys, and its depth
+    // is bounded as a file's is (from_python).
+    return load_case_json(path, from_python(source, path), d);
   }
   if (name) throw std::invalid_argument("load_scenario: name= labels a dict, not a file (its path names it)");
-  const py::object fspath = py::module_::import("os").attr("fspath");
-  py::object path;
-  try {
-    path = fspath(source);
-  } catch (const py::error_already_set&) {
-    throw std::invalid_argument("load_scenario takes a path (str or os.PathLike) or a dict, not a " +
-                                py::str(source.get_type().attr("__name__")).cast<std::string>());
-  }
-  if (!py::isinstance<py::str>(path)) throw std::invalid_argument("load_scenario: a path given as bytes; give it as str");
-  return load_case(path.cast<std::string>(), d);
+  return load_case(path_of(source, "load_scenario"), d);
 }
 
 py::dict columns_dict(const SampleColumns& c) {

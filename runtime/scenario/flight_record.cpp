@@ -5,65 +5,44 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace etalon {
 
 using nlohmann::json;
 
-namespace {
-
-// Appends the named columns of one sample row.
-class ColumnWriter {
- public:
-  ColumnWriter(SampleColumns& c, std::size_t rows) : c_(c), rows_(rows) {}
-  void add(std::string name, std::size_t k, double x) {
-    if (k == 0) {
-      c_.names.push_back(std::move(name));
-      c_.values.emplace_back();
-      c_.values.back().reserve(rows_);
-    }
-    c_.values[column_++].push_back(x);
-  }
-  void next_row() { column_ = 0; }
-
- private:
-  SampleColumns& c_;
-  std::size_t rows_;
-  std::size_t column_ = 0;
-};
-
-const char* const q_names[] = {"q0", "q1", "q2", "q3"};
-const char* const w_names[] = {"w1", "w2", "w3"};
-const char* const u_names[] = {"u1", "u2", "u3"};
-
-}  // namespace
-
 SampleColumns sample_columns(const FlownRun& run) {
   SampleColumns c;
-  ColumnWriter w(c, run.samples.size());
-  const auto head = [&](std::size_t k, const LoopSample& x) {
-    const Eigen::Vector4d q = to_vector4(x.lambda);
-    w.add("t", k, x.t);
-    for (int i = 0; i < 4; ++i) w.add(q_names[i], k, q[i]);
-    for (int i = 0; i < 3; ++i) w.add(w_names[i], k, x.omega_x[i]);
-  };
+  c.names = {"t", "q0", "q1", "q2", "q3", "w1", "w2", "w3"};
+  // A baseline: ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized
+  // prediction; a paper law: its states, its error variable and the exact transient.
+  const std::vector<std::string> middle =
+      run.baseline ? std::vector<std::string>{"nu0", "nu1", "nu2", "nu3", "sign", "phi_deg", "phi_lin_deg"}
+                   : std::vector<std::string>{"s", "om0", "mu0", "mu1", "mu2", "mu3", "ref0", "ref1", "ref2", "ref3"};
+  c.names.insert(c.names.end(), middle.begin(), middle.end());
+  c.names.insert(c.names.end(), {"u1", "u2", "u3"});
+  c.values.assign(c.names.size(), {});
+  for (auto& column : c.values) column.reserve(run.samples.size());
   for (std::size_t k = 0; k < run.samples.size(); ++k) {
     const LoopSample& x = run.samples[k];
-    w.next_row();
-    head(k, x);
+    const Eigen::Vector4d q = to_vector4(x.lambda);
+    std::size_t i = 0;
+    const auto put = [&](double v) { c.values[i++].push_back(v); };
+    put(x.t);
+    for (int j = 0; j < 4; ++j) put(q[j]);
+    for (int j = 0; j < 3; ++j) put(x.omega_x[j]);
     if (run.baseline) {
-      // ν* = λ̄°∘λ on the body's integrated sign, the law's sign, φ and its linearized prediction.
-      for (int i = 0; i < 4; ++i) w.add("nu" + std::to_string(i), k, x.mu[i]);
-      w.add("sign", k, x.sign);
-      w.add("phi_deg", k, run.phi_deg[k]);
-      w.add("phi_lin_deg", k, run.predicted_phi_deg[k]);
+      for (int j = 0; j < 4; ++j) put(x.mu[j]);
+      put(x.sign);
+      put(run.phi_deg[k]);
+      put(run.predicted_phi_deg[k]);
     } else {
-      w.add("s", k, x.s);
-      w.add("om0", k, x.omega0);
-      for (int i = 0; i < 4; ++i) w.add("mu" + std::to_string(i), k, x.mu[i]);
-      for (int i = 0; i < 4; ++i) w.add("ref" + std::to_string(i), k, run.exact_mu[k][i]);
+      put(x.s);
+      put(x.omega0);
+      for (int j = 0; j < 4; ++j) put(x.mu[j]);
+      for (int j = 0; j < 4; ++j) put(run.exact_mu[k][j]);
     }
-    for (int i = 0; i < 3; ++i) w.add(u_names[i], k, x.torque[i]);
+    for (int j = 0; j < 3; ++j) put(x.torque[j]);
   }
   return c;
 }

@@ -99,5 +99,7 @@ def test_bad_campaigns_are_value_errors_with_the_commands_message(regular, run_c
         etalon.montecarlo(regular, runs=0)
     with pytest.raises(ValueError, match="budget"):
         etalon.montecarlo(regular, runs=10 ** 11)
+    with pytest.raises(ValueError, match="bytes"):
+        etalon.montecarlo(str(regular).encode(), runs=10)
     with pytest.raises(ValueError, match="progress"):
         etalon.montecarlo(regular, runs=10, progress=3)

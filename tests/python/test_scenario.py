@@ -83,6 +83,13 @@ def test_values_no_json_holds_are_refused():
         etalon.load_scenario({"law": object()})
     with pytest.raises(ValueError, match="takes a path"):
         etalon.load_scenario(42)
+    with pytest.raises(ValueError, match="bytes"):
+        etalon.load_scenario(b"examples/slew_170.json")
+    deep = []
+    for _ in range(100000):   # far deeper than any JSON file may be: refused, not a stack overflow
+        deep = [deep]
+    with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+        etalon.load_scenario({"law": "(5.7)-(5.12)", "program": deep})
     with pytest.raises(ValueError, match="duration"):
         etalon.load_scenario({"law": "(5.7)-(5.12)"}, duration=-1)
 
