@@ -21,6 +21,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(xsimd 8 REQUIRED)      # header only: the generated kernels over SIMD lanes (runtime/flight)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework context)  # context: fibers of the campaign lanes
 find_package(Simbody REQUIRED)
+# verify/: the second rigid-body engine. Debian's mujocoConfig.cmake names /usr/include/libqhull_r/,
+# which no package installs, as an include directory of mujoco::mujoco (CMake then refuses the
+# target), so the library and header are found directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)          # oneTBB: the campaigns over threads
@@ -54,7 +59,7 @@ if(ETALON_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_subdirectory(runtime)     # flight (Eigen, generated/), simulation and design on top of it
-add_subdirectory(verify)      # Simbody cross-check
+add_subdirectory(verify)      # Simbody and MuJoCo cross-checks
 add_subdirectory(traceability)  # each equation to its code, kernel and tests, scanned from the sources
 # The HTML page on top of verify/, traceability/ and the campaigns. Its objects go to build/report_library:
 # build/report is where `scripts/quickstart run` writes the page, a directory the report replaces whole.

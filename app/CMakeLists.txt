@@ -11,8 +11,9 @@ etalon_stage_include_root(etalon app)
 target_link_libraries(etalon PRIVATE etalon_simulation)
 # etalon verify, program-equations, generate: the proofs, sec. 4 against (4.1), generated/.
 target_sources(etalon PRIVATE verbs/verify_command.cpp verbs/program_equations_command.cpp verbs/generate_command.cpp)
-# etalon crosscheck: the built-in cases on Simbody (a scenario file's case: verbs/case_commands.cpp).
-target_sources(etalon PRIVATE verbs/crosscheck_command.cpp)
+# etalon crosscheck: the built-in cases on Simbody, MuJoCo or both (a scenario file's case:
+# verbs/case_commands.cpp), their table and JSON.
+target_sources(etalon PRIVATE verbs/crosscheck_command.cpp verbs/crosscheck_output.cpp)
 # etalon design: scalar gains from specifications (sec. 3).
 target_sources(etalon PRIVATE verbs/design_command.cpp verbs/design_report.cpp verbs/quaternion_design.cpp)
 target_link_libraries(etalon PRIVATE etalon_design)

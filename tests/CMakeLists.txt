@@ -751,3 +751,5 @@ add_custom_target(sanitized_suite DEPENDS ${etalon_sanitized_targets})
 # no part of the build may live there (the report library builds in build/report_library).
 add_test(NAME quickstart_report_directory
          COMMAND bash -c "test ! -d '${PROJECT_BINARY_DIR}/report/CMakeFiles' || { echo '${PROJECT_BINARY_DIR}/report holds CMake objects: scripts/quickstart run cannot write the report there'; exit 1; }")
+# MuJoCo beside Simbody: its conventions, its own error, every built-in case and the negative controls.
+etalon_test(test_verify_mujoco SOURCES test_verify_mujoco.cpp LIBS etalon_verify ${MUJOCO_LIBRARY})

@@ -4,6 +4,7 @@
 #include "etalon/runtime/design/modal_design.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -154,41 +155,79 @@ std::vector<CrosscheckCase> cases_of(const CrosscheckScenario& sc, const std::ve
   return out;
 }
 
-CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const CrosscheckCase& c) {
-  if (c.gains.structure() == GainStructure::scalar &&
-      to_string(c.gains.scalar().regime()) != c.regime)
-    throw std::invalid_argument(std::string("crosscheck case ") + c.law.id() + ": regime " +
-                                c.regime + " but gains give " +
-                                to_string(c.gains.scalar().regime()));
+double mujoco_step_for(double fastest, double longest) {
+  if (!(fastest > 0) || !std::isfinite(fastest)) return longest;
+  return std::min(longest, kMujocoPhasePerStep / fastest);
+}
+
+double fastest_rate(const CrosscheckScenario& sc, const CrosscheckCase& c) {
+  const BodyState start = crosscheck_start(sc, c);
+  return reference_rate(c.law, c.gains) + start.omega_x.norm() + program_peak_rate(*program_motion(sc), sc.duration);
+}
+
+double mujoco_timestep(const CrosscheckScenario& sc, const CrosscheckCase& c) {
+  return mujoco_step_for(fastest_rate(sc, c), sc.timestep);
+}
+
+void require_mujoco_budget(const CrosscheckScenario& sc, const CrosscheckCase& c) {
+  const double h = mujoco_timestep(sc, c);
+  const double steps = sc.duration / h;
+  if (!(steps <= kMaxMujocoSteps))
+    throw std::invalid_argument(std::string("crosscheck ") + c.law.id() + " " + c.regime + ": duration " +
+                                format_number(sc.duration) + " s takes " + format_number(std::ceil(steps)) +
+                                " MuJoCo steps of " + format_number(h) + " s (fastest rate " +
+                                format_number(fastest_rate(sc, c)) + " rad/s), more than the " +
+                                format_number(kMaxMujocoSteps) + " allowed");
+}
+
+BodyState crosscheck_start(const CrosscheckScenario& sc, const CrosscheckCase& c) {
   if (!sc.error_axis.allFinite() || sc.error_axis.norm() == 0)
     throw std::invalid_argument("crosscheck: error_axis must be finite and non-zero");
   if (!(std::isfinite(c.initial_error_deg) && c.initial_error_deg >= 0 && c.initial_error_deg <= 360))
     throw std::invalid_argument(std::string("crosscheck case ") + c.law.id() + " " + c.regime +
                                 ": initial_error_deg must be finite and in [0, 360], got " +
                                 format_number(c.initial_error_deg));
-
-  const std::shared_ptr<const ProgramMotion> program = program_motion(sc);
-  const ProgramSample program0 = program->at(0.0);
+  if (sc.initial_state) return *sc.initial_state;
+  const ProgramSample program0 = program_motion(sc)->at(0.0);
   const double phi = c.initial_error_deg * kPi / 180.0;
   const Eigen::Quaterniond nu_star0 =
       make_quaternion(std::cos(phi / 2), std::sin(phi / 2) * sc.error_axis.normalized());
+  return BodyState{(program0.lambda * nu_star0).normalized(), program0.omega_z + sc.initial_rate_error};
+}
+
+CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const CrosscheckCase& c, Engine engine) {
+  if (c.gains.structure() == GainStructure::scalar &&
+      to_string(c.gains.scalar().regime()) != c.regime)
+    throw std::invalid_argument(std::string("crosscheck case ") + c.law.id() + ": regime " +
+                                c.regime + " but gains give " +
+                                to_string(c.gains.scalar().regime()));
+
+  const std::shared_ptr<const ProgramMotion> program = program_motion(sc);
+  const ProgramSample program0 = program->at(0.0);
+  const BodyState initial = crosscheck_start(sc, c);
 
   ClosedLoopConfig cfg;
   cfg.law = c.law;
   cfg.gains = c.gains;
+  cfg.applied_gains = c.applied_gains;
+  cfg.torque_axes = sc.torque_axes;
   cfg.inertia = sc.inertia;
   cfg.mass = sc.mass;
   cfg.program = program;
   cfg.disturbance = sc.torque_model ? sc.torque_model : ExternalTorque(sc.disturbance);
   cfg.unmodelled_disturbance = sc.unmodelled_disturbance;
-  cfg.lambda0 = sc.initial_state ? sc.initial_state->lambda : (program0.lambda * nu_star0).normalized();
-  cfg.omega_x0 = sc.initial_state ? sc.initial_state->omega_x : program0.omega_z + sc.initial_rate_error;
+  cfg.lambda0 = initial.lambda;
+  cfg.omega_x0 = initial.omega_x;
   cfg.s0 = 1.0;
   cfg.omega00 = 0.0;
   cfg.duration = sc.duration;
   cfg.output_interval = sc.output_interval;
   cfg.accuracy = sc.accuracy;
   cfg.integrator = sc.integrator;
+  if (engine == Engine::mujoco) {
+    require_mujoco_budget(sc, c);
+    cfg.timestep = mujoco_timestep(sc, c);
+  }
 
   const LawStates states0 = c.law.state_count() == 2 ? LawStates(cfg.s0, cfg.omega00) : LawStates::Zero();
   const TransientStart start =
@@ -205,12 +244,13 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
     const Eigen::Quaterniond nu = program0.lambda.conjugate() * cfg.lambda0;
     res.initial_error_deg = 2 * std::atan2(nu.vec().norm(), nu.w()) * 180.0 / kPi;
   }
-  res.integrator = to_string(sc.integrator);
+  res.engine = to_string(engine);
+  res.integrator = integration_of(engine, cfg);
   res.gain_structure = to_string(c.gains.structure());
   res.gain_values.assign(c.gains.packed(), c.gains.packed() + c.gains.size());
   res.tolerance = sc.mu_tolerance;
 
-  const ClosedLoopStats stats = run_closed_loop(cfg, [&](const ClosedLoopSample& x, bool at_output) {
+  const ClosedLoopStats stats = run_on_engine(engine, cfg, [&](const ClosedLoopSample& x, bool at_output) {
     const Eigen::Vector4d mu =
         c.law.error(x.lambda, x.omega_x, x.program, LawStates(x.s, x.omega0), c.gains).x;
     const Eigen::Vector4d ref = exact.mu(x.t);
@@ -230,10 +270,10 @@ CrosscheckResult run_crosscheck_case(const CrosscheckScenario& sc, const Crossch
   return res;
 }
 
-std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario) {
+std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario, Engine engine) {
   std::vector<CrosscheckResult> out;
   out.reserve(scenario.cases.size());
-  for (const CrosscheckCase& c : scenario.cases) out.push_back(run_crosscheck_case(scenario, c));
+  for (const CrosscheckCase& c : scenario.cases) out.push_back(run_crosscheck_case(scenario, c, engine));
   return out;
 }
 

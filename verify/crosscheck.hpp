@@ -1,6 +1,7 @@
 #pragma once
-// Cross-check on Simbody: each case closes the loop of one law of the generated catalogue (torque
-// from its generated kernel) on Simbody's rigid-body dynamics (simbody_closed_loop.hpp) and compares
+// Cross-check on a rigid-body engine: each case closes the loop of one law of the generated catalogue
+// (torque from its generated kernel) on Simbody's or MuJoCo's rigid-body dynamics (engine.hpp) and
+// compares
 // the simulated variable of its reference form (μ = N − 1, μ* = N* − 1, y or z; Law::error) with the
 // exact transient (LawTransient: (3.2)/(3.4)/(3.6) or (3.8)) whose constants (3.7) come from the
 // same initial state.
@@ -11,7 +12,7 @@
 #include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/scalar_gains.hpp"
 #include "verify/disturbance.hpp"
-#include "verify/simbody_closed_loop.hpp"
+#include "verify/engine.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -22,6 +23,18 @@
 #include <vector>
 
 namespace etalon {
+
+// MuJoCo's step in the cross-checks (docs/crosscheck.md): at most kMujocoTimestep, s
+// (CrosscheckScenario::timestep), and short enough that the case's fastest motion turns at most
+// kMujocoPhasePerStep radians a step: MuJoCo's quaternion update is of second order, and at 1e-3 s
+// on the built-in cases (fastest ≈ 1 rad/s) its error stays a decade under the 1e-7 tolerance.
+// A run of more than kMaxMujocoSteps steps (about a minute at the measured ~6 µs a step) is refused
+// before it starts.
+inline constexpr double kMujocoTimestep = 1e-3;
+inline constexpr double kMujocoPhasePerStep = 2e-3;
+inline constexpr double kMaxMujocoSteps = 1e7;
+// min(longest, kMujocoPhasePerStep / fastest), fastest in rad/s.
+double mujoco_step_for(double fastest, double longest = kMujocoTimestep);
 
 // The initial error a law's cases start from by default: 150° for a law singular at φ = 180°
 // (Law::singular_at_180: it divides by ν0, and its loop is linear only while ν0 keeps its sign),
@@ -39,6 +52,9 @@ struct CrosscheckCase {
   // φ of the initial error λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2)), degrees, finite and in [0, 360]
   // (checked by run_crosscheck_case).
   double initial_error_deg;
+  // A negative control: the engine flies the law with these gains while μ is compared with the
+  // transient of `gains` (ClosedLoopConfig::applied_gains). Empty: `gains`.
+  std::optional<LawGains> applied_gains{};
 };
 
 // Matrix gains of the three matrix cases "matrix-a", "matrix-b", "matrix-c" (index 0, 1, 2):
@@ -91,6 +107,12 @@ struct CrosscheckScenario {
   double output_interval = 1.0;    // rows every output_interval seconds
   double accuracy = 1e-11;         // Simbody integrator accuracy
   SimbodyIntegrator integrator = SimbodyIntegrator::runge_kutta_merson;
+  // MuJoCo's longest RK4 step, s (mujoco_closed_loop.hpp): its quaternion update is of second order
+  // (docs/crosscheck.md), so the step is short enough that MuJoCo's own error over 300 s stays a
+  // decade under mu_tolerance.
+  double timestep = kMujocoTimestep;
+  // A negative control: `ground` hands the law's torque to the engine in the wrong axes.
+  TorqueAxes torque_axes = TorqueAxes::body;
   double mu_tolerance = 1e-7;      // requirement on max |μ_sim − μ_exact|
   std::vector<CrosscheckCase> cases;
 };
@@ -122,9 +144,9 @@ std::vector<CrosscheckCase> cases_of(const CrosscheckScenario& scenario,
 
 struct CrosscheckRow {
   double t;
-  Eigen::Vector4d q;    // λ, scalar first (Simbody's q, normalized)
+  Eigen::Vector4d q;    // λ, scalar first (the engine's quaternion, normalized)
   Eigen::Vector3d w;    // ω_X, body axes
-  double s, om0;        // controller states (Simbody z)
+  double s, om0;        // controller states (Simbody's z, MuJoCo's activations)
   Eigen::Vector4d mu;   // simulated variable of the law's form (Law::error(...).x)
   Eigen::Vector4d ref;  // exact μ(t), LawTransient from transient_start
   Eigen::Vector3d u;    // U_X, body axes
@@ -136,13 +158,14 @@ struct CrosscheckResult {
   std::string reference_form;  // e.g. "(1.4)"
   std::string regime;     // "underdamped", "critical", "overdamped"; "matrix-a" ...
   double initial_error_deg = 0;  // the case's initial error φ, degrees
-  std::string integrator; // Simbody integrator name
+  std::string engine;     // "simbody", "mujoco" (to_string(Engine))
+  std::string integrator; // Simbody's integrator name, or MuJoCo's "RK4, h = 0.001 s"
   std::string gain_structure;      // "scalar", "matrix", "quaternion"
   std::vector<double> gain_values; // packed in the generated struct's order (scalar: p0, q0)
   double max_mu_error = 0;       // max over every accepted step of |μ_sim − μ_exact| (4-D norm)
   double max_mu_error_time = 0;  // where it occurred
   double final_mu = 0;           // |μ_sim| at the end
-  double wall_s = 0;             // wall-clock seconds of the Simbody run
+  double wall_s = 0;             // wall-clock seconds of the engine's run
   double simulated_s = 0;        // simulated seconds
   long steps = 0;                // accepted integrator steps
   long realizations = 0;         // system realizations (right-hand-side evaluations)
@@ -151,12 +174,25 @@ struct CrosscheckResult {
   std::vector<CrosscheckRow> rows;  // at t = 0, output_interval, …, duration
 };
 
-// One result per scenario case, in order. Throws std::invalid_argument for an inconsistent case
+// The case's fastest rate, rad/s: ρ of its reference form + |ω_X(0)| + the program's peak rate
+// (scenario_envelope.hpp), and MuJoCo's step for it (mujoco_step_for with the scenario's timestep).
+double fastest_rate(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+double mujoco_timestep(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+// std::invalid_argument naming the duration when the case's MuJoCo run would take more than
+// kMaxMujocoSteps steps.
+void require_mujoco_budget(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+
+// The start of case `c`: the scenario's initial_state, else λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2))
+// and ω_X(0) = ω_Z°(0) + initial_rate_error (s(0) = 1, ω0(0) = 0 for a regular law).
+BodyState crosscheck_start(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+
+// One result per scenario case, in order, on `engine`. Throws std::invalid_argument for an inconsistent case
 // (scalar gains whose regime is not the case's, an initial error not finite or outside [0, 360],
 // matrix gains that are not stable) or scenario, and Law::error's refusal of a singular law's start
 // within its margin of φ = 180°; does not throw when the tolerance is missed (see passed()).
-std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario);
-CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const CrosscheckCase& c);
+std::vector<CrosscheckResult> run_crosscheck(const CrosscheckScenario& scenario, Engine engine = Engine::simbody);
+CrosscheckResult run_crosscheck_case(const CrosscheckScenario& scenario, const CrosscheckCase& c,
+                                     Engine engine = Engine::simbody);
 
 // CSV of result.rows with the header
 // t,q0,q1,q2,q3,w1,w2,w3,s,om0,mu0,mu1,mu2,mu3,ref0,ref1,ref2,ref3,u1,u2,u3

@@ -3,7 +3,8 @@
 #include "etalon/runtime/design/small_angle_prediction.hpp"
 #include "etalon/runtime/simulation/baseline_loop.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
-#include "verify/simbody_closed_loop.hpp"
+#include "etalon/runtime/flight/require.hpp"
+#include "etalon/runtime/scenario/scenario_envelope.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@
 
 namespace etalon {
 
-BaselineCrosscheck crosscheck_baseline_on_simbody(const RunSpec& c) {
+BaselineCrosscheck crosscheck_baseline_on_engine(const RunSpec& c, Engine engine) {
   const BaselineSpec& spec = *c.baseline;
   // The runtime loop first (continuous, the law's own model), its rows every output_interval on its
   // continuous solution.
@@ -32,15 +33,20 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const RunSpec& c) {
   config.omega_x0 = c.initial.omega_x;
   config.duration = c.duration;
   config.output_interval = c.output_interval;
+  if (engine == Engine::mujoco) {
+    require_mujoco_budget(c);
+    config.timestep = mujoco_timestep(c);
+  }
   BaselineCrosscheck r;
+  r.engine = to_string(engine);
   r.tolerance_deg = baseline_crosscheck_tolerance_deg;
   const SmallAnglePrediction lin = SmallAnglePrediction::of_baseline(spec, c.setup.inertia, c.program->at(0), c.initial);
   std::size_t j = 0;
-  const ClosedLoopStats stats = run_closed_loop(config, [&](const ClosedLoopSample& x, bool at_output) {
+  const ClosedLoopStats stats = run_on_engine(engine, config, [&](const ClosedLoopSample& x, bool at_output) {
     law->commit(x.lambda, x.program);  // the hysteretic switch, between accepted steps
     if (!at_output) return;
     const double phi = error_deg(x.lambda, x.program.lambda);
-    // The runtime loop's row at the same time; none: the row is Simbody's alone.
+    // The runtime loop's row at the same time; none: the row is the engine's alone.
     while (j + 1 < runtime.size() && runtime[j + 1].t <= x.t + 1e-9) ++j;
     double phi_rt = NAN;
     if (std::abs(runtime[j].t - x.t) <= 1e-9 * std::max(1.0, x.t)) {
@@ -57,13 +63,45 @@ BaselineCrosscheck crosscheck_baseline_on_simbody(const RunSpec& c) {
   return r;
 }
 
-CrosscheckResult crosscheck_on_simbody(const RunSpec& c) {
+namespace {
+
+CrosscheckScenario scenario_of(const RunSpec& c) {
   CrosscheckScenario sc = own_scenario(c.setup.inertia.matrix(), c.program, c.torque, c.initial);
   sc.duration = c.duration;
   sc.output_interval = c.output_interval;
   sc.mu_tolerance = c.mu_tolerance;
   sc.cases = {CrosscheckCase(c.setup.law, c.regime, c.setup.gains)};
-  return run_crosscheck_case(sc, sc.cases.front());
+  return sc;
+}
+
+}  // namespace
+
+CrosscheckResult crosscheck_on_engine(const RunSpec& c, Engine engine) {
+  const CrosscheckScenario sc = scenario_of(c);
+  return run_crosscheck_case(sc, sc.cases.front(), engine);
+}
+
+double mujoco_timestep(const RunSpec& c) {
+  if (!c.baseline) {
+    const CrosscheckScenario sc = scenario_of(c);
+    return mujoco_timestep(sc, sc.cases.front());
+  }
+  // setup holds the baseline's linear specification, (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n².
+  return mujoco_step_for(reference_rate(c.setup.law, c.setup.gains) + c.initial.omega_x.norm() +
+                         program_peak_rate(*c.program, c.duration));
+}
+
+void require_mujoco_budget(const RunSpec& c) {
+  if (!c.baseline) {
+    const CrosscheckScenario sc = scenario_of(c);
+    require_mujoco_budget(sc, sc.cases.front());
+    return;
+  }
+  const double h = mujoco_timestep(c);
+  if (!(c.duration / h <= kMaxMujocoSteps))
+    throw std::invalid_argument("crosscheck " + c.law_name() + ": duration " + format_number(c.duration) +
+                                " s takes " + format_number(std::ceil(c.duration / h)) + " MuJoCo steps of " +
+                                format_number(h) + " s, more than the " + format_number(kMaxMujocoSteps) + " allowed");
 }
 
 }  // namespace etalon

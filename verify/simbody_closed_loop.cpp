@@ -28,32 +28,6 @@ namespace {
 
 namespace sf = simbody_frames;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("closed loop: " + what);
-}
-
-// Every check names the bad value (runtime/require.hpp).
-void validate(const ClosedLoopConfig& c) {
-  require(c.program != nullptr, "no program motion");
-  require(c.law.has_value() != static_cast<bool>(c.control), c.control ? "both a law and a control" : "no law");
-  require_unit(c.lambda0, "closed loop lambda0");
-  require_finite(c.omega_x0, "closed loop omega_x0");
-  require_positive(c.mass, "closed loop mass");
-  require_positive(c.duration, "closed loop duration");
-  require_positive(c.output_interval, "closed loop output_interval");
-  require(require_positive(c.accuracy, "closed loop accuracy") < 1,
-          "accuracy must be < 1, got " + format_number(c.accuracy));
-  if (c.control) return;
-  if (c.law->state_count() == 2) {
-    require_positive(c.s0, "closed loop s0");
-    require_finite(c.omega00, "closed loop omega00");
-  }
-  if (c.gains.structure() != c.law->gain_structure())
-    throw std::invalid_argument(std::string("closed loop: law ") + c.law->id() + " takes " +
-                                to_string(c.law->gain_structure()) + " gains, got " + c.gains.describe());
-  require_stable_gains(*c.law, c.gains);
-}
-
 // The Simbody model. Force elements hold a reference to it; it outlives every integration.
 class Model {
  public:
@@ -96,7 +70,11 @@ class ControlForce final : public SimTK::Force::Custom::Implementation {
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-    sf::apply_body_axes_torque(model_.body, state, model_.law(state).torque, bodyForces);
+    const Eigen::Vector3d U = model_.law(state).torque;
+    if (model_.config.torque_axes == TorqueAxes::body)
+      sf::apply_body_axes_torque(model_.body, state, U, bodyForces);
+    else  // the negative control: U_X's components taken as a ground-axes torque
+      model_.body.applyBodyTorque(state, sf::to_simtk(U), bodyForces);
   }
 
   // zdot belongs to the Acceleration stage (as Measure::Integrate does it); the law depends on
@@ -148,10 +126,7 @@ Model::Model(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {
 SimTK::State Model::initial_state() {
   SimTK::State state = system.getDefaultState();
   // The run starts on λ°(0)'s hemisphere, as the onboard controller and the runtime loops do.
-  sf::set_attitude_and_rate(body, state,
-                            config.control ? config.lambda0.normalized()
-                                           : in_hemisphere_of(config.lambda0.normalized(), config.program->at(0.0).lambda),
-                            config.omega_x0);
+  sf::set_attitude_and_rate(body, state, start_attitude(config), config.omega_x0);
   return state;
 }
 
@@ -172,12 +147,7 @@ LawOutput Model::law(const SimTK::State& state) const {
 
 LawOutput Model::evaluate(double t, const Eigen::Quaterniond& lambda, const Eigen::Vector3d& omega_x,
                           const ProgramSample& program, const LawStates& z, const Eigen::Vector3d& M) const {
-  if (!config.control) return config.law->evaluate(lambda, omega_x, program, z, config.gains, inertia, M);
-  LawOutput out;
-  out.torque = config.control(t, lambda, omega_x, program, M);
-  out.eps_x = inertia.inverse() * (out.torque + M - omega_x.cross(inertia.matrix() * omega_x));
-  out.state_rate.setZero();
-  return out;
+  return applied_law(config, inertia, t, lambda, omega_x, program, z, M);
 }
 
 ClosedLoopSample Model::sample(const SimTK::State& state) const {
@@ -216,7 +186,7 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const ClosedLoopConfig& c,
                                                         SimTK::CPodes::Newton);
       break;
   }
-  require(integ != nullptr, "unknown integrator");
+  if (!integ) throw std::invalid_argument("closed loop: unknown integrator");
   integ->setAccuracy(c.accuracy);
   integ->setConstraintTolerance(c.accuracy);
   integ->setAllowInterpolation(false);     // output times are stepped to, not interpolated
@@ -228,7 +198,7 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const ClosedLoopConfig& c,
 }  // namespace
 
 ClosedLoopStats run_closed_loop(const ClosedLoopConfig& config, const ClosedLoopObserver& observer) {
-  validate(config);
+  require_valid_closed_loop(config);
   Model model(config);
   SimTK::State state = model.initial_state();
   std::unique_ptr<SimTK::Integrator> integ = make_integrator(config, model.system);

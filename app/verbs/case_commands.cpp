@@ -10,6 +10,7 @@
 #include "etalon/runtime/flight/controller_divergence.hpp"
 #include "etalon/runtime/flight/quaternion.hpp"
 #include "verify/crosscheck.hpp"
+#include "app/verbs/crosscheck_output.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -154,120 +155,192 @@ namespace {
 
 void write_baseline_crosscheck_csv(const BaselineCrosscheck& r, const std::string& p) {
   write_text_file(p, [&](std::FILE* f) {
-    std::fputs("t,q0,q1,q2,q3,w1,w2,w3,phi_simbody_deg,phi_runtime_deg,phi_lin_deg,u1,u2,u3\n", f);
+    std::fprintf(f, "t,q0,q1,q2,q3,w1,w2,w3,phi_%s_deg,phi_runtime_deg,phi_lin_deg,u1,u2,u3\n", r.engine.c_str());
     for (const BaselineCrosscheck::Row& x : r.rows) {
       std::fprintf(f, "%.17g", x.t);
       for (int i = 0; i < 4; ++i) std::fprintf(f, ",%.17g", x.q[i]);
       for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.w[i]);
-      std::fprintf(f, ",%.17g,%.17g,%.17g", x.phi_simbody_deg, x.phi_runtime_deg, x.phi_lin_deg);
+      std::fprintf(f, ",%.17g,%.17g,%.17g", x.phi_engine_deg, x.phi_runtime_deg, x.phi_lin_deg);
       for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.17g", x.u[i]);
       std::fputc('\n', f);
     }
   });
 }
 
-// A baseline on Simbody: checked against the runtime loop, set beside its linearized prediction.
-int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const std::string& json_file, const std::string& csv,
-                        const std::string& csv_path) {
-  BaselineCrosscheck r;
+const char* engine_title(const std::string& engine) { return engine == "mujoco" ? "MuJoCo" : "Simbody"; }
+
+json baseline_engine_json(const BaselineCrosscheck& r) {
+  return {{"engine", r.engine}, {"initial_error_deg", r.rows.front().phi_engine_deg},
+          {"max_runtime_deviation_deg", r.max_runtime_deviation_deg}, {"rows_compared", r.rows_compared},
+          {"max_phi_deviation_deg", r.max_phi_deviation_deg}, {"wall_s", r.wall_s}, {"steps", r.steps},
+          {"tolerance_deg", r.tolerance_deg}, {"status", r.passed() ? "ok" : "tolerance_exceeded"}};
+}
+
+// The file's outputs: the JSON, and the CSV of each engine flown (one: "<stem>.csv"; both:
+// "<stem>_simbody.csv", "<stem>_mujoco.csv").
+struct CaseOutputs {
+  std::string json_file;
+  std::vector<std::string> csv;   // per engine flown, in engines() order
+};
+
+// A baseline on one engine or both: each checked against the runtime loop (and both against each
+// other), set beside its linearized prediction.
+int crosscheck_baseline(const ScenarioCase& c, OutputFiles& out, const CaseOutputs& files, const EngineChoice& choice) {
+  std::vector<BaselineCrosscheck> runs;
+  double engine_deviation = 0;
+  std::size_t engine_rows = 0;
   try {
-    r = refused_with_key(c, [&] { return crosscheck_baseline_on_simbody(c); });
+    refused_with_key(c, [&] {
+      if (choice.all) {
+        const BaselineEveryEngine both = crosscheck_baseline_every_engine(c);
+        runs = {both.simbody, both.mujoco};
+        engine_deviation = both.max_engine_deviation_deg;
+        engine_rows = both.rows;
+      } else {
+        runs = {crosscheck_baseline_on_engine(c, choice.engine)};
+      }
+      return 0;
+    });
   } catch (const std::runtime_error& d) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.law_name().c_str(), d.what());
-    if (!csv.empty()) out.discard(csv_path);
-    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, RunDivergence{"loop", std::nullopt, 0, d.what(), ""}));
+    for (const std::string& p : files.csv) out.discard(p);
+    if (!files.json_file.empty())
+      write_json_file(files.json_file, divergence_json(c, RunDivergence{"loop", std::nullopt, 0, d.what(), ""}));
     out.commit();
     return kCheckFailed;
   }
-  std::printf("%-30s %-10s %-22s %-20s %-8s %s\n", "law", "error_deg", "max|phi_sb-phi_rt|_deg", "max|phi-phi_lin|_deg",
-              "steps", "wall_s");
-  std::printf("%-30s %-10.1f %-22.3e %-20.3g %-8ld %.2f %s\n", c.law_name().c_str(), r.rows.front().phi_simbody_deg,
-              r.max_runtime_deviation_deg, r.max_phi_deviation_deg, r.steps, r.wall_s,
-              r.passed() ? "" : "EXCEEDS TOLERANCE");
-  if (!csv.empty()) write_baseline_crosscheck_csv(r, csv);
-  if (!json_file.empty())
-    write_json_file(json_file, {{"scenario", c.path},
-                                {"cases", json::array({{{"law", c.law_name()}, {"equations", c.law_equations()},
-                                                        {"baseline", true},
-                                                        {"reference_form", nullptr},
-                                                        {"compared_with", "the runtime loop (check) and the small-angle "
-                                                                          "linearization (figure, not an exact transient)"},
-                                                        {"initial_error_deg", r.rows.front().phi_simbody_deg},
-                                                        {"max_runtime_deviation_deg", r.max_runtime_deviation_deg},
-                                                        {"rows_compared", r.rows_compared},
-                                                        {"max_phi_deviation_deg", r.max_phi_deviation_deg},
-                                                        {"duration_s", c.duration}, {"wall_s", r.wall_s},
-                                                        {"steps", r.steps}, {"tolerance_deg", r.tolerance_deg},
-                                                        {"status", r.passed() ? "ok" : "tolerance_exceeded"}}})}});
+  bool ok = engine_deviation <= baseline_crosscheck_tolerance_deg;
+  std::printf("%-30s %-8s %-10s %-22s %-20s %-8s %s\n", "law", "engine", "error_deg", "max|phi_en-phi_rt|_deg",
+              "max|phi-phi_lin|_deg", "steps", "wall_s");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const BaselineCrosscheck& r = runs[i];
+    ok = ok && r.passed();
+    std::printf("%-30s %-8s %-10.1f %-22.3e %-20.3g %-8ld %.2f %s\n", c.law_name().c_str(), r.engine.c_str(),
+                r.rows.front().phi_engine_deg, r.max_runtime_deviation_deg, r.max_phi_deviation_deg, r.steps, r.wall_s,
+                r.passed() ? "" : "EXCEEDS TOLERANCE");
+    if (!files.csv.empty()) write_baseline_crosscheck_csv(r, files.csv[i]);
+  }
+  if (choice.all)
+    std::printf("Simbody against MuJoCo: max |phi_sb - phi_mj| %.3e deg at %zu rows\n", engine_deviation, engine_rows);
+  if (!files.json_file.empty()) {
+    json row = {{"law", c.law_name()}, {"equations", c.law_equations()}, {"baseline", true},
+                {"reference_form", nullptr},
+                {"compared_with", "the runtime loop (check) and the small-angle "
+                                  "linearization (figure, not an exact transient)"},
+                {"duration_s", c.duration}, {"status", ok ? "ok" : "tolerance_exceeded"}};
+    if (choice.all) {
+      for (const BaselineCrosscheck& r : runs) row[r.engine] = baseline_engine_json(r);
+      row["simbody_vs_mujoco"] = {{"rows", engine_rows}, {"max_phi_difference_deg", engine_deviation},
+                                  {"tolerance_deg", baseline_crosscheck_tolerance_deg}};
+    } else {
+      row.update(baseline_engine_json(runs.front()));
+      row["status"] = ok ? "ok" : "tolerance_exceeded";
+    }
+    write_json_file(files.json_file, {{"scenario", c.path}, {"engine", choice.all ? "all" : to_string(choice.engine)},
+                                      {"cases", json::array({row})}});
+  }
   out.commit();
-  std::printf("crosscheck: %s (classical baseline, not proved: Simbody against the runtime loop within %.1e deg at "
+  std::printf("crosscheck: %s (classical baseline, not proved: %s against the runtime loop within %.1e deg at "
               "%zu rows; the linearized prediction is a figure)\n",
-              r.passed() ? "within tolerance" : "FAILED", r.tolerance_deg, r.rows_compared);
-  return r.passed() ? kOk : kCheckFailed;
+              ok ? "within tolerance" : "FAILED", choice.all ? "Simbody and MuJoCo" : engine_title(runs.front().engine),
+              baseline_crosscheck_tolerance_deg, runs.front().rows_compared);
+  return ok ? kOk : kCheckFailed;
+}
+
+void print_case_header() {
+  std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg", "max_mu_error",
+              "steps", "wall_s");
 }
 
 }  // namespace
 
 int crosscheck_case(const std::string& scenario, const std::string& json_path, bool has_json,
-                    const std::string& csv_dir, bool has_csv, double duration) {
+                    const std::string& csv_dir, bool has_csv, double duration, const std::string& engine) {
+  const EngineChoice choice = engine_choice(engine);
   const ScenarioCase c = load_case(scenario, duration);
+  if (choice.all || choice.engine == Engine::mujoco) refused_with_key(c, [&] { require_mujoco_budget(c); return 0; });
   OutputFiles out;
   declare_inputs(out, c);
-  const std::string json_file = has_json ? out.add("--json", json_path) : "";
-  std::string csv, csv_path;
+  CaseOutputs files;
+  files.json_file = has_json ? out.add("--json", json_path) : "";
   if (has_csv) {
     out.directory("--csv", csv_dir);
     // "baseline_quaternion_pd.csv" for a baseline (no ':' in a file name).
-    csv_path = csv_dir + "/" + (c.baseline ? "baseline_" + c.baseline->id
-                                           : std::string(c.setup.law.id()) + "_" + c.regime) + ".csv";
-    csv = out.add("--csv", csv_path);
+    const std::string stem =
+        csv_dir + "/" + (c.baseline ? "baseline_" + c.baseline->id : std::string(c.setup.law.id()) + "_" + c.regime);
+    if (!choice.all)
+      files.csv.push_back(out.add("--csv", stem + ".csv"));
+    else
+      for (Engine e : engines()) files.csv.push_back(out.add("--csv", stem + "_" + to_string(e) + ".csv"));
   }
+  const char* loops = choice.all ? "the engine loops close" : choice.engine == Engine::mujoco ? "the MuJoCo loop closes"
+                                                                                           : "the Simbody loop closes";
   if (c.rate_hz > 0)
-    std::printf("crosscheck: the Simbody loop closes the continuous law; \"controller\" (%.6g Hz) is for simulate\n",
-                c.rate_hz);
+    std::printf("crosscheck: %s the continuous law; \"controller\" (%.6g Hz) is for simulate\n", loops, c.rate_hz);
   if (c.plant_differs() || c.gyro.any())
-    std::printf("crosscheck: the Simbody loop closes the law's own model; \"actuator\", \"gyro\" and \"model\" are for simulate and the campaigns\n");
+    std::printf("crosscheck: %s the law's own model; \"actuator\", \"gyro\" and \"model\" are for simulate and the campaigns\n",
+                loops);
   std::printf("scenario: %s\n          %s\n", terminal_text(scenario, kEchoPathChars).c_str(), describe(c).c_str());
-  if (c.baseline) return crosscheck_baseline(c, out, json_file, csv, csv_path);
+  if (c.baseline) return crosscheck_baseline(c, out, files, choice);
   std::optional<RunDivergence> diverged;
-  CrosscheckResult r;
+  std::vector<CrosscheckResult> runs;
+  std::optional<EveryEngineCrosscheck> everywhere;
   try {
-    r = refused_with_key(c, [&] { return crosscheck_on_simbody(c); });
-    if (const auto bad = first_non_finite(r))
-      diverged = RunDivergence{*bad, std::nullopt, 0, "the Simbody loop's " + *bad + " is not finite: the run did not stay finite", ""};
+    refused_with_key(c, [&] {
+      if (choice.all) {
+        everywhere = crosscheck_every_engine(c);
+        runs = {everywhere->simbody, everywhere->mujoco};
+      } else {
+        runs = {crosscheck_on_engine(c, choice.engine)};
+      }
+      return 0;
+    });
+    for (const CrosscheckResult& r : runs)
+      if (const auto bad = first_non_finite(r))
+        diverged = RunDivergence{*bad, std::nullopt, 0,
+                                 std::string("the ") + engine_title(r.engine) + " loop's " + *bad +
+                                     " is not finite: the run did not stay finite",
+                                 ""};
+    if (everywhere && !everywhere->runtime.divergence.empty())
+      diverged = RunDivergence{"loop", std::nullopt, 0, "the runtime loop: " + everywhere->runtime.divergence, ""};
   } catch (const std::runtime_error& d) {
     diverged = RunDivergence{"loop", std::nullopt, 0, d.what(), ""};
   }
   if (diverged) {
     std::printf("crosscheck: %s: diverged (%s)\n", c.setup.law.id(), diverged->state.c_str());
-    if (!csv.empty()) out.discard(csv_path);
-    if (!json_file.empty()) write_json_file(json_file, divergence_json(c, *diverged));
+    for (const std::string& p : files.csv) out.discard(p);
+    if (!files.json_file.empty()) write_json_file(files.json_file, divergence_json(c, *diverged));
     out.commit();
     return kCheckFailed;
   }
-  std::printf("%-16s %-14s %-12s %-9s %-14s %-8s %s\n", "law", "equations", "regime", "error_deg",
-              "max_mu_error", "steps", "wall_s");
-  std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
-              r.regime.c_str(), r.initial_error_deg, r.max_mu_error, r.steps, r.wall_s,
-              r.passed() ? "" : "EXCEEDS TOLERANCE");
-  if (!csv.empty()) write_csv(r, csv);
-  if (!json_file.empty())
-    write_json_file(json_file, {{"scenario", scenario},
-                                {"cases", json::array({{{"law", r.law}, {"equations", r.equations},
-                                                        {"reference_form", r.reference_form}, {"regime", r.regime},
-                                                        {"initial_error_deg", r.initial_error_deg},
-                                                        {"max_mu_error", r.max_mu_error},
-                                                        {"max_mu_error_time", r.max_mu_error_time},
-                                                        {"final_mu", r.final_mu}, {"duration_s", r.simulated_s},
-                                                        {"wall_s", r.wall_s}, {"steps", r.steps},
-                                                        {"tolerance", r.tolerance},
-                                                        {"gain_structure", r.gain_structure}, {"gains", r.gain_values},
-                                                        {"integrator", r.integrator},
-                                                        {"status", r.passed() ? "ok" : "tolerance_exceeded"}}})}});
+  bool ok = true;
+  if (everywhere) {
+    print_every_engine_header();
+    print_every_engine_line(*everywhere);
+    ok = everywhere->passed();
+  } else {
+    print_case_header();
+    const CrosscheckResult& r = runs.front();
+    std::printf("%-16s %-14s %-12s %-9.1f %-14.3e %-8ld %.2f %s\n", r.law.c_str(), r.equations.c_str(),
+                r.regime.c_str(), r.initial_error_deg, r.max_mu_error, r.steps, r.wall_s,
+                r.passed() ? "" : "EXCEEDS TOLERANCE");
+    ok = r.passed();
+  }
+  for (std::size_t i = 0; i < files.csv.size(); ++i) write_csv(runs[i], files.csv[i]);
+  if (!files.json_file.empty())
+    write_json_file(files.json_file, {{"scenario", scenario}, {"engine", choice.all ? "all" : to_string(choice.engine)},
+                                      {"cases", json::array({everywhere ? every_engine_json(*everywhere)
+                                                                        : engine_json(runs.front())})}});
   out.commit();
-  std::printf("crosscheck: %s (tolerance %.1e on max |mu_sim - mu_exact| over %.0f s)\n",
-              r.passed() ? "every case within tolerance" : "FAILED", r.tolerance, r.simulated_s);
-  return r.passed() ? kOk : kCheckFailed;
+  const CrosscheckResult& r = runs.front();
+  if (everywhere)
+    std::printf("crosscheck: %s on the runtime loop, Simbody and MuJoCo (tolerance %.1e on max |mu - mu_exact| over "
+                "%.0f s, and on Simbody against MuJoCo at the rows)\n",
+                ok ? "every case within tolerance" : "FAILED", r.tolerance, r.simulated_s);
+  else
+    std::printf("crosscheck: %s on %s (tolerance %.1e on max |mu_sim - mu_exact| over %.0f s)\n",
+                ok ? "every case within tolerance" : "FAILED", engine_title(r.engine), r.tolerance, r.simulated_s);
+  return ok ? kOk : kCheckFailed;
 }
 
 }  // namespace etalon::app

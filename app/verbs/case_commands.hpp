@@ -34,7 +34,8 @@ CLI::App* add_simulate_command(CLI::App& app);
 
 // `crosscheck SCENARIO`: returns the exit status; std::invalid_argument for bad input.
 // has_json, has_csv: the options were given (an empty path given is refused).
+// engine: "simbody", "mujoco" or "all" (crosscheck_command.hpp).
 int crosscheck_case(const std::string& scenario, const std::string& json_path, bool has_json,
-                    const std::string& csv_dir, bool has_csv, double duration);
+                    const std::string& csv_dir, bool has_csv, double duration, const std::string& engine);
 
 }  // namespace etalon::app
