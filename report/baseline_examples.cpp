@@ -15,7 +15,7 @@ void fly_baseline_example(BaselineExample& e) {
       e.run.reset();
       return;
     }
-    e.simbody = crosscheck_baseline_on_simbody(e.c);
+    e.simbody = crosscheck_baseline_on_engine(e.c);
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::exception& x) {  // a divergence is the run's outcome

@@ -108,7 +108,7 @@ void run_examples(std::vector<ExampleRun>& examples, const fs::path& dir, std::s
       } catch (const ControllerDivergence& d) {
         e.divergence = d.what();
       }
-      e.simbody = crosscheck_on_simbody(e.c);
+      e.simbody = crosscheck_on_engine(e.c);
       const std::string data = "data/" + e.id + "_simbody.dat";
       write_trace(trace_of(e.simbody), *e.c.program, law, e.id + " Simbody", dir / data);
       runs.emplace_back(data, "Simbody, continuous law");

@@ -73,11 +73,23 @@ etalon_cli(trace 0 ARGS trace OUTPUT "trace: [0-9]+ equations, [0-9]+ with no te
 etalon_cli(errata_check_without_documents 2 ARGS errata --check OUTPUT "errata --check: name the documents to check")
 etalon_cli(trace_bad_root 2 ARGS trace --root /nonexistent OUTPUT "--root '/nonexistent' has no symbolic/ and tests/")
 etalon_cli(generate_bad_root 2 ARGS generate --check --root /nonexistent OUTPUT "--root '/nonexistent'")
-etalon_cli(crosscheck 0 ARGS crosscheck --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
-  OUTPUT "every case within tolerance"
-  JSON_CHECKS "cases/*/max_mu_error=number|cases/*/steps=number|cases/*/duration_s=300.0|cases/*/wall_s=number|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
+# Every built-in case for 300 s on the runtime loop, Simbody and MuJoCo: each against the exact
+# transient, Simbody against MuJoCo (about 80 s).
+etalon_cli(crosscheck 0 ARGS crosscheck --engine all --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_csv
+  OUTPUT "every case within tolerance on the runtime loop, Simbody and MuJoCo"
+  JSON_CHECKS "engine=all|cases/*/status=ok|cases/*/runtime/status=ok|cases/*/runtime/max_mu_error=number|cases/*/simbody/engine=simbody|cases/*/simbody/status=ok|cases/*/simbody/steps=number|cases/*/mujoco/engine=mujoco|cases/*/mujoco/status=ok|cases/*/mujoco/integrator=RK4, h = 0.001 s|cases/*/mujoco/steps=300000|cases/*/simbody_vs_mujoco/status=ok|cases/*/simbody_vs_mujoco/rows=301|cases/*/simbody_vs_mujoco/max_rate_difference=number|cases/*/duration_s=300.0|cases/*/tolerance=number|cases/?/law=law_5_1_5_6|cases/?/law=law_5_7_5_12|cases/?/equations=(5.7)-(5.12)|cases/?/regime=underdamped|cases/?/regime=critical|cases/?/regime=overdamped")
+# One engine: Simbody by default (the JSON as before, with "engine"), MuJoCo on request.
+etalon_cli(crosscheck_simbody_default 0 ARGS crosscheck --law "(5.1)-(5.6)" --duration 20
+  OUTPUT "every case within tolerance on Simbody"
+  JSON_CHECKS "engine=simbody|cases/*/engine=simbody|cases/*/integrator=RungeKuttaMerson|cases/*/max_mu_error=number|cases/*/steps=number|cases/*/wall_s=number")
+etalon_cli(crosscheck_mujoco 0 ARGS crosscheck --engine mujoco --law "(5.7)-(5.12)" --law "(2.17)" --duration 30
+  OUTPUT "every case within tolerance on MuJoCo"
+  JSON_CHECKS "engine=mujoco|cases/*/engine=mujoco|cases/*/integrator=RK4, h = 0.001 s|cases/*/steps=30000|cases/*/status=ok|cases/?/regime=complex-roots")
+etalon_cli(crosscheck_bad_engine 2 ARGS crosscheck --engine bullet OUTPUT "--engine: bullet not in \\{simbody,mujoco,all\\}")
 etalon_cli(crosscheck_bad_duration 2 ARGS crosscheck --duration -5 OUTPUT "--duration: must be a finite number in \\(0, 1e\\+07. s, got '-5'")
 etalon_test(test_verify_simbody SOURCES test_verify_simbody.cpp LIBS etalon_verify)
+# MuJoCo beside Simbody: its conventions, its own error, every built-in case and the negative controls.
+etalon_test(test_verify_mujoco SOURCES test_verify_mujoco.cpp LIBS etalon_verify ${MUJOCO_LIBRARY})
 etalon_test(test_symbolic_quaternion_gain_laws SOURCES test_symbolic_quaternion_gain_laws.cpp LIBS etalon_symbolic)
 etalon_test(test_runtime_gains_inertia SOURCES test_runtime_gains_inertia.cpp LIBS etalon_flight)
 etalon_test(test_runtime_quaternion SOURCES test_runtime_quaternion.cpp LIBS etalon_flight)
@@ -254,6 +266,24 @@ foreach(example slew_170 docking_tumbling_target orbital_pointing_e01 bvp_spin_t
   etalon_cli(crosscheck_${example} 0 ARGS crosscheck ${examples}/${example}.json
              --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_${example}
              OUTPUT "every case within tolerance" JSON_CHECKS "cases/0/status=ok|cases/0/max_mu_error=number|cases/0/tolerance=number")
+endforeach()
+# Every scenario example on the runtime loop, Simbody and MuJoCo (scripts/run-examples prints their
+# table; here each file's JSON is checked), a baseline's against the runtime loop.
+file(GLOB example_files ${examples}/*.json)
+foreach(file ${example_files})
+  get_filename_component(example ${file} NAME_WE)
+  file(READ ${file} text)
+  if(text MATCHES "\"laws\":")   # a campaign file: etalon montecarlo's
+    continue()
+  endif()
+  if(text MATCHES "\"law\": *\"baseline:")
+    set(checks "engine=all|cases/0/status=ok|cases/0/simbody/status=ok|cases/0/mujoco/status=ok|cases/0/simbody_vs_mujoco/max_phi_difference_deg=number")
+  else()
+    set(checks "engine=all|cases/0/status=ok|cases/0/runtime/status=ok|cases/0/simbody/status=ok|cases/0/mujoco/status=ok|cases/0/simbody_vs_mujoco/status=ok")
+  endif()
+  etalon_cli(crosscheck_all_${example} 0 ARGS crosscheck ${file} --engine all
+             --csv ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_all_${example}
+             OUTPUT "within tolerance" JSON_CHECKS "${checks}")
 endforeach()
 etalon_cli(simulate_sampled_controller 0 ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/slew_sampled.json
            --csv ${CMAKE_CURRENT_BINARY_DIR}/simulate_sampled.csv --duration 20
@@ -734,15 +764,23 @@ etalon_test(test_runtime_mutation_kills SOURCES test_runtime_mutation_kills.cpp 
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
 get_property(etalon_all_tests DIRECTORY PROPERTY TESTS)
 set(etalon_sanitized_targets etalon)
-# Left out: the two 300-s runs of all 34 built-in cases on Simbody (test_verify_simbody,
-# cli_crosscheck: 5 min each under the sanitizers), whose code paths the shorter Simbody tests and
-# cli_crosscheck_one_law / _two_laws / the scenario cross-checks run too.
+# Left out: the 300-s runs of all 34 built-in cases on Simbody and MuJoCo (test_verify_simbody,
+# test_verify_mujoco's closed_loop suite, cli_crosscheck: 5 min each under the sanitizers), whose
+# code paths the shorter engine tests, cli_crosscheck_one_law / _two_laws / _mujoco and the
+# scenario cross-checks run too.
+if(ETALON_SANITIZE)
+  add_test(NAME test_verify_mujoco_short
+           COMMAND test_verify_mujoco --run_test=!closed_loop/generated_laws_on_mujoco_follow_the_exact_transient_and_simbody)
+  list(APPEND etalon_all_tests test_verify_mujoco_short)
+endif()
 foreach(t IN LISTS etalon_all_tests)
   if(t MATCHES "^(test_runtime_|test_verify_|test_probe_law_runtime$|cli_)" AND
-     NOT t MATCHES "^(test_verify_simbody|cli_crosscheck)$")
+     NOT t MATCHES "^(test_verify_simbody|test_verify_mujoco|cli_crosscheck)$")
     set_property(TEST ${t} APPEND PROPERTY LABELS sanitize)
     if(TARGET ${t})
       list(APPEND etalon_sanitized_targets ${t})
+    elseif(t STREQUAL "test_verify_mujoco_short")
+      list(APPEND etalon_sanitized_targets test_verify_mujoco)
     endif()
   endif()
 endforeach()
@@ -751,5 +789,3 @@ add_custom_target(sanitized_suite DEPENDS ${etalon_sanitized_targets})
 # no part of the build may live there (the report library builds in build/report_library).
 add_test(NAME quickstart_report_directory
          COMMAND bash -c "test ! -d '${PROJECT_BINARY_DIR}/report/CMakeFiles' || { echo '${PROJECT_BINARY_DIR}/report holds CMake objects: scripts/quickstart run cannot write the report there'; exit 1; }")
-# MuJoCo beside Simbody: its conventions, its own error, every built-in case and the negative controls.
-etalon_test(test_verify_mujoco SOURCES test_verify_mujoco.cpp LIBS etalon_verify ${MUJOCO_LIBRARY})
