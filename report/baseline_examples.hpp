@@ -16,9 +16,9 @@ struct BaselineExample {
   std::string path;   // the file as named (the caller's string: HTML only, escaped)
   ScenarioCase c;
   std::optional<FlownRun> run;           // empty: the run failed (`failure`)
-  std::optional<BaselineCrosscheck> simbody;  // empty: the Simbody loop failed
+  std::optional<BaselineCrosscheck> simbody, mujoco;  // empty: an engine's loop failed
   std::string failure;
-  bool passed() const { return run && simbody && simbody->passed(); }
+  bool passed() const { return run && simbody && simbody->passed() && mujoco && mujoco->passed(); }
 };
 
 // Flies the case both ways; a failure of either is recorded, not thrown (std::invalid_argument, a

@@ -27,14 +27,14 @@ void page_head(std::ostream& h, bool have_katex, bool traceability, bool example
        "#errata td:last-child{overflow-wrap:anywhere}.note{font-size:80%;color:#555}th{background:#eee}.bad{color:#b00;font-weight:bold}img{max-width:100%}img.thumb{max-width:32%;margin-right:1%}"
        "</style></head><body>\n<h1>etalon report</h1>\n"
     << "<p>Chelnokov (2002), part 2: every law proved by computer algebra, its generated kernel "
-       "closed around Simbody's rigid body and compared with the exact transient of its reference "
-       "form.</p>\n";
+       "closed around Simbody's and MuJoCo's rigid bodies and compared with the exact transient of its "
+       "reference form and across the two engines.</p>\n";
   // Contents: every section of the page, then one section per law joining its proof, its prints
   // (the errata rows of its equations) and its cross-check figures.
   h << "<nav id=\"contents\"><h2>Contents</h2><ol><li><a href=\"#proofs_section\">Proofs</a></li>"
        "<li><a href=\"#laws\">Laws, one by one</a></li><li><a href=\"#errata_section\">Errata</a></li>";
   if (traceability) h << "<li><a href=\"#traceability_matrix\">Traceability</a></li>";
-  h << "<li><a href=\"#crosscheck_section\">Cross-check on Simbody</a></li>";
+  h << "<li><a href=\"#crosscheck_section\">Cross-check on Simbody and MuJoCo</a></li>";
   if (examples) h << "<li><a href=\"#examples_section\">Example scenarios</a></li>";
   if (campaigns) h << "<li><a href=\"#campaigns_section\">Monte Carlo campaigns</a></li>";
   if (sweeps) h << "<li><a href=\"#flight\">The loop as flight has it</a></li>";
@@ -93,7 +93,9 @@ ReportSummary Report::write(const fs::path& dir, const std::string& gnuplot) {
   const std::vector<EquationTrace> trace_rows = traceability_rows(o.source_root, errata_rows);
 
   std::string script;
-  const std::vector<CrosscheckResult> results = run_crosscheck_cases(l.scenario, dir, script, progress_to);
+  const std::vector<CrosscheckCaseRun> engine_runs = run_crosscheck_cases(l.scenario, dir, script, progress_to);
+  std::vector<CrosscheckResult> results;   // Simbody's, beside each law
+  for (const CrosscheckCaseRun& run : engine_runs) results.push_back(run.simbody);
   fly_baseline_examples(l.baseline_examples, progress_to);
   run_examples(l.examples, dir, script, progress_to);
   run_campaigns(l.campaigns, dir, script, progress_to);
@@ -111,7 +113,7 @@ ReportSummary Report::write(const fs::path& dir, const std::string& gnuplot) {
   laws_html(h, proof_rows, errata_rows, results);
   errata_html(h, errata_rows);
   traceability_section_html(h, trace_rows);
-  ok = crosscheck_html(h, l.scenario, results) && ok;
+  ok = crosscheck_html(h, l.scenario, engine_runs) && ok;
   ok = examples_html(h, l.examples) && ok;
   ok = baseline_examples_section(h, l.baseline_examples, l.examples) && ok;
   campaigns_html(h, l.campaigns);

@@ -15,6 +15,7 @@
 // and the examples share.
 #include "etalon/runtime/campaign/campaign_file.hpp"
 #include "etalon/runtime/scenario/case_scenario.hpp"
+#include "verify/engine_agreement.hpp"
 #include "verify/scenario_crosscheck.hpp"
 #include "report/baseline_examples.hpp"
 #include "report/campaign_comparison.hpp"
@@ -106,9 +107,15 @@ std::vector<EquationTrace> traceability_rows(const std::string& source_root, con
 void traceability_section_html(std::ostream& h, const std::vector<EquationTrace>& trace_rows);
 
 // --- section_crosscheck.cpp ---
-std::vector<CrosscheckResult> run_crosscheck_cases(const CrosscheckScenario& scenario, const std::filesystem::path& dir,
-                                                   std::string& script, const ProgressFactory& progress_to);
-bool crosscheck_html(std::ostream& h, const CrosscheckScenario& scenario, const std::vector<CrosscheckResult>& results);
+// A built-in case on both engines (each against the exact transient, and against each other).
+struct CrosscheckCaseRun {
+  CrosscheckResult simbody, mujoco;
+  EngineAgreement agreement;
+  bool passed() const { return simbody.passed() && mujoco.passed() && agreement.passed(); }
+};
+std::vector<CrosscheckCaseRun> run_crosscheck_cases(const CrosscheckScenario& scenario, const std::filesystem::path& dir,
+                                                    std::string& script, const ProgressFactory& progress_to);
+bool crosscheck_html(std::ostream& h, const CrosscheckScenario& scenario, const std::vector<CrosscheckCaseRun>& results);
 
 // --- section_examples.cpp ---
 // An example scenario: its case, the runtime loop (unless it diverged) and Simbody.
@@ -118,9 +125,10 @@ struct ExampleRun {
   ScenarioCase c;
   std::optional<FlownRun> runtime;   // empty: the sampled controller diverged
   std::string divergence;                 // the ControllerDivergence message
-  CrosscheckResult simbody;
+  CrosscheckResult simbody, mujoco;
+  EngineAgreement agreement;   // Simbody against MuJoCo
   bool passed() const {
-    return runtime && runtime->passed(c.mu_tolerance) && simbody.passed();
+    return runtime && runtime->passed(c.mu_tolerance) && simbody.passed() && mujoco.passed() && agreement.passed();
   }
 };
 

@@ -67,10 +67,10 @@ void load_examples(const std::vector<std::string>& scenarios, double duration, s
   for (const std::string& f : scenario_files(scenarios)) {   // a malformed file: named, exit 2
     ScenarioCase c = load_case(f, duration);
     if (c.baseline)
-      baseline_examples.push_back({f, std::move(c), std::nullopt, std::nullopt, ""});
+      baseline_examples.push_back({f, std::move(c), std::nullopt, std::nullopt, std::nullopt, ""});
     else
       examples.push_back({f, safe_id("scenario_" + std::to_string(examples.size() + 1) + "_", fs::path(f).stem().string()),
-                          std::move(c), std::nullopt, "", {}});
+                          std::move(c), std::nullopt, "", {}, {}, {}});
     inputs.push_back(f);
     if (const std::string csv = tracking_csv(f); !csv.empty()) inputs.push_back(csv);
   }
@@ -108,10 +108,14 @@ void run_examples(std::vector<ExampleRun>& examples, const fs::path& dir, std::s
       } catch (const ControllerDivergence& d) {
         e.divergence = d.what();
       }
-      e.simbody = crosscheck_on_engine(e.c);
-      const std::string data = "data/" + e.id + "_simbody.dat";
-      write_trace(trace_of(e.simbody), *e.c.program, law, e.id + " Simbody", dir / data);
-      runs.emplace_back(data, "Simbody, continuous law");
+      e.simbody = crosscheck_on_engine(e.c, Engine::simbody);
+      e.mujoco = crosscheck_on_engine(e.c, Engine::mujoco);
+      e.agreement = compare_engines(e.simbody, e.mujoco);
+      for (const CrosscheckResult* r : {&e.simbody, &e.mujoco}) {
+        const std::string data = "data/" + e.id + "_" + r->engine + ".dat";
+        write_trace(trace_of(*r), *e.c.program, law, e.id + " " + r->engine, dir / data);
+        runs.emplace_back(data, std::string(r == &e.simbody ? "Simbody" : "MuJoCo") + ", continuous law");
+      }
       // The title names the id; the file's name is the caller's, for the page only.
       script += plot_script(runs, "plots/" + e.id + ".svg", e.id + ": " + law.id() + " " + law.equations(),
                             law.inertial_error() ? "δω_X" : "Δω_X");
@@ -124,12 +128,13 @@ bool examples_html(std::ostream& h, const std::vector<ExampleRun>& examples) {
   bool ok = true;
   if (!examples.empty()) {
     h << "<h2 id=\"examples_section\">Example scenarios</h2>\n<p>Each scenario file run by the runtime closed loop (as <code>etalon "
-         "simulate</code>: the continuous law, or the OnboardController at the file's rate) and on Simbody (as "
-         "<code>etalon crosscheck SCENARIO</code>: the continuous law), both against the exact transient of "
+         "simulate</code>: the continuous law, or the OnboardController at the file's rate) and on Simbody and "
+         "MuJoCo (as <code>etalon crosscheck SCENARIO --engine all</code>: the continuous law), all against the exact transient of "
          "the law's reference form, judged by the file's <code>mu_tolerance</code>.</p>\n<table id=\"examples\">"
          "<thead><tr><th>example</th><th>law</th><th>controller</th><th>duration, s</th><th>final error, deg"
          "</th><th>max |U<sub>X</sub>|, N m</th><th>max |&mu; &minus; &mu;<sub>exact</sub>| runtime</th>"
-         "<th>max |&mu; &minus; &mu;<sub>exact</sub>| Simbody</th><th>tolerance</th><th>verdict</th></tr>"
+         "<th>max |&mu; &minus; &mu;<sub>exact</sub>| Simbody</th><th>MuJoCo</th><th>max |&mu;<sub>Simbody</sub> &minus; "
+         "&mu;<sub>MuJoCo</sub>|</th><th>tolerance</th><th>verdict</th></tr>"
          "</thead><tbody>\n";
     for (const ExampleRun& e : examples) {
       ok = ok && e.passed();
@@ -143,7 +148,8 @@ bool examples_html(std::ostream& h, const std::vector<ExampleRun>& examples) {
           << "</td><td>" << number("%.3e", e.runtime->max_mu_error) << "</td>";
       else
         h << "<td colspan=\"3\" class=\"bad\">diverged: " << html(e.divergence) << "</td>";
-      h << "<td>" << number("%.3e", e.simbody.max_mu_error) << "</td><td>" << number("%.1e", e.c.mu_tolerance)
+      h << "<td>" << number("%.3e", e.simbody.max_mu_error) << "</td><td>" << number("%.3e", e.mujoco.max_mu_error)
+        << "</td><td>" << number("%.3e", e.agreement.max_mu_difference) << "</td><td>" << number("%.1e", e.c.mu_tolerance)
         << "</td><td" << (e.passed() ? ">within tolerance" : " class=\"bad\">FAILED") << "</td></tr>\n";
     }
     h << "</tbody></table>\n";

@@ -5,8 +5,8 @@
 #    once; with the attitude sensor removed (gyro noise only) the memoryless law does not switch;
 #  - unwinding: from nu0 = -0.05 at rest the memoryless law ends on nu* = -1 (the short way), the
 #    hysteretic one on nu* = +1 (the long way, its band keeps h = +1), read from simulate's CSV;
-#  - crosscheck: each baseline on Simbody agrees with the runtime loop (exit 0, "baseline": true,
-#    within 2e-7 deg);
+#  - crosscheck: each baseline on Simbody and on MuJoCo agrees with the runtime loop, and the engines
+#    with each other (exit 0, "baseline": true, within 2e-7 deg);
 #  - a campaign of the paper's law and the four baselines marks every baseline in its JSON and CSV,
 #    gives the same summary on 1 and 2 threads, and leaves max_mu_error empty for the baselines.
 #   baselines_check.sh ETALON SOURCE_ROOT WORK_DIR
@@ -38,7 +38,7 @@ PY
 for kind in quaternion_pd hysteretic_quaternion_pd mrp_pd_j_scaled basilisk_mrp_pd; do
   "$etalon" simulate "$work/unwind_$kind.scenario.json" --csv "$work/unwind_$kind.csv" >"$work/unwind_$kind.log" ||
     fail "simulate unwind $kind"
-  "$etalon" crosscheck "$work/unwind_$kind.scenario.json" --json "$work/cc_$kind.json" >"$work/cc_$kind.log" ||
+  "$etalon" crosscheck "$work/unwind_$kind.scenario.json" --engine all --json "$work/cc_$kind.json" >"$work/cc_$kind.log" ||
     { cat "$work/cc_$kind.log"; fail "crosscheck $kind"; }
 done
 campaign=$src/tests/campaigns/baselines_small.json
@@ -63,13 +63,18 @@ for kind, way in (("quaternion_pd", -1), ("hysteretic_quaternion_pd", 1), ("mrp_
     print(f"unwinding from nu0 = -0.05: {kind} ends on nu0 = {nu0:.6f}")
     checks[f"{kind} ends on nu0 = {way}"] = abs(nu0 - way) < 1e-3
     cc = json.load(open(f"{w}/cc_{kind}.json"))["cases"][0]
-    print(f"crosscheck {kind}: max |phi_simbody - phi_runtime| {cc['max_runtime_deviation_deg']:.3e} deg "
-          f"at {cc['rows_compared']} rows")
-    checks[f"crosscheck {kind} marks the baseline and passes"] = cc["baseline"] is True and cc["status"] == "ok" \
-        and cc["rows_compared"] >= 2
-    # The command's baseline_crosscheck_tolerance_deg (2e-7 deg), under 10x the measured 1.8e-8 ...
-    # 2.4e-8 deg of the four kinds.
-    checks[f"crosscheck {kind} within 2e-7 deg"] = cc["max_runtime_deviation_deg"] <= 2e-7
+    checks[f"crosscheck {kind} marks the baseline and passes"] = cc["baseline"] is True and cc["status"] == "ok"
+    for engine in ("simbody", "mujoco"):
+        e = cc[engine]
+        print(f"crosscheck {kind} on {engine}: max |phi_engine - phi_runtime| {e['max_runtime_deviation_deg']:.3e} deg "
+              f"at {e['rows_compared']} rows")
+        checks[f"crosscheck {kind} on {engine} passes"] = e["status"] == "ok" and e["rows_compared"] >= 2
+        # The command's baseline_crosscheck_tolerance_deg (2e-7 deg), under 10x the measured 1.8e-8 ...
+        # 2.4e-8 deg of the four kinds on Simbody.
+        checks[f"crosscheck {kind} on {engine} within 2e-7 deg"] = e["max_runtime_deviation_deg"] <= 2e-7
+    print(f"crosscheck {kind}: max |phi_simbody - phi_mujoco| {cc['simbody_vs_mujoco']['max_phi_difference_deg']:.3e} deg")
+    checks[f"crosscheck {kind}: the engines agree within 2e-7 deg"] = \
+        cc["simbody_vs_mujoco"]["max_phi_difference_deg"] <= 2e-7
 one, two = (json.load(open(f"{w}/mc{k}.json")) for k in (1, 2))
 one.pop("timing"); two.pop("timing")
 checks["the campaign is the same on 1 and 2 threads"] = one == two

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
@@ -255,10 +256,16 @@ BOOST_AUTO_TEST_CASE(generated_laws_on_mujoco_follow_the_exact_transient_and_sim
                                       << a.max_mu_difference << ", |q| " << a.max_lambda_difference << ", |w| "
                                       << a.max_rate_difference);
       BOOST_TEST(mj.engine == "mujoco");
-      BOOST_TEST(mj.integrator == "RK4, h = 0.001 s");
+      // 1e-3 s, or shorter for a case whose fastest motion would turn more than 2e-3 rad a step.
+      const double h = etalon::mujoco_timestep(sc, c);
+      const long per_second = std::lround(std::ceil(1.0 / h * (1 - 1e-12)));
+      BOOST_TEST(h == std::min(1e-3, 2e-3 / etalon::fastest_rate(sc, c)));
+      char integration[64];
+      std::snprintf(integration, sizeof integration, "RK4, h = %.6g s", 1.0 / static_cast<double>(per_second));
+      BOOST_TEST(mj.integrator == integration);
       BOOST_TEST(mj.passed());
       BOOST_TEST(mj.max_mu_error <= sc.mu_tolerance);
-      BOOST_TEST(mj.steps == 300000);
+      BOOST_TEST(mj.steps == 300 * per_second);
       BOOST_TEST(mj.rows.size() == 301u);
       BOOST_TEST(mj.rows.back().t == 300.0);
       BOOST_TEST((mj.rows.front().mu - mj.rows.front().ref).norm() < 1e-12);

@@ -17,6 +17,7 @@
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
 #include "verify/crosscheck.hpp"
+#include "verify/simbody_closed_loop.hpp"
 #include "verify/simbody_frames.hpp"
 
 namespace sf = etalon::simbody_frames;
