@@ -17,6 +17,7 @@
 #include "etalon/runtime/simulation/onboard_loop.hpp"
 #include "etalon/runtime/simulation/sensor_model.hpp"
 #include "verify/crosscheck.hpp"
+#include "verify/mujoco_closed_loop.hpp"
 #include "verify/simbody_closed_loop.hpp"
 
 #include <benchmark/benchmark.h>
@@ -342,6 +343,42 @@ std::vector<SimulatorFigures> benchmark_simulators(const std::vector<double>& ac
     hooks.end(item);
     const double ratio = f.max_mu_error_etalon / f.max_mu_error_simbody;
     f.matched = ratio <= 2 && ratio >= 0.5;
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<MujocoFigures> benchmark_mujoco(const StepHooks& hooks) {
+  const SimCase c;
+  std::vector<MujocoFigures> out;
+  for (double h : {2e-3, 1e-3, 5e-4}) {
+    ClosedLoopConfig cfg;
+    cfg.law = c.law;
+    cfg.gains = c.gains;
+    cfg.inertia = c.sc.inertia;
+    cfg.mass = c.sc.mass;
+    cfg.program = c.program;
+    cfg.disturbance = c.disturbance();
+    cfg.lambda0 = c.start.lambda;
+    cfg.omega_x0 = c.start.omega_x;
+    cfg.duration = c.sc.duration;
+    cfg.output_interval = c.sc.output_interval;
+    cfg.timestep = h;
+    char item[64];
+    std::snprintf(item, sizeof item, "MuJoCo closed loop, h = %g s", h);
+    hooks.begin(item);
+    MujocoFigures f;
+    f.timestep = h;
+    const ClosedLoopStats measured = run_mujoco_closed_loop(cfg, [&](const ClosedLoopSample& x, bool) {
+      const Eigen::Vector4d mu = c.law.error(x.lambda, x.omega_x, x.program, LawStates(x.s, x.omega0), c.gains).x;
+      f.max_mu_error = std::max(f.max_mu_error, (mu - c.exact->mu(x.t)).norm());
+    });
+    f.steps = measured.steps;
+    cfg.report_internal_steps = false;
+    f.run_s = INFINITY;
+    for (int i = 0; i < 3; ++i) f.run_s = std::min(f.run_s, run_mujoco_closed_loop(cfg, {}).wall_s);
+    std::snprintf(item, sizeof item, "max error %.2e, %.3f s", f.max_mu_error, f.run_s);
+    hooks.end(item);
     out.push_back(f);
   }
   return out;

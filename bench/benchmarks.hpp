@@ -58,6 +58,18 @@ struct SimulatorFigures {
 std::vector<SimulatorFigures> benchmark_simulators(const std::vector<double>& accuracies,
                                                    const StepHooks& hooks);
 
+struct MujocoFigures {
+  double timestep = 0;       // MuJoCo's fixed RK4 step, s
+  double max_mu_error = 0;   // max |μ − μ_exact| over every step
+  long steps = 0;
+  double run_s = 0;          // reporting only at the output times, best of repeats
+};
+
+// The same case on MuJoCo (verify/mujoco_closed_loop.hpp) at the cross-check's step 1e-3 s and at
+// twice and half of it: its own error (second order in the step, down to the floor its compiled
+// inertia leaves) and its cost.
+std::vector<MujocoFigures> benchmark_mujoco(const StepHooks& hooks);
+
 struct OnboardLoopFigures {
   double ms_per_run = 0;  // simulate_onboard, best of repeats
   long steps = 0;         // control steps (samples) per run

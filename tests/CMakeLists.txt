@@ -203,7 +203,7 @@ set(layering_fixture ${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture)
 add_test(NAME layering_detects_violation
          COMMAND ${CMAKE_COMMAND} -DSCANNER=${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh
                  -DROOT=${layering_fixture}
-                 "-DEXPECT=runtime/flight/bad.hpp:3|runtime/flight/bad.hpp:4|runtime/flight/bad.hpp:5|runtime/flight/bad.hpp:6|runtime/flight/bad.hpp:7|runtime/design/bad.cpp:3|generated/bad.hpp:5|generated/bad.hpp:6|symbolic/bad.cpp:4"
+                 "-DEXPECT=runtime/flight/bad.hpp:3|runtime/flight/bad.hpp:4|runtime/flight/bad.hpp:5|runtime/flight/bad.hpp:6|runtime/flight/bad.hpp:7|runtime/flight/bad.hpp:8|runtime/design/bad.cpp:3|generated/bad.hpp:5|generated/bad.hpp:6|symbolic/bad.cpp:4"
                  "-DCLEAN=runtime/flight/good.hpp|runtime/design/bad.cpp:2|generated/bad.hpp:3|generated/bad.hpp:4|symbolic/bad.cpp:2|symbolic/bad.cpp:3"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_expect.cmake)
 # "Adding a law is one new file in symbolic/laws/" (README), done on a scratch copy of the sources:
@@ -662,7 +662,7 @@ set_tests_properties(progress_terminal PROPERTIES SKIP_RETURN_CODE 77)
 if(benchmark_FOUND)
   # The example campaigns (read from examples/ under the working directory) are left to a run by hand.
   etalon_cli(bench 0 ARGS bench --no-proofs --no-campaigns --min-time 0.001 --accuracy 1e-6 OUTPUT "bench: done" STDERR_EMPTY
-    JSON_CHECKS "kernels/*/lanes/0/set=scalar|kernels/*/lanes/0/ns_per_instant=number|kernels/*/lanes_limit_ns=number|kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number")
+    JSON_CHECKS "kernels/*/lanes/0/set=scalar|kernels/*/lanes/0/ns_per_instant=number|kernels/*/lanes_limit_ns=number|kernels/*/generated_ns=number|kernels/*/naive_ns=number|kernels/*/frontend_ns=number|kernels/*/generated_ops=number|kernels/*/naive_ops=number|kernels/?/law=law_5_7_5_12|kernels/?/handwritten_ns=number|kernels/?/equations=(2.22)+(2.23)|simulator/0/accuracy=number|simulator/0/etalon_run_s=number|simulator/0/simbody_run_s=number|simulator/0/max_mu_error_etalon=number|simulator/0/max_mu_error_simbody=number|mujoco/*/timestep=number|mujoco/*/max_mu_error=number|mujoco/*/steps=number|mujoco/*/run_s=number|mujoco/1/steps=300000")
   etalon_cli(bench_bad_accuracy 2 ARGS bench --accuracy -1 OUTPUT "--accuracy: Value -1 not in range")
   # The example campaigns' files are read before any benchmark: a missing one is refused up front.
   etalon_cli(bench_missing_examples 2 ARGS bench --examples /nonexistent

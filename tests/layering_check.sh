@@ -9,7 +9,8 @@
 #
 # Rules, by the including file's place under ROOT:
 #   runtime/, generated/: no GiNaC (<ginac/..>, <cln/..>), no Simbody (<Simbody.h>, <simbody/..>,
-#                         SimTK*), nothing under symbolic/, verify/, traceability/, report/, app/;
+#                         SimTK*), no MuJoCo (<mujoco/..>), nothing under symbolic/, verify/,
+#                         traceability/, report/, app/;
 #   generated/:           standard C++ library headers and "generated/..." only;
 #   runtime/flight/:      no runtime/simulation/, runtime/design/, no Boost (Odeint or any other);
 #   runtime/design/:      no runtime/simulation/;   runtime/simulation/: no runtime/design/;
@@ -17,7 +18,7 @@
 #   traceability/:        no runtime/, generated/, verify/, report/, app/ (it sits on symbolic/ only);
 #   verify/:              no report/, app/;
 #   report/:              no app/ (it sits on verify/, traceability/ and the runtime; the command on it);
-#   python/:              the runtime only: no GiNaC, no Simbody, nothing under symbolic/, verify/,
+#   python/:              the runtime only: no GiNaC, no Simbody, no MuJoCo, nothing under symbolic/, verify/,
 #                         traceability/, report/, app/ (the package links no computer algebra);
 #   everywhere:           no include path with a ".." component.
 # "etalon/runtime/..." and "etalon/generated/..." (the prefixed spelling) are read as runtime/...,
@@ -92,6 +93,7 @@ report=$(sources |
           if (path ~ /^(ginac|cln)\//) bad("GiNaC in " (under_runtime ? "runtime/" : "generated/"))
           if (path ~ /^Simbody\.h$/ || path ~ /^simbody\// || path ~ /^SimTK/)
             bad("Simbody in " (under_runtime ? "runtime/" : "generated/"))
+          if (path ~ /^mujoco\//) bad("MuJoCo in " (under_runtime ? "runtime/" : "generated/"))
           if (path ~ /^(symbolic|verify|traceability|report|app)\//)
             bad("a later stage or symbolic/ in " (under_runtime ? "runtime/" : "generated/"))
         }
@@ -111,8 +113,8 @@ report=$(sources |
         if (under_verify && path ~ /^(report|app)\//) bad("verify/ includes report/ or app/")
         if (under_report && path ~ /^app\//) bad("report/ includes app/ (the command sits on the report)")
         if (under_python) {
-          if (path ~ /^(ginac|cln)\// || path ~ /^Simbody\.h$/ || path ~ /^simbody\// || path ~ /^SimTK/)
-            bad("GiNaC or Simbody in python/ (the package binds the runtime only)")
+          if (path ~ /^(ginac|cln)\// || path ~ /^Simbody\.h$/ || path ~ /^simbody\// || path ~ /^SimTK/ || path ~ /^mujoco\//)
+            bad("GiNaC, Simbody or MuJoCo in python/ (the package binds the runtime only)")
           if (path ~ /^(symbolic|verify|traceability|report|app)\//) bad("python/ includes " path " (the runtime only)")
         }
       }

@@ -218,6 +218,18 @@ int run_bench(const BenchOptions& o, Verbosity verbosity) {
     Progress progress("bench simulators", 2 * o.accuracies.size(), verbosity);
     report["simulator"] = simulators_report(bench::benchmark_simulators(o.accuracies, hooks_of(progress)));
   }
+  report["mujoco"] = json::array();
+  if (o.simulators) {
+    Progress progress("bench MuJoCo", 3, verbosity);
+    std::printf("MuJoCo closed loop, the same case, RK4 at a fixed step (error over every step):\n");
+    std::printf("%-10s %-11s %-9s %-10s %s\n", "step_s", "err_mujoco", "steps", "run_s", "us_per_step");
+    for (const bench::MujocoFigures& f : bench::benchmark_mujoco(hooks_of(progress))) {
+      std::printf("%-10.0e %-11.2e %-9ld %-10.3f %.2f\n", f.timestep, f.max_mu_error, f.steps, f.run_s,
+                  1e6 * f.run_s / static_cast<double>(f.steps));
+      report["mujoco"].push_back({{"timestep", f.timestep}, {"max_mu_error", f.max_mu_error}, {"steps", f.steps},
+                                  {"run_s", f.run_s}});
+    }
+  }
   report["onboard_loop"] = json::object();
   if (o.simulators) {
     Progress progress("bench onboard loop", 1, verbosity);

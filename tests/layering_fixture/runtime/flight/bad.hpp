@@ -5,3 +5,4 @@
 #include "runtime/simulation/simulation.hpp"
 #include <boost/numeric/odeint.hpp>
 #include <Simbody.h>
+#include <mujoco/mujoco.h>
