@@ -268,7 +268,8 @@ Run run_etalon(const SimCase& c, double tol) {
   return r;
 }
 
-Run run_simbody(const SimCase& c, double accuracy, bool measure_error) {
+// The case as either engine flies it (verify/closed_loop.hpp).
+ClosedLoopConfig engine_config(const SimCase& c) {
   ClosedLoopConfig cfg;
   cfg.law = c.law;
   cfg.gains = c.gains;
@@ -280,6 +281,11 @@ Run run_simbody(const SimCase& c, double accuracy, bool measure_error) {
   cfg.omega_x0 = c.start.omega_x;
   cfg.duration = c.sc.duration;
   cfg.output_interval = c.sc.output_interval;
+  return cfg;
+}
+
+Run run_simbody(const SimCase& c, double accuracy, bool measure_error) {
+  ClosedLoopConfig cfg = engine_config(c);
   cfg.accuracy = accuracy;
   cfg.integrator = c.sc.integrator;
   cfg.report_internal_steps = false;   // only the output times reach the caller
@@ -352,17 +358,7 @@ std::vector<MujocoFigures> benchmark_mujoco(const StepHooks& hooks) {
   const SimCase c;
   std::vector<MujocoFigures> out;
   for (double h : {2e-3, 1e-3, 5e-4}) {
-    ClosedLoopConfig cfg;
-    cfg.law = c.law;
-    cfg.gains = c.gains;
-    cfg.inertia = c.sc.inertia;
-    cfg.mass = c.sc.mass;
-    cfg.program = c.program;
-    cfg.disturbance = c.disturbance();
-    cfg.lambda0 = c.start.lambda;
-    cfg.omega_x0 = c.start.omega_x;
-    cfg.duration = c.sc.duration;
-    cfg.output_interval = c.sc.output_interval;
+    ClosedLoopConfig cfg = engine_config(c);
     cfg.timestep = h;
     char item[64];
     std::snprintf(item, sizeof item, "MuJoCo closed loop, h = %g s", h);

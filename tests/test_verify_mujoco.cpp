@@ -19,6 +19,7 @@
 #include "etalon/runtime/design/modal_design.hpp"
 #include "etalon/runtime/flight/coning_program.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "test_verify_support.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/engine_agreement.hpp"
 #include "verify/every_engine.hpp"
@@ -27,20 +28,10 @@
 
 namespace {
 
-Eigen::Matrix3d test_inertia() {
-  Eigen::Matrix3d J;
-  J << 12.0, -1.5, 0.8,
-       -1.5, 9.0, -0.6,
-        0.8, -0.6, 7.0;
-  return J;
-}
-
-const Eigen::Quaterniond kLambda = Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();
-const Eigen::Vector3d kOmega(0.4, -0.25, 0.6);
-
-Eigen::Vector3d euler_rhs(const Eigen::Matrix3d& J, const Eigen::Vector3d& w, const Eigen::Vector3d& U) {
-  return J.ldlt().solve(U - w.cross(J * w));
-}
+using etalon::test::euler_rhs;
+using etalon::test::kLambda;
+using etalon::test::kOmega;
+using etalon::test::test_inertia;
 
 // A torque law closed on MuJoCo: a constant body-axes torque, or none.
 etalon::ClosedLoopConfig constant_torque(const Eigen::Vector3d& U, double duration) {

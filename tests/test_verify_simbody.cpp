@@ -16,6 +16,7 @@
 #include "etalon/runtime/design/stability.hpp"
 #include "etalon/runtime/flight/reference_form.hpp"
 #include "etalon/runtime/flight/require.hpp"
+#include "test_verify_support.hpp"
 #include "verify/crosscheck.hpp"
 #include "verify/simbody_closed_loop.hpp"
 #include "verify/simbody_frames.hpp"
@@ -24,13 +25,10 @@ namespace sf = etalon::simbody_frames;
 
 namespace {
 
-Eigen::Matrix3d test_inertia() {
-  Eigen::Matrix3d J;
-  J << 12.0, -1.5, 0.8,
-       -1.5, 9.0, -0.6,
-        0.8, -0.6, 7.0;
-  return J;
-}
+using etalon::test::euler_rhs;
+using etalon::test::kLambda;
+using etalon::test::kOmega;
+using etalon::test::test_inertia;
 
 // One free body with inertia J about its mass centre at the body origin, gravity off, and a
 // body-axes torque applied through sf::apply_body_axes_torque.
@@ -59,13 +57,6 @@ struct FreeBody {
     system.realizeTopology();
   }
 };
-
-Eigen::Vector3d euler_rhs(const Eigen::Matrix3d& J, const Eigen::Vector3d& w, const Eigen::Vector3d& U) {
-  return J.ldlt().solve(U - w.cross(J * w));
-}
-
-const Eigen::Quaterniond kLambda = Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();
-const Eigen::Vector3d kOmega(0.4, -0.25, 0.6);
 
 }  // namespace
 
