@@ -271,7 +271,7 @@ endforeach()
 # table; here each file's JSON is checked), a baseline's against the runtime loop.
 file(GLOB example_files ${examples}/*.json)
 foreach(file ${example_files})
-  get_filename_component(example ${file} NAME_WE)
+  get_filename_component(example ${file} NAME_WLE)
   file(READ ${file} text)
   if(text MATCHES "\"laws\":")   # a campaign file: etalon montecarlo's
     continue()
