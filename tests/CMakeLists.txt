@@ -764,13 +764,15 @@ etalon_test(test_runtime_mutation_kills SOURCES test_runtime_mutation_kills.cpp 
 # target `sanitized_suite` builds what they run, so the sanitized build leaves the rest out.
 get_property(etalon_all_tests DIRECTORY PROPERTY TESTS)
 set(etalon_sanitized_targets etalon)
-# Left out: the 300-s runs of all 34 built-in cases on Simbody and MuJoCo (test_verify_simbody,
-# test_verify_mujoco's closed_loop suite, cli_crosscheck: 5 min each under the sanitizers), whose
-# code paths the shorter engine tests, cli_crosscheck_one_law / _two_laws / _mujoco and the
-# scenario cross-checks run too.
+# Left out: the runs of all 34 built-in cases on Simbody and MuJoCo (test_verify_simbody,
+# test_verify_mujoco's closed loops, cli_crosscheck: 5 min each under the sanitizers), whose code
+# paths the shorter engine tests, cli_crosscheck_one_law / _two_laws / _mujoco and the scenario
+# cross-checks (cli_crosscheck_all_*) run too.
 if(ETALON_SANITIZE)
+  # Its conventions, failures and (L1) inside MuJoCo; the closed loops of every case, the step
+  # halving and the negative controls repeat those code paths for minutes under the sanitizers.
   add_test(NAME test_verify_mujoco_short
-           COMMAND test_verify_mujoco --run_test=!closed_loop/generated_laws_on_mujoco_follow_the_exact_transient_and_simbody)
+           COMMAND test_verify_mujoco --run_test=model,frames,failures:closed_loop/mujoco_realizes_the_laws_acceleration_and_controller_rates)
   list(APPEND etalon_all_tests test_verify_mujoco_short)
 endif()
 foreach(t IN LISTS etalon_all_tests)

@@ -231,10 +231,12 @@ BOOST_AUTO_TEST_CASE(mujoco_realizes_the_laws_acceleration_and_controller_rates)
   }
 }
 
-// Every built-in case for its full 300 s on MuJoCo: within the cross-check tolerance of the exact
-// transient, and Simbody's trajectory within it too (μ, λ and ω_X at the rows).
+// Every built-in case on MuJoCo for 100 s (the transient and its largest errors are over by then;
+// cli_crosscheck flies the full 300 s with --engine all): within the cross-check tolerance of the
+// exact transient, and Simbody's trajectory within it too (μ, λ and ω_X at the rows).
 BOOST_AUTO_TEST_CASE(generated_laws_on_mujoco_follow_the_exact_transient_and_simbody) {
-  const etalon::CrosscheckScenario sc = etalon::default_scenario();
+  etalon::CrosscheckScenario sc = etalon::default_scenario();
+  sc.duration = 100.0;
   double worst = 0, worst_agreement = 0;
   for (const etalon::CrosscheckCase& c : sc.cases) {
     const etalon::CrosscheckResult mj = etalon::run_crosscheck_case(sc, c, etalon::Engine::mujoco);
@@ -256,12 +258,12 @@ BOOST_AUTO_TEST_CASE(generated_laws_on_mujoco_follow_the_exact_transient_and_sim
       BOOST_TEST(mj.integrator == integration);
       BOOST_TEST(mj.passed());
       BOOST_TEST(mj.max_mu_error <= sc.mu_tolerance);
-      BOOST_TEST(mj.steps == 300 * per_second);
-      BOOST_TEST(mj.rows.size() == 301u);
-      BOOST_TEST(mj.rows.back().t == 300.0);
+      BOOST_TEST(mj.steps == 100 * per_second);
+      BOOST_TEST(mj.rows.size() == 101u);
+      BOOST_TEST(mj.rows.back().t == 100.0);
       BOOST_TEST((mj.rows.front().mu - mj.rows.front().ref).norm() < 1e-12);
       BOOST_TEST(mj.rows.back().mu.norm() < 1e-6 * mj.rows.front().mu.norm());
-      BOOST_TEST(a.rows == 301u);
+      BOOST_TEST(a.rows == 101u);
       BOOST_TEST(a.passed());
       BOOST_TEST(a.max_mu_difference <= a.mu_difference_bound + 1e-15);
       worst = std::max(worst, mj.max_mu_error);
