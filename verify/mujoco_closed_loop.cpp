@@ -22,7 +22,7 @@ namespace {
 
 // The loop a thread is running: what the callbacks read and write.
 struct Running {
-  Running(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {}
+  explicit Running(const ClosedLoopConfig& c) : config(c), inertia(c.inertia) {}
   const ClosedLoopConfig& config;
   const InertiaTensor inertia;
   // The last evaluation (the state MuJoCo last realized): the sample after mj_forward is this one.
