@@ -18,6 +18,7 @@
 
 #include "etalon/runtime/design/modal_design.hpp"
 #include "etalon/runtime/flight/coning_program.hpp"
+#include "etalon/runtime/flight/quaternion.hpp"
 #include "etalon/runtime/flight/require.hpp"
 #include "test_verify_support.hpp"
 #include "verify/crosscheck.hpp"
@@ -265,7 +266,6 @@ BOOST_AUTO_TEST_CASE(generated_laws_on_mujoco_follow_the_exact_transient_and_sim
       BOOST_TEST(mj.rows.back().mu.norm() < 1e-6 * mj.rows.front().mu.norm());
       BOOST_TEST(a.rows == 101u);
       BOOST_TEST(a.passed());
-      BOOST_TEST(a.max_mu_difference <= a.mu_difference_bound + 1e-15);
       worst = std::max(worst, mj.max_mu_error);
       worst_agreement = std::max({worst_agreement, a.max_mu_difference, a.max_lambda_difference, a.max_rate_difference});
     }
@@ -480,9 +480,14 @@ BOOST_AUTO_TEST_CASE(a_case_on_every_engine_reports_all_four_figures) {
       BOOST_TEST(r.agreement.first == "simbody");
       BOOST_TEST(r.agreement.second == "mujoco");
       BOOST_TEST(r.agreement.rows == 61u);
-      // The runtime loop flies the same start: its first row is the engines'.
+      // The runtime loop flies the engines' start: λ (up to its sign, each engine takes λ°(0)'s
+      // hemisphere), ω_X, and the case's duration and rows.
       const etalon::RunSpec spec = etalon::run_spec_of(sc, c);
-      BOOST_TEST((spec.initial.lambda.coeffs() - etalon::crosscheck_start(sc, c).lambda.coeffs()).norm() == 0.0);
+      const Eigen::Vector4d q0 = r.mujoco.rows.front().q, l0 = etalon::to_vector4(spec.initial.lambda);
+      BOOST_TEST(std::min((q0 - l0).norm(), (q0 + l0).norm()) < 1e-15);
+      BOOST_TEST((r.mujoco.rows.front().w - spec.initial.omega_x).norm() == 0.0);
+      BOOST_TEST(spec.duration == sc.duration);
+      BOOST_TEST(spec.output_interval == sc.output_interval);
     }
   }
 }

@@ -160,24 +160,31 @@ double mujoco_step_for(double fastest, double longest) {
   return std::min(longest, kMujocoPhasePerStep / fastest);
 }
 
+double fastest_rate(const Law& law, const LawGains& gains, const BodyState& start, const ProgramMotion& program,
+                    double duration) {
+  return reference_rate(law, gains) + start.omega_x.norm() + program_peak_rate(program, duration);
+}
+
 double fastest_rate(const CrosscheckScenario& sc, const CrosscheckCase& c) {
-  const BodyState start = crosscheck_start(sc, c);
-  return reference_rate(c.law, c.gains) + start.omega_x.norm() + program_peak_rate(*program_motion(sc), sc.duration);
+  return fastest_rate(c.law, c.gains, crosscheck_start(sc, c), *program_motion(sc), sc.duration);
 }
 
 double mujoco_timestep(const CrosscheckScenario& sc, const CrosscheckCase& c) {
   return mujoco_step_for(fastest_rate(sc, c), sc.timestep);
 }
 
-void require_mujoco_budget(const CrosscheckScenario& sc, const CrosscheckCase& c) {
-  const double h = mujoco_timestep(sc, c);
-  const double steps = sc.duration / h;
+void require_mujoco_steps(const std::string& run, double duration, double fastest, double longest) {
+  const double h = mujoco_step_for(fastest, longest);
+  const double steps = duration / h;
   if (!(steps <= kMaxMujocoSteps))
-    throw std::invalid_argument(std::string("crosscheck ") + c.law.id() + " " + c.regime + ": duration " +
-                                format_number(sc.duration) + " s takes " + format_number(std::ceil(steps)) +
-                                " MuJoCo steps of " + format_number(h) + " s (fastest rate " +
-                                format_number(fastest_rate(sc, c)) + " rad/s), more than the " +
+    throw std::invalid_argument("crosscheck " + run + ": duration " + format_number(duration) + " s takes " +
+                                format_number(std::ceil(steps)) + " MuJoCo steps of " + format_number(h) +
+                                " s (fastest rate " + format_number(fastest) + " rad/s), more than the " +
                                 format_number(kMaxMujocoSteps) + " allowed");
+}
+
+void require_mujoco_budget(const CrosscheckScenario& sc, const CrosscheckCase& c) {
+  require_mujoco_steps(std::string(c.law.id()) + " " + c.regime, sc.duration, fastest_rate(sc, c), sc.timestep);
 }
 
 BodyState crosscheck_start(const CrosscheckScenario& sc, const CrosscheckCase& c) {

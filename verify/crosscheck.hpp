@@ -176,10 +176,13 @@ struct CrosscheckResult {
 
 // The case's fastest rate, rad/s: ρ of its reference form + |ω_X(0)| + the program's peak rate
 // (scenario_envelope.hpp), and MuJoCo's step for it (mujoco_step_for with the scenario's timestep).
+double fastest_rate(const Law& law, const LawGains& gains, const BodyState& start, const ProgramMotion& program,
+                    double duration);
 double fastest_rate(const CrosscheckScenario& scenario, const CrosscheckCase& c);
 double mujoco_timestep(const CrosscheckScenario& scenario, const CrosscheckCase& c);
-// std::invalid_argument naming the duration when the case's MuJoCo run would take more than
-// kMaxMujocoSteps steps.
+// std::invalid_argument naming `run` and the duration when duration / mujoco_step_for(fastest,
+// longest) exceeds kMaxMujocoSteps; require_mujoco_budget: for the case.
+void require_mujoco_steps(const std::string& run, double duration, double fastest, double longest = kMujocoTimestep);
 void require_mujoco_budget(const CrosscheckScenario& scenario, const CrosscheckCase& c);
 
 // The start of case `c`: the scenario's initial_state, else λ(0) = λ°(0)∘(cos(φ/2) + e sin(φ/2))

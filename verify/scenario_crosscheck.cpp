@@ -3,8 +3,6 @@
 #include "etalon/runtime/design/small_angle_prediction.hpp"
 #include "etalon/runtime/simulation/baseline_loop.hpp"
 #include "etalon/runtime/simulation/loop_interval.hpp"
-#include "etalon/runtime/flight/require.hpp"
-#include "etalon/runtime/scenario/scenario_envelope.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +63,11 @@ BaselineCrosscheck crosscheck_baseline_on_engine(const RunSpec& c, Engine engine
 
 namespace {
 
+// setup holds a baseline's linear specification, (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n².
+double baseline_fastest_rate(const RunSpec& c) {
+  return fastest_rate(c.setup.law, c.setup.gains, c.initial, *c.program, c.duration);
+}
+
 CrosscheckScenario scenario_of(const RunSpec& c) {
   CrosscheckScenario sc = own_scenario(c.setup.inertia.matrix(), c.program, c.torque, c.initial);
   sc.duration = c.duration;
@@ -86,9 +89,7 @@ double mujoco_timestep(const RunSpec& c) {
     const CrosscheckScenario sc = scenario_of(c);
     return mujoco_timestep(sc, sc.cases.front());
   }
-  // setup holds the baseline's linear specification, (5.7)-(5.12) with p0 = 2ζω_n, q0 = ω_n².
-  return mujoco_step_for(reference_rate(c.setup.law, c.setup.gains) + c.initial.omega_x.norm() +
-                         program_peak_rate(*c.program, c.duration));
+  return mujoco_step_for(baseline_fastest_rate(c));
 }
 
 void require_mujoco_budget(const RunSpec& c) {
@@ -97,11 +98,7 @@ void require_mujoco_budget(const RunSpec& c) {
     require_mujoco_budget(sc, sc.cases.front());
     return;
   }
-  const double h = mujoco_timestep(c);
-  if (!(c.duration / h <= kMaxMujocoSteps))
-    throw std::invalid_argument("crosscheck " + c.law_name() + ": duration " + format_number(c.duration) +
-                                " s takes " + format_number(std::ceil(c.duration / h)) + " MuJoCo steps of " +
-                                format_number(h) + " s, more than the " + format_number(kMaxMujocoSteps) + " allowed");
+  require_mujoco_steps(c.law_name(), c.duration, baseline_fastest_rate(c));
 }
 
 }  // namespace etalon

@@ -1,9 +1,6 @@
 #include "verify/simbody_closed_loop.hpp"
 
 #include "etalon/runtime/flight/inertia_tensor.hpp"
-#include "etalon/runtime/flight/quaternion.hpp"
-#include "etalon/runtime/flight/reference_form.hpp"
-#include "etalon/runtime/flight/require.hpp"
 #include "verify/simbody_frames.hpp"
 
 #include <Simbody.h>
